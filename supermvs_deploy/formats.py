@@ -1,0 +1,206 @@
+"""File formats: PFM depth maps, binary PLY point clouds, and atomic writes.
+
+Conventions: images and maps are row-major ``(H, W)`` or ``(H, W, C)`` arrays with row 0
+at the top (PFM stores rows bottom-up; the reader and writer flip). Point clouds are
+``(N, 3)`` float32 positions in scene units with optional ``(N, 3)`` float32 normals and
+``(N, 3)`` uint8 colours. Every writer writes to a temporary name in the target folder
+and renames it into place, so an interrupted run never leaves a half-written file.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import re
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from .errors import FormatError
+
+_UMASK = os.umask(0)
+os.umask(_UMASK)
+
+
+@contextlib.contextmanager
+def atomic_path(path):
+    """Yield a temporary path next to ``path``; rename it onto ``path`` on success.
+
+    The temporary keeps the target's suffix so writers that pick a format by extension
+    (OpenCV) still work. On any exception the temporary is removed.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=f".tmp{path.suffix}", dir=path.parent)
+    os.close(fd)
+    try:
+        yield Path(tmp)
+        os.chmod(tmp, 0o666 & ~_UMASK)  # mkstemp makes 0600; outputs should read like any file
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(tmp)
+        raise
+
+
+def write_bytes_atomic(path, data: bytes):
+    with atomic_path(path) as tmp:
+        Path(tmp).write_bytes(data)
+
+
+def write_text_atomic(path, text: str):
+    write_bytes_atomic(path, text.encode("utf-8"))
+
+
+# ---------------------------------------------------------------- PFM
+
+def read_pfm(path) -> np.ndarray:
+    """Read a PFM file into float32 ``(H, W)`` (``Pf``) or ``(H, W, 3)`` (``PF``), top row first."""
+    path = Path(path)
+    try:
+        raw = path.read_bytes()
+    except OSError as exc:
+        raise FormatError(path, f"cannot read: {exc.strerror or exc}") from None
+    # Header: three whitespace-separated tokens lines, then exactly one whitespace byte.
+    m = re.match(rb"(P[Ff])\s+(\d+)\s+(\d+)\s+([-+0-9.eE]+)\s", raw)
+    if m is None:
+        raise FormatError(path, "not a PFM file (bad header)")
+    channels = 3 if m.group(1) == b"PF" else 1
+    width, height = int(m.group(2)), int(m.group(3))
+    try:
+        scale = float(m.group(4))
+    except ValueError:
+        raise FormatError(path, "not a PFM file (bad scale)") from None
+    if width <= 0 or height <= 0 or scale == 0:
+        raise FormatError(path, f"bad PFM header (size {width}x{height}, scale {scale})")
+    dtype = "<f4" if scale < 0 else ">f4"
+    count = width * height * channels
+    body = raw[m.end():]
+    if len(body) < 4 * count:
+        raise FormatError(path, f"truncated PFM: {len(body)} data bytes, expected {4 * count}")
+    data = np.frombuffer(body, dtype=dtype, count=count).astype(np.float32)
+    shape = (height, width, 3) if channels == 3 else (height, width)
+    return np.ascontiguousarray(np.flipud(data.reshape(shape)))
+
+
+def write_pfm(path, image: np.ndarray):
+    """Write float32 ``(H, W)`` or ``(H, W, 3)`` as little-endian PFM, atomically."""
+    image = np.asarray(image, dtype=np.float32)
+    if image.ndim == 3 and image.shape[2] == 1:
+        image = image[:, :, 0]
+    if image.ndim == 2:
+        tag = b"Pf"
+    elif image.ndim == 3 and image.shape[2] == 3:
+        tag = b"PF"
+    else:
+        raise ValueError(f"PFM holds (H, W) or (H, W, 3) arrays, got shape {image.shape}")
+    h, w = image.shape[:2]
+    header = tag + b"\n%d %d\n-1.0\n" % (w, h)
+    body = np.flipud(image).astype("<f4").tobytes()
+    write_bytes_atomic(path, header + body)
+
+
+# ---------------------------------------------------------------- PLY
+
+_PLY_TYPES = {
+    "char": "i1", "int8": "i1", "uchar": "u1", "uint8": "u1",
+    "short": "i2", "int16": "i2", "ushort": "u2", "uint16": "u2",
+    "int": "i4", "int32": "i4", "uint": "u4", "uint32": "u4",
+    "float": "f4", "float32": "f4", "double": "f8", "float64": "f8",
+}
+
+
+def write_ply(path, points: np.ndarray, colors: np.ndarray | None = None, normals: np.ndarray | None = None):
+    """Write a binary little-endian PLY: float32 x y z, optional float32 nx ny nz, uchar red green blue.
+
+    ``points`` is ``(N, 3)``; ``colors`` ``(N, 3)`` uint8 (floats in [0, 1] are scaled);
+    ``normals`` ``(N, 3)``.
+    """
+    points = np.asarray(points, dtype=np.float32).reshape(-1, 3)
+    n = len(points)
+    fields = [("x", "<f4"), ("y", "<f4"), ("z", "<f4")]
+    props = ["property float x", "property float y", "property float z"]
+    if normals is not None:
+        fields += [("nx", "<f4"), ("ny", "<f4"), ("nz", "<f4")]
+        props += ["property float nx", "property float ny", "property float nz"]
+    if colors is not None:
+        fields += [("red", "u1"), ("green", "u1"), ("blue", "u1")]
+        props += ["property uchar red", "property uchar green", "property uchar blue"]
+    rec = np.empty(n, dtype=fields)
+    rec["x"], rec["y"], rec["z"] = points.T
+    if normals is not None:
+        normals = np.asarray(normals, dtype=np.float32).reshape(n, 3)
+        rec["nx"], rec["ny"], rec["nz"] = normals.T
+    if colors is not None:
+        colors = np.asarray(colors)
+        if colors.dtype != np.uint8:
+            colors = np.clip(np.round(colors * 255.0), 0, 255).astype(np.uint8)
+        colors = colors.reshape(n, 3)
+        rec["red"], rec["green"], rec["blue"] = colors.T
+    header = "\n".join(["ply", "format binary_little_endian 1.0", f"element vertex {n}", *props, "end_header"]) + "\n"
+    write_bytes_atomic(path, header.encode("ascii") + rec.tobytes())
+
+
+def read_ply(path) -> dict[str, np.ndarray]:
+    """Read the vertices of a PLY (ascii or binary, either endianness) without Open3D.
+
+    Returns ``{"points": (N, 3) float32}`` plus ``"colors"`` ``(N, 3)`` uint8 and
+    ``"normals"`` ``(N, 3)`` float32 when present. Faces and other elements are ignored
+    when they follow the vertices.
+    """
+    path = Path(path)
+    try:
+        raw = path.read_bytes()
+    except OSError as exc:
+        raise FormatError(path, f"cannot read: {exc.strerror or exc}") from None
+    end = raw.find(b"end_header")
+    if not raw.startswith(b"ply") or end < 0:
+        raise FormatError(path, "not a PLY file")
+    body_start = raw.index(b"\n", end) + 1
+    header = raw[:end].decode("ascii", errors="replace").splitlines()
+    fmt, count, fields, in_vertex = None, None, [], False
+    for line in header:
+        tok = line.split()
+        if not tok:
+            continue
+        if tok[0] == "format":
+            fmt = tok[1]
+        elif tok[0] == "element":
+            in_vertex = tok[1] == "vertex"
+            if in_vertex:
+                count = int(tok[2])
+            elif count is None:
+                raise FormatError(path, "PLY elements before 'vertex' are not supported")
+        elif tok[0] == "property" and in_vertex:
+            if tok[1] == "list" or tok[1] not in _PLY_TYPES:
+                raise FormatError(path, f"unsupported vertex property: {line.strip()}")
+            fields.append((tok[2], _PLY_TYPES[tok[1]]))
+    if count is None or not fields:
+        raise FormatError(path, "PLY has no vertex element")
+    names = [f[0] for f in fields]
+    if not {"x", "y", "z"} <= set(names):
+        raise FormatError(path, "PLY vertices lack x, y, z")
+    if fmt == "ascii":
+        rows = raw[body_start:].decode("ascii", errors="replace").split("\n")[:count]
+        try:
+            table = np.array([r.split()[: len(fields)] for r in rows], dtype=np.float64)
+        except ValueError:
+            raise FormatError(path, "malformed ASCII PLY body") from None
+        if table.shape != (count, len(fields)):
+            raise FormatError(path, "truncated ASCII PLY body")
+        rec = {name: table[:, i] for i, name in enumerate(names)}
+    elif fmt in ("binary_little_endian", "binary_big_endian"):
+        order = "<" if fmt == "binary_little_endian" else ">"
+        dtype = np.dtype([(n, order + t) for n, t in fields])
+        if len(raw) - body_start < dtype.itemsize * count:
+            raise FormatError(path, "truncated binary PLY body")
+        rec = np.frombuffer(raw, dtype=dtype, count=count, offset=body_start)
+    else:
+        raise FormatError(path, f"unknown PLY format {fmt!r}")
+    out = {"points": np.stack([rec["x"], rec["y"], rec["z"]], axis=1).astype(np.float32)}
+    if {"red", "green", "blue"} <= set(names):
+        out["colors"] = np.stack([rec["red"], rec["green"], rec["blue"]], axis=1).astype(np.uint8)
+    if {"nx", "ny", "nz"} <= set(names):
+        out["normals"] = np.stack([rec["nx"], rec["ny"], rec["nz"]], axis=1).astype(np.float32)
+    return out

@@ -1,0 +1,95 @@
+"""Camera maths on arrays: back-projection, projection, relative transforms.
+
+Conventions: extrinsics ``E`` are 4x4 world-to-camera; intrinsics ``K`` 3x3 in pixels;
+integer pixel coordinates are pixel centres, ``u`` the column and ``v`` the row; depth
+is the camera-space z (not the distance along the ray), 0 meaning no depth.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def pixel_grid(height: int, width: int) -> tuple[np.ndarray, np.ndarray]:
+    """Integer pixel coordinates ``(u, v)``, each ``(H, W)`` float64: u the column, v the row."""
+    v, u = np.mgrid[0:height, 0:width].astype(np.float64)
+    return u, v
+
+
+def depth_to_camera_points(depth: np.ndarray, intrinsic: np.ndarray) -> np.ndarray:
+    """Back-project a depth map ``(H, W)`` into camera coordinates ``(H, W, 3)``."""
+    h, w = depth.shape
+    u, v = pixel_grid(h, w)
+    kinv = np.linalg.inv(intrinsic)
+    rays = np.stack([u, v, np.ones_like(u)], axis=-1) @ kinv.T
+    return rays * depth[..., None]
+
+
+def camera_to_world(points: np.ndarray, extrinsic: np.ndarray) -> np.ndarray:
+    """Camera-space points ``(..., 3)`` to world space, with ``extrinsic`` world-to-camera."""
+    r, t = extrinsic[:3, :3], extrinsic[:3, 3]
+    return (points - t) @ r
+
+
+def world_to_camera(points: np.ndarray, extrinsic: np.ndarray) -> np.ndarray:
+    """World points ``(..., 3)`` into the camera's frame."""
+    r, t = extrinsic[:3, :3], extrinsic[:3, 3]
+    return points @ r.T + t
+
+
+def depth_to_points(depth: np.ndarray, intrinsic: np.ndarray, extrinsic: np.ndarray) -> np.ndarray:
+    """Back-project a depth map ``(H, W)`` to world points ``(H, W, 3)`` (rows of 0 depth give the centre)."""
+    return camera_to_world(depth_to_camera_points(depth, intrinsic), extrinsic)
+
+
+def project_points(points: np.ndarray, intrinsic: np.ndarray, extrinsic: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Project world points ``(..., 3)`` into a camera.
+
+    Returns pixel coordinates ``(..., 2)`` as ``(u, v)`` and depths ``(...)``; points at or
+    behind the camera get NaN coordinates.
+    """
+    cam = world_to_camera(points, extrinsic)
+    z = cam[..., 2]
+    pix = cam @ intrinsic.T
+    with np.errstate(divide="ignore", invalid="ignore"):
+        uv = pix[..., :2] / z[..., None]
+    uv[z <= 0] = np.nan
+    return uv, z
+
+
+def relative_projection(e_ref: np.ndarray, k_src: np.ndarray, e_src: np.ndarray) -> np.ndarray:
+    """The 4x4 matrix taking reference-camera points to source pixels (homogeneous, before division).
+
+    ``[[K_src, 0], [0, 1]] @ E_src @ inv(E_ref)``: applied to ``[X_ref, 1]`` with
+    ``X_ref = d K_ref^-1 p~`` it gives ``[d_src * p_src~, 1]``. Computed on the host (with
+    ``K_ref^-1``) so the network graph needs no matrix inverse.
+    """
+    k = np.eye(4)
+    k[:3, :3] = k_src
+    return k @ e_src @ np.linalg.inv(e_ref)
+
+
+def sample_bilinear(image: np.ndarray, u: np.ndarray, v: np.ndarray, fill: float = 0.0) -> np.ndarray:
+    """Sample ``image`` ``(H, W)`` or ``(H, W, C)`` bilinearly at float pixel coordinates ``u, v``.
+
+    ``u`` and ``v`` have any shape ``S``; the result is ``S`` or ``S + (C,)``. Coordinates
+    outside ``[0, W-1] x [0, H-1]`` (beyond the border pixel centres) or NaN give ``fill``.
+    """
+    h, w = image.shape[:2]
+    u = np.asarray(u, dtype=np.float64)
+    v = np.asarray(v, dtype=np.float64)
+    inside = (u >= 0) & (u <= w - 1) & (v >= 0) & (v <= h - 1)
+    uc = np.where(inside, u, 0.0)
+    vc = np.where(inside, v, 0.0)
+    u0 = np.clip(np.floor(uc).astype(np.int64), 0, max(w - 2, 0))
+    v0 = np.clip(np.floor(vc).astype(np.int64), 0, max(h - 2, 0))
+    u1 = np.minimum(u0 + 1, w - 1)
+    v1 = np.minimum(v0 + 1, h - 1)
+    fu = uc - u0
+    fv = vc - v0
+    if image.ndim == 3:
+        fu, fv, inside = fu[..., None], fv[..., None], inside[..., None]
+    top = image[v0, u0] * (1 - fu) + image[v0, u1] * fu
+    bottom = image[v1, u0] * (1 - fu) + image[v1, u1] * fu
+    out = top * (1 - fv) + bottom * fv
+    return np.where(inside, out, fill).astype(np.float32)

@@ -1,0 +1,349 @@
+"""Scene reading and writing in the MVSNet layout (DTU, Tanks and Temples, BlendedMVS).
+
+Layout: ``images/NNNNNNNN.{jpg,png}``, ``cams/NNNNNNNN_cam.txt``, ``pair.txt``.
+
+Conventions: extrinsics are 4x4 world-to-camera matrices ``[R | t]`` (``x_cam = R x_world
++ t``); intrinsics are 3x3 in pixels, with integer pixel coordinates at pixel centres
+(pixel ``(u, v)`` is column ``u``, row ``v``); depth is the camera-space z, in the scene's
+own units (millimetres for DTU, metres elsewhere: nothing here assumes a unit).
+
+A cam file's last line holds ``depth_min depth_interval [depth_num [depth_max]]``. With
+two or three numbers the count defaults to 192 and ``depth_max = depth_min +
+depth_interval * (depth_num - 1)``. Datasets that write ``depth_min depth_max`` instead
+are read with ``depth_line="minmax"``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+import numpy as np
+
+from .errors import SceneError
+from .formats import write_text_atomic
+
+DEFAULT_DEPTH_NUM = 192
+DEPTH_LINE_MODES = ("interval", "minmax")
+IMAGE_EXTENSIONS = (".jpg", ".png", ".jpeg", ".JPG", ".PNG", ".JPEG")
+
+
+@dataclass(frozen=True)
+class Camera:
+    """One view's camera: ``extrinsic`` (4, 4) world-to-camera, ``intrinsic`` (3, 3), depth range."""
+
+    extrinsic: np.ndarray
+    intrinsic: np.ndarray
+    depth_min: float
+    depth_max: float
+    depth_num: int = DEFAULT_DEPTH_NUM
+
+    @property
+    def depth_interval(self) -> float:
+        return (self.depth_max - self.depth_min) / max(self.depth_num - 1, 1)
+
+    @property
+    def center(self) -> np.ndarray:
+        """Camera centre in world coordinates, (3,)."""
+        r, t = self.extrinsic[:3, :3], self.extrinsic[:3, 3]
+        return -r.T @ t
+
+    def scaled(self, sx: float, sy: float) -> "Camera":
+        """The camera after resizing its image by ``sx`` horizontally and ``sy`` vertically.
+
+        Pixel centres map as ``u' = (u + 0.5) * sx - 0.5``, so the principal point shifts
+        by half a pixel's change along with the scaling.
+        """
+        k = self.intrinsic.astype(np.float64).copy()
+        k[0, 0] *= sx
+        k[0, 1] *= sx
+        k[0, 2] = (k[0, 2] + 0.5) * sx - 0.5
+        k[1, 1] *= sy
+        k[1, 2] = (k[1, 2] + 0.5) * sy - 0.5
+        return replace(self, intrinsic=k)
+
+    def cropped(self, left: float, top: float) -> "Camera":
+        """The camera after cropping ``left`` columns and ``top`` rows off its image."""
+        k = self.intrinsic.astype(np.float64).copy()
+        k[0, 2] -= left
+        k[1, 2] -= top
+        return replace(self, intrinsic=k)
+
+
+@dataclass
+class View:
+    """A view of a scene: its id, image path and camera (images load on demand)."""
+
+    id: int
+    image_path: Path
+    camera: Camera
+
+
+@dataclass
+class Scene:
+    """An MVSNet-layout scene: views by id and, per reference id, its ranked sources."""
+
+    root: Path
+    views: dict[int, View]
+    pairs: dict[int, list[tuple[int, float]]] = field(default_factory=dict)
+
+    @property
+    def ids(self) -> list[int]:
+        return sorted(self.pairs) if self.pairs else sorted(self.views)
+
+    def sources(self, ref: int, count: int | None = None) -> list[int]:
+        """The best ``count`` source ids of ``ref`` from pair.txt.
+
+        A list shorter than ``count`` is padded by repeating its best source, as the anchors
+        do; an empty list stays empty.
+        """
+        ids = [i for i, _ in self.pairs.get(ref, [])]
+        if count is None:
+            return ids
+        if ids and len(ids) < count:
+            ids = ids + [ids[0]] * (count - len(ids))
+        return ids[:count]
+
+
+# ---------------------------------------------------------------- cams
+
+def _numbers(path, line: str, count: int | None, what: str) -> list[float]:
+    try:
+        values = [float(x) for x in line.split()]
+    except ValueError:
+        raise SceneError(path, f"{what}: not a number in {line.strip()!r}") from None
+    if count is not None and len(values) != count:
+        raise SceneError(path, f"{what}: expected {count} numbers, found {len(values)} in {line.strip()!r}")
+    if not all(math.isfinite(v) for v in values):
+        raise SceneError(path, f"{what}: NaN or infinite value in {line.strip()!r}")
+    return values
+
+
+def parse_cam(text: str, path="<cam>", depth_line: str = "interval", depth_num: int = DEFAULT_DEPTH_NUM) -> Camera:
+    """Parse the text of an MVSNet cam file into a :class:`Camera`."""
+    if depth_line not in DEPTH_LINE_MODES:
+        raise ValueError(f"depth_line must be one of {DEPTH_LINE_MODES}, got {depth_line!r}")
+    lines = [ln for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
+    try:
+        i_ext = next(i for i, ln in enumerate(lines) if ln.strip().lower() == "extrinsic")
+        i_int = next(i for i, ln in enumerate(lines) if ln.strip().lower() == "intrinsic")
+    except StopIteration:
+        raise SceneError(path, "not a cam file: needs an 'extrinsic' and an 'intrinsic' line") from None
+    if len(lines) < i_ext + 5 or len(lines) < i_int + 4:
+        raise SceneError(path, "cam file ends early: missing matrix rows")
+    ext = np.array([_numbers(path, lines[i_ext + 1 + r], 4, f"extrinsic row {r + 1}") for r in range(4)])
+    k = np.array([_numbers(path, lines[i_int + 1 + r], 3, f"intrinsic row {r + 1}") for r in range(3)])
+    tail = i_int + 4
+    if len(lines) <= tail:
+        raise SceneError(path, "missing the depth line (depth_min depth_interval [depth_num [depth_max]])")
+    depth = _numbers(path, lines[tail], None, "depth line")
+    if not 2 <= len(depth) <= 4:
+        raise SceneError(path, f"depth line: expected 2 to 4 numbers, found {len(depth)}")
+
+    if abs(np.linalg.det(ext[:3, :3])) < 1e-12:
+        raise SceneError(path, "extrinsic rotation is not invertible")
+    if not np.allclose(ext[3], [0, 0, 0, 1], atol=1e-6):
+        raise SceneError(path, f"extrinsic last row must be 0 0 0 1, found {' '.join(f'{v:g}' for v in ext[3])}")
+    if k[0, 0] <= 0 or k[1, 1] <= 0 or abs(np.linalg.det(k)) < 1e-12:
+        raise SceneError(path, "intrinsic is not invertible (focal lengths must be positive)")
+    if not np.allclose(k[2], [0, 0, 1], atol=1e-6):
+        raise SceneError(path, f"intrinsic last row must be 0 0 1, found {' '.join(f'{v:g}' for v in k[2])}")
+
+    dmin = depth[0]
+    if depth_line == "minmax":
+        if len(depth) != 2:
+            raise SceneError(path, f"depth line: 'minmax' mode expects 'depth_min depth_max', found {len(depth)} numbers")
+        dmax, num = depth[1], depth_num
+    else:
+        num = int(round(depth[2])) if len(depth) >= 3 else depth_num
+        if num < 2:
+            raise SceneError(path, f"depth line: depth_num must be at least 2, found {depth[2]:g}")
+        dmax = depth[3] if len(depth) == 4 else dmin + depth[1] * (num - 1)
+    if dmin < 0:
+        raise SceneError(path, f"negative depth_min {dmin:g}")
+    if not dmax > dmin:
+        raise SceneError(path, f"inverted or empty depth range: depth_min {dmin:g}, depth_max {dmax:g}")
+    return Camera(extrinsic=ext, intrinsic=k, depth_min=float(dmin), depth_max=float(dmax), depth_num=int(num))
+
+
+def read_cam(path, depth_line: str = "interval", depth_num: int = DEFAULT_DEPTH_NUM) -> Camera:
+    """Read ``cams/NNNNNNNN_cam.txt``; a malformed file raises :class:`SceneError` naming it."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8", errors="strict")
+    except FileNotFoundError:
+        raise SceneError(path, "missing cam file") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise SceneError(path, f"cannot read cam file: {exc}") from None
+    return parse_cam(text, path, depth_line=depth_line, depth_num=depth_num)
+
+
+def format_cam(cam: Camera) -> str:
+    """The MVSNet text of a cam, with all four numbers on the depth line."""
+    rows = ["extrinsic"]
+    rows += [" ".join(f"{v:.10g}" for v in r) for r in cam.extrinsic]
+    rows += ["", "intrinsic"]
+    rows += [" ".join(f"{v:.10g}" for v in r) for r in cam.intrinsic]
+    rows += ["", f"{cam.depth_min:.10g} {cam.depth_interval:.10g} {cam.depth_num:d} {cam.depth_max:.10g}"]
+    return "\n".join(rows) + "\n"
+
+
+def write_cam(path, cam: Camera):
+    write_text_atomic(path, format_cam(cam))
+
+
+# ---------------------------------------------------------------- pair.txt
+
+def read_pair(path) -> dict[int, list[tuple[int, float]]]:
+    """Read ``pair.txt``: view count, then per view its id and ``M id score id score ...``."""
+    path = Path(path)
+    try:
+        tokens = path.read_text(encoding="utf-8").split()
+    except FileNotFoundError:
+        raise SceneError(path, "missing pair.txt") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise SceneError(path, f"cannot read: {exc}") from None
+    pos = 0
+
+    def take(kind, what):
+        nonlocal pos
+        if pos >= len(tokens):
+            raise SceneError(path, f"ends early: expected {what}")
+        tok = tokens[pos]
+        pos += 1
+        try:
+            value = kind(tok)
+        except ValueError:
+            raise SceneError(path, f"expected {what}, found {tok!r}") from None
+        if kind is float and not math.isfinite(value):
+            raise SceneError(path, f"expected {what}, found {tok!r}")
+        return value
+
+    n = take(int, "the view count")
+    if n <= 0:
+        raise SceneError(path, f"view count must be positive, found {n}")
+    pairs: dict[int, list[tuple[int, float]]] = {}
+    for _ in range(n):
+        ref = take(int, "a reference view id")
+        if not 0 <= ref < n:
+            raise SceneError(path, f"view id {ref} out of range 0..{n - 1}")
+        if ref in pairs:
+            raise SceneError(path, f"view id {ref} listed twice")
+        m = take(int, f"the source count of view {ref}")
+        if m < 0:
+            raise SceneError(path, f"negative source count for view {ref}")
+        srcs = []
+        for _ in range(m):
+            src = take(int, f"a source id of view {ref}")
+            score = take(float, f"a score of view {ref}")
+            if not 0 <= src < n:
+                raise SceneError(path, f"source id {src} of view {ref} out of range 0..{n - 1}")
+            if src == ref:
+                raise SceneError(path, f"view {ref} lists itself as a source")
+            srcs.append((src, score))
+        pairs[ref] = srcs
+    if pos != len(tokens):
+        raise SceneError(path, f"unexpected text after {n} views: {tokens[pos]!r}")
+    return pairs
+
+
+def format_pair(pairs: dict[int, list[tuple[int, float]]]) -> str:
+    rows = [str(len(pairs))]
+    for ref in sorted(pairs):
+        rows.append(str(ref))
+        rows.append(" ".join([str(len(pairs[ref]))] + [f"{s} {score:.6g}" for s, score in pairs[ref]]))
+    return "\n".join(rows) + "\n"
+
+
+def write_pair(path, pairs):
+    write_text_atomic(path, format_pair(pairs))
+
+
+# ---------------------------------------------------------------- images
+
+def find_image(images_dir, view_id: int) -> Path | None:
+    for ext in IMAGE_EXTENSIONS:
+        p = Path(images_dir) / f"{view_id:08d}{ext}"
+        if p.is_file():
+            return p
+    return None
+
+
+def read_image(path) -> np.ndarray:
+    """Read an 8- or 16-bit jpg/png as float32 RGB ``(H, W, 3)`` in [0, 1].
+
+    Grayscale is promoted to RGB and an alpha channel dropped.
+    """
+    import cv2
+
+    path = Path(path)
+    data = np.fromfile(path, dtype=np.uint8) if path.is_file() else None
+    if data is None:
+        raise SceneError(path, "missing image")
+    img = cv2.imdecode(data, cv2.IMREAD_UNCHANGED) if data.size else None
+    if img is None:
+        raise SceneError(path, "unreadable image (truncated or not an image)")
+    if img.dtype == np.uint8:
+        scale = 255.0
+    elif img.dtype == np.uint16:
+        scale = 65535.0
+    else:
+        raise SceneError(path, f"unsupported image sample type {img.dtype}")
+    if img.ndim == 2:
+        img = cv2.cvtColor(img, cv2.COLOR_GRAY2RGB)
+    elif img.shape[2] == 4:
+        img = cv2.cvtColor(img, cv2.COLOR_BGRA2RGB)
+    elif img.shape[2] == 3:
+        img = cv2.cvtColor(img, cv2.COLOR_BGR2RGB)
+    else:
+        raise SceneError(path, f"unsupported channel count {img.shape[2]}")
+    return img.astype(np.float32) / scale
+
+
+def image_size(path) -> tuple[int, int]:
+    """``(H, W)`` of an image, read from its data (cheap check that it decodes)."""
+    return read_image(path).shape[:2]
+
+
+def write_image(path, image: np.ndarray):
+    """Write float RGB in [0, 1] (or uint8 RGB) ``(H, W, 3)`` as an 8-bit image, atomically."""
+    import cv2
+
+    img = np.asarray(image)
+    if img.dtype != np.uint8:
+        img = np.clip(np.round(img * 255.0), 0, 255).astype(np.uint8)
+    if img.ndim == 3:
+        img = cv2.cvtColor(img, cv2.COLOR_RGB2BGR)
+    path = Path(path)
+    ok, buf = cv2.imencode(path.suffix or ".png", img)
+    if not ok:
+        raise SceneError(path, "could not encode image")
+    from .formats import write_bytes_atomic
+
+    write_bytes_atomic(path, buf.tobytes())
+
+
+# ---------------------------------------------------------------- scenes
+
+def read_scene(root, depth_line: str = "interval", depth_num: int = DEFAULT_DEPTH_NUM) -> Scene:
+    """Read and validate an MVSNet-layout scene (cams and pairs now, images on demand).
+
+    Every view named in pair.txt must have a cam file and an image file; the first fault
+    found raises :class:`SceneError` naming the file.
+    """
+    root = Path(root)
+    if not root.is_dir():
+        raise SceneError(root, "scene folder does not exist")
+    for sub in ("images", "cams"):
+        if not (root / sub).is_dir():
+            raise SceneError(root / sub, "missing folder (an MVSNet scene has images/, cams/ and pair.txt)")
+    pairs = read_pair(root / "pair.txt")
+    views = {}
+    for vid in sorted(pairs):
+        cam = read_cam(root / "cams" / f"{vid:08d}_cam.txt", depth_line=depth_line, depth_num=depth_num)
+        img = find_image(root / "images", vid)
+        if img is None:
+            raise SceneError(root / "images" / f"{vid:08d}.jpg", "missing image (looked for .jpg and .png)")
+        views[vid] = View(id=vid, image_path=img, camera=cam)
+    return Scene(root=root, views=views, pairs=pairs)

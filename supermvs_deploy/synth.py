@@ -1,0 +1,308 @@
+"""Synthetic MVSNet-layout scenes with exact ground truth, rendered by Open3D ray casting.
+
+A scene is a textured ground slab with several objects (spheres, boxes, cylinders, cones,
+tori) standing on it, seen by a ring of cameras like DTU's (rows of cameras 8 degrees apart in
+azimuth at rising elevations, all looking at the middle). Textures live in world space
+(value noise of three octaves times a per-object colour) and are lit by a fixed light
+(Lambertian), so every view sees the same surface colours: multi-view consistent.
+
+Conventions as in :mod:`supermvs_deploy.scene`: world-to-camera extrinsics, pixel centres
+at integer coordinates, depth as camera z. Lengths are in millimetres times ``scale``
+(``scale=1`` gives a DTU-sized scene in mm, ``scale=0.001`` the same scene in metres).
+
+Outputs: ``images/``, ``cams/``, ``pair.txt`` (sources ranked by usable overlap and
+baseline, MVSNet's view-selection score), ``depth_gt/*.pfm`` (exact z depth, 0 where the
+ray hits nothing), ``gt.ply`` (points sampled on the surface seen by at least two
+cameras, with colours) and ``scene.json`` (the options that made it).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ._open3d import require_open3d
+from .errors import OptionsError
+from .formats import write_pfm, write_ply, write_text_atomic
+from .geometry import depth_to_points, project_points, sample_bilinear
+from .scene import Camera, write_cam, write_image, write_pair
+
+# The scene is laid out in millimetres, then multiplied by SynthOptions.scale.
+GROUND_HALF = 260.0
+RING_RADIUS = (600.0, 700.0)
+ELEVATIONS_DEG = (38.0, 48.0, 58.0)
+AZIMUTH_STEP_DEG = 8.0
+ROW_LENGTH = 7
+NOISE_CELLS = (3.0, 9.0, 27.0)
+NOISE_WEIGHTS = (0.45, 0.35, 0.20)
+BACKGROUND = 0.04
+
+
+@dataclass
+class SynthOptions:
+    """Options of :func:`synthesize`; ``validate()`` names the first bad field."""
+
+    views: int = 10
+    height: int = 512
+    width: int = 640
+    seed: int = 0
+    scale: float = 1.0
+    objects: int = 6
+    gt_spacing: float = 0.4  # mm before scaling: spacing of gt.ply's surface samples
+    max_sources: int = 10
+
+    def validate(self):
+        if self.views < 2:
+            raise OptionsError(f"views: need at least 2, got {self.views}")
+        if self.height < 16 or self.width < 16:
+            raise OptionsError(f"size: at least 16x16, got {self.height}x{self.width}")
+        if not (self.scale > 0 and math.isfinite(self.scale)):
+            raise OptionsError(f"scale: must be positive, got {self.scale}")
+        if self.objects < 0:
+            raise OptionsError(f"objects: must be >= 0, got {self.objects}")
+        if not self.gt_spacing > 0:
+            raise OptionsError(f"gt_spacing: must be positive, got {self.gt_spacing}")
+        if self.max_sources < 1:
+            raise OptionsError(f"max_sources: must be >= 1, got {self.max_sources}")
+        return self
+
+
+class _Texture:
+    """World-space albedo: value noise of a few octaves, tinted per object."""
+
+    def __init__(self, rng, lo: np.ndarray, hi: np.ndarray, n_objects: int):
+        self.octaves = []
+        for cell in NOISE_CELLS:
+            shape = np.ceil((hi - lo) / cell).astype(int) + 2
+            self.octaves.append((cell, rng.random(shape, dtype=np.float32)))
+        self.lo = lo
+        self.tints = rng.uniform(0.35, 1.0, size=(n_objects, 3)).astype(np.float32)
+        self.tints[0] = rng.uniform(0.6, 0.9, size=3)  # ground
+
+    def albedo(self, points_mm: np.ndarray, ids: np.ndarray) -> np.ndarray:
+        from scipy.ndimage import map_coordinates
+
+        value = np.zeros(len(points_mm), np.float32)
+        for (cell, grid), w in zip(self.octaves, NOISE_WEIGHTS):
+            coords = ((points_mm - self.lo) / cell).T
+            value += w * map_coordinates(grid, coords, order=1, mode="nearest")
+        # Stretch the noise's contrast so matching has something to hold on to.
+        value = np.clip((value - 0.5) * 2.2 + 0.5, 0.0, 1.0)
+        return self.tints[ids] * (0.15 + 0.85 * value[:, None])
+
+
+def _look_at(center: np.ndarray, target: np.ndarray) -> np.ndarray:
+    z = target - center
+    z /= np.linalg.norm(z)
+    x = np.cross(z, [0.0, 0.0, 1.0])
+    x /= np.linalg.norm(x)
+    y = np.cross(z, x)
+    e = np.eye(4)
+    e[:3, :3] = np.stack([x, y, z])
+    e[:3, 3] = -e[:3, :3] @ center
+    return e
+
+
+def _make_meshes(o3d, rng, n_objects: int):
+    """Ground slab and objects, in millimetres; returns legacy triangle meshes."""
+    ground = o3d.geometry.TriangleMesh.create_box(2 * GROUND_HALF, 2 * GROUND_HALF, 20.0)
+    ground.translate((-GROUND_HALF, -GROUND_HALF, -20.0))
+    meshes = [ground]
+    kinds = ["sphere", "box", "cylinder", "cone", "torus"]
+    for i in range(n_objects):
+        kind = kinds[(i + rng.integers(len(kinds))) % len(kinds)]
+        if kind == "sphere":
+            m = o3d.geometry.TriangleMesh.create_sphere(rng.uniform(25, 60), resolution=48)
+        elif kind == "box":
+            m = o3d.geometry.TriangleMesh.create_box(*rng.uniform(30, 100, size=3))
+        elif kind == "cylinder":
+            m = o3d.geometry.TriangleMesh.create_cylinder(rng.uniform(15, 45), rng.uniform(40, 120), resolution=48)
+        elif kind == "cone":
+            m = o3d.geometry.TriangleMesh.create_cone(rng.uniform(25, 60), rng.uniform(50, 140), resolution=48)
+        else:
+            m = o3d.geometry.TriangleMesh.create_torus(rng.uniform(30, 60), rng.uniform(8, 20), 48, 24)
+        axis_angle = rng.normal(size=3)
+        axis_angle *= rng.uniform(0, math.pi) / np.linalg.norm(axis_angle)
+        m.rotate(o3d.geometry.get_rotation_matrix_from_axis_angle(axis_angle), center=(0, 0, 0))
+        bb = m.get_axis_aligned_bounding_box()
+        rad = rng.uniform(0, GROUND_HALF * 0.7)
+        ang = rng.uniform(0, 2 * math.pi)
+        lift = rng.uniform(0, 15) if rng.random() < 0.2 else 0.0  # a few float a little
+        m.translate((rad * math.cos(ang) - bb.get_center()[0], rad * math.sin(ang) - bb.get_center()[1],
+                     lift - bb.min_bound[2]))
+        m.compute_triangle_normals()
+        meshes.append(m)
+    return meshes
+
+
+def _cameras(rng, opts: SynthOptions) -> list[Camera]:
+    cams = []
+    az0 = rng.uniform(0, 2 * math.pi)
+    focal = opts.width * rng.uniform(1.2, 1.45)
+    per_row = max(ROW_LENGTH, math.ceil(opts.views / len(ELEVATIONS_DEG)))
+    for i in range(opts.views):
+        # Rows of cameras like DTU's: neighbours in a row are one azimuth step apart,
+        # rows run in alternating directions so the next row starts above the last camera.
+        row, col = divmod(i, per_row)
+        row %= len(ELEVATIONS_DEG)
+        col = col if row % 2 == 0 else per_row - 1 - col
+        az = az0 + math.radians(AZIMUTH_STEP_DEG) * col + rng.normal(0, 0.01)
+        el = math.radians(ELEVATIONS_DEG[row] + rng.normal(0, 1.5))
+        r = rng.uniform(*RING_RADIUS)
+        center = r * np.array([math.cos(el) * math.cos(az), math.cos(el) * math.sin(az), math.sin(el)])
+        target = np.array([0.0, 0.0, 30.0]) + rng.normal(0, 10, size=3)
+        e = _look_at(center, target)
+        # Asymmetric intrinsics (fx != fy, principal point off centre) so swapped axes show.
+        k = np.array([[focal, 0.0, opts.width / 2 + 0.013 * opts.width],
+                      [0.0, focal * 1.012, opts.height / 2 - 0.017 * opts.height],
+                      [0.0, 0.0, 1.0]])
+        cams.append(Camera(extrinsic=e, intrinsic=k, depth_min=1.0, depth_max=2.0))
+    return cams
+
+
+def _render(o3d, raycaster, cam: Camera, height: int, width: int):
+    """Cast one ray per pixel; returns depth (H, W) in mm, hit points, geometry ids, normals."""
+    v, u = np.mgrid[0:height, 0:width]
+    pix = np.stack([u.ravel(), v.ravel(), np.ones(u.size)], axis=1).astype(np.float64)
+    r = cam.extrinsic[:3, :3]
+    dirs = pix @ np.linalg.inv(cam.intrinsic).T @ r  # camera z = 1, so t_hit is depth
+    origin = np.broadcast_to(cam.center, dirs.shape)
+    rays = np.concatenate([origin, dirs], axis=1).astype(np.float32)
+    hit = raycaster.cast_rays(o3d.core.Tensor(rays))
+    t = hit["t_hit"].numpy().astype(np.float64)
+    valid = np.isfinite(t)
+    depth = np.where(valid, t, 0.0).reshape(height, width)
+    points = cam.center + dirs * np.where(valid, t, 0.0)[:, None]
+    return depth, points, valid, hit["geometry_ids"].numpy().astype(np.int64), hit["primitive_normals"].numpy()
+
+
+def _shade(albedo: np.ndarray, normals: np.ndarray, light: np.ndarray) -> np.ndarray:
+    lambert = np.abs(normals @ light)  # closed meshes: the visible side faces the light or not alike
+    return albedo * (0.35 + 0.65 * lambert[:, None])
+
+
+def _view_selection(depths, cams, max_sources: int, stride: int = 4) -> dict[int, list[tuple[int, float]]]:
+    """MVSNet's score: over co-visible reference pixels, sum of a baseline-angle weight (peak at 5 deg)."""
+    pairs = {}
+    for r, (dr, cr) in enumerate(zip(depths, cams)):
+        sub = dr[::stride, ::stride]
+        pts = depth_to_points(dr, cr.intrinsic, cr.extrinsic)[::stride, ::stride][sub > 0]
+        if len(pts) == 0:
+            pairs[r] = []
+            continue
+        scores = []
+        for s, (ds, cs) in enumerate(zip(depths, cams)):
+            if s == r:
+                continue
+            uv, z = project_points(pts, cs.intrinsic, cs.extrinsic)
+            h, w = ds.shape
+            ui, vi = np.round(uv[:, 0]), np.round(uv[:, 1])
+            inside = (ui >= 0) & (ui < w) & (vi >= 0) & (vi < h)
+            covis = np.zeros(len(pts), bool)
+            idx = np.flatnonzero(inside)
+            d_seen = ds[vi[idx].astype(int), ui[idx].astype(int)]
+            covis[idx] = np.abs(d_seen - z[idx]) <= 0.01 * z[idx]
+            if not covis.any():
+                continue
+            a = cr.center - pts[covis]
+            b = cs.center - pts[covis]
+            cosang = np.sum(a * b, 1) / (np.linalg.norm(a, axis=1) * np.linalg.norm(b, axis=1))
+            theta = np.degrees(np.arccos(np.clip(cosang, -1, 1)))
+            sigma = np.where(theta <= 5.0, 1.0, 10.0)
+            weight = np.exp(-((theta - 5.0) ** 2) / (2 * sigma**2))
+            scores.append((s, 1000.0 * float(weight.sum()) / len(pts)))
+        scores.sort(key=lambda x: -x[1])
+        pairs[r] = [(s, round(sc, 3)) for s, sc in scores[:max_sources] if sc > 0]
+    return pairs
+
+
+def _sample_triangles(mesh, spacing: float, rng):
+    """Uniform random points on a mesh's surface (about one per spacing^2), with face normals."""
+    v = np.asarray(mesh.vertices)
+    f = np.asarray(mesh.triangles)
+    a, b, c = v[f[:, 0]], v[f[:, 1]], v[f[:, 2]]
+    cross = np.cross(b - a, c - a)
+    area = 0.5 * np.linalg.norm(cross, axis=1)
+    n = int(area.sum() / spacing**2)
+    tri = rng.choice(len(f), size=n, p=area / area.sum())
+    r1, r2 = rng.random(n), rng.random(n)
+    flip = r1 + r2 > 1
+    r1[flip], r2[flip] = 1 - r1[flip], 1 - r2[flip]
+    pts = a[tri] + r1[:, None] * (b - a)[tri] + r2[:, None] * (c - a)[tri]
+    normals = cross[tri] / np.maximum(2 * area[tri], 1e-12)[:, None]
+    return pts, normals
+
+
+def _surface_samples(meshes, texture, light, cams, depths, spacing: float, rng):
+    """Points on the meshes seen (inside the image, not occluded) by at least two cameras."""
+    pts_all, col_all = [], []
+    for gid, m in enumerate(meshes):
+        pts, nrm = _sample_triangles(m, spacing, rng)
+        seen = np.zeros(len(pts), np.int32)
+        for cam, dep in zip(cams, depths):
+            todo = np.flatnonzero(seen < 2)
+            uv, z = project_points(pts[todo], cam.intrinsic, cam.extrinsic)
+            h, w = dep.shape
+            ok = (uv[:, 0] >= 0) & (uv[:, 0] <= w - 1) & (uv[:, 1] >= 0) & (uv[:, 1] <= h - 1)
+            # Bilinear depth is exact on planes; at silhouettes it mixes depths and rejects the point.
+            d_seen = sample_bilinear(dep, uv[ok, 0], uv[ok, 1])
+            vis = np.abs(d_seen - z[ok]) <= 0.005 * z[ok]
+            seen[todo[ok][vis]] += 1
+        keep = seen >= 2
+        ids = np.full(int(keep.sum()), gid)
+        col_all.append(_shade(texture.albedo(pts[keep], ids), nrm[keep], light))
+        pts_all.append(pts[keep])
+    return np.concatenate(pts_all), np.concatenate(col_all)
+
+
+def synthesize(out_dir, opts: SynthOptions | None = None, progress: bool = False) -> Path:
+    """Render a synthetic scene into ``out_dir`` (see the module docstring); returns the folder."""
+    opts = (opts or SynthOptions()).validate()
+    o3d = require_open3d()
+    from tqdm import tqdm
+
+    out = Path(out_dir)
+    rng = np.random.default_rng(opts.seed)
+    meshes = _make_meshes(o3d, rng, opts.objects)
+    cams = _cameras(rng, opts)
+    raycaster = o3d.t.geometry.RaycastingScene()
+    for m in meshes:
+        raycaster.add_triangles(o3d.t.geometry.TriangleMesh.from_legacy(m))
+    lo = np.array([-GROUND_HALF - 50, -GROUND_HALF - 50, -30.0])
+    hi = np.array([GROUND_HALF + 50, GROUND_HALF + 50, 300.0])
+    texture = _Texture(rng, lo, hi, len(meshes))
+    light = np.array([0.4, -0.3, 1.0]) + rng.normal(0, 0.2, size=3)
+    light /= np.linalg.norm(light)
+
+    depths = []
+    for i, cam in enumerate(tqdm(cams, desc="render", unit="view", disable=not progress)):
+        depth, points, valid, ids, normals = _render(o3d, raycaster, cam, opts.height, opts.width)
+        img = np.full((opts.height * opts.width, 3), BACKGROUND, np.float32)
+        img[valid] = _shade(texture.albedo(points[valid], ids[valid]), normals[valid], light)
+        write_image(out / "images" / f"{i:08d}.png", img.reshape(opts.height, opts.width, 3))
+        depths.append(depth)
+
+    s = opts.scale
+    scaled_cams = []
+    for i, (cam, depth) in enumerate(zip(cams, depths)):
+        valid = depth[depth > 0]
+        lo_d, hi_d = (valid.min(), valid.max()) if valid.size else (RING_RADIUS[0] * 0.5, RING_RADIUS[1] * 1.5)
+        e = cam.extrinsic.copy()
+        e[:3, 3] *= s
+        c = Camera(extrinsic=e, intrinsic=cam.intrinsic, depth_min=float(lo_d * 0.92 * s),
+                   depth_max=float(hi_d * 1.06 * s), depth_num=192)
+        write_cam(out / "cams" / f"{i:08d}_cam.txt", c)
+        write_pfm(out / "depth_gt" / f"{i:08d}.pfm", (depth * s).astype(np.float32))
+        scaled_cams.append(c)
+
+    write_pair(out / "pair.txt", _view_selection(depths, cams, opts.max_sources))
+    pts, cols = _surface_samples(meshes, texture, light, cams, depths, opts.gt_spacing, rng)
+    write_ply(out / "gt.ply", pts * s, colors=cols)
+    meta = {"generator": "supermvs_deploy.synth", "options": asdict(opts),
+            "units": "mm" if s == 1.0 else f"mm x {s:g}", "gt_points": int(len(pts))}
+    write_text_atomic(out / "scene.json", json.dumps(meta, indent=2) + "\n")
+    return out

@@ -1,0 +1,73 @@
+import numpy as np
+import pytest
+
+from supermvs_deploy.errors import FormatError
+from supermvs_deploy.formats import atomic_path, read_pfm, read_ply, write_pfm, write_ply
+
+
+@pytest.mark.parametrize("shape", [(7, 5), (4, 6, 3)])
+def test_pfm_round_trip(tmp_path, shape):
+    a = np.random.default_rng(0).normal(size=shape).astype(np.float32)
+    write_pfm(tmp_path / "a.pfm", a)
+    b = read_pfm(tmp_path / "a.pfm")
+    assert b.shape == shape and b.dtype == np.float32
+    np.testing.assert_array_equal(a, b)
+
+
+def test_pfm_big_endian_and_row_order(tmp_path):
+    a = np.arange(12, dtype=np.float32).reshape(3, 4)  # row 0 on top
+    body = np.flipud(a).astype(">f4").tobytes()  # PFM stores the bottom row first
+    (tmp_path / "b.pfm").write_bytes(b"Pf\n4 3\n1.0\n" + body)
+    np.testing.assert_array_equal(read_pfm(tmp_path / "b.pfm"), a)
+
+
+@pytest.mark.parametrize("data,fault", [(b"P6\n4 3\n255\n", "bad header"),
+                                        (b"Pf\n4 3\n-1.0\n" + b"\0" * 10, "truncated")])
+def test_pfm_malformed(tmp_path, data, fault):
+    (tmp_path / "x.pfm").write_bytes(data)
+    with pytest.raises(FormatError, match=fault) as err:
+        read_pfm(tmp_path / "x.pfm")
+    assert "x.pfm" in str(err.value)
+
+
+def test_ply_round_trip_with_normals_and_colors(tmp_path):
+    rng = np.random.default_rng(1)
+    p = rng.normal(size=(50, 3)).astype(np.float32)
+    n = rng.normal(size=(50, 3)).astype(np.float32)
+    c = rng.integers(0, 256, size=(50, 3)).astype(np.uint8)
+    write_ply(tmp_path / "p.ply", p, colors=c, normals=n)
+    head = (tmp_path / "p.ply").read_bytes()[:200]
+    assert b"format binary_little_endian 1.0" in head and b"property uchar red" in head
+    out = read_ply(tmp_path / "p.ply")
+    np.testing.assert_array_equal(out["points"], p)
+    np.testing.assert_array_equal(out["normals"], n)
+    np.testing.assert_array_equal(out["colors"], c)
+
+
+def test_ply_reads_ascii_and_big_endian(tmp_path):
+    (tmp_path / "a.ply").write_text("ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
+                                    "property float z\nend_header\n1 2 3\n4 5 6\n")
+    np.testing.assert_array_equal(read_ply(tmp_path / "a.ply")["points"], [[1, 2, 3], [4, 5, 6]])
+    body = np.array([[1, 2, 3]], ">f4").tobytes()
+    (tmp_path / "b.ply").write_bytes(b"ply\nformat binary_big_endian 1.0\nelement vertex 1\nproperty float x\n"
+                                     b"property float y\nproperty float z\nend_header\n" + body)
+    np.testing.assert_array_equal(read_ply(tmp_path / "b.ply")["points"], [[1, 2, 3]])
+
+
+def test_ply_readable_by_open3d(tmp_path):
+    from supermvs_deploy._open3d import require_open3d
+
+    o3d = require_open3d()
+    p = np.random.default_rng(2).normal(size=(20, 3)).astype(np.float32)
+    write_ply(tmp_path / "o.ply", p, colors=np.full((20, 3), 200, np.uint8))
+    pc = o3d.io.read_point_cloud(str(tmp_path / "o.ply"))
+    np.testing.assert_allclose(np.asarray(pc.points), p, rtol=1e-6)
+    np.testing.assert_allclose(np.asarray(pc.colors), 200 / 255, rtol=1e-6)
+
+
+def test_atomic_write_leaves_nothing_on_failure(tmp_path):
+    with pytest.raises(RuntimeError):
+        with atomic_path(tmp_path / "out.pfm") as tmp:
+            tmp.write_bytes(b"half")
+            raise RuntimeError("interrupted")
+    assert list(tmp_path.iterdir()) == []

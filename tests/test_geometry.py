@@ -1,0 +1,40 @@
+import numpy as np
+
+from helpers import asym_camera
+from supermvs_deploy.geometry import depth_to_points, project_points, relative_projection, sample_bilinear
+
+
+def test_unproject_then_project_round_trip():
+    cam = asym_camera(30, 40)
+    depth = np.random.default_rng(0).uniform(1.0, 3.0, size=(30, 40))
+    pts = depth_to_points(depth, cam.intrinsic, cam.extrinsic)
+    uv, z = project_points(pts, cam.intrinsic, cam.extrinsic)
+    v, u = np.mgrid[0:30, 0:40]
+    np.testing.assert_allclose(uv[..., 0], u, atol=1e-9)  # u is the column
+    np.testing.assert_allclose(uv[..., 1], v, atol=1e-9)
+    np.testing.assert_allclose(z, depth, atol=1e-12)
+
+
+def test_relative_projection_matches_composition():
+    ref = asym_camera(30, 40)
+    src = asym_camera(30, 40, axis_angle=(0.2, 0.1, -0.1), t=(-0.4, 0.2, 1.5))
+    depth = np.full((30, 40), 2.0)
+    pts = depth_to_points(depth, ref.intrinsic, ref.extrinsic).reshape(-1, 3)
+    uv, z = project_points(pts, src.intrinsic, src.extrinsic)
+    m = relative_projection(ref.extrinsic, src.intrinsic, src.extrinsic)
+    v, u = np.mgrid[0:30, 0:40]
+    x_ref = (np.stack([u.ravel(), v.ravel(), np.ones(u.size)], 1) @ np.linalg.inv(ref.intrinsic).T) * 2.0
+    h = np.concatenate([x_ref, np.ones((len(x_ref), 1))], 1) @ m.T
+    np.testing.assert_allclose(h[:, :2] / h[:, 2:3], uv, atol=1e-8)
+    np.testing.assert_allclose(h[:, 2], z, atol=1e-10)
+
+
+def test_sample_bilinear_is_exact_on_a_ramp():
+    v, u = np.mgrid[0:5, 0:7].astype(np.float64)
+    img = np.stack([2 * u + 3 * v, u - v], axis=-1)  # (H, W, 2), so a swapped axis fails
+    su = np.array([0.0, 6.0, 2.25, 3.5, -0.1, 6.2])
+    sv = np.array([0.0, 4.0, 1.75, 0.5, 2.0, 1.0])
+    out = sample_bilinear(img, su, sv, fill=-1)
+    np.testing.assert_allclose(out[:4, 0], 2 * su[:4] + 3 * sv[:4], atol=1e-5)
+    np.testing.assert_allclose(out[:4, 1], su[:4] - sv[:4], atol=1e-5)
+    assert (out[4:] == -1).all()

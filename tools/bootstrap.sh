@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Set up .venv on a fresh machine that has only python3 (what `make demo` and `make test` run first).
+set -euo pipefail
+PY=${PYTHON:-python3}
+VENV=${VENV:-.venv}
+is_root() { [ "$(id -u)" = 0 ]; }
+apt_install() { # install Debian packages when root, else stop with one line
+  if is_root && command -v apt-get >/dev/null; then
+    (apt-get install -y -qq "$@" >/dev/null 2>&1) || { apt-get update -qq >/dev/null && apt-get install -y -qq "$@" >/dev/null; }
+  else
+    echo "error: missing system package(s) $*: run 'sudo apt-get install $*' and try again" >&2; exit 1
+  fi
+}
+if ! "$PY" -c 'import venv, ensurepip' 2>/dev/null; then
+  ver=$("$PY" -c 'import sys; print(f"{sys.version_info[0]}.{sys.version_info[1]}")')
+  apt_install "python${ver}-venv"
+fi
+# Open3D's wheel links libusb-1.0 (synthetic scenes, fusion and evaluation need Open3D).
+if ! { ldconfig -p 2>/dev/null || /sbin/ldconfig -p 2>/dev/null; } | grep -q 'libusb-1.0.so.0'; then
+  apt_install libusb-1.0-0
+fi
+[ -x "$VENV/bin/python" ] || "$PY" -m venv "$VENV"
+# Pin torch first: this machine has the 2.13.0 CPU build on disk, an unpinned torch pulls CUDA.
+"$VENV/bin/python" -m pip install -q --disable-pip-version-check torch==2.13.0 2>&1 | grep -v '^WARNING: Location' || true
+"$VENV/bin/python" -m pip install -q --disable-pip-version-check -e '.[test]' 2>&1 | grep -v '^WARNING: Location' || true
+"$VENV/bin/python" -c 'import supermvs_deploy, supermvs_cli, supermvs_export, torch, onnxruntime, open3d' \
+  || { echo "error: .venv is incomplete; see the pip messages above" >&2; exit 1; }
