@@ -69,6 +69,41 @@ def synth_cmd(out, views, size, seed, scale, objects, gt_spacing):
     click.echo(f"wrote {path} ({views} views, {h}x{w}, seed {seed})")
 
 
+@cli.command("init-checkpoint")
+@click.option("--out", "out", required=True, type=click.Path(dir_okay=False), help="Checkpoint file to write.")
+@click.option("--seed", default=0, show_default=True, help="Random seed of the initialisation.")
+@click.option("--uniform", is_flag=True, help="The all-uniform ablation (no SampleNet).")
+def init_checkpoint_cmd(out, seed, uniform):
+    """Write a randomly initialised checkpoint (BatchNorm statistics calibrated)."""
+    from supermvs_export.checkpoint import init_model, save_checkpoint
+
+    model = init_model(seed=seed, uniform=uniform)
+    save_checkpoint(out, model, meta={"kind": "random-init", "seed": seed})
+    click.echo(f"wrote {out} ({'uniform' if uniform else 'non-uniform'} sampling, seed {seed}, "
+               f"{sum(p.numel() for p in model.parameters()):,} parameters)")
+
+
+@cli.command("model-info")
+@click.argument("checkpoint", type=click.Path(dir_okay=False))
+@click.option("--size", default="512x640", show_default=True, help="Input size HxW for the FLOP count.")
+@click.option("--views", default=5, show_default=True, help="Views, the reference included.")
+def model_info_cmd(checkpoint, size, views):
+    """Print a checkpoint's configuration, parameter count and per-stage FLOPs."""
+    import json
+
+    from supermvs_export.checkpoint import load_model
+    from supermvs_export.profile import count_flops
+
+    model, meta = load_model(checkpoint)
+    h, w = _size(size)
+    click.echo(json.dumps({"config": model.cfg.to_dict(), "meta": meta}, indent=2))
+    report = count_flops(model, h, w, views)
+    click.echo(f"parameters: {report['parameters']:,}")
+    for name, row in report["pieces"].items():
+        click.echo(f"  {name:<12} {row['parameters']:>10,} params  {row['gflops']:8.2f} GFLOPs")
+    click.echo(f"  {'total':<12} {'':>10}          {report['gflops']:8.2f} GFLOPs at {h}x{w}, {views} views")
+
+
 def main():
     cli(prog_name="supermvs")
 

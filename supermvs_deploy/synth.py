@@ -54,6 +54,7 @@ class SynthOptions:
     objects: int = 6
     gt_spacing: float = 0.4  # mm before scaling: spacing of gt.ply's surface samples
     max_sources: int = 10
+    azimuth_step: float = AZIMUTH_STEP_DEG  # degrees between neighbouring cameras of a row
 
     def validate(self):
         if self.views < 2:
@@ -66,6 +67,8 @@ class SynthOptions:
             raise OptionsError(f"objects: must be >= 0, got {self.objects}")
         if not self.gt_spacing > 0:
             raise OptionsError(f"gt_spacing: must be positive, got {self.gt_spacing}")
+        if not 0 < self.azimuth_step <= 60:
+            raise OptionsError(f"azimuth_step: must be in (0, 60] degrees, got {self.azimuth_step}")
         if self.max_sources < 1:
             raise OptionsError(f"max_sources: must be >= 1, got {self.max_sources}")
         return self
@@ -150,7 +153,7 @@ def _cameras(rng, opts: SynthOptions) -> list[Camera]:
         row, col = divmod(i, per_row)
         row %= len(ELEVATIONS_DEG)
         col = col if row % 2 == 0 else per_row - 1 - col
-        az = az0 + math.radians(AZIMUTH_STEP_DEG) * col + rng.normal(0, 0.01)
+        az = az0 + math.radians(opts.azimuth_step) * col + rng.normal(0, 0.01)
         el = math.radians(ELEVATIONS_DEG[row] + rng.normal(0, 1.5))
         r = rng.uniform(*RING_RADIUS)
         center = r * np.array([math.cos(el) * math.cos(az), math.cos(el) * math.sin(az), math.sin(el)])
@@ -259,13 +262,24 @@ def _surface_samples(meshes, texture, light, cams, depths, spacing: float, rng):
     return np.concatenate(pts_all), np.concatenate(col_all)
 
 
-def synthesize(out_dir, opts: SynthOptions | None = None, progress: bool = False) -> Path:
-    """Render a synthetic scene into ``out_dir`` (see the module docstring); returns the folder."""
+@dataclass
+class RenderedScene:
+    """A rendered scene in memory: per view an RGB image (H, W, 3) in [0, 1], a camera and
+    exact depth (H, W), all in scene units; plus pair.txt's ranking."""
+
+    images: list
+    cameras: list
+    depths: list
+    pairs: dict
+    _surface: tuple  # what gt.ply needs: meshes, texture, light, cameras and depths in mm
+
+
+def render(opts: SynthOptions | None = None, progress: bool = False) -> RenderedScene:
+    """Render a synthetic scene (see the module docstring) without writing anything."""
     opts = (opts or SynthOptions()).validate()
     o3d = require_open3d()
     from tqdm import tqdm
 
-    out = Path(out_dir)
     rng = np.random.default_rng(opts.seed)
     meshes = _make_meshes(o3d, rng, opts.objects)
     cams = _cameras(rng, opts)
@@ -278,31 +292,42 @@ def synthesize(out_dir, opts: SynthOptions | None = None, progress: bool = False
     light = np.array([0.4, -0.3, 1.0]) + rng.normal(0, 0.2, size=3)
     light /= np.linalg.norm(light)
 
-    depths = []
-    for i, cam in enumerate(tqdm(cams, desc="render", unit="view", disable=not progress)):
+    images, depths = [], []
+    for cam in tqdm(cams, desc="render", unit="view", disable=not progress):
         depth, points, valid, ids, normals = _render(o3d, raycaster, cam, opts.height, opts.width)
         img = np.full((opts.height * opts.width, 3), BACKGROUND, np.float32)
         img[valid] = _shade(texture.albedo(points[valid], ids[valid]), normals[valid], light)
-        write_image(out / "images" / f"{i:08d}.png", img.reshape(opts.height, opts.width, 3))
+        images.append(img.reshape(opts.height, opts.width, 3))
         depths.append(depth)
 
     s = opts.scale
     scaled_cams = []
-    for i, (cam, depth) in enumerate(zip(cams, depths)):
+    for cam, depth in zip(cams, depths):
         valid = depth[depth > 0]
         lo_d, hi_d = (valid.min(), valid.max()) if valid.size else (RING_RADIUS[0] * 0.5, RING_RADIUS[1] * 1.5)
         e = cam.extrinsic.copy()
         e[:3, 3] *= s
-        c = Camera(extrinsic=e, intrinsic=cam.intrinsic, depth_min=float(lo_d * 0.92 * s),
-                   depth_max=float(hi_d * 1.06 * s), depth_num=192)
-        write_cam(out / "cams" / f"{i:08d}_cam.txt", c)
-        write_pfm(out / "depth_gt" / f"{i:08d}.pfm", (depth * s).astype(np.float32))
-        scaled_cams.append(c)
+        scaled_cams.append(Camera(extrinsic=e, intrinsic=cam.intrinsic, depth_min=float(lo_d * 0.92 * s),
+                                  depth_max=float(hi_d * 1.06 * s), depth_num=192))
+    return RenderedScene(images=images, cameras=scaled_cams, depths=[(d * s).astype(np.float32) for d in depths],
+                         pairs=_view_selection(depths, cams, opts.max_sources),
+                         _surface=(meshes, texture, light, cams, depths, rng))
 
-    write_pair(out / "pair.txt", _view_selection(depths, cams, opts.max_sources))
-    pts, cols = _surface_samples(meshes, texture, light, cams, depths, opts.gt_spacing, rng)
-    write_ply(out / "gt.ply", pts * s, colors=cols)
+
+def synthesize(out_dir, opts: SynthOptions | None = None, progress: bool = False) -> Path:
+    """Render a synthetic scene and write it into ``out_dir`` (see the module docstring)."""
+    opts = (opts or SynthOptions()).validate()
+    out = Path(out_dir)
+    scene = render(opts, progress=progress)
+    for i, (img, cam, depth) in enumerate(zip(scene.images, scene.cameras, scene.depths)):
+        write_image(out / "images" / f"{i:08d}.png", img)
+        write_cam(out / "cams" / f"{i:08d}_cam.txt", cam)
+        write_pfm(out / "depth_gt" / f"{i:08d}.pfm", depth)
+    write_pair(out / "pair.txt", scene.pairs)
+    meshes, texture, light, cams_mm, depths_mm, rng = scene._surface
+    pts, cols = _surface_samples(meshes, texture, light, cams_mm, depths_mm, opts.gt_spacing, rng)
+    write_ply(out / "gt.ply", pts * opts.scale, colors=cols)
     meta = {"generator": "supermvs_deploy.synth", "options": asdict(opts),
-            "units": "mm" if s == 1.0 else f"mm x {s:g}", "gt_points": int(len(pts))}
+            "units": "mm" if opts.scale == 1.0 else f"mm x {opts.scale:g}", "gt_points": int(len(pts))}
     write_text_atomic(out / "scene.json", json.dumps(meta, indent=2) + "\n")
     return out

@@ -1,0 +1,150 @@
+"""Checkpoints: ``model.pt`` is a dict ``{format, version, config, state_dict, meta}``.
+
+A checkpoint is untrusted input: it is read only with ``torch.load(weights_only=True)``,
+which refuses pickled code. Bare state dicts (with or without a ``module.`` prefix) and
+the common ``{"model": state_dict}`` / ``{"state_dict": ...}`` wrappers load with the
+default configuration. Missing, unexpected or mis-shaped keys fail naming them.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import io
+import pickle
+import zipfile
+from pathlib import Path
+
+import torch
+
+from supermvs_deploy.config import ModelConfig
+from supermvs_deploy.errors import CheckpointError, OptionsError
+from supermvs_deploy.formats import write_bytes_atomic
+
+FORMAT = "supermvs-checkpoint"
+VERSION = 1
+
+
+def file_sha256(path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def save_checkpoint(path, model, meta: dict | None = None):
+    """Write ``model`` (a :class:`SuperMVS`) and its configuration, atomically."""
+    payload = {"format": FORMAT, "version": VERSION, "config": model.cfg.to_dict(),
+               "state_dict": {k: v.detach().cpu().clone() for k, v in model.state_dict().items()},
+               "meta": dict(meta or {})}
+    buf = io.BytesIO()
+    torch.save(payload, buf)
+    write_bytes_atomic(path, buf.getvalue())
+
+
+def _refusal(path, exc) -> CheckpointError:
+    text = str(exc)
+    detail = next((ln.strip() for ln in text.splitlines() if "Unsupported global" in ln or "GLOBAL" in ln), None)
+    detail = detail or text.strip().splitlines()[0] if text.strip() else type(exc).__name__
+    return CheckpointError(f"{path}: refused: not a plain-tensor checkpoint (loaded with weights_only=True; "
+                           f"no code in it was run): {detail[:200]}")
+
+
+def read_checkpoint(path) -> tuple[ModelConfig, dict, dict]:
+    """Load ``(config, state_dict, meta)`` from a checkpoint file, safely."""
+    path = Path(path)
+    if not path.is_file():
+        raise CheckpointError(f"{path}: checkpoint not found")
+    try:
+        obj = torch.load(path, map_location="cpu", weights_only=True)
+    except pickle.UnpicklingError as exc:
+        raise _refusal(path, exc) from None
+    except (RuntimeError, EOFError, zipfile.BadZipFile, ValueError, OSError, AttributeError, KeyError) as exc:
+        raise CheckpointError(f"{path}: unreadable checkpoint ({type(exc).__name__}: "
+                              f"{str(exc).strip().splitlines()[0][:160] if str(exc).strip() else 'no detail'})") from None
+    if not isinstance(obj, dict):
+        raise CheckpointError(f"{path}: expected a dict, found {type(obj).__name__}")
+    meta = {}
+    if obj.get("format") == FORMAT:
+        if obj.get("version") != VERSION:
+            raise CheckpointError(f"{path}: checkpoint version {obj.get('version')!r}, this toolkit reads {VERSION}")
+        try:
+            cfg = ModelConfig.from_dict(obj.get("config"))
+        except OptionsError as exc:
+            raise CheckpointError(f"{path}: {exc}") from None
+        state = obj.get("state_dict")
+        meta = obj.get("meta") or {}
+    else:
+        cfg = ModelConfig()
+        state = obj.get("state_dict", obj.get("model", obj))
+    if not isinstance(state, dict) or not state or not all(isinstance(v, torch.Tensor) for v in state.values()):
+        raise CheckpointError(f"{path}: no state_dict of tensors found")
+    state = {k[len("module."):] if k.startswith("module.") else k: v for k, v in state.items()}
+    return cfg, state, meta
+
+
+def load_model(path, sampler: str = "native"):
+    """Build a :class:`SuperMVS` from a checkpoint, in eval mode; returns ``(model, meta)``."""
+    from .network import SuperMVS
+
+    cfg, state, meta = read_checkpoint(path)
+    model = SuperMVS(cfg, sampler=sampler)
+    own = model.state_dict()
+    missing = sorted(set(own) - set(state))
+    unexpected = sorted(set(state) - set(own))
+    shapes = sorted(f"{k} {tuple(state[k].shape)} vs {tuple(own[k].shape)}"
+                    for k in set(own) & set(state) if state[k].shape != own[k].shape)
+    faults = []
+    for label, keys in (("missing", missing), ("unexpected", unexpected), ("mis-shaped", shapes)):
+        if keys:
+            shown = ", ".join(keys[:4]) + (f" (+{len(keys) - 4} more)" if len(keys) > 4 else "")
+            faults.append(f"{len(keys)} {label} key(s): {shown}")
+    if faults:
+        raise CheckpointError(f"{path}: does not match the model configuration: " + "; ".join(faults))
+    model.load_state_dict(state)
+    return model.eval(), meta
+
+
+def calibration_inputs(batch=2, views=3, height=128, width=192, seed=0):
+    """A synthetic rig (sideways baselines, fronto-parallel) and smooth random images.
+
+    Used to set BatchNorm statistics of randomly initialised checkpoints so that
+    activations stay in range; returns the model's forward arguments.
+    """
+    import numpy as np
+
+    from supermvs_deploy.prepare import stage_projections
+    from supermvs_deploy.scene import Camera
+
+    g = torch.Generator().manual_seed(seed)
+    low = torch.rand(batch, views, 3, height // 8, width // 8, generator=g)
+    images = torch.nn.functional.interpolate(low.flatten(0, 1), size=(height, width), mode="bilinear",
+                                             align_corners=False).unflatten(0, (batch, views))
+    k = np.array([[1.2 * width, 0, width / 2], [0, 1.2 * width, height / 2], [0, 0, 1.0]])
+    cams = []
+    for i in range(views):
+        e = np.eye(4)
+        e[0, 3] = -0.1 * i
+        cams.append(Camera(extrinsic=e, intrinsic=k, depth_min=1.0, depth_max=10.0))
+    proj, kinv = stage_projections(cams[0], cams[1:])
+    proj = torch.from_numpy(proj).expand(batch, *proj.shape).contiguous()
+    kinv = torch.from_numpy(kinv).expand(batch, *kinv.shape).contiguous()
+    return images, proj, kinv, torch.full((batch,), 1.0), torch.full((batch,), 10.0)
+
+
+def init_model(seed: int = 0, uniform: bool = False, calibrate: bool = True):
+    """A randomly initialised :class:`SuperMVS` with BatchNorm statistics set on calibration data."""
+    from .network import SuperMVS
+
+    torch.manual_seed(seed)
+    cfg = ModelConfig.uniform() if uniform else ModelConfig()
+    model = SuperMVS(cfg)
+    if calibrate:
+        for m in model.modules():
+            if isinstance(m, torch.nn.modules.batchnorm._BatchNorm):
+                m.momentum = None  # cumulative average over the calibration batches
+        model.train()
+        with torch.no_grad():
+            for s in range(2):
+                model(*calibration_inputs(seed=seed * 7 + s))
+    return model.eval()

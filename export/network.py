@@ -1,0 +1,127 @@
+"""The assembled SuperMVS network and the pieces it is exported as.
+
+Pieces (each exported as one ONNX graph): ``FeatureNet`` over all views; ``Stage`` k =
+warping + variance cost volume + 3D U-Net + depth regression, confidence and sample cost;
+``HypothesisNet`` k (k >= 2) = SampleNet (or uniform shares) + hypothesis placement from
+the previous stage. Stage 1 builds its own uniform hypotheses over the whole range.
+
+No Python-side data-dependent control flow, no ``.item()``, no matrix inverse in the graph:
+projections and inverse intrinsics come from the host.
+"""
+
+from __future__ import annotations
+
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+from supermvs_deploy.config import STAGE_SCALES, ModelConfig
+
+from .cost_volume import variance_volume
+from .features import FeatureNet
+from .hypotheses import depth_floor, place_hypotheses, uniform_hypotheses
+from .regularization import CostRegNet, photometric_confidence, regress_depth, sample_cost
+from .samplenet import SampleNet
+from .warping import warp_sources
+
+
+class Stage(nn.Module):
+    """One cascade stage on given hypotheses.
+
+    ``forward(ref (B, C, h, w), src (B, V, C, h, w), proj (B, V, 4, 4), kinv (B, 3, 3),
+    hyp (B, D, h, w), depth_min (B,), depth_max (B,))`` -> depth ``(B, h, w)``, confidence
+    ``(B, h, w)``, sample cost ``(B, D, h, w)``.
+    """
+
+    def __init__(self, cfg: ModelConfig, k: int, sampler: str = "native"):
+        super().__init__()
+        self.planes = cfg.planes[k]
+        self.range_share = cfg.ranges[k]
+        self.confidence_planes = cfg.confidence_planes
+        self.sampler = sampler
+        self.reg = CostRegNet(cfg.feature_channels[k], cfg.reg_base)
+
+    def forward(self, ref, src, proj, kinv, hyp, depth_min, depth_max):
+        warped = warp_sources(src, proj, kinv, hyp, self.sampler)
+        prob = torch.softmax(self.reg(variance_volume(ref, warped)), 1)
+        depth = regress_depth(prob, hyp)
+        conf = photometric_confidence(prob, self.confidence_planes)
+        spacing = self.range_share * (depth_max - depth_min) / self.planes
+        return depth, conf, sample_cost(prob, hyp, depth, spacing)
+
+
+def initial_hypotheses(ref: torch.Tensor, planes: int, range_share: float, depth_min, depth_max):
+    """Stage 1: uniform planes over ``range_share`` of the range, centred in it; ``(B, D, h, w)``."""
+    b, _, h, w = ref.shape
+    center = (0.5 * (depth_min + depth_max)).view(b, 1, 1).expand(b, h, w)
+    return uniform_hypotheses(center, planes, range_share * (depth_max - depth_min), depth_floor(depth_min, depth_max))
+
+
+class HypothesisNet(nn.Module):
+    """Hypotheses of stage k (k >= 2, zero-based k >= 1) from stage k-1.
+
+    ``forward(cost (B, D_{k-1}, h/2, w/2), depth (B, h/2, w/2), image (B, 3, H, W),
+    depth_min (B,), depth_max (B,))`` -> hypotheses ``(B, D_k, h, w)`` and interval shares
+    ``P_k`` ``(B, D_k, h, w)``. With uniform sampling there is no SampleNet and P is 1/D.
+    """
+
+    def __init__(self, cfg: ModelConfig, k: int):
+        super().__init__()
+        self.planes = cfg.planes[k]
+        self.range_share = cfg.ranges[k]
+        self.scale = STAGE_SCALES[k]
+        self.samplenet = (SampleNet(cfg.planes[k - 1], cfg.planes[k], cfg.patch_size, cfg.sample_channels)
+                          if cfg.sampling[k] == "nonuniform" else None)
+
+    def forward(self, cost, depth, image, depth_min, depth_max):
+        depth = F.interpolate(depth.unsqueeze(1), scale_factor=2.0, mode="bilinear", align_corners=False)
+        span = self.range_share * (depth_max - depth_min)
+        floor = depth_floor(depth_min, depth_max)
+        if self.samplenet is None:
+            b, _, h, w = depth.shape
+            prob = torch.full((b, self.planes, h, w), 1.0 / self.planes, dtype=depth.dtype, device=depth.device)
+        else:
+            cost = F.interpolate(cost, scale_factor=2.0, mode="bilinear", align_corners=False)
+            if self.scale > 1:
+                image = F.avg_pool2d(image, self.scale)
+            rng = (depth_max - depth_min).view(-1, 1, 1, 1)
+            norm = (depth - depth_min.view(-1, 1, 1, 1)) / rng
+            prob = self.samplenet(cost, norm, image)
+        return place_hypotheses(prob, depth.squeeze(1), span, floor), prob
+
+
+class SuperMVS(nn.Module):
+    """The whole cascade, for training and as the PyTorch reference.
+
+    ``forward(images (B, N, 3, H, W), proj (B, 4, N-1, 4, 4), kinv (B, 4, 3, 3),
+    depth_min (B,), depth_max (B,))`` with view 0 the reference returns per-stage lists
+    ``depths`` and ``confidences``, each ``(B, H/s_k, W/s_k)``; the last is at full
+    resolution. ``H`` and ``W`` must be multiples of 64.
+    """
+
+    def __init__(self, cfg: ModelConfig | None = None, sampler: str = "native"):
+        super().__init__()
+        self.cfg = (cfg or ModelConfig()).validate()
+        self.features = FeatureNet(self.cfg.feature_channels, self.cfg.feature_base)
+        self.stages = nn.ModuleList(Stage(self.cfg, k, sampler) for k in range(self.cfg.stages))
+        self.hypotheses = nn.ModuleList(HypothesisNet(self.cfg, k) for k in range(1, self.cfg.stages))
+
+    def set_sampler(self, sampler: str):
+        for stage in self.stages:
+            stage.sampler = sampler
+
+    def forward(self, images, proj, kinv, depth_min, depth_max):
+        b, n = images.shape[:2]
+        feats = self.features(images.flatten(0, 1))
+        depths, confs = [], []
+        depth = cost = None
+        for k, stage in enumerate(self.stages):
+            f = feats[k].unflatten(0, (b, n))
+            if k == 0:
+                hyp = initial_hypotheses(f[:, 0], self.cfg.planes[0], self.cfg.ranges[0], depth_min, depth_max)
+            else:
+                hyp, _ = self.hypotheses[k - 1](cost, depth, images[:, 0], depth_min, depth_max)
+            depth, conf, cost = stage(f[:, 0], f[:, 1:], proj[:, k], kinv[:, k], hyp, depth_min, depth_max)
+            depths.append(depth)
+            confs.append(conf)
+        return depths, confs

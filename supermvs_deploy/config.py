@@ -1,0 +1,81 @@
+"""The model configuration: one dataclass, serialized into every artifact (checkpoint,
+manifest, run.json). Pure Python, so the runtime reads it without PyTorch.
+
+Defaults are the paper's implementation section (SPEC section 1): four stages at H/8,
+H/4, H/2 and H with 64/32/16/8 feature channels, 48/16/8/8 planes, hypothesis ranges
+1.0/0.38/0.16/0.04 of ``d_max - d_min``, stage 1 uniform and the others placed by
+SampleNet. ``ModelConfig.uniform()`` is the paper's US ablation (every stage uniform).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, fields
+
+from .errors import OptionsError
+
+SAMPLINGS = ("uniform", "nonuniform")
+STAGE_SCALES = (8, 4, 2, 1)  # each stage's resolution is H / scale
+
+
+@dataclass(frozen=True)
+class ModelConfig:
+    feature_channels: tuple[int, ...] = (64, 32, 16, 8)
+    planes: tuple[int, ...] = (48, 16, 8, 8)
+    ranges: tuple[float, ...] = (1.0, 0.38, 0.16, 0.04)
+    sampling: tuple[str, ...] = ("uniform", "nonuniform", "nonuniform", "nonuniform")
+    feature_base: int = 8          # width of the feature U-Net's full-resolution layer
+    reg_base: int = 8              # width of each 3D U-Net's first layer
+    patch_size: int = 8            # SampleNet patch embedding
+    sample_channels: int = 32      # SampleNet width
+    confidence_planes: int = 4     # photometric confidence: probability mass of the nearest planes
+
+    @property
+    def stages(self) -> int:
+        return len(self.planes)
+
+    @classmethod
+    def uniform(cls, **kw) -> "ModelConfig":
+        """The all-uniform ablation (US): same network, no SampleNet."""
+        return cls(sampling=("uniform",) * len(kw.get("planes", cls.planes)), **kw)
+
+    def validate(self) -> "ModelConfig":
+        n = len(self.planes)
+        if n != len(STAGE_SCALES):
+            raise OptionsError(f"planes: the network has {len(STAGE_SCALES)} stages, got {n} plane counts")
+        for name in ("feature_channels", "ranges", "sampling"):
+            if len(getattr(self, name)) != n:
+                raise OptionsError(f"{name}: needs one value per stage ({n}), got {len(getattr(self, name))}")
+        for k, d in enumerate(self.planes):
+            if d < 8 or d % 8:
+                raise OptionsError(f"planes: stage {k + 1} has {d}; the 3D U-Net needs a multiple of 8")
+        for k, r in enumerate(self.ranges):
+            if not 0 < r <= 1:
+                raise OptionsError(f"ranges: stage {k + 1} has {r}; must be in (0, 1]")
+        for k, s in enumerate(self.sampling):
+            if s not in SAMPLINGS:
+                raise OptionsError(f"sampling: stage {k + 1} is {s!r}; expected one of {SAMPLINGS}")
+        if self.sampling[0] != "uniform":
+            raise OptionsError("sampling: stage 1 has no previous depth and must be 'uniform'")
+        for name in ("feature_base", "reg_base", "patch_size", "sample_channels", "confidence_planes"):
+            if getattr(self, name) < 1:
+                raise OptionsError(f"{name}: must be positive, got {getattr(self, name)}")
+        if self.confidence_planes > min(self.planes):
+            raise OptionsError(f"confidence_planes: {self.confidence_planes} exceeds the smallest plane count")
+        return self
+
+    def to_dict(self) -> dict:
+        return {k: list(v) if isinstance(v, tuple) else v for k, v in asdict(self).items()}
+
+    @classmethod
+    def from_dict(cls, data: dict) -> "ModelConfig":
+        if not isinstance(data, dict):
+            raise OptionsError(f"model configuration must be a mapping, got {type(data).__name__}")
+        known = {f.name for f in fields(cls)}
+        unknown = sorted(set(data) - known)
+        if unknown:
+            raise OptionsError(f"model configuration: unknown field(s) {', '.join(unknown)}")
+        kw = {k: tuple(v) if isinstance(v, list) else v for k, v in data.items()}
+        try:
+            return cls(**kw).validate()
+        except TypeError as exc:
+            raise OptionsError(f"model configuration: {exc}") from None

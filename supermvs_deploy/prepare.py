@@ -1,0 +1,48 @@
+"""Preparation: network inputs from views and cameras (host side, numpy).
+
+Conventions: world-to-camera extrinsics; pixel centres at integer coordinates; depth as
+camera z. Images are resized (cv2 area/linear, centre-exact: ``Camera.scaled``) and
+cropped to multiples of 64, never beyond a maximum size. Per-stage intrinsics follow the
+network's stride-2 features, whose pixel ``i`` sits on input pixel ``2 i``: ``K_s =
+diag(1/s, 1/s, 1) K`` for a stage at ``H / s``. Relative projections and inverse
+intrinsics are computed here so the graphs need no matrix inverse.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .config import STAGE_SCALES
+from .errors import OptionsError
+from .geometry import relative_projection
+from .scene import Camera
+
+MULTIPLE = 64
+
+
+def check_network_size(height: int, width: int):
+    """The network needs H and W to be positive multiples of 64 (six 2x downsamplings to its coarsest volume)."""
+    if height <= 0 or width <= 0 or height % MULTIPLE or width % MULTIPLE:
+        raise OptionsError(f"size: {height}x{width} is not a multiple of {MULTIPLE} in both dimensions")
+
+
+def stage_intrinsics(intrinsic: np.ndarray, scale: int) -> np.ndarray:
+    """Intrinsics at a stage of resolution ``H / scale`` (feature pixel i on image pixel scale*i)."""
+    k = np.array(intrinsic, dtype=np.float64)
+    k[:2] /= scale
+    return k
+
+
+def stage_projections(ref: Camera, sources: list[Camera], scales=STAGE_SCALES) -> tuple[np.ndarray, np.ndarray]:
+    """Per-stage relative projections ``(S, V-1, 4, 4)`` and reference inverse intrinsics ``(S, 3, 3)``.
+
+    ``proj[s, i]`` maps reference-camera points at stage ``s`` to source ``i``'s pixels
+    at the same stage (see :func:`relative_projection`).
+    """
+    proj = np.empty((len(scales), len(sources), 4, 4))
+    kinv = np.empty((len(scales), 3, 3))
+    for s, scale in enumerate(scales):
+        kinv[s] = np.linalg.inv(stage_intrinsics(ref.intrinsic, scale))
+        for i, src in enumerate(sources):
+            proj[s, i] = relative_projection(ref.extrinsic, stage_intrinsics(src.intrinsic, scale), src.extrinsic)
+    return proj.astype(np.float32), kinv.astype(np.float32)

@@ -1,0 +1,97 @@
+import pickle
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import torch
+
+from supermvs_deploy.errors import CheckpointError
+from supermvs_export.checkpoint import init_model, load_model, read_checkpoint, save_checkpoint
+
+
+class _Hostile:
+    """Pickles into a call that creates a marker file when unpickled."""
+
+    def __init__(self, marker):
+        self.marker = marker
+
+    def __reduce__(self):
+        return (Path.touch, (Path(self.marker),))
+
+
+@pytest.fixture(scope="module")
+def ckpt(tmp_path_factory):
+    path = tmp_path_factory.mktemp("ckpt") / "model.pt"
+    save_checkpoint(path, init_model(seed=3, calibrate=False), meta={"kind": "test"})
+    return path
+
+
+def test_round_trip(ckpt):
+    model, meta = load_model(ckpt)
+    ref = init_model(seed=3, calibrate=False)
+    assert meta["kind"] == "test"
+    for (k, a), (_, b) in zip(model.state_dict().items(), ref.state_dict().items()):
+        assert torch.equal(a, b), k
+
+
+def test_bare_and_prefixed_state_dicts(ckpt, tmp_path):
+    _, state, _ = read_checkpoint(ckpt)
+    torch.save(state, tmp_path / "bare.pt")
+    torch.save({"model": {f"module.{k}": v for k, v in state.items()}}, tmp_path / "dp.pt")
+    for name in ("bare.pt", "dp.pt"):
+        model, _ = load_model(tmp_path / name)
+        assert torch.equal(model.state_dict()["features.heads.0.weight"], state["features.heads.0.weight"])
+
+
+def test_mismatched_keys_are_named(ckpt, tmp_path):
+    _, state, _ = read_checkpoint(ckpt)
+    state = dict(state)
+    del state["stages.0.reg.prob.bias"]
+    state["extra.weight"] = torch.zeros(1)
+    state["features.heads.0.weight"] = torch.zeros(3, 3)
+    torch.save(state, tmp_path / "bad.pt")
+    with pytest.raises(CheckpointError) as err:
+        load_model(tmp_path / "bad.pt")
+    msg = str(err.value)
+    assert "stages.0.reg.prob.bias" in msg and "extra.weight" in msg and "features.heads.0.weight" in msg
+
+
+def test_hostile_checkpoint_is_refused_without_running_code(tmp_path):
+    marker = tmp_path / "pwned"
+    torch.save({"state_dict": _Hostile(marker)}, tmp_path / "evil.pt")
+    with pytest.raises(CheckpointError, match="refused"):
+        read_checkpoint(tmp_path / "evil.pt")
+    (tmp_path / "raw.pt").write_bytes(pickle.dumps(_Hostile(marker)))
+    with pytest.raises(CheckpointError):
+        read_checkpoint(tmp_path / "raw.pt")
+    assert not marker.exists()
+
+
+def test_garbage_and_missing(tmp_path):
+    (tmp_path / "junk.pt").write_bytes(b"not a checkpoint at all")
+    with pytest.raises(CheckpointError, match="junk.pt"):
+        read_checkpoint(tmp_path / "junk.pt")
+    with pytest.raises(CheckpointError, match="not found"):
+        read_checkpoint(tmp_path / "none.pt")
+
+
+def test_init_checkpoint_command(tmp_path):
+    out = tmp_path / "m.pt"
+    proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", "init-checkpoint", "--out", str(out),
+                           "--seed", "2"], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    obj = torch.load(out, weights_only=True)
+    assert obj["config"]["planes"] == [48, 16, 8, 8] and obj["config"]["ranges"] == [1.0, 0.38, 0.16, 0.04]
+    bn = obj["state_dict"]["features.enc0.0.1.running_var"]
+    assert not torch.allclose(bn, torch.ones_like(bn))  # BatchNorm statistics were calibrated
+
+
+def test_hostile_checkpoint_cli_one_line(tmp_path):
+    marker = tmp_path / "pwned"
+    torch.save({"state_dict": _Hostile(marker)}, tmp_path / "evil.pt")
+    proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", "model-info", str(tmp_path / "evil.pt")],
+                          capture_output=True, text=True)
+    assert proc.returncode == 1
+    assert proc.stderr.strip().count("\n") == 0 and "evil.pt" in proc.stderr and "Traceback" not in proc.stderr
+    assert not marker.exists()

@@ -1,0 +1,38 @@
+import torch
+
+from supermvs_export.cost_volume import variance_volume
+from supermvs_export.regularization import CostRegNet, photometric_confidence, regress_depth, sample_cost
+
+
+def test_variance_matches_torch_var():
+    g = torch.Generator().manual_seed(0)
+    ref = torch.randn(2, 4, 5, 6, generator=g)
+    warped = torch.randn(2, 3, 4, 7, 5, 6, generator=g)
+    allv = torch.cat([ref[:, None, :, None].expand(2, 1, 4, 7, 5, 6), warped], 1)
+    torch.testing.assert_close(variance_volume(ref, warped), allv.var(1, unbiased=False), atol=1e-5, rtol=1e-5)
+
+
+def test_sample_cost_is_a_distribution_and_matches_formula():
+    prob = torch.tensor([0.1, 0.2, 0.3, 0.4]).view(1, 4, 1, 1)
+    hyp = torch.tensor([1.0, 2.0, 3.0, 4.0]).view(1, 4, 1, 1)
+    depth = regress_depth(prob, hyp)
+    assert float(depth) == 3.0
+    spacing = torch.tensor([0.5])
+    ds = sample_cost(prob, hyp, depth, spacing)
+    torch.testing.assert_close(ds.sum(1), torch.ones(1, 1, 1))
+    by_hand = torch.softmax(torch.sqrt(((hyp - 3.0) / 0.5) ** 2 * prob), 1)  # SPEC's dS, spread in planes
+    torch.testing.assert_close(ds, by_hand, atol=1e-6, rtol=1e-6)
+
+
+def test_confidence_is_mass_near_expected_plane():
+    prob = torch.zeros(1, 8, 1, 2)
+    prob[0, 3, 0, 0] = 1.0  # certain
+    prob[0, :, 0, 1] = 1 / 8  # uniform: expected index 3.5 -> planes 2..5
+    conf = photometric_confidence(prob, 4)
+    torch.testing.assert_close(conf, torch.tensor([[[1.0, 0.5]]]))
+
+
+def test_costregnet_shape():
+    net = CostRegNet(4, base=4).eval()
+    out = net(torch.randn(1, 4, 8, 16, 24))
+    assert out.shape == (1, 8, 16, 24)

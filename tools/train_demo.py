@@ -1,0 +1,205 @@
+"""Train the demo model on a stream of synthetic scenes (never on real data).
+
+    python tools/train_demo.py --out train/nus [--uniform] [--steps 6000] [--minutes 150]
+
+The default SuperMVS configuration (or, with --uniform, the paper's all-uniform ablation)
+learns from scenes rendered by ``supermvs_deploy.synth`` with varied geometry, textures,
+lighting, baselines, focal lengths and units (millimetres, centimetres, metres). Loss: smooth
+L1 of each stage's depth against ground truth at that stage's resolution, weights 0.25,
+0.5, 1, 2 (the paper's), with depth errors measured in 1/512 of the depth range so the loss
+means the same in every unit (for DTU's 510 mm range that is about a millimetre, the
+paper's setting). Adam, cosine-decayed learning rate, bf16 autocast on the CPU.
+
+Reproducible and resumable: the data at step t depends only on (seed, t), and
+``OUT/last.pt`` holds model, optimizer and step. Held-out scenes (seeds from
+HELDOUT_SEED_BASE, never used for training) are evaluated every --eval-every steps;
+``OUT/log.jsonl`` gets the loss and the held-out median depth error per stage, and
+``OUT/model.pt`` the latest weights in the toolkit's checkpoint format.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+
+from supermvs_deploy.config import STAGE_SCALES, ModelConfig
+from supermvs_deploy.prepare import stage_projections
+from supermvs_deploy.synth import SynthOptions, render
+from supermvs_export.checkpoint import read_checkpoint, save_checkpoint
+from supermvs_export.network import SuperMVS
+
+STAGE_WEIGHTS = (0.25, 0.5, 1.0, 2.0)
+ERROR_UNITS = 512.0           # loss measures depth error in 1/512 of the depth range
+TRAIN_SEED_STRIDE = 1_000_000  # scene seeds for training: seed * stride + index
+HELDOUT_SEED_BASE = 900_000_000  # held-out scenes; the demo uses DEMO_SEED_BASE and above
+POOL = 24
+NEW_SCENE_EVERY = 4
+
+
+def scene_options(seed: int, height: int, width: int) -> SynthOptions:
+    r = np.random.default_rng([seed, 17])
+    return SynthOptions(views=int(r.integers(6, 10)), height=height, width=width, seed=seed,
+                        scale=float(r.choice([1.0, 0.01, 0.001])), objects=int(r.integers(3, 9)),
+                        azimuth_step=float(r.uniform(5.0, 11.0)))
+
+
+def make_sample(scene, ref: int, views: int, rng=None):
+    """Network inputs for one reference view: tensors with a batch dimension of 1."""
+    srcs = [s for s, _ in scene.pairs[ref]][: views - 1]
+    srcs += [srcs[0]] * (views - 1 - len(srcs))
+    ids = [ref] + srcs
+    imgs = np.stack([scene.images[i] for i in ids]).astype(np.float32)
+    cam = scene.cameras[ref]
+    dmin, dmax = cam.depth_min, cam.depth_max
+    if rng is not None:
+        # Photometric jitter per view, and depth ranges as loose as users give them.
+        imgs = imgs * rng.uniform(0.8, 1.2, size=(len(ids), 1, 1, 1)) + rng.normal(0, 0.01, size=imgs.shape)
+        imgs = np.clip(imgs, 0, 1).astype(np.float32)
+        span = dmax - dmin
+        dmin = max(dmin - rng.uniform(0, 0.3) * span, 0.3 * dmin)
+        dmax = dmax + rng.uniform(0, 0.3) * span
+    proj, kinv = stage_projections(cam, [scene.cameras[i] for i in srcs])
+    return (torch.from_numpy(imgs).permute(0, 3, 1, 2)[None], torch.from_numpy(proj)[None],
+            torch.from_numpy(kinv)[None], torch.tensor([dmin], dtype=torch.float32),
+            torch.tensor([dmax], dtype=torch.float32)), torch.from_numpy(scene.depths[ref])[None]
+
+
+def stage_errors(depths, gt, dmin, dmax):
+    """Per stage: (loss term, median |error| as a share of the range) over valid pixels."""
+    out = []
+    rng = (dmax - dmin).view(-1, 1, 1)
+    for depth, scale in zip(depths, STAGE_SCALES):
+        g = gt[:, ::scale, ::scale]
+        mask = (g > dmin.view(-1, 1, 1)) & (g < dmax.view(-1, 1, 1))
+        err = (depth.float() - g) / rng
+        if mask.sum() == 0:
+            out.append((depth.sum() * 0.0, float("nan")))
+            continue
+        loss = F.smooth_l1_loss(err[mask] * ERROR_UNITS, torch.zeros_like(err[mask]), beta=1.0)
+        out.append((loss, float(err[mask].detach().abs().median())))
+    return out
+
+
+def evaluate(model, scenes, views):
+    """Median |depth error| / range per stage over the held-out references, in fp32."""
+    model.eval()
+    per_stage = [[] for _ in STAGE_SCALES]
+    with torch.no_grad():
+        for scene in scenes:
+            for ref in list(scene.pairs)[:3]:
+                inputs, gt = make_sample(scene, ref, views)
+                depths, _ = model(*inputs)
+                for k, (_, med) in enumerate(stage_errors(depths, gt, inputs[3], inputs[4])):
+                    per_stage[k].append(med)
+    model.train()
+    return [float(np.nanmedian(x)) for x in per_stage]
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--out", required=True, type=Path)
+    ap.add_argument("--uniform", action="store_true", help="train the all-uniform ablation (US)")
+    ap.add_argument("--steps", type=int, default=6000)
+    ap.add_argument("--minutes", type=float, default=None, help="stop (resumably) after this much wall time")
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--size", default="128x192", help="training size HxW (multiples of 64)")
+    ap.add_argument("--views", type=int, default=5)
+    ap.add_argument("--lr", type=float, default=1e-3)
+    ap.add_argument("--eval-every", type=int, default=250)
+    ap.add_argument("--precision", choices=["bf16", "fp32"], default="bf16")
+    ap.add_argument("--threads", type=int, default=None)
+    args = ap.parse_args(argv)
+    if args.threads:
+        torch.set_num_threads(args.threads)
+    h, w = (int(x) for x in args.size.split("x"))
+    args.out.mkdir(parents=True, exist_ok=True)
+
+    torch.manual_seed(args.seed)
+    cfg = ModelConfig.uniform() if args.uniform else ModelConfig()
+    model = SuperMVS(cfg)
+    for hyp in model.hypotheses:
+        if hyp.samplenet is not None:
+            hyp.samplenet.zero_heads()  # start from uniform shares
+    opt = torch.optim.Adam(model.parameters(), lr=args.lr)
+    step = 0
+    last = args.out / "last.pt"
+    if last.exists():
+        state = torch.load(last, map_location="cpu", weights_only=True)
+        model.load_state_dict(state["model"])
+        opt.load_state_dict(state["optim"])
+        step = int(state["step"])
+        print(f"resumed from {last} at step {step}", flush=True)
+    model.train()
+
+    heldout = [render(scene_options(HELDOUT_SEED_BASE + i, 256, 320)) for i in range(2)]
+
+    def scene_for(index):
+        return render(scene_options(args.seed * TRAIN_SEED_STRIDE + index, h, w))
+
+    first = step // NEW_SCENE_EVERY
+    pool = {i: scene_for(i) for i in range(max(0, first - POOL + 1), first + 1)}
+    log = open(args.out / "log.jsonl", "a")
+    t_start = time.time()
+    t_last = time.time()
+    while step < args.steps:
+        index = step // NEW_SCENE_EVERY
+        if index not in pool:
+            pool[index] = scene_for(index)
+            for old in [i for i in pool if i <= index - POOL]:
+                del pool[old]
+        rng = np.random.default_rng([args.seed, step])
+        keys = sorted(pool)
+        scene = pool[keys[int(rng.integers(len(keys)))]]
+        refs = [r for r in scene.pairs if scene.pairs[r]]
+        inputs, gt = make_sample(scene, refs[int(rng.integers(len(refs)))], args.views, rng)
+        lr = args.lr * (0.1 + 0.9 * 0.5 * (1 + math.cos(math.pi * step / args.steps)))
+        for g in opt.param_groups:
+            g["lr"] = lr
+        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=args.precision == "bf16"):
+            depths, _ = model(*inputs)
+        terms = stage_errors(depths, gt, inputs[3], inputs[4])
+        loss = sum(wt * t[0] for wt, t in zip(STAGE_WEIGHTS, terms))
+        opt.zero_grad(set_to_none=True)
+        if torch.isfinite(loss):
+            loss.backward()
+            torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
+            opt.step()
+        step += 1
+        if step % 20 == 0:
+            rec = {"step": step, "loss": round(float(loss), 4), "lr": lr,
+                   "train_median_err": [round(t[1], 5) for t in terms],
+                   "s_per_step": round((time.time() - t_last) / 20, 3)}
+            t_last = time.time()
+            print(json.dumps(rec), flush=True)
+            log.write(json.dumps(rec) + "\n")
+            log.flush()
+        done = step >= args.steps or (args.minutes and time.time() - t_start > 60 * args.minutes)
+        if step % 100 == 0 or done:
+            torch.save({"model": model.state_dict(), "optim": opt.state_dict(), "step": step}, str(last) + ".tmp")
+            Path(str(last) + ".tmp").replace(last)
+        if step % args.eval_every == 0 or done:
+            errs = evaluate(model, heldout, args.views)
+            rec = {"step": step, "heldout_median_err": [round(e, 5) for e in errs]}
+            print(json.dumps(rec), flush=True)
+            log.write(json.dumps(rec) + "\n")
+            log.flush()
+            model.eval()
+            save_checkpoint(args.out / "model.pt", model,
+                            meta={"kind": "trained-synthetic", "step": step, "seed": args.seed,
+                                  "heldout_median_err": errs, "size": args.size, "views": args.views})
+            model.train()
+        if done:
+            break
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
