@@ -56,15 +56,17 @@ def cli():
 @click.option("--scale", default=1.0, show_default=True,
               help="Scene units per millimetre: 1 gives millimetres (DTU-like), 0.001 metres.")
 @click.option("--objects", default=6, show_default=True, help="Objects on the ground slab.")
-@click.option("--gt-spacing", default=0.4, show_default=True,
+@click.option("--gt-spacing", default=0.3, show_default=True,
               help="Spacing of gt.ply's surface samples, in millimetres (before --scale).")
-def synth_cmd(out, views, size, seed, scale, objects, gt_spacing):
+@click.option("--gt-min-views", default=3, show_default=True,
+              help="gt.ply keeps the surface seen by at least this many cameras.")
+def synth_cmd(out, views, size, seed, scale, objects, gt_spacing, gt_min_views):
     """Render a synthetic MVSNet-layout scene with exact ground-truth depth and surface."""
     from supermvs_deploy.synth import SynthOptions, synthesize
 
     h, w = _size(size)
     opts = SynthOptions(views=views, height=h, width=w, seed=seed, scale=scale, objects=objects,
-                        gt_spacing=gt_spacing)
+                        gt_spacing=gt_spacing, gt_min_views=gt_min_views)
     path = synthesize(out, opts, progress=True)
     click.echo(f"wrote {path} ({views} views, {h}x{w}, seed {seed})")
 
@@ -102,6 +104,92 @@ def model_info_cmd(checkpoint, size, views):
     for name, row in report["pieces"].items():
         click.echo(f"  {name:<12} {row['parameters']:>10,} params  {row['gflops']:8.2f} GFLOPs")
     click.echo(f"  {'total':<12} {'':>10}          {report['gflops']:8.2f} GFLOPs at {h}x{w}, {views} views")
+
+
+@cli.command("fuse")
+@click.option("--input", "run_dir", required=True, type=click.Path(file_okay=False),
+              help="Run folder (depth/, confidence/, cams/, images/, pair.txt).")
+@click.option("--out", "out", required=True, type=click.Path(dir_okay=False), help="PLY file to write.")
+@click.option("--conf", default=0.5, show_default=True, help="Photometric mask: keep confidence above this.")
+@click.option("--min-views", default=3, show_default=True, help="Views that must agree, the reference included.")
+@click.option("--pixel-thresh", default=1.0, show_default=True, help="Re-projection error limit (pixels).")
+@click.option("--depth-thresh", default=0.01, show_default=True, help="Relative depth difference limit.")
+@click.option("--method", type=click.Choice(["filter", "dynamic"]), default="filter", show_default=True)
+@click.option("--voxel", type=float, default=None, help="Voxel down-sampling size (scene units), via Open3D.")
+@click.option("--outlier-std", type=float, default=None,
+              help="Statistical outlier removal (std ratio over 20 neighbours), via Open3D.")
+@click.option("--num-sources", default=10, show_default=True, help="Sources per view from pair.txt.")
+@click.option("--depth-dir", default="depth", show_default=True,
+              help="Depth folder inside the run folder (e.g. depth_gt for a synthetic scene's ground truth).")
+@click.option("--masks", "mask_dir", type=click.Path(file_okay=False), default=None,
+              help="Write each view's final mask as PNG here.")
+@click.option("--depth-line", type=click.Choice(["interval", "minmax"]), default="interval", show_default=True,
+              help="How to read the cam files' depth line.")
+def fuse_cmd(run_dir, out, conf, min_views, pixel_thresh, depth_thresh, method, voxel, outlier_std, num_sources,
+             depth_dir, mask_dir, depth_line):
+    """Fuse the depth maps of a run folder into one coloured point cloud (binary PLY)."""
+    from supermvs_deploy.fusion import FuseOptions, fuse
+
+    opts = FuseOptions(conf=conf, min_views=min_views, pixel_thresh=pixel_thresh, depth_thresh=depth_thresh,
+                       method=method, voxel=voxel, outlier_std=outlier_std, num_sources=num_sources,
+                       depth_dir=depth_dir, mask_dir=mask_dir, depth_line=depth_line)
+    report = fuse(run_dir, out, opts, progress=True, log=lambda m: click.echo(m, err=True))
+    times = ", ".join(f"{k} {v:.2f} s" for k, v in report.seconds.items())
+    click.echo(f"wrote {out}: {report.points:,} points from {len(report.per_view)} views ({times})")
+
+
+@cli.command("eval")
+@click.argument("pred", type=click.Path(dir_okay=False))
+@click.argument("gt", type=click.Path(dir_okay=False), required=False)
+@click.option("--tau", type=float, default=None,
+              help="F-score distance (scene units); default 0.1 % of the ground truth's extent.")
+@click.option("--max-dist", type=float, default=None, help="Outlier cut-off for the means; default 20 tau.")
+@click.option("--down-sample", type=float, default=None, help="Thin both clouds to one point per voxel of this size.")
+@click.option("--json", "json_path", type=click.Path(dir_okay=False), default=None, help="Write the figures as JSON.")
+@click.option("--dtu-root", type=click.Path(file_okay=False), default=None,
+              help="DTU evaluation folder (Points/stl, ObsMask): use DTU's protocol.")
+@click.option("--scan", type=int, default=None, help="DTU scan number (with --dtu-root).")
+def eval_cmd(pred, gt, tau, max_dist, down_sample, json_path, dtu_root, scan):
+    """Evaluate a point cloud: accuracy, completeness, overall, precision, recall, F-score."""
+    import json
+
+    from supermvs_deploy.evaluate import EvalOptions, evaluate_clouds, evaluate_dtu
+    from supermvs_deploy.formats import write_text_atomic
+
+    if dtu_root is not None:
+        if scan is None:
+            raise click.UsageError("--dtu-root needs --scan")
+        res = evaluate_dtu(pred, dtu_root, scan, down_sample=down_sample or 0.2, max_dist=max_dist or 20.0,
+                           tau=tau or 1.0)
+    else:
+        if gt is None:
+            raise click.UsageError("give the ground-truth PLY (or --dtu-root and --scan)")
+        res = evaluate_clouds(pred, gt, EvalOptions(tau=tau, max_dist=max_dist, down_sample=down_sample))
+    click.echo(format_metrics(res))
+    if json_path:
+        write_text_atomic(json_path, json.dumps(res, indent=2) + "\n")
+
+
+def format_metrics(res: dict) -> str:
+    rows = [("accuracy", res["accuracy"]), ("completeness", res["completeness"]), ("overall", res["overall"]),
+            (f"precision @ {res['tau']:.4g}", res["precision"]), (f"recall @ {res['tau']:.4g}", res["recall"]),
+            (f"F-score @ {res['tau']:.4g}", res["fscore"])]
+    lines = [f"{name:<22} {value:10.4f}" for name, value in rows]
+    lines.append(f"{'points (pred / gt)':<22} {res['pred_points']:,} / {res['gt_points']:,}"
+                 f" (beyond {res['max_dist']:.4g}: {res['pred_outliers']:,} / {res['gt_outliers']:,})")
+    return "\n".join(lines)
+
+
+def _standalone(name):
+    """An entry point running one subcommand as its own program (supermvs-fuse, ...)."""
+    def run():
+        cmd = cli.commands[name]
+        cmd(prog_name=f"supermvs-{name}")
+    return run
+
+
+fuse_main = _standalone("fuse")
+eval_main = _standalone("eval")
 
 
 def main():

@@ -12,8 +12,8 @@ at integer coordinates, depth as camera z. Lengths are in millimetres times ``sc
 
 Outputs: ``images/``, ``cams/``, ``pair.txt`` (sources ranked by usable overlap and
 baseline, MVSNet's view-selection score), ``depth_gt/*.pfm`` (exact z depth, 0 where the
-ray hits nothing), ``gt.ply`` (points sampled on the surface seen by at least two
-cameras, with colours) and ``scene.json`` (the options that made it).
+ray hits nothing), ``gt.ply`` (coloured points sampled on the surface seen by at
+least three cameras: the part a multi-view method is asked to reconstruct) and ``scene.json`` (the options that made it).
 """
 
 from __future__ import annotations
@@ -52,7 +52,8 @@ class SynthOptions:
     seed: int = 0
     scale: float = 1.0
     objects: int = 6
-    gt_spacing: float = 0.4  # mm before scaling: spacing of gt.ply's surface samples
+    gt_spacing: float = 0.3  # mm before scaling: spacing of gt.ply's surface samples
+    gt_min_views: int = 3    # gt.ply keeps surface seen by this many cameras (a reference and two sources)
     max_sources: int = 10
     azimuth_step: float = AZIMUTH_STEP_DEG  # degrees between neighbouring cameras of a row
 
@@ -69,6 +70,8 @@ class SynthOptions:
             raise OptionsError(f"gt_spacing: must be positive, got {self.gt_spacing}")
         if not 0 < self.azimuth_step <= 60:
             raise OptionsError(f"azimuth_step: must be in (0, 60] degrees, got {self.azimuth_step}")
+        if self.gt_min_views < 1:
+            raise OptionsError(f"gt_min_views: must be >= 1, got {self.gt_min_views}")
         if self.max_sources < 1:
             raise OptionsError(f"max_sources: must be >= 1, got {self.max_sources}")
         return self
@@ -240,14 +243,14 @@ def _sample_triangles(mesh, spacing: float, rng):
     return pts, normals
 
 
-def _surface_samples(meshes, texture, light, cams, depths, spacing: float, rng):
-    """Points on the meshes seen (inside the image, not occluded) by at least two cameras."""
+def _surface_samples(meshes, texture, light, cams, depths, spacing: float, min_views: int, rng):
+    """Points on the meshes seen (inside the image, not occluded) by at least ``min_views`` cameras."""
     pts_all, col_all = [], []
     for gid, m in enumerate(meshes):
         pts, nrm = _sample_triangles(m, spacing, rng)
         seen = np.zeros(len(pts), np.int32)
         for cam, dep in zip(cams, depths):
-            todo = np.flatnonzero(seen < 2)
+            todo = np.flatnonzero(seen < min_views)
             uv, z = project_points(pts[todo], cam.intrinsic, cam.extrinsic)
             h, w = dep.shape
             ok = (uv[:, 0] >= 0) & (uv[:, 0] <= w - 1) & (uv[:, 1] >= 0) & (uv[:, 1] <= h - 1)
@@ -255,7 +258,7 @@ def _surface_samples(meshes, texture, light, cams, depths, spacing: float, rng):
             d_seen = sample_bilinear(dep, uv[ok, 0], uv[ok, 1])
             vis = np.abs(d_seen - z[ok]) <= 0.005 * z[ok]
             seen[todo[ok][vis]] += 1
-        keep = seen >= 2
+        keep = seen >= min_views
         ids = np.full(int(keep.sum()), gid)
         col_all.append(_shade(texture.albedo(pts[keep], ids), nrm[keep], light))
         pts_all.append(pts[keep])
@@ -325,7 +328,8 @@ def synthesize(out_dir, opts: SynthOptions | None = None, progress: bool = False
         write_pfm(out / "depth_gt" / f"{i:08d}.pfm", depth)
     write_pair(out / "pair.txt", scene.pairs)
     meshes, texture, light, cams_mm, depths_mm, rng = scene._surface
-    pts, cols = _surface_samples(meshes, texture, light, cams_mm, depths_mm, opts.gt_spacing, rng)
+    pts, cols = _surface_samples(meshes, texture, light, cams_mm, depths_mm, opts.gt_spacing,
+                                  opts.gt_min_views, rng)
     write_ply(out / "gt.ply", pts * opts.scale, colors=cols)
     meta = {"generator": "supermvs_deploy.synth", "options": asdict(opts),
             "units": "mm" if opts.scale == 1.0 else f"mm x {opts.scale:g}", "gt_points": int(len(pts))}

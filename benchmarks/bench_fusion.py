@@ -1,0 +1,62 @@
+"""Fusion speed at DTU size: 49 views at 1152x1600, 10 sources each.
+
+    .venv/bin/python benchmarks/bench_fusion.py [--cache /tmp/fusion-bench] [--views 49] [--size 1152x1600]
+
+Builds (once, cached) a run folder from a synthetic scene: ground-truth depth with 0.2 %
+noise as the depth maps, random confidence, the rendered images, cams and pair.txt; then
+times ``supermvs_deploy.fusion.fuse`` with default options and reports wall time, points
+and the process's peak RSS.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import resource
+import time
+from pathlib import Path
+
+import numpy as np
+
+from supermvs_deploy.formats import write_pfm
+from supermvs_deploy.fusion import FuseOptions, fuse
+from supermvs_deploy.scene import write_cam, write_image, write_pair
+from supermvs_deploy.synth import SynthOptions, render
+
+
+def build(root: Path, views: int, h: int, w: int):
+    if (root / "pair.txt").is_file():
+        return
+    scene = render(SynthOptions(views=views, height=h, width=w, seed=49), progress=True)
+    rng = np.random.default_rng(0)
+    for i, (img, cam, depth) in enumerate(zip(scene.images, scene.cameras, scene.depths)):
+        write_image(root / "images" / f"{i:08d}.png", img)
+        write_cam(root / "cams" / f"{i:08d}_cam.txt", cam)
+        noisy = np.where(depth > 0, depth * (1 + rng.normal(0, 0.002, depth.shape)), 0)
+        write_pfm(root / "depth" / f"{i:08d}.pfm", noisy.astype(np.float32))
+        write_pfm(root / "confidence" / f"{i:08d}.pfm", rng.uniform(0.3, 1.0, depth.shape).astype(np.float32))
+    write_pair(root / "pair.txt", scene.pairs)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--cache", type=Path, default=Path("/tmp/supermvs-fusion-bench"))
+    ap.add_argument("--views", type=int, default=49)
+    ap.add_argument("--size", default="1152x1600")
+    ap.add_argument("--json", type=Path, default=None)
+    args = ap.parse_args()
+    h, w = (int(x) for x in args.size.split("x"))
+    root = args.cache / f"{args.views}x{h}x{w}"
+    build(root, args.views, h, w)
+    t = time.perf_counter()
+    rep = fuse(root, root / "fused.ply", FuseOptions(), progress=True)
+    wall = time.perf_counter() - t
+    out = {"views": args.views, "size": f"{h}x{w}", "sources": 10, "wall_s": round(wall, 2), "points": rep.points,
+           "seconds": rep.seconds, "peak_rss_mb": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)}
+    print(json.dumps(out, indent=2))
+    if args.json:
+        args.json.write_text(json.dumps(out, indent=2) + "\n")
+
+
+if __name__ == "__main__":
+    main()

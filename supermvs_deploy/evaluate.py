@@ -1,0 +1,142 @@
+"""Evaluation: a predicted point cloud against a ground-truth one.
+
+Accuracy is the mean distance from predicted points to the ground truth, completeness the
+mean distance from ground-truth points to the prediction, each over distances below
+``max_dist`` (farther points count as outliers and are left out of the mean, as DTU's
+protocol does); overall is their mean. Precision and recall are the shares of predicted and
+ground-truth points within ``tau`` of the other cloud, F-score their harmonic mean (Tanks
+and Temples' definitions, without its alignment and cropping). Distances are in the
+clouds' own units; when ``tau`` is not given it is 0.1 % of the ground truth's bounding-box
+diagonal and ``max_dist`` defaults to 20 tau. Nearest neighbours come from SciPy's KD-tree.
+
+The DTU protocol (``dtu_masks``): the prediction is thinned to 0.2 mm, accuracy counts only
+predicted points inside the observability mask (``ObsMask/ObsMask{scan}_10.mat``),
+completeness only ground-truth points above the table plane (``ObsMask/Plane{scan}.mat``),
+both with a 20 mm cut-off.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .errors import OptionsError, SceneError
+from .formats import read_ply
+
+
+@dataclass
+class EvalOptions:
+    tau: float | None = None
+    max_dist: float | None = None
+    down_sample: float | None = None
+
+    def validate(self) -> "EvalOptions":
+        for name in ("tau", "max_dist", "down_sample"):
+            value = getattr(self, name)
+            if value is not None and not (value > 0 and math.isfinite(value)):
+                raise OptionsError(f"{name}: must be a positive number, got {value}")
+        return self
+
+
+def voxel_thin(points: np.ndarray, size: float) -> np.ndarray:
+    """Keep one point per cubic voxel of side ``size`` (the first met): ``(N, 3) -> (M, 3)``."""
+    if len(points) == 0:
+        return points
+    keys = np.floor((points - points.min(0)) / size).astype(np.int64)
+    _, first = np.unique(keys, axis=0, return_index=True)
+    return points[np.sort(first)]
+
+
+def nearest_distances(source: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """Distance from each of ``source`` ``(N, 3)`` to its nearest point of ``target`` ``(M, 3)``."""
+    from scipy.spatial import cKDTree
+
+    if len(target) == 0:
+        return np.full(len(source), np.inf)
+    return cKDTree(target).query(source, k=1, workers=-1)[0]
+
+
+def cloud_metrics(pred: np.ndarray, gt: np.ndarray, tau: float, max_dist: float,
+                  pred_mask: np.ndarray | None = None, gt_mask: np.ndarray | None = None) -> dict:
+    """Accuracy, completeness, overall, precision, recall, F-score and counts (see the module docstring)."""
+    d_pred = nearest_distances(pred, gt)
+    d_gt = nearest_distances(gt, pred)
+    if pred_mask is not None:
+        d_pred = d_pred[pred_mask]
+    if gt_mask is not None:
+        d_gt = d_gt[gt_mask]
+
+    def mean_below(d):
+        inl = d[d < max_dist]
+        return float(inl.mean()) if len(inl) else float("nan")
+
+    acc, comp = mean_below(d_pred), mean_below(d_gt)
+    precision = float((d_pred < tau).mean()) if len(d_pred) else 0.0
+    recall = float((d_gt < tau).mean()) if len(d_gt) else 0.0
+    f = 2 * precision * recall / (precision + recall) if precision + recall > 0 else 0.0
+    return {"accuracy": acc, "completeness": comp, "overall": 0.5 * (acc + comp), "precision": precision,
+            "recall": recall, "fscore": f, "tau": tau, "max_dist": max_dist,
+            "pred_points": int(len(d_pred)), "gt_points": int(len(d_gt)),
+            "pred_outliers": int((d_pred >= max_dist).sum()), "gt_outliers": int((d_gt >= max_dist).sum())}
+
+
+def _points(path) -> np.ndarray:
+    pts = read_ply(path)["points"].astype(np.float64)
+    if len(pts) == 0:
+        raise SceneError(path, "point cloud is empty")
+    if not np.isfinite(pts).all():
+        raise SceneError(path, "point cloud holds NaN or infinite coordinates")
+    return pts
+
+
+def evaluate_clouds(pred_path, gt_path, opts: EvalOptions | None = None) -> dict:
+    """Evaluate the PLY ``pred_path`` against ``gt_path``."""
+    opts = (opts or EvalOptions()).validate()
+    pred, gt = _points(pred_path), _points(gt_path)
+    tau = opts.tau or 1e-3 * float(np.linalg.norm(gt.max(0) - gt.min(0)))
+    if opts.down_sample:
+        pred, gt = voxel_thin(pred, opts.down_sample), voxel_thin(gt, opts.down_sample)
+    return cloud_metrics(pred, gt, tau, opts.max_dist or 20 * tau)
+
+
+def dtu_masks(dtu_root, scan: int):
+    """Read DTU's observability mask and table plane for ``scan``: ``(mask, bb, res, plane)``."""
+    from scipy.io import loadmat
+
+    root = Path(dtu_root)
+    obs_path = root / "ObsMask" / f"ObsMask{scan}_10.mat"
+    plane_path = root / "ObsMask" / f"Plane{scan}.mat"
+    try:
+        obs = loadmat(obs_path)
+        plane = loadmat(plane_path)["P"].ravel().astype(np.float64)
+    except FileNotFoundError as exc:
+        raise SceneError(exc.filename or obs_path, "missing DTU mask file") from None
+    except (ValueError, KeyError, OSError, NotImplementedError) as exc:
+        raise SceneError(obs_path, f"unreadable DTU mask file: {exc}") from None
+    try:
+        mask = obs["ObsMask"].astype(bool)
+        bb = obs["BB"].astype(np.float64)
+        res = float(np.asarray(obs["Res"]).ravel()[0])
+    except KeyError as exc:
+        raise SceneError(obs_path, f"DTU mask file lacks {exc}") from None
+    return mask, bb, res, plane
+
+
+def evaluate_dtu(pred_path, dtu_root, scan: int, down_sample: float = 0.2, max_dist: float = 20.0,
+                 tau: float = 1.0) -> dict:
+    """DTU's protocol for ``scan`` (millimetres): ground truth ``Points/stl/stl{scan:03d}_total.ply``."""
+    root = Path(dtu_root)
+    pred = voxel_thin(_points(pred_path), down_sample)
+    gt = _points(root / "Points" / "stl" / f"stl{scan:03d}_total.ply")
+    mask, bb, res, plane = dtu_masks(root, scan)
+    idx = np.round((pred - bb[0]) / res).astype(np.int64)
+    inside = np.all((idx >= 0) & (idx < np.array(mask.shape)), axis=1)
+    pred_mask = np.zeros(len(pred), bool)
+    pred_mask[inside] = mask[idx[inside, 0], idx[inside, 1], idx[inside, 2]]
+    gt_mask = np.concatenate([gt, np.ones((len(gt), 1))], 1) @ plane > 0
+    out = cloud_metrics(pred, gt, tau, max_dist, pred_mask=pred_mask, gt_mask=gt_mask)
+    out["protocol"] = f"DTU scan {scan}"
+    return out

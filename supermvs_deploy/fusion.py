@@ -1,0 +1,314 @@
+"""Fusion: depth maps of a run folder to one coloured point cloud.
+
+Reads what ``supermvs-infer`` writes: ``depth/``, ``confidence/`` (optional: without it the
+photometric filter is off), ``cams/``, ``images/`` and ``pair.txt``; writes a binary PLY.
+
+Conventions: world-to-camera extrinsics, integer pixel coordinates at pixel centres,
+depth as camera z, 0 meaning no depth; all lengths in the scene's units.
+
+Methods. ``filter`` (MVSNet's): a reference pixel passes the photometric mask when its
+confidence exceeds ``conf``; for each source it is projected into the source, the source
+depth is sampled bilinearly there, back-projected and re-projected into the reference;
+the source is consistent when the re-projection error is below ``pixel_thresh`` and the
+relative depth difference below ``depth_thresh``. ``min_views`` counts the views that agree,
+the reference included (``min_views=3`` is MVSNet's "at least 2 consistent sources").
+``dynamic`` (D2HC-RMVSNet / TransMVSNet): at level i = 2..10 a source is consistent when the
+error is below i/4 px and the difference below i/1300; a pixel passes when at least i sources
+are consistent at some level i. The fused depth is the mean of the reference depth and the
+consistent sources' re-projected depths (the loosest level's, for ``dynamic``), placed on the
+reference pixel's ray; every view emits its own points, coloured from its image.
+
+Each reference view needs only its own maps and its sources' depth maps (kept in a small
+cache), and points stream to disk view by view, so memory stays bounded by a few views.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import tempfile
+import time
+from collections import OrderedDict
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, field
+from functools import cached_property
+from pathlib import Path
+
+import numpy as np
+
+from .errors import OptionsError, SceneError
+from .formats import atomic_path, read_pfm
+from .scene import find_image, read_cam, read_image, read_pair, write_image
+
+METHODS = ("filter", "dynamic")
+DYNAMIC_LEVELS = tuple(range(2, 11))
+
+
+@dataclass
+class FuseOptions:
+    """Options of :func:`fuse`; ``validate()`` names the first bad field."""
+
+    conf: float = 0.5
+    min_views: int = 3
+    pixel_thresh: float = 1.0
+    depth_thresh: float = 0.01
+    method: str = "filter"
+    voxel: float | None = None
+    outlier_std: float | None = None   # statistical outlier removal (std ratio, 20 neighbours)
+    num_sources: int = 10
+    depth_dir: str = "depth"
+    mask_dir: Path | None = None       # write per-view masks as PNG here
+    depth_line: str = "interval"
+
+    def validate(self) -> "FuseOptions":
+        if not 0 <= self.conf <= 1:
+            raise OptionsError(f"conf: must be in [0, 1], got {self.conf}")
+        if self.min_views < 1:
+            raise OptionsError(f"min_views: must be at least 1, got {self.min_views}")
+        if not self.pixel_thresh > 0:
+            raise OptionsError(f"pixel_thresh: must be positive, got {self.pixel_thresh}")
+        if not self.depth_thresh > 0:
+            raise OptionsError(f"depth_thresh: must be positive, got {self.depth_thresh}")
+        if self.method not in METHODS:
+            raise OptionsError(f"method: expected one of {METHODS}, got {self.method!r}")
+        if self.voxel is not None and not self.voxel > 0:
+            raise OptionsError(f"voxel: must be positive, got {self.voxel}")
+        if self.outlier_std is not None and not self.outlier_std > 0:
+            raise OptionsError(f"outlier_std: must be positive, got {self.outlier_std}")
+        if self.num_sources < 1:
+            raise OptionsError(f"num_sources: must be at least 1, got {self.num_sources}")
+        return self
+
+
+@dataclass
+class FuseReport:
+    points: int = 0
+    per_view: dict = field(default_factory=dict)
+    seconds: dict = field(default_factory=dict)
+
+
+@dataclass
+class _ViewMaps:
+    depth: np.ndarray
+    intrinsic: np.ndarray
+    extrinsic: np.ndarray
+
+    @cached_property
+    def depth_and_valid(self) -> np.ndarray:
+        """``(H, W, 2)``: depth and 1 where it is set, sampled together in one remap."""
+        return np.dstack([self.depth, (self.depth > 0).astype(np.float32)])
+
+
+def consistency(ref: _ViewMaps, src: _ViewMaps, valid: np.ndarray):
+    """Re-projection error (px) and relative depth difference of the valid reference pixels
+    against one source, plus their re-projected depths: three ``(M,)`` float32 arrays
+    (``inf`` where the source has no depth there)."""
+    import cv2
+
+    h, w = ref.depth.shape
+    rel = src.extrinsic @ np.linalg.inv(ref.extrinsic)
+    r, t = rel[:3, :3], rel[:3, 3]
+    # Reference pixel -> source pixel: p_s ~ d (K_s R K_r^-1) p + K_s t. Python floats keep
+    # the arithmetic in float32 (NumPy 2 promotes float32 arrays with float64 scalars).
+    m = (src.intrinsic @ r @ np.linalg.inv(ref.intrinsic)).tolist()
+    kt = (src.intrinsic @ t).tolist()
+    vv, uu = np.nonzero(valid)
+    u = uu.astype(np.float32)
+    v = vv.astype(np.float32)
+    d = ref.depth[vv, uu]
+    zs = d * (m[2][0] * u + m[2][1] * v + m[2][2]) + kt[2]
+    front = zs > 0
+    zs[~front] = 1.0
+    us = (d * (m[0][0] * u + m[0][1] * v + m[0][2]) + kt[0]) / zs
+    vs = (d * (m[1][0] * u + m[1][1] * v + m[1][2]) + kt[1]) / zs
+    us[~front] = -1e6  # behind the source: sample nothing
+    # cv2.remap takes maps of at most 32767 columns: sample the M points in rows of w.
+    n = len(u)
+    pad = (-n) % w
+    mapx = np.concatenate([us, np.full(pad, -1e6, np.float32)]).reshape(-1, w)
+    mapy = np.concatenate([vs, np.full(pad, -1e6, np.float32)]).reshape(-1, w)
+    both = cv2.remap(src.depth_and_valid, mapx, mapy, cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT,
+                     borderValue=0).reshape(-1, 2)[:n]
+    ds, nz = both[:, 0], both[:, 1]  # bilinear depth, and the share of its weight on pixels with depth
+    # Source pixel -> reference: p_r ~ ds (K_r R^T K_s^-1) p_s + K_r (-R^T t).
+    mb = (ref.intrinsic @ r.T @ np.linalg.inv(src.intrinsic)).tolist()
+    kb = (ref.intrinsic @ (-r.T @ t)).tolist()
+    zr = ds * (mb[2][0] * us + mb[2][1] * vs + mb[2][2]) + kb[2]
+    good = (nz > 0.999) & (zr > 0)
+    zr[~good] = 1.0
+    du = (ds * (mb[0][0] * us + mb[0][1] * vs + mb[0][2]) + kb[0]) / zr - u
+    dv = (ds * (mb[1][0] * us + mb[1][1] * vs + mb[1][2]) + kb[1]) / zr - v
+    err = np.sqrt(du * du + dv * dv)
+    diff = np.abs(zr - d) / d
+    err[~good] = np.inf
+    diff[~good] = np.inf
+    return err, diff, zr
+
+
+def fuse_view(ref: _ViewMaps, conf: np.ndarray | None, sources: list[_ViewMaps], opts: FuseOptions):
+    """The fused depth of one reference view: ``(H, W)`` float32, 0 where the pixel fails."""
+    valid = ref.depth > 0
+    if conf is not None:
+        valid &= conf > opts.conf
+    n = int(valid.sum())
+    out = np.zeros_like(ref.depth)
+    if n == 0:
+        return out
+    d_ref = ref.depth[valid]
+    # NumPy and OpenCV release the GIL on large arrays: two sources at a time use both cores.
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        checks = pool.map(lambda src: consistency(ref, src, valid), sources)
+        return _combine(out, valid, d_ref, checks, opts)
+
+
+def _combine(out, valid, d_ref, checks, opts: FuseOptions):
+    n = len(d_ref)
+    if opts.method == "filter":
+        count = np.ones(n, np.int32)
+        total = d_ref.astype(np.float64).copy()
+        for err, diff, z in checks:
+            ok = (err < opts.pixel_thresh) & (diff < opts.depth_thresh)
+            count += ok
+            total[ok] += z[ok]
+        keep = count >= opts.min_views
+    else:
+        counts = np.zeros((len(DYNAMIC_LEVELS), n), np.int32)
+        count = np.ones(n, np.int32)
+        total = d_ref.astype(np.float64).copy()
+        for err, diff, z in checks:
+            for li, lvl in enumerate(DYNAMIC_LEVELS):
+                counts[li] += (err < lvl / 4.0) & (diff < lvl / 1300.0)
+            loose = (err < DYNAMIC_LEVELS[-1] / 4.0) & (diff < DYNAMIC_LEVELS[-1] / 1300.0)
+            count += loose
+            total[loose] += z[loose]
+        keep = (counts >= np.array(DYNAMIC_LEVELS)[:, None]).any(0)
+    fused = np.zeros(n, np.float32)
+    fused[keep] = (total[keep] / count[keep]).astype(np.float32)
+    out[valid] = fused
+    return out
+
+
+class _Run:
+    """Lazy, cached access to a run folder's maps (a bounded number of depth maps in memory)."""
+
+    def __init__(self, root: Path, opts: FuseOptions, cache_size: int):
+        self.root, self.opts = root, opts
+        self.cache: OrderedDict[int, _ViewMaps] = OrderedDict()
+        self.cache_size = cache_size
+
+    def depth_path(self, vid):
+        return self.root / self.opts.depth_dir / f"{vid:08d}.pfm"
+
+    def maps(self, vid) -> _ViewMaps:
+        if vid in self.cache:
+            self.cache.move_to_end(vid)
+            return self.cache[vid]
+        depth = read_pfm(self.depth_path(vid))
+        if depth.ndim != 2:
+            raise SceneError(self.depth_path(vid), "depth map must have one channel")
+        depth = np.where(np.isfinite(depth) & (depth > 0), depth, 0).astype(np.float32)
+        cam = read_cam(self.root / "cams" / f"{vid:08d}_cam.txt", depth_line=self.opts.depth_line)
+        maps = _ViewMaps(depth=depth, intrinsic=cam.intrinsic, extrinsic=cam.extrinsic)
+        self.cache[vid] = maps
+        while len(self.cache) > self.cache_size:
+            self.cache.popitem(last=False)
+        return maps
+
+
+def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = False, log=None) -> FuseReport:
+    """Fuse the depth maps of ``run_dir`` into ``out_ply`` (binary PLY, float32 xyz, uchar rgb)."""
+    opts = (opts or FuseOptions()).validate()
+    run_dir = Path(run_dir)
+    from tqdm import tqdm
+
+    t0 = time.perf_counter()
+    pairs = read_pair(run_dir / "pair.txt")
+    if not (run_dir / opts.depth_dir).is_dir():
+        raise SceneError(run_dir / opts.depth_dir, "missing depth folder")
+    for vid in pairs:  # fail before any work on a missing file
+        for p in (run_dir / opts.depth_dir / f"{vid:08d}.pfm", run_dir / "cams" / f"{vid:08d}_cam.txt"):
+            if not p.is_file():
+                raise SceneError(p, "missing file")
+        if find_image(run_dir / "images", vid) is None:
+            raise SceneError(run_dir / "images" / f"{vid:08d}.png", "missing image")
+    has_conf = (run_dir / "confidence").is_dir()
+    if not has_conf and log:
+        log(f"{run_dir / 'confidence'}: not found, photometric filter off")
+    run = _Run(run_dir, opts, cache_size=opts.num_sources + 2)
+    report = FuseReport()
+    t_check = t_io = 0.0
+    Path(out_ply).parent.mkdir(parents=True, exist_ok=True)
+    body_fd, body_path = tempfile.mkstemp(prefix=".fuse-", suffix=".bin", dir=Path(out_ply).parent)
+    record = np.dtype([("x", "<f4"), ("y", "<f4"), ("z", "<f4"), ("red", "u1"), ("green", "u1"), ("blue", "u1")])
+    try:
+        with os.fdopen(body_fd, "wb") as body:
+            for vid in tqdm(sorted(pairs), desc="fuse", unit="view", disable=not progress):
+                ta = time.perf_counter()
+                ref = run.maps(vid)
+                conf = read_pfm(run_dir / "confidence" / f"{vid:08d}.pfm") if has_conf else None
+                if conf is not None and conf.shape != ref.depth.shape:
+                    raise SceneError(run_dir / "confidence" / f"{vid:08d}.pfm",
+                                     f"size {conf.shape} differs from the depth map's {ref.depth.shape}")
+                srcs = [run.maps(s) for s, _ in pairs[vid][: opts.num_sources]]
+                tb = time.perf_counter()
+                fused = fuse_view(ref, conf, srcs, opts)
+                tc = time.perf_counter()
+                mask = fused > 0
+                if opts.mask_dir is not None:
+                    write_image(Path(opts.mask_dir) / f"{vid:08d}.png", np.repeat(mask[..., None], 3, 2).astype(np.uint8) * 255)
+                vv, uu = np.nonzero(mask)
+                d = fused[vv, uu].astype(np.float64)
+                rays = np.stack([uu, vv, np.ones_like(uu)], 1).astype(np.float64) @ np.linalg.inv(ref.intrinsic).T
+                cam_pts = rays * d[:, None]
+                r, t = ref.extrinsic[:3, :3], ref.extrinsic[:3, 3]
+                world = (cam_pts - t) @ r
+                image = read_image(find_image(run_dir / "images", vid))
+                if image.shape[:2] != ref.depth.shape:
+                    raise SceneError(find_image(run_dir / "images", vid),
+                                     f"size {image.shape[:2]} differs from the depth map's {ref.depth.shape}")
+                rec = np.empty(len(d), record)
+                rec["x"], rec["y"], rec["z"] = world.astype(np.float32).T
+                rgb = np.clip(np.round(image[vv, uu] * 255), 0, 255).astype(np.uint8)
+                rec["red"], rec["green"], rec["blue"] = rgb.T
+                body.write(rec.tobytes())
+                report.per_view[vid] = int(len(d))
+                report.points += int(len(d))
+                t_io += (tb - ta) + (time.perf_counter() - tc)
+                t_check += tc - tb
+        report.seconds = {"read_and_write": round(t_io, 3), "consistency": round(t_check, 3)}
+        if opts.voxel is not None or opts.outlier_std is not None:
+            t1 = time.perf_counter()
+            report.points = _postprocess(body_path, record, out_ply, opts)
+            report.seconds["open3d_postprocess"] = round(time.perf_counter() - t1, 3)
+        else:
+            header = ("ply\nformat binary_little_endian 1.0\n"
+                      f"element vertex {report.points}\n"
+                      "property float x\nproperty float y\nproperty float z\n"
+                      "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n")
+            with atomic_path(out_ply) as tmp, open(tmp, "wb") as f, open(body_path, "rb") as b:
+                f.write(header.encode("ascii"))
+                shutil.copyfileobj(b, f, 1 << 22)
+    finally:
+        if os.path.exists(body_path):
+            os.unlink(body_path)
+    report.seconds["total"] = round(time.perf_counter() - t0, 3)
+    return report
+
+
+def _postprocess(body_path, record, out_ply, opts: FuseOptions) -> int:
+    """Voxel down-sampling and statistical outlier removal through Open3D (whole cloud in memory)."""
+    from ._open3d import require_open3d
+    from .formats import write_ply
+
+    o3d = require_open3d()
+    rec = np.fromfile(body_path, dtype=record)
+    pc = o3d.geometry.PointCloud()
+    pc.points = o3d.utility.Vector3dVector(np.stack([rec["x"], rec["y"], rec["z"]], 1).astype(np.float64))
+    pc.colors = o3d.utility.Vector3dVector(np.stack([rec["red"], rec["green"], rec["blue"]], 1) / 255.0)
+    del rec
+    if opts.voxel is not None:
+        pc = pc.voxel_down_sample(opts.voxel)
+    if opts.outlier_std is not None and len(pc.points) > 20:
+        pc, _ = pc.remove_statistical_outlier(nb_neighbors=20, std_ratio=opts.outlier_std)
+    write_ply(out_ply, np.asarray(pc.points), colors=np.asarray(pc.colors))
+    return len(pc.points)

@@ -1,0 +1,96 @@
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from scipy.io import savemat
+
+from supermvs_deploy.errors import SceneError
+from supermvs_deploy.evaluate import EvalOptions, cloud_metrics, evaluate_clouds, evaluate_dtu, voxel_thin
+from supermvs_deploy.formats import write_ply
+
+
+def _plane(n=60, step=0.1):
+    x, y = np.meshgrid(np.arange(n) * step, np.arange(n) * step)
+    return np.stack([x.ravel(), y.ravel(), np.zeros(x.size)], 1)
+
+
+def test_known_offset_gives_known_numbers():
+    gt = _plane()
+    pred = gt + [0, 0, 0.03]
+    m = cloud_metrics(pred, gt, tau=0.05, max_dist=1.0)
+    assert m["accuracy"] == pytest.approx(0.03) and m["completeness"] == pytest.approx(0.03)
+    assert m["overall"] == pytest.approx(0.03)
+    assert m["precision"] == 1.0 and m["recall"] == 1.0 and m["fscore"] == 1.0
+    tight = cloud_metrics(pred, gt, tau=0.02, max_dist=1.0)
+    assert tight["precision"] == 0.0 and tight["fscore"] == 0.0
+
+
+def test_partial_prediction_and_outliers():
+    gt = _plane()
+    half = gt[gt[:, 0] < 2.95]  # the left half: columns 0..29 of 60
+    outliers = np.array([[100.0, 0, 0], [0, 100.0, 0]])
+    m = cloud_metrics(np.concatenate([half, outliers]), gt, tau=0.01, max_dist=10.0)
+    assert m["accuracy"] == pytest.approx(0.0)  # the outliers are beyond max_dist, left out of the mean
+    assert m["pred_outliers"] == 2
+    assert m["precision"] == pytest.approx(len(half) / (len(half) + 2))
+    assert m["recall"] == pytest.approx(0.5)
+    cols = np.arange(30, 60) * 0.1 - 2.9  # distance of each missing column to the nearest kept one
+    assert m["completeness"] == pytest.approx(cols.sum() / 60)
+    p, r = m["precision"], m["recall"]
+    assert m["fscore"] == pytest.approx(2 * p * r / (p + r))
+
+
+def test_voxel_thin():
+    pts = np.array([[0.01, 0.01, 0.01], [0.02, 0.02, 0.02], [0.5, 0.5, 0.5], [1.2, 0, 0]])
+    assert len(voxel_thin(pts, 0.1)) == 3
+
+
+def test_evaluate_files_and_cli_json(tmp_path):
+    gt = _plane()
+    write_ply(tmp_path / "gt.ply", gt)
+    write_ply(tmp_path / "pred.ply", gt + [0, 0, 0.03], colors=np.zeros((len(gt), 3), np.uint8))
+    res = evaluate_clouds(tmp_path / "pred.ply", tmp_path / "gt.ply", EvalOptions(tau=0.05))
+    assert res["accuracy"] == pytest.approx(0.03, abs=1e-6) and res["fscore"] == 1.0
+    assert res["max_dist"] == pytest.approx(1.0)  # 20 tau by default
+    proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", "eval", str(tmp_path / "pred.ply"),
+                           str(tmp_path / "gt.ply"), "--tau", "0.05", "--json", str(tmp_path / "m.json")],
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    assert "F-score" in proc.stdout
+    data = json.loads((tmp_path / "m.json").read_text())
+    assert {"accuracy", "completeness", "overall", "precision", "recall", "fscore"} <= set(data)
+
+
+def test_bad_cloud_is_one_line(tmp_path):
+    (tmp_path / "bad.ply").write_text("not a ply")
+    write_ply(tmp_path / "gt.ply", _plane())
+    with pytest.raises(SceneError, match="bad.ply"):
+        evaluate_clouds(tmp_path / "bad.ply", tmp_path / "gt.ply")
+    proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", "eval", str(tmp_path / "bad.ply"),
+                           str(tmp_path / "gt.ply")], capture_output=True, text=True)
+    assert proc.returncode == 1 and proc.stderr.count("\n") == 1 and "Traceback" not in proc.stderr
+
+
+def test_dtu_protocol_on_a_tiny_fixture(tmp_path):
+    """DTU's layout: Points/stl/stlNNN_total.ply, ObsMask/ObsMaskN_10.mat (ObsMask, BB, Res), ObsMask/PlaneN.mat (P)."""
+    scan = 7
+    (tmp_path / "Points" / "stl").mkdir(parents=True)
+    (tmp_path / "ObsMask").mkdir()
+    table = _plane(n=40, step=0.5)                          # z = 0, the table
+    obj = _plane(n=20, step=0.5) + [5.0, 5.0, 3.0]           # z = 3, the object
+    write_ply(tmp_path / "Points" / "stl" / f"stl{scan:03d}_total.ply", np.concatenate([table, obj]))
+    mask = np.zeros((40, 40, 10), bool)
+    mask[8:32, 8:32, :] = True                               # observed: x, y in [4, 16)
+    savemat(tmp_path / "ObsMask" / f"ObsMask{scan}_10.mat",
+            {"ObsMask": mask, "BB": np.array([[0.0, 0.0, 0.0], [20.0, 20.0, 5.0]]), "Res": np.array([[0.5]])})
+    savemat(tmp_path / "ObsMask" / f"Plane{scan}.mat", {"P": np.array([[0.0], [0.0], [1.0], [-1.0]])})  # z > 1
+    pred = np.concatenate([obj + [0, 0, 0.1], [[18.0, 18.0, 3.0]]])  # the object, 0.1 off, and one point outside
+    write_ply(tmp_path / "pred.ply", pred)
+    res = evaluate_dtu(tmp_path / "pred.ply", tmp_path, scan, down_sample=0.2, max_dist=20.0)
+    assert res["pred_points"] == len(obj)      # the point outside ObsMask is not counted
+    assert res["gt_points"] == len(obj)        # the table (below the plane) is not counted
+    assert res["accuracy"] == pytest.approx(0.1) and res["completeness"] == pytest.approx(0.1)
+    with pytest.raises(SceneError, match="stl099_total.ply"):
+        evaluate_dtu(tmp_path / "pred.ply", tmp_path, 99)

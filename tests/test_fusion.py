@@ -1,0 +1,117 @@
+import shutil
+
+import numpy as np
+import pytest
+
+from helpers import HOLOLENS
+from supermvs_deploy.errors import OptionsError, SceneError
+from supermvs_deploy.evaluate import cloud_metrics
+from supermvs_deploy.formats import read_pfm, read_ply, write_pfm
+from supermvs_deploy.fusion import FuseOptions, fuse
+
+
+def _run_from_gt(scene_dir, dst, corrupt=None):
+    """A run folder whose depth maps are the scene's ground truth (optionally corrupted per view)."""
+    shutil.copytree(scene_dir, dst, ignore=shutil.ignore_patterns("gt.ply"))
+    (dst / "depth_gt").rename(dst / "depth")
+    for vid, fn in (corrupt or {}).items():
+        p = dst / "depth" / f"{vid:08d}.pfm"
+        write_pfm(p, fn(read_pfm(p)))
+    return dst
+
+
+def test_gt_depth_fuses_back_to_the_surface(synth_scene, tmp_path):
+    run = _run_from_gt(synth_scene, tmp_path / "run")
+    rep = fuse(run, tmp_path / "f.ply")
+    pred = read_ply(tmp_path / "f.ply")
+    gt = read_ply(synth_scene / "gt.ply")["points"]
+    assert rep.points == len(pred["points"]) > 10000
+    assert pred["colors"].shape == pred["points"].shape and pred["colors"].std() > 10
+    m = cloud_metrics(pred["points"], gt, tau=2.0, max_dist=20.0)
+    assert m["precision"] > 0.99 and m["recall"] > 0.95, m
+    assert m["accuracy"] < 0.7  # gt.ply is sampled 1 mm apart here: about 0.5 mm to the nearest sample
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]  # no temporaries left
+
+
+def test_corrupted_views_are_filtered_out(synth_scene, tmp_path):
+    rng = np.random.default_rng(0)
+    run = _run_from_gt(synth_scene, tmp_path / "run", corrupt={
+        2: lambda d: d * 1.08,
+        4: lambda d: (d * (1 + rng.choice([-1, 1], d.shape) * rng.uniform(0.03, 0.1, d.shape))).astype(np.float32)})
+    rep = fuse(run, tmp_path / "f.ply")
+    clean = np.mean([rep.per_view[v] for v in (0, 1, 3, 5)])
+    assert rep.per_view[2] < 0.02 * clean and rep.per_view[4] < 0.05 * clean
+    pts = read_ply(tmp_path / "f.ply")["points"]
+    gt = read_ply(synth_scene / "gt.ply")["points"]
+    assert cloud_metrics(pts, gt, tau=2.0, max_dist=20.0)["precision"] > 0.98
+
+
+def test_zero_depth_gives_no_points(synth_scene, tmp_path):
+    run = _run_from_gt(synth_scene, tmp_path / "run", corrupt={v: (lambda d: d * 0) for v in range(6)})
+    assert fuse(run, tmp_path / "f.ply").points == 0
+    assert len(read_ply(tmp_path / "f.ply")["points"]) == 0
+
+
+def test_tighter_thresholds_never_give_more_points(synth_scene, tmp_path):
+    rng = np.random.default_rng(1)
+    noisy = {v: (lambda d: np.where(d > 0, d * (1 + rng.normal(0, 0.004, d.shape)), 0).astype(np.float32))
+             for v in range(6)}
+    run = _run_from_gt(synth_scene, tmp_path / "run", corrupt=noisy)
+    (run / "confidence").mkdir()
+    for v in range(6):
+        write_pfm(run / "confidence" / f"{v:08d}.pfm", rng.random(read_pfm(run / "depth" / f"{v:08d}.pfm").shape))
+    counts = []
+    for opts in [FuseOptions(conf=0.2, min_views=2, pixel_thresh=2.0, depth_thresh=0.02),
+                 FuseOptions(conf=0.2, min_views=3, pixel_thresh=2.0, depth_thresh=0.02),
+                 FuseOptions(conf=0.5, min_views=3, pixel_thresh=2.0, depth_thresh=0.02),
+                 FuseOptions(conf=0.5, min_views=3, pixel_thresh=1.0, depth_thresh=0.02),
+                 FuseOptions(conf=0.5, min_views=3, pixel_thresh=1.0, depth_thresh=0.005),
+                 FuseOptions(conf=0.5, min_views=5, pixel_thresh=1.0, depth_thresh=0.005)]:
+        counts.append(fuse(run, tmp_path / "f.ply", opts).points)
+    assert counts == sorted(counts, reverse=True) and counts[-1] < counts[0], counts
+
+
+def test_dynamic_method_and_masks(synth_scene, tmp_path):
+    run = _run_from_gt(synth_scene, tmp_path / "run")
+    rep = fuse(run, tmp_path / "d.ply", FuseOptions(method="dynamic", mask_dir=tmp_path / "masks"))
+    assert rep.points > 10000
+    assert len(list((tmp_path / "masks").glob("*.png"))) == 6
+
+
+def test_voxel_downsampling_reduces_points(synth_scene, tmp_path):
+    run = _run_from_gt(synth_scene, tmp_path / "run")
+    full = fuse(run, tmp_path / "a.ply").points
+    thin = fuse(run, tmp_path / "b.ply", FuseOptions(voxel=5.0, outlier_std=2.0)).points
+    assert 0 < thin < full and len(read_ply(tmp_path / "b.ply")["points"]) == thin
+
+
+def test_missing_file_stops_before_writing(synth_scene, tmp_path):
+    run = _run_from_gt(synth_scene, tmp_path / "run")
+    (run / "depth" / "00000003.pfm").unlink()
+    with pytest.raises(SceneError, match="00000003.pfm: missing"):
+        fuse(run, tmp_path / "out" / "f.ply")
+    assert not (tmp_path / "out" / "f.ply").exists()
+
+
+def test_options_validate():
+    with pytest.raises(OptionsError, match="method"):
+        FuseOptions(method="magic").validate()
+    with pytest.raises(OptionsError, match="min_views"):
+        FuseOptions(min_views=0).validate()
+
+
+@pytest.mark.skipif(not HOLOLENS.is_dir(), reason=f"real test scene not present at {HOLOLENS}")
+def test_real_scene_ground_truth_fuses_consistently(tmp_path):
+    run = tmp_path / "holo"
+    shutil.copytree(HOLOLENS, run)
+    (run / "depth_gt").rename(run / "depth")
+    rep = fuse(run, tmp_path / "h.ply", FuseOptions(min_views=2))
+    valid = sum(int((read_pfm(run / "depth" / f"{v:08d}.pfm") > 0).sum()) for v in range(12))
+    assert rep.points > 0.3 * valid  # real sensor depth is consistent across views on much of the scene
+    pts = read_ply(tmp_path / "h.ply")["points"]
+    extent = np.linalg.norm(pts.max(0) - pts.min(0))
+    assert 0.5 < extent < 50  # metres: a room, not millimetres
+    # corrupting a view's depth removes its points
+    write_pfm(run / "depth" / "00000005.pfm", read_pfm(run / "depth" / "00000005.pfm") * 1.1)
+    rep2 = fuse(run, tmp_path / "h2.ply", FuseOptions(min_views=2))
+    assert rep2.per_view[5] < 0.1 * rep.per_view[5]
