@@ -180,6 +180,58 @@ def format_metrics(res: dict) -> str:
     return "\n".join(lines)
 
 
+@cli.command("export")
+@click.argument("checkpoint", type=click.Path(dir_okay=False))
+@click.option("--out", "out", type=click.Path(file_okay=False), default=None,
+              help="Folder to write (default: next to the checkpoint, NAME-onnx/).")
+@click.option("--opset", default=17, show_default=True, help="ONNX opset (GridSample needs 16 or more).")
+@click.option("--sampler", type=click.Choice(["native", "gather"]), default="native", show_default=True,
+              help="Warping: ONNX GridSample, or gather-based bilinear sampling.")
+def export_cmd(checkpoint, out, opset, sampler):
+    """Export a checkpoint to one ONNX graph per piece plus manifest.json, checked against PyTorch."""
+    from pathlib import Path
+
+    from supermvs_export.onnx_export import export_model
+
+    out = Path(out) if out else Path(checkpoint).with_name(Path(checkpoint).stem + "-onnx")
+    manifest = export_model(checkpoint, out, opset=opset, sampler=sampler, log=lambda m: click.echo(m, err=True))
+    worst = max(e for g in manifest["graphs"].values() for p in g["parity"].values() for e in p.values())
+    click.echo(f"wrote {out}: {len(manifest['graphs'])} graphs, opset {opset}, {sampler} sampler, "
+               f"worst parity vs PyTorch {worst:.1e} (normalised)")
+
+
+@cli.command("infer")
+@click.option("--scene", "scene_dir", required=True, type=click.Path(file_okay=False), help="MVSNet-layout scene.")
+@click.option("--out", "out", required=True, type=click.Path(file_okay=False), help="Run folder to write.")
+@click.option("--model", "model", default=None,
+              help="Exported folder or .pt checkpoint (default: the bundled demo model).")
+@click.option("--views", default=5, show_default=True, help="Views per depth map, the reference included.")
+@click.option("--max-size", default=None, help="Largest processed size HxW (images are never upscaled).")
+@click.option("--device", type=click.Choice(["cpu", "cuda"]), default="cpu", show_default=True)
+@click.option("--backend", type=click.Choice(["onnx", "torch"]), default="onnx", show_default=True,
+              help="onnx: ONNX Runtime (no PyTorch); torch: the PyTorch reference.")
+@click.option("--overwrite", is_flag=True, help="Recompute views that are already finished.")
+@click.option("--sampler", type=click.Choice(["native", "gather"]), default="native", show_default=True,
+              help="Warping sampler when a .pt checkpoint is exported on the fly.")
+@click.option("--threads", type=int, default=None, help="Threads per graph (default: all cores).")
+@click.option("--depth-line", type=click.Choice(["interval", "minmax"]), default="interval", show_default=True,
+              help="Cam files' depth line: 'min interval [num [max]]' or 'min max'.")
+def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite, sampler, threads, depth_line):
+    """Depth and confidence maps for every view of a scene."""
+    from supermvs_deploy.infer import InferOptions, infer_scene
+
+    from .models import open_backend
+
+    opts = InferOptions(views=views, max_size=_size(max_size), overwrite=overwrite, depth_line=depth_line).validate()
+    engine, info = open_backend(model, backend=backend, device=device, sampler=sampler, threads=threads,
+                                log=lambda m: click.echo(m, err=True))
+    click.echo(f"model {info['name']} on {engine.provider}", err=True)
+    report = infer_scene(scene_dir, out, engine, opts, model_info=info, warn=lambda m: click.echo(m, err=True))
+    total = sum(report.timings.values())
+    click.echo(f"wrote {out}: {len(report.processed)} views ({len(report.skipped_existing)} already done), "
+               f"{total:.2f} s per view on {engine.provider}")
+
+
 def _standalone(name):
     """An entry point running one subcommand as its own program (supermvs-fuse, ...)."""
     def run():
@@ -188,6 +240,8 @@ def _standalone(name):
     return run
 
 
+export_main = _standalone("export")
+infer_main = _standalone("infer")
 fuse_main = _standalone("fuse")
 eval_main = _standalone("eval")
 

@@ -46,3 +46,39 @@ def stage_projections(ref: Camera, sources: list[Camera], scales=STAGE_SCALES) -
         for i, src in enumerate(sources):
             proj[s, i] = relative_projection(ref.extrinsic, stage_intrinsics(src.intrinsic, scale), src.extrinsic)
     return proj.astype(np.float32), kinv.astype(np.float32)
+
+
+def network_size(height: int, width: int, max_size: tuple[int, int] | None = None) -> tuple[int, int]:
+    """The processed size of an image: never upscaled, within ``max_size``, multiples of 64."""
+    s = 1.0
+    if max_size is not None:
+        s = min(1.0, max_size[0] / height, max_size[1] / width)
+    th = int(height * s + 1e-6) // MULTIPLE * MULTIPLE
+    tw = int(width * s + 1e-6) // MULTIPLE * MULTIPLE
+    if th == 0 or tw == 0:
+        raise OptionsError(f"size: a {height}x{width} image (max size {max_size}) leaves less than "
+                           f"{MULTIPLE} pixels on a side")
+    return th, tw
+
+
+def prepare_view(image: np.ndarray, cam: Camera, size: tuple[int, int]) -> tuple[np.ndarray, Camera]:
+    """Resize ``image`` ``(h, w, 3)`` uniformly to cover ``size`` and centre-crop to it.
+
+    Returns the ``(H, W, 3)`` float32 image and the camera with its intrinsics scaled and
+    shifted to match (exact at pixel centres, see ``Camera.scaled``).
+    """
+    import cv2
+
+    th, tw = size
+    h, w = image.shape[:2]
+    s = max(th / h, tw / w)
+    rh, rw = max(th, int(np.ceil(h * s - 1e-6))), max(tw, int(np.ceil(w * s - 1e-6)))
+    if (rh, rw) != (h, w):
+        interp = cv2.INTER_AREA if s < 1 else cv2.INTER_LINEAR
+        image = cv2.resize(image, (rw, rh), interpolation=interp)
+        cam = cam.scaled(rw / w, rh / h)
+    top, left = (rh - th) // 2, (rw - tw) // 2
+    if top or left or (rh, rw) != (th, tw):
+        image = image[top: top + th, left: left + tw]
+        cam = cam.cropped(left, top)
+    return np.ascontiguousarray(image, dtype=np.float32), cam

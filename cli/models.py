@@ -1,0 +1,83 @@
+"""Which model a command runs: the bundled demo, an exported folder, or a checkpoint.
+
+A ``.pt`` checkpoint is exported on the fly into a cache keyed by its sha256 (and the
+sampler), so the next run loads the graphs directly. The ONNX backend never imports
+PyTorch unless such an export is needed.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+from supermvs_deploy.errors import DependencyError, SupermvsError
+from supermvs_deploy.manifest import read_manifest, sha256
+
+
+
+def bundled_model() -> Path:
+    import supermvs_deploy
+
+    path = Path(supermvs_deploy.__file__).parent / "models" / "demo"
+    if not (path / "manifest.json").is_file():
+        raise SupermvsError(f"{path}: no bundled demo model in this build; pass --model (an exported folder or "
+                            "a .pt checkpoint, e.g. from 'supermvs init-checkpoint')")
+    return path
+
+
+def cache_root() -> Path:
+    return Path(os.environ.get("SUPERMVS_CACHE", Path.home() / ".cache" / "supermvs")) / "exports"
+
+
+def export_cached(checkpoint: Path, sampler: str, log=print) -> Path:
+    """The export folder of ``checkpoint``, exporting it first when the cache lacks it."""
+    digest = sha256(checkpoint)
+    folder = cache_root() / f"{digest[:16]}-{sampler}"
+    if (folder / "manifest.json").is_file():
+        try:
+            read_manifest(folder)
+            return folder
+        except SupermvsError:
+            log(f"{folder}: cached export is damaged, exporting again")
+    try:
+        from supermvs_export.onnx_export import export_model
+    except ImportError as exc:
+        raise DependencyError(f"exporting {checkpoint} needs PyTorch ({exc}); export it elsewhere with "
+                              "supermvs-export and pass the folder") from None
+    log(f"exporting {checkpoint} to {folder}")
+    export_model(checkpoint, folder, sampler=sampler, log=lambda m: None)
+    return folder
+
+
+def open_backend(model, backend: str = "onnx", device: str = "cpu", sampler: str = "native",
+                 threads: int | None = None, log=print):
+    """``(backend object, model info for run.json)`` for ``--model``/``--backend``/``--device``."""
+    path = Path(model) if model else bundled_model()
+    if not path.exists():
+        raise SupermvsError(f"{path}: model not found")
+    is_ckpt = path.is_file()
+    if backend == "torch":
+        try:
+            import torch
+
+            from supermvs_export.checkpoint import load_model
+            from supermvs_export.torch_backend import TorchBackend
+        except ImportError as exc:
+            raise DependencyError(f"--backend torch needs PyTorch: {exc}") from None
+        ckpt = path if is_ckpt else path / "model.pt"
+        if device == "cuda" and not torch.cuda.is_available():
+            raise DependencyError("--device cuda: PyTorch sees no CUDA device; not falling back to CPU")
+        if threads:
+            torch.set_num_threads(threads)
+        net, meta = load_model(ckpt)
+        return TorchBackend(net, device=device), {"name": str(path), "backend": "torch",
+                                                   "checkpoint_sha256": sha256(ckpt), "checkpoint_meta": meta,
+                                                   "config": net.cfg.to_dict()}
+    folder = export_cached(path, sampler, log) if is_ckpt else path
+    from supermvs_deploy.runner import OnnxBackend
+
+    engine = OnnxBackend(folder, device=device, threads=threads)
+    m = engine.manifest
+    return engine, {"name": str(path), "backend": "onnx", "folder": str(folder),
+                    "checkpoint_sha256": m.get("checkpoint_sha256"), "manifest_sha256": sha256(folder / "manifest.json"),
+                    "sampler": m.get("sampler"), "opset": m.get("opset"), "config": m.get("config")}

@@ -1,0 +1,74 @@
+"""The pieces the network is exported as, with deployment-friendly signatures.
+
+Batch size is 1 (one reference view at a time); view 0 of ``features`` is the reference.
+The same modules run the PyTorch reference backend, so both backends chain identical
+pieces. Contracts (names, shapes) are declared in :mod:`supermvs_deploy.manifest`.
+
+- ``features``: images ``(N, 3, H, W)`` -> four maps ``(N, C_k, H/s_k, W/s_k)``.
+- ``stage1``: features ``(N, C, h, w)``, proj ``(N-1, 4, 4)``, kinv ``(3, 3)``, depth_range ``(2,)``
+  -> depth ``(1, h, w)``, confidence ``(1, h, w)``, sample_cost ``(1, D, h, w)``.
+- ``samplenet{k}``: sample_cost ``(1, D_{k-1}, h/2, w/2)``, depth ``(1, h/2, w/2)``,
+  image ``(1, 3, H, W)``, depth_range -> hypotheses ``(1, D_k, h, w)``.
+- ``stage{k}``: features, proj, kinv, hypotheses, depth_range -> depth, confidence, sample_cost.
+"""
+
+from __future__ import annotations
+
+from torch import nn
+
+from .network import SuperMVS, initial_hypotheses
+
+
+class FeaturesGraph(nn.Module):
+    def __init__(self, model: SuperMVS):
+        super().__init__()
+        self.net = model.features
+
+    def forward(self, images):
+        return self.net(images)
+
+
+class Stage1Graph(nn.Module):
+    def __init__(self, model: SuperMVS):
+        super().__init__()
+        self.stage = model.stages[0]
+        self.planes, self.share = model.cfg.planes[0], model.cfg.ranges[0]
+
+    def forward(self, features, proj, kinv, depth_range):
+        ref, src = features[:1], features[1:].unsqueeze(0)
+        dmin, dmax = depth_range[:1], depth_range[1:]
+        hyp = initial_hypotheses(ref, self.planes, self.share, dmin, dmax)
+        return self.stage(ref, src, proj.unsqueeze(0), kinv.unsqueeze(0), hyp, dmin, dmax)
+
+
+class StageGraph(nn.Module):
+    def __init__(self, model: SuperMVS, k: int):
+        super().__init__()
+        self.stage = model.stages[k]
+
+    def forward(self, features, proj, kinv, hypotheses, depth_range):
+        return self.stage(features[:1], features[1:].unsqueeze(0), proj.unsqueeze(0), kinv.unsqueeze(0),
+                          hypotheses, depth_range[:1], depth_range[1:])
+
+
+class SampleNetGraph(nn.Module):
+    def __init__(self, model: SuperMVS, k: int):
+        super().__init__()
+        self.hyp = model.hypotheses[k - 1]
+
+    def forward(self, sample_cost, depth, image, depth_range):
+        hyp, _ = self.hyp(sample_cost, depth, image, depth_range[:1], depth_range[1:])
+        return hyp
+
+
+def graph_modules(model: SuperMVS) -> dict[str, nn.Module]:
+    """The exported pieces by name, in chain order, in eval mode.
+
+    (Eval matters beyond BatchNorm: the ONNX exporter restores each wrapper's own mode on
+    the shared submodules afterwards, so a wrapper left in training mode flips the model.)
+    """
+    mods = {"features": FeaturesGraph(model), "stage1": Stage1Graph(model)}
+    for k in range(1, model.cfg.stages):
+        mods[f"samplenet{k + 1}"] = SampleNetGraph(model, k)
+        mods[f"stage{k + 1}"] = StageGraph(model, k)
+    return {name: mod.eval() for name, mod in mods.items()}

@@ -1,0 +1,181 @@
+"""Per-piece ONNX export with a self-check against PyTorch.
+
+``export_model(checkpoint, out_dir)`` writes one graph per piece (see
+:mod:`supermvs_export.graphs`), stamps each graph's contract (names, symbolic axes) on it,
+runs ``onnx.checker``, then compares ONNX Runtime with PyTorch piece by piece on input
+shapes other than the traced one (sizes, view counts). Every failure is collected and
+reported at once; a failed check fails the export, and nothing is left at ``out_dir``. The
+measured parity goes into ``manifest.json``.
+
+Tolerances (per output): depth and hypotheses 1e-4 of the depth range; confidence and
+sample cost 1e-4 absolute; features 1e-4 of their largest magnitude.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import tempfile
+import warnings
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from supermvs_deploy.errors import ModelContractError
+from supermvs_deploy.manifest import FORMAT, VERSION, contracts, sha256
+from supermvs_deploy.runner import run_chain
+
+from .checkpoint import calibration_inputs, file_sha256, load_model
+from .graphs import graph_modules
+from .torch_backend import TorchBackend
+
+DEFAULT_OPSET = 17
+TRACE_SHAPE = (128, 192, 3)                   # H, W, views used for tracing
+CHECK_SHAPES = ((192, 256, 4), (128, 320, 2))  # other shapes the export is checked on
+TOLERANCE = {"depth": 1e-4, "hypotheses": 1e-4, "confidence": 1e-4, "sample_cost": 1e-4, "features": 1e-4}
+
+
+def sample_inputs(height: int, width: int, views: int, seed: int = 0):
+    """Chain inputs (numpy) on the calibration rig: images, proj, kinv, depth_range."""
+    images, proj, kinv, dmin, dmax = calibration_inputs(batch=1, views=views, height=height, width=width, seed=seed)
+    return (images[0].numpy(), proj[0].numpy(), kinv[0].numpy(),
+            np.array([float(dmin[0]), float(dmax[0])], np.float32))
+
+
+class _Recorder:
+    """Wraps a backend; keeps every piece's inputs and outputs as numpy."""
+
+    def __init__(self, backend):
+        self.backend = backend
+        self.config = backend.config
+        self.inputs, self.outputs = {}, {}
+
+    def put(self, array):
+        return self.backend.put(array)
+
+    def to_numpy(self, value):
+        return self.backend.to_numpy(value)
+
+    def run(self, name, inputs):
+        out = self.backend.run(name, inputs)
+        self.inputs[name] = {k: self.backend.to_numpy(v) for k, v in inputs.items()}
+        self.outputs[name] = {k: self.backend.to_numpy(v) for k, v in out.items()}
+        return out
+
+
+def _stamp(model_proto, contract):
+    """Name every axis as the contract does (symbolic names, fixed sizes)."""
+    for kind, values in (("inputs", model_proto.graph.input), ("outputs", model_proto.graph.output)):
+        for value, (name, shape) in zip(values, contract[kind]):
+            if value.name != name:
+                raise ModelContractError(f"exported {kind} {value.name!r}, contract says {name!r}")
+            dims = value.type.tensor_type.shape.dim
+            if len(dims) != len(shape):
+                raise ModelContractError(f"{name}: exported rank {len(dims)}, contract says {len(shape)}")
+            for dim, want in zip(dims, shape):
+                if isinstance(want, str):
+                    dim.ClearField("dim_value")
+                    dim.dim_param = want
+                else:
+                    dim.ClearField("dim_param")
+                    dim.dim_value = want
+
+
+def _parity(name, got: dict, want: dict, depth_span: float) -> dict:
+    """Max error per output, normalised as TOLERANCE says."""
+    errs = {}
+    for key, ref in want.items():
+        diff = float(np.abs(got[key] - ref).max()) if ref.size else 0.0
+        if key.startswith("features"):
+            errs[key] = diff / (float(np.abs(ref).max()) + 1e-12)
+        elif key in ("depth", "hypotheses"):
+            errs[key] = diff / depth_span
+        else:
+            errs[key] = diff
+    return errs
+
+
+def export_model(checkpoint, out_dir, opset: int = DEFAULT_OPSET, sampler: str = "native", log=print) -> dict:
+    """Export ``checkpoint`` to ``out_dir``; returns the manifest. Raises on any failed check."""
+    import onnx
+    import onnxruntime as ort
+
+    out_dir = Path(out_dir)
+    model, meta = load_model(checkpoint, sampler=sampler)
+    cfg = model.cfg
+    spec = contracts(cfg)
+    mods = graph_modules(model)
+    backend = TorchBackend(model)
+    trace = _Recorder(backend)
+    run_chain(trace, *sample_inputs(*TRACE_SHAPE))
+
+    out_dir.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.", dir=out_dir.parent))
+    try:
+        graphs = {}
+        for name, mod in mods.items():
+            ins = [n for n, _ in spec[name]["inputs"]]
+            outs = [n for n, _ in spec[name]["outputs"]]
+            args = tuple(torch.from_numpy(np.ascontiguousarray(trace.inputs[name][n])) for n in ins)
+            dyn = {n: {i: d for i, d in enumerate(s) if isinstance(d, str)}
+                   for n, s in spec[name]["inputs"] + spec[name]["outputs"]}
+            path = tmp / f"{name}.onnx"
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                torch.onnx.export(mod, args, str(path), dynamo=False, opset_version=opset, input_names=ins,
+                                  output_names=outs, dynamic_axes={k: v for k, v in dyn.items() if v},
+                                  do_constant_folding=True)
+            proto = onnx.load(str(path))
+            _stamp(proto, spec[name])
+            onnx.checker.check_model(proto, full_check=True)
+            onnx.save(proto, str(path))
+            graphs[name] = {"file": path.name, "inputs": [{"name": n, "shape": s} for n, s in spec[name]["inputs"]],
+                            "outputs": [{"name": n, "shape": s} for n, s in spec[name]["outputs"]],
+                            "tolerance": {o: TOLERANCE["features" if o.startswith("features") else o] for o in outs},
+                            "parity": {}}
+            log(f"exported {name}")
+
+        so = ort.SessionOptions()
+        so.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
+        sessions = {n: ort.InferenceSession(str(tmp / g["file"]), so, providers=["CPUExecutionProvider"])
+                    for n, g in graphs.items()}
+        failures = []
+        for h, w, views in CHECK_SHAPES:
+            ref = _Recorder(backend)
+            inputs = sample_inputs(h, w, views, seed=1)
+            run_chain(ref, *inputs)
+            span = float(inputs[3][1] - inputs[3][0])
+            for name, sess in sessions.items():
+                feed = {k: np.ascontiguousarray(v, dtype=np.float32) for k, v in ref.inputs[name].items()}
+                try:
+                    got = dict(zip([o.name for o in sess.get_outputs()], sess.run(None, feed)))
+                except Exception as exc:  # an ORT failure on this shape is a failed check, reported with the rest
+                    failures.append(f"{name} at {h}x{w}, {views} views: ONNX Runtime failed: {str(exc)[:160]}")
+                    continue
+                for key, want in ref.outputs[name].items():
+                    if got[key].shape != want.shape:
+                        failures.append(f"{name}.{key} at {h}x{w}, {views} views: shape {got[key].shape} != {want.shape}")
+                errs = _parity(name, got, ref.outputs[name], span)
+                graphs[name]["parity"][f"{h}x{w}x{views}"] = errs
+                for key, err in errs.items():
+                    if not err <= graphs[name]["tolerance"][key]:
+                        failures.append(f"{name}.{key} at {h}x{w}, {views} views: error {err:.2e} "
+                                        f"> {graphs[name]['tolerance'][key]:.0e}")
+        if failures:
+            raise ModelContractError("export check failed: " + "; ".join(failures))
+        for g in graphs.values():
+            g["sha256"] = sha256(tmp / g["file"])
+        shutil.copyfile(checkpoint, tmp / "model.pt")
+        manifest = {"format": FORMAT, "version": VERSION, "config": cfg.to_dict(), "opset": opset, "sampler": sampler,
+                    "checkpoint_sha256": file_sha256(checkpoint), "checkpoint_meta": meta,
+                    "trace_shape": list(TRACE_SHAPE), "check_shapes": [list(s) for s in CHECK_SHAPES],
+                    "graphs": graphs}
+        (tmp / "manifest.json").write_text(json.dumps(manifest, indent=2) + "\n")
+        if out_dir.exists():
+            shutil.rmtree(out_dir)
+        tmp.rename(out_dir)
+        return manifest
+    finally:
+        if tmp.exists():
+            shutil.rmtree(tmp)

@@ -1,0 +1,128 @@
+"""Graph contracts and the export manifest.
+
+Each exported piece has a contract: input and output names, element type and shape, with
+symbolic axes (``N`` views in all, ``V = N - 1`` sources, ``H``/``W`` the input size and
+``H8``... for each stage's size) and fixed ones (channels, planes). The exporter writes the
+contracts into ``manifest.json`` and stamps them on the graphs; the runner checks them when it
+loads a graph (as COLMAP's ``CheckModelContract`` does), together with each file's sha256.
+
+``manifest.json``: ``format``, ``version``, ``config`` (the model configuration), ``opset``,
+``sampler``, ``checkpoint_sha256``, ``graphs`` (per piece: ``file``, ``sha256``, ``inputs``,
+``outputs``, ``tolerance``, ``parity``).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from pathlib import Path
+
+from .config import STAGE_SCALES, ModelConfig
+from .errors import ModelContractError
+
+FORMAT = "supermvs-onnx"
+VERSION = 1
+STAGE_DIMS = {8: ("H8", "W8"), 4: ("H4", "W4"), 2: ("H2", "W2"), 1: ("H", "W")}
+
+
+def piece_names(cfg: ModelConfig) -> list[str]:
+    names = ["features", "stage1"]
+    for k in range(2, cfg.stages + 1):
+        names += [f"samplenet{k}", f"stage{k}"]
+    return names
+
+
+def contracts(cfg: ModelConfig) -> dict[str, dict]:
+    """``{piece: {"inputs": [(name, shape)], "outputs": [(name, shape)]}}``, every tensor float32."""
+    out = {"features": {"inputs": [("images", ["N", 3, "H", "W"])],
+                        "outputs": [(f"features{k + 1}", ["N", cfg.feature_channels[k], *STAGE_DIMS[s]])
+                                    for k, s in enumerate(STAGE_SCALES)]}}
+    for k, s in enumerate(STAGE_SCALES):
+        h, w = STAGE_DIMS[s]
+        ins = [("features", ["N", cfg.feature_channels[k], h, w]), ("proj", ["V", 4, 4]), ("kinv", [3, 3])]
+        if k > 0:
+            ins.append(("hypotheses", [1, cfg.planes[k], h, w]))
+        ins.append(("depth_range", [2]))
+        out[f"stage{k + 1}"] = {"inputs": ins, "outputs": [("depth", [1, h, w]), ("confidence", [1, h, w]),
+                                                          ("sample_cost", [1, cfg.planes[k], h, w])]}
+        if k > 0:
+            ph, pw = STAGE_DIMS[STAGE_SCALES[k - 1]]
+            out[f"samplenet{k + 1}"] = {
+                "inputs": [("sample_cost", [1, cfg.planes[k - 1], ph, pw]), ("depth", [1, ph, pw]),
+                           ("image", [1, 3, "H", "W"]), ("depth_range", [2])],
+                "outputs": [("hypotheses", [1, cfg.planes[k], h, w])]}
+    return {name: out[name] for name in piece_names(cfg)}
+
+
+def sha256(path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def read_manifest(folder) -> dict:
+    """Read and check ``manifest.json`` of an export folder (structure, config, files, checksums)."""
+    folder = Path(folder)
+    path = folder / "manifest.json"
+    try:
+        data = json.loads(path.read_text())
+    except FileNotFoundError:
+        raise ModelContractError(f"{path}: missing manifest (is this an exported model folder?)") from None
+    except (OSError, ValueError) as exc:
+        raise ModelContractError(f"{path}: unreadable manifest: {exc}") from None
+    if not isinstance(data, dict) or data.get("format") != FORMAT:
+        raise ModelContractError(f"{path}: not a supermvs ONNX manifest")
+    if data.get("version") != VERSION:
+        raise ModelContractError(f"{path}: manifest version {data.get('version')!r}, this toolkit reads {VERSION}")
+    try:
+        cfg = ModelConfig.from_dict(data.get("config"))
+    except Exception as exc:  # OptionsError and malformed values alike: one line naming the file
+        raise ModelContractError(f"{path}: bad model configuration: {exc}") from None
+    graphs = data.get("graphs")
+    expected = contracts(cfg)
+    if not isinstance(graphs, dict) or set(graphs) != set(expected):
+        raise ModelContractError(f"{path}: graphs must be exactly {', '.join(expected)}")
+    faults = []
+    for name, entry in graphs.items():
+        file = folder / str(entry.get("file", ""))
+        if not file.is_file():
+            faults.append(f"{name}: missing file {file.name}")
+            continue
+        if sha256(file) != entry.get("sha256"):
+            faults.append(f"{name}: {file.name} does not match its sha256 (tampered or corrupt)")
+        for kind in ("inputs", "outputs"):
+            declared = [(t.get("name"), t.get("shape")) for t in entry.get(kind, [])]
+            if declared != [(n, s) for n, s in expected[name][kind]]:
+                faults.append(f"{name}: {kind} {declared} differ from the contract")
+    if faults:
+        raise ModelContractError(f"{path}: " + "; ".join(faults))
+    data["config_obj"] = cfg
+    return data
+
+
+def check_session_contract(name: str, session, contract: dict, path) -> None:
+    """Compare an ONNX Runtime session's inputs and outputs with a piece's contract."""
+    faults = []
+    for kind, actual in (("inputs", session.get_inputs()), ("outputs", session.get_outputs())):
+        want = contract[kind]
+        got = [(a.name, a.type, list(a.shape)) for a in actual]
+        if [g[0] for g in got] != [n for n, _ in want]:
+            faults.append(f"{kind} named {[g[0] for g in got]}, expected {[n for n, _ in want]}")
+            continue
+        for (gname, gtype, gshape), (_, wshape) in zip(got, want):
+            if gtype != "tensor(float)":
+                faults.append(f"{gname} is {gtype}, expected tensor(float)")
+            if len(gshape) != len(wshape):
+                faults.append(f"{gname} has rank {len(gshape)}, expected {len(wshape)}")
+                continue
+            for gd, wd in zip(gshape, wshape):
+                if isinstance(wd, int) and gd != wd:
+                    faults.append(f"{gname} shape {gshape}, expected {wshape}")
+                    break
+                if isinstance(wd, str) and isinstance(gd, int):
+                    faults.append(f"{gname} axis {wd} is fixed to {gd}, expected dynamic")
+                    break
+    if faults:
+        raise ModelContractError(f"{path}: graph {name} breaks its contract: " + "; ".join(faults))

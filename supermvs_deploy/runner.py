@@ -1,0 +1,123 @@
+"""The runner: chains features, the four stages and SampleNet over an interchangeable backend.
+
+Backends expose ``run(piece, inputs) -> {output: value}``, ``put(array)`` (host array to the
+backend's memory) and ``to_numpy(value)``; values stay in the backend's memory between
+pieces (on CUDA, ONNX Runtime OrtValues bound with I/O binding), so only the inputs and the
+final depth and confidence cross to the host. ``OnnxBackend`` (here, no PyTorch) runs the
+exported graphs; the PyTorch reference backend lives in ``supermvs_export.torch_backend``.
+
+Conventions: view 0 is the reference; images ``(N, 3, H, W)`` float32 RGB in [0, 1]; per-stage
+projections ``(S, N-1, 4, 4)`` and inverse intrinsics ``(S, 3, 3)`` from
+:func:`supermvs_deploy.prepare.stage_projections`; ``depth_range`` ``(2,)`` = (d_min, d_max)
+in the scene's units.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .errors import DependencyError, ModelContractError
+from .manifest import check_session_contract, contracts, read_manifest
+
+DEVICES = ("cpu", "cuda")
+
+
+def run_chain(backend, images, proj, kinv, depth_range, timings: dict | None = None):
+    """Depth ``(H, W)`` and confidence ``(H, W)`` of the reference (view 0).
+
+    ``timings``, when given, gets the wall seconds of each piece added to it.
+    """
+    cfg = backend.config
+
+    def run(name, inputs):
+        t = time.perf_counter()
+        out = backend.run(name, inputs)
+        if timings is not None:
+            timings[name] = timings.get(name, 0.0) + time.perf_counter() - t
+        return out
+
+    images = np.ascontiguousarray(images, dtype=np.float32)
+    rng = backend.put(np.asarray(depth_range, dtype=np.float32))
+    feats = run("features", {"images": backend.put(images)})
+    ref_image = backend.put(np.ascontiguousarray(images[:1]))
+    out = None
+    for k in range(cfg.stages):
+        inputs = {"features": feats[f"features{k + 1}"], "proj": backend.put(proj[k]), "kinv": backend.put(kinv[k])}
+        if k > 0:
+            hyp = run(f"samplenet{k + 1}", {"sample_cost": out["sample_cost"], "depth": out["depth"],
+                                            "image": ref_image, "depth_range": rng})
+            inputs["hypotheses"] = hyp["hypotheses"]
+        inputs["depth_range"] = rng
+        out = run(f"stage{k + 1}", inputs)
+    return backend.to_numpy(out["depth"])[0], backend.to_numpy(out["confidence"])[0]
+
+
+class OnnxBackend:
+    """ONNX Runtime sessions for every piece of an export folder, created once and reused."""
+
+    def __init__(self, folder, device: str = "cpu", threads: int | None = None):
+        import onnxruntime as ort
+
+        if device not in DEVICES:
+            raise DependencyError(f"device: expected one of {DEVICES}, got {device!r}")
+        self.folder = Path(folder)
+        self.manifest = read_manifest(self.folder)
+        self.config = self.manifest["config_obj"]
+        self.device = device
+        self._ort = ort
+        so = ort.SessionOptions()
+        so.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
+        so.intra_op_num_threads = threads or len(os.sched_getaffinity(0))
+        so.inter_op_num_threads = 1
+        if device == "cuda":
+            if "CUDAExecutionProvider" not in ort.get_available_providers():
+                raise DependencyError("--device cuda: this onnxruntime has no CUDAExecutionProvider "
+                                      "(install onnxruntime-gpu and a CUDA runtime); not falling back to CPU")
+            # Refuse graphs that CUDA does not cover whole rather than run parts on the CPU silently.
+            so.add_session_config_entry("session.disable_cpu_ep_fallback", "1")
+            providers = ["CUDAExecutionProvider"]
+        else:
+            providers = ["CPUExecutionProvider"]
+        specs = contracts(self.config)
+        self.sessions = {}
+        for name, entry in self.manifest["graphs"].items():
+            path = self.folder / entry["file"]
+            try:
+                sess = ort.InferenceSession(str(path), so, providers=providers)
+            except Exception as exc:  # ORT raises its own exception types; report one line naming the graph
+                raise ModelContractError(f"{path}: ONNX Runtime cannot load it on {device}: "
+                                         f"{str(exc).strip().splitlines()[0][:200]}") from None
+            if sess.get_providers()[0] != providers[0]:
+                raise DependencyError(f"{path}: ran on {sess.get_providers()[0]}, not {providers[0]}")
+            check_session_contract(name, sess, specs[name], path)
+            self.sessions[name] = sess
+        self.outputs = {name: [o.name for o in s.get_outputs()] for name, s in self.sessions.items()}
+        self.provider = providers[0]
+
+    def put(self, array):
+        if self.device == "cuda":
+            return self._ort.OrtValue.ortvalue_from_numpy(np.ascontiguousarray(array, dtype=np.float32), "cuda", 0)
+        return array
+
+    def run(self, name, inputs):
+        sess = self.sessions[name]
+        if self.device == "cpu":
+            outs = sess.run(None, inputs)
+            return dict(zip(self.outputs[name], outs))
+        binding = sess.io_binding()
+        for key, value in inputs.items():
+            if isinstance(value, self._ort.OrtValue):
+                binding.bind_ortvalue_input(key, value)
+            else:
+                binding.bind_cpu_input(key, np.ascontiguousarray(value, dtype=np.float32))
+        for key in self.outputs[name]:
+            binding.bind_output(key, "cuda")
+        sess.run_with_iobinding(binding)
+        return dict(zip(self.outputs[name], binding.get_outputs()))
+
+    def to_numpy(self, value):
+        return value.numpy() if isinstance(value, self._ort.OrtValue) else np.asarray(value)

@@ -1,0 +1,145 @@
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from helpers import HOLOLENS, write_tiny_scene
+from supermvs_deploy.formats import read_pfm
+from supermvs_deploy.infer import InferError, InferOptions, infer_scene
+from supermvs_deploy.runner import OnnxBackend
+from supermvs_deploy.scene import read_cam, read_image
+
+EXPECTED = {"depth": ".pfm", "confidence": ".pfm", "images": ".png", "preview": ".png"}
+
+
+def _cli(*args):
+    return subprocess.run([sys.executable, "-m", "supermvs_cli.main", *map(str, args)], capture_output=True, text=True)
+
+
+def test_run_folder_layout_and_resume(exported, synth_scene, tmp_path):
+    backend = OnnxBackend(exported)
+    out = tmp_path / "run"
+    rep = infer_scene(synth_scene, out, backend, InferOptions(views=3), progress=False)
+    assert rep.processed == list(range(6))
+    for sub, ext in EXPECTED.items():
+        assert sorted(p.name for p in (out / sub).iterdir()) == [f"{i:08d}{ext}" for i in range(6)]
+    depth = read_pfm(out / "depth" / "00000002.pfm")
+    assert depth.shape == (128, 128)  # 128x160 is processed at 128x128 (multiples of 64)
+    assert read_image(out / "images" / "00000002.png").shape[:2] == depth.shape
+    cam = read_cam(out / "cams" / "00000002_cam.txt")
+    src = read_cam(synth_scene / "cams" / "00000002_cam.txt")
+    assert cam.intrinsic[0, 2] == pytest.approx(src.intrinsic[0, 2] - 16)  # centre crop of 16 columns each side
+    run = json.loads((out / "run.json").read_text())
+    assert run["provider"] == "CPUExecutionProvider" and run["views"]["processed"] == list(range(6))
+    assert run["peak_rss_mb"] > 0 and "stage4" in run["median_seconds_per_view"]
+    assert (out / "pair.txt").read_text() == (synth_scene / "pair.txt").read_text()
+    # resume: nothing recomputed; overwrite: everything
+    stamp = os.stat(out / "depth" / "00000000.pfm").st_mtime_ns
+    rep2 = infer_scene(synth_scene, out, backend, InferOptions(views=3), progress=False)
+    assert rep2.processed == [] and rep2.skipped_existing == list(range(6))
+    assert os.stat(out / "depth" / "00000000.pfm").st_mtime_ns == stamp
+    (out / "depth" / "00000004.pfm").unlink()  # an interrupted view
+    assert infer_scene(synth_scene, out, backend, InferOptions(views=3), progress=False).processed == [4]
+    rep3 = infer_scene(synth_scene, out, backend, InferOptions(views=3, overwrite=True), progress=False)
+    assert rep3.processed == list(range(6))
+    assert not [p for p in out.rglob(".*")]  # no temporaries
+
+
+def test_onnx_matches_torch_backend_end_to_end(random_checkpoint, exported, synth_scene, tmp_path):
+    for backend in ("onnx", "torch"):
+        model = exported if backend == "onnx" else random_checkpoint
+        proc = _cli("infer", "--scene", synth_scene, "--out", tmp_path / backend, "--model", model,
+                    "--backend", backend, "--views", "5")
+        assert proc.returncode == 0, proc.stderr
+    for i in range(6):
+        cam = read_cam(synth_scene / "cams" / f"{i:08d}_cam.txt")
+        a, b = (read_pfm(tmp_path / k / "depth" / f"{i:08d}.pfm") for k in ("onnx", "torch"))
+        ca, cb = (read_pfm(tmp_path / k / "confidence" / f"{i:08d}.pfm") for k in ("onnx", "torch"))
+        err = np.abs(a - b) / (cam.depth_max - cam.depth_min)
+        assert err.mean() <= 1e-4 and np.percentile(err, 99) <= 1e-3
+        assert ((ca > 0.5) == (cb > 0.5)).mean() >= 0.999
+
+
+def test_unreadable_view_is_skipped_and_the_run_fails(exported, synth_scene, tmp_path):
+    scene = tmp_path / "scene"
+    shutil.copytree(synth_scene, scene)
+    data = (scene / "images" / "00000003.png").read_bytes()
+    (scene / "images" / "00000003.png").write_bytes(data[: len(data) // 4])
+    warnings = []
+    with pytest.raises(InferError, match=r"1 view\(s\) skipped \(3\)"):
+        infer_scene(scene, tmp_path / "run", OnnxBackend(exported), InferOptions(views=3), progress=False,
+                    warn=warnings.append)
+    assert len(warnings) == 1 and "00000003.png" in warnings[0]
+    assert len(list((tmp_path / "run" / "depth").iterdir())) == 5
+    assert "3" in json.loads((tmp_path / "run" / "run.json").read_text())["views"]["failed"]
+
+
+def _nan_intrinsics(root):
+    p = root / "cams" / "00000001_cam.txt"
+    lines = p.read_text().splitlines()
+    lines[lines.index("intrinsic") + 1] = "nan 0 32"
+    p.write_text("\n".join(lines) + "\n")
+
+
+def _truncate_image(root):
+    p = root / "images" / "00000001.png"
+    p.write_bytes(p.read_bytes()[:100])
+
+
+@pytest.mark.parametrize("damage,fault", [
+    (lambda r: (r / "cams" / "00000002_cam.txt").unlink(), "00000002_cam.txt: missing cam file"),
+    (lambda r: (r / "cams" / "00000002_cam.txt").write_text("garbage\n"), "00000002_cam.txt: not a cam file"),
+    (_nan_intrinsics, "00000001_cam.txt: intrinsic row 1: NaN"),
+    (_truncate_image, "00000001.png: unreadable image"),
+    (lambda r: (r / "pair.txt").write_text("3\n0\n1 7 1.0\n1\n1 0 1\n2\n1 0 1\n"), "pair.txt: source id 7"),
+    (lambda r: (r / "cams" / "00000000_cam.txt").write_text(
+        (r / "cams" / "00000000_cam.txt").read_text().rsplit("\n", 2)[0] + "\n5 -0.1 64 1\n"), "inverted"),
+    (lambda r: [shutil.rmtree(r / d) for d in ("cams", "images")] and (r / "pair.txt").unlink(), "missing folder"),
+])
+def test_malformed_scenes_give_one_line(exported, tmp_path, damage, fault):
+    scene = write_tiny_scene(tmp_path / "scene", n_views=3, height=64, width=64)
+    damage(scene)
+    out = tmp_path / "run"
+    proc = _cli("infer", "--scene", scene, "--out", out, "--model", exported, "--views", "3")
+    assert proc.returncode != 0
+    assert "Traceback" not in proc.stderr
+    lines = [ln for ln in proc.stderr.splitlines() if ln.startswith(("Error", "warning"))]
+    assert lines and lines[-1].startswith("Error: ") and any(fault in ln for ln in lines), proc.stderr
+    for p in out.rglob("*") if out.exists() else []:
+        assert p.is_dir() or p.stat().st_size > 0  # no empty or partial files
+        assert not p.name.startswith(".")
+
+
+def test_no_model_fails_clearly_until_one_is_bundled(synth_scene, tmp_path):
+    from supermvs_cli.models import bundled_model
+
+    try:
+        bundled_model()
+    except Exception:
+        proc = _cli("infer", "--scene", synth_scene, "--out", tmp_path / "run")
+        assert proc.returncode == 1 and "no bundled demo model" in proc.stderr and "Traceback" not in proc.stderr
+    else:
+        pytest.skip("a demo model is bundled")
+
+
+@pytest.mark.skipif(not HOLOLENS.is_dir(), reason=f"real test scene not present at {HOLOLENS}")
+def test_real_scene_without_torch(exported, tmp_path):
+    code = ("import sys; sys.modules['torch'] = None\n"
+            "from supermvs_cli.main import cli\n"
+            f"cli(['infer', '--scene', {str(HOLOLENS)!r}, '--out', {str(tmp_path / 'run')!r}, "
+            f"'--model', {str(exported)!r}, '--views', '3', '--max-size', '192x288'])\n")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    depths = sorted((tmp_path / "run" / "depth").glob("*.pfm"))
+    assert len(depths) == 12
+    for p in depths:
+        d = read_pfm(p)
+        assert d.shape == (192, 256)  # 360x540 fits 192x288 at scale 0.533; multiples of 64: 192x256
+        cam = read_cam(tmp_path / "run" / "cams" / f"{p.stem}_cam.txt")
+        src = read_cam(HOLOLENS / "cams" / f"{p.stem}_cam.txt")
+        assert cam.intrinsic[0, 0] < src.intrinsic[0, 0] * 0.6  # rescaled, not copied
+        np.testing.assert_allclose(cam.extrinsic, src.extrinsic)

@@ -1,0 +1,63 @@
+import json
+
+import numpy as np
+import onnx
+import pytest
+
+from supermvs_deploy.errors import ModelContractError
+from supermvs_deploy.manifest import contracts, piece_names, read_manifest, sha256
+from supermvs_deploy.runner import OnnxBackend, run_chain
+from supermvs_export import onnx_export
+from supermvs_export.onnx_export import export_model, sample_inputs
+
+
+def test_manifest_records_contracts_checksums_and_parity(exported):
+    m = json.loads((exported / "manifest.json").read_text())
+    assert m["config"]["planes"] == [48, 16, 8, 8] and m["opset"] == 17
+    assert list(m["graphs"]) == piece_names(read_manifest(exported)["config_obj"])
+    for name, g in m["graphs"].items():
+        assert g["sha256"] == sha256(exported / g["file"])
+        assert set(g["parity"]) == {"192x256x4", "128x320x2"}  # shapes other than the traced 128x192x3
+        for shape, errs in g["parity"].items():
+            assert all(errs[k] <= g["tolerance"][k] for k in errs), (name, shape, errs)
+    # the graphs carry the contract's symbolic axes
+    feats = onnx.load(str(exported / "features.onnx"))
+    dims = [d.dim_param or d.dim_value for d in feats.graph.input[0].type.tensor_type.shape.dim]
+    assert dims == ["N", 3, "H", "W"]
+    st = onnx.load(str(exported / "stage2.onnx"))
+    assert [d.dim_param or d.dim_value for d in st.graph.input[0].type.tensor_type.shape.dim] == ["N", 32, "H4", "W4"]
+
+
+def test_one_export_serves_sizes_and_view_counts(exported):
+    backend = OnnxBackend(exported)
+    for h, w, views in [(128, 192, 3), (256, 320, 5), (192, 128, 2)]:
+        depth, conf = run_chain(backend, *sample_inputs(h, w, views))
+        assert depth.shape == (h, w) and conf.shape == (h, w)
+        assert np.isfinite(depth).all() and (depth >= 1.0 - 1e-4).all() and (depth <= 10.0 + 1e-4).all()
+
+
+def test_gather_sampler_matches_native(random_checkpoint, exported, tmp_path):
+    gather = export_model(random_checkpoint, tmp_path / "gather", sampler="gather", log=lambda m: None)
+    assert gather["sampler"] == "gather"
+    inputs = sample_inputs(128, 256, 4, seed=5)
+    a, ca = run_chain(OnnxBackend(exported), *inputs)
+    b, cb = run_chain(OnnxBackend(tmp_path / "gather"), *inputs)
+    assert np.abs(a - b).max() / 9.0 < 1e-4 and np.abs(ca - cb).max() < 1e-3
+
+
+def test_failed_check_reports_every_failure_and_writes_nothing(random_checkpoint, tmp_path, monkeypatch):
+    monkeypatch.setattr(onnx_export, "TOLERANCE", {k: 0.0 for k in onnx_export.TOLERANCE})
+    monkeypatch.setattr(onnx_export, "CHECK_SHAPES", ((128, 128, 2),))
+    with pytest.raises(ModelContractError) as err:
+        export_model(random_checkpoint, tmp_path / "out", log=lambda m: None)
+    msg = str(err.value)
+    assert "features." in msg and "stage4." in msg and "samplenet3." in msg  # all of them, not the first
+    assert not (tmp_path / "out").exists() and list(tmp_path.iterdir()) == []
+
+
+def test_contracts_cover_every_piece():
+    from supermvs_deploy.config import ModelConfig
+
+    c = contracts(ModelConfig())
+    assert list(c) == ["features", "stage1", "samplenet2", "stage2", "samplenet3", "stage3", "samplenet4", "stage4"]
+    assert c["samplenet2"]["outputs"] == [("hypotheses", [1, 16, "H4", "W4"])]

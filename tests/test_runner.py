@@ -1,0 +1,84 @@
+import json
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from supermvs_deploy.errors import DependencyError, ModelContractError
+from supermvs_deploy.runner import OnnxBackend, run_chain
+from supermvs_export.checkpoint import load_model
+from supermvs_export.onnx_export import sample_inputs
+from supermvs_export.torch_backend import TorchBackend
+
+
+def test_graph_by_graph_and_chain_parity_with_torch(exported):
+    onnx_b = OnnxBackend(exported)
+    torch_b = TorchBackend(load_model(exported / "model.pt")[0])
+    inputs = sample_inputs(192, 320, 4, seed=9)
+    t1, t2 = {}, {}
+    d1, c1 = run_chain(onnx_b, *inputs, timings=t1)
+    d2, c2 = run_chain(torch_b, *inputs, timings=t2)
+    span = inputs[3][1] - inputs[3][0]
+    err = np.abs(d1 - d2) / span
+    assert err.mean() <= 1e-4 and np.percentile(err, 99) <= 1e-3
+    assert ((c1 > 0.5) == (c2 > 0.5)).mean() >= 0.999
+    assert set(t1) == set(t2) == {"features", "stage1", "samplenet2", "stage2", "samplenet3", "stage3",
+                                  "samplenet4", "stage4"}
+
+
+def test_tampered_graph_is_refused(exported, tmp_path):
+    copy = tmp_path / "m"
+    shutil.copytree(exported, copy)
+    data = bytearray((copy / "stage3.onnx").read_bytes())
+    data[len(data) // 2] ^= 0xFF
+    (copy / "stage3.onnx").write_bytes(bytes(data))
+    with pytest.raises(ModelContractError, match="stage3.onnx does not match its sha256"):
+        OnnxBackend(copy)
+
+
+def test_manifest_contract_mismatch_is_refused(exported, tmp_path):
+    copy = tmp_path / "m"
+    shutil.copytree(exported, copy)
+    m = json.loads((copy / "manifest.json").read_text())
+    m["graphs"]["stage2"]["inputs"][0]["shape"] = ["N", 16, "H4", "W4"]
+    (copy / "manifest.json").write_text(json.dumps(m))
+    with pytest.raises(ModelContractError, match="differ from the contract"):
+        OnnxBackend(copy)
+    (copy / "manifest.json").unlink()
+    with pytest.raises(ModelContractError, match="missing manifest"):
+        OnnxBackend(copy)
+
+
+def test_swapped_graph_breaks_the_session_contract(exported, tmp_path):
+    """A graph replaced by another piece (with a matching checksum) fails the load-time contract check."""
+    from supermvs_deploy.manifest import sha256
+
+    copy = tmp_path / "m"
+    shutil.copytree(exported, copy)
+    shutil.copyfile(copy / "stage3.onnx", copy / "stage2.onnx")
+    m = json.loads((copy / "manifest.json").read_text())
+    m["graphs"]["stage2"]["sha256"] = sha256(copy / "stage2.onnx")
+    (copy / "manifest.json").write_text(json.dumps(m))
+    with pytest.raises(ModelContractError, match="graph stage2 breaks its contract"):
+        OnnxBackend(copy)
+
+
+def test_cuda_is_refused_without_provider(exported):
+    import onnxruntime as ort
+
+    if "CUDAExecutionProvider" in ort.get_available_providers():
+        pytest.skip("this onnxruntime has CUDA: the refusal path cannot be shown here")
+    with pytest.raises(DependencyError, match="not falling back"):
+        OnnxBackend(exported, device="cuda")
+
+
+def test_runtime_runs_with_torch_unimportable(exported, synth_scene, tmp_path):
+    code = ("import sys; sys.modules['torch'] = None\n"
+            "from supermvs_cli.main import cli\n"
+            f"cli(['infer', '--scene', {str(synth_scene)!r}, '--out', {str(tmp_path / 'run')!r}, "
+            f"'--model', {str(exported)!r}, '--views', '3'])\n")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert len(list((tmp_path / "run" / "depth").glob("*.pfm"))) == 6
