@@ -232,6 +232,33 @@ def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite
                f"{total:.2f} s per view on {engine.provider}")
 
 
+@cli.command("demo")
+@click.option("--out", "out", default="demo_out", show_default=True, type=click.Path(file_okay=False))
+@click.option("--model", "model", default=None, help="Model to run (default: the bundled demo model).")
+@click.option("--size", default="512x640", show_default=True, help="Scene size HxW (multiples of 64).")
+@click.option("--views", default=5, show_default=True, help="Views per depth map, the reference included.")
+@click.option("--seed", default=0, show_default=True, help="Which held-out scene.")
+def demo_cmd(out, model, size, views, seed):
+    """Reconstruct a held-out synthetic scene end to end and print how well it went."""
+    from supermvs_deploy.demo import format_summary, run_demo
+    from supermvs_deploy.prepare import check_network_size
+
+    from .models import bundled_model, open_backend
+
+    h, w = _size(size)
+    check_network_size(h, w)
+    engine = info = None
+    if model is None:
+        try:
+            model = bundled_model()
+        except SupermvsError as exc:
+            click.echo(f"note: {exc}", err=True)
+    if model is not None:
+        engine, info = open_backend(model, log=lambda m: click.echo(m, err=True))
+    summary = run_demo(out, engine, info, size=(h, w), views=views, seed=seed, log=lambda m: click.echo(m, err=True))
+    click.echo(format_summary(summary))
+
+
 def _standalone(name):
     """An entry point running one subcommand as its own program (supermvs-fuse, ...)."""
     def run():

@@ -1,0 +1,107 @@
+"""The demo: a held-out synthetic scene, reconstructed end to end, scored against its ground truth.
+
+``run_demo`` synthesizes a scene from seeds never used in training (DEMO_SEED_BASE and up),
+runs inference (the ONNX path), fuses the depth maps and evaluates the cloud against the
+scene's ``gt.ply``; it also scores every depth map against the exact ground-truth depth.
+Without a model (a build with no bundled weights) it fuses the ground-truth depth instead,
+so the fusion and evaluation half of the pipeline still runs, and says so.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from .evaluate import EvalOptions, evaluate_clouds
+from .formats import read_pfm, write_text_atomic
+from .fusion import FuseOptions, fuse
+from .infer import InferOptions, infer_scene
+from .scene import read_cam
+from .synth import SynthOptions, synthesize
+
+DEMO_SEED_BASE = 950_000_000  # training uses seeds below 900,000,000, its held-out set 900,000,000 and up
+
+
+def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5) -> dict:
+    """Absolute depth error against ground truth, as shares of each view's depth range.
+
+    Over all pixels with ground truth, and over those whose confidence exceeds ``conf_thresh``.
+    """
+    run_dir, scene_dir = Path(run_dir), Path(scene_dir)
+    errs, errs_conf = [], []
+    for p in sorted((run_dir / "depth").glob("*.pfm")):
+        pred = read_pfm(p)
+        gt = read_pfm(scene_dir / "depth_gt" / p.name)
+        if gt.shape != pred.shape:
+            continue
+        cam = read_cam(run_dir / "cams" / f"{p.stem}_cam.txt")
+        conf = read_pfm(run_dir / "confidence" / p.name)
+        valid = gt > 0
+        e = np.abs(pred - gt)[valid] / (cam.depth_max - cam.depth_min)
+        errs.append(e)
+        errs_conf.append(e[conf[valid] > conf_thresh])
+    e = np.concatenate(errs) if errs else np.zeros(0)
+    ec = np.concatenate(errs_conf) if errs_conf else np.zeros(0)
+
+    def stats(x):
+        if not len(x):
+            return {"pixels": 0}
+        return {"pixels": int(len(x)), "median": float(np.median(x)), "mean": float(x.mean()),
+                "p90": float(np.percentile(x, 90)), "within_1pct": float((x < 0.01).mean())}
+
+    return {"all": stats(e), "confident": stats(ec), "confident_share": float(len(ec) / max(len(e), 1))}
+
+
+def run_demo(out_dir, backend=None, model_info: dict | None = None, size=(512, 640), scene_views: int = 7,
+             views: int = 5, seed: int = 0, gt_spacing: float = SynthOptions.gt_spacing, progress: bool = True,
+             log=print) -> dict:
+    """Run the demo into ``out_dir``; returns (and writes as ``summary.json``) its figures."""
+    out = Path(out_dir)
+    scene = out / "scene"
+    if not (scene / "gt.ply").is_file():
+        log(f"synthesizing a held-out scene (seed {DEMO_SEED_BASE + seed}) in {scene}")
+        synthesize(scene, SynthOptions(views=scene_views, height=size[0], width=size[1], seed=DEMO_SEED_BASE + seed,
+                                       gt_spacing=gt_spacing), progress=progress)
+    summary = {"scene": str(scene), "size": list(size), "views": views, "units": "mm"}
+    if backend is not None:
+        run = out / "run"
+        infer_scene(scene, run, backend, InferOptions(views=views, overwrite=True), model_info=model_info,
+                    progress=progress, warn=log)
+        summary["depth_error"] = depth_errors(run, scene)
+        summary["model"] = model_info or {}
+        summary["run_json"] = json.loads((run / "run.json").read_text())
+        source, fuse_opts = run, FuseOptions()
+    else:
+        log("no model: fusing the scene's ground-truth depth (fusion and evaluation only)")
+        source, fuse_opts = scene, FuseOptions(depth_dir="depth_gt")
+    ply = out / "fused.ply"
+    rep = fuse(source, ply, fuse_opts, progress=progress, log=log)
+    summary["fusion"] = {"points": rep.points, "seconds": rep.seconds, "ply": str(ply)}
+    summary["cloud"] = evaluate_clouds(ply, scene / "gt.ply", EvalOptions(tau=1.0, max_dist=20.0))
+    summary["previews"] = str(source / "preview") if backend is not None else None
+    write_text_atomic(out / "summary.json", json.dumps(summary, indent=2) + "\n")
+    return summary
+
+
+def format_summary(s: dict) -> str:
+    lines = []
+    if "depth_error" in s:
+        for key, label in (("all", "all pixels with ground truth"), ("confident", "confidence > 0.5")):
+            d = s["depth_error"][key]
+            if d.get("pixels"):
+                lines.append(f"depth error, {label:<30} median {100 * d['median']:.3f} %  mean {100 * d['mean']:.3f} %"
+                             f"  within 1 %: {100 * d['within_1pct']:.1f} %  (of the depth range)")
+        lines.append(f"confident pixels: {100 * s['depth_error']['confident_share']:.1f} %")
+        rj = s["run_json"]
+        lines.append(f"inference: {rj['median_total_seconds_per_view']:.2f} s per view on {rj['provider']}, "
+                     f"peak RSS {rj['peak_rss_mb']:.0f} MB")
+    c = s["cloud"]
+    lines.append(f"fused cloud: {s['fusion']['points']:,} points, {s['fusion']['seconds']['total']:.1f} s")
+    lines.append(f"accuracy {c['accuracy']:.3f} mm  completeness {c['completeness']:.3f} mm  overall {c['overall']:.3f} mm")
+    lines.append(f"precision {c['precision']:.3f}  recall {c['recall']:.3f}  F-score {c['fscore']:.3f}  (tau 1 mm)")
+    lines.append(f"point cloud: {s['fusion']['ply']}")
+    if s.get("previews"):
+        lines.append(f"previews:    {s['previews']}/")
+    return "\n".join(lines)

@@ -1,0 +1,38 @@
+import shutil
+
+import numpy as np
+import pytest
+
+from supermvs_deploy.demo import depth_errors, format_summary, run_demo
+from supermvs_deploy.formats import read_pfm, write_pfm
+from supermvs_deploy.runner import OnnxBackend
+from supermvs_deploy.scene import read_cam
+
+
+def test_depth_errors_measure_shares_of_the_range(synth_scene, tmp_path):
+    run = tmp_path / "run"
+    for sub in ("cams",):
+        shutil.copytree(synth_scene / sub, run / sub)
+    for i in range(6):
+        gt = read_pfm(synth_scene / "depth_gt" / f"{i:08d}.pfm")
+        cam = read_cam(synth_scene / "cams" / f"{i:08d}_cam.txt")
+        write_pfm(run / "depth" / f"{i:08d}.pfm", gt + 0.002 * (cam.depth_max - cam.depth_min))
+        write_pfm(run / "confidence" / f"{i:08d}.pfm", np.where(np.arange(gt.shape[1]) < gt.shape[1] // 2, 0.9, 0.1)
+                  * np.ones_like(gt))
+    e = depth_errors(run, synth_scene)
+    assert e["all"]["median"] == pytest.approx(0.002, rel=1e-3) and e["all"]["within_1pct"] == 1.0
+    assert 0.3 < e["confident_share"] < 0.7
+
+
+def test_demo_without_model_fuses_ground_truth(tmp_path):
+    s = run_demo(tmp_path / "d", None, size=(128, 192), scene_views=5, gt_spacing=2.0, progress=False, log=lambda m: None)
+    assert s["cloud"]["fscore"] > 0.5 and "depth_error" not in s
+    assert (tmp_path / "d" / "summary.json").is_file() and "F-score" in format_summary(s)
+
+
+def test_demo_with_a_model_runs_the_onnx_path(exported, tmp_path):
+    s = run_demo(tmp_path / "d", OnnxBackend(exported), {"name": "random"}, size=(128, 192), scene_views=5,
+                 views=3, gt_spacing=2.0, progress=False, log=lambda m: None)
+    assert s["depth_error"]["all"]["pixels"] > 0 and s["run_json"]["provider"] == "CPUExecutionProvider"
+    assert len(list((tmp_path / "d" / "run" / "depth").glob("*.pfm"))) == 5
+    assert "depth error" in format_summary(s)
