@@ -24,9 +24,6 @@ cache), and points stream to disk view by view, so memory stays bounded by a few
 
 from __future__ import annotations
 
-import os
-import shutil
-import tempfile
 import time
 from collections import OrderedDict
 from concurrent.futures import ThreadPoolExecutor
@@ -38,7 +35,7 @@ import numpy as np
 
 from .errors import OptionsError, SceneError
 from .formats import atomic_path, read_pfm
-from .scene import find_image, read_cam, read_image, read_pair, write_image
+from .scene import find_image, read_cam, read_image_u8, read_pair, write_image
 
 METHODS = ("filter", "dynamic")
 DYNAMIC_LEVELS = tuple(range(2, 11))
@@ -237,78 +234,83 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
     run = _Run(run_dir, opts, cache_size=opts.num_sources + 2)
     report = FuseReport()
     t_check = t_io = 0.0
-    Path(out_ply).parent.mkdir(parents=True, exist_ok=True)
-    body_fd, body_path = tempfile.mkstemp(prefix=".fuse-", suffix=".bin", dir=Path(out_ply).parent)
     record = np.dtype([("x", "<f4"), ("y", "<f4"), ("z", "<f4"), ("red", "u1"), ("green", "u1"), ("blue", "u1")])
-    try:
-        with os.fdopen(body_fd, "wb") as body:
-            for vid in tqdm(sorted(pairs), desc="fuse", unit="view", disable=not progress):
-                ta = time.perf_counter()
-                ref = run.maps(vid)
-                conf = read_pfm(run_dir / "confidence" / f"{vid:08d}.pfm") if has_conf else None
-                if conf is not None and conf.shape != ref.depth.shape:
-                    raise SceneError(run_dir / "confidence" / f"{vid:08d}.pfm",
-                                     f"size {conf.shape} differs from the depth map's {ref.depth.shape}")
-                srcs = [run.maps(s) for s, _ in pairs[vid][: opts.num_sources]]
-                tb = time.perf_counter()
-                fused = fuse_view(ref, conf, srcs, opts)
-                tc = time.perf_counter()
-                mask = fused > 0
-                if opts.mask_dir is not None:
-                    write_image(Path(opts.mask_dir) / f"{vid:08d}.png", np.repeat(mask[..., None], 3, 2).astype(np.uint8) * 255)
-                vv, uu = np.nonzero(mask)
-                d = fused[vv, uu].astype(np.float64)
-                rays = np.stack([uu, vv, np.ones_like(uu)], 1).astype(np.float64) @ np.linalg.inv(ref.intrinsic).T
-                cam_pts = rays * d[:, None]
-                r, t = ref.extrinsic[:3, :3], ref.extrinsic[:3, 3]
-                world = (cam_pts - t) @ r
-                image = read_image(find_image(run_dir / "images", vid))
-                if image.shape[:2] != ref.depth.shape:
-                    raise SceneError(find_image(run_dir / "images", vid),
-                                     f"size {image.shape[:2]} differs from the depth map's {ref.depth.shape}")
-                rec = np.empty(len(d), record)
-                rec["x"], rec["y"], rec["z"] = world.astype(np.float32).T
-                rgb = np.clip(np.round(image[vv, uu] * 255), 0, 255).astype(np.uint8)
-                rec["red"], rec["green"], rec["blue"] = rgb.T
-                body.write(rec.tobytes())
-                report.per_view[vid] = int(len(d))
-                report.points += int(len(d))
-                t_io += (tb - ta) + (time.perf_counter() - tc)
-                t_check += tc - tb
-        report.seconds = {"read_and_write": round(t_io, 3), "consistency": round(t_check, 3)}
-        if opts.voxel is not None or opts.outlier_std is not None:
-            t1 = time.perf_counter()
-            report.points = _postprocess(body_path, record, out_ply, opts)
-            report.seconds["open3d_postprocess"] = round(time.perf_counter() - t1, 3)
-        else:
-            header = ("ply\nformat binary_little_endian 1.0\n"
-                      f"element vertex {report.points}\n"
-                      "property float x\nproperty float y\nproperty float z\n"
-                      "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n")
-            with atomic_path(out_ply) as tmp, open(tmp, "wb") as f, open(body_path, "rb") as b:
-                f.write(header.encode("ascii"))
-                shutil.copyfileobj(b, f, 1 << 22)
-    finally:
-        if os.path.exists(body_path):
-            os.unlink(body_path)
+    post = opts.voxel is not None or opts.outlier_std is not None
+    with atomic_path(out_ply) as tmp, open(tmp, "wb") as f:
+        # The vertex count is unknown until the end: write a fixed-width (zero-padded) count now
+        # and patch it afterwards, so points stream straight into the file.
+        header_head = "ply\nformat binary_little_endian 1.0\nelement vertex "
+        header_tail = ("\nproperty float x\nproperty float y\nproperty float z\n"
+                       "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n")
+        f.write((header_head + "0" * 12 + header_tail).encode("ascii"))
+        for vid in tqdm(sorted(pairs), desc="fuse", unit="view", disable=not progress):
+            ta = time.perf_counter()
+            ref = run.maps(vid)
+            conf = read_pfm(run_dir / "confidence" / f"{vid:08d}.pfm") if has_conf else None
+            if conf is not None and conf.shape != ref.depth.shape:
+                raise SceneError(run_dir / "confidence" / f"{vid:08d}.pfm",
+                                 f"size {conf.shape} differs from the depth map's {ref.depth.shape}")
+            srcs = [run.maps(s) for s, _ in pairs[vid][: opts.num_sources]]
+            tb = time.perf_counter()
+            fused = fuse_view(ref, conf, srcs, opts)
+            tc = time.perf_counter()
+            mask = fused > 0
+            if opts.mask_dir is not None:
+                write_image(Path(opts.mask_dir) / f"{vid:08d}.png", np.repeat(mask[..., None], 3, 2).astype(np.uint8) * 255)
+            image_path = find_image(run_dir / "images", vid)
+            colors = read_image_u8(image_path)
+            if colors.shape[:2] != ref.depth.shape:
+                raise SceneError(image_path, f"size {colors.shape[:2]} differs from the depth map's {ref.depth.shape}")
+            f.write(view_points(fused, mask, ref, colors, record).tobytes())
+            n = int(mask.sum())
+            report.per_view[vid] = n
+            report.points += n
+            t_io += (tb - ta) + (time.perf_counter() - tc)
+            t_check += tc - tb
+        f.seek(len(header_head))
+        f.write(f"{report.points:012d}".encode("ascii"))
+    report.seconds = {"read_and_write": round(t_io, 3), "consistency": round(t_check, 3)}
+    if post:
+        t1 = time.perf_counter()
+        report.points = _postprocess(out_ply, opts)
+        report.seconds["open3d_postprocess"] = round(time.perf_counter() - t1, 3)
     report.seconds["total"] = round(time.perf_counter() - t0, 3)
     return report
 
 
-def _postprocess(body_path, record, out_ply, opts: FuseOptions) -> int:
+def view_points(fused: np.ndarray, mask: np.ndarray, ref: _ViewMaps, colors: np.ndarray, record) -> np.ndarray:
+    """The world points of the masked pixels of one view, as PLY records (float32 xyz, uchar rgb)."""
+    vv, uu = np.nonzero(mask)
+    d = fused[vv, uu]
+    kinv = np.linalg.inv(ref.intrinsic)
+    # camera -> world: x_w = R^T (x_c - t); fold K^-1 and R^T into one affine map of (u d, v d, d).
+    r, t = ref.extrinsic[:3, :3], ref.extrinsic[:3, 3]
+    a = (r.T @ kinv).astype(np.float32)
+    b = (-r.T @ t).astype(np.float32)
+    ud = uu.astype(np.float32) * d
+    vd = vv.astype(np.float32) * d
+    rec = np.empty(len(d), record)
+    for i, axis in enumerate("xyz"):
+        rec[axis] = a[i, 0] * ud + a[i, 1] * vd + a[i, 2] * d + b[i]
+    rgb = colors[vv, uu]
+    rec["red"], rec["green"], rec["blue"] = rgb[:, 0], rgb[:, 1], rgb[:, 2]
+    return rec
+
+
+def _postprocess(ply_path, opts: FuseOptions) -> int:
     """Voxel down-sampling and statistical outlier removal through Open3D (whole cloud in memory)."""
     from ._open3d import require_open3d
-    from .formats import write_ply
+    from .formats import read_ply, write_ply
 
     o3d = require_open3d()
-    rec = np.fromfile(body_path, dtype=record)
+    cloud = read_ply(ply_path)
     pc = o3d.geometry.PointCloud()
-    pc.points = o3d.utility.Vector3dVector(np.stack([rec["x"], rec["y"], rec["z"]], 1).astype(np.float64))
-    pc.colors = o3d.utility.Vector3dVector(np.stack([rec["red"], rec["green"], rec["blue"]], 1) / 255.0)
-    del rec
+    pc.points = o3d.utility.Vector3dVector(cloud["points"].astype(np.float64))
+    pc.colors = o3d.utility.Vector3dVector(cloud["colors"] / 255.0)
+    del cloud
     if opts.voxel is not None:
         pc = pc.voxel_down_sample(opts.voxel)
     if opts.outlier_std is not None and len(pc.points) > 20:
         pc, _ = pc.remove_statistical_outlier(nb_neighbors=20, std_ratio=opts.outlier_std)
-    write_ply(out_ply, np.asarray(pc.points), colors=np.asarray(pc.colors))
+    write_ply(ply_path, np.asarray(pc.points), colors=np.asarray(pc.colors))
     return len(pc.points)

@@ -275,6 +275,18 @@ def read_image(path) -> np.ndarray:
 
     Grayscale is promoted to RGB and an alpha channel dropped.
     """
+    img, scale = _decode(path)
+    return img.astype(np.float32) / scale
+
+
+def read_image_u8(path) -> np.ndarray:
+    """Read an image as uint8 RGB ``(H, W, 3)`` (16-bit samples keep their high byte)."""
+    img, scale = _decode(path)
+    return img if img.dtype == np.uint8 else (img >> 8).astype(np.uint8)
+
+
+def _decode(path) -> tuple[np.ndarray, float]:
+    """Decode to RGB (or RGB-promoted grayscale) in the file's own sample type, with its full scale."""
     import cv2
 
     path = Path(path)
@@ -298,7 +310,7 @@ def read_image(path) -> np.ndarray:
         img = cv2.cvtColor(img, cv2.COLOR_BGR2RGB)
     else:
         raise SceneError(path, f"unsupported channel count {img.shape[2]}")
-    return img.astype(np.float32) / scale
+    return img, scale
 
 
 def image_size(path) -> tuple[int, int]:

@@ -15,6 +15,12 @@ Reproducible and resumable: the data at step t depends only on (seed, t), and
 HELDOUT_SEED_BASE, never used for training) are evaluated every --eval-every steps;
 ``OUT/log.jsonl`` gets the loss and the held-out median depth error per stage, and
 ``OUT/model.pt`` the latest weights in the toolkit's checkpoint format.
+
+Training samples are ``--size`` crops (128x192 by default) of scenes rendered at 128x192 up
+to 512x640, so the network meets the pixel scales of full-size images without paying for
+full-size steps (and without the bf16 backward crash that larger 3D volumes hit on this CPU:
+oneDNN's AMX kernels segfault in the backward pass of the 3D U-Net's one-channel
+probability convolution at 256x320 and above, torch 2.13.0+cpu).
 """
 
 from __future__ import annotations
@@ -44,20 +50,37 @@ POOL = 24
 NEW_SCENE_EVERY = 4
 
 
-def scene_options(seed: int, height: int, width: int) -> SynthOptions:
+RENDER_SIZES = ((128, 192), (256, 320), (384, 512), (512, 640))  # training crops come from all of these
+
+
+def scene_options(seed: int, height: int | None = None, width: int | None = None) -> SynthOptions:
+    """Options of scene ``seed``; without a size, one of RENDER_SIZES (so pixel scales vary)."""
     r = np.random.default_rng([seed, 17])
+    if height is None:
+        height, width = RENDER_SIZES[int(r.integers(len(RENDER_SIZES)))]
     return SynthOptions(views=int(r.integers(6, 10)), height=height, width=width, seed=seed,
                         scale=float(r.choice([1.0, 0.01, 0.001])), objects=int(r.integers(3, 9)),
                         azimuth_step=float(r.uniform(5.0, 11.0)))
 
 
-def make_sample(scene, ref: int, views: int, rng=None):
-    """Network inputs for one reference view: tensors with a batch dimension of 1."""
+def make_sample(scene, ref: int, views: int, rng=None, crop: tuple[int, int] | None = None):
+    """Network inputs for one reference view: tensors with a batch dimension of 1.
+
+    With ``crop``, every view is cropped to the same random window (intrinsics shifted to match).
+    """
     srcs = [s for s, _ in scene.pairs[ref]][: views - 1]
     srcs += [srcs[0]] * (views - 1 - len(srcs))
     ids = [ref] + srcs
     imgs = np.stack([scene.images[i] for i in ids]).astype(np.float32)
-    cam = scene.cameras[ref]
+    cams = [scene.cameras[i] for i in ids]
+    gt = scene.depths[ref]
+    if crop is not None and crop != imgs.shape[1:3]:
+        top = int(rng.integers(imgs.shape[1] - crop[0] + 1))
+        left = int(rng.integers(imgs.shape[2] - crop[1] + 1))
+        imgs = imgs[:, top: top + crop[0], left: left + crop[1]]
+        gt = gt[top: top + crop[0], left: left + crop[1]]
+        cams = [c.cropped(left, top) for c in cams]
+    cam = cams[0]
     dmin, dmax = cam.depth_min, cam.depth_max
     if rng is not None:
         # Photometric jitter per view, and depth ranges as loose as users give them.
@@ -66,10 +89,10 @@ def make_sample(scene, ref: int, views: int, rng=None):
         span = dmax - dmin
         dmin = max(dmin - rng.uniform(0, 0.3) * span, 0.3 * dmin)
         dmax = dmax + rng.uniform(0, 0.3) * span
-    proj, kinv = stage_projections(cam, [scene.cameras[i] for i in srcs])
-    return (torch.from_numpy(imgs).permute(0, 3, 1, 2)[None], torch.from_numpy(proj)[None],
+    proj, kinv = stage_projections(cam, cams[1:])
+    return (torch.from_numpy(np.ascontiguousarray(imgs)).permute(0, 3, 1, 2)[None], torch.from_numpy(proj)[None],
             torch.from_numpy(kinv)[None], torch.tensor([dmin], dtype=torch.float32),
-            torch.tensor([dmax], dtype=torch.float32)), torch.from_numpy(scene.depths[ref])[None]
+            torch.tensor([dmax], dtype=torch.float32)), torch.from_numpy(np.ascontiguousarray(gt))[None]
 
 
 def stage_errors(depths, gt, dmin, dmax):
@@ -94,7 +117,7 @@ def evaluate(model, scenes, views):
     per_stage = [[] for _ in STAGE_SCALES]
     with torch.no_grad():
         for scene in scenes:
-            for ref in list(scene.pairs)[:3]:
+            for ref in list(scene.pairs)[:2]:
                 inputs, gt = make_sample(scene, ref, views)
                 depths, _ = model(*inputs)
                 for k, (_, med) in enumerate(stage_errors(depths, gt, inputs[3], inputs[4])):
@@ -139,10 +162,10 @@ def main(argv=None):
         print(f"resumed from {last} at step {step}", flush=True)
     model.train()
 
-    heldout = [render(scene_options(HELDOUT_SEED_BASE + i, 256, 320)) for i in range(2)]
+    heldout = [render(scene_options(HELDOUT_SEED_BASE + i, 512, 640)) for i in range(2)]
 
     def scene_for(index):
-        return render(scene_options(args.seed * TRAIN_SEED_STRIDE + index, h, w))
+        return render(scene_options(args.seed * TRAIN_SEED_STRIDE + index))
 
     first = step // NEW_SCENE_EVERY
     pool = {i: scene_for(i) for i in range(max(0, first - POOL + 1), first + 1)}
@@ -159,7 +182,7 @@ def main(argv=None):
         keys = sorted(pool)
         scene = pool[keys[int(rng.integers(len(keys)))]]
         refs = [r for r in scene.pairs if scene.pairs[r]]
-        inputs, gt = make_sample(scene, refs[int(rng.integers(len(refs)))], args.views, rng)
+        inputs, gt = make_sample(scene, refs[int(rng.integers(len(refs)))], args.views, rng, crop=(h, w))
         lr = args.lr * (0.1 + 0.9 * 0.5 * (1 + math.cos(math.pi * step / args.steps)))
         for g in opt.param_groups:
             g["lr"] = lr
