@@ -216,20 +216,25 @@ def export_cmd(checkpoint, out, opset, sampler):
 @click.option("--threads", type=int, default=None, help="Threads per graph (default: all cores).")
 @click.option("--depth-line", type=click.Choice(["interval", "minmax"]), default="interval", show_default=True,
               help="Cam files' depth line: 'min interval [num [max]]' or 'min max'.")
-def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite, sampler, threads, depth_line):
+@click.option("--engine", type=click.Choice(["auto", "onnxruntime", "openvino"]), default="auto", show_default=True,
+              help="Runtime for the ONNX graphs; auto: OpenVINO on the CPU if installed, else ONNX Runtime.")
+@click.option("--precision", type=click.Choice(["fp32", "bf16", "fp16"]), default="fp32", show_default=True,
+              help="Inference precision (bf16: OpenVINO or torch on the CPU).")
+def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite, sampler, threads, depth_line,
+              engine, precision):
     """Depth and confidence maps for every view of a scene."""
     from supermvs_deploy.infer import InferOptions, infer_scene
 
     from .models import open_backend
 
     opts = InferOptions(views=views, max_size=_size(max_size), overwrite=overwrite, depth_line=depth_line).validate()
-    engine, info = open_backend(model, backend=backend, device=device, sampler=sampler, threads=threads,
-                                log=lambda m: click.echo(m, err=True))
-    click.echo(f"model {info['name']} on {engine.provider}", err=True)
-    report = infer_scene(scene_dir, out, engine, opts, model_info=info, warn=lambda m: click.echo(m, err=True))
+    runner, info = open_backend(model, backend=backend, device=device, sampler=sampler, threads=threads,
+                                engine=engine, precision=precision, log=lambda m: click.echo(m, err=True))
+    click.echo(f"model {info['name']} on {runner.provider}", err=True)
+    report = infer_scene(scene_dir, out, runner, opts, model_info=info, warn=lambda m: click.echo(m, err=True))
     total = sum(report.timings.values())
     click.echo(f"wrote {out}: {len(report.processed)} views ({len(report.skipped_existing)} already done), "
-               f"{total:.2f} s per view on {engine.provider}")
+               f"{total:.2f} s per view on {runner.provider}")
 
 
 @cli.command("demo")

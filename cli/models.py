@@ -50,8 +50,9 @@ def export_cached(checkpoint: Path, sampler: str, log=print) -> Path:
 
 
 def open_backend(model, backend: str = "onnx", device: str = "cpu", sampler: str = "native",
-                 threads: int | None = None, log=print):
-    """``(backend object, model info for run.json)`` for ``--model``/``--backend``/``--device``."""
+                 threads: int | None = None, engine: str = "auto", precision: str = "fp32", log=print):
+    """``(backend object, model info for run.json)`` for ``--model``, ``--backend``, ``--engine``,
+    ``--device`` and ``--precision``."""
     path = Path(model) if model else bundled_model()
     if not path.exists():
         raise SupermvsError(f"{path}: model not found")
@@ -70,14 +71,15 @@ def open_backend(model, backend: str = "onnx", device: str = "cpu", sampler: str
         if threads:
             torch.set_num_threads(threads)
         net, meta = load_model(ckpt)
-        return TorchBackend(net, device=device), {"name": str(path), "backend": "torch",
+        return TorchBackend(net, device=device, precision=precision), {"name": str(path), "backend": "torch",
                                                    "checkpoint_sha256": sha256(ckpt), "checkpoint_meta": meta,
                                                    "config": net.cfg.to_dict()}
     folder = export_cached(path, sampler, log) if is_ckpt else path
-    from supermvs_deploy.runner import OnnxBackend
+    from supermvs_deploy.runner import open_engine
 
-    engine = OnnxBackend(folder, device=device, threads=threads)
-    m = engine.manifest
-    return engine, {"name": str(path), "backend": "onnx", "folder": str(folder),
+    runner = open_engine(folder, engine=engine, device=device, precision=precision, threads=threads)
+    m = runner.manifest
+    return runner, {"name": str(path), "backend": "onnx", "engine": type(runner).__name__, "precision": precision,
+                    "folder": str(folder),
                     "checkpoint_sha256": m.get("checkpoint_sha256"), "manifest_sha256": sha256(folder / "manifest.json"),
                     "sampler": m.get("sampler"), "opset": m.get("opset"), "config": m.get("config")}

@@ -102,23 +102,23 @@ def read_manifest(folder) -> dict:
     return data
 
 
-def check_session_contract(name: str, session, contract: dict, path) -> None:
-    """Compare an ONNX Runtime session's inputs and outputs with a piece's contract."""
+def check_contract(name: str, inputs: list, outputs: list, contract: dict, path) -> None:
+    """Compare a loaded graph's ``inputs``/``outputs`` — lists of ``(name, element type, shape)``
+    with ``"float"`` for float32 and ``None`` or a string for a dynamic axis — with a piece's contract."""
     faults = []
-    for kind, actual in (("inputs", session.get_inputs()), ("outputs", session.get_outputs())):
+    for kind, got in (("inputs", inputs), ("outputs", outputs)):
         want = contract[kind]
-        got = [(a.name, a.type, list(a.shape)) for a in actual]
         if [g[0] for g in got] != [n for n, _ in want]:
             faults.append(f"{kind} named {[g[0] for g in got]}, expected {[n for n, _ in want]}")
             continue
         for (gname, gtype, gshape), (_, wshape) in zip(got, want):
-            if gtype != "tensor(float)":
-                faults.append(f"{gname} is {gtype}, expected tensor(float)")
+            if gtype != "float":
+                faults.append(f"{gname} is {gtype}, expected float32")
             if len(gshape) != len(wshape):
                 faults.append(f"{gname} has rank {len(gshape)}, expected {len(wshape)}")
                 continue
             for gd, wd in zip(gshape, wshape):
-                if isinstance(wd, int) and gd != wd:
+                if isinstance(wd, int) and gd is not None and gd != wd:  # None: the runtime cannot tell
                     faults.append(f"{gname} shape {gshape}, expected {wshape}")
                     break
                 if isinstance(wd, str) and isinstance(gd, int):

@@ -21,9 +21,11 @@ from pathlib import Path
 import numpy as np
 
 from .errors import DependencyError, ModelContractError
-from .manifest import check_session_contract, contracts, read_manifest
+from .manifest import check_contract, contracts, read_manifest
 
 DEVICES = ("cpu", "cuda")
+ENGINES = ("auto", "onnxruntime", "openvino")
+PRECISIONS = ("fp32", "bf16", "fp16")
 
 
 def run_chain(backend, images, proj, kinv, depth_range, timings: dict | None = None):
@@ -54,6 +56,81 @@ def run_chain(backend, images, proj, kinv, depth_range, timings: dict | None = N
         inputs["depth_range"] = rng
         out = run(f"stage{k + 1}", inputs)
     return backend.to_numpy(out["depth"])[0], backend.to_numpy(out["confidence"])[0]
+
+
+def open_engine(folder, engine: str = "auto", device: str = "cpu", precision: str = "fp32",
+                threads: int | None = None):
+    """The backend for an export folder. ``auto``: OpenVINO on the CPU when it is installed (the
+    fastest here, same graphs, fp32 parity ~1e-6), else ONNX Runtime; ONNX Runtime for CUDA."""
+    if engine not in ENGINES:
+        raise DependencyError(f"engine: expected one of {ENGINES}, got {engine!r}")
+    if precision not in PRECISIONS:
+        raise DependencyError(f"precision: expected one of {PRECISIONS}, got {precision!r}")
+    if engine == "auto":
+        engine = "onnxruntime"
+        if device == "cpu":
+            try:
+                import openvino  # noqa: F401  (probe only)
+                engine = "openvino"
+            except ImportError:
+                pass
+    if engine == "openvino":
+        return OpenVinoBackend(folder, device=device, precision=precision, threads=threads)
+    if precision != "fp32":
+        raise DependencyError(f"--precision {precision}: ONNX Runtime runs these graphs in fp32 only here "
+                              "(use --engine openvino for bf16 on the CPU)")
+    return OnnxBackend(folder, device=device, threads=threads)
+
+
+class OpenVinoBackend:
+    """OpenVINO's runtime reading the same ONNX graphs (CPU; fp32 or bf16 inference precision)."""
+
+    def __init__(self, folder, device: str = "cpu", precision: str = "fp32", threads: int | None = None):
+        try:
+            import openvino as ov
+        except ImportError as exc:
+            raise DependencyError(f"--engine openvino: OpenVINO is not installed ({exc})") from None
+        if device != "cpu":
+            raise DependencyError(f"--engine openvino runs on the CPU here, not {device}")
+        if precision not in ("fp32", "bf16"):
+            raise DependencyError(f"--engine openvino: precision {precision} is not offered (fp32, bf16)")
+        self.folder = Path(folder)
+        self.manifest = read_manifest(self.folder)
+        self.config = self.manifest["config_obj"]
+        core = ov.Core()
+        props = {"INFERENCE_PRECISION_HINT": "bf16" if precision == "bf16" else "f32", "PERFORMANCE_HINT": "LATENCY"}
+        if threads:
+            props["INFERENCE_NUM_THREADS"] = threads
+        specs = contracts(self.config)
+        self.requests, self.outputs = {}, {}
+        for name, entry in self.manifest["graphs"].items():
+            path = self.folder / entry["file"]
+            try:
+                model = core.read_model(str(path))
+                compiled = core.compile_model(model, "CPU", props)
+            except Exception as exc:  # OpenVINO raises RuntimeError subclasses of its own
+                raise ModelContractError(f"{path}: OpenVINO cannot load it: {str(exc).strip().splitlines()[0][:200]}") from None
+
+            def describe(ports):
+                return [(p.get_any_name(), "float" if p.get_element_type() == ov.Type.f32 else str(p.get_element_type()),
+                         [d.get_length() if d.is_static else None for d in p.get_partial_shape()]) for p in ports]
+
+            check_contract(name, describe(model.inputs), describe(model.outputs), specs[name], path)
+            self.requests[name] = compiled.create_infer_request()
+            self.outputs[name] = [p.get_any_name() for p in model.outputs]
+        self.provider = f"OpenVINO CPU ({precision})"
+
+    def put(self, array):
+        return array
+
+    def run(self, name, inputs):
+        req = self.requests[name]
+        req.infer(inputs)
+        # Output buffers belong to the request and are reused by its next run: copy them out.
+        return {n: req.get_output_tensor(i).data.copy() for i, n in enumerate(self.outputs[name])}
+
+    def to_numpy(self, value):
+        return np.asarray(value)
 
 
 class OnnxBackend:
@@ -93,7 +170,8 @@ class OnnxBackend:
                                          f"{str(exc).strip().splitlines()[0][:200]}") from None
             if sess.get_providers()[0] != providers[0]:
                 raise DependencyError(f"{path}: ran on {sess.get_providers()[0]}, not {providers[0]}")
-            check_session_contract(name, sess, specs[name], path)
+            check_contract(name, *[[(a.name, a.type.replace("tensor(", "").rstrip(")"), list(a.shape)) for a in seq]
+                                   for seq in (sess.get_inputs(), sess.get_outputs())], specs[name], path)
             self.sessions[name] = sess
         self.outputs = {name: [o.name for o in s.get_outputs()] for name, s in self.sessions.items()}
         self.provider = providers[0]
