@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import resource
 import time
 from pathlib import Path
 
@@ -20,6 +19,7 @@ import numpy as np
 
 from supermvs_deploy.formats import write_pfm
 from supermvs_deploy.fusion import FuseOptions, fuse
+from supermvs_deploy.memory import peak_rss_mb
 from supermvs_deploy.scene import write_cam, write_image, write_pair
 from supermvs_deploy.synth import SynthOptions, render
 
@@ -52,7 +52,7 @@ def main():
     rep = fuse(root, root / "fused.ply", FuseOptions(), progress=True)
     wall = time.perf_counter() - t
     out = {"views": args.views, "size": f"{h}x{w}", "sources": 10, "wall_s": round(wall, 2), "points": rep.points,
-           "seconds": rep.seconds, "peak_rss_mb": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)}
+           "seconds": rep.seconds, "peak_rss_mb": round(peak_rss_mb())}
     print(json.dumps(out, indent=2))
     if args.json:
         args.json.write_text(json.dumps(out, indent=2) + "\n")

@@ -264,6 +264,52 @@ def demo_cmd(out, model, size, views, seed):
     click.echo(format_summary(summary))
 
 
+@cli.command("bench")
+@click.option("--preset", type=click.Choice(["dtu", "tnt", "train", "views", "scaling"]), default=None)
+@click.option("--size", default=None, help="Input size HxW (default 512x640 without a preset).")
+@click.option("--views", type=int, default=None, help="Views, the reference included (default 5).")
+@click.option("--backends", default="onnx,torch", show_default=True,
+              help="Comma list of onnx (auto engine), onnxruntime, openvino, torch.")
+@click.option("--device", type=click.Choice(["cpu", "cuda"]), default="cpu", show_default=True)
+@click.option("--precision", type=click.Choice(["fp32", "bf16", "fp16"]), default="fp32", show_default=True)
+@click.option("--model", "model", default=None,
+              help="Checkpoint or export folder (default: a random-init checkpoint, fine for runtime and memory).")
+@click.option("--repeat", default=3, show_default=True, help="Timed runs after one warm-up.")
+@click.option("--json", "json_path", type=click.Path(dir_okay=False), default=None)
+@click.option("--markdown", "md_path", type=click.Path(dir_okay=False), default=None)
+def bench_cmd(preset, size, views, backends, device, precision, model, repeat, json_path, md_path):
+    """Runtime per piece and peak memory, each configuration in its own process."""
+    import json
+    import os
+    from pathlib import Path
+
+    from supermvs_deploy.bench import cpu_name, parse_configs, run_configs, to_markdown
+    from supermvs_deploy.formats import write_text_atomic
+
+    from .models import cache_root, export_cached
+
+    configs = parse_configs(preset, _size(size), views)
+    names = [b.strip() for b in backends.split(",") if b.strip()]
+    if model is None:
+        from supermvs_export.checkpoint import init_model, save_checkpoint
+
+        model = cache_root().parent / "random-init-seed0.pt"
+        if not model.is_file():
+            save_checkpoint(model, init_model(seed=0), meta={"kind": "random-init", "seed": 0})
+    model = Path(model)
+    if model.is_file() and any(b != "torch" for b in names):
+        export_cached(model, "native", log=lambda m: click.echo(m, err=True))  # not inside a timed child
+    results = run_configs(configs, names, str(model), device, precision, repeat,
+                          progress=lambda m: click.echo(m, err=True))
+    machine = f"{cpu_name()}, {len(os.sched_getaffinity(0))} cores"
+    md = to_markdown(results, machine)
+    click.echo(md)
+    if json_path:
+        write_text_atomic(json_path, json.dumps({"machine": machine, "results": results}, indent=2) + "\n")
+    if md_path:
+        write_text_atomic(md_path, md)
+
+
 def _standalone(name):
     """An entry point running one subcommand as its own program (supermvs-fuse, ...)."""
     def run():
@@ -276,6 +322,7 @@ export_main = _standalone("export")
 infer_main = _standalone("infer")
 fuse_main = _standalone("fuse")
 eval_main = _standalone("eval")
+bench_main = _standalone("bench")
 
 
 def main():

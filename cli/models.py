@@ -80,6 +80,6 @@ def open_backend(model, backend: str = "onnx", device: str = "cpu", sampler: str
     runner = open_engine(folder, engine=engine, device=device, precision=precision, threads=threads)
     m = runner.manifest
     return runner, {"name": str(path), "backend": "onnx", "engine": type(runner).__name__, "precision": precision,
-                    "folder": str(folder),
+                    "folder": str(folder), "checkpoint_meta": m.get("checkpoint_meta"),
                     "checkpoint_sha256": m.get("checkpoint_sha256"), "manifest_sha256": sha256(folder / "manifest.json"),
                     "sampler": m.get("sampler"), "opset": m.get("opset"), "config": m.get("config")}

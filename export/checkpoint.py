@@ -14,6 +14,7 @@ import pickle
 import zipfile
 from pathlib import Path
 
+import numpy as np
 import torch
 
 from supermvs_deploy.config import ModelConfig
@@ -106,30 +107,16 @@ def load_model(path, sampler: str = "native"):
 
 
 def calibration_inputs(batch=2, views=3, height=128, width=192, seed=0):
-    """A synthetic rig (sideways baselines, fronto-parallel) and smooth random images.
+    """The model's forward arguments for a batch of synthetic rigs (:func:`synthetic_rig`).
 
-    Used to set BatchNorm statistics of randomly initialised checkpoints so that
-    activations stay in range; returns the model's forward arguments.
+    Used to set BatchNorm statistics of randomly initialised checkpoints so that activations
+    stay in range, and to count FLOPs.
     """
-    import numpy as np
+    from supermvs_deploy.prepare import synthetic_rig
 
-    from supermvs_deploy.prepare import stage_projections
-    from supermvs_deploy.scene import Camera
-
-    g = torch.Generator().manual_seed(seed)
-    low = torch.rand(batch, views, 3, height // 8, width // 8, generator=g)
-    images = torch.nn.functional.interpolate(low.flatten(0, 1), size=(height, width), mode="bilinear",
-                                             align_corners=False).unflatten(0, (batch, views))
-    k = np.array([[1.2 * width, 0, width / 2], [0, 1.2 * width, height / 2], [0, 0, 1.0]])
-    cams = []
-    for i in range(views):
-        e = np.eye(4)
-        e[0, 3] = -0.1 * i
-        cams.append(Camera(extrinsic=e, intrinsic=k, depth_min=1.0, depth_max=10.0))
-    proj, kinv = stage_projections(cams[0], cams[1:])
-    proj = torch.from_numpy(proj).expand(batch, *proj.shape).contiguous()
-    kinv = torch.from_numpy(kinv).expand(batch, *kinv.shape).contiguous()
-    return images, proj, kinv, torch.full((batch,), 1.0), torch.full((batch,), 10.0)
+    rigs = [synthetic_rig(views, height, width, seed=seed * 1000 + b) for b in range(batch)]
+    images, proj, kinv, rng = (torch.from_numpy(np.stack(x)) for x in zip(*rigs))
+    return images, proj, kinv, rng[:, 0].contiguous(), rng[:, 1].contiguous()
 
 
 def init_model(seed: int = 0, uniform: bool = False, calibrate: bool = True):

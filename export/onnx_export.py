@@ -24,9 +24,10 @@ import torch
 
 from supermvs_deploy.errors import ModelContractError
 from supermvs_deploy.manifest import FORMAT, VERSION, contracts, sha256
+from supermvs_deploy.prepare import synthetic_rig
 from supermvs_deploy.runner import run_chain
 
-from .checkpoint import calibration_inputs, file_sha256, load_model
+from .checkpoint import file_sha256, load_model
 from .graphs import graph_modules
 from .torch_backend import TorchBackend
 
@@ -34,13 +35,6 @@ DEFAULT_OPSET = 17
 TRACE_SHAPE = (128, 192, 3)                   # H, W, views used for tracing
 CHECK_SHAPES = ((192, 256, 4), (128, 320, 2))  # other shapes the export is checked on
 TOLERANCE = {"depth": 1e-4, "hypotheses": 1e-4, "confidence": 1e-4, "sample_cost": 1e-4, "features": 1e-4}
-
-
-def sample_inputs(height: int, width: int, views: int, seed: int = 0):
-    """Chain inputs (numpy) on the calibration rig: images, proj, kinv, depth_range."""
-    images, proj, kinv, dmin, dmax = calibration_inputs(batch=1, views=views, height=height, width=width, seed=seed)
-    return (images[0].numpy(), proj[0].numpy(), kinv[0].numpy(),
-            np.array([float(dmin[0]), float(dmax[0])], np.float32))
 
 
 class _Recorder:
@@ -108,7 +102,7 @@ def export_model(checkpoint, out_dir, opset: int = DEFAULT_OPSET, sampler: str =
     mods = graph_modules(model)
     backend = TorchBackend(model)
     trace = _Recorder(backend)
-    run_chain(trace, *sample_inputs(*TRACE_SHAPE))
+    run_chain(trace, *synthetic_rig(TRACE_SHAPE[2], TRACE_SHAPE[0], TRACE_SHAPE[1]))
 
     out_dir.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.", dir=out_dir.parent))
@@ -143,7 +137,7 @@ def export_model(checkpoint, out_dir, opset: int = DEFAULT_OPSET, sampler: str =
         failures = []
         for h, w, views in CHECK_SHAPES:
             ref = _Recorder(backend)
-            inputs = sample_inputs(h, w, views, seed=1)
+            inputs = synthetic_rig(views, h, w, seed=1)
             run_chain(ref, *inputs)
             span = float(inputs[3][1] - inputs[3][0])
             for name, sess in sessions.items():

@@ -16,7 +16,6 @@ everything else.
 from __future__ import annotations
 
 import json
-import resource
 import statistics
 import time
 from collections import OrderedDict
@@ -27,6 +26,7 @@ import numpy as np
 
 from .errors import OptionsError, SceneError, SupermvsError
 from .formats import write_pfm, write_text_atomic
+from .memory import peak_rss_mb
 from .prepare import network_size, prepare_view, stage_projections
 from .runner import run_chain
 from .scene import DEPTH_LINE_MODES, read_image, read_scene, write_cam, write_image, write_pair
@@ -142,7 +142,7 @@ def infer_scene(scene_dir, out_dir, backend, opts: InferOptions | None = None, m
            "median_seconds_per_view": {k: round(v, 4) for k, v in report.timings.items()},
            "median_total_seconds_per_view": round(sum(report.timings.values()), 4),
            "wall_seconds": round(time.perf_counter() - t0, 3),
-           "peak_rss_mb": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1)}
+           "peak_rss_mb": round(peak_rss_mb(), 1)}
     write_text_atomic(out / "run.json", json.dumps(run, indent=2, default=list) + "\n")
     if report.failed:
         raise InferError(f"{len(report.failed)} view(s) skipped ({', '.join(map(str, sorted(report.failed)))}); "

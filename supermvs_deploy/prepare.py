@@ -82,3 +82,25 @@ def prepare_view(image: np.ndarray, cam: Camera, size: tuple[int, int]) -> tuple
         image = image[top: top + th, left: left + tw]
         cam = cam.cropped(left, top)
     return np.ascontiguousarray(image, dtype=np.float32), cam
+
+
+def synthetic_rig(views: int, height: int, width: int, seed: int = 0):
+    """Chain inputs on a synthetic rig: smooth random images and fronto-parallel cameras with
+    sideways baselines, depth range [1, 10]. For calibration, export checks and benchmarks.
+
+    Returns images ``(N, 3, H, W)`` float32, proj ``(4, N-1, 4, 4)``, kinv ``(4, 3, 3)`` and
+    depth_range ``(2,)``.
+    """
+    import cv2
+
+    rng = np.random.default_rng(seed)
+    low = rng.random((views, max(height // 8, 1), max(width // 8, 1), 3), dtype=np.float32)
+    images = np.stack([cv2.resize(x, (width, height), interpolation=cv2.INTER_LINEAR) for x in low])
+    k = np.array([[1.2 * width, 0, width / 2], [0, 1.2 * width, height / 2], [0, 0, 1.0]])
+    cams = []
+    for i in range(views):
+        e = np.eye(4)
+        e[0, 3] = -0.1 * i
+        cams.append(Camera(extrinsic=e, intrinsic=k, depth_min=1.0, depth_max=10.0))
+    proj, kinv = stage_projections(cams[0], cams[1:])
+    return (np.ascontiguousarray(images.transpose(0, 3, 1, 2)), proj, kinv, np.array([1.0, 10.0], np.float32))

@@ -3,11 +3,11 @@ import pytest
 
 from supermvs_deploy.errors import DependencyError
 from supermvs_deploy.runner import OnnxBackend, OpenVinoBackend, open_engine, run_chain
-from supermvs_export.onnx_export import sample_inputs
+from supermvs_deploy.prepare import synthetic_rig
 
 
 def test_openvino_reads_the_same_graphs_with_fp32_parity(exported):
-    inputs = sample_inputs(128, 256, 4, seed=4)
+    inputs = synthetic_rig(4, 128, 256, seed=4)
     a, ca = run_chain(OnnxBackend(exported), *inputs)
     ov = OpenVinoBackend(exported)
     b, cb = run_chain(ov, *inputs)
@@ -30,5 +30,5 @@ def test_unsupported_precision_is_refused(exported):
 
 
 def test_openvino_bf16_runs(exported):
-    d, c = run_chain(OpenVinoBackend(exported, precision="bf16"), *sample_inputs(128, 192, 3))
+    d, c = run_chain(OpenVinoBackend(exported, precision="bf16"), *synthetic_rig(3, 128, 192))
     assert d.shape == (128, 192) and np.isfinite(d).all()

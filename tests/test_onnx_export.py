@@ -8,7 +8,8 @@ from supermvs_deploy.errors import ModelContractError
 from supermvs_deploy.manifest import contracts, piece_names, read_manifest, sha256
 from supermvs_deploy.runner import OnnxBackend, run_chain
 from supermvs_export import onnx_export
-from supermvs_export.onnx_export import export_model, sample_inputs
+from supermvs_deploy.prepare import synthetic_rig
+from supermvs_export.onnx_export import export_model
 
 
 def test_manifest_records_contracts_checksums_and_parity(exported):
@@ -31,7 +32,7 @@ def test_manifest_records_contracts_checksums_and_parity(exported):
 def test_one_export_serves_sizes_and_view_counts(exported):
     backend = OnnxBackend(exported)
     for h, w, views in [(128, 192, 3), (256, 320, 5), (192, 128, 2)]:
-        depth, conf = run_chain(backend, *sample_inputs(h, w, views))
+        depth, conf = run_chain(backend, *synthetic_rig(views, h, w))
         assert depth.shape == (h, w) and conf.shape == (h, w)
         assert np.isfinite(depth).all() and (depth >= 1.0 - 1e-4).all() and (depth <= 10.0 + 1e-4).all()
 
@@ -39,7 +40,7 @@ def test_one_export_serves_sizes_and_view_counts(exported):
 def test_gather_sampler_matches_native(random_checkpoint, exported, tmp_path):
     gather = export_model(random_checkpoint, tmp_path / "gather", sampler="gather", log=lambda m: None)
     assert gather["sampler"] == "gather"
-    inputs = sample_inputs(128, 256, 4, seed=5)
+    inputs = synthetic_rig(4, 128, 256, seed=5)
     a, ca = run_chain(OnnxBackend(exported), *inputs)
     b, cb = run_chain(OnnxBackend(tmp_path / "gather"), *inputs)
     assert np.abs(a - b).max() / 9.0 < 1e-4 and np.abs(ca - cb).max() < 1e-3

@@ -9,14 +9,14 @@ import pytest
 from supermvs_deploy.errors import DependencyError, ModelContractError
 from supermvs_deploy.runner import OnnxBackend, run_chain
 from supermvs_export.checkpoint import load_model
-from supermvs_export.onnx_export import sample_inputs
+from supermvs_deploy.prepare import synthetic_rig
 from supermvs_export.torch_backend import TorchBackend
 
 
 def test_graph_by_graph_and_chain_parity_with_torch(exported):
     onnx_b = OnnxBackend(exported)
     torch_b = TorchBackend(load_model(exported / "model.pt")[0])
-    inputs = sample_inputs(192, 320, 4, seed=9)
+    inputs = synthetic_rig(4, 192, 320, seed=9)
     t1, t2 = {}, {}
     d1, c1 = run_chain(onnx_b, *inputs, timings=t1)
     d2, c2 = run_chain(torch_b, *inputs, timings=t2)
