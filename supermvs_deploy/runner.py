@@ -150,6 +150,8 @@ class OnnxBackend:
         so.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
         so.intra_op_num_threads = threads or len(os.sched_getaffinity(0))
         so.inter_op_num_threads = 1
+        # One arena per session would keep every graph's peak at once; without it buffers go back.
+        so.enable_cpu_mem_arena = False
         if device == "cuda":
             if "CUDAExecutionProvider" not in ort.get_available_providers():
                 raise DependencyError("--device cuda: this onnxruntime has no CUDAExecutionProvider "
