@@ -11,7 +11,7 @@ import sys
 
 import click
 
-from supermvs_deploy.errors import OptionsError, SupermvsError
+from supermvs_deploy.errors import SupermvsError
 
 
 def _size(value: str | None) -> tuple[int, int] | None:

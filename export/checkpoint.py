@@ -8,7 +8,6 @@ default configuration. Missing, unexpected or mis-shaped keys fail naming them.
 
 from __future__ import annotations
 
-import hashlib
 import io
 import pickle
 import zipfile
@@ -23,14 +22,6 @@ from supermvs_deploy.formats import write_bytes_atomic
 
 FORMAT = "supermvs-checkpoint"
 VERSION = 1
-
-
-def file_sha256(path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for chunk in iter(lambda: f.read(1 << 20), b""):
-            h.update(chunk)
-    return h.hexdigest()
 
 
 def save_checkpoint(path, model, meta: dict | None = None):

@@ -27,7 +27,7 @@ from supermvs_deploy.manifest import FORMAT, VERSION, contracts, sha256
 from supermvs_deploy.prepare import synthetic_rig
 from supermvs_deploy.runner import run_chain
 
-from .checkpoint import file_sha256, load_model
+from .checkpoint import load_model
 from .graphs import graph_modules
 from .torch_backend import TorchBackend
 
@@ -162,7 +162,7 @@ def export_model(checkpoint, out_dir, opset: int = DEFAULT_OPSET, sampler: str =
             g["sha256"] = sha256(tmp / g["file"])
         shutil.copyfile(checkpoint, tmp / "model.pt")
         manifest = {"format": FORMAT, "version": VERSION, "config": cfg.to_dict(), "opset": opset, "sampler": sampler,
-                    "checkpoint_sha256": file_sha256(checkpoint), "checkpoint_meta": meta,
+                    "checkpoint_sha256": sha256(checkpoint), "checkpoint_meta": meta,
                     "trace_shape": list(TRACE_SHAPE), "check_shapes": [list(s) for s in CHECK_SHAPES],
                     "graphs": graphs}
         (tmp / "manifest.json").write_text(json.dumps(manifest, indent=2) + "\n")

@@ -14,6 +14,7 @@ in the scene's units.
 
 from __future__ import annotations
 
+import importlib.util
 import os
 import time
 from pathlib import Path
@@ -68,12 +69,8 @@ def open_engine(folder, engine: str = "auto", device: str = "cpu", precision: st
         raise DependencyError(f"precision: expected one of {PRECISIONS}, got {precision!r}")
     if engine == "auto":
         engine = "onnxruntime"
-        if device == "cpu":
-            try:
-                import openvino  # noqa: F401  (probe only)
-                engine = "openvino"
-            except ImportError:
-                pass
+        if device == "cpu" and importlib.util.find_spec("openvino") is not None:
+            engine = "openvino"
     if engine == "openvino":
         return OpenVinoBackend(folder, device=device, precision=precision, threads=threads)
     if precision != "fp32":

@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import SceneError
-from .formats import write_text_atomic
+from .formats import write_bytes_atomic, write_text_atomic
 
 DEFAULT_DEPTH_NUM = 192
 DEPTH_LINE_MODES = ("interval", "minmax")
@@ -313,11 +313,6 @@ def _decode(path) -> tuple[np.ndarray, float]:
     return img, scale
 
 
-def image_size(path) -> tuple[int, int]:
-    """``(H, W)`` of an image, read from its data (cheap check that it decodes)."""
-    return read_image(path).shape[:2]
-
-
 def write_image(path, image: np.ndarray):
     """Write float RGB in [0, 1] (or uint8 RGB) ``(H, W, 3)`` as an 8-bit image, atomically."""
     import cv2
@@ -331,8 +326,6 @@ def write_image(path, image: np.ndarray):
     ok, buf = cv2.imencode(path.suffix or ".png", img)
     if not ok:
         raise SceneError(path, "could not encode image")
-    from .formats import write_bytes_atomic
-
     write_bytes_atomic(path, buf.tobytes())
 
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -41,3 +43,11 @@ def write_tiny_scene(root, n_views=3, height=48, width=64, seed=0) -> Path:
         pairs[i] = [(j, float(10 - abs(i - j))) for j in range(n_views) if j != i]
     write_pair(root / "pair.txt", pairs)
     return root
+
+
+def cli_without_torch(*args) -> subprocess.CompletedProcess:
+    """Run ``supermvs ARGS`` in a fresh interpreter where ``import torch`` fails."""
+    code = ("import sys; sys.modules['torch'] = None\n"
+            "from supermvs_cli.main import cli\n"
+            f"cli({[str(a) for a in args]!r})\n")
+    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)

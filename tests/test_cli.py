@@ -3,7 +3,6 @@ import sys
 
 from click.testing import CliRunner
 
-from helpers import write_tiny_scene
 from supermvs_cli.main import cli
 
 

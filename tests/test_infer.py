@@ -7,7 +7,7 @@ import sys
 import numpy as np
 import pytest
 
-from helpers import HOLOLENS, write_tiny_scene
+from helpers import HOLOLENS, cli_without_torch, write_tiny_scene
 from supermvs_deploy.formats import read_pfm
 from supermvs_deploy.infer import InferError, InferOptions, infer_scene
 from supermvs_deploy.runner import OnnxBackend
@@ -128,11 +128,8 @@ def test_no_model_fails_clearly_until_one_is_bundled(synth_scene, tmp_path):
 
 @pytest.mark.skipif(not HOLOLENS.is_dir(), reason=f"real test scene not present at {HOLOLENS}")
 def test_real_scene_without_torch(exported, tmp_path):
-    code = ("import sys; sys.modules['torch'] = None\n"
-            "from supermvs_cli.main import cli\n"
-            f"cli(['infer', '--scene', {str(HOLOLENS)!r}, '--out', {str(tmp_path / 'run')!r}, "
-            f"'--model', {str(exported)!r}, '--views', '3', '--max-size', '192x288'])\n")
-    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    proc = cli_without_torch("infer", "--scene", HOLOLENS, "--out", tmp_path / "run", "--model", exported,
+                             "--views", "3", "--max-size", "192x288")
     assert proc.returncode == 0, proc.stderr[-2000:]
     depths = sorted((tmp_path / "run" / "depth").glob("*.pfm"))
     assert len(depths) == 12

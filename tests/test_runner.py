@@ -1,11 +1,10 @@
 import json
 import shutil
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 
+from helpers import cli_without_torch
 from supermvs_deploy.errors import DependencyError, ModelContractError
 from supermvs_deploy.runner import OnnxBackend, run_chain
 from supermvs_export.checkpoint import load_model
@@ -75,10 +74,7 @@ def test_cuda_is_refused_without_provider(exported):
 
 
 def test_runtime_runs_with_torch_unimportable(exported, synth_scene, tmp_path):
-    code = ("import sys; sys.modules['torch'] = None\n"
-            "from supermvs_cli.main import cli\n"
-            f"cli(['infer', '--scene', {str(synth_scene)!r}, '--out', {str(tmp_path / 'run')!r}, "
-            f"'--model', {str(exported)!r}, '--views', '3'])\n")
-    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    proc = cli_without_torch("infer", "--scene", synth_scene, "--out", tmp_path / "run", "--model", exported,
+                             "--views", "3")
     assert proc.returncode == 0, proc.stderr[-2000:]
     assert len(list((tmp_path / "run" / "depth").glob("*.pfm"))) == 6

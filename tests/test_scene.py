@@ -6,7 +6,7 @@ from helpers import HOLOLENS, asym_camera, write_tiny_scene
 from supermvs_deploy.errors import SceneError
 from supermvs_deploy.formats import read_pfm
 from supermvs_deploy.geometry import depth_to_points, project_points
-from supermvs_deploy.scene import (format_cam, format_pair, parse_cam, read_cam, read_image, read_pair,
+from supermvs_deploy.scene import (format_pair, parse_cam, read_cam, read_image, read_pair,
                                    read_scene, write_cam, write_image, write_pair)
 
 EXT = "extrinsic\n1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0 1\n\n"

@@ -39,7 +39,7 @@ import torch.nn.functional as F
 from supermvs_deploy.config import STAGE_SCALES, ModelConfig
 from supermvs_deploy.prepare import stage_projections
 from supermvs_deploy.synth import SynthOptions, render
-from supermvs_export.checkpoint import read_checkpoint, save_checkpoint
+from supermvs_export.checkpoint import save_checkpoint
 from supermvs_export.network import SuperMVS
 
 STAGE_WEIGHTS = (0.25, 0.5, 1.0, 2.0)

@@ -1,0 +1,49 @@
+"""Bundle a trained checkpoint as the package's demo model.
+
+    python tools/bundle_demo.py train/nus/model.pt
+
+Rounds the weights to float16 (the checkpoint is stored in float16, half the size; the graphs are
+exported from the rounded weights, so checkpoint and graphs agree), exports the ONNX graphs with
+their self-check into ``supermvs_deploy/models/demo/``, and keeps the float16 checkpoint there as
+``model.pt`` for ``--backend torch``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import tempfile
+from pathlib import Path
+
+import torch
+
+from supermvs_export.checkpoint import load_model, save_checkpoint
+from supermvs_export.onnx_export import export_model
+
+DEST = Path(__file__).resolve().parents[1] / "supermvs_deploy" / "models" / "demo"
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("checkpoint", type=Path)
+    ap.add_argument("--out", type=Path, default=DEST)
+    args = ap.parse_args(argv)
+    model, meta = load_model(args.checkpoint)
+    with torch.no_grad():
+        for t in list(model.parameters()) + list(model.buffers()):
+            if t.is_floating_point():
+                t.copy_(t.half().float())
+    with tempfile.TemporaryDirectory() as tmp:
+        half = Path(tmp) / "model.pt"
+        save_checkpoint(half, model, meta={**meta, "stored_as": "float16"})
+        # store the tensors as float16 on disk; loading casts them back to float32
+        obj = torch.load(half, weights_only=True)
+        obj["state_dict"] = {k: v.half() if v.is_floating_point() else v for k, v in obj["state_dict"].items()}
+        torch.save(obj, half)
+        export_model(half, args.out, log=print)
+    print(f"bundled {args.checkpoint} into {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
