@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import io
 import pickle
+import re
+import warnings
 import zipfile
 from pathlib import Path
 
@@ -36,10 +38,11 @@ def save_checkpoint(path, model, meta: dict | None = None):
 
 def _refusal(path, exc) -> CheckpointError:
     text = str(exc)
-    detail = next((ln.strip() for ln in text.splitlines() if "Unsupported global" in ln or "GLOBAL" in ln), None)
-    detail = detail or text.strip().splitlines()[0] if text.strip() else type(exc).__name__
-    return CheckpointError(f"{path}: refused: not a plain-tensor checkpoint (loaded with weights_only=True; "
-                           f"no code in it was run): {detail[:200]}")
+    # torch's message goes on to suggest allow-listing the global: not advice to pass on for untrusted files.
+    found = re.search(r"Unsupported global: GLOBAL [\w.]+|Unsupported operand \d+", text)
+    detail = found.group(0) if found else (text.strip().splitlines() or [type(exc).__name__])[0][:160]
+    return CheckpointError(f"{path}: refused: it holds Python objects beyond tensors and plain containers "
+                           f"({detail}); read with torch.load(weights_only=True), none of its code was run")
 
 
 def read_checkpoint(path) -> tuple[ModelConfig, dict, dict]:
@@ -48,7 +51,9 @@ def read_checkpoint(path) -> tuple[ModelConfig, dict, dict]:
     if not path.is_file():
         raise CheckpointError(f"{path}: checkpoint not found")
     try:
-        obj = torch.load(path, map_location="cpu", weights_only=True)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # torch's pickle-protocol notes are noise for a user
+            obj = torch.load(path, map_location="cpu", weights_only=True)
     except pickle.UnpicklingError as exc:
         raise _refusal(path, exc) from None
     except (RuntimeError, EOFError, zipfile.BadZipFile, ValueError, OSError, AttributeError, KeyError) as exc:

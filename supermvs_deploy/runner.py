@@ -99,7 +99,7 @@ class OpenVinoBackend:
         if threads:
             props["INFERENCE_NUM_THREADS"] = threads
         specs = contracts(self.config)
-        self.requests, self.outputs = {}, {}
+        self.compiled, self.requests, self.outputs = {}, {}, {}
         for name, entry in self.manifest["graphs"].items():
             path = self.folder / entry["file"]
             try:
@@ -113,6 +113,7 @@ class OpenVinoBackend:
                          [d.get_length() if d.is_static else None for d in p.get_partial_shape()]) for p in ports]
 
             check_contract(name, describe(model.inputs), describe(model.outputs), specs[name], path)
+            self.compiled[name] = compiled
             self.requests[name] = compiled.create_infer_request()
             self.outputs[name] = [p.get_any_name() for p in model.outputs]
         self.provider = f"OpenVINO CPU ({precision})"
@@ -124,7 +125,11 @@ class OpenVinoBackend:
         req = self.requests[name]
         req.infer(inputs)
         # Output buffers belong to the request and are reused by its next run: copy them out.
-        return {n: req.get_output_tensor(i).data.copy() for i, n in enumerate(self.outputs[name])}
+        out = {n: req.get_output_tensor(i).data.copy() for i, n in enumerate(self.outputs[name])}
+        # Each compiled graph keeps its intermediate buffers after a run; eight of them held at
+        # once made the peak the sum of every piece's (19.6 GB at 1152x1600). Give them back.
+        self.compiled[name].release_memory()
+        return out
 
     def to_numpy(self, value):
         return np.asarray(value)
