@@ -114,16 +114,22 @@ def test_malformed_scenes_give_one_line(exported, tmp_path, damage, fault):
         assert not p.name.startswith(".")
 
 
-def test_no_model_fails_clearly_until_one_is_bundled(synth_scene, tmp_path):
+def test_default_model_is_the_bundled_one_or_a_clear_error(synth_scene, tmp_path):
     from supermvs_cli.models import bundled_model
+    from supermvs_deploy.errors import SupermvsError
+    from supermvs_deploy.prepare import synthetic_rig
+    from supermvs_deploy.runner import run_chain
 
     try:
-        bundled_model()
-    except Exception:
+        folder = bundled_model()
+    except SupermvsError:
         proc = _cli("infer", "--scene", synth_scene, "--out", tmp_path / "run")
         assert proc.returncode == 1 and "no bundled demo model" in proc.stderr and "Traceback" not in proc.stderr
-    else:
-        pytest.skip("a demo model is bundled")
+        return
+    backend = OnnxBackend(folder)  # checksums and contracts hold
+    assert backend.manifest["checkpoint_meta"]["kind"] == "trained-synthetic"
+    depth, conf = run_chain(backend, *synthetic_rig(3, 128, 192))
+    assert np.isfinite(depth).all() and np.isfinite(conf).all()
 
 
 @pytest.mark.skipif(not HOLOLENS.is_dir(), reason=f"real test scene not present at {HOLOLENS}")

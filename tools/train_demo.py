@@ -14,7 +14,8 @@ Reproducible and resumable: the data at step t depends only on (seed, t), and
 ``OUT/last.pt`` holds model, optimizer and step. Held-out scenes (seeds from
 HELDOUT_SEED_BASE, never used for training) are evaluated every --eval-every steps;
 ``OUT/log.jsonl`` gets the loss and the held-out median depth error per stage, and
-``OUT/model.pt`` the latest weights in the toolkit's checkpoint format.
+``OUT/model.pt`` the latest weights in the toolkit's checkpoint format (``OUT/best.pt`` those with the
+lowest held-out final-stage error).
 
 Training samples are ``--size`` crops (128x192 by default) of scenes rendered at 128x192 up
 to 512x640, so the network meets the pixel scales of full-size images without paying for
@@ -215,9 +216,15 @@ def main(argv=None):
             log.write(json.dumps(rec) + "\n")
             log.flush()
             model.eval()
-            save_checkpoint(args.out / "model.pt", model,
-                            meta={"kind": "trained-synthetic", "step": step, "seed": args.seed,
-                                  "heldout_median_err": errs, "size": args.size, "views": args.views})
+            meta = {"kind": "trained-synthetic", "step": step, "seed": args.seed, "heldout_median_err": errs,
+                    "size": args.size, "views": args.views, "uniform": args.uniform}
+            save_checkpoint(args.out / "model.pt", model, meta=meta)
+            # Keep the checkpoint with the lowest held-out final-stage error as best.pt.
+            best_file = args.out / "best.json"
+            best = json.loads(best_file.read_text())["err"] if best_file.exists() else float("inf")
+            if errs[-1] < best:
+                save_checkpoint(args.out / "best.pt", model, meta=meta)
+                best_file.write_text(json.dumps({"err": errs[-1], "step": step}) + "\n")
             model.train()
         if done:
             break
