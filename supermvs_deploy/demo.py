@@ -18,6 +18,7 @@ from .evaluate import EvalOptions, evaluate_clouds
 from .formats import read_pfm, write_text_atomic
 from .fusion import FuseOptions, fuse
 from .infer import InferOptions, infer_scene
+from .prepare import prepare_view
 from .scene import read_cam
 from .synth import SynthOptions, synthesize
 
@@ -28,6 +29,8 @@ def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5) -> dict:
     """Absolute depth error against ground truth, as shares of each view's depth range.
 
     Over all pixels with ground truth, and over those whose confidence exceeds ``conf_thresh``.
+    Ground truth of another size (a scene processed to multiples of 64) is resized and cropped
+    as the images were, without mixing depths.
     """
     run_dir, scene_dir = Path(run_dir), Path(scene_dir)
     errs, errs_conf = [], []
@@ -35,7 +38,7 @@ def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5) -> dict:
         pred = read_pfm(p)
         gt = read_pfm(scene_dir / "depth_gt" / p.name)
         if gt.shape != pred.shape:
-            continue
+            gt, _ = prepare_view(gt, read_cam(scene_dir / "cams" / f"{p.stem}_cam.txt"), pred.shape, nearest=True)
         cam = read_cam(run_dir / "cams" / f"{p.stem}_cam.txt")
         conf = read_pfm(run_dir / "confidence" / p.name)
         valid = gt > 0

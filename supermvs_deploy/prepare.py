@@ -61,11 +61,12 @@ def network_size(height: int, width: int, max_size: tuple[int, int] | None = Non
     return th, tw
 
 
-def prepare_view(image: np.ndarray, cam: Camera, size: tuple[int, int]) -> tuple[np.ndarray, Camera]:
-    """Resize ``image`` ``(h, w, 3)`` uniformly to cover ``size`` and centre-crop to it.
+def prepare_view(image: np.ndarray, cam: Camera, size: tuple[int, int], nearest: bool = False):
+    """Resize ``image`` ``(h, w, C)`` or ``(h, w)`` uniformly to cover ``size`` and centre-crop to it.
 
-    Returns the ``(H, W, 3)`` float32 image and the camera with its intrinsics scaled and
-    shifted to match (exact at pixel centres, see ``Camera.scaled``).
+    Returns the ``(H, W, ...)`` float32 image and the camera with its intrinsics scaled and
+    shifted to match (exact at pixel centres, see ``Camera.scaled``). ``nearest`` resamples
+    without mixing values (for depth maps).
     """
     import cv2
 
@@ -74,7 +75,7 @@ def prepare_view(image: np.ndarray, cam: Camera, size: tuple[int, int]) -> tuple
     s = max(th / h, tw / w)
     rh, rw = max(th, int(np.ceil(h * s - 1e-6))), max(tw, int(np.ceil(w * s - 1e-6)))
     if (rh, rw) != (h, w):
-        interp = cv2.INTER_AREA if s < 1 else cv2.INTER_LINEAR
+        interp = cv2.INTER_NEAREST if nearest else cv2.INTER_AREA if s < 1 else cv2.INTER_LINEAR
         image = cv2.resize(image, (rw, rh), interpolation=interp)
         cam = cam.scaled(rw / w, rh / h)
     top, left = (rh - th) // 2, (rw - tw) // 2

@@ -3,6 +3,7 @@ import shutil
 import numpy as np
 import pytest
 
+from helpers import HOLOLENS
 from supermvs_deploy.demo import depth_errors, format_summary, run_demo
 from supermvs_deploy.formats import read_pfm, write_pfm
 from supermvs_deploy.runner import OnnxBackend
@@ -36,3 +37,22 @@ def test_demo_with_a_model_runs_the_onnx_path(exported, tmp_path):
     assert s["depth_error"]["all"]["pixels"] > 0 and s["run_json"]["provider"] == "CPUExecutionProvider"
     assert len(list((tmp_path / "d" / "run" / "depth").glob("*.pfm"))) == 5
     assert "depth error" in format_summary(s)
+
+
+@pytest.mark.skipif(not HOLOLENS.is_dir(), reason=f"real test scene not present at {HOLOLENS}")
+def test_depth_errors_resample_ground_truth_of_another_size(tmp_path):
+    """Feeding a real scene's ground truth through prepare_view as 'predictions' scores (nearly) zero error."""
+    from supermvs_deploy.prepare import network_size, prepare_view
+    from supermvs_deploy.scene import write_cam
+
+    run = tmp_path / "run"
+    for i in range(12):
+        gt = read_pfm(HOLOLENS / "depth_gt" / f"{i:08d}.pfm")
+        cam = read_cam(HOLOLENS / "cams" / f"{i:08d}_cam.txt")
+        size = network_size(*gt.shape)
+        pred, cam2 = prepare_view(gt, cam, size, nearest=True)
+        write_pfm(run / "depth" / f"{i:08d}.pfm", pred)
+        write_pfm(run / "confidence" / f"{i:08d}.pfm", np.ones_like(pred))
+        write_cam(run / "cams" / f"{i:08d}_cam.txt", cam2)
+    e = depth_errors(run, HOLOLENS)
+    assert e["all"]["pixels"] > 0 and e["all"]["median"] == 0.0
