@@ -170,6 +170,29 @@ def eval_cmd(pred, gt, tau, max_dist, down_sample, json_path, dtu_root, scan):
         write_text_atomic(json_path, json.dumps(res, indent=2) + "\n")
 
 
+@cli.command("eval-depth")
+@click.argument("run_dir", type=click.Path(file_okay=False))
+@click.argument("scene_dir", type=click.Path(file_okay=False))
+@click.option("--conf", default=0.5, show_default=True, help="Confidence threshold for the 'confident' row.")
+@click.option("--json", "json_path", type=click.Path(dir_okay=False), default=None)
+def eval_depth_cmd(run_dir, scene_dir, conf, json_path):
+    """Depth maps of a run against a scene's depth_gt/ (as shares of each view's depth range)."""
+    import json
+
+    from supermvs_deploy.demo import depth_errors
+    from supermvs_deploy.formats import write_text_atomic
+
+    res = depth_errors(run_dir, scene_dir, conf_thresh=conf)
+    for key in ("all", "confident"):
+        d = res[key]
+        if d.get("pixels"):
+            click.echo(f"{key:<10} pixels {d['pixels']:>10,}  median {100 * d['median']:.3f} %  mean {100 * d['mean']:.3f} %"
+                       f"  p90 {100 * d['p90']:.3f} %  within 1 %: {100 * d['within_1pct']:.1f} %")
+    click.echo(f"confident share {100 * res['confident_share']:.1f} %")
+    if json_path:
+        write_text_atomic(json_path, json.dumps(res, indent=2) + "\n")
+
+
 def format_metrics(res: dict) -> str:
     rows = [("accuracy", res["accuracy"]), ("completeness", res["completeness"]), ("overall", res["overall"]),
             (f"precision @ {res['tau']:.4g}", res["precision"]), (f"recall @ {res['tau']:.4g}", res["recall"]),

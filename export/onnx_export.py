@@ -14,6 +14,7 @@ sample cost 1e-4 absolute; features 1e-4 of their largest magnitude.
 from __future__ import annotations
 
 import json
+import os
 import shutil
 import tempfile
 import warnings
@@ -168,6 +169,9 @@ def export_model(checkpoint, out_dir, opset: int = DEFAULT_OPSET, sampler: str =
         (tmp / "manifest.json").write_text(json.dumps(manifest, indent=2) + "\n")
         if out_dir.exists():
             shutil.rmtree(out_dir)
+        umask = os.umask(0)
+        os.umask(umask)
+        tmp.chmod(0o777 & ~umask)  # mkdtemp makes 0700; an export folder should read like any other
         tmp.rename(out_dir)
         return manifest
     finally:
