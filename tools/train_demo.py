@@ -19,9 +19,10 @@ lowest held-out final-stage error).
 
 Training samples are ``--size`` crops (128x192 by default) of scenes rendered at 128x192 up
 to 512x640, so the network meets the pixel scales of full-size images without paying for
-full-size steps (and without the bf16 backward crash that larger 3D volumes hit on this CPU:
-oneDNN's AMX kernels segfault in the backward pass of the 3D U-Net's one-channel
-probability convolution at 256x320 and above, torch 2.13.0+cpu).
+full-size steps, and without the bf16 crash seen at larger sizes on this CPU (torch 2.13.0+cpu:
+a 256x320 step segfaults in the backward pass inside oneDNN's AMX code; the last primitive
+ONEDNN_VERBOSE logs is the backward-data pass of the 3D U-Net's one-channel probability
+convolution; 128x192 steps run).
 """
 
 from __future__ import annotations
