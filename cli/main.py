@@ -153,7 +153,7 @@ def eval_cmd(pred, gt, tau, max_dist, down_sample, json_path, dtu_root, scan):
     """Evaluate a point cloud: accuracy, completeness, overall, precision, recall, F-score."""
     import json
 
-    from supermvs_deploy.evaluate import EvalOptions, evaluate_clouds, evaluate_dtu
+    from supermvs_deploy.evaluate import EvalOptions, evaluate_clouds, evaluate_dtu, format_cloud_metrics
     from supermvs_deploy.formats import write_text_atomic
 
     if dtu_root is not None:
@@ -165,7 +165,7 @@ def eval_cmd(pred, gt, tau, max_dist, down_sample, json_path, dtu_root, scan):
         if gt is None:
             raise click.UsageError("give the ground-truth PLY (or --dtu-root and --scan)")
         res = evaluate_clouds(pred, gt, EvalOptions(tau=tau, max_dist=max_dist, down_sample=down_sample))
-    click.echo(format_metrics(res))
+    click.echo(format_cloud_metrics(res))
     if json_path:
         write_text_atomic(json_path, json.dumps(res, indent=2) + "\n")
 
@@ -179,28 +179,13 @@ def eval_depth_cmd(run_dir, scene_dir, conf, json_path):
     """Depth maps of a run against a scene's depth_gt/ (as shares of each view's depth range)."""
     import json
 
-    from supermvs_deploy.demo import depth_errors
+    from supermvs_deploy.demo import depth_errors, format_depth_errors
     from supermvs_deploy.formats import write_text_atomic
 
     res = depth_errors(run_dir, scene_dir, conf_thresh=conf)
-    for key in ("all", "confident"):
-        d = res[key]
-        if d.get("pixels"):
-            click.echo(f"{key:<10} pixels {d['pixels']:>10,}  median {100 * d['median']:.3f} %  mean {100 * d['mean']:.3f} %"
-                       f"  p90 {100 * d['p90']:.3f} %  within 1 %: {100 * d['within_1pct']:.1f} %")
-    click.echo(f"confident share {100 * res['confident_share']:.1f} %")
+    click.echo(format_depth_errors(res, conf))
     if json_path:
         write_text_atomic(json_path, json.dumps(res, indent=2) + "\n")
-
-
-def format_metrics(res: dict) -> str:
-    rows = [("accuracy", res["accuracy"]), ("completeness", res["completeness"]), ("overall", res["overall"]),
-            (f"precision @ {res['tau']:.4g}", res["precision"]), (f"recall @ {res['tau']:.4g}", res["recall"]),
-            (f"F-score @ {res['tau']:.4g}", res["fscore"])]
-    lines = [f"{name:<22} {value:10.4f}" for name, value in rows]
-    lines.append(f"{'points (pred / gt)':<22} {res['pred_points']:,} / {res['gt_points']:,}"
-                 f" (beyond {res['max_dist']:.4g}: {res['pred_outliers']:,} / {res['gt_outliers']:,})")
-    return "\n".join(lines)
 
 
 @cli.command("export")
@@ -232,7 +217,7 @@ def export_cmd(checkpoint, out, opset, sampler):
 @click.option("--max-size", default=None, help="Largest processed size HxW (images are never upscaled).")
 @click.option("--device", type=click.Choice(["cpu", "cuda"]), default="cpu", show_default=True)
 @click.option("--backend", type=click.Choice(["onnx", "torch"]), default="onnx", show_default=True,
-              help="onnx: ONNX Runtime (no PyTorch); torch: the PyTorch reference.")
+              help="onnx: the exported graphs (no PyTorch; see --engine); torch: the PyTorch reference.")
 @click.option("--overwrite", is_flag=True, help="Recompute views that are already finished.")
 @click.option("--sampler", type=click.Choice(["native", "gather"]), default="native", show_default=True,
               help="Warping sampler when a .pt checkpoint is exported on the fly.")

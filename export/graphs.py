@@ -57,8 +57,7 @@ class SampleNetGraph(nn.Module):
         self.hyp = model.hypotheses[k - 1]
 
     def forward(self, sample_cost, depth, image, depth_range):
-        hyp, _ = self.hyp(sample_cost, depth, image, depth_range[:1], depth_range[1:])
-        return hyp
+        return self.hyp(sample_cost, depth, image, depth_range[:1], depth_range[1:])
 
 
 def graph_modules(model: SuperMVS) -> dict[str, nn.Module]:

@@ -61,8 +61,8 @@ class HypothesisNet(nn.Module):
     """Hypotheses of stage k (k >= 2, zero-based k >= 1) from stage k-1.
 
     ``forward(cost (B, D_{k-1}, h/2, w/2), depth (B, h/2, w/2), image (B, 3, H, W),
-    depth_min (B,), depth_max (B,))`` -> hypotheses ``(B, D_k, h, w)`` and interval shares
-    ``P_k`` ``(B, D_k, h, w)``. With uniform sampling there is no SampleNet and P is 1/D.
+    depth_min (B,), depth_max (B,))`` -> hypotheses ``(B, D_k, h, w)``. With uniform sampling
+    there is no SampleNet and the shares are 1/D.
     """
 
     def __init__(self, cfg: ModelConfig, k: int):
@@ -78,16 +78,13 @@ class HypothesisNet(nn.Module):
         span = self.range_share * (depth_max - depth_min)
         floor = depth_floor(depth_min, depth_max)
         if self.samplenet is None:
-            b, _, h, w = depth.shape
-            prob = torch.full((b, self.planes, h, w), 1.0 / self.planes, dtype=depth.dtype, device=depth.device)
-        else:
-            cost = F.interpolate(cost, scale_factor=2.0, mode="bilinear", align_corners=False)
-            if self.scale > 1:
-                image = F.avg_pool2d(image, self.scale)
-            rng = (depth_max - depth_min).view(-1, 1, 1, 1)
-            norm = (depth - depth_min.view(-1, 1, 1, 1)) / rng
-            prob = self.samplenet(cost, norm, image)
-        return place_hypotheses(prob, depth.squeeze(1), span, floor), prob
+            return uniform_hypotheses(depth.squeeze(1), self.planes, span, floor)
+        cost = F.interpolate(cost, scale_factor=2.0, mode="bilinear", align_corners=False)
+        if self.scale > 1:
+            image = F.avg_pool2d(image, self.scale)
+        rng = (depth_max - depth_min).view(-1, 1, 1, 1)
+        norm = (depth - depth_min.view(-1, 1, 1, 1)) / rng
+        return place_hypotheses(self.samplenet(cost, norm, image), depth.squeeze(1), span, floor)
 
 
 class SuperMVS(nn.Module):
@@ -120,7 +117,7 @@ class SuperMVS(nn.Module):
             if k == 0:
                 hyp = initial_hypotheses(f[:, 0], self.cfg.planes[0], self.cfg.ranges[0], depth_min, depth_max)
             else:
-                hyp, _ = self.hypotheses[k - 1](cost, depth, images[:, 0], depth_min, depth_max)
+                hyp = self.hypotheses[k - 1](cost, depth, images[:, 0], depth_min, depth_max)
             depth, conf, cost = stage(f[:, 0], f[:, 1:], proj[:, k], kinv[:, k], hyp, depth_min, depth_max)
             depths.append(depth)
             confs.append(conf)

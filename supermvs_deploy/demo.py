@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .evaluate import EvalOptions, evaluate_clouds
+from .evaluate import EvalOptions, evaluate_clouds, format_cloud_metrics
 from .formats import read_pfm, write_text_atomic
 from .fusion import FuseOptions, fuse
 from .infer import InferOptions, infer_scene
@@ -88,22 +88,29 @@ def run_demo(out_dir, backend=None, model_info: dict | None = None, size=(512, 6
     return summary
 
 
+def format_depth_errors(res: dict, conf_thresh: float = 0.5) -> str:
+    """A readable table of :func:`depth_errors`' figures (shares of the depth range, in %)."""
+    lines = []
+    for key, label in (("all", "all pixels with ground truth"), ("confident", f"confidence > {conf_thresh:g}")):
+        d = res[key]
+        if d.get("pixels"):
+            lines.append(f"depth error, {label:<30} median {100 * d['median']:.3f} %  mean {100 * d['mean']:.3f} %"
+                         f"  p90 {100 * d['p90']:.3f} %  within 1 %: {100 * d['within_1pct']:.1f} %"
+                         f"  ({d['pixels']:,} pixels)")
+    lines.append(f"confident pixels: {100 * res['confident_share']:.1f} %  (errors are shares of the depth range)")
+    return "\n".join(lines)
+
+
 def format_summary(s: dict) -> str:
     lines = []
     if "depth_error" in s:
-        for key, label in (("all", "all pixels with ground truth"), ("confident", "confidence > 0.5")):
-            d = s["depth_error"][key]
-            if d.get("pixels"):
-                lines.append(f"depth error, {label:<30} median {100 * d['median']:.3f} %  mean {100 * d['mean']:.3f} %"
-                             f"  within 1 %: {100 * d['within_1pct']:.1f} %  (of the depth range)")
-        lines.append(f"confident pixels: {100 * s['depth_error']['confident_share']:.1f} %")
+        lines.append(format_depth_errors(s["depth_error"]))
         rj = s["run_json"]
         lines.append(f"inference: {rj['median_total_seconds_per_view']:.2f} s per view on {rj['provider']}, "
                      f"peak RSS {rj['peak_rss_mb']:.0f} MB")
-    c = s["cloud"]
-    lines.append(f"fused cloud: {s['fusion']['points']:,} points, {s['fusion']['seconds']['total']:.1f} s")
-    lines.append(f"accuracy {c['accuracy']:.3f} mm  completeness {c['completeness']:.3f} mm  overall {c['overall']:.3f} mm")
-    lines.append(f"precision {c['precision']:.3f}  recall {c['recall']:.3f}  F-score {c['fscore']:.3f}  (tau 1 mm)")
+    lines.append(f"fused cloud: {s['fusion']['points']:,} points, {s['fusion']['seconds']['total']:.1f} s "
+                 f"(scene units: {s['units']})")
+    lines.append(format_cloud_metrics(s["cloud"]))
     lines.append(f"point cloud: {s['fusion']['ply']}")
     if s.get("previews"):
         lines.append(f"previews:    {s['previews']}/")

@@ -140,3 +140,14 @@ def evaluate_dtu(pred_path, dtu_root, scan: int, down_sample: float = 0.2, max_d
     out = cloud_metrics(pred, gt, tau, max_dist, pred_mask=pred_mask, gt_mask=gt_mask)
     out["protocol"] = f"DTU scan {scan}"
     return out
+
+
+def format_cloud_metrics(res: dict) -> str:
+    """A readable table of :func:`cloud_metrics`' figures (units: the clouds')."""
+    rows = [("accuracy", res["accuracy"]), ("completeness", res["completeness"]), ("overall", res["overall"]),
+            (f"precision @ {res['tau']:.4g}", res["precision"]), (f"recall @ {res['tau']:.4g}", res["recall"]),
+            (f"F-score @ {res['tau']:.4g}", res["fscore"])]
+    lines = [f"{name:<22} {value:10.4f}" for name, value in rows]
+    lines.append(f"{'points (pred / gt)':<22} {res['pred_points']:,} / {res['gt_points']:,}"
+                 f" (beyond {res['max_dist']:.4g}: {res['pred_outliers']:,} / {res['gt_outliers']:,})")
+    return "\n".join(lines)

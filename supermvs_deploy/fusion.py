@@ -38,6 +38,7 @@ from .formats import atomic_path, read_pfm
 from .scene import find_image, read_cam, read_image_u8, read_pair, write_image
 
 METHODS = ("filter", "dynamic")
+PLY_RECORD = np.dtype([("x", "<f4"), ("y", "<f4"), ("z", "<f4"), ("red", "u1"), ("green", "u1"), ("blue", "u1")])
 DYNAMIC_LEVELS = tuple(range(2, 11))
 
 
@@ -222,19 +223,20 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
     pairs = read_pair(run_dir / "pair.txt")
     if not (run_dir / opts.depth_dir).is_dir():
         raise SceneError(run_dir / opts.depth_dir, "missing depth folder")
+    run = _Run(run_dir, opts, cache_size=opts.num_sources + 2)
+    images = {}
     for vid in pairs:  # fail before any work on a missing file
-        for p in (run_dir / opts.depth_dir / f"{vid:08d}.pfm", run_dir / "cams" / f"{vid:08d}_cam.txt"):
+        for p in (run.depth_path(vid), run_dir / "cams" / f"{vid:08d}_cam.txt"):
             if not p.is_file():
                 raise SceneError(p, "missing file")
-        if find_image(run_dir / "images", vid) is None:
+        images[vid] = find_image(run_dir / "images", vid)
+        if images[vid] is None:
             raise SceneError(run_dir / "images" / f"{vid:08d}.png", "missing image")
     has_conf = (run_dir / "confidence").is_dir()
     if not has_conf and log:
         log(f"{run_dir / 'confidence'}: not found, photometric filter off")
-    run = _Run(run_dir, opts, cache_size=opts.num_sources + 2)
     report = FuseReport()
     t_check = t_io = 0.0
-    record = np.dtype([("x", "<f4"), ("y", "<f4"), ("z", "<f4"), ("red", "u1"), ("green", "u1"), ("blue", "u1")])
     post = opts.voxel is not None or opts.outlier_std is not None
     with atomic_path(out_ply) as tmp, open(tmp, "wb") as f:
         # The vertex count is unknown until the end: write a fixed-width (zero-padded) count now
@@ -257,11 +259,10 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
             mask = fused > 0
             if opts.mask_dir is not None:
                 write_image(Path(opts.mask_dir) / f"{vid:08d}.png", np.repeat(mask[..., None], 3, 2).astype(np.uint8) * 255)
-            image_path = find_image(run_dir / "images", vid)
-            colors = read_image_u8(image_path)
+            colors = read_image_u8(images[vid])
             if colors.shape[:2] != ref.depth.shape:
-                raise SceneError(image_path, f"size {colors.shape[:2]} differs from the depth map's {ref.depth.shape}")
-            f.write(view_points(fused, mask, ref, colors, record).tobytes())
+                raise SceneError(images[vid], f"size {colors.shape[:2]} differs from the depth map's {ref.depth.shape}")
+            f.write(view_points(fused, mask, ref, colors).tobytes())
             n = int(mask.sum())
             report.per_view[vid] = n
             report.points += n
@@ -278,7 +279,7 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
     return report
 
 
-def view_points(fused: np.ndarray, mask: np.ndarray, ref: _ViewMaps, colors: np.ndarray, record) -> np.ndarray:
+def view_points(fused: np.ndarray, mask: np.ndarray, ref: _ViewMaps, colors: np.ndarray) -> np.ndarray:
     """The world points of the masked pixels of one view, as PLY records (float32 xyz, uchar rgb)."""
     vv, uu = np.nonzero(mask)
     d = fused[vv, uu]
@@ -289,7 +290,7 @@ def view_points(fused: np.ndarray, mask: np.ndarray, ref: _ViewMaps, colors: np.
     b = (-r.T @ t).astype(np.float32)
     ud = uu.astype(np.float32) * d
     vd = vv.astype(np.float32) * d
-    rec = np.empty(len(d), record)
+    rec = np.empty(len(d), PLY_RECORD)
     for i, axis in enumerate("xyz"):
         rec[axis] = a[i, 0] * ud + a[i, 1] * vd + a[i, 2] * d + b[i]
     rgb = colors[vv, uu]
