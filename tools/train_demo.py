@@ -15,7 +15,9 @@ Reproducible and resumable: the data at step t depends only on (seed, t), and
 HELDOUT_SEED_BASE, never used for training) are evaluated every --eval-every steps;
 ``OUT/log.jsonl`` gets the loss and the held-out median depth error per stage, and
 ``OUT/model.pt`` the latest weights in the toolkit's checkpoint format (``OUT/best.pt`` those with the
-lowest held-out final-stage error).
+lowest held-out final-stage error). The saved weights carry BatchNorm statistics recalibrated on
+whole training-stream scenes (see ``recalibrate``); ``--recalibrate-only`` redoes that for
+``OUT/last.pt`` without training.
 
 Training samples are ``--size`` crops (128x192 by default) of scenes rendered at 128x192 up
 to 512x640, so the network meets the pixel scales of full-size images without paying for
@@ -28,6 +30,7 @@ convolution; 128x192 steps run).
 from __future__ import annotations
 
 import argparse
+import copy
 import json
 import math
 import sys
@@ -50,6 +53,7 @@ TRAIN_SEED_STRIDE = 1_000_000  # scene seeds for training: seed * stride + index
 HELDOUT_SEED_BASE = 900_000_000  # held-out scenes; the demo uses DEMO_SEED_BASE and above
 POOL = 24
 NEW_SCENE_EVERY = 4
+CALIBRATION_OFFSET = 500_000  # training-stream scene indices past any run's reach, for BatchNorm statistics
 
 
 RENDER_SIZES = ((128, 192), (256, 320), (384, 512), (512, 640))  # training crops come from all of these
@@ -128,12 +132,39 @@ def evaluate(model, scenes, views):
     return [float(np.nanmedian(x)) for x in per_stage]
 
 
+def recalibrate(model, seed: int, scenes: int):
+    """A copy of ``model`` whose BatchNorm statistics are the plain average over ``scenes`` whole
+    training-stream scenes (fp32, tight depth ranges, no jitter), in eval mode.
+
+    Training runs on batches of one crop, so BatchNorm normalises with each crop's own statistics,
+    while the running averages it keeps for inference follow the last few bf16 crops with
+    loosened ranges. Those averages doubled the held-out stage-4 error of the 5,000-step model
+    (0.40 % against 0.17 % once recalibrated); deployment uses the recalibrated ones.
+    """
+    model = copy.deepcopy(model)
+    norms = [m for m in model.modules() if isinstance(m, torch.nn.modules.batchnorm._BatchNorm)]
+    for m in norms:
+        m.reset_running_stats()
+        m.momentum = None  # cumulative average
+    model.train()
+    with torch.no_grad():
+        for i in range(scenes):
+            scene = render(scene_options(seed * TRAIN_SEED_STRIDE + CALIBRATION_OFFSET + i))
+            refs = [r for r in scene.pairs if scene.pairs[r]]
+            model(*make_sample(scene, refs[i % len(refs)], 5)[0])
+    for m in norms:
+        m.momentum = 0.1
+    return model.eval()
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", required=True, type=Path)
     ap.add_argument("--uniform", action="store_true", help="train the all-uniform ablation (US)")
     ap.add_argument("--steps", type=int, default=6000)
     ap.add_argument("--minutes", type=float, default=None, help="stop (resumably) after this much wall time")
+    ap.add_argument("--stop-at", type=int, default=None,
+                    help="stop (resumably) at this step; the schedule still runs to --steps")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--size", default="128x192", help="training size HxW (multiples of 64)")
     ap.add_argument("--views", type=int, default=5)
@@ -141,6 +172,10 @@ def main(argv=None):
     ap.add_argument("--eval-every", type=int, default=250)
     ap.add_argument("--precision", choices=["bf16", "fp32"], default="bf16")
     ap.add_argument("--threads", type=int, default=None)
+    ap.add_argument("--calibration-scenes", type=int, default=24,
+                    help="whole scenes averaged for the final BatchNorm statistics (4 at interim evaluations)")
+    ap.add_argument("--recalibrate-only", action="store_true",
+                    help="recalibrate OUT/last.pt, evaluate and save model.pt without training")
     args = ap.parse_args(argv)
     if args.threads:
         torch.set_num_threads(args.threads)
@@ -169,9 +204,31 @@ def main(argv=None):
     def scene_for(index):
         return render(scene_options(args.seed * TRAIN_SEED_STRIDE + index))
 
+    def publish(model, step, scenes):
+        """Recalibrate BatchNorm on ``scenes`` scenes, log held-out errors, save model.pt (best.pt)."""
+        final = recalibrate(model, args.seed, scenes)
+        errs = evaluate(final, heldout, args.views)
+        rec = {"step": step, "heldout_median_err": [round(e, 5) for e in errs], "calibration_scenes": scenes}
+        print(json.dumps(rec), flush=True)
+        log.write(json.dumps(rec) + "\n")
+        log.flush()
+        meta = {"kind": "trained-synthetic", "step": step, "seed": args.seed, "heldout_median_err": errs,
+                "size": args.size, "views": args.views, "uniform": args.uniform, "calibration_scenes": scenes}
+        save_checkpoint(args.out / "model.pt", final, meta=meta)
+        # Keep the checkpoint with the lowest held-out final-stage error as best.pt.
+        best_file = args.out / "best.json"
+        best = json.loads(best_file.read_text())["err"] if best_file.exists() else float("inf")
+        if errs[-1] < best:
+            save_checkpoint(args.out / "best.pt", final, meta=meta)
+            best_file.write_text(json.dumps({"err": errs[-1], "step": step}) + "\n")
+
+    log = open(args.out / "log.jsonl", "a")
+    if args.recalibrate_only:
+        publish(model, step, args.calibration_scenes)
+        return 0
+
     first = step // NEW_SCENE_EVERY
     pool = {i: scene_for(i) for i in range(max(0, first - POOL + 1), first + 1)}
-    log = open(args.out / "log.jsonl", "a")
     t_start = time.time()
     t_last = time.time()
     while step < args.steps:
@@ -206,27 +263,13 @@ def main(argv=None):
             print(json.dumps(rec), flush=True)
             log.write(json.dumps(rec) + "\n")
             log.flush()
-        done = step >= args.steps or (args.minutes and time.time() - t_start > 60 * args.minutes)
+        done = (step >= args.steps or step == args.stop_at
+                or (args.minutes and time.time() - t_start > 60 * args.minutes))
         if step % 100 == 0 or done:
             torch.save({"model": model.state_dict(), "optim": opt.state_dict(), "step": step}, str(last) + ".tmp")
             Path(str(last) + ".tmp").replace(last)
         if step % args.eval_every == 0 or done:
-            errs = evaluate(model, heldout, args.views)
-            rec = {"step": step, "heldout_median_err": [round(e, 5) for e in errs]}
-            print(json.dumps(rec), flush=True)
-            log.write(json.dumps(rec) + "\n")
-            log.flush()
-            model.eval()
-            meta = {"kind": "trained-synthetic", "step": step, "seed": args.seed, "heldout_median_err": errs,
-                    "size": args.size, "views": args.views, "uniform": args.uniform}
-            save_checkpoint(args.out / "model.pt", model, meta=meta)
-            # Keep the checkpoint with the lowest held-out final-stage error as best.pt.
-            best_file = args.out / "best.json"
-            best = json.loads(best_file.read_text())["err"] if best_file.exists() else float("inf")
-            if errs[-1] < best:
-                save_checkpoint(args.out / "best.pt", model, meta=meta)
-                best_file.write_text(json.dumps({"err": errs[-1], "step": step}) + "\n")
-            model.train()
+            publish(model, step, args.calibration_scenes if done else 4)
         if done:
             break
     return 0
