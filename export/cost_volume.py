@@ -1,8 +1,12 @@
-"""Variance cost volume over the reference and its warped sources."""
+"""Variance cost volume over the reference and its warped sources, built a few planes at a time."""
 
 from __future__ import annotations
 
 import torch
+
+from .warping import warp_sources
+
+CHUNK_ELEMENTS = 8  # per-source volume elements per full-resolution pixel held at once
 
 
 def variance_volume(ref: torch.Tensor, warped: torch.Tensor) -> torch.Tensor:
@@ -16,3 +20,25 @@ def variance_volume(ref: torch.Tensor, warped: torch.Tensor) -> torch.Tensor:
     total_sq = (warped * warped).sum(1) + ref * ref
     mean = total / n
     return total_sq / n - mean * mean
+
+
+def planes_per_chunk(channels: int, scale: int) -> int:
+    """Planes warped together at a stage of ``channels`` features and resolution ``H / scale``.
+
+    Warping every plane at once holds ``V x C x D`` values per pixel (1.9 GB for stage 4 at
+    1152x1600 with 4 sources) before the variance reduces them; a chunk holds
+    ``CHUNK_ELEMENTS`` per source and full-resolution pixel instead (stage 4: one plane; stage 1
+    at H/8 with 64 channels: eight).
+    """
+    return max(1, CHUNK_ELEMENTS * scale * scale // channels)
+
+
+def cost_volume(ref: torch.Tensor, src: torch.Tensor, proj: torch.Tensor, kinv: torch.Tensor, hyp: torch.Tensor,
+                chunk: int, sampler: str = "native") -> torch.Tensor:
+    """Variance volume of ref ``(B, C, h, w)`` and sources ``(B, V, C, h, w)`` warped onto hypotheses
+    ``(B, D, h, w)``, ``chunk`` planes at a time -> ``(B, C, D, h, w)`` (the same values as warping
+    all planes at once; the graph's intermediates shrink by ``D / chunk``)."""
+    d = hyp.shape[1]
+    parts = [variance_volume(ref, warp_sources(src, proj, kinv, hyp[:, j: j + chunk], sampler))
+             for j in range(0, d, chunk)]
+    return parts[0] if len(parts) == 1 else torch.cat(parts, 2)

@@ -10,6 +10,10 @@ pieces. Contracts (names, shapes) are declared in :mod:`supermvs_deploy.manifest
 - ``samplenet{k}``: sample_cost ``(1, D_{k-1}, h/2, w/2)``, depth ``(1, h/2, w/2)``,
   image ``(1, 3, H, W)``, depth_range -> hypotheses ``(1, D_k, h, w)``.
 - ``stage{k}``: features, proj, kinv, hypotheses, depth_range -> depth, confidence, sample_cost.
+- ``chain``: the pieces above in one graph, images ``(N, 3, H, W)``, proj ``(S, N-1, 4, 4)``, kinv
+  ``(S, 3, 3)``, depth_range -> depth ``(1, H, W)``, confidence ``(1, H, W)``. Same modules, same
+  order; one graph lets the engine plan memory over the whole chain (buffers of finished stages
+  reused by later ones) instead of each piece keeping its own.
 """
 
 from __future__ import annotations
@@ -60,8 +64,23 @@ class SampleNetGraph(nn.Module):
         return self.hyp(sample_cost, depth, image, depth_range[:1], depth_range[1:])
 
 
+class ChainGraph(nn.Module):
+    def __init__(self, pieces: dict[str, nn.Module], stages: int):
+        super().__init__()
+        self.pieces = nn.ModuleDict(pieces)
+        self.stages = stages
+
+    def forward(self, images, proj, kinv, depth_range):
+        feats = self.pieces["features"](images)
+        depth, conf, cost = self.pieces["stage1"](feats[0], proj[0], kinv[0], depth_range)
+        for k in range(1, self.stages):
+            hyp = self.pieces[f"samplenet{k + 1}"](cost, depth, images[:1], depth_range)
+            depth, conf, cost = self.pieces[f"stage{k + 1}"](feats[k], proj[k], kinv[k], hyp, depth_range)
+        return depth, conf
+
+
 def graph_modules(model: SuperMVS) -> dict[str, nn.Module]:
-    """The exported pieces by name, in chain order, in eval mode.
+    """The exported pieces by name, in chain order, then the whole chain; in eval mode.
 
     (Eval matters beyond BatchNorm: the ONNX exporter restores each wrapper's own mode on
     the shared submodules afterwards, so a wrapper left in training mode flips the model.)
@@ -70,4 +89,5 @@ def graph_modules(model: SuperMVS) -> dict[str, nn.Module]:
     for k in range(1, model.cfg.stages):
         mods[f"samplenet{k + 1}"] = SampleNetGraph(model, k)
         mods[f"stage{k + 1}"] = StageGraph(model, k)
+    mods["chain"] = ChainGraph(dict(mods), model.cfg.stages)
     return {name: mod.eval() for name, mod in mods.items()}

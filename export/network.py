@@ -1,7 +1,7 @@
 """The assembled SuperMVS network and the pieces it is exported as.
 
 Pieces (each exported as one ONNX graph): ``FeatureNet`` over all views; ``Stage`` k =
-warping + variance cost volume + 3D U-Net + depth regression, confidence and sample cost;
+warping + variance cost volume (a few planes at a time) + 3D U-Net + depth regression, confidence and sample cost;
 ``HypothesisNet`` k (k >= 2) = SampleNet (or uniform shares) + hypothesis placement from
 the previous stage. Stage 1 builds its own uniform hypotheses over the whole range.
 
@@ -17,12 +17,11 @@ from torch import nn
 
 from supermvs_deploy.config import STAGE_SCALES, ModelConfig
 
-from .cost_volume import variance_volume
+from .cost_volume import cost_volume, planes_per_chunk
 from .features import FeatureNet
 from .hypotheses import depth_floor, place_hypotheses, uniform_hypotheses
 from .regularization import CostRegNet, photometric_confidence, regress_depth, sample_cost
 from .samplenet import SampleNet
-from .warping import warp_sources
 
 
 class Stage(nn.Module):
@@ -39,11 +38,12 @@ class Stage(nn.Module):
         self.range_share = cfg.ranges[k]
         self.confidence_planes = cfg.confidence_planes
         self.sampler = sampler
+        self.chunk = planes_per_chunk(cfg.feature_channels[k], STAGE_SCALES[k])
         self.reg = CostRegNet(cfg.feature_channels[k], cfg.reg_base)
 
     def forward(self, ref, src, proj, kinv, hyp, depth_min, depth_max):
-        warped = warp_sources(src, proj, kinv, hyp, self.sampler)
-        prob = torch.softmax(self.reg(variance_volume(ref, warped)), 1)
+        volume = cost_volume(ref, src, proj, kinv, hyp, self.chunk, self.sampler)
+        prob = torch.softmax(self.reg(volume), 1)
         depth = regress_depth(prob, hyp)
         conf = photometric_confidence(prob, self.confidence_planes)
         spacing = self.range_share * (depth_max - depth_min) / self.planes

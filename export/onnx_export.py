@@ -8,7 +8,11 @@ reported at once; a failed check fails the export, and nothing is left at ``out_
 measured parity goes into ``manifest.json``.
 
 Tolerances (per output): depth and hypotheses 1e-4 of the depth range; confidence and
-sample cost 1e-4 absolute; features 1e-4 of their largest magnitude.
+sample cost 1e-4 absolute; features 1e-4 of their largest magnitude. Pieces are checked on
+their largest error. The whole ``chain`` is checked on the 99.9th percentile: four stages
+compound float rounding, and at a few pixels it flips the confidence window's plane index (a
+floor) or a SampleNet placement, which moves those pixels' outputs by far more than rounding
+(trained demo weights: 1.5e-4 of the range and 1.1e-3 of confidence), hence 1e-3 and 1e-2 there.
 """
 
 from __future__ import annotations
@@ -36,6 +40,7 @@ DEFAULT_OPSET = 17
 TRACE_SHAPE = (128, 192, 3)                   # H, W, views used for tracing
 CHECK_SHAPES = ((192, 256, 4), (128, 320, 2))  # other shapes the export is checked on
 TOLERANCE = {"depth": 1e-4, "hypotheses": 1e-4, "confidence": 1e-4, "sample_cost": 1e-4, "features": 1e-4}
+CHAIN_TOLERANCE = {"depth": 1e-3, "confidence": 1e-2}  # on the 99.9th percentile, see above
 
 
 class _Recorder:
@@ -59,6 +64,15 @@ class _Recorder:
         return out
 
 
+def _record_chain(recorder: _Recorder, rig):
+    """Run the pieces one by one on ``rig`` (images, proj, kinv, depth_range) through ``recorder``,
+    and record the whole chain's inputs and outputs as those of the ``chain`` graph."""
+    depth, conf = run_chain(recorder, *rig, whole=False)
+    recorder.inputs["chain"] = dict(zip(("images", "proj", "kinv", "depth_range"),
+                                        (np.asarray(x, dtype=np.float32) for x in rig)))
+    recorder.outputs["chain"] = {"depth": depth[None], "confidence": conf[None]}
+
+
 def _stamp(model_proto, contract):
     """Name every axis as the contract does (symbolic names, fixed sizes)."""
     for kind, values in (("inputs", model_proto.graph.input), ("outputs", model_proto.graph.output)):
@@ -78,10 +92,11 @@ def _stamp(model_proto, contract):
 
 
 def _parity(name, got: dict, want: dict, depth_span: float) -> dict:
-    """Max error per output, normalised as TOLERANCE says."""
+    """Max error (``chain``: 99.9th percentile) per output, normalised as TOLERANCE says."""
     errs = {}
     for key, ref in want.items():
-        diff = float(np.abs(got[key] - ref).max()) if ref.size else 0.0
+        diff = np.abs(got[key] - ref)
+        diff = float(np.quantile(diff, 0.999) if name == "chain" else diff.max()) if ref.size else 0.0
         if key.startswith("features"):
             errs[key] = diff / (float(np.abs(ref).max()) + 1e-12)
         elif key in ("depth", "hypotheses"):
@@ -103,7 +118,7 @@ def export_model(checkpoint, out_dir, opset: int = DEFAULT_OPSET, sampler: str =
     mods = graph_modules(model)
     backend = TorchBackend(model)
     trace = _Recorder(backend)
-    run_chain(trace, *synthetic_rig(TRACE_SHAPE[2], TRACE_SHAPE[0], TRACE_SHAPE[1]))
+    _record_chain(trace, synthetic_rig(TRACE_SHAPE[2], TRACE_SHAPE[0], TRACE_SHAPE[1]))
 
     out_dir.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.", dir=out_dir.parent))
@@ -127,7 +142,8 @@ def export_model(checkpoint, out_dir, opset: int = DEFAULT_OPSET, sampler: str =
             onnx.save(proto, str(path))
             graphs[name] = {"file": path.name, "inputs": [{"name": n, "shape": s} for n, s in spec[name]["inputs"]],
                             "outputs": [{"name": n, "shape": s} for n, s in spec[name]["outputs"]],
-                            "tolerance": {o: TOLERANCE["features" if o.startswith("features") else o] for o in outs},
+                            "tolerance": {o: CHAIN_TOLERANCE[o] if name == "chain" else
+                                          TOLERANCE["features" if o.startswith("features") else o] for o in outs},
                             "parity": {}}
             log(f"exported {name}")
 
@@ -139,7 +155,7 @@ def export_model(checkpoint, out_dir, opset: int = DEFAULT_OPSET, sampler: str =
         for h, w, views in CHECK_SHAPES:
             ref = _Recorder(backend)
             inputs = synthetic_rig(views, h, w, seed=1)
-            run_chain(ref, *inputs)
+            _record_chain(ref, inputs)
             span = float(inputs[3][1] - inputs[3][0])
             for name, sess in sessions.items():
                 feed = {k: np.ascontiguousarray(v, dtype=np.float32) for k, v in ref.inputs[name].items()}

@@ -21,15 +21,21 @@ from .config import STAGE_SCALES, ModelConfig
 from .errors import ModelContractError
 
 FORMAT = "supermvs-onnx"
-VERSION = 1
+VERSION = 2  # 2: the whole-chain graph
 STAGE_DIMS = {8: ("H8", "W8"), 4: ("H4", "W4"), 2: ("H2", "W2"), 1: ("H", "W")}
 
 
 def piece_names(cfg: ModelConfig) -> list[str]:
+    """The pieces in chain order (the graphs other than ``chain``)."""
     names = ["features", "stage1"]
     for k in range(2, cfg.stages + 1):
         names += [f"samplenet{k}", f"stage{k}"]
     return names
+
+
+def graph_names(cfg: ModelConfig) -> list[str]:
+    """Every exported graph: the pieces, then the whole chain."""
+    return piece_names(cfg) + ["chain"]
 
 
 def contracts(cfg: ModelConfig) -> dict[str, dict]:
@@ -51,7 +57,10 @@ def contracts(cfg: ModelConfig) -> dict[str, dict]:
                 "inputs": [("sample_cost", [1, cfg.planes[k - 1], ph, pw]), ("depth", [1, ph, pw]),
                            ("image", [1, 3, "H", "W"]), ("depth_range", [2])],
                 "outputs": [("hypotheses", [1, cfg.planes[k], h, w])]}
-    return {name: out[name] for name in piece_names(cfg)}
+    out["chain"] = {"inputs": [("images", ["N", 3, "H", "W"]), ("proj", [cfg.stages, "V", 4, 4]),
+                               ("kinv", [cfg.stages, 3, 3]), ("depth_range", [2])],
+                    "outputs": [("depth", [1, "H", "W"]), ("confidence", [1, "H", "W"])]}
+    return {name: out[name] for name in graph_names(cfg)}
 
 
 def sha256(path) -> str:

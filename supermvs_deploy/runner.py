@@ -29,10 +29,13 @@ ENGINES = ("auto", "onnxruntime", "openvino")
 PRECISIONS = ("fp32", "bf16", "fp16")
 
 
-def run_chain(backend, images, proj, kinv, depth_range, timings: dict | None = None):
+def run_chain(backend, images, proj, kinv, depth_range, timings: dict | None = None, whole: bool = True):
     """Depth ``(H, W)`` and confidence ``(H, W)`` of the reference (view 0).
 
-    ``timings``, when given, gets the wall seconds of each piece added to it.
+    ``whole``: one call of the ``chain`` graph, so the engine plans memory over the whole chain
+    and keeps one set of buffers between runs; otherwise the pieces one at a time (per-piece
+    timings; the exporter's check). ``timings``, when given, gets the wall seconds of each call
+    added to it (``chain``, or each piece).
     """
     cfg = backend.config
 
@@ -44,7 +47,13 @@ def run_chain(backend, images, proj, kinv, depth_range, timings: dict | None = N
         return out
 
     images = np.ascontiguousarray(images, dtype=np.float32)
+    proj = np.ascontiguousarray(proj, dtype=np.float32)
+    kinv = np.ascontiguousarray(kinv, dtype=np.float32)
     rng = backend.put(np.asarray(depth_range, dtype=np.float32))
+    if whole:
+        out = run("chain", {"images": backend.put(images), "proj": backend.put(proj), "kinv": backend.put(kinv),
+                            "depth_range": rng})
+        return backend.to_numpy(out["depth"])[0], backend.to_numpy(out["confidence"])[0]
     feats = run("features", {"images": backend.put(images)})
     ref_image = backend.put(np.ascontiguousarray(images[:1]))
     out = None
@@ -99,37 +108,55 @@ class OpenVinoBackend:
         if threads:
             props["INFERENCE_NUM_THREADS"] = threads
         specs = contracts(self.config)
-        self.compiled, self.requests, self.outputs = {}, {}, {}
+        self.models, self.requests, self.outputs = {}, {}, {}
         for name, entry in self.manifest["graphs"].items():
             path = self.folder / entry["file"]
             try:
                 model = core.read_model(str(path))
-                compiled = core.compile_model(model, "CPU", props)
             except Exception as exc:  # OpenVINO raises RuntimeError subclasses of its own
-                raise ModelContractError(f"{path}: OpenVINO cannot load it: {str(exc).strip().splitlines()[0][:200]}") from None
+                raise ModelContractError(f"{path}: OpenVINO cannot read it: {str(exc).strip().splitlines()[0][:200]}") from None
 
             def describe(ports):
                 return [(p.get_any_name(), "float" if p.get_element_type() == ov.Type.f32 else str(p.get_element_type()),
                          [d.get_length() if d.is_static else None for d in p.get_partial_shape()]) for p in ports]
 
             check_contract(name, describe(model.inputs), describe(model.outputs), specs[name], path)
-            self.compiled[name] = compiled
-            self.requests[name] = compiled.create_infer_request()
+            self.models[name] = model
             self.outputs[name] = [p.get_any_name() for p in model.outputs]
+        self._core, self._props = core, props
         self.provider = f"OpenVINO CPU ({precision})"
+
+    def _request(self, name, inputs):
+        """The graph compiled for these input shapes (on first use, and again when they change).
+
+        Static shapes let OpenVINO plan one set of buffers for the whole graph and reuse it on
+        every run (1152x1600, bf16 chain: 2.6 GB peak and 4.7 s, against 3.7 GB and 5.3 s with
+        the symbolic axes left open); a scene's views share one size, so it compiles once.
+        """
+        shapes = {k: tuple(np.shape(v)) for k, v in inputs.items()}
+        held = self.requests.get(name)
+        if held is not None and held[0] == shapes:
+            return held[1]
+        self.requests.pop(name, None)  # free the old buffers before planning new ones
+        path = self.folder / self.manifest["graphs"][name]["file"]
+        try:
+            model = self.models[name].clone()
+            model.reshape({k: list(v) for k, v in shapes.items()})
+            compiled = self._core.compile_model(model, "CPU", self._props)
+        except Exception as exc:
+            raise ModelContractError(f"{path}: OpenVINO cannot compile it for inputs {shapes}: "
+                                     f"{str(exc).strip().splitlines()[0][:200]}") from None
+        self.requests[name] = (shapes, compiled.create_infer_request())
+        return self.requests[name][1]
 
     def put(self, array):
         return array
 
     def run(self, name, inputs):
-        req = self.requests[name]
+        req = self._request(name, inputs)
         req.infer(inputs)
         # Output buffers belong to the request and are reused by its next run: copy them out.
-        out = {n: req.get_output_tensor(i).data.copy() for i, n in enumerate(self.outputs[name])}
-        # Each compiled graph keeps its intermediate buffers after a run; eight of them held at
-        # once made the peak the sum of every piece's (19.6 GB at 1152x1600). Give them back.
-        self.compiled[name].release_memory()
-        return out
+        return {n: req.get_output_tensor(i).data.copy() for i, n in enumerate(self.outputs[name])}
 
     def to_numpy(self, value):
         return np.asarray(value)

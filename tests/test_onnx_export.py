@@ -5,7 +5,7 @@ import onnx
 import pytest
 
 from supermvs_deploy.errors import ModelContractError
-from supermvs_deploy.manifest import contracts, piece_names, read_manifest, sha256
+from supermvs_deploy.manifest import contracts, graph_names, read_manifest, sha256
 from supermvs_deploy.runner import OnnxBackend, run_chain
 from supermvs_export import onnx_export
 from supermvs_deploy.prepare import synthetic_rig
@@ -15,7 +15,7 @@ from supermvs_export.onnx_export import export_model
 def test_manifest_records_contracts_checksums_and_parity(exported):
     m = json.loads((exported / "manifest.json").read_text())
     assert m["config"]["planes"] == [48, 16, 8, 8] and m["opset"] == 17
-    assert list(m["graphs"]) == piece_names(read_manifest(exported)["config_obj"])
+    assert list(m["graphs"]) == graph_names(read_manifest(exported)["config_obj"])
     for name, g in m["graphs"].items():
         assert g["sha256"] == sha256(exported / g["file"])
         assert set(g["parity"]) == {"192x256x4", "128x320x2"}  # shapes other than the traced 128x192x3
@@ -60,5 +60,8 @@ def test_contracts_cover_every_piece():
     from supermvs_deploy.config import ModelConfig
 
     c = contracts(ModelConfig())
-    assert list(c) == ["features", "stage1", "samplenet2", "stage2", "samplenet3", "stage3", "samplenet4", "stage4"]
+    assert list(c) == ["features", "stage1", "samplenet2", "stage2", "samplenet3", "stage3", "samplenet4", "stage4",
+                       "chain"]
+    assert c["chain"]["inputs"][1] == ("proj", [4, "V", 4, 4])
+    assert c["chain"]["outputs"] == [("depth", [1, "H", "W"]), ("confidence", [1, "H", "W"])]
     assert c["samplenet2"]["outputs"] == [("hypotheses", [1, 16, "H4", "W4"])]

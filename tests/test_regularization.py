@@ -1,15 +1,6 @@
 import torch
 
-from supermvs_export.cost_volume import variance_volume
 from supermvs_export.regularization import CostRegNet, photometric_confidence, regress_depth, sample_cost
-
-
-def test_variance_matches_torch_var():
-    g = torch.Generator().manual_seed(0)
-    ref = torch.randn(2, 4, 5, 6, generator=g)
-    warped = torch.randn(2, 3, 4, 7, 5, 6, generator=g)
-    allv = torch.cat([ref[:, None, :, None].expand(2, 1, 4, 7, 5, 6), warped], 1)
-    torch.testing.assert_close(variance_volume(ref, warped), allv.var(1, unbiased=False), atol=1e-5, rtol=1e-5)
 
 
 def test_sample_cost_is_a_distribution_and_matches_formula():

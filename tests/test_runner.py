@@ -16,15 +16,20 @@ def test_graph_by_graph_and_chain_parity_with_torch(exported):
     onnx_b = OnnxBackend(exported)
     torch_b = TorchBackend(load_model(exported / "model.pt")[0])
     inputs = synthetic_rig(4, 192, 320, seed=9)
-    t1, t2 = {}, {}
-    d1, c1 = run_chain(onnx_b, *inputs, timings=t1)
-    d2, c2 = run_chain(torch_b, *inputs, timings=t2)
     span = inputs[3][1] - inputs[3][0]
-    err = np.abs(d1 - d2) / span
-    assert err.mean() <= 1e-4 and np.percentile(err, 99) <= 1e-3
-    assert ((c1 > 0.5) == (c2 > 0.5)).mean() >= 0.999
-    assert set(t1) == set(t2) == {"features", "stage1", "samplenet2", "stage2", "samplenet3", "stage3",
-                                  "samplenet4", "stage4"}
+    results = {}
+    for name, backend in (("onnx", onnx_b), ("torch", torch_b)):
+        for whole in (True, False):
+            t = {}
+            results[name, whole] = run_chain(backend, *inputs, timings=t, whole=whole)
+            assert set(t) == ({"chain"} if whole else {"features", "stage1", "samplenet2", "stage2", "samplenet3",
+                                                        "stage3", "samplenet4", "stage4"})
+    # ONNX whole chain and ONNX pieces against the PyTorch pieces
+    for key in (("onnx", True), ("onnx", False), ("torch", True)):
+        (d1, c1), (d2, c2) = results[key], results["torch", False]
+        err = np.abs(d1 - d2) / span
+        assert err.mean() <= 1e-4 and np.percentile(err, 99) <= 1e-3, key
+        assert ((c1 > 0.5) == (c2 > 0.5)).mean() >= 0.999, key
 
 
 def test_tampered_graph_is_refused(exported, tmp_path):
