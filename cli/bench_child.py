@@ -14,7 +14,8 @@ def main():
     engine = spec["backend"] if spec["backend"] in ("onnxruntime", "openvino") else "auto"
     runner, info = open_backend(spec["model"], backend=backend, device=spec["device"], engine=engine,
                                 precision=spec["precision"], log=lambda m: None)
-    out = time_backend(runner, spec["height"], spec["width"], spec["views"], repeat=spec["repeat"])
+    out = time_backend(runner, spec["height"], spec["width"], spec["views"], repeat=spec["repeat"],
+                       whole=spec.get("mode") == "chain")
     out["provider"] = runner.provider
     out["weights"] = (info.get("checkpoint_meta") or {}).get("kind", "see checkpoint")
     print(json.dumps(out))

@@ -285,13 +285,16 @@ def demo_cmd(out, model, size, views, seed):
 @click.option("--repeat", default=3, show_default=True, help="Timed runs after one warm-up.")
 @click.option("--json", "json_path", type=click.Path(dir_okay=False), default=None)
 @click.option("--markdown", "md_path", type=click.Path(dir_okay=False), default=None)
-def bench_cmd(preset, size, views, backends, device, precision, model, repeat, json_path, md_path):
+@click.option("--plot", "plot_path", type=click.Path(dir_okay=False), default=None,
+              help="PNG chart: per-piece runtime per backend, peak memory per configuration.")
+def bench_cmd(preset, size, views, backends, device, precision, model, repeat, json_path, md_path, plot_path):
     """Runtime per piece and peak memory, each configuration in its own process."""
     import json
     import os
     from pathlib import Path
 
-    from supermvs_deploy.bench import cpu_name, parse_configs, run_configs, to_markdown
+    from supermvs_deploy.bench import (conv_gflops, cpu_name, matmul_gflops, parse_configs, plot, run_configs,
+                                       to_markdown)
     from supermvs_deploy.formats import write_text_atomic
 
     from .models import cache_root, export_cached
@@ -307,15 +310,27 @@ def bench_cmd(preset, size, views, backends, device, precision, model, repeat, j
     model = Path(model)
     if model.is_file() and any(b != "torch" for b in names):
         export_cached(model, "native", log=lambda m: click.echo(m, err=True))  # not inside a timed child
+    throughput = matmul_gflops() if device == "cpu" else {}
+    flops = {}
+    try:
+        from supermvs_export.checkpoint import load_model
+
+        net = load_model(model if model.is_file() else model / "model.pt")[0]
+        flops = {f"{h}x{w}x{v}": conv_gflops(net, h, w, v) for h, w, v in configs}
+    except ImportError:
+        click.echo("PyTorch is not installed: no FLOP counts", err=True)
     results = run_configs(configs, names, str(model), device, precision, repeat,
                           progress=lambda m: click.echo(m, err=True))
     machine = f"{cpu_name()}, {len(os.sched_getaffinity(0))} cores"
-    md = to_markdown(results, machine)
+    md = to_markdown(results, machine, throughput, flops)
     click.echo(md)
     if json_path:
-        write_text_atomic(json_path, json.dumps({"machine": machine, "results": results}, indent=2) + "\n")
+        write_text_atomic(json_path, json.dumps({"machine": machine, "matmul_gflops": throughput,
+                                                 "conv_gflops": flops, "results": results}, indent=2) + "\n")
     if md_path:
         write_text_atomic(md_path, md)
+    if plot_path:
+        plot(results, plot_path, title=f"{machine}; {precision}; weights: {results[0].get('weights', '?')}")
 
 
 def _standalone(name):

@@ -1,10 +1,15 @@
 """Benchmarks: runtime per piece and peak memory of the inference chain, against the paper's table.
 
-Each (size, views, backend) configuration runs in its own child process, so memory figures do
-not contaminate each other: the child's peak RSS on the CPU. Runtime: median, min and max over
-``repeat`` runs after ``warmup`` runs, per piece (features, stage 1, SampleNet k, stage k) and in
-total, on the synthetic rig of :func:`supermvs_deploy.prepare.synthetic_rig` (random-init weights
-are fine for runtime and memory, and the report says which weights ran).
+Each (size, views, backend, mode) configuration runs in its own child process, so memory figures
+do not contaminate each other: the child's peak RSS on the CPU. Modes: ``chain`` (what infer runs:
+the whole-chain graph in one engine call) and ``pieces`` (the pieces one by one, for the per-piece
+breakdown; the PyTorch reference runs the same modules either way, so only ``pieces``). Runtime:
+median, min and max over ``repeat`` runs after ``warmup`` runs, per piece (features, stage 1,
+SampleNet k, stage k) and in total, on the synthetic rig of
+:func:`supermvs_deploy.prepare.synthetic_rig` (random-init weights are fine for runtime and
+memory, and the report says which weights ran). The machine's matrix-multiply throughput (fp32
+and bf16, OpenVINO) is measured in the same run, so each piece's convolution FLOPs can be read
+as a fraction of what this machine does at best.
 """
 
 from __future__ import annotations
@@ -58,14 +63,55 @@ def cpu_name() -> str:
     return platform.machine()
 
 
-def time_backend(backend, height: int, width: int, views: int, repeat: int = 3, warmup: int = 1) -> dict:
-    """Run the chain ``warmup + repeat`` times; per-piece and total seconds (median, min, max)."""
+def matmul_gflops(size: int = 2048, repeat: int = 5) -> dict:
+    """Best-of-``repeat`` GFLOP/s of one ``size`` x ``size`` matrix product, fp32 and bf16 (OpenVINO's
+    CPU plugin; bf16 through its inference-precision hint, AMX where the CPU has it)."""
+    import numpy as np
+
+    try:
+        import openvino as ov
+        import openvino.opset13 as ops
+    except ImportError:
+        return {}
+    a = np.random.default_rng(0).standard_normal((size, size)).astype(np.float32)
+    out = {}
+    for prec in ("fp32", "bf16"):
+        x = ops.parameter([size, size], ov.Type.f32)
+        model = ov.Model([ops.matmul(x, ops.constant(a), False, False)], [x])
+        req = ov.Core().compile_model(model, "CPU", {"INFERENCE_PRECISION_HINT": "f32" if prec == "fp32" else "bf16",
+                                                     "PERFORMANCE_HINT": "LATENCY"}).create_infer_request()
+        req.infer({0: a})
+        best = float("inf")
+        for _ in range(repeat):
+            t = time.perf_counter()
+            req.infer({0: a})
+            best = min(best, time.perf_counter() - t)
+        out[prec] = 2.0 * size ** 3 / best / 1e9
+    return out
+
+
+def conv_gflops(model, height: int, width: int, views: int) -> dict:
+    """Convolution GFLOPs per piece at ``height x width`` with ``views`` views (needs PyTorch).
+
+    Counted at 128x128 and scaled by the pixel ratio: every convolution's output grows exactly
+    with ``H x W`` (sizes are multiples of 64), so this is exact without running the full size.
+    """
+    from supermvs_export.profile import count_flops
+
+    small = count_flops(model, 128, 128, views)
+    ratio = height * width / (128 * 128)
+    return {p: v["gflops"] * ratio for p, v in small["pieces"].items()}
+
+
+def time_backend(backend, height: int, width: int, views: int, repeat: int = 3, warmup: int = 1,
+                 whole: bool = True) -> dict:
+    """Run the chain ``warmup + repeat`` times; per-call and total seconds (median, min, max)."""
     inputs = synthetic_rig(views, height, width)
     runs = []
     for i in range(warmup + repeat):
         t = {}
         t0 = time.perf_counter()
-        run_chain(backend, *inputs, timings=t)
+        run_chain(backend, *inputs, timings=t, whole=whole)
         t["total"] = time.perf_counter() - t0
         if i >= warmup:
             runs.append(t)
@@ -87,16 +133,16 @@ def parse_configs(preset: str | None, size: tuple[int, int] | None, views: int |
 
 
 def run_configs(configs, backends, model: str, device: str, precision: str, repeat: int, progress=print) -> list:
-    """Each configuration in a child process (``python -m supermvs_cli.bench_child``)."""
+    """Each configuration and mode in a child process (``python -m supermvs_cli.bench_child``)."""
     for b in backends:
         if b not in BACKENDS:
             raise OptionsError(f"backends: expected some of {', '.join(BACKENDS)}, got {b!r}")
     results = []
     for h, w, views in configs:
-        for b in backends:
-            spec = {"model": model, "backend": b, "device": device, "precision": precision, "height": h,
-                    "width": w, "views": views, "repeat": repeat}
-            progress(f"bench {b} {h}x{w} N={views} ({precision}, {device})")
+        for b, mode in [(b, m) for b in backends for m in (("pieces",) if b == "torch" else ("chain", "pieces"))]:
+            spec = {"model": model, "backend": b, "mode": mode, "device": device, "precision": precision,
+                    "height": h, "width": w, "views": views, "repeat": repeat}
+            progress(f"bench {b} ({mode}) {h}x{w} N={views} ({precision}, {device})")
             proc = subprocess.run([sys.executable, "-m", "supermvs_cli.bench_child", json.dumps(spec)],
                                   capture_output=True, text=True)
             lines = [ln for ln in proc.stdout.splitlines() if ln.startswith("{")]
@@ -107,19 +153,77 @@ def run_configs(configs, backends, model: str, device: str, precision: str, repe
     return results
 
 
-def to_markdown(results: list, machine: str) -> str:
-    pieces = ["features", "stage1", "samplenet2", "stage2", "samplenet3", "stage3", "samplenet4", "stage4"]
-    rows = ["| backend | provider | size | N | " + " | ".join(pieces) + " | total s (min-max) | peak RSS GB |",
-            "|" + "---|" * (len(pieces) + 6)]
+PIECES = ["features", "stage1", "samplenet2", "stage2", "samplenet3", "stage3", "samplenet4", "stage4"]
+
+
+def to_markdown(results: list, machine: str, throughput: dict | None = None, flops: dict | None = None) -> str:
+    rows = ["| backend | mode | provider | size | N | " + " | ".join(PIECES) + " | total s (min-max) | peak RSS GB |",
+            "|" + "---|" * (len(PIECES) + 7)]
     for r in results:
         sec = r["seconds"]
-        cells = [f"{sec[p]['median']:.3f}" if p in sec else "-" for p in pieces]
+        cells = [f"{sec[p]['median']:.3f}" if p in sec else "-" for p in PIECES]
         tot = sec["total"]
-        rows.append(f"| {r['backend']} | {r['provider']} | {r['height']}x{r['width']} | {r['views']} | "
-                    + " | ".join(cells) + f" | {tot['median']:.2f} ({tot['min']:.2f}-{tot['max']:.2f}) | "
+        rows.append(f"| {r['backend']} | {r.get('mode', 'pieces')} | {r['provider']} | {r['height']}x{r['width']} | "
+                    f"{r['views']} | " + " | ".join(cells) + f" | {tot['median']:.2f} ({tot['min']:.2f}-{tot['max']:.2f}) | "
                     f"{r['peak_rss_mb'] / 1024:.2f} |")
+    text = f"Measured on {machine}; weights: {results[0].get('weights', '?') if results else '?'}.\n\n" + "\n".join(rows)
+    if throughput:
+        text += ("\n\nMatrix-multiply throughput of this machine (OpenVINO, 2048x2048, best of 5): "
+                 + ", ".join(f"{k} {v:.0f} GFLOP/s" for k, v in throughput.items()) + ".")
+    if flops:
+        text += "\n\nConvolution GFLOPs per piece and the share of that throughput each piece reached (pieces mode):\n\n"
+        text += "| size | backend | " + " | ".join(PIECES) + " |\n|" + "---|" * (len(PIECES) + 2) + "\n"
+        for r in results:
+            key = f"{r['height']}x{r['width']}x{r['views']}"
+            if r.get("mode", "pieces") != "pieces" or key not in flops:
+                continue
+            peak = (throughput or {}).get("bf16" if r["precision"] == "bf16" else "fp32")
+            cells = []
+            for p in PIECES:
+                g = flops[key].get(p, 0.0)
+                share = f" ({100 * g / r['seconds'][p]['median'] / peak:.1f} %)" if peak and p in r["seconds"] else ""
+                cells.append(f"{g:.1f}{share}")
+            text += f"| {r['height']}x{r['width']} N={r['views']} | {r['backend']} | " + " | ".join(cells) + " |\n"
     ref = ["| method | hardware | size | N | seconds | memory GB |", "|---|---|---|---|---|---|"]
     ref += [f"| {x['method']} | {x['hardware']} | {x['size']} | {x['views']} | {x['seconds']} | {x['memory_gb']} |"
             for x in REFERENCE]
-    return (f"Measured on {machine}; weights: {results[0].get('weights', '?') if results else '?'}.\n\n"
-            + "\n".join(rows) + "\n\nReference figures:\n\n" + "\n".join(ref) + "\n")
+    return text + "\n\nReference figures:\n\n" + "\n".join(ref) + "\n"
+
+
+def plot(results: list, path, title: str = "") -> None:
+    """PNG chart: per-piece runtime stacked per backend and size (pieces mode, with the chain's
+    total marked), and peak memory per configuration."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from .formats import atomic_path
+
+    fig, (ax_t, ax_m) = plt.subplots(1, 2, figsize=(13, 4.8))
+    pieces = [r for r in results if r.get("mode", "pieces") == "pieces"]
+    labels = [f"{r['backend']}\n{r['height']}x{r['width']} N={r['views']}" for r in pieces]
+    bottom = [0.0] * len(pieces)
+    colors = plt.get_cmap("tab10")
+    for i, p in enumerate(PIECES):
+        vals = [r["seconds"].get(p, {"median": 0.0})["median"] for r in pieces]
+        ax_t.bar(range(len(pieces)), vals, bottom=bottom, label=p, color=colors(i % 10))
+        bottom = [b + v for b, v in zip(bottom, vals)]
+    for i, r in enumerate(pieces):
+        chain = [c for c in results if c.get("mode") == "chain" and c["backend"] == r["backend"]
+                 and (c["height"], c["width"], c["views"]) == (r["height"], r["width"], r["views"])]
+        if chain:
+            ax_t.plot([i - 0.4, i + 0.4], [chain[0]["seconds"]["total"]["median"]] * 2, "k-", lw=2,
+                      label="whole chain" if i == 0 else None)
+    ax_t.set_xticks(range(len(pieces)), labels, fontsize=8)
+    ax_t.set_ylabel("seconds per depth map (median)")
+    ax_t.legend(fontsize=7, ncol=2)
+    mem_labels = [f"{r['backend']} {r.get('mode', 'pieces')}\n{r['height']}x{r['width']} N={r['views']}" for r in results]
+    ax_m.bar(range(len(results)), [r["peak_rss_mb"] / 1024 for r in results], color="gray")
+    ax_m.set_xticks(range(len(results)), mem_labels, fontsize=7)
+    ax_m.set_ylabel("peak RSS (GB)")
+    fig.suptitle(title, fontsize=9)
+    fig.tight_layout()
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, format="png", dpi=110)
+    plt.close(fig)

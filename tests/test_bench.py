@@ -21,15 +21,33 @@ def test_bench_writes_runtime_and_memory_per_backend(exported, tmp_path):
     out = tmp_path / "b.json"
     proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", "bench", "--size", "128x192", "--views", "3",
                            "--backends", "onnx,torch", "--model", str(exported), "--repeat", "1", "--json", str(out),
-                           "--markdown", str(tmp_path / "b.md")], capture_output=True, text=True)
+                           "--markdown", str(tmp_path / "b.md"), "--plot", str(tmp_path / "b.png")],
+                          capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
     data = json.loads(out.read_text())
-    assert [r["backend"] for r in data["results"]] == ["onnx", "torch"]
+    assert [(r["backend"], r["mode"]) for r in data["results"]] == [("onnx", "chain"), ("onnx", "pieces"),
+                                                                    ("torch", "pieces")]
     for r in data["results"]:
-        assert set(r["seconds"]) == {"features", "stage1", "samplenet2", "stage2", "samplenet3", "stage3",
-                                     "samplenet4", "stage4", "total"}
+        want = {"chain"} if r["mode"] == "chain" else {"features", "stage1", "samplenet2", "stage2", "samplenet3",
+                                                       "stage3", "samplenet4", "stage4"}
+        assert set(r["seconds"]) == want | {"total"}
         assert r["seconds"]["total"]["median"] > 0 and r["peak_rss_mb"] > 50
-    assert data["results"][0]["peak_rss_mb"] != data["results"][1]["peak_rss_mb"]  # separate processes
+    assert len({r["peak_rss_mb"] for r in data["results"]}) == 3  # separate processes
+    assert data["matmul_gflops"]["fp32"] > 1 and data["matmul_gflops"]["bf16"] > 1
+    assert data["conv_gflops"]["128x192x3"]["stage4"] > 0
     md = (tmp_path / "b.md").read_text()
-    assert "CasMVSNet (paper)" in md and "| torch |" in md
+    assert "CasMVSNet (paper)" in md and "| torch |" in md and "GFLOP/s" in md
     assert "random-init" in to_markdown(data["results"], "x")
+    assert (tmp_path / "b.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_conv_flops_scale_exactly_with_pixels(random_checkpoint):
+    from supermvs_deploy.bench import conv_gflops
+    from supermvs_export.checkpoint import load_model
+    from supermvs_export.profile import count_flops
+
+    model = load_model(random_checkpoint)[0]
+    direct = count_flops(model, 192, 320, 3)["pieces"]
+    scaled = conv_gflops(model, 192, 320, 3)
+    for piece, v in direct.items():
+        assert abs(scaled[piece] - v["gflops"]) <= 1e-9 * max(1.0, v["gflops"]), piece
