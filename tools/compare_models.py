@@ -1,0 +1,62 @@
+"""Per-stage depth error of checkpoints on the same held-out synthetic scenes (the US/NUS ablation).
+
+    python tools/compare_models.py train/nus/model.pt train/us/model.pt --scenes 4
+
+Scenes are rendered from held-out seeds (``HELDOUT_SEED_BASE + 100`` on, never used in training)
+at 512x640 in millimetres; every view is a reference with its 4 best sources. Prints, per
+checkpoint and stage, the median and mean absolute depth error as a share of the depth range over
+all pixels with ground truth (PyTorch, fp32).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+import torch
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from train_demo import HELDOUT_SEED_BASE, make_sample  # noqa: E402
+
+from supermvs_deploy.config import STAGE_SCALES  # noqa: E402
+from supermvs_deploy.synth import SynthOptions, render  # noqa: E402
+from supermvs_export.checkpoint import load_model  # noqa: E402
+
+
+def stage_errors(model, scenes, views=5):
+    """Per stage: all pixels' |depth error| / range, concatenated over scenes and references."""
+    errs = [[] for _ in STAGE_SCALES]
+    with torch.no_grad():
+        for scene in scenes:
+            for ref in scene.pairs:
+                inputs, gt = make_sample(scene, ref, views)
+                depths, _ = model(*inputs)
+                dmin, dmax = float(inputs[3]), float(inputs[4])
+                for k, (depth, s) in enumerate(zip(depths, STAGE_SCALES)):
+                    g = gt[0, ::s, ::s].numpy()
+                    mask = (g > dmin) & (g < dmax)
+                    errs[k].append(np.abs(depth[0].numpy() - g)[mask] / (dmax - dmin))
+    return [np.concatenate(e) for e in errs]
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("checkpoints", nargs="+", type=Path)
+    ap.add_argument("--scenes", type=int, default=4)
+    args = ap.parse_args(argv)
+    scenes = [render(SynthOptions(views=7, height=512, width=640, seed=HELDOUT_SEED_BASE + 100 + i, scale=1.0))
+              for i in range(args.scenes)]
+    print("| checkpoint | stage | median % | mean % | within 1 % |")
+    print("|---|---|---|---|---|")
+    for path in args.checkpoints:
+        model, meta = load_model(path)
+        for k, e in enumerate(stage_errors(model, scenes)):
+            print(f"| {path} ({meta.get('step', '?')} steps) | {k + 1} | {100 * np.median(e):.3f} | "
+                  f"{100 * e.mean():.3f} | {100 * (e < 0.01).mean():.1f} |", flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
