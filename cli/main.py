@@ -196,7 +196,8 @@ def eval_depth_cmd(run_dir, scene_dir, conf, json_path):
 @click.option("--sampler", type=click.Choice(["native", "gather"]), default="native", show_default=True,
               help="Warping: ONNX GridSample, or gather-based bilinear sampling.")
 def export_cmd(checkpoint, out, opset, sampler):
-    """Export a checkpoint to one ONNX graph per piece plus manifest.json, checked against PyTorch."""
+    """Export a checkpoint to one ONNX graph per piece and one for the whole chain, plus manifest.json,
+    checked against PyTorch."""
     from pathlib import Path
 
     from supermvs_export.onnx_export import export_model
@@ -293,8 +294,7 @@ def bench_cmd(preset, size, views, backends, device, precision, model, repeat, j
     import os
     from pathlib import Path
 
-    from supermvs_deploy.bench import (conv_gflops, cpu_name, matmul_gflops, parse_configs, plot, run_configs,
-                                       to_markdown)
+    from supermvs_deploy.bench import cpu_name, matmul_gflops, parse_configs, plot, run_configs, to_markdown
     from supermvs_deploy.formats import write_text_atomic
 
     from .models import cache_root, export_cached
@@ -314,11 +314,14 @@ def bench_cmd(preset, size, views, backends, device, precision, model, repeat, j
     flops = {}
     try:
         from supermvs_export.checkpoint import load_model
+        from supermvs_export.profile import conv_gflops
 
         net = load_model(model if model.is_file() else model / "model.pt")[0]
         flops = {f"{h}x{w}x{v}": conv_gflops(net, h, w, v) for h, w, v in configs}
     except ImportError:
         click.echo("PyTorch is not installed: no FLOP counts", err=True)
+    except SupermvsError as exc:
+        click.echo(f"no FLOP counts: {exc}", err=True)
     results = run_configs(configs, names, str(model), device, precision, repeat,
                           progress=lambda m: click.echo(m, err=True))
     machine = f"{cpu_name()}, {len(os.sched_getaffinity(0))} cores"

@@ -37,8 +37,8 @@ def export_cached(checkpoint: Path, sampler: str, log=print) -> Path:
         try:
             read_manifest(folder)
             return folder
-        except SupermvsError:
-            log(f"{folder}: cached export is damaged, exporting again")
+        except SupermvsError as exc:
+            log(f"{folder}: cached export unusable ({str(exc)[len(str(folder)):].strip(' /:')[:120]}), exporting again")
     try:
         from supermvs_export.onnx_export import export_model
     except ImportError as exc:

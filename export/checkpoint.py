@@ -115,6 +115,23 @@ def calibration_inputs(batch=2, views=3, height=128, width=192, seed=0):
     return images, proj, kinv, rng[:, 0].contiguous(), rng[:, 1].contiguous()
 
 
+def calibrate_batchnorm(model, batches) -> None:
+    """Set every BatchNorm's running statistics to the plain average over ``batches`` (tuples of
+    forward arguments), without gradients; the layers keep their momenta, the model ends in eval mode."""
+    norms = [m for m in model.modules() if isinstance(m, torch.nn.modules.batchnorm._BatchNorm)]
+    momenta = [m.momentum for m in norms]
+    for m in norms:
+        m.reset_running_stats()
+        m.momentum = None  # cumulative average
+    model.train()
+    with torch.no_grad():
+        for args in batches:
+            model(*args)
+    for m, momentum in zip(norms, momenta):
+        m.momentum = momentum
+    model.eval()
+
+
 def init_model(seed: int = 0, uniform: bool = False, calibrate: bool = True):
     """A randomly initialised :class:`SuperMVS` with BatchNorm statistics set on calibration data."""
     from .network import SuperMVS
@@ -123,11 +140,5 @@ def init_model(seed: int = 0, uniform: bool = False, calibrate: bool = True):
     cfg = ModelConfig.uniform() if uniform else ModelConfig()
     model = SuperMVS(cfg)
     if calibrate:
-        for m in model.modules():
-            if isinstance(m, torch.nn.modules.batchnorm._BatchNorm):
-                m.momentum = None  # cumulative average over the calibration batches
-        model.train()
-        with torch.no_grad():
-            for s in range(2):
-                model(*calibration_inputs(seed=seed * 7 + s))
+        calibrate_batchnorm(model, (calibration_inputs(seed=seed * 7 + s) for s in range(2)))
     return model.eval()

@@ -1,7 +1,7 @@
 """Per-piece ONNX export with a self-check against PyTorch.
 
-``export_model(checkpoint, out_dir)`` writes one graph per piece (see
-:mod:`supermvs_export.graphs`), stamps each graph's contract (names, symbolic axes) on it,
+``export_model(checkpoint, out_dir)`` writes one graph per piece and one for the whole chain
+(see :mod:`supermvs_export.graphs`), stamps each graph's contract (names, symbolic axes) on it,
 runs ``onnx.checker``, then compares ONNX Runtime with PyTorch piece by piece on input
 shapes other than the traced one (sizes, view counts). Every failure is collected and
 reported at once; a failed check fails the export, and nothing is left at ``out_dir``. The

@@ -22,6 +22,17 @@ def piece_of(name: str) -> str:
     return head
 
 
+def conv_gflops(model, height: int, width: int, views: int) -> dict:
+    """Convolution GFLOPs per piece at ``height x width`` with ``views`` views.
+
+    Counted at 128x128 and scaled by the pixel ratio: every convolution's output grows exactly
+    with ``H x W`` (sizes are multiples of 64), so this is exact without running the full size.
+    """
+    small = count_flops(model, 128, 128, views)
+    ratio = height * width / (128 * 128)
+    return {p: v["gflops"] * ratio for p, v in small["pieces"].items()}
+
+
 def count_flops(model, height: int, width: int, views: int) -> dict:
     """Run one forward pass at ``height x width`` with ``views`` views and count conv FLOPs per piece."""
     from supermvs_deploy.prepare import check_network_size

@@ -8,8 +8,9 @@ median, min and max over ``repeat`` runs after ``warmup`` runs, per piece (featu
 SampleNet k, stage k) and in total, on the synthetic rig of
 :func:`supermvs_deploy.prepare.synthetic_rig` (random-init weights are fine for runtime and
 memory, and the report says which weights ran). The machine's matrix-multiply throughput (fp32
-and bf16, OpenVINO) is measured in the same run, so each piece's convolution FLOPs can be read
-as a fraction of what this machine does at best.
+and bf16, OpenVINO) is measured in the same run, so each piece's convolution FLOPs (counted by
+``supermvs_export.profile.conv_gflops`` where PyTorch is installed) can be read as a fraction of
+what this machine does at best.
 """
 
 from __future__ import annotations
@@ -20,7 +21,9 @@ import subprocess
 import sys
 import time
 
+from .config import ModelConfig
 from .errors import OptionsError, SupermvsError
+from .manifest import piece_names
 from .memory import peak_rss_mb
 from .prepare import check_network_size, synthetic_rig
 from .runner import run_chain
@@ -78,8 +81,11 @@ def matmul_gflops(size: int = 2048, repeat: int = 5) -> dict:
     for prec in ("fp32", "bf16"):
         x = ops.parameter([size, size], ov.Type.f32)
         model = ov.Model([ops.matmul(x, ops.constant(a), False, False)], [x])
-        req = ov.Core().compile_model(model, "CPU", {"INFERENCE_PRECISION_HINT": "f32" if prec == "fp32" else "bf16",
-                                                     "PERFORMANCE_HINT": "LATENCY"}).create_infer_request()
+        compiled = ov.Core().compile_model(model, "CPU", {"INFERENCE_PRECISION_HINT": "f32" if prec == "fp32" else "bf16",
+                                                          "PERFORMANCE_HINT": "LATENCY"})
+        if prec == "bf16" and compiled.get_property("INFERENCE_PRECISION_HINT") != ov.Type.bf16:
+            continue  # no bf16 on this CPU: OpenVINO would quietly run f32
+        req = compiled.create_infer_request()
         req.infer({0: a})
         best = float("inf")
         for _ in range(repeat):
@@ -88,19 +94,6 @@ def matmul_gflops(size: int = 2048, repeat: int = 5) -> dict:
             best = min(best, time.perf_counter() - t)
         out[prec] = 2.0 * size ** 3 / best / 1e9
     return out
-
-
-def conv_gflops(model, height: int, width: int, views: int) -> dict:
-    """Convolution GFLOPs per piece at ``height x width`` with ``views`` views (needs PyTorch).
-
-    Counted at 128x128 and scaled by the pixel ratio: every convolution's output grows exactly
-    with ``H x W`` (sizes are multiples of 64), so this is exact without running the full size.
-    """
-    from supermvs_export.profile import count_flops
-
-    small = count_flops(model, 128, 128, views)
-    ratio = height * width / (128 * 128)
-    return {p: v["gflops"] * ratio for p, v in small["pieces"].items()}
 
 
 def time_backend(backend, height: int, width: int, views: int, repeat: int = 3, warmup: int = 1,
@@ -134,6 +127,8 @@ def parse_configs(preset: str | None, size: tuple[int, int] | None, views: int |
 
 def run_configs(configs, backends, model: str, device: str, precision: str, repeat: int, progress=print) -> list:
     """Each configuration and mode in a child process (``python -m supermvs_cli.bench_child``)."""
+    if not backends:
+        raise OptionsError("backends: name at least one of " + ", ".join(BACKENDS))
     for b in backends:
         if b not in BACKENDS:
             raise OptionsError(f"backends: expected some of {', '.join(BACKENDS)}, got {b!r}")
@@ -148,12 +143,12 @@ def run_configs(configs, backends, model: str, device: str, precision: str, repe
             lines = [ln for ln in proc.stdout.splitlines() if ln.startswith("{")]
             if proc.returncode != 0 or not lines:
                 err = (proc.stderr.strip().splitlines() or ["no output"])[-1]
-                raise SupermvsError(f"benchmark child for {b} at {h}x{w} N={views} failed: {err}")
+                raise SupermvsError(f"benchmark child for {b} ({mode}) at {h}x{w} N={views} failed: {err}")
             results.append({**spec, **json.loads(lines[-1])})
     return results
 
 
-PIECES = ["features", "stage1", "samplenet2", "stage2", "samplenet3", "stage3", "samplenet4", "stage4"]
+PIECES = piece_names(ModelConfig())
 
 
 def to_markdown(results: list, machine: str, throughput: dict | None = None, flops: dict | None = None) -> str:
@@ -209,12 +204,14 @@ def plot(results: list, path, title: str = "") -> None:
         vals = [r["seconds"].get(p, {"median": 0.0})["median"] for r in pieces]
         ax_t.bar(range(len(pieces)), vals, bottom=bottom, label=p, color=colors(i % 10))
         bottom = [b + v for b, v in zip(bottom, vals)]
+    labelled = False
     for i, r in enumerate(pieces):
         chain = [c for c in results if c.get("mode") == "chain" and c["backend"] == r["backend"]
                  and (c["height"], c["width"], c["views"]) == (r["height"], r["width"], r["views"])]
         if chain:
             ax_t.plot([i - 0.4, i + 0.4], [chain[0]["seconds"]["total"]["median"]] * 2, "k-", lw=2,
-                      label="whole chain" if i == 0 else None)
+                      label=None if labelled else "whole chain")
+            labelled = True
     ax_t.set_xticks(range(len(pieces)), labels, fontsize=8)
     ax_t.set_ylabel("seconds per depth map (median)")
     ax_t.legend(fontsize=7, ncol=2)

@@ -3,7 +3,7 @@
 Writes ``OUT/depth/NNNNNNNN.pfm``, ``OUT/confidence/NNNNNNNN.pfm``, ``OUT/cams/NNNNNNNN_cam.txt``
 (the camera of the processed image), ``OUT/images/NNNNNNNN.png`` (the image as the network
 saw it), ``OUT/preview/NNNNNNNN.png`` (colour-mapped depth and confidence side by side),
-``OUT/pair.txt`` and ``OUT/run.json`` (model, provider, seconds per view of the whole-chain graph, peak memory).
+``OUT/pair.txt`` and ``OUT/run.json`` (model, provider, median seconds per view of each engine call, peak memory).
 
 Conventions as in :mod:`supermvs_deploy.scene` and :mod:`supermvs_deploy.prepare`. Every
 file is written to a temporary name and renamed, and a view's depth map is written last,
@@ -58,7 +58,7 @@ class InferReport:
     processed: list = field(default_factory=list)
     skipped_existing: list = field(default_factory=list)
     failed: dict = field(default_factory=dict)
-    timings: dict = field(default_factory=dict)   # piece -> median seconds per view
+    timings: dict = field(default_factory=dict)   # engine call (chain, or each piece) -> median seconds per view
     sizes: dict = field(default_factory=dict)
 
 

@@ -29,15 +29,17 @@ ENGINES = ("auto", "onnxruntime", "openvino")
 PRECISIONS = ("fp32", "bf16", "fp16")
 
 
-def run_chain(backend, images, proj, kinv, depth_range, timings: dict | None = None, whole: bool = True):
+def run_chain(backend, images, proj, kinv, depth_range, timings: dict | None = None, whole: bool | None = None):
     """Depth ``(H, W)`` and confidence ``(H, W)`` of the reference (view 0).
 
     ``whole``: one call of the ``chain`` graph, so the engine plans memory over the whole chain
     and keeps one set of buffers between runs; otherwise the pieces one at a time (per-piece
-    timings; the exporter's check). ``timings``, when given, gets the wall seconds of each call
+    timings; the exporter's check). ``None``: what the backend runs best (``prefers_chain``). ``timings``, when given, gets the wall seconds of each call
     added to it (``chain``, or each piece).
     """
     cfg = backend.config
+    if whole is None:
+        whole = getattr(backend, "prefers_chain", True)
 
     def run(name, inputs):
         t = time.perf_counter()
@@ -174,6 +176,10 @@ class OnnxBackend:
         self.manifest = read_manifest(self.folder)
         self.config = self.manifest["config_obj"]
         self.device = device
+        # On the CPU, ONNX Runtime holds more at once in the one big graph (DTU size: 7.1 GB against
+        # 5.8 GB piece by piece) for 6 % less time, so it runs the pieces; on CUDA the chain keeps
+        # everything in one call on the device.
+        self.prefers_chain = device == "cuda"
         self._ort = ort
         so = ort.SessionOptions()
         so.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL

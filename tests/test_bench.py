@@ -42,9 +42,8 @@ def test_bench_writes_runtime_and_memory_per_backend(exported, tmp_path):
 
 
 def test_conv_flops_scale_exactly_with_pixels(random_checkpoint):
-    from supermvs_deploy.bench import conv_gflops
     from supermvs_export.checkpoint import load_model
-    from supermvs_export.profile import count_flops
+    from supermvs_export.profile import conv_gflops, count_flops
 
     model = load_model(random_checkpoint)[0]
     direct = count_flops(model, 192, 320, 3)["pieces"]

@@ -35,7 +35,7 @@ def test_run_folder_layout_and_resume(exported, synth_scene, tmp_path):
     assert cam.intrinsic[0, 2] == pytest.approx(src.intrinsic[0, 2] - 16)  # centre crop of 16 columns each side
     run = json.loads((out / "run.json").read_text())
     assert run["provider"] == "CPUExecutionProvider" and run["views"]["processed"] == list(range(6))
-    assert run["peak_rss_mb"] > 0 and set(run["median_seconds_per_view"]) == {"chain"}
+    assert run["peak_rss_mb"] > 0 and "stage4" in run["median_seconds_per_view"]  # ORT on the CPU: pieces
     assert (out / "pair.txt").read_text() == (synth_scene / "pair.txt").read_text()
     # resume: nothing recomputed; overwrite: everything
     stamp = os.stat(out / "depth" / "00000000.pfm").st_mtime_ns

@@ -21,6 +21,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from train_demo import HELDOUT_SEED_BASE, make_sample  # noqa: E402
 
 from supermvs_deploy.config import STAGE_SCALES  # noqa: E402
+from supermvs_deploy.errors import SupermvsError  # noqa: E402
 from supermvs_deploy.synth import SynthOptions, render  # noqa: E402
 from supermvs_export.checkpoint import load_model  # noqa: E402
 
@@ -30,7 +31,7 @@ def stage_errors(model, scenes, views=5):
     errs = [[] for _ in STAGE_SCALES]
     with torch.no_grad():
         for scene in scenes:
-            for ref in scene.pairs:
+            for ref in [r for r in scene.pairs if scene.pairs[r]]:
                 inputs, gt = make_sample(scene, ref, views)
                 depths, _ = model(*inputs)
                 dmin, dmax = float(inputs[3]), float(inputs[4])
@@ -51,7 +52,11 @@ def main(argv=None):
     print("| checkpoint | stage | median % | mean % | within 1 % |")
     print("|---|---|---|---|---|")
     for path in args.checkpoints:
-        model, meta = load_model(path)
+        try:
+            model, meta = load_model(path)
+        except SupermvsError as exc:
+            print(exc, file=sys.stderr)
+            return 1
         for k, e in enumerate(stage_errors(model, scenes)):
             print(f"| {path} ({meta.get('step', '?')} steps) | {k + 1} | {100 * np.median(e):.3f} | "
                   f"{100 * e.mean():.3f} | {100 * (e < 0.01).mean():.1f} |", flush=True)

@@ -44,7 +44,7 @@ import torch.nn.functional as F
 from supermvs_deploy.config import STAGE_SCALES, ModelConfig
 from supermvs_deploy.prepare import stage_projections
 from supermvs_deploy.synth import SynthOptions, render
-from supermvs_export.checkpoint import save_checkpoint
+from supermvs_export.checkpoint import calibrate_batchnorm, save_checkpoint
 from supermvs_export.network import SuperMVS
 
 STAGE_WEIGHTS = (0.25, 0.5, 1.0, 2.0)
@@ -132,29 +132,24 @@ def evaluate(model, scenes, views):
     return [float(np.nanmedian(x)) for x in per_stage]
 
 
-def recalibrate(model, seed: int, scenes: int):
+def recalibrate(model, seed: int, scenes: int, views: int):
     """A copy of ``model`` whose BatchNorm statistics are the plain average over ``scenes`` whole
     training-stream scenes (fp32, tight depth ranges, no jitter), in eval mode.
 
     Training runs on batches of one crop, so BatchNorm normalises with each crop's own statistics,
     while the running averages it keeps for inference follow the last few bf16 crops with
     loosened ranges. Those averages doubled the held-out stage-4 error of the 5,000-step model
-    (0.40 % against 0.17 % once recalibrated); deployment uses the recalibrated ones.
+    (0.34-0.40 % on held-out scenes, against 0.17 % once recalibrated); deployment uses the recalibrated ones.
     """
-    model = copy.deepcopy(model)
-    norms = [m for m in model.modules() if isinstance(m, torch.nn.modules.batchnorm._BatchNorm)]
-    for m in norms:
-        m.reset_running_stats()
-        m.momentum = None  # cumulative average
-    model.train()
-    with torch.no_grad():
+    def batches():
         for i in range(scenes):
             scene = render(scene_options(seed * TRAIN_SEED_STRIDE + CALIBRATION_OFFSET + i))
             refs = [r for r in scene.pairs if scene.pairs[r]]
-            model(*make_sample(scene, refs[i % len(refs)], 5)[0])
-    for m in norms:
-        m.momentum = 0.1
-    return model.eval()
+            yield make_sample(scene, refs[i % len(refs)], views)[0]
+
+    model = copy.deepcopy(model)
+    calibrate_batchnorm(model, batches())
+    return model
 
 
 def main(argv=None):
@@ -206,7 +201,7 @@ def main(argv=None):
 
     def publish(model, step, scenes):
         """Recalibrate BatchNorm on ``scenes`` scenes, log held-out errors, save model.pt (best.pt)."""
-        final = recalibrate(model, args.seed, scenes)
+        final = recalibrate(model, args.seed, scenes, args.views)
         errs = evaluate(final, heldout, args.views)
         rec = {"step": step, "heldout_median_err": [round(e, 5) for e in errs], "calibration_scenes": scenes}
         print(json.dumps(rec), flush=True)
@@ -224,6 +219,8 @@ def main(argv=None):
 
     log = open(args.out / "log.jsonl", "a")
     if args.recalibrate_only:
+        if not last.exists():
+            sys.exit(f"{last}: no checkpoint to recalibrate")
         publish(model, step, args.calibration_scenes)
         return 0
 
@@ -231,6 +228,9 @@ def main(argv=None):
     pool = {i: scene_for(i) for i in range(max(0, first - POOL + 1), first + 1)}
     t_start = time.time()
     t_last = time.time()
+    if args.stop_at is not None and step >= args.stop_at:
+        print(f"already at step {step} (--stop-at {args.stop_at})", flush=True)
+        return 0
     while step < args.steps:
         index = step // NEW_SCENE_EVERY
         if index not in pool:
@@ -263,7 +263,7 @@ def main(argv=None):
             print(json.dumps(rec), flush=True)
             log.write(json.dumps(rec) + "\n")
             log.flush()
-        done = (step >= args.steps or step == args.stop_at
+        done = (step >= args.steps or (args.stop_at is not None and step >= args.stop_at)
                 or (args.minutes and time.time() - t_start > 60 * args.minutes))
         if step % 100 == 0 or done:
             torch.save({"model": model.state_dict(), "optim": opt.state_dict(), "step": step}, str(last) + ".tmp")
