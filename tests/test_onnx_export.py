@@ -65,3 +65,18 @@ def test_contracts_cover_every_piece():
     assert c["chain"]["inputs"][1] == ("proj", [4, "V", 4, 4])
     assert c["chain"]["outputs"] == [("depth", [1, "H", "W"]), ("confidence", [1, "H", "W"])]
     assert c["samplenet2"]["outputs"] == [("hypotheses", [1, 16, "H4", "W4"])]
+
+
+def test_all_uniform_model_exports_with_the_same_signatures(tmp_path):
+    """The US ablation's hypothesis pieces never read the sample cost or the image; the exporter
+    drops such inputs, and the export must put them back so the contract (and the runner) hold."""
+    from supermvs_export.checkpoint import init_model, save_checkpoint
+
+    ckpt = tmp_path / "us.pt"
+    save_checkpoint(ckpt, init_model(seed=2, uniform=True), meta={"kind": "random-init"})
+    export_model(ckpt, tmp_path / "us", log=lambda m: None)
+    backend = OnnxBackend(tmp_path / "us")  # checks every graph against its contract
+    assert [n for n, _ in contracts(backend.config)["samplenet2"]["inputs"]] == ["sample_cost", "depth", "image",
+                                                                                "depth_range"]
+    depth, conf = run_chain(backend, *synthetic_rig(3, 128, 192, seed=4), whole=True)
+    assert depth.shape == (128, 192) and np.isfinite(depth).all()
