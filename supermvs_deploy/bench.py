@@ -158,7 +158,7 @@ def to_markdown(results: list, machine: str, throughput: dict | None = None, flo
         sec = r["seconds"]
         cells = [f"{sec[p]['median']:.3f}" if p in sec else "-" for p in PIECES]
         tot = sec["total"]
-        rows.append(f"| {r['backend']} | {r.get('mode', 'pieces')} | {r['provider']} | {r['height']}x{r['width']} | "
+        rows.append(f"| {r['backend']} | {r['mode']} | {r['provider']} | {r['height']}x{r['width']} | "
                     f"{r['views']} | " + " | ".join(cells) + f" | {tot['median']:.2f} ({tot['min']:.2f}-{tot['max']:.2f}) | "
                     f"{r['peak_rss_mb'] / 1024:.2f} |")
     text = f"Measured on {machine}; weights: {results[0].get('weights', '?') if results else '?'}.\n\n" + "\n".join(rows)
@@ -170,7 +170,7 @@ def to_markdown(results: list, machine: str, throughput: dict | None = None, flo
         text += "| size | backend | " + " | ".join(PIECES) + " |\n|" + "---|" * (len(PIECES) + 2) + "\n"
         for r in results:
             key = f"{r['height']}x{r['width']}x{r['views']}"
-            if r.get("mode", "pieces") != "pieces" or key not in flops:
+            if r["mode"] != "pieces" or key not in flops:
                 continue
             peak = (throughput or {}).get("bf16" if r["precision"] == "bf16" else "fp32")
             cells = []
@@ -196,7 +196,7 @@ def plot(results: list, path, title: str = "") -> None:
     from .formats import atomic_path
 
     fig, (ax_t, ax_m) = plt.subplots(1, 2, figsize=(13, 4.8))
-    pieces = [r for r in results if r.get("mode", "pieces") == "pieces"]
+    pieces = [r for r in results if r["mode"] == "pieces"]
     labels = [f"{r['backend']}\n{r['height']}x{r['width']} N={r['views']}" for r in pieces]
     bottom = [0.0] * len(pieces)
     colors = plt.get_cmap("tab10")
@@ -206,7 +206,7 @@ def plot(results: list, path, title: str = "") -> None:
         bottom = [b + v for b, v in zip(bottom, vals)]
     labelled = False
     for i, r in enumerate(pieces):
-        chain = [c for c in results if c.get("mode") == "chain" and c["backend"] == r["backend"]
+        chain = [c for c in results if c["mode"] == "chain" and c["backend"] == r["backend"]
                  and (c["height"], c["width"], c["views"]) == (r["height"], r["width"], r["views"])]
         if chain:
             ax_t.plot([i - 0.4, i + 0.4], [chain[0]["seconds"]["total"]["median"]] * 2, "k-", lw=2,
@@ -215,7 +215,7 @@ def plot(results: list, path, title: str = "") -> None:
     ax_t.set_xticks(range(len(pieces)), labels, fontsize=8)
     ax_t.set_ylabel("seconds per depth map (median)")
     ax_t.legend(fontsize=7, ncol=2)
-    mem_labels = [f"{r['backend']} {r.get('mode', 'pieces')}\n{r['height']}x{r['width']} N={r['views']}" for r in results]
+    mem_labels = [f"{r['backend']} {r['mode']}\n{r['height']}x{r['width']} N={r['views']}" for r in results]
     ax_m.bar(range(len(results)), [r["peak_rss_mb"] / 1024 for r in results], color="gray")
     ax_m.set_xticks(range(len(results)), mem_labels, fontsize=7)
     ax_m.set_ylabel("peak RSS (GB)")

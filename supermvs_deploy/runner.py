@@ -34,8 +34,9 @@ def run_chain(backend, images, proj, kinv, depth_range, timings: dict | None = N
 
     ``whole``: one call of the ``chain`` graph, so the engine plans memory over the whole chain
     and keeps one set of buffers between runs; otherwise the pieces one at a time (per-piece
-    timings; the exporter's check). ``None``: what the backend runs best (``prefers_chain``). ``timings``, when given, gets the wall seconds of each call
-    added to it (``chain``, or each piece).
+    timings; the exporter's check). ``None``: what the backend runs best (``prefers_chain``).
+    ``timings``, when given, gets the wall seconds of each call added to it (``chain``, or each
+    piece).
     """
     cfg = backend.config
     if whole is None:

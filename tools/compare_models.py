@@ -18,7 +18,7 @@ import numpy as np
 import torch
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from train_demo import HELDOUT_SEED_BASE, make_sample  # noqa: E402
+from train_demo import HELDOUT_SEED_BASE, make_sample, stage_residuals  # noqa: E402
 
 from supermvs_deploy.config import STAGE_SCALES  # noqa: E402
 from supermvs_deploy.errors import SupermvsError  # noqa: E402
@@ -26,7 +26,7 @@ from supermvs_deploy.synth import SynthOptions, render  # noqa: E402
 from supermvs_export.checkpoint import load_model  # noqa: E402
 
 
-def stage_errors(model, scenes, views=5):
+def pooled_errors(model, scenes, views=5):
     """Per stage: all pixels' |depth error| / range, concatenated over scenes and references."""
     errs = [[] for _ in STAGE_SCALES]
     with torch.no_grad():
@@ -34,11 +34,8 @@ def stage_errors(model, scenes, views=5):
             for ref in [r for r in scene.pairs if scene.pairs[r]]:
                 inputs, gt = make_sample(scene, ref, views)
                 depths, _ = model(*inputs)
-                dmin, dmax = float(inputs[3]), float(inputs[4])
-                for k, (depth, s) in enumerate(zip(depths, STAGE_SCALES)):
-                    g = gt[0, ::s, ::s].numpy()
-                    mask = (g > dmin) & (g < dmax)
-                    errs[k].append(np.abs(depth[0].numpy() - g)[mask] / (dmax - dmin))
+                for k, (err, mask) in enumerate(stage_residuals(depths, gt, inputs[3], inputs[4])):
+                    errs[k].append(err[mask].abs().numpy())
     return [np.concatenate(e) for e in errs]
 
 
@@ -57,7 +54,7 @@ def main(argv=None):
         except SupermvsError as exc:
             print(exc, file=sys.stderr)
             return 1
-        for k, e in enumerate(stage_errors(model, scenes)):
+        for k, e in enumerate(pooled_errors(model, scenes)):
             print(f"| {path} ({meta.get('step', '?')} steps) | {k + 1} | {100 * np.median(e):.3f} | "
                   f"{100 * e.mean():.3f} | {100 * (e < 0.01).mean():.1f} |", flush=True)
     return 0

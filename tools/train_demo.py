@@ -101,14 +101,19 @@ def make_sample(scene, ref: int, views: int, rng=None, crop: tuple[int, int] | N
             torch.tensor([dmax], dtype=torch.float32)), torch.from_numpy(np.ascontiguousarray(gt))[None]
 
 
-def stage_errors(depths, gt, dmin, dmax):
-    """Per stage: (loss term, median |error| as a share of the range) over valid pixels."""
-    out = []
+def stage_residuals(depths, gt, dmin, dmax):
+    """Per stage: ``(error, mask)``, the depth error as a share of the range ``(B, h, w)`` and the
+    pixels whose ground truth lies inside the range, at that stage's resolution."""
     rng = (dmax - dmin).view(-1, 1, 1)
     for depth, scale in zip(depths, STAGE_SCALES):
         g = gt[:, ::scale, ::scale]
-        mask = (g > dmin.view(-1, 1, 1)) & (g < dmax.view(-1, 1, 1))
-        err = (depth.float() - g) / rng
+        yield (depth.float() - g) / rng, (g > dmin.view(-1, 1, 1)) & (g < dmax.view(-1, 1, 1))
+
+
+def stage_errors(depths, gt, dmin, dmax):
+    """Per stage: (loss term, median |error| as a share of the range) over valid pixels."""
+    out = []
+    for depth, (err, mask) in zip(depths, stage_residuals(depths, gt, dmin, dmax)):
         if mask.sum() == 0:
             out.append((depth.sum() * 0.0, float("nan")))
             continue
