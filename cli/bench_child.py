@@ -17,6 +17,7 @@ def main():
     out = time_backend(runner, spec["height"], spec["width"], spec["views"], repeat=spec["repeat"],
                        whole=spec.get("mode") == "chain")
     out["provider"] = runner.provider
+    out["precision"] = runner.precision  # what "auto" resolved to
     out["weights"] = (info.get("checkpoint_meta") or {}).get("kind", "see checkpoint")
     print(json.dumps(out))
 

@@ -227,8 +227,10 @@ def export_cmd(checkpoint, out, opset, sampler):
               help="Cam files' depth line: 'min interval [num [max]]' or 'min max'.")
 @click.option("--engine", type=click.Choice(["auto", "onnxruntime", "openvino"]), default="auto", show_default=True,
               help="Runtime for the ONNX graphs; auto: OpenVINO on the CPU if installed, else ONNX Runtime.")
-@click.option("--precision", type=click.Choice(["fp32", "bf16", "fp16"]), default="fp32", show_default=True,
-              help="Inference precision (bf16: OpenVINO or torch on the CPU).")
+@click.option("--precision", type=click.Choice(["auto", "fp32", "bf16", "fp16"]), default="auto", show_default=True,
+              help="Inference precision. auto: bf16 where OpenVINO runs it natively (feature net and 3D U-Nets "
+                   "in bf16, warping, SampleNet and regression in fp32; as accurate as fp32 on the held-out "
+                   "scenes), else fp32. bf16 also for torch on the CPU, fp16 for torch on CUDA.")
 def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite, sampler, threads, depth_line,
               engine, precision):
     """Depth and confidence maps for every view of a scene."""
@@ -280,7 +282,8 @@ def demo_cmd(out, model, size, views, seed):
 @click.option("--backends", default="onnx,torch", show_default=True,
               help="Comma list of onnx (auto engine), onnxruntime, openvino, torch.")
 @click.option("--device", type=click.Choice(["cpu", "cuda"]), default="cpu", show_default=True)
-@click.option("--precision", type=click.Choice(["fp32", "bf16", "fp16"]), default="fp32", show_default=True)
+@click.option("--precision", type=click.Choice(["auto", "fp32", "bf16", "fp16"]), default="auto", show_default=True,
+              help="As for infer: auto is what infer runs (bf16 for OpenVINO where native, else fp32).")
 @click.option("--model", "model", default=None,
               help="Checkpoint or export folder (default: a random-init checkpoint, fine for runtime and memory).")
 @click.option("--repeat", default=3, show_default=True, help="Timed runs after one warm-up.")

@@ -70,8 +70,10 @@ def open_backend(model, backend: str = "onnx", device: str = "cpu", sampler: str
             raise DependencyError("--device cuda: PyTorch sees no CUDA device; not falling back to CPU")
         if threads:
             torch.set_num_threads(threads)
+        from supermvs_deploy.runner import resolve_precision
+
         net, meta = load_model(ckpt)
-        return TorchBackend(net, device=device, precision=precision), {"name": str(path), "backend": "torch",
+        return TorchBackend(net, device=device, precision=resolve_precision(precision, "torch", device)), {"name": str(path), "backend": "torch",
                                                    "checkpoint_sha256": sha256(ckpt), "checkpoint_meta": meta,
                                                    "config": net.cfg.to_dict()}
     folder = export_cached(path, sampler, log) if is_ckpt else path

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import torch
 
-from .warping import warp_sources
+from .warping import rays_to_grid, sample, source_rays
 
 CHUNK_ELEMENTS = 8  # per-source volume elements per full-resolution pixel held at once
 
@@ -38,7 +38,7 @@ def cost_volume(ref: torch.Tensor, src: torch.Tensor, proj: torch.Tensor, kinv: 
     """Variance volume of ref ``(B, C, h, w)`` and sources ``(B, V, C, h, w)`` warped onto hypotheses
     ``(B, D, h, w)``, ``chunk`` planes at a time -> ``(B, C, D, h, w)`` (the same values as warping
     all planes at once; the graph's intermediates shrink by ``D / chunk``)."""
-    d = hyp.shape[1]
-    parts = [variance_volume(ref, warp_sources(src, proj, kinv, hyp[:, j: j + chunk], sampler))
-             for j in range(0, d, chunk)]
+    rays = source_rays(proj, kinv, *hyp.shape[2:], *src.shape[3:])  # once per stage, shared by every chunk
+    parts = [variance_volume(ref, sample(src, rays_to_grid(rays, hyp[:, j: j + chunk]), sampler))
+             for j in range(0, hyp.shape[1], chunk)]
     return parts[0] if len(parts) == 1 else torch.cat(parts, 2)

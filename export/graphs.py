@@ -22,6 +22,11 @@ from torch import nn
 
 from .network import SuperMVS, initial_hypotheses
 
+# Node-name scopes (the ``net`` of FeaturesGraph, each Stage's ``reg``) that tolerate bf16: the
+# feature net and the 3D U-Nets. Warping coordinates, hypotheses, SampleNet and the depth
+# regression do not (in bf16, SampleNet alone moves the demo model's depth by 2 % of the range).
+REDUCED_PRECISION_SCOPES = ["/net/", "/reg/"]
+
 
 class FeaturesGraph(nn.Module):
     def __init__(self, model: SuperMVS):

@@ -34,7 +34,7 @@ from supermvs_deploy.prepare import synthetic_rig
 from supermvs_deploy.runner import run_chain
 
 from .checkpoint import load_model
-from .graphs import graph_modules
+from .graphs import REDUCED_PRECISION_SCOPES, graph_modules
 from .torch_backend import TorchBackend
 
 DEFAULT_OPSET = 17
@@ -197,6 +197,7 @@ def export_model(checkpoint, out_dir, opset: int = DEFAULT_OPSET, sampler: str =
         shutil.copyfile(checkpoint, tmp / "model.pt")
         manifest = {"format": FORMAT, "version": VERSION, "config": cfg.to_dict(), "opset": opset, "sampler": sampler,
                     "checkpoint_sha256": sha256(checkpoint), "checkpoint_meta": meta,
+                    "reduced_precision_scopes": REDUCED_PRECISION_SCOPES,
                     "trace_shape": list(TRACE_SHAPE), "check_shapes": [list(s) for s in CHECK_SHAPES],
                     "graphs": graphs}
         (tmp / "manifest.json").write_text(json.dumps(manifest, indent=2) + "\n")

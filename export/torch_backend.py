@@ -17,6 +17,7 @@ class TorchBackend:
         if precision not in ("fp32", "bf16", "fp16"):
             raise ValueError(f"precision: expected fp32, bf16 or fp16, got {precision!r}")
         self.config = model.cfg
+        self.precision = precision
         self.device = torch.device(device)
         self.autocast = {"fp32": None, "bf16": torch.bfloat16, "fp16": torch.float16}[precision]
         self.modules = {n: m.eval().to(self.device) for n, m in graph_modules(model).items()}

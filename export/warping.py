@@ -6,6 +6,12 @@ division, with ``proj = [[K_src, 0], [0, 1]] E_src E_ref^-1`` and ``K_ref^-1`` c
 the host (:func:`supermvs_deploy.prepare.stage_projections`). Sampling is bilinear, zero
 outside the image. Two interchangeable samplers: the framework's ``grid_sample`` and a
 gather-based one for runtimes whose GridSample is missing or wrong.
+
+The source point is ``d (R K_ref^-1 p~) + t``: the rotated ray ``R K_ref^-1 p~`` does not
+depend on the depth, so it is computed once per stage (:func:`source_rays`) and every
+hypothesis costs element-wise work only, written straight into the ``(..., 2)`` grid layout
+the sampler reads (no matrix product over all hypotheses, no stacking of u and v), already
+normalised to grid units.
 """
 
 from __future__ import annotations
@@ -15,53 +21,69 @@ import torch.nn.functional as F
 
 SAMPLERS = ("native", "gather")
 _MIN_Z = 1e-6
+_OUTSIDE = -2.0  # grid coordinate of points behind a source camera
 
 
-def source_coordinates(proj: torch.Tensor, kinv: torch.Tensor, hyp: torch.Tensor):
-    """Source pixel coordinates of every reference pixel and hypothesis.
+def source_rays(proj: torch.Tensor, kinv: torch.Tensor, h: int, w: int, hs: int, ws: int):
+    """Each reference pixel's ray in every source camera, in the sampler's grid units.
 
-    proj ``(B, V, 4, 4)``, kinv ``(B, 3, 3)``, hyp ``(B, D, h, w)`` ->
-    ``u, v`` each ``(B, V, D, h, w)``; points behind a source camera get ``u = v = -2``
-    (outside the image, so they sample zero).
+    proj ``(B, V, 4, 4)``, kinv ``(B, 3, 3)``, reference size ``h x w``, source size ``hs x ws``
+    -> ``(xy, z, t_xy, t_z)``: the rotated ray's image part ``(B, V, 1, h*w, 2)`` and depth part
+    ``(B, V, 1, h*w, 1)``, and the translation's ``(B, V, 1, 1, 2)`` and ``(B, V, 1, 1, 1)``. The
+    source point at depth ``d`` is ``d * ray + t``; its image part over its depth is the grid
+    coordinate: -1 and 1 at the centres of the first and last pixel (``align_corners=True``).
     """
-    b, d, h, w = hyp.shape
-    ys = torch.arange(h, dtype=hyp.dtype, device=hyp.device).view(h, 1).expand(h, w)
-    xs = torch.arange(w, dtype=hyp.dtype, device=hyp.device).view(1, w).expand(h, w)
+    ys = torch.arange(h, dtype=kinv.dtype, device=kinv.device).view(h, 1).expand(h, w)
+    xs = torch.arange(w, dtype=kinv.dtype, device=kinv.device).view(1, w).expand(h, w)
     pix = torch.stack([xs, ys, torch.ones_like(xs)], 0).reshape(1, 3, h * w)
-    rays = torch.matmul(kinv, pix)                                  # (B, 3, hw)
-    pts = rays.unsqueeze(2) * hyp.reshape(b, 1, d, h * w)           # (B, 3, D, hw)
-    pts = pts.reshape(b, 1, 3, d * h * w)
-    cam = torch.matmul(proj[:, :, :3, :3], pts) + proj[:, :, :3, 3:4]  # (B, V, 3, D*hw)
-    z = cam[:, :, 2]
-    front = z > _MIN_Z
-    z = torch.where(front, z, torch.ones_like(z))
-    u = torch.where(front, cam[:, :, 0] / z, torch.full_like(z, -2.0))
-    v = torch.where(front, cam[:, :, 1] / z, torch.full_like(z, -2.0))
-    shape = (b, -1, d, h, w)
-    return u.reshape(shape), v.reshape(shape)
+
+    def to_grid(p):  # (..., 3) source pixels (homogeneous) -> grid units: u' = 2u / (ws - 1) - 1
+        z = p[..., 2:]
+        return torch.cat([p[..., :1] * (2.0 / (ws - 1)) - z, p[..., 1:2] * (2.0 / (hs - 1)) - z], -1), z
+
+    rays = torch.matmul(proj[:, :, :3, :3], torch.matmul(kinv, pix).unsqueeze(1))  # (B, V, 3, hw)
+    xy, z = to_grid(rays.transpose(2, 3).unsqueeze(2))                              # (B, V, 1, hw, .)
+    t_xy, t_z = to_grid(proj[:, :, :3, 3].unsqueeze(2).unsqueeze(2))                # (B, V, 1, 1, .)
+    return xy, z, t_xy, t_z
 
 
-def sample_native(src: torch.Tensor, u: torch.Tensor, v: torch.Tensor) -> torch.Tensor:
-    """Bilinear sampling with ``grid_sample``: src ``(B, V, C, h, w)``, u/v ``(B, V, D, h, w)`` -> ``(B, V, C, D, h, w)``."""
+def rays_to_grid(rays, hyp: torch.Tensor) -> torch.Tensor:
+    """Grid coordinates ``(B, V, D, h, w, 2)`` (x, y) of the hypotheses ``(B, D, h, w)`` along
+    :func:`source_rays`; points behind a source camera get -2 (outside, so they sample zero)."""
+    xy, z, t_xy, t_z = rays
+    b, d, h, w = hyp.shape
+    depth = hyp.reshape(b, 1, d, h * w, 1)
+    cam_z = depth * z + t_z
+    front = cam_z > _MIN_Z
+    grid = torch.where(front, (depth * xy + t_xy) / torch.where(front, cam_z, torch.ones_like(cam_z)),
+                       torch.full_like(cam_z, _OUTSIDE))
+    return grid.reshape(b, -1, d, h, w, 2)
+
+
+def source_grid(proj: torch.Tensor, kinv: torch.Tensor, hyp: torch.Tensor, hs: int, ws: int) -> torch.Tensor:
+    """Grid coordinates ``(B, V, D, h, w, 2)`` of every reference pixel and hypothesis in sources of
+    size ``hs x ws``. proj ``(B, V, 4, 4)``, kinv ``(B, 3, 3)``, hyp ``(B, D, h, w)``."""
+    return rays_to_grid(source_rays(proj, kinv, *hyp.shape[2:], hs, ws), hyp)
+
+
+def sample_native(src: torch.Tensor, grid: torch.Tensor) -> torch.Tensor:
+    """Bilinear sampling with ``grid_sample``: src ``(B, V, C, h, w)``, grid ``(B, V, D, h, w, 2)`` -> ``(B, V, C, D, h, w)``."""
     b, nv, c, hs, ws = src.shape
-    _, _, d, h, w = u.shape
-    gx = u * (2.0 / (ws - 1)) - 1.0
-    gy = v * (2.0 / (hs - 1)) - 1.0
-    grid = torch.stack([gx, gy], -1).reshape(b * nv, d * h, w, 2)
-    out = F.grid_sample(src.reshape(b * nv, c, hs, ws), grid, mode="bilinear", padding_mode="zeros",
-                        align_corners=True)
+    _, _, d, h, w, _ = grid.shape
+    out = F.grid_sample(src.reshape(b * nv, c, hs, ws), grid.reshape(b * nv, d * h, w, 2), mode="bilinear",
+                        padding_mode="zeros", align_corners=True)
     return out.reshape(b, nv, c, d, h, w)
 
 
-def sample_gather(src: torch.Tensor, u: torch.Tensor, v: torch.Tensor) -> torch.Tensor:
+def sample_gather(src: torch.Tensor, grid: torch.Tensor) -> torch.Tensor:
     """Bilinear sampling by gathering the four neighbours (same contract as :func:`sample_native`)."""
     b, nv, c, hs, ws = src.shape
-    _, _, d, h, w = u.shape
+    _, _, d, h, w, _ = grid.shape
     n = d * h * w
     table = src.permute(0, 1, 3, 4, 2).reshape(b * nv * hs * ws, c)
     offset = (torch.arange(b * nv, device=src.device) * (hs * ws)).view(b * nv, 1)
-    u = u.reshape(b * nv, n)
-    v = v.reshape(b * nv, n)
+    u = ((grid[..., 0] + 1) * ((ws - 1) / 2)).reshape(b * nv, n)  # grid units back to pixels
+    v = ((grid[..., 1] + 1) * ((hs - 1) / 2)).reshape(b * nv, n)
     u0 = torch.floor(u)
     v0 = torch.floor(v)
     fu = u - u0
@@ -79,12 +101,16 @@ def sample_gather(src: torch.Tensor, u: torch.Tensor, v: torch.Tensor) -> torch.
     return out.reshape(b, nv, d, h, w, c).permute(0, 1, 5, 2, 3, 4)
 
 
+def sample(src: torch.Tensor, grid: torch.Tensor, sampler: str = "native") -> torch.Tensor:
+    """Source features ``(B, V, C, h, w)`` at grid coordinates ``(B, V, D, h, w, 2)`` -> ``(B, V, C, D, h, w)``."""
+    if sampler == "native":
+        return sample_native(src, grid)
+    if sampler == "gather":
+        return sample_gather(src, grid)
+    raise ValueError(f"sampler must be one of {SAMPLERS}, got {sampler!r}")
+
+
 def warp_sources(src: torch.Tensor, proj: torch.Tensor, kinv: torch.Tensor, hyp: torch.Tensor,
                  sampler: str = "native") -> torch.Tensor:
     """Warp source features ``(B, V, C, h, w)`` onto hypotheses ``(B, D, h, w)`` -> ``(B, V, C, D, h, w)``."""
-    u, v = source_coordinates(proj, kinv, hyp)
-    if sampler == "native":
-        return sample_native(src, u, v)
-    if sampler == "gather":
-        return sample_gather(src, u, v)
-    raise ValueError(f"sampler must be one of {SAMPLERS}, got {sampler!r}")
+    return sample(src, source_grid(proj, kinv, hyp, *src.shape[3:]), sampler)

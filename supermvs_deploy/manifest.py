@@ -7,8 +7,9 @@ contracts into ``manifest.json`` and stamps them on the graphs; the runner check
 loads a graph (as COLMAP's ``CheckModelContract`` does), together with each file's sha256.
 
 ``manifest.json``: ``format``, ``version``, ``config`` (the model configuration), ``opset``,
-``sampler``, ``checkpoint_sha256``, ``graphs`` (per piece: ``file``, ``sha256``, ``inputs``,
-``outputs``, ``tolerance``, ``parity``).
+``sampler``, ``checkpoint_sha256``, ``reduced_precision_scopes`` (the node-name scopes an engine may
+run in bf16: the feature net and the 3D U-Nets), ``graphs`` (per piece: ``file``, ``sha256``,
+``inputs``, ``outputs``, ``tolerance``, ``parity``).
 """
 
 from __future__ import annotations
@@ -21,7 +22,7 @@ from .config import STAGE_SCALES, ModelConfig
 from .errors import ModelContractError
 
 FORMAT = "supermvs-onnx"
-VERSION = 2  # 2: the whole-chain graph
+VERSION = 3  # 2: the whole-chain graph; 3: reduced_precision_scopes, element-wise warping
 STAGE_DIMS = {8: ("H8", "W8"), 4: ("H4", "W4"), 2: ("H2", "W2"), 1: ("H", "W")}
 
 
@@ -89,6 +90,9 @@ def read_manifest(folder) -> dict:
         cfg = ModelConfig.from_dict(data.get("config"))
     except Exception as exc:  # OptionsError and malformed values alike: one line naming the file
         raise ModelContractError(f"{path}: bad model configuration: {exc}") from None
+    scopes = data.get("reduced_precision_scopes")
+    if not isinstance(scopes, list) or not all(isinstance(x, str) and x for x in scopes):
+        raise ModelContractError(f"{path}: reduced_precision_scopes must be a list of node-name scopes")
     graphs = data.get("graphs")
     expected = contracts(cfg)
     if not isinstance(graphs, dict) or set(graphs) != set(expected):

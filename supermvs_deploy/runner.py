@@ -26,7 +26,7 @@ from .manifest import check_contract, contracts, read_manifest
 
 DEVICES = ("cpu", "cuda")
 ENGINES = ("auto", "onnxruntime", "openvino")
-PRECISIONS = ("fp32", "bf16", "fp16")
+PRECISIONS = ("auto", "fp32", "bf16", "fp16")
 
 
 def run_chain(backend, images, proj, kinv, depth_range, timings: dict | None = None, whole: bool | None = None):
@@ -71,10 +71,19 @@ def run_chain(backend, images, proj, kinv, depth_range, timings: dict | None = N
     return backend.to_numpy(out["depth"])[0], backend.to_numpy(out["confidence"])[0]
 
 
-def open_engine(folder, engine: str = "auto", device: str = "cpu", precision: str = "fp32",
+def resolve_precision(precision: str, engine: str, device: str = "cpu") -> str:
+    """``auto``: bf16 where OpenVINO runs it natively on the CPU (its accuracy cost is measured in
+    benchmarks/README.md), fp32 otherwise; other values as given."""
+    if precision != "auto":
+        return precision
+    return "bf16" if engine == "openvino" and device == "cpu" and cpu_runs_bf16() else "fp32"
+
+
+def open_engine(folder, engine: str = "auto", device: str = "cpu", precision: str = "auto",
                 threads: int | None = None):
     """The backend for an export folder. ``auto``: OpenVINO on the CPU when it is installed (the
-    fastest here, same graphs, fp32 parity ~1e-6), else ONNX Runtime; ONNX Runtime for CUDA."""
+    fastest here, same graphs, fp32 parity ~1e-6), else ONNX Runtime; ONNX Runtime for CUDA.
+    Precision as :func:`resolve_precision`."""
     if engine not in ENGINES:
         raise DependencyError(f"engine: expected one of {ENGINES}, got {engine!r}")
     if precision not in PRECISIONS:
@@ -83,6 +92,7 @@ def open_engine(folder, engine: str = "auto", device: str = "cpu", precision: st
         engine = "onnxruntime"
         if device == "cpu" and importlib.util.find_spec("openvino") is not None:
             engine = "openvino"
+    precision = resolve_precision(precision, engine, device)
     if engine == "openvino":
         return OpenVinoBackend(folder, device=device, precision=precision, threads=threads)
     if precision != "fp32":
@@ -91,12 +101,100 @@ def open_engine(folder, engine: str = "auto", device: str = "cpu", precision: st
     return OnnxBackend(folder, device=device, threads=threads)
 
 
+def _unroll_source_sums(model, ov, ops, max_sources: int = 16) -> int:
+    """Rewrite each sum over the sources of a warped volume (a 6-D ``ReduceSum`` over axis 1, its
+    size now static) as a split and a chain of adds, squares moved onto the parts.
+
+    The graphs cannot unroll it themselves (the number of views is a symbolic axis). Unrolled,
+    OpenVINO fuses the whole variance into one element-wise pass that reads each warped source
+    once, straight from the sampler's output, instead of squaring the stack and reducing it twice
+    (1152x1600, 5 views: 5.4 s to 5.1 s in fp32, 3.8 s to 2.9 s in bf16). Returns the sums rewritten.
+    """
+    parts_cache = {}
+
+    def parts(out):
+        key = (out.get_node().get_friendly_name(), out.get_index())
+        if key not in parts_cache:
+            n = out.get_partial_shape()[1].get_length()
+            split = ops.split(out, ops.constant(np.int64(1)), n)
+            parts_cache[key] = [ops.squeeze(split.output(i), ops.constant(np.array([1], np.int64))).output(0)
+                                for i in range(n)]
+        return parts_cache[key]
+
+    count = 0
+    for op in model.get_ordered_ops():
+        if op.get_type_name() != "ReduceSum" or op.get_attributes().get("keep_dims"):
+            continue
+        data, axes = op.input_value(0), op.input_value(1).get_node()
+        shape = data.get_partial_shape()
+        if (shape.rank.get_length() != 6 or not shape.is_static or shape[1].get_length() > max_sources
+                or axes.get_type_name() != "Constant" or axes.get_data().reshape(-1).tolist() != [1]):
+            continue
+        src = data.get_node()
+        if src.get_type_name() == "Multiply" and src.input_value(0) == src.input_value(1):
+            terms = [ops.multiply(p, p).output(0) for p in parts(src.input_value(0))]
+        else:
+            terms = parts(data)
+        total = terms[0]
+        for t in terms[1:]:
+            total = ops.add(total, t).output(0)
+        for target in list(op.output(0).get_target_inputs()):
+            target.replace_source_output(total)
+        count += 1
+    model.validate_nodes_and_infer_types()
+    return count
+
+
+def _reduce_precision(model, scopes, ov, ops) -> int:
+    """Run the float operations whose names lie in ``scopes`` (the manifest's
+    ``reduced_precision_scopes``: the feature net and the 3D U-Nets) in bf16, everything else in fp32.
+
+    OpenVINO's own bf16 hint also rounds the warping coordinates, the hypotheses and SampleNet
+    (on the trained demo model: 2.3 % of the depth range on average, median error 0.22 % -> 1.3 %);
+    marking nodes to keep fp32 is ignored by its CPU plugin. So the types are set in the graph:
+    bf16 conversions where a region's inputs enter (weights fold into bf16 constants) and fp32
+    ones where its outputs leave. Returns the number of operations in bf16.
+    """
+    skip = ("Parameter", "Result", "Constant")
+    region = {op.get_friendly_name(): op for op in model.get_ordered_ops()
+              if op.get_type_name() not in skip and any(sc in op.get_friendly_name() for sc in scopes)
+              and all(o.get_element_type() == ov.Type.f32 for o in op.outputs())}
+    for op in region.values():
+        for out in op.outputs():
+            leaving = [t for t in out.get_target_inputs() if t.get_node().get_friendly_name() not in region]
+            if leaving:
+                back = ops.convert(out, ov.Type.f32).output(0)
+                for t in leaving:
+                    t.replace_source_output(back)
+    for op in region.values():
+        for i in range(op.get_input_size()):
+            src = op.input_value(i)
+            if src.get_element_type() == ov.Type.f32 and src.get_node().get_friendly_name() not in region:
+                op.input(i).replace_source_output(ops.convert(src, ov.Type.bf16).output(0))
+    model.validate_nodes_and_infer_types()
+    return len(region)
+
+
+def cpu_runs_bf16() -> bool:
+    """Whether OpenVINO's CPU plugin runs bf16 natively here (AVX512-BF16 or AMX)."""
+    try:
+        import openvino as ov
+    except ImportError:
+        return False
+    return "BF16" in ov.Core().get_property("CPU", "OPTIMIZATION_CAPABILITIES")
+
+
 class OpenVinoBackend:
-    """OpenVINO's runtime reading the same ONNX graphs (CPU; fp32 or bf16 inference precision)."""
+    """OpenVINO's runtime reading the same ONNX graphs (CPU).
+
+    ``precision``: ``fp32``, or ``bf16``: the feature net and the 3D U-Nets in bf16, the warping,
+    variance, SampleNet and depth regression in fp32 (see :func:`_reduce_precision`).
+    """
 
     def __init__(self, folder, device: str = "cpu", precision: str = "fp32", threads: int | None = None):
         try:
             import openvino as ov
+            import openvino.opset13 as ops
         except ImportError as exc:
             raise DependencyError(f"--engine openvino: OpenVINO is not installed ({exc})") from None
         if device != "cpu":
@@ -106,8 +204,10 @@ class OpenVinoBackend:
         self.folder = Path(folder)
         self.manifest = read_manifest(self.folder)
         self.config = self.manifest["config_obj"]
+        self.precision = precision
         core = ov.Core()
-        props = {"INFERENCE_PRECISION_HINT": "bf16" if precision == "bf16" else "f32", "PERFORMANCE_HINT": "LATENCY"}
+        # The hint stays f32: bf16 comes from the types _reduce_precision puts in the graph.
+        props = {"INFERENCE_PRECISION_HINT": "f32", "PERFORMANCE_HINT": "LATENCY"}
         if threads:
             props["INFERENCE_NUM_THREADS"] = threads
         specs = contracts(self.config)
@@ -126,15 +226,16 @@ class OpenVinoBackend:
             check_contract(name, describe(model.inputs), describe(model.outputs), specs[name], path)
             self.models[name] = model
             self.outputs[name] = [p.get_any_name() for p in model.outputs]
-        self._core, self._props = core, props
+        self._core, self._props, self._ov, self._ops = core, props, ov, ops
         self.provider = f"OpenVINO CPU ({precision})"
 
     def _request(self, name, inputs):
         """The graph compiled for these input shapes (on first use, and again when they change).
 
         Static shapes let OpenVINO plan one set of buffers for the whole graph and reuse it on
-        every run (1152x1600, bf16 chain: 2.6 GB peak and 4.7 s, against 3.7 GB and 5.3 s with
-        the symbolic axes left open); a scene's views share one size, so it compiles once.
+        every run (1152x1600: 3.7 GB peak with the symbolic axes left open, 2.6 GB without), and
+        let :func:`_unroll_source_sums` see the number of sources; a scene's views share one
+        size, so it compiles once.
         """
         shapes = {k: tuple(np.shape(v)) for k, v in inputs.items()}
         held = self.requests.get(name)
@@ -145,6 +246,9 @@ class OpenVinoBackend:
         try:
             model = self.models[name].clone()
             model.reshape({k: list(v) for k, v in shapes.items()})
+            _unroll_source_sums(model, self._ov, self._ops)
+            if self.precision == "bf16":
+                _reduce_precision(model, self.manifest["reduced_precision_scopes"], self._ov, self._ops)
             compiled = self._core.compile_model(model, "CPU", self._props)
         except Exception as exc:
             raise ModelContractError(f"{path}: OpenVINO cannot compile it for inputs {shapes}: "
@@ -177,6 +281,7 @@ class OnnxBackend:
         self.manifest = read_manifest(self.folder)
         self.config = self.manifest["config_obj"]
         self.device = device
+        self.precision = "fp32"
         # On the CPU, ONNX Runtime holds more at once in the one big graph (DTU size: 7.1 GB against
         # 5.8 GB piece by piece) for 6 % less time, so it runs the pieces; on CUDA the chain keeps
         # everything in one call on the device.

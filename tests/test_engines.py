@@ -32,3 +32,81 @@ def test_unsupported_precision_is_refused(exported):
 def test_openvino_bf16_runs(exported):
     d, c = run_chain(OpenVinoBackend(exported, precision="bf16"), *synthetic_rig(3, 128, 192))
     assert d.shape == (128, 192) and np.isfinite(d).all()
+
+
+def _read_static(folder, name, shapes):
+    import openvino as ov
+
+    model = ov.Core().read_model(str(folder / f"{name}.onnx"))
+    model.reshape(shapes)
+    return model
+
+
+def test_source_sums_are_unrolled_once_per_chunk(exported):
+    import openvino as ov
+    import openvino.opset13 as ops
+
+    from supermvs_deploy.config import STAGE_SCALES, ModelConfig
+    from supermvs_deploy.runner import _unroll_source_sums
+    from supermvs_export.cost_volume import planes_per_chunk
+
+    images, proj, kinv, rng = synthetic_rig(4, 128, 192)
+    model = _read_static(exported, "chain", {"images": list(images.shape), "proj": list(proj.shape),
+                                             "kinv": list(kinv.shape), "depth_range": [2]})
+    cfg = ModelConfig()
+    chunks = sum(-(-d // planes_per_chunk(c, s)) for d, c, s in zip(cfg.planes, cfg.feature_channels, STAGE_SCALES))
+    assert _unroll_source_sums(model, ov, ops) == 2 * chunks  # the sum and the sum of squares of each chunk
+    assert not [op for op in model.get_ordered_ops() if op.get_type_name() == "ReduceSum"
+                and op.input_value(0).get_partial_shape().rank.get_length() == 6]
+
+
+def test_bf16_covers_the_feature_net_and_unets_only(exported):
+    import openvino as ov
+    import openvino.opset13 as ops
+
+    from supermvs_deploy.manifest import read_manifest
+    from supermvs_deploy.runner import _reduce_precision
+
+    images, proj, kinv, rng = synthetic_rig(3, 128, 192)
+    model = _read_static(exported, "chain", {"images": list(images.shape), "proj": list(proj.shape),
+                                             "kinv": list(kinv.shape), "depth_range": [2]})
+    assert _reduce_precision(model, read_manifest(exported)["reduced_precision_scopes"], ov, ops) > 0
+    types = {}
+    for op in model.get_ordered_ops():
+        if op.get_type_name() in ("Convolution", "ConvolutionBackpropData", "GridSample", "Softmax"):
+            types.setdefault((op.get_type_name(), op.get_friendly_name().split("/")[1]), set()).add(
+                op.get_output_element_type(0))
+    for (kind, scope), seen in types.items():
+        low = kind.startswith("Convolution") and scope in ("features", "stage1", "stage2", "stage3", "stage4")
+        assert seen == {ov.Type.bf16 if low else ov.Type.f32}, (kind, scope, seen)
+    assert ("GridSample", "stage4") in types and ("Convolution", "samplenet4") in types
+    assert [p.get_element_type() for p in model.outputs] == [ov.Type.f32, ov.Type.f32]
+
+
+def test_bf16_matches_fp32_on_the_trained_model(synth_scene):
+    from supermvs_deploy.prepare import prepare_view, stage_projections
+    from supermvs_deploy.scene import read_image, read_scene
+
+    from supermvs_cli.models import bundled_model
+
+    scene = read_scene(synth_scene)
+    ids = [0] + scene.sources(0, 3)
+    views = [prepare_view(read_image(scene.views[i].image_path), scene.views[i].camera, (128, 128)) for i in ids]
+    images = np.stack([img for img, _ in views]).transpose(0, 3, 1, 2)
+    proj, kinv = stage_projections(views[0][1], [cam for _, cam in views[1:]])
+    rng = [views[0][1].depth_min, views[0][1].depth_max]
+    d32, c32 = run_chain(OpenVinoBackend(bundled_model()), images, proj, kinv, rng)
+    d16, c16 = run_chain(OpenVinoBackend(bundled_model(), precision="bf16"), images, proj, kinv, rng)
+    diff = np.abs(d16 - d32) / (rng[1] - rng[0])
+    assert diff.mean() < 2e-3 and np.percentile(diff, 99) < 3e-2, (diff.mean(), np.percentile(diff, 99))
+    assert ((c16 > 0.5) == (c32 > 0.5)).mean() > 0.99
+
+
+def test_auto_precision_is_bf16_only_where_openvino_runs_it(exported):
+    from supermvs_deploy.runner import cpu_runs_bf16, resolve_precision
+
+    assert resolve_precision("auto", "openvino") == ("bf16" if cpu_runs_bf16() else "fp32")
+    assert resolve_precision("auto", "onnxruntime") == "fp32"
+    assert resolve_precision("auto", "torch") == "fp32"
+    assert resolve_precision("fp32", "openvino") == "fp32"
+    assert open_engine(exported, engine="onnxruntime").precision == "fp32"

@@ -53,7 +53,7 @@ def test_onnx_matches_torch_backend_end_to_end(random_checkpoint, exported, synt
     for backend in ("onnx", "torch"):
         model = exported if backend == "onnx" else random_checkpoint
         proc = _cli("infer", "--scene", synth_scene, "--out", tmp_path / backend, "--model", model,
-                    "--backend", backend, "--views", "5")
+                    "--backend", backend, "--views", "5", "--precision", "fp32")
         assert proc.returncode == 0, proc.stderr
     for i in range(6):
         cam = read_cam(synth_scene / "cams" / f"{i:08d}_cam.txt")
