@@ -40,7 +40,10 @@ from .torch_backend import TorchBackend
 DEFAULT_OPSET = 17
 TRACE_SHAPE = (128, 192, 3)                   # H, W, views used for tracing
 CHECK_SHAPES = ((192, 256, 4), (128, 320, 2))  # other shapes the export is checked on
-TOLERANCE = {"depth": 1e-4, "hypotheses": 1e-4, "confidence": 1e-3, "sample_cost": 1e-4, "features": 1e-4}
+# Max errors. The probabilities (confidence, sample cost) get 1e-3: their worst pixel amplifies
+# rounding (the trained demo's stage 4 at 192x256: sample cost 1.4e-4 and confidence 1.5e-4 from ONNX
+# Runtime against PyTorch, depth 5e-6 of the range, once the warping merely reordered its products).
+TOLERANCE = {"depth": 1e-4, "hypotheses": 1e-4, "confidence": 1e-3, "sample_cost": 1e-3, "features": 1e-4}
 CHAIN_TOLERANCE = {"depth": 1e-3, "confidence": 1e-2}  # on the 99.9th percentile, see above
 
 

@@ -33,18 +33,18 @@ def source_rays(proj: torch.Tensor, kinv: torch.Tensor, h: int, w: int, hs: int,
     source point at depth ``d`` is ``d * ray + t``; its image part over its depth is the grid
     coordinate: -1 and 1 at the centres of the first and last pixel (``align_corners=True``).
     """
-    ys = torch.arange(h, dtype=kinv.dtype, device=kinv.device).view(h, 1).expand(h, w)
-    xs = torch.arange(w, dtype=kinv.dtype, device=kinv.device).view(1, w).expand(h, w)
-    pix = torch.stack([xs, ys, torch.ones_like(xs)], 0).reshape(1, 3, h * w)
-
-    def to_grid(p):  # (..., 3) source pixels (homogeneous) -> grid units: u' = 2u / (ws - 1) - 1
-        z = p[..., 2:]
-        return torch.cat([p[..., :1] * (2.0 / (ws - 1)) - z, p[..., 1:2] * (2.0 / (hs - 1)) - z], -1), z
-
-    rays = torch.matmul(proj[:, :, :3, :3], torch.matmul(kinv, pix).unsqueeze(1))  # (B, V, 3, hw)
-    xy, z = to_grid(rays.transpose(2, 3).unsqueeze(2))                              # (B, V, 1, hw, .)
-    t_xy, t_z = to_grid(proj[:, :, :3, 3].unsqueeze(2).unsqueeze(2))                # (B, V, 1, 1, .)
-    return xy, z, t_xy, t_z
+    # Rows of the source projection in grid units: u' = 2u / (ws - 1) - 1 = (2X / (ws - 1) - Z) / Z.
+    p = proj[:, :, :3]                                                            # (B, V, 3, 4)
+    rows = torch.cat([p[:, :, :1] * (2.0 / (ws - 1)) - p[:, :, 2:], p[:, :, 1:2] * (2.0 / (hs - 1)) - p[:, :, 2:],
+                      p[:, :, 2:]], 2)                                            # (B, V, 3, 4)
+    ray_map = torch.matmul(rows[..., :3], kinv.unsqueeze(1))                      # (B, V, 3, 3)
+    ys = torch.arange(h, dtype=kinv.dtype, device=kinv.device).view(h, 1, 1).expand(h, w, 1)
+    xs = torch.arange(w, dtype=kinv.dtype, device=kinv.device).view(1, w, 1).expand(h, w, 1)
+    pix = torch.cat([xs, ys, torch.ones_like(xs)], 2).reshape(1, 1, 1, h * w, 3)  # pixels as rows
+    maps = ray_map.transpose(2, 3).unsqueeze(2)                                   # (B, V, 1, 3, 3)
+    t = rows[..., 3].unsqueeze(2).unsqueeze(2)                                    # (B, V, 1, 1, 3)
+    # Products straight into the (..., h*w, 2) layout the sampler reads: no transpose, no stacking.
+    return torch.matmul(pix, maps[..., :2]), torch.matmul(pix, maps[..., 2:]), t[..., :2], t[..., 2:]
 
 
 def rays_to_grid(rays, hyp: torch.Tensor) -> torch.Tensor:
