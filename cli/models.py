@@ -1,7 +1,7 @@
 """Which model a command runs: the bundled demo, an exported folder, or a checkpoint.
 
-A ``.pt`` checkpoint is exported on the fly into a cache keyed by its sha256 (and the
-sampler), so the next run loads the graphs directly. The ONNX backend never imports
+A ``.pt`` checkpoint is exported on the fly into a cache keyed by its sha256, the sampler and
+the exporter's source, so the next run loads the graphs directly. The ONNX backend never imports
 PyTorch unless such an export is needed.
 """
 
@@ -29,10 +29,25 @@ def cache_root() -> Path:
     return Path(os.environ.get("SUPERMVS_CACHE", Path.home() / ".cache" / "supermvs")) / "exports"
 
 
+def exporter_digest() -> str:
+    """A digest of the exporter's source, so a cached export is redone when the graphs it would
+    write change (without importing PyTorch)."""
+    import hashlib
+    import importlib.util
+
+    spec = importlib.util.find_spec("supermvs_export")
+    if spec is None or not spec.submodule_search_locations:
+        return "none"
+    h = hashlib.sha256()
+    for path in sorted(Path(next(iter(spec.submodule_search_locations))).glob("*.py")):
+        h.update(path.name.encode() + path.read_bytes())
+    return h.hexdigest()[:8]
+
+
 def export_cached(checkpoint: Path, sampler: str, log=print) -> Path:
     """The export folder of ``checkpoint``, exporting it first when the cache lacks it."""
     digest = sha256(checkpoint)
-    folder = cache_root() / f"{digest[:16]}-{sampler}"
+    folder = cache_root() / f"{digest[:16]}-{sampler}-{exporter_digest()}"
     if (folder / "manifest.json").is_file():
         try:
             read_manifest(folder)

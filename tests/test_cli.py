@@ -19,3 +19,14 @@ def test_bad_option_is_one_line(tmp_path):
     assert proc.returncode != 0
     assert proc.stderr.strip().count("\n") == 0 and "views" in proc.stderr and "Traceback" not in proc.stderr
     assert not (tmp_path / "s").exists()
+
+
+def test_checkpoints_export_once_into_a_cache_keyed_by_the_exporter(random_checkpoint, tmp_path, monkeypatch):
+    from supermvs_cli.models import export_cached, exporter_digest
+
+    monkeypatch.setenv("SUPERMVS_CACHE", str(tmp_path))
+    logs = []
+    first = export_cached(random_checkpoint, "native", log=logs.append)
+    assert first.name.endswith(f"-native-{exporter_digest()}") and (first / "manifest.json").is_file()
+    assert export_cached(random_checkpoint, "native", log=logs.append) == first
+    assert len([m for m in logs if m.startswith("exporting")]) == 1
