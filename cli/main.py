@@ -230,7 +230,8 @@ def export_cmd(checkpoint, out, opset, sampler):
 @click.option("--precision", type=click.Choice(["auto", "fp32", "bf16", "fp16"]), default="auto", show_default=True,
               help="Inference precision. auto: bf16 where OpenVINO runs it natively (feature net and 3D U-Nets "
                    "in bf16, warping, SampleNet and regression in fp32; as accurate as fp32 on the held-out "
-                   "scenes), else fp32. bf16 also for torch on the CPU, fp16 for torch on CUDA.")
+                   "scenes), else fp32. Explicit bf16 (torch autocast on the CPU) and fp16 (torch on CUDA) "
+                   "are also offered for --backend torch; auto is fp32 there.")
 def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite, sampler, threads, depth_line,
               engine, precision):
     """Depth and confidence maps for every view of a scene."""
@@ -336,7 +337,8 @@ def bench_cmd(preset, size, views, backends, device, precision, model, repeat, j
     if md_path:
         write_text_atomic(md_path, md)
     if plot_path:
-        plot(results, plot_path, title=f"{machine}; {precision}; weights: {results[0].get('weights', '?')}")
+        precisions = "/".join(sorted({r["precision"] for r in results}))  # what auto resolved to
+        plot(results, plot_path, title=f"{machine}; {precisions}; weights: {results[0].get('weights', '?')}")
 
 
 def _standalone(name):

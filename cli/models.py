@@ -35,11 +35,21 @@ def exporter_digest() -> str:
     import hashlib
     import importlib.util
 
+    from importlib.metadata import PackageNotFoundError, version
+
+    import supermvs_deploy
+
     spec = importlib.util.find_spec("supermvs_export")
     if spec is None or not spec.submodule_search_locations:
         return "none"
     h = hashlib.sha256()
-    for path in sorted(Path(next(iter(spec.submodule_search_locations))).glob("*.py")):
+    try:
+        h.update(version("torch").encode())  # the tracer's version shapes the graphs too
+    except PackageNotFoundError:
+        pass
+    files = sorted(Path(next(iter(spec.submodule_search_locations))).glob("*.py"))
+    files += [Path(supermvs_deploy.__file__).parent / "config.py"]  # the model it builds
+    for path in files:
         h.update(path.name.encode() + path.read_bytes())
     return h.hexdigest()[:8]
 
@@ -65,7 +75,7 @@ def export_cached(checkpoint: Path, sampler: str, log=print) -> Path:
 
 
 def open_backend(model, backend: str = "onnx", device: str = "cpu", sampler: str = "native",
-                 threads: int | None = None, engine: str = "auto", precision: str = "fp32", log=print):
+                 threads: int | None = None, engine: str = "auto", precision: str = "auto", log=print):
     """``(backend object, model info for run.json)`` for ``--model``, ``--backend``, ``--engine``,
     ``--device`` and ``--precision``."""
     path = Path(model) if model else bundled_model()
@@ -88,7 +98,8 @@ def open_backend(model, backend: str = "onnx", device: str = "cpu", sampler: str
         from supermvs_deploy.runner import resolve_precision
 
         net, meta = load_model(ckpt)
-        return TorchBackend(net, device=device, precision=resolve_precision(precision, "torch", device)), {"name": str(path), "backend": "torch",
+        runner = TorchBackend(net, device=device, precision=resolve_precision(precision, "torch", device))
+        return runner, {"name": str(path), "backend": "torch", "precision": runner.precision,
                                                    "checkpoint_sha256": sha256(ckpt), "checkpoint_meta": meta,
                                                    "config": net.cfg.to_dict()}
     folder = export_cached(path, sampler, log) if is_ckpt else path
@@ -96,7 +107,7 @@ def open_backend(model, backend: str = "onnx", device: str = "cpu", sampler: str
 
     runner = open_engine(folder, engine=engine, device=device, precision=precision, threads=threads)
     m = runner.manifest
-    return runner, {"name": str(path), "backend": "onnx", "engine": type(runner).__name__, "precision": precision,
+    return runner, {"name": str(path), "backend": "onnx", "engine": type(runner).__name__, "precision": runner.precision,
                     "folder": str(folder), "checkpoint_meta": m.get("checkpoint_meta"),
                     "checkpoint_sha256": m.get("checkpoint_sha256"), "manifest_sha256": sha256(folder / "manifest.json"),
                     "sampler": m.get("sampler"), "opset": m.get("opset"), "config": m.get("config")}

@@ -7,8 +7,8 @@ the host (:func:`supermvs_deploy.prepare.stage_projections`). Sampling is biline
 outside the image. Two interchangeable samplers: the framework's ``grid_sample`` and a
 gather-based one for runtimes whose GridSample is missing or wrong.
 
-The source point is ``d (R K_ref^-1 p~) + t``: the rotated ray ``R K_ref^-1 p~`` does not
-depend on the depth, so it is computed once per stage (:func:`source_rays`) and every
+The source point is ``d (M p~) + t`` with ``M = K_src R K_ref^-1`` (the reference pixel's ray
+through the source projection, in grid units): ``M p~`` does not depend on the depth, so it is computed once per stage (:func:`source_rays`) and every
 hypothesis costs element-wise work only, written straight into the ``(..., 2)`` grid layout
 the sampler reads (no matrix product over all hypotheses, no stacking of u and v), already
 normalised to grid units.
@@ -28,8 +28,8 @@ def source_rays(proj: torch.Tensor, kinv: torch.Tensor, h: int, w: int, hs: int,
     """Each reference pixel's ray in every source camera, in the sampler's grid units.
 
     proj ``(B, V, 4, 4)``, kinv ``(B, 3, 3)``, reference size ``h x w``, source size ``hs x ws``
-    -> ``(xy, z, t_xy, t_z)``: the rotated ray's image part ``(B, V, 1, h*w, 2)`` and depth part
-    ``(B, V, 1, h*w, 1)``, and the translation's ``(B, V, 1, 1, 2)`` and ``(B, V, 1, 1, 1)``. The
+    -> ``(xy, z, t_xy, t_z)``: the image part ``(B, V, 1, h*w, 2)`` and depth part
+    ``(B, V, 1, h*w, 1)`` of ``K_src R K_ref^-1 p~``, and the translation's ``(B, V, 1, 1, 2)`` and ``(B, V, 1, 1, 1)``. The
     source point at depth ``d`` is ``d * ray + t``; its image part over its depth is the grid
     coordinate: -1 and 1 at the centres of the first and last pixel (``align_corners=True``).
     """

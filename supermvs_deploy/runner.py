@@ -72,8 +72,8 @@ def run_chain(backend, images, proj, kinv, depth_range, timings: dict | None = N
 
 
 def resolve_precision(precision: str, engine: str, device: str = "cpu") -> str:
-    """``auto``: bf16 where OpenVINO runs it natively on the CPU (its accuracy cost is measured in
-    benchmarks/README.md), fp32 otherwise; other values as given."""
+    """``auto``: bf16 where OpenVINO runs it natively on the CPU (as accurate as fp32 on the
+    held-out scenes, see benchmarks/README.md), fp32 otherwise; other values as given."""
     if precision != "auto":
         return precision
     return "bf16" if engine == "openvino" and device == "cpu" and cpu_runs_bf16() else "fp32"
@@ -110,10 +110,10 @@ def _unroll_source_sums(model, ov, ops, max_sources: int = 16) -> int:
     once, straight from the sampler's output, instead of squaring the stack and reducing it twice
     (1152x1600, 5 views: 5.4 s to 5.1 s in fp32, 3.8 s to 2.9 s in bf16). Returns the sums rewritten.
     """
-    parts_cache = {}
+    parts_cache = {}  # one split per warped volume, shared by its sum and its sum of squares
 
     def parts(out):
-        key = (out.get_node().get_friendly_name(), out.get_index())
+        key = (out.get_node().get_instance_id(), out.get_index())
         if key not in parts_cache:
             n = out.get_partial_shape()[1].get_length()
             split = ops.split(out, ops.constant(np.int64(1)), n)
@@ -127,7 +127,7 @@ def _unroll_source_sums(model, ov, ops, max_sources: int = 16) -> int:
             continue
         data, axes = op.input_value(0), op.input_value(1).get_node()
         shape = data.get_partial_shape()
-        if (shape.rank.get_length() != 6 or not shape.is_static or shape[1].get_length() > max_sources
+        if (not shape.is_static or shape.rank.get_length() != 6 or shape[1].get_length() > max_sources
                 or axes.get_type_name() != "Constant" or axes.get_data().reshape(-1).tolist() != [1]):
             continue
         src = data.get_node()
@@ -156,12 +156,12 @@ def _reduce_precision(model, scopes, ov, ops) -> int:
     ones where its outputs leave. Returns the number of operations in bf16.
     """
     skip = ("Parameter", "Result", "Constant")
-    region = {op.get_friendly_name(): op for op in model.get_ordered_ops()
+    region = {op.get_instance_id(): op for op in model.get_ordered_ops()
               if op.get_type_name() not in skip and any(sc in op.get_friendly_name() for sc in scopes)
               and all(o.get_element_type() == ov.Type.f32 for o in op.outputs())}
     for op in region.values():
         for out in op.outputs():
-            leaving = [t for t in out.get_target_inputs() if t.get_node().get_friendly_name() not in region]
+            leaving = [t for t in out.get_target_inputs() if t.get_node().get_instance_id() not in region]
             if leaving:
                 back = ops.convert(out, ov.Type.f32).output(0)
                 for t in leaving:
@@ -169,7 +169,7 @@ def _reduce_precision(model, scopes, ov, ops) -> int:
     for op in region.values():
         for i in range(op.get_input_size()):
             src = op.input_value(i)
-            if src.get_element_type() == ov.Type.f32 and src.get_node().get_friendly_name() not in region:
+            if src.get_element_type() == ov.Type.f32 and src.get_node().get_instance_id() not in region:
                 op.input(i).replace_source_output(ops.convert(src, ov.Type.bf16).output(0))
     model.validate_nodes_and_infer_types()
     return len(region)

@@ -22,11 +22,15 @@ def test_bad_option_is_one_line(tmp_path):
 
 
 def test_checkpoints_export_once_into_a_cache_keyed_by_the_exporter(random_checkpoint, tmp_path, monkeypatch):
-    from supermvs_cli.models import export_cached, exporter_digest
+    import supermvs_cli.models as models
 
     monkeypatch.setenv("SUPERMVS_CACHE", str(tmp_path))
     logs = []
-    first = export_cached(random_checkpoint, "native", log=logs.append)
-    assert first.name.endswith(f"-native-{exporter_digest()}") and (first / "manifest.json").is_file()
-    assert export_cached(random_checkpoint, "native", log=logs.append) == first
+    first = models.export_cached(random_checkpoint, "native", log=logs.append)
+    assert (first / "manifest.json").is_file()
+    assert models.export_cached(random_checkpoint, "native", log=logs.append) == first
     assert len([m for m in logs if m.startswith("exporting")]) == 1
+    monkeypatch.setattr(models, "exporter_digest", lambda: "changed0")  # a new exporter: exported again
+    second = models.export_cached(random_checkpoint, "native", log=logs.append)
+    assert second != first and (second / "manifest.json").is_file()
+    assert len([m for m in logs if m.startswith("exporting")]) == 2

@@ -81,6 +81,14 @@ def test_bf16_covers_the_feature_net_and_unets_only(exported):
         assert seen == {ov.Type.bf16 if low else ov.Type.f32}, (kind, scope, seen)
     assert ("GridSample", "stage4") in types and ("Convolution", "samplenet4") in types
     assert [p.get_element_type() for p in model.outputs] == [ov.Type.f32, ov.Type.f32]
+    # what the CPU plugin then executes: the U-Nets' convolutions in bf16 where it runs bf16 natively
+    from supermvs_deploy.runner import cpu_runs_bf16
+
+    runtime = ov.Core().compile_model(model, "CPU", {"INFERENCE_PRECISION_HINT": "f32"}).get_runtime_model()
+    ran = {op.get_rt_info()["runtimePrecision"].astype(str) for op in runtime.get_ops()
+           if op.get_rt_info()["layerType"].astype(str) == "Convolution"
+           and "/stage4/stage/reg/conv0" in op.get_rt_info()["originalLayersNames"].astype(str)}
+    assert ran == {"bf16" if cpu_runs_bf16() else "f32"}, ran
 
 
 def test_bf16_matches_fp32_on_the_trained_model(synth_scene):
@@ -95,11 +103,13 @@ def test_bf16_matches_fp32_on_the_trained_model(synth_scene):
     images = np.stack([img for img, _ in views]).transpose(0, 3, 1, 2)
     proj, kinv = stage_projections(views[0][1], [cam for _, cam in views[1:]])
     rng = [views[0][1].depth_min, views[0][1].depth_max]
-    d32, c32 = run_chain(OpenVinoBackend(bundled_model()), images, proj, kinv, rng)
-    d16, c16 = run_chain(OpenVinoBackend(bundled_model(), precision="bf16"), images, proj, kinv, rng)
-    diff = np.abs(d16 - d32) / (rng[1] - rng[0])
-    assert diff.mean() < 2e-3 and np.percentile(diff, 99) < 3e-2, (diff.mean(), np.percentile(diff, 99))
-    assert ((c16 > 0.5) == (c32 > 0.5)).mean() > 0.99
+    d32, c32 = run_chain(OpenVinoBackend(bundled_model(), precision="fp32"), images, proj, kinv, rng)
+    bf16 = OpenVinoBackend(bundled_model(), precision="bf16")
+    for whole in (True, False):  # the chain graph, and the pieces (where region outputs are graph outputs)
+        d16, c16 = run_chain(bf16, images, proj, kinv, rng, whole=whole)
+        diff = np.abs(d16 - d32) / (rng[1] - rng[0])
+        assert diff.mean() < 2e-3 and np.percentile(diff, 99) < 3e-2, (whole, diff.mean(), np.percentile(diff, 99))
+        assert ((c16 > 0.5) == (c32 > 0.5)).mean() > 0.99
 
 
 def test_auto_precision_is_bf16_only_where_openvino_runs_it(exported):
@@ -110,3 +120,5 @@ def test_auto_precision_is_bf16_only_where_openvino_runs_it(exported):
     assert resolve_precision("auto", "torch") == "fp32"
     assert resolve_precision("fp32", "openvino") == "fp32"
     assert open_engine(exported, engine="onnxruntime").precision == "fp32"
+    # the defaults: the engine is chosen first, then its precision
+    assert open_engine(exported).precision == ("bf16" if cpu_runs_bf16() else "fp32")

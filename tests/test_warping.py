@@ -48,5 +48,6 @@ def test_points_behind_the_source_sample_zero():
     src = torch.ones(1, 1, 2, 8, 8)
     proj = torch.eye(4).view(1, 1, 4, 4).clone()
     proj[0, 0, 2, 2] = -1.0  # the source looks the other way
-    out = warp_sources(src, proj, torch.eye(3)[None], torch.full((1, 2, 8, 8), 3.0), "gather")
-    assert (out == 0).all()
+    for sampler in ("native", "gather"):
+        out = warp_sources(src, proj, torch.eye(3)[None], torch.full((1, 2, 8, 8), 3.0), sampler)
+        assert (out == 0).all(), sampler
