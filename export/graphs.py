@@ -24,7 +24,8 @@ from .network import SuperMVS, initial_hypotheses
 
 # Node-name scopes (the ``net`` of FeaturesGraph, each Stage's ``reg``) that tolerate bf16: the
 # feature net and the 3D U-Nets. Warping coordinates, hypotheses, SampleNet and the depth
-# regression do not (in bf16, SampleNet alone moves the demo model's depth by 2 % of the range).
+# regression do not (with SampleNet's convolutions in bf16 as well, the demo model's depth moved by
+# 0.66 % of the range on average instead of 0.13 %; benchmarks/README.md).
 REDUCED_PRECISION_SCOPES = ["/net/", "/reg/"]
 
 

@@ -26,7 +26,7 @@ from .errors import OptionsError, SupermvsError
 from .manifest import piece_names
 from .memory import peak_rss_mb
 from .prepare import check_network_size, synthetic_rig
-from .runner import run_chain
+from .runner import cpu_runs_bf16, run_chain
 
 PRESETS = {
     "dtu": [(1152, 1600, 5)],
@@ -78,13 +78,11 @@ def matmul_gflops(size: int = 2048, repeat: int = 5) -> dict:
         return {}
     a = np.random.default_rng(0).standard_normal((size, size)).astype(np.float32)
     out = {}
-    for prec in ("fp32", "bf16"):
+    for prec in ("fp32", "bf16") if cpu_runs_bf16() else ("fp32",):  # else OpenVINO quietly runs f32
         x = ops.parameter([size, size], ov.Type.f32)
         model = ov.Model([ops.matmul(x, ops.constant(a), False, False)], [x])
         compiled = ov.Core().compile_model(model, "CPU", {"INFERENCE_PRECISION_HINT": "f32" if prec == "fp32" else "bf16",
                                                           "PERFORMANCE_HINT": "LATENCY"})
-        if prec == "bf16" and compiled.get_property("INFERENCE_PRECISION_HINT") != ov.Type.bf16:
-            continue  # no bf16 on this CPU: OpenVINO would quietly run f32
         req = compiled.create_infer_request()
         req.infer({0: a})
         best = float("inf")
