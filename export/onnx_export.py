@@ -7,9 +7,9 @@ shapes other than the traced one (sizes, view counts). Every failure is collecte
 reported at once; a failed check fails the export, and nothing is left at ``out_dir``. The
 measured parity goes into ``manifest.json``.
 
-Tolerances (per output): depth and hypotheses 1e-4 of the depth range; sample cost 1e-4 and
-confidence 1e-3 absolute (a sum of probabilities thresholded at 0.5; the trained all-uniform
-model's stage 4 differs by 1.1e-4); features 1e-4 of their largest magnitude. Pieces are checked on
+Tolerances (per output): depth and hypotheses 1e-4 of the depth range; confidence and sample
+cost 1e-3 absolute (probabilities whose worst pixel amplifies rounding; see TOLERANCE); features
+1e-4 of their largest magnitude. Pieces are checked on
 their largest error. The whole ``chain`` is checked on the 99.9th percentile: four stages
 compound float rounding, and at a few pixels it flips the confidence window's plane index (a
 floor) or a SampleNet placement, which moves those pixels' outputs by far more than rounding

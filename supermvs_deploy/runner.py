@@ -101,7 +101,7 @@ def open_engine(folder, engine: str = "auto", device: str = "cpu", precision: st
     return OnnxBackend(folder, device=device, threads=threads)
 
 
-def _unroll_source_sums(model, ov, ops, max_sources: int = 16) -> int:
+def _unroll_source_sums(model, max_sources: int = 16) -> int:
     """Rewrite each sum over the sources of a warped volume (a 6-D ``ReduceSum`` over axis 1, its
     size now static) as a split and a chain of adds, squares moved onto the parts.
 
@@ -110,6 +110,8 @@ def _unroll_source_sums(model, ov, ops, max_sources: int = 16) -> int:
     once, straight from the sampler's output, instead of squaring the stack and reducing it twice
     (1152x1600, 5 views: 5.4 s to 5.1 s in fp32, 3.8 s to 2.9 s in bf16). Returns the sums rewritten.
     """
+    import openvino.opset13 as ops
+
     parts_cache = {}  # one split per warped volume, shared by its sum and its sum of squares
 
     def parts(out):
@@ -145,7 +147,7 @@ def _unroll_source_sums(model, ov, ops, max_sources: int = 16) -> int:
     return count
 
 
-def _reduce_precision(model, scopes, ov, ops) -> int:
+def _reduce_precision(model, scopes) -> int:
     """Run the float operations whose names lie in ``scopes`` (the manifest's
     ``reduced_precision_scopes``: the feature net and the 3D U-Nets) in bf16, everything else in fp32.
 
@@ -155,6 +157,9 @@ def _reduce_precision(model, scopes, ov, ops) -> int:
     bf16 conversions where a region's inputs enter (weights fold into bf16 constants) and fp32
     ones where its outputs leave. Returns the number of operations in bf16.
     """
+    import openvino as ov
+    import openvino.opset13 as ops
+
     skip = ("Parameter", "Result", "Constant")
     region = {op.get_instance_id(): op for op in model.get_ordered_ops()
               if op.get_type_name() not in skip and any(sc in op.get_friendly_name() for sc in scopes)
@@ -194,7 +199,6 @@ class OpenVinoBackend:
     def __init__(self, folder, device: str = "cpu", precision: str = "fp32", threads: int | None = None):
         try:
             import openvino as ov
-            import openvino.opset13 as ops
         except ImportError as exc:
             raise DependencyError(f"--engine openvino: OpenVINO is not installed ({exc})") from None
         if device != "cpu":
@@ -226,7 +230,7 @@ class OpenVinoBackend:
             check_contract(name, describe(model.inputs), describe(model.outputs), specs[name], path)
             self.models[name] = model
             self.outputs[name] = [p.get_any_name() for p in model.outputs]
-        self._core, self._props, self._ov, self._ops = core, props, ov, ops
+        self._core, self._props = core, props
         self.provider = f"OpenVINO CPU ({precision})"
 
     def _request(self, name, inputs):
@@ -246,9 +250,9 @@ class OpenVinoBackend:
         try:
             model = self.models[name].clone()
             model.reshape({k: list(v) for k, v in shapes.items()})
-            _unroll_source_sums(model, self._ov, self._ops)
+            _unroll_source_sums(model)
             if self.precision == "bf16":
-                _reduce_precision(model, self.manifest["reduced_precision_scopes"], self._ov, self._ops)
+                _reduce_precision(model, self.manifest["reduced_precision_scopes"])
             compiled = self._core.compile_model(model, "CPU", self._props)
         except Exception as exc:
             raise ModelContractError(f"{path}: OpenVINO cannot compile it for inputs {shapes}: "

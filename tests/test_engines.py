@@ -34,43 +34,36 @@ def test_openvino_bf16_runs(exported):
     assert d.shape == (128, 192) and np.isfinite(d).all()
 
 
-def _read_static(folder, name, shapes):
+def _read_chain(folder, rig):
+    """The chain graph as OpenVINO reads it, reshaped to the inputs of ``rig``."""
     import openvino as ov
 
-    model = ov.Core().read_model(str(folder / f"{name}.onnx"))
-    model.reshape(shapes)
+    model = ov.Core().read_model(str(folder / "chain.onnx"))
+    model.reshape({k: list(np.shape(v)) for k, v in zip(("images", "proj", "kinv", "depth_range"), rig)})
     return model
 
 
 def test_source_sums_are_unrolled_once_per_chunk(exported):
-    import openvino as ov
-    import openvino.opset13 as ops
-
     from supermvs_deploy.config import STAGE_SCALES, ModelConfig
     from supermvs_deploy.runner import _unroll_source_sums
     from supermvs_export.cost_volume import planes_per_chunk
 
-    images, proj, kinv, rng = synthetic_rig(4, 128, 192)
-    model = _read_static(exported, "chain", {"images": list(images.shape), "proj": list(proj.shape),
-                                             "kinv": list(kinv.shape), "depth_range": [2]})
+    model = _read_chain(exported, synthetic_rig(4, 128, 192))
     cfg = ModelConfig()
     chunks = sum(-(-d // planes_per_chunk(c, s)) for d, c, s in zip(cfg.planes, cfg.feature_channels, STAGE_SCALES))
-    assert _unroll_source_sums(model, ov, ops) == 2 * chunks  # the sum and the sum of squares of each chunk
+    assert _unroll_source_sums(model) == 2 * chunks  # the sum and the sum of squares of each chunk
     assert not [op for op in model.get_ordered_ops() if op.get_type_name() == "ReduceSum"
                 and op.input_value(0).get_partial_shape().rank.get_length() == 6]
 
 
 def test_bf16_covers_the_feature_net_and_unets_only(exported):
     import openvino as ov
-    import openvino.opset13 as ops
 
     from supermvs_deploy.manifest import read_manifest
     from supermvs_deploy.runner import _reduce_precision
 
-    images, proj, kinv, rng = synthetic_rig(3, 128, 192)
-    model = _read_static(exported, "chain", {"images": list(images.shape), "proj": list(proj.shape),
-                                             "kinv": list(kinv.shape), "depth_range": [2]})
-    assert _reduce_precision(model, read_manifest(exported)["reduced_precision_scopes"], ov, ops) > 0
+    model = _read_chain(exported, synthetic_rig(3, 128, 192))
+    assert _reduce_precision(model, read_manifest(exported)["reduced_precision_scopes"]) > 0
     types = {}
     for op in model.get_ordered_ops():
         if op.get_type_name() in ("Convolution", "ConvolutionBackpropData", "GridSample", "Softmax"):
