@@ -8,7 +8,7 @@ DEMO_OUT ?= demo_out
 
 setup: $(STAMP)
 
-$(STAMP): pyproject.toml tools/bootstrap.sh
+$(STAMP): pyproject.toml tools/bootstrap.sh tools/constraints.txt
 	PYTHON=$(PYTHON) VENV=$(VENV) bash tools/bootstrap.sh
 	touch $@
 

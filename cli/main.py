@@ -11,7 +11,7 @@ import sys
 
 import click
 
-from supermvs_deploy.errors import SupermvsError
+from supermvs_deploy.errors import EXPORT_EXTRA, SupermvsError
 
 
 def _size(value: str | None) -> tuple[int, int] | None:
@@ -25,14 +25,22 @@ def _size(value: str | None) -> tuple[int, int] | None:
     return h, w
 
 
+EXPORT_MODULES = ("torch", "onnx")  # the `export` extra: export, checkpoints, training, --backend torch
+
+
 class OneLineErrors(click.Command):
-    """A click command whose library errors print as one line, exit 1."""
+    """A click command whose library errors print as one line, exit 1; so does a missing extra."""
 
     def invoke(self, ctx):
         try:
             return super().invoke(ctx)
         except SupermvsError as exc:
             raise click.ClickException(str(exc)) from None
+        except ModuleNotFoundError as exc:
+            if (exc.name or "").split(".")[0] not in EXPORT_MODULES:
+                raise
+            raise click.ClickException(f"{ctx.command_path}: needs {exc.name.split('.')[0]}, which is in the "
+                                       f"'export' extra: {EXPORT_EXTRA}") from None
         except OSError as exc:
             where = f"{exc.filename}: " if getattr(exc, "filename", None) else ""
             raise click.ClickException(f"{where}{exc.strerror or exc}") from None
@@ -46,6 +54,18 @@ class Group(click.Group):
 @click.version_option(package_name="supermvs-deploy")
 def cli():
     """SuperMVS deployment toolkit: synthetic scenes, export, inference, fusion, evaluation."""
+
+
+@cli.command("doctor")
+@click.option("--json", "as_json", is_flag=True, help="Print the report as JSON.")
+def doctor_cmd(as_json):
+    """What this installation has (engines, CPU features, CUDA) and what supermvs-infer would run here."""
+    import json
+
+    from supermvs_deploy.doctor import format_report, report
+
+    rep = report()
+    click.echo(json.dumps(rep, indent=2) if as_json else format_report(rep))
 
 
 @cli.command("synth")
@@ -280,8 +300,9 @@ def demo_cmd(out, model, size, views, seed):
 @click.option("--preset", type=click.Choice(["dtu", "tnt", "train", "views", "scaling"]), default=None)
 @click.option("--size", default=None, help="Input size HxW (default 512x640 without a preset).")
 @click.option("--views", type=int, default=None, help="Views, the reference included (default 5).")
-@click.option("--backends", default="onnx,torch", show_default=True,
-              help="Comma list of onnx (auto engine), onnxruntime, openvino, torch.")
+@click.option("--backends", default=None,
+              help="Comma list of onnx (auto engine), onnxruntime, openvino, torch "
+                   "(default: onnx,torch; onnx alone where PyTorch is not installed).")
 @click.option("--device", type=click.Choice(["cpu", "cuda"]), default="cpu", show_default=True)
 @click.option("--precision", type=click.Choice(["auto", "fp32", "bf16", "fp16"]), default="auto", show_default=True,
               help="As for infer: auto is what infer runs (bf16 for OpenVINO where native, else fp32).")
@@ -294,6 +315,7 @@ def demo_cmd(out, model, size, views, seed):
               help="PNG chart: per-piece runtime per backend, peak memory per configuration.")
 def bench_cmd(preset, size, views, backends, device, precision, model, repeat, json_path, md_path, plot_path):
     """Runtime per piece and peak memory, each configuration in its own process."""
+    import importlib.util
     import json
     import os
     from pathlib import Path
@@ -304,7 +326,19 @@ def bench_cmd(preset, size, views, backends, device, precision, model, repeat, j
     from .models import cache_root, export_cached
 
     configs = parse_configs(preset, _size(size), views)
+    has_torch = importlib.util.find_spec("torch") is not None
+    if backends is None:
+        backends = "onnx,torch" if has_torch else "onnx"
+        if not has_torch:
+            click.echo(f"PyTorch is not installed: benchmarking the ONNX engines only ({EXPORT_EXTRA} adds it)",
+                       err=True)
     names = [b.strip() for b in backends.split(",") if b.strip()]
+    if "torch" in names and not has_torch:
+        raise click.ClickException(f"--backends torch: needs PyTorch, which is in the 'export' extra: {EXPORT_EXTRA}")
+    if model is None and not has_torch and "torch" not in names:
+        from .models import bundled_model
+
+        model = bundled_model()  # a random-init checkpoint needs PyTorch to make; the bundled graphs do not
     if model is None:
         from supermvs_export.checkpoint import init_model, save_checkpoint
 

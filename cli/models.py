@@ -7,10 +7,11 @@ PyTorch unless such an export is needed.
 
 from __future__ import annotations
 
+import importlib.util
 import os
 from pathlib import Path
 
-from supermvs_deploy.errors import DependencyError, SupermvsError
+from supermvs_deploy.errors import EXPORT_EXTRA, DependencyError, SupermvsError
 from supermvs_deploy.manifest import read_manifest, sha256
 
 
@@ -54,21 +55,38 @@ def exporter_digest() -> str:
     return h.hexdigest()[:8]
 
 
+def _usable(folder: Path, log) -> bool:
+    if not (folder / "manifest.json").is_file():
+        return False
+    try:
+        read_manifest(folder)
+        return True
+    except SupermvsError as exc:
+        log(f"{folder}: cached export unusable ({str(exc)[len(str(folder)):].strip(' /:')[:120]})")
+        return False
+
+
 def export_cached(checkpoint: Path, sampler: str, log=print) -> Path:
-    """The export folder of ``checkpoint``, exporting it first when the cache lacks it."""
+    """The export folder of ``checkpoint``, exporting it first when the cache lacks it.
+
+    Without PyTorch nothing can be exported, and the exporter digest cannot include the torch
+    version that made the cached graphs: any valid cached export of the same checkpoint and sampler
+    is used then (the newest).
+    """
     digest = sha256(checkpoint)
     folder = cache_root() / f"{digest[:16]}-{sampler}-{exporter_digest()}"
-    if (folder / "manifest.json").is_file():
-        try:
-            read_manifest(folder)
-            return folder
-        except SupermvsError as exc:
-            log(f"{folder}: cached export unusable ({str(exc)[len(str(folder)):].strip(' /:')[:120]}), exporting again")
-    try:
-        from supermvs_export.onnx_export import export_model
-    except ImportError as exc:
-        raise DependencyError(f"exporting {checkpoint} needs PyTorch ({exc}); export it elsewhere with "
-                              "supermvs-export and pass the folder") from None
+    if _usable(folder, log):
+        return folder
+    if importlib.util.find_spec("torch") is None:
+        cached = sorted(cache_root().glob(f"{digest[:16]}-{sampler}-*"), key=lambda p: p.stat().st_mtime, reverse=True)
+        for other in cached:
+            if _usable(other, log):
+                return other
+        raise DependencyError(f"{checkpoint}: no cached export of this checkpoint, and exporting it needs PyTorch, "
+                              f"which is in the 'export' extra: {EXPORT_EXTRA} (or export it elsewhere with "
+                              "supermvs-export and pass the folder)")
+    from supermvs_export.onnx_export import export_model
+
     log(f"exporting {checkpoint} to {folder}")
     export_model(checkpoint, folder, sampler=sampler, log=lambda m: None)
     return folder
@@ -89,7 +107,8 @@ def open_backend(model, backend: str = "onnx", device: str = "cpu", sampler: str
             from supermvs_export.checkpoint import load_model
             from supermvs_export.torch_backend import TorchBackend
         except ImportError as exc:
-            raise DependencyError(f"--backend torch needs PyTorch: {exc}") from None
+            raise DependencyError(f"--backend torch needs PyTorch ({exc}), which is in the 'export' extra: "
+                                  f"{EXPORT_EXTRA}") from None
         ckpt = path if is_ckpt else path / "model.pt"
         if device == "cuda" and not torch.cuda.is_available():
             raise DependencyError("--device cuda: PyTorch sees no CUDA device; not falling back to CPU")

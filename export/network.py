@@ -41,9 +41,15 @@ class Stage(nn.Module):
         self.chunk = planes_per_chunk(cfg.feature_channels[k], STAGE_SCALES[k])
         self.reg = CostRegNet(cfg.feature_channels[k], cfg.reg_base)
 
+    def probability(self, ref, src, proj, kinv, hyp):
+        """The probability volume ``P_k`` over the hypotheses, ``(B, D, h, w)``."""
+        return torch.softmax(self.reg(cost_volume(ref, src, proj, kinv, hyp, self.chunk, self.sampler)), 1)
+
     def forward(self, ref, src, proj, kinv, hyp, depth_min, depth_max):
-        volume = cost_volume(ref, src, proj, kinv, hyp, self.chunk, self.sampler)
-        prob = torch.softmax(self.reg(volume), 1)
+        return self.outputs(self.probability(ref, src, proj, kinv, hyp), hyp, depth_min, depth_max)
+
+    def outputs(self, prob, hyp, depth_min, depth_max):
+        """Depth, confidence and sample cost from the probability volume over ``hyp``."""
         depth = regress_depth(prob, hyp)
         conf = photometric_confidence(prob, self.confidence_planes)
         spacing = self.range_share * (depth_max - depth_min) / self.planes
@@ -93,7 +99,8 @@ class SuperMVS(nn.Module):
     ``forward(images (B, N, 3, H, W), proj (B, 4, N-1, 4, 4), kinv (B, 4, 3, 3),
     depth_min (B,), depth_max (B,))`` with view 0 the reference returns per-stage lists
     ``depths`` and ``confidences``, each ``(B, H/s_k, W/s_k)``; the last is at full
-    resolution. ``H`` and ``W`` must be multiples of 64.
+    resolution. ``H`` and ``W`` must be multiples of 64. With ``volumes=True`` (training) a
+    third list holds each stage's ``(probability, hypotheses)``, both ``(B, D_k, h, w)``.
     """
 
     def __init__(self, cfg: ModelConfig | None = None, sampler: str = "native"):
@@ -107,10 +114,10 @@ class SuperMVS(nn.Module):
         for stage in self.stages:
             stage.sampler = sampler
 
-    def forward(self, images, proj, kinv, depth_min, depth_max):
+    def forward(self, images, proj, kinv, depth_min, depth_max, volumes: bool = False):
         b, n = images.shape[:2]
         feats = self.features(images.flatten(0, 1))
-        depths, confs = [], []
+        depths, confs, vols = [], [], []
         depth = cost = None
         for k, stage in enumerate(self.stages):
             f = feats[k].unflatten(0, (b, n))
@@ -118,7 +125,9 @@ class SuperMVS(nn.Module):
                 hyp = initial_hypotheses(f[:, 0], self.cfg.planes[0], self.cfg.ranges[0], depth_min, depth_max)
             else:
                 hyp = self.hypotheses[k - 1](cost, depth, images[:, 0], depth_min, depth_max)
-            depth, conf, cost = stage(f[:, 0], f[:, 1:], proj[:, k], kinv[:, k], hyp, depth_min, depth_max)
+            prob = stage.probability(f[:, 0], f[:, 1:], proj[:, k], kinv[:, k], hyp)
+            depth, conf, cost = stage.outputs(prob, hyp, depth_min, depth_max)
             depths.append(depth)
             confs.append(conf)
-        return depths, confs
+            vols.append((prob, hyp))
+        return (depths, confs, vols) if volumes else (depths, confs)

@@ -35,3 +35,7 @@ class ModelContractError(SupermvsError):
 
 class DependencyError(SupermvsError):
     """An optional dependency (Open3D, PyTorch, a CUDA provider) is missing or broken."""
+
+
+# What to install when a command needs PyTorch (export, checkpoints, training, --backend torch).
+EXPORT_EXTRA = "pip install 'supermvs-deploy[export]'"

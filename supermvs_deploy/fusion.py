@@ -86,7 +86,9 @@ class FuseReport:
 
 
 @dataclass
-class _ViewMaps:
+class ViewMaps:
+    """One view's depth map ``(H, W)`` (0 = none) with its intrinsic (3, 3) and world-to-camera extrinsic (4, 4)."""
+
     depth: np.ndarray
     intrinsic: np.ndarray
     extrinsic: np.ndarray
@@ -97,7 +99,7 @@ class _ViewMaps:
         return np.dstack([self.depth, (self.depth > 0).astype(np.float32)])
 
 
-def consistency(ref: _ViewMaps, src: _ViewMaps, valid: np.ndarray):
+def consistency(ref: ViewMaps, src: ViewMaps, valid: np.ndarray):
     """Re-projection error (px) and relative depth difference of the valid reference pixels
     against one source, plus their re-projected depths: three ``(M,)`` float32 arrays
     (``inf`` where the source has no depth there)."""
@@ -143,7 +145,7 @@ def consistency(ref: _ViewMaps, src: _ViewMaps, valid: np.ndarray):
     return err, diff, zr
 
 
-def fuse_view(ref: _ViewMaps, conf: np.ndarray | None, sources: list[_ViewMaps], opts: FuseOptions):
+def fuse_view(ref: ViewMaps, conf: np.ndarray | None, sources: list[ViewMaps], opts: FuseOptions):
     """The fused depth of one reference view: ``(H, W)`` float32, 0 where the pixel fails."""
     valid = ref.depth > 0
     if conf is not None:
@@ -191,13 +193,13 @@ class _Run:
 
     def __init__(self, root: Path, opts: FuseOptions, cache_size: int):
         self.root, self.opts = root, opts
-        self.cache: OrderedDict[int, _ViewMaps] = OrderedDict()
+        self.cache: OrderedDict[int, ViewMaps] = OrderedDict()
         self.cache_size = cache_size
 
     def depth_path(self, vid):
         return self.root / self.opts.depth_dir / f"{vid:08d}.pfm"
 
-    def maps(self, vid) -> _ViewMaps:
+    def maps(self, vid) -> ViewMaps:
         if vid in self.cache:
             self.cache.move_to_end(vid)
             return self.cache[vid]
@@ -206,7 +208,7 @@ class _Run:
             raise SceneError(self.depth_path(vid), "depth map must have one channel")
         depth = np.where(np.isfinite(depth) & (depth > 0), depth, 0).astype(np.float32)
         cam = read_cam(self.root / "cams" / f"{vid:08d}_cam.txt", depth_line=self.opts.depth_line)
-        maps = _ViewMaps(depth=depth, intrinsic=cam.intrinsic, extrinsic=cam.extrinsic)
+        maps = ViewMaps(depth=depth, intrinsic=cam.intrinsic, extrinsic=cam.extrinsic)
         self.cache[vid] = maps
         while len(self.cache) > self.cache_size:
             self.cache.popitem(last=False)
@@ -279,7 +281,7 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
     return report
 
 
-def view_points(fused: np.ndarray, mask: np.ndarray, ref: _ViewMaps, colors: np.ndarray) -> np.ndarray:
+def view_points(fused: np.ndarray, mask: np.ndarray, ref: ViewMaps, colors: np.ndarray) -> np.ndarray:
     """The world points of the masked pixels of one view, as PLY records (float32 xyz, uchar rgb)."""
     vv, uu = np.nonzero(mask)
     d = fused[vv, uu]

@@ -79,19 +79,23 @@ def resolve_precision(precision: str, engine: str, device: str = "cpu") -> str:
     return "bf16" if engine == "openvino" and device == "cpu" and cpu_runs_bf16() else "fp32"
 
 
+def choose_engine(engine: str = "auto", device: str = "cpu") -> str:
+    """The engine ``auto`` stands for: OpenVINO on the CPU when it is installed, else ONNX Runtime."""
+    if engine not in ENGINES:
+        raise DependencyError(f"engine: expected one of {ENGINES}, got {engine!r}")
+    if engine != "auto":
+        return engine
+    return "openvino" if device == "cpu" and importlib.util.find_spec("openvino") is not None else "onnxruntime"
+
+
 def open_engine(folder, engine: str = "auto", device: str = "cpu", precision: str = "auto",
                 threads: int | None = None):
     """The backend for an export folder. ``auto``: OpenVINO on the CPU when it is installed (the
     fastest here, same graphs, fp32 parity ~1e-6), else ONNX Runtime; ONNX Runtime for CUDA.
     Precision as :func:`resolve_precision`."""
-    if engine not in ENGINES:
-        raise DependencyError(f"engine: expected one of {ENGINES}, got {engine!r}")
     if precision not in PRECISIONS:
         raise DependencyError(f"precision: expected one of {PRECISIONS}, got {precision!r}")
-    if engine == "auto":
-        engine = "onnxruntime"
-        if device == "cpu" and importlib.util.find_spec("openvino") is not None:
-            engine = "openvino"
+    engine = choose_engine(engine, device)
     precision = resolve_precision(precision, engine, device)
     if engine == "openvino":
         return OpenVinoBackend(folder, device=device, precision=precision, threads=threads)

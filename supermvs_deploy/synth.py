@@ -6,6 +6,14 @@ azimuth at rising elevations, all looking at the middle). Textures live in world
 (value noise of three octaves times a per-object colour) and are lit by a fixed light
 (Lambertian), so every view sees the same surface colours: multi-view consistent.
 
+``style="varied"`` (training data that generalises) draws, per scene, a uniform backdrop
+(black, grey or white, with no geometry, so no ground truth: DTU-like background), and per object a
+material: photographic texture (``textures``: image files, mapped in world space by the axis
+the surface faces, so still multi-view consistent), the value noise above, or one flat colour
+(textureless); some objects get a specular highlight (Blinn-Phong, view-dependent, so not
+multi-view consistent, as real gloss is not). ``style="classic"`` is the original generator,
+draw for draw.
+
 Conventions as in :mod:`supermvs_deploy.scene`: world-to-camera extrinsics, pixel centres
 at integer coordinates, depth as camera z. Lengths are in millimetres times ``scale``
 (``scale=1`` gives a DTU-sized scene in mm, ``scale=0.001`` the same scene in metres).
@@ -21,6 +29,7 @@ from __future__ import annotations
 import json
 import math
 from dataclasses import asdict, dataclass
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -40,6 +49,8 @@ ROW_LENGTH = 7
 NOISE_CELLS = (3.0, 9.0, 27.0)
 NOISE_WEIGHTS = (0.45, 0.35, 0.20)
 BACKGROUND = 0.04
+STYLES = ("classic", "varied")
+TEXTURE_MAX_SIDE = 512  # photographic textures are downscaled to this (memory, and texel sizes stay sane)
 
 
 @dataclass
@@ -56,6 +67,8 @@ class SynthOptions:
     gt_min_views: int = 3    # gt.ply keeps surface seen by this many cameras (a reference and two sources)
     max_sources: int = 10
     azimuth_step: float = AZIMUTH_STEP_DEG  # degrees between neighbouring cameras of a row
+    style: str = "classic"
+    textures: tuple = ()     # image files for style="varied" photographic textures
 
     def validate(self):
         if self.views < 2:
@@ -74,11 +87,14 @@ class SynthOptions:
             raise OptionsError(f"gt_min_views: must be >= 1, got {self.gt_min_views}")
         if self.max_sources < 1:
             raise OptionsError(f"max_sources: must be >= 1, got {self.max_sources}")
+        if self.style not in STYLES:
+            raise OptionsError(f"style: expected one of {STYLES}, got {self.style!r}")
         return self
 
 
 class _Texture:
-    """World-space albedo: value noise of a few octaves, tinted per object."""
+    """World-space albedo: value noise of a few octaves, tinted per object (classic); with
+    :meth:`vary`, per-object photographic or flat materials and specular gloss too."""
 
     def __init__(self, rng, lo: np.ndarray, hi: np.ndarray, n_objects: int):
         self.octaves = []
@@ -88,8 +104,29 @@ class _Texture:
         self.lo = lo
         self.tints = rng.uniform(0.35, 1.0, size=(n_objects, 3)).astype(np.float32)
         self.tints[0] = rng.uniform(0.6, 0.9, size=3)  # ground
+        n = n_objects
+        self.material = np.zeros(n, np.int8)     # 0 noise, 1 photo, 2 flat
+        self.photo = np.zeros(n, np.int64)
+        self.texel = np.ones(n)                  # mm per photo pixel
+        self.offset = np.zeros((n, 2))
+        self.gloss = np.zeros(n)                 # specular strength
+        self.shininess = np.full(n, 30.0)
+        self.photos: list[np.ndarray] = []
 
-    def albedo(self, points_mm: np.ndarray, ids: np.ndarray) -> np.ndarray:
+    def vary(self, rng, photos: list[np.ndarray]):
+        n = len(self.tints)
+        self.photos = photos
+        p = [0.35, 0.45, 0.2] if photos else [0.75, 0.0, 0.25]
+        self.material = rng.choice(3, size=n, p=p).astype(np.int8)
+        if self.material[0] == 2 and rng.random() < 0.6:  # a flat ground only now and then
+            self.material[0] = 1 if photos else 0
+        self.photo = rng.integers(max(len(photos), 1), size=n)
+        self.texel = rng.uniform(0.25, 1.2, size=n)
+        self.offset = rng.uniform(0, 4000, size=(n, 2))
+        self.gloss = np.where(rng.random(n) < 0.35, rng.uniform(0.1, 0.6, size=n), 0.0)
+        self.shininess = rng.uniform(10, 80, size=n)
+
+    def albedo(self, points_mm: np.ndarray, ids: np.ndarray, normals: np.ndarray | None = None) -> np.ndarray:
         from scipy.ndimage import map_coordinates
 
         value = np.zeros(len(points_mm), np.float32)
@@ -98,7 +135,57 @@ class _Texture:
             value += w * map_coordinates(grid, coords, order=1, mode="nearest")
         # Stretch the noise's contrast so matching has something to hold on to.
         value = np.clip((value - 0.5) * 2.2 + 0.5, 0.0, 1.0)
-        return self.tints[ids] * (0.15 + 0.85 * value[:, None])
+        out = self.tints[ids] * (0.15 + 0.85 * value[:, None])
+        mat = self.material[ids]
+        out[mat == 2] = self.tints[ids[mat == 2]] * 0.8
+        if normals is not None and (mat == 1).any():
+            sel = np.flatnonzero(mat == 1)
+            out[sel] = self._photo_albedo(points_mm[sel], ids[sel], normals[sel])
+        return out
+
+    def _photo_albedo(self, points_mm, ids, normals):
+        """Photo colour at world points: projected along the axis the surface faces most."""
+        from scipy.ndimage import map_coordinates
+
+        axis = np.abs(normals).argmax(1)
+        # The two world coordinates across that axis, in photo pixels.
+        first = np.where(axis == 0, 1, 0)
+        second = np.where(axis == 2, 1, 2)
+        rows = np.arange(len(points_mm))
+        a = points_mm[rows, first] / self.texel[ids] + self.offset[ids, 0]
+        b = points_mm[rows, second] / self.texel[ids] + self.offset[ids, 1]
+        out = np.empty((len(points_mm), 3), np.float32)
+        for k in np.unique(self.photo[ids]):
+            sel = self.photo[ids] == k
+            img = self.photos[k]
+            for c in range(3):
+                out[sel, c] = map_coordinates(img[..., c], [b[sel], a[sel]], order=1, mode="grid-wrap")
+        return out
+
+    def specular(self, ids, normals, light, view_dirs) -> np.ndarray:
+        """Blinn-Phong highlight ``(M,)`` for unit ``view_dirs`` pointing from the surface to the camera."""
+        half = light[None, :] + view_dirs
+        half /= np.maximum(np.linalg.norm(half, axis=1, keepdims=True), 1e-12)
+        cos = np.abs(np.sum(normals * half, 1))
+        return (self.gloss[ids] * cos ** self.shininess[ids]).astype(np.float32)
+
+
+@lru_cache(maxsize=2)
+def load_textures(paths: tuple) -> list[np.ndarray]:
+    """Photographic textures: float32 RGB ``(h, w, 3)`` in [0, 1], longest side at most TEXTURE_MAX_SIDE
+    (cached: a training stream renders many scenes from the same files)."""
+    import cv2
+
+    from .scene import read_image
+
+    out = []
+    for p in paths:
+        img = read_image(p)
+        f = TEXTURE_MAX_SIDE / max(img.shape[:2])
+        if f < 1:
+            img = cv2.resize(img, None, fx=f, fy=f, interpolation=cv2.INTER_AREA)
+        out.append(np.ascontiguousarray(img, dtype=np.float32))
+    return out
 
 
 def _look_at(center: np.ndarray, target: np.ndarray) -> np.ndarray:
@@ -260,7 +347,7 @@ def _surface_samples(meshes, texture, light, cams, depths, spacing: float, min_v
             seen[todo[ok][vis]] += 1
         keep = seen >= min_views
         ids = np.full(int(keep.sum()), gid)
-        col_all.append(_shade(texture.albedo(pts[keep], ids), nrm[keep], light))
+        col_all.append(_shade(texture.albedo(pts[keep], ids, nrm[keep]), nrm[keep], light))
         pts_all.append(pts[keep])
     return np.concatenate(pts_all), np.concatenate(col_all)
 
@@ -294,12 +381,25 @@ def render(opts: SynthOptions | None = None, progress: bool = False) -> Rendered
     texture = _Texture(rng, lo, hi, len(meshes))
     light = np.array([0.4, -0.3, 1.0]) + rng.normal(0, 0.2, size=3)
     light /= np.linalg.norm(light)
+    background = np.full(3, BACKGROUND, np.float32)
+    varied = opts.style == "varied"
+    if varied:  # its own stream, so the classic scene of a seed stays what it was
+        vrng = np.random.default_rng([opts.seed, 1])
+        texture.vary(vrng, load_textures(tuple(map(str, opts.textures))))
+        level = vrng.choice([vrng.uniform(0.0, 0.08), vrng.uniform(0.3, 0.6), vrng.uniform(0.85, 1.0)])
+        background = np.clip(level * vrng.uniform(0.92, 1.08, size=3), 0, 1).astype(np.float32)
 
     images, depths = [], []
     for cam in tqdm(cams, desc="render", unit="view", disable=not progress):
         depth, points, valid, ids, normals = _render(o3d, raycaster, cam, opts.height, opts.width)
-        img = np.full((opts.height * opts.width, 3), BACKGROUND, np.float32)
-        img[valid] = _shade(texture.albedo(points[valid], ids[valid]), normals[valid], light)
+        img = np.empty((opts.height * opts.width, 3), np.float32)
+        img[:] = background
+        pv, iv, nv = points[valid], ids[valid], normals[valid]
+        img[valid] = _shade(texture.albedo(pv, iv, nv if varied else None), nv, light)
+        if varied:
+            to_cam = cam.center - pv
+            to_cam /= np.maximum(np.linalg.norm(to_cam, axis=1, keepdims=True), 1e-12)
+            img[valid] = np.clip(img[valid] + texture.specular(iv, nv, light, to_cam)[:, None], 0, 1)
         images.append(img.reshape(opts.height, opts.width, 3))
         depths.append(depth)
 
@@ -331,7 +431,7 @@ def synthesize(out_dir, opts: SynthOptions | None = None, progress: bool = False
     pts, cols = _surface_samples(meshes, texture, light, cams_mm, depths_mm, opts.gt_spacing,
                                   opts.gt_min_views, rng)
     write_ply(out / "gt.ply", pts * opts.scale, colors=cols)
-    meta = {"generator": "supermvs_deploy.synth", "options": asdict(opts),
+    meta = {"generator": "supermvs_deploy.synth", "options": {**asdict(opts), "textures": [str(t) for t in opts.textures]},
             "units": "mm" if opts.scale == 1.0 else f"mm x {opts.scale:g}", "gt_points": int(len(pts))}
     write_text_atomic(out / "scene.json", json.dumps(meta, indent=2) + "\n")
     return out

@@ -18,7 +18,7 @@ import numpy as np
 import torch
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from train_demo import HELDOUT_SEED_BASE, make_sample, stage_residuals  # noqa: E402
+from train import HELDOUT_SEED_BASE, make_sample, stage_residuals  # noqa: E402
 
 from supermvs_deploy.config import STAGE_SCALES  # noqa: E402
 from supermvs_deploy.errors import SupermvsError  # noqa: E402

@@ -1,0 +1,114 @@
+"""Doctor: what this installation has and what ``supermvs-infer`` would run here, for bug reports.
+
+Reads versions from package metadata and asks the engines what they offer; never imports
+PyTorch (whether it is installed is read from the metadata too), never runs a model.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import os
+import platform
+import shutil
+import sys
+from importlib.metadata import PackageNotFoundError, version
+
+from .errors import EXPORT_EXTRA
+
+CPU_FLAGS = ("avx2", "avx512f", "avx512_bf16", "amx_tile", "amx_bf16")
+
+
+def package_version(name: str) -> str | None:
+    try:
+        return version(name)
+    except PackageNotFoundError:
+        return None
+
+
+def cpu_flags(cpuinfo: str = "/proc/cpuinfo") -> dict[str, bool]:
+    """Which of CPU_FLAGS the CPU reports (Linux; all False where /proc/cpuinfo is unreadable)."""
+    try:
+        with open(cpuinfo) as f:
+            flags = next((ln.split(":", 1)[1].split() for ln in f if ln.startswith("flags")), [])
+    except OSError:
+        flags = []
+    return {flag: flag in flags for flag in CPU_FLAGS}
+
+
+def onnxruntime_info() -> dict:
+    if importlib.util.find_spec("onnxruntime") is None:
+        return {"installed": False}
+    import onnxruntime as ort
+
+    return {"installed": True, "version": ort.__version__, "providers": ort.get_available_providers()}
+
+
+def openvino_info() -> dict:
+    if importlib.util.find_spec("openvino") is None:
+        return {"installed": False}
+    import openvino as ov
+
+    core = ov.Core()
+    devices = {}
+    for dev in core.available_devices:
+        try:
+            caps = core.get_property(dev, "OPTIMIZATION_CAPABILITIES")
+        except RuntimeError:
+            caps = []
+        devices[dev] = list(caps)
+    return {"installed": True, "version": ov.__version__, "devices": devices}
+
+
+def cuda_info(ort: dict) -> dict:
+    return {"CUDA_VISIBLE_DEVICES": os.environ.get("CUDA_VISIBLE_DEVICES"),
+            "nvidia_smi": shutil.which("nvidia-smi"),
+            "onnxruntime_cuda_provider": "CUDAExecutionProvider" in ort.get("providers", [])}
+
+
+def report() -> dict:
+    """Everything ``supermvs doctor`` prints, as a dict."""
+    from .runner import choose_engine, resolve_precision
+
+    ort, ov = onnxruntime_info(), openvino_info()
+    engine = choose_engine("auto", "cpu") if ort["installed"] or ov["installed"] else None
+    precision = resolve_precision("auto", engine, "cpu") if engine else None
+    if engine == "openvino":
+        why = ("OpenVINO is installed (the fastest CPU engine for these graphs); "
+               + ("its CPU plugin runs bf16 natively (AVX512-BF16 or AMX), so the feature net and 3D U-Nets run "
+                  "in bf16" if precision == "bf16" else "its CPU plugin has no native bf16 here, so fp32"))
+    elif engine == "onnxruntime":
+        why = "OpenVINO is not installed, so ONNX Runtime, in fp32"
+    else:
+        why = "no engine installed: pip install onnxruntime (or openvino)"
+    torch_version = package_version("torch")
+    return {
+        "supermvs-deploy": package_version("supermvs-deploy"),
+        "python": sys.version.split()[0], "platform": platform.platform(), "machine": platform.machine(),
+        "cores": len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count(),
+        "cpu_flags": cpu_flags(), "onnxruntime": ort, "openvino": ov, "cuda": cuda_info(ort),
+        "torch": torch_version or f"not installed (export, training and --backend torch need it: {EXPORT_EXTRA})",
+        "onnx": package_version("onnx"),
+        "open3d": package_version("open3d"), "opencv": package_version("opencv-python-headless"),
+        "numpy": package_version("numpy"),
+        "infer_default": {"engine": engine, "precision": precision, "why": why},
+    }
+
+
+def format_report(rep: dict) -> str:
+    """Plain text, one fact a line: what users paste into a bug report."""
+    lines = [f"supermvs-deploy {rep['supermvs-deploy']}", f"python {rep['python']} on {rep['platform']}",
+             f"cores: {rep['cores']}",
+             "cpu: " + ", ".join(f"{k} {'yes' if v else 'no'}" for k, v in rep["cpu_flags"].items())]
+    ort, ov = rep["onnxruntime"], rep["openvino"]
+    lines.append(f"onnxruntime: {ort['version']} (providers: {', '.join(ort['providers'])})"
+                 if ort["installed"] else "onnxruntime: not installed")
+    lines.append("openvino: " + (f"{ov['version']} (devices: " + "; ".join(
+        f"{d} [{', '.join(c)}]" for d, c in ov["devices"].items()) + ")" if ov["installed"] else "not installed"))
+    cuda = rep["cuda"]
+    lines.append(f"cuda: onnxruntime provider {'yes' if cuda['onnxruntime_cuda_provider'] else 'no'}, "
+                 f"nvidia-smi {cuda['nvidia_smi'] or 'not found'}, CUDA_VISIBLE_DEVICES={cuda['CUDA_VISIBLE_DEVICES']}")
+    for name in ("torch", "onnx", "open3d", "opencv", "numpy"):
+        lines.append(f"{name}: {rep[name] or 'not installed'}")
+    d = rep["infer_default"]
+    lines.append(f"supermvs-infer would run: engine {d['engine']}, precision {d['precision']} ({d['why']})")
+    return "\n".join(lines)

@@ -1,0 +1,117 @@
+"""tools/train.py: real-data loaders, crops that follow the reference, the loss terms, a few training steps."""
+
+import json
+import shutil
+
+import cv2
+import numpy as np
+import pytest
+import torch
+
+import train
+from supermvs_deploy.formats import read_pfm, write_pfm
+from supermvs_deploy.geometry import project_points
+from supermvs_deploy.scene import read_scene
+from supermvs_deploy.synth import SynthOptions, synthesize
+
+
+@pytest.fixture(scope="module")
+def real_like_scene(tmp_path_factory):
+    """A scene stored like the real training data: JPEG images, 16-bit PNG depth in millimetres
+    (the scene in metres), object masks."""
+    src = synthesize(tmp_path_factory.mktemp("s") / "m", SynthOptions(views=5, height=192, width=256, seed=8,
+                                                                       scale=0.001, gt_spacing=4.0))
+    root = tmp_path_factory.mktemp("real") / "scene"
+    shutil.copytree(src / "cams", root / "cams")
+    shutil.copy(src / "pair.txt", root / "pair.txt")
+    for sub in ("images", "depth_gt", "masks"):
+        (root / sub).mkdir(parents=True)
+    for p in sorted((src / "images").glob("*.png")):
+        cv2.imwrite(str(root / "images" / f"{p.stem}.jpg"), cv2.imread(str(p)), [cv2.IMWRITE_JPEG_QUALITY, 95])
+        depth = read_pfm(src / "depth_gt" / f"{p.stem}.pfm")
+        cv2.imwrite(str(root / "depth_gt" / f"{p.stem}.png"), np.round(depth * 1000).astype(np.uint16))
+        cv2.imwrite(str(root / "masks" / f"{p.stem}.png"), ((depth > 0) * 255).astype(np.uint8))
+    return src, root
+
+
+def test_png_depth_reads_in_metres_and_pfm_nan_is_unknown(real_like_scene, tmp_path):
+    src, root = real_like_scene
+    exact = read_pfm(src / "depth_gt" / "00000001.pfm")
+    got = train.read_depth_map(root / "depth_gt" / "00000001.png")
+    assert got.dtype == np.float32 and got.shape == exact.shape
+    np.testing.assert_array_equal(got > 0, exact > 0)
+    assert np.abs(got - exact)[exact > 0].max() <= 0.0005 + 1e-6  # half a millimetre: the PNG's rounding
+    bad = exact.copy()
+    bad[0, :5] = np.nan
+    write_pfm(tmp_path / "d.pfm", bad)
+    assert (train.read_depth_map(tmp_path / "d.pfm")[0, :5] == 0).all()
+    with pytest.raises(ValueError, match="16-bit"):
+        train.read_depth_map(root / "masks" / "00000001.png")  # 8-bit: not a depth map
+
+
+def test_real_source_samples_match_their_cameras(real_like_scene):
+    src, root = real_like_scene
+    source = train.RealSource([(root, root / "depth_gt", ".png")], scales=(0.6, 1.0))
+    inputs, gt, no_surface = source.sample(0, np.random.default_rng(3), (64, 128), 4)
+    images, proj, kinv, dmin, dmax = inputs
+    assert images.shape == (1, 4, 3, 64, 128) and proj.shape == (1, 4, 3, 4, 4) and gt.shape == (1, 64, 128)
+    assert 0 <= float(images.min()) and float(images.max()) <= 1
+    valid = gt > 0
+    assert valid.float().mean() > 0.3 and not no_surface.any()  # real data: no pixel is known to be empty
+    assert float(dmin) < float(gt[valid].min()) and float(gt.max()) < float(dmax)
+
+
+def test_source_crops_follow_the_reference_window():
+    scene = train.render(SynthOptions(views=5, height=256, width=320, seed=21))
+    v = train.synth_views(scene, 0, 5)
+    for seed in range(5):
+        c = train.crop_views(v, (64, 96), np.random.default_rng(seed))
+        d = float(np.median(c.gt[c.gt > 0]))
+        ref = c.cams[0]
+        centre = np.array([[(96 - 1) / 2 * d, (64 - 1) / 2 * d, d]]) @ np.linalg.inv(ref.intrinsic).T
+        r, t = ref.extrinsic[:3, :3], ref.extrinsic[:3, 3]
+        world = (centre - t) @ r
+        for cam in c.cams[1:]:
+            uv, _ = project_points(world, cam.intrinsic, cam.extrinsic)
+            # Centred in the source crop unless the window hit the image border there.
+            inside = (0 <= uv[0, 0] <= 95) and (0 <= uv[0, 1] <= 63)
+            assert inside
+
+
+def test_plane_cross_entropy_prefers_the_right_planes():
+    hyp = torch.linspace(1.0, 2.0, 8).view(1, 8, 1, 1).expand(1, 8, 2, 2).contiguous()
+    gt = torch.full((1, 2, 2), 1.3)
+    gt[0, 1, 1] = 3.0  # beyond the last plane: not scored
+    mask = torch.ones(1, 2, 2, dtype=torch.bool)
+    right = torch.zeros(1, 8, 2, 2)
+    right[:, 2], right[:, 1] = 0.9, 0.1  # gt 1.3 lies between planes 2 (1.286) and 3 (1.429)
+    wrong = torch.zeros(1, 8, 2, 2)
+    wrong[:, 6] = 1.0
+    ce_right, n = train.plane_cross_entropy(right, hyp, gt, mask)
+    ce_wrong, _ = train.plane_cross_entropy(wrong, hyp, gt, mask)
+    assert n == 3 and float(ce_right) < float(ce_wrong)
+
+
+def test_sparsification_ratio_ranks():
+    rng = np.random.default_rng(0)
+    err = rng.exponential(size=10000)
+    assert train.sparsification_ratio(err, -err) < 0.35  # knows the error (0.31 is the oracle here)
+    assert 0.9 < train.sparsification_ratio(err, rng.random(10000)) < 1.1  # one that does not
+
+
+def test_few_training_steps_then_resume_from_the_snapshot(tmp_path):
+    out, snap = tmp_path / "run", tmp_path / "snap.pt"
+    common = ["--out", str(out), "--mix", "synth=1", "--synth-style", "varied", "--heldout", "synth",
+              "--calibration-samples", "1", "--snapshot", str(snap), "--threads", "2"]
+    assert train.main(common + ["--steps", "6", "--stop-at", "2", "--eval-every", "2"]) == 0
+    from supermvs_export.checkpoint import load_model
+
+    model, meta = load_model(out / "model.pt")
+    assert meta["step"] == 2 and len(meta["heldout"]["synth_median"]) == 4
+    assert all(np.isfinite(meta["heldout"]["synth_median"]))
+    state = torch.load(snap, weights_only=True)
+    assert state["step"] == 2 and all(v.dtype == torch.float16 for v in state["model"].values() if v.is_floating_point())
+    (out / "last.pt").unlink()  # a new session: only the committed snapshot is left
+    assert train.main(common + ["--steps", "6", "--stop-at", "3", "--eval-every", "100"]) == 0
+    log = [json.loads(line) for line in (out / "log.jsonl").read_text().splitlines()]
+    assert log[-1]["step"] == 3 and torch.load(out / "last.pt", weights_only=True)["step"] == 3

@@ -1,0 +1,638 @@
+"""Train SuperMVS on a mix of synthetic scenes and real images.
+
+    python tools/train.py --out train/real --init supermvs_deploy/models/demo/model.pt \\
+        --mix synth=0.4,hololens=0.3,dtu=0.3 --steps 12000 [--minutes 60]
+
+Data (``--mix`` weights which source each step draws from):
+
+- ``synth``: scenes rendered by ``supermvs_deploy.synth`` (exact ground truth; ``--synth-style varied``,
+  the default, adds photographic textures from the real training images, textureless and glossy
+  objects and uniform DTU-like backdrops with no surface behind them), in mm, cm or m.
+- ``hololens``: the real HoloLens training frames (``depth_gt/*.png``, 16-bit millimetres, 0 = no
+  reading), the last ``HOLO_VAL_FRAMES`` frames held out for validation.
+- ``dtu``: the real DTU scans supervised by teacher pseudo-labels (``tools/pseudo_labels.py``:
+  confident, confirmed by >= 3 views, inside the object mask); one scan is held out for validation.
+
+Every sample is ``--size`` crops (128x192) of ``--views`` views, the sources' crops centred on where
+the reference crop's middle falls in them; real views are first resized by a random factor so
+the network meets many pixel scales; every view gets its own exposure, colour balance, sensor
+noise and (synthetic views) JPEG re-encoding; depth ranges are loosened as users give them.
+
+Loss per stage k (weights 0.25, 0.5, 1, 2, the paper's):
+- smooth L1 of the regressed depth against ground truth, in 1/512 of the depth range (unit-free);
+- ``--ce-weight`` x cross-entropy of the probability volume against the ground truth split
+  between its two neighbouring planes (where it lies inside the stage's planes): the regression
+  alone leaves the distribution's shape free, and confidence is read off that shape;
+- ``--flat-weight`` x the cross-entropy against uniform on synthetic pixels with no surface at all
+  (backdrop), so a blank background reads as "no idea" rather than "sure".
+
+Resumable: ``OUT/last.pt`` (model, optimizer, step). ``--snapshot FILE`` also keeps a small
+float16 copy of the weights and step (for committing; a run with no ``OUT/last.pt`` resumes from
+it with a fresh optimizer). Every ``--eval-every`` steps BatchNorm statistics are recalibrated on
+whole samples of the mix (see ``recalibrate``), held-out errors go to ``OUT/log.jsonl`` and the
+weights to ``OUT/model.pt`` and ``OUT/model_stepN.pt``. bf16 autocast on the CPU: crops are kept
+at 128x192 because a 256x320 bf16 backward step segfaults in oneDNN's AMX code (torch 2.13.0+cpu).
+"""
+
+from __future__ import annotations
+
+import argparse
+import copy
+import json
+import math
+import shutil
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+
+from supermvs_deploy.config import STAGE_SCALES, ModelConfig
+from supermvs_deploy.formats import read_pfm
+from supermvs_deploy.geometry import project_points
+from supermvs_deploy.prepare import network_size, prepare_view, stage_projections
+from supermvs_deploy.scene import Camera, read_image_u8, read_scene
+from supermvs_deploy.synth import SynthOptions, render
+from supermvs_export.checkpoint import calibrate_batchnorm, load_model, save_checkpoint
+from supermvs_export.network import SuperMVS
+
+STAGE_WEIGHTS = (0.25, 0.5, 1.0, 2.0)
+ERROR_UNITS = 512.0           # loss measures depth error in 1/512 of the depth range
+TRAIN_SEED_STRIDE = 1_000_000  # scene seeds for training: seed * stride + index
+HELDOUT_SEED_BASE = 900_000_000  # held-out scenes; the demo uses DEMO_SEED_BASE and above
+POOL = 24
+NEW_SCENE_EVERY = 10  # steps (of all sources) per new synthetic scene: rendering costs about 2 steps
+CALIBRATION_OFFSET = 500_000  # training-stream scene indices past any run's reach, for BatchNorm statistics
+RENDER_SIZES = ((128, 192), (256, 320), (384, 512), (512, 640))  # training crops come from all of these
+SHARED = Path(__file__).resolve().parents[1].parent / "shared"
+TRAIN_DATA = SHARED / "data" / "train"
+HOLO_VAL_FRAMES = 36          # the last frames of the HoloLens training sequence: validation only
+DTU_VAL_SCAN = "dtu-scan106"  # held out of training, scored against the teacher's pseudo-labels
+
+
+# ---------------------------------------------------------------- samples
+
+
+@dataclass
+class Views:
+    """Views of one sample before cropping: images ``(V, H, W, 3)`` float32 in [0, 1], cameras
+    (view 0 the reference), ground-truth depth ``(H, W)`` (0 = unknown) and, for synthetic scenes,
+    ``no_surface`` ``(H, W)``: pixels whose ray meets nothing (None where unknown)."""
+
+    images: np.ndarray
+    cams: list
+    gt: np.ndarray
+    no_surface: np.ndarray | None = None
+
+
+def read_depth_map(path, png_scale: float = 0.001) -> np.ndarray:
+    """A depth map ``(H, W)`` float32 in scene units, 0 where unknown: PFM as stored, or a 16-bit
+    PNG of integers times ``png_scale`` (HoloLens and most RGB-D sensors: millimetres, so 0.001 for metres)."""
+    import cv2
+
+    path = Path(path)
+    if path.suffix == ".pfm":
+        d = read_pfm(path)
+    else:
+        raw = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
+        if raw is None or raw.dtype != np.uint16 or raw.ndim != 2:
+            raise ValueError(f"{path}: expected a one-channel 16-bit PNG depth map")
+        d = raw.astype(np.float32) * png_scale
+    return np.where(np.isfinite(d) & (d > 0), d, 0).astype(np.float32)
+
+
+def pick_views(pairs: dict, ref: int, views: int, allowed=None) -> list[int]:
+    """The reference and its best ``views - 1`` sources (from ``allowed`` when given), padded by
+    repeating the best source."""
+    srcs = [s for s, _ in pairs[ref] if allowed is None or s in allowed][: views - 1]
+    srcs += [srcs[0]] * (views - 1 - len(srcs))
+    return [ref] + srcs
+
+
+def crop_views(v: Views, crop: tuple[int, int], rng) -> Views:
+    """A ``crop`` window of every view: random in the reference; in each source, centred on where
+    the reference window's middle pixel (at the median ground-truth depth inside it) projects."""
+    ch, cw = crop
+    h, w = v.images.shape[1:3]
+    top, left = int(rng.integers(h - ch + 1)), int(rng.integers(w - cw + 1))
+    gt = v.gt[top: top + ch, left: left + cw]
+    ref = v.cams[0]
+    depth = float(np.median(gt[gt > 0])) if (gt > 0).any() else 0.5 * (ref.depth_min + ref.depth_max)
+    centre = np.array([[left + (cw - 1) / 2, top + (ch - 1) / 2, 1.0]]) * depth
+    point_cam = centre @ np.linalg.inv(ref.intrinsic).T
+    r, t = ref.extrinsic[:3, :3], ref.extrinsic[:3, 3]
+    world = (point_cam - t) @ r
+    images, cams = [v.images[0, top: top + ch, left: left + cw]], [ref.cropped(left, top)]
+    for img, cam in zip(v.images[1:], v.cams[1:]):
+        uv, z = project_points(world, cam.intrinsic, cam.extrinsic)
+        if z[0] > 0 and np.isfinite(uv).all():
+            sl = int(np.clip(round(uv[0, 0] - (cw - 1) / 2), 0, w - cw))
+            st = int(np.clip(round(uv[0, 1] - (ch - 1) / 2), 0, h - ch))
+        else:
+            sl, st = left, top
+        images.append(img[st: st + ch, sl: sl + cw])
+        cams.append(cam.cropped(sl, st))
+    ns = v.no_surface[top: top + ch, left: left + cw] if v.no_surface is not None else None
+    return Views(np.stack(images), cams, gt, ns)
+
+
+def photometric_jitter(images: np.ndarray, rng, jpeg: bool) -> np.ndarray:
+    """Per view: exposure (gain, gamma), colour balance, sensor noise, sometimes blur and JPEG."""
+    import cv2
+
+    out = []
+    for img in images:
+        img = np.clip(img, 0, 1) ** rng.uniform(0.8, 1.25)
+        img = img * rng.uniform(0.7, 1.3) * rng.uniform(0.93, 1.07, size=3)
+        img = img + rng.normal(0, rng.uniform(0, 0.02), size=img.shape)
+        img = np.clip(img, 0, 1).astype(np.float32)
+        if rng.random() < 0.15:
+            img = cv2.GaussianBlur(img, (0, 0), rng.uniform(0.3, 1.0))
+        if jpeg and rng.random() < 0.5:
+            ok, buf = cv2.imencode(".jpg", (img * 255 + 0.5).astype(np.uint8), [cv2.IMWRITE_JPEG_QUALITY,
+                                                                                int(rng.integers(50, 96))])
+            img = cv2.imdecode(buf, cv2.IMREAD_UNCHANGED).astype(np.float32) / 255.0
+        out.append(img)
+    return np.stack(out)
+
+
+def to_inputs(v: Views, dmin=None, dmax=None):
+    """Network inputs (batch of 1) and targets: ``(images, proj, kinv, dmin, dmax)``, gt ``(1, H, W)``
+    and no_surface ``(1, H, W)`` (all False where unknown)."""
+    cam = v.cams[0]
+    dmin = cam.depth_min if dmin is None else dmin
+    dmax = cam.depth_max if dmax is None else dmax
+    proj, kinv = stage_projections(cam, v.cams[1:])
+    ns = v.no_surface if v.no_surface is not None else np.zeros(v.gt.shape, bool)
+    return ((torch.from_numpy(np.ascontiguousarray(v.images, dtype=np.float32)).permute(0, 3, 1, 2)[None],
+             torch.from_numpy(proj)[None], torch.from_numpy(kinv)[None],
+             torch.tensor([dmin], dtype=torch.float32), torch.tensor([dmax], dtype=torch.float32)),
+            torch.from_numpy(np.ascontiguousarray(v.gt, dtype=np.float32))[None],
+            torch.from_numpy(np.ascontiguousarray(ns))[None])
+
+
+def loosened_range(cam: Camera, rng) -> tuple[float, float]:
+    """The depth range as loose as users give it: widened by up to 30 % of the span below and 60 % above."""
+    span = cam.depth_max - cam.depth_min
+    return (max(cam.depth_min - rng.uniform(0, 0.3) * span, 0.3 * cam.depth_min),
+            cam.depth_max + rng.uniform(0, 0.6) * span)
+
+
+def training_sample(v: Views, crop, rng, jpeg: bool):
+    v = crop_views(v, crop, rng)
+    v.images = photometric_jitter(v.images, rng, jpeg)
+    return to_inputs(v, *loosened_range(v.cams[0], rng))
+
+
+def scene_options(seed: int, height: int | None = None, width: int | None = None, style: str = "classic",
+                  textures: tuple = ()) -> SynthOptions:
+    """Options of scene ``seed``; without a size, one of RENDER_SIZES (so pixel scales vary)."""
+    r = np.random.default_rng([seed, 17])
+    if height is None:
+        height, width = RENDER_SIZES[int(r.integers(len(RENDER_SIZES)))]
+    return SynthOptions(views=int(r.integers(6, 10)), height=height, width=width, seed=seed,
+                        scale=float(r.choice([1.0, 0.01, 0.001])), objects=int(r.integers(3, 9)),
+                        azimuth_step=float(r.uniform(5.0, 11.0)), style=style, textures=textures)
+
+
+def synth_views(scene, ref: int, views: int) -> Views:
+    ids = pick_views(scene.pairs, ref, views)
+    gt = scene.depths[ref]
+    return Views(np.stack([scene.images[i] for i in ids]).astype(np.float32), [scene.cameras[i] for i in ids],
+                 gt, gt <= 0)
+
+
+def make_sample(scene, ref: int, views: int, rng=None, crop: tuple[int, int] | None = None):
+    """Network inputs and ground truth for one reference of a rendered scene (whole, or a jittered crop)."""
+    v = synth_views(scene, ref, views)
+    if rng is None or crop is None:
+        inputs, gt, _ = to_inputs(v)
+        return inputs, gt
+    inputs, gt, _ = training_sample(v, crop, rng, jpeg=True)
+    return inputs, gt
+
+
+class SynthSource:
+    """A stream of rendered scenes: a pool of the last POOL, a new one every NEW_SCENE_EVERY steps."""
+
+    def __init__(self, seed: int, style: str, textures: tuple):
+        self.seed, self.style, self.textures = seed, style, textures
+        self.pool: dict = {}
+
+    def scene(self, index):
+        return render(scene_options(self.seed * TRAIN_SEED_STRIDE + index, style=self.style, textures=self.textures))
+
+    def sample(self, step, rng, crop, views):
+        index = step // NEW_SCENE_EVERY
+        if index not in self.pool:
+            self.pool[index] = self.scene(index)
+            for old in [i for i in self.pool if i <= index - POOL]:
+                del self.pool[old]
+        keys = sorted(self.pool)
+        scene = self.pool[keys[int(rng.integers(len(keys)))]]
+        refs = [r for r in scene.pairs if scene.pairs[r]]
+        return training_sample(synth_views(scene, refs[int(rng.integers(len(refs)))], views), crop, rng, jpeg=True)
+
+    def whole(self, i, views):
+        scene = render(scene_options(self.seed * TRAIN_SEED_STRIDE + CALIBRATION_OFFSET + i, style=self.style,
+                                     textures=self.textures))
+        refs = [r for r in scene.pairs if scene.pairs[r]]
+        return to_inputs(synth_views(scene, refs[i % len(refs)], views))
+
+
+class RealSource:
+    """Real views with per-view depth (sensor ground truth or pseudo-labels) from MVSNet-layout scenes.
+
+    ``scenes``: ``(scene_dir, depth_dir, suffix)`` per scene; ``views_allowed``: which of each scene's
+    view ids may be references (None: all). Views are resized by a random factor in ``scales`` first.
+    16-bit PNG depth is read as integers times ``png_scale`` (millimetres to metres by default).
+    """
+
+    def __init__(self, scenes, views_allowed=None, scales=(0.5, 1.0), png_scale: float = 0.001):
+        self.png_scale = png_scale
+        self.entries = []
+        for i, (root, depth_dir, suffix) in enumerate(scenes):
+            scene = read_scene(root)
+            allowed = None if views_allowed is None else views_allowed[i]
+            ids = [v for v in scene.ids if (allowed is None or v in allowed)
+                   and (Path(depth_dir) / f"{v:08d}{suffix}").is_file()]
+            self.entries.append((scene, Path(depth_dir), suffix, ids))
+        self.scales = scales
+        self.images: dict = {}
+
+    def _image(self, scene, vid):
+        key = (scene.root, vid)
+        if key not in self.images:
+            if len(self.images) > 600:
+                self.images.pop(next(iter(self.images)))
+            self.images[key] = read_image_u8(scene.views[vid].image_path)
+        return self.images[key]
+
+    def views(self, entry, ref, views, scale=None, size=None) -> Views:
+        """The sample of ``ref``: resized by ``scale``, or prepared to ``size`` as infer does."""
+        import cv2
+
+        scene, depth_dir, suffix, _ = entry
+        ids = pick_views(scene.pairs, ref, views)
+        gt = read_depth_map(depth_dir / f"{ref:08d}{suffix}", self.png_scale)
+        imgs, cams = [], []
+        for i in ids:
+            img = self._image(scene, i).astype(np.float32) / 255.0
+            cam = scene.views[i].camera
+            if size is None:
+                h, w = img.shape[:2]
+                nh, nw = max(int(round(h * scale)), 1), max(int(round(w * scale)), 1)
+                img = cv2.resize(img, (nw, nh), interpolation=cv2.INTER_AREA if scale < 1 else cv2.INTER_LINEAR)
+                cam = cam.scaled(nw / w, nh / h)
+                if i == ref:
+                    gt = cv2.resize(gt, (nw, nh), interpolation=cv2.INTER_NEAREST)
+            else:
+                if i == ref:
+                    gt, _ = prepare_view(gt, cam, size, nearest=True)
+                img, cam = prepare_view(img, cam, size)
+            imgs.append(img)
+            cams.append(cam)
+        return Views(np.stack(imgs), cams, gt)
+
+    def sample(self, step, rng, crop, views):
+        entry = self.entries[int(rng.integers(len(self.entries)))]
+        ref = entry[3][int(rng.integers(len(entry[3])))]
+        scene = entry[0]
+        h, w = self._image(scene, ref).shape[:2]
+        lo = max(self.scales[0], crop[0] / h, crop[1] / w)
+        v = self.views(entry, ref, views, scale=float(rng.uniform(lo, max(lo, self.scales[1]))))
+        return training_sample(v, crop, rng, jpeg=False)
+
+    def whole(self, i, views):
+        entry = self.entries[i % len(self.entries)]
+        ref = entry[3][(i * 7) % len(entry[3])]
+        img = self._image(entry[0], ref)
+        return to_inputs(self.views(entry, ref, views, size=network_size(*img.shape[:2], (512, 768))))
+
+
+def holo_split(root=TRAIN_DATA / "hololens-000-train"):
+    """HoloLens training-sequence view ids: (training, validation) — the last HOLO_VAL_FRAMES are validation."""
+    ids = read_scene(root).ids
+    return set(ids[:-HOLO_VAL_FRAMES]), set(ids[-HOLO_VAL_FRAMES:])
+
+
+def build_sources(mix: dict, seed: int, style: str, pseudo_root: Path):
+    """The data sources named in ``mix`` (``synth``, ``hololens``, ``dtu``)."""
+    sources = {}
+    holo = TRAIN_DATA / "hololens-000-train"
+    dtu = [p for p in sorted(TRAIN_DATA.glob("dtu-scan*")) if p.name != DTU_VAL_SCAN]
+    if mix.get("synth"):
+        textures = () if style == "classic" else texture_files()
+        sources["synth"] = SynthSource(seed, style, textures)
+    if mix.get("hololens"):
+        train_ids, _ = holo_split(holo)
+        sources["hololens"] = RealSource([(holo, holo / "depth_gt", ".png")], [train_ids], scales=(0.45, 1.0))
+    if mix.get("dtu"):
+        missing = [p.name for p in dtu if not (pseudo_root / p.name / "depth").is_dir()]
+        if missing:
+            sys.exit(f"{pseudo_root}: no pseudo-labels for {', '.join(missing)} (run tools/pseudo_labels.py)")
+        sources["dtu"] = RealSource([(p, pseudo_root / p.name / "depth", ".pfm") for p in dtu], scales=(0.35, 1.0))
+    return sources
+
+
+def texture_files() -> tuple:
+    """Photographic textures for synthetic scenes: every 8th real training image (never evaluation data)."""
+    files = sorted((TRAIN_DATA / "hololens-000-train" / "images").glob("*.jpg"))[::8]
+    for scan in sorted(TRAIN_DATA.glob("dtu-scan*")):
+        files += sorted((scan / "images").glob("*.jpg"))[::8]
+    return tuple(str(f) for f in files)
+
+
+# ---------------------------------------------------------------- loss
+
+
+def stage_residuals(depths, gt, dmin, dmax):
+    """Per stage: ``(error, mask)``, the depth error as a share of the range ``(B, h, w)`` and the
+    pixels whose ground truth lies inside the range, at that stage's resolution."""
+    rng = (dmax - dmin).view(-1, 1, 1)
+    for depth, scale in zip(depths, STAGE_SCALES):
+        g = gt[:, ::scale, ::scale]
+        yield (depth.float() - g) / rng, (g > dmin.view(-1, 1, 1)) & (g < dmax.view(-1, 1, 1))
+
+
+def plane_cross_entropy(prob, hyp, gt, mask):
+    """Cross-entropy of ``prob`` ``(B, D, h, w)`` against ``gt`` ``(B, h, w)`` split linearly between
+    its two neighbouring hypotheses ``hyp``; over ``mask`` pixels whose ground truth lies between the
+    first and last plane. Returns ``(sum, count)``."""
+    hyp = hyp.detach().float()
+    d = hyp.shape[1]
+    idx = (hyp <= gt.unsqueeze(1)).sum(1) - 1  # plane just below gt, -1 if none
+    inside = mask & (idx >= 0) & (idx <= d - 2)
+    lo_i = idx.clamp(0, d - 2).unsqueeze(1)
+    lo, hi = hyp.gather(1, lo_i), hyp.gather(1, lo_i + 1)
+    w_hi = ((gt.unsqueeze(1) - lo) / (hi - lo).clamp_min(1e-12)).clamp(0, 1)
+    logp = prob.float().clamp_min(1e-6).log()
+    ce = -((1 - w_hi) * logp.gather(1, lo_i) + w_hi * logp.gather(1, lo_i + 1)).squeeze(1)
+    return ce[inside].sum(), int(inside.sum())
+
+
+def stage_losses(depths, vols, gt, no_surface, dmin, dmax, ce_weight: float, flat_weight: float):
+    """Per stage: (loss term, median |error| as a share of the range) over valid pixels."""
+    out = []
+    for k, ((err, mask), (prob, hyp)) in enumerate(zip(stage_residuals(depths, gt, dmin, dmax), vols)):
+        scale = STAGE_SCALES[k]
+        loss = depths[k].sum() * 0.0
+        med = float("nan")
+        if mask.any():
+            loss = loss + F.smooth_l1_loss(err[mask] * ERROR_UNITS, torch.zeros_like(err[mask]), beta=1.0)
+            med = float(err[mask].detach().abs().median())
+            if ce_weight:
+                total, count = plane_cross_entropy(prob, hyp, gt[:, ::scale, ::scale], mask)
+                if count:
+                    loss = loss + ce_weight * total / count
+        bg = no_surface[:, ::scale, ::scale]
+        if flat_weight and bg.any():
+            flat = -prob.float().clamp_min(1e-6).log().mean(1) - math.log(prob.shape[1])
+            loss = loss + flat_weight * flat[bg].mean()
+        out.append((loss, med))
+    return out
+
+
+# ---------------------------------------------------------------- evaluation
+
+
+def sparsification_ratio(err: np.ndarray, conf: np.ndarray) -> float:
+    """Mean error of the 50 % most confident pixels over the mean error of all of them."""
+    order = np.argsort(-conf, kind="stable")
+    return float(err[order[: max(len(err) // 2, 1)]].mean() / max(err.mean(), 1e-12))
+
+
+def heldout_sets(views: int, pseudo_root: Path, names=("synth", "hololens", "dtu")):
+    """Validation samples: synthetic scenes (classic and varied), held-out HoloLens frames, the
+    held-out DTU scan (against its pseudo-labels, with its object mask); those of ``names`` whose data is here."""
+    sets = {"synth": []}
+    for i, style in enumerate(("classic", "varied") if "synth" in names else ()):
+        scene = render(scene_options(HELDOUT_SEED_BASE + i, 512, 640, style=style,
+                                     textures=texture_files() if style == "varied" else ()))
+        for ref in [r for r in scene.pairs if scene.pairs[r]][:2]:
+            sets["synth"].append(to_inputs(synth_views(scene, ref, views))[:2])
+    holo = TRAIN_DATA / "hololens-000-train"
+    if "hololens" in names and holo.is_dir():
+        _, val = holo_split(holo)
+        src = RealSource([(holo, holo / "depth_gt", ".png")], [val])
+        entry = src.entries[0]
+        sets["hololens"] = [to_inputs(src.views(entry, r, views, size=(320, 512)))[:2]
+                            for r in sorted(val)[::6]]
+    dtu = TRAIN_DATA / DTU_VAL_SCAN
+    if "dtu" in names and (pseudo_root / DTU_VAL_SCAN / "depth").is_dir():
+        import cv2
+
+        src = RealSource([(dtu, pseudo_root / DTU_VAL_SCAN / "depth", ".pfm")])
+        entry = src.entries[0]
+        sets["dtu"] = []
+        for r in entry[3][::16]:
+            v = src.views(entry, r, views, size=(576, 768))
+            mask = cv2.imread(str(dtu / "masks" / f"{r:08d}.png"), cv2.IMREAD_GRAYSCALE).astype(np.float32)
+            mask, _ = prepare_view(mask, entry[0].views[r].camera, (576, 768), nearest=True)
+            sets["dtu"].append(to_inputs(v)[:2] + (mask > 0,))
+    return sets
+
+
+def evaluate(model, sets) -> dict:
+    """Held-out figures (fp32): synthetic per-stage medians; real median error, share within 1 % of
+    the range and the sparsification ratio of the final confidence (lower is better)."""
+    model.eval()
+    rec = {}
+    with torch.no_grad():
+        per_stage = [[] for _ in STAGE_SCALES]
+        for inputs, gt in sets["synth"]:
+            depths, _ = model(*inputs)
+            for k, (err, mask) in enumerate(stage_residuals(depths, gt, inputs[3], inputs[4])):
+                per_stage[k].append(float(err[mask].abs().median()))
+        if sets["synth"]:
+            rec["synth_median"] = [round(float(np.median(x)), 5) for x in per_stage]
+        for name in ("hololens", "dtu"):
+            if name not in sets:
+                continue
+            errs, confs, bg = [], [], []
+            for item in sets[name]:
+                (inputs, gt), extra = item[:2], item[2:]
+                depths, cs = model(*inputs)
+                err, mask = list(stage_residuals(depths, gt, inputs[3], inputs[4]))[-1]
+                errs.append(err[mask].abs().numpy())
+                confs.append(cs[-1][mask].numpy())
+                if extra:
+                    bg.append(cs[-1][0].numpy()[~extra[0]] > 0.5)
+            e, c = np.concatenate(errs), np.concatenate(confs)
+            rec[name] = {"median": round(float(np.median(e)), 5), "within_1pct": round(float((e < 0.01).mean()), 4),
+                         "sparsification": round(sparsification_ratio(e, c), 4)}
+            if bg:
+                rec[name]["background_confident"] = round(float(np.concatenate(bg).mean()), 4)
+    model.train()
+    return rec
+
+
+def recalibrate(model, sources: dict, per_source: int, views: int):
+    """A copy of ``model`` whose BatchNorm statistics are the plain average over ``per_source``
+    whole samples of each data source (fp32, the cameras' own depth ranges, no jitter), in eval mode.
+
+    Training runs on batches of one crop, so BatchNorm normalises with each crop's own statistics,
+    while the running averages it keeps for inference follow the last few bf16 crops with
+    loosened ranges; deployment uses statistics averaged over whole samples instead.
+    """
+    def batches():
+        for i in range(per_source):
+            for src in sources.values():
+                yield src.whole(i, views)[0]
+
+    model = copy.deepcopy(model)
+    calibrate_batchnorm(model, batches())
+    return model
+
+
+# ---------------------------------------------------------------- main
+
+
+def parse_mix(text: str) -> dict:
+    mix = {}
+    for part in text.split(","):
+        name, _, w = part.partition("=")
+        if name not in ("synth", "hololens", "dtu"):
+            raise argparse.ArgumentTypeError(f"--mix: unknown source {name!r} (synth, hololens, dtu)")
+        mix[name] = float(w or 1)
+    return mix
+
+
+def save_snapshot(path: Path, model, step: int, meta: dict):
+    """Float16 weights and the step, small enough to commit; resumed with a fresh optimizer."""
+    state = {k: (v.half() if v.is_floating_point() else v) for k, v in model.state_dict().items()}
+    tmp = Path(str(path) + ".tmp")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    torch.save({"model": state, "step": step, "config": model.cfg.to_dict(), "meta": meta}, str(tmp))
+    tmp.replace(path)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--out", required=True, type=Path)
+    ap.add_argument("--init", type=Path, default=None, help="start from this checkpoint's weights")
+    ap.add_argument("--uniform", action="store_true", help="train the all-uniform ablation (US)")
+    ap.add_argument("--mix", type=parse_mix, default=parse_mix("synth=0.4,hololens=0.3,dtu=0.3"))
+    ap.add_argument("--synth-style", choices=["classic", "varied"], default="varied")
+    ap.add_argument("--pseudo", type=Path, default=Path("train/pseudo"), help="tools/pseudo_labels.py outputs")
+    ap.add_argument("--steps", type=int, default=12000)
+    ap.add_argument("--minutes", type=float, default=None, help="stop (resumably) after this much wall time")
+    ap.add_argument("--stop-at", type=int, default=None,
+                    help="stop (resumably) at this step; the schedule still runs to --steps")
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--size", default="128x192", help="training size HxW (multiples of 64)")
+    ap.add_argument("--views", type=int, default=5)
+    ap.add_argument("--lr", type=float, default=1e-3)
+    ap.add_argument("--ce-weight", type=float, default=0.5)
+    ap.add_argument("--flat-weight", type=float, default=0.1)
+    ap.add_argument("--eval-every", type=int, default=1000)
+    ap.add_argument("--heldout", default="synth,hololens,dtu", help="validation sets to score at each evaluation")
+    ap.add_argument("--precision", choices=["bf16", "fp32"], default="bf16")
+    ap.add_argument("--threads", type=int, default=None)
+    ap.add_argument("--calibration-samples", type=int, default=8,
+                    help="whole samples per source averaged for the final BatchNorm statistics (2 at interim evaluations)")
+    ap.add_argument("--snapshot", type=Path, default=None, help="also keep a float16 copy here (to commit)")
+    ap.add_argument("--recalibrate-only", action="store_true",
+                    help="recalibrate OUT/last.pt, evaluate and save model.pt without training")
+    args = ap.parse_args(argv)
+    if args.threads:
+        torch.set_num_threads(args.threads)
+    h, w = (int(x) for x in args.size.split("x"))
+    args.out.mkdir(parents=True, exist_ok=True)
+
+    torch.manual_seed(args.seed)
+    if args.init is not None:
+        model, _ = load_model(args.init)
+    else:
+        model = SuperMVS(ModelConfig.uniform() if args.uniform else ModelConfig())
+        for hyp in model.hypotheses:
+            if hyp.samplenet is not None:
+                hyp.samplenet.zero_heads()  # start from uniform shares
+    model.float()
+    opt = torch.optim.Adam(model.parameters(), lr=args.lr)
+    step = 0
+    last = args.out / "last.pt"
+    if last.exists():
+        state = torch.load(last, map_location="cpu", weights_only=True)
+        model.load_state_dict(state["model"])
+        opt.load_state_dict(state["optim"])
+        step = int(state["step"])
+        print(f"resumed from {last} at step {step}", flush=True)
+    elif args.snapshot is not None and args.snapshot.exists():
+        state = torch.load(args.snapshot, map_location="cpu", weights_only=True)
+        model.load_state_dict({k: v.float() if v.is_floating_point() else v for k, v in state["model"].items()})
+        step = int(state["step"])
+        print(f"resumed from {args.snapshot} at step {step} (fresh optimizer)", flush=True)
+    model.train()
+
+    sources = build_sources(args.mix, args.seed, args.synth_style, args.pseudo)
+    names = sorted(sources)
+    weights = np.array([args.mix[n] for n in names])
+    weights = weights / weights.sum()
+    sets = heldout_sets(args.views, args.pseudo, args.heldout.split(","))
+    log = open(args.out / "log.jsonl", "a")
+
+    def publish(model, step, samples):
+        """Recalibrate BatchNorm, log held-out errors, save model.pt and model_stepN.pt."""
+        final = recalibrate(model, sources, samples, args.views)
+        rec = {"step": step, "calibration_samples": samples, **evaluate(final, sets)}
+        print(json.dumps(rec), flush=True)
+        log.write(json.dumps(rec) + "\n")
+        log.flush()
+        meta = {"kind": "trained-mixed", "step": step, "seed": args.seed, "mix": args.mix, "heldout": rec,
+                "size": args.size, "views": args.views, "uniform": args.uniform, "synth_style": args.synth_style,
+                "init": str(args.init) if args.init else None}
+        save_checkpoint(args.out / "model.pt", final, meta=meta)
+        shutil.copyfile(args.out / "model.pt", args.out / f"model_step{step}.pt")
+        if args.snapshot is not None:
+            save_snapshot(args.snapshot, model, step, meta)
+
+    if args.recalibrate_only:
+        publish(model, step, args.calibration_samples)
+        return 0
+    if args.stop_at is not None and step >= args.stop_at:
+        print(f"already at step {step} (--stop-at {args.stop_at})", flush=True)
+        return 0
+    t_start = t_last = time.time()
+    while step < args.steps:
+        rng = np.random.default_rng([args.seed, step])
+        name = names[int(rng.choice(len(names), p=weights))]
+        inputs, gt, no_surface = sources[name].sample(step, rng, (h, w), args.views)
+        lr = args.lr * (0.1 + 0.9 * 0.5 * (1 + math.cos(math.pi * step / args.steps)))
+        for g in opt.param_groups:
+            g["lr"] = lr
+        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=args.precision == "bf16"):
+            depths, _, vols = model(*inputs, volumes=True)
+        terms = stage_losses(depths, vols, gt, no_surface, inputs[3], inputs[4], args.ce_weight, args.flat_weight)
+        loss = sum(wt * t[0] for wt, t in zip(STAGE_WEIGHTS, terms))
+        opt.zero_grad(set_to_none=True)
+        if torch.isfinite(loss):
+            loss.backward()
+            torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
+            opt.step()
+        step += 1
+        if step % 20 == 0:
+            rec = {"step": step, "source": name, "loss": round(float(loss.detach()), 4), "lr": lr,
+                   "train_median_err": [round(t[1], 5) for t in terms],
+                   "s_per_step": round((time.time() - t_last) / 20, 3)}
+            t_last = time.time()
+            print(json.dumps(rec), flush=True)
+            log.write(json.dumps(rec) + "\n")
+            log.flush()
+        done = (step >= args.steps or (args.stop_at is not None and step >= args.stop_at)
+                or (args.minutes and time.time() - t_start > 60 * args.minutes))
+        if step % 100 == 0 or done:
+            torch.save({"model": model.state_dict(), "optim": opt.state_dict(), "step": step}, str(last) + ".tmp")
+            Path(str(last) + ".tmp").replace(last)
+        if step % args.eval_every == 0 or done:
+            publish(model, step, args.calibration_samples if done else 2)
+        if done:
+            break
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
