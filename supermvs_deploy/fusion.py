@@ -222,7 +222,7 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
     from tqdm import tqdm
 
     t0 = time.perf_counter()
-    pairs = read_pair(run_dir / "pair.txt")
+    pairs = read_pair(run_dir / "pair.txt", warn=log or print)
     if not (run_dir / opts.depth_dir).is_dir():
         raise SceneError(run_dir / opts.depth_dir, "missing depth folder")
     run = _Run(run_dir, opts, cache_size=opts.num_sources + 2)

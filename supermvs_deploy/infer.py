@@ -79,7 +79,7 @@ def infer_scene(scene_dir, out_dir, backend, opts: InferOptions | None = None, m
     from tqdm import tqdm
 
     opts = (opts or InferOptions()).validate()
-    scene = read_scene(scene_dir, depth_line=opts.depth_line)  # a bad cam or pair stops here, before any work
+    scene = read_scene(scene_dir, depth_line=opts.depth_line, warn=warn)  # a bad cam or pair stops here, before any work
     out = Path(out_dir)
     report = InferReport()
     sizes = {}

@@ -195,8 +195,14 @@ def write_cam(path, cam: Camera):
 
 # ---------------------------------------------------------------- pair.txt
 
-def read_pair(path) -> dict[int, list[tuple[int, float]]]:
-    """Read ``pair.txt``: view count, then per view its id and ``M id score id score ...``."""
+def read_pair(path, warn=print) -> dict[int, list[tuple[int, float]]]:
+    """Read ``pair.txt``: view count, then per view its id and ``M id score id score ...``.
+
+    Converters in the wild list a view among its own sources, or append every other view with
+    score 0 (no overlap). Both are dropped, with one ``warn`` line per file: a zero (or negative)
+    score only where the same view lists a positive one, since an all-zero list still carries
+    its ranking. What cannot be read as view ids and scores raises :class:`SceneError`.
+    """
     path = Path(path)
     try:
         tokens = path.read_text(encoding="utf-8").split()
@@ -224,6 +230,7 @@ def read_pair(path) -> dict[int, list[tuple[int, float]]]:
     if n <= 0:
         raise SceneError(path, f"view count must be positive, found {n}")
     pairs: dict[int, list[tuple[int, float]]] = {}
+    dropped_self = dropped_zero = 0
     for _ in range(n):
         ref = take(int, "a reference view id")
         if not 0 <= ref < n:
@@ -240,11 +247,18 @@ def read_pair(path) -> dict[int, list[tuple[int, float]]]:
             if not 0 <= src < n:
                 raise SceneError(path, f"source id {src} of view {ref} out of range 0..{n - 1}")
             if src == ref:
-                raise SceneError(path, f"view {ref} lists itself as a source")
+                dropped_self += 1
+                continue
             srcs.append((src, score))
+        if any(score > 0 for _, score in srcs):
+            dropped_zero += sum(score <= 0 for _, score in srcs)
+            srcs = [(s, score) for s, score in srcs if score > 0]
         pairs[ref] = srcs
     if pos != len(tokens):
         raise SceneError(path, f"unexpected text after {n} views: {tokens[pos]!r}")
+    if dropped_self or dropped_zero:
+        warn(f"warning: {path}: dropped {dropped_self} self-reference(s) and {dropped_zero} zero-score source(s) "
+             "(no overlap)")
     return pairs
 
 
@@ -331,11 +345,12 @@ def write_image(path, image: np.ndarray):
 
 # ---------------------------------------------------------------- scenes
 
-def read_scene(root, depth_line: str = "interval", depth_num: int = DEFAULT_DEPTH_NUM) -> Scene:
+def read_scene(root, depth_line: str = "interval", depth_num: int = DEFAULT_DEPTH_NUM, warn=print) -> Scene:
     """Read and validate an MVSNet-layout scene (cams and pairs now, images on demand).
 
     Every view named in pair.txt must have a cam file and an image file; the first fault
-    found raises :class:`SceneError` naming the file.
+    found raises :class:`SceneError` naming the file. ``warn`` gets pair.txt's one line about
+    dropped entries (see :func:`read_pair`).
     """
     root = Path(root)
     if not root.is_dir():
@@ -343,7 +358,7 @@ def read_scene(root, depth_line: str = "interval", depth_num: int = DEFAULT_DEPT
     for sub in ("images", "cams"):
         if not (root / sub).is_dir():
             raise SceneError(root / sub, "missing folder (an MVSNet scene has images/, cams/ and pair.txt)")
-    pairs = read_pair(root / "pair.txt")
+    pairs = read_pair(root / "pair.txt", warn=warn)
     views = {}
     for vid in sorted(pairs):
         cam = read_cam(root / "cams" / f"{vid:08d}_cam.txt", depth_line=depth_line, depth_num=depth_num)

@@ -72,13 +72,25 @@ def test_pair_round_trip(tmp_path):
     ("2\n0\n1 1 1.0\n7\n1 0 1.0\n", "out of range"),
     ("2\n0\n1 1 1.0\n", "ends early"),
     ("2\n0\n1 1 abc\n1\n1 0 1\n", "expected a score"),
-    ("2\n0\n1 0 1.0\n1\n1 0 1\n", "itself"),
+    ("2\n0\n1 1 1.0\n0\n1 1 1\n", "listed twice"),
     ("", "ends early"),
 ])
 def test_pair_malformed(tmp_path, text, fault):
     (tmp_path / "pair.txt").write_text(text)
     with pytest.raises(SceneError, match=fault):
         read_pair(tmp_path / "pair.txt")
+
+
+def test_pair_drops_self_references_and_zero_scores_with_one_warning(tmp_path):
+    # As a public 40-view scene's converter writes it: the view itself last, zero-score views after the real ones.
+    (tmp_path / "pair.txt").write_text("3\n0\n3 1 5.5 2 0 0 0\n1\n2 0 5.5 1 0\n2\n2 0 0.0 1 0\n")
+    warnings = []
+    pairs = read_pair(tmp_path / "pair.txt", warn=warnings.append)
+    assert pairs == {0: [(1, 5.5)], 1: [(0, 5.5)], 2: [(0, 0.0), (1, 0.0)]}  # an all-zero list keeps its ranking
+    assert len(warnings) == 1 and "2 self-reference(s) and 1 zero-score" in warnings[0]
+    write_pair(tmp_path / "clean.txt", pairs)
+    read_pair(tmp_path / "clean.txt", warn=warnings.append)
+    assert len(warnings) == 1  # a clean file says nothing
 
 
 def test_images_8_16_bit_gray_and_rgba(tmp_path):
