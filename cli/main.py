@@ -269,6 +269,30 @@ def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite
                f"{total:.2f} s per view on {runner.provider}")
 
 
+@cli.command("import-colmap")
+@click.argument("model", type=click.Path(file_okay=False))
+@click.option("--out", "out", required=True, type=click.Path(file_okay=False), help="MVSNet-layout scene to write.")
+@click.option("--images", default=None, type=click.Path(file_okay=False),
+              help="The model's images (default: images/ of the workspace, or the photo folder sfm recorded).")
+@click.option("--min-points", default=10, show_default=True, help="Observed 3D points a view needs for its depth range.")
+@click.option("--depth-margin", default=0.1, show_default=True,
+              help="Share of the points' depth span (1st to 99th percentile) added below and above.")
+@click.option("--max-sources", default=10, show_default=True, help="Sources per view in pair.txt.")
+def import_colmap_cmd(model, out, images, min_points, depth_margin, max_sources):
+    """A COLMAP sparse model (binary or text; a model folder or a workspace) and its images to an
+    MVSNet-layout scene. Distorted cameras are undistorted first (needs the 'colmap' extra)."""
+    from supermvs_deploy.colmap_import import ImportOptions, import_colmap, locate_model
+
+    opts = ImportOptions(min_points=min_points, depth_margin=depth_margin, max_sources=max_sources).validate()
+    model_dir, images_dir = locate_model(model, images)
+    report = import_colmap(model_dir, images_dir, out, opts, warn=lambda m: click.echo(m, err=True))
+    click.echo(f"wrote {out}: {report.views} views from {model_dir}"
+               f"{' (undistorted)' if report.undistorted else ''}, {len(report.skipped)} left out; "
+               f"{report.points:,} points, median reprojection {report.median_reprojection_px:.2f} px, "
+               f"worst view's share of points inside its depth range {report.min_share_in_range:.1%} "
+               f"({report.seconds:.1f} s)")
+
+
 @cli.command("demo")
 @click.option("--out", "out", default="demo_out", show_default=True, type=click.Path(file_okay=False))
 @click.option("--model", "model", default=None, help="Model to run (default: the bundled demo model).")

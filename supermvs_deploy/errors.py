@@ -39,3 +39,5 @@ class DependencyError(SupermvsError):
 
 # What to install when a command needs PyTorch (export, checkpoints, training, --backend torch).
 EXPORT_EXTRA = "pip install 'supermvs-deploy[export]'"
+# What to install when a command needs pycolmap (sfm, undistorting a COLMAP model, reconstruct from photos).
+COLMAP_EXTRA = "pip install 'supermvs-deploy[colmap]'"

@@ -44,6 +44,44 @@ def atomic_path(path):
         raise
 
 
+def check_replaceable(path, marker: str):
+    """Refuse (:class:`SceneError`) an output folder that exists, is not empty and lacks ``marker``
+    (the file an earlier run of the same step wrote last): a user's unrelated folder is never replaced."""
+    from .errors import SceneError
+
+    path = Path(path)
+    if path.exists() and not (path.is_dir() and (not any(path.iterdir()) or (path / marker).is_file())):
+        raise SceneError(path, f"exists and was not written by this step (no {marker}); choose another output")
+
+
+@contextlib.contextmanager
+def atomic_dir(path, marker: str):
+    """Yield a temporary folder next to ``path``; on success it takes ``path``'s place.
+
+    ``path`` must pass :func:`check_replaceable`. On any exception the temporary folder is removed
+    and ``path`` is left as it was.
+    """
+    import shutil
+
+    path = Path(path)
+    check_replaceable(path, marker)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent))
+    try:
+        yield tmp
+        os.chmod(tmp, 0o777 & ~_UMASK)
+        if path.exists():
+            old = Path(tempfile.mkdtemp(prefix=f".{path.name}.", suffix=".old", dir=path.parent))
+            os.replace(path, old / path.name)
+            os.replace(tmp, path)
+            shutil.rmtree(old, ignore_errors=True)
+        else:
+            os.replace(tmp, path)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+
+
 def write_bytes_atomic(path, data: bytes):
     with atomic_path(path) as tmp:
         Path(tmp).write_bytes(data)

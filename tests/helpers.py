@@ -51,3 +51,33 @@ def cli_without_torch(*args) -> subprocess.CompletedProcess:
             "from supermvs_cli.main import cli\n"
             f"cli({[str(a) for a in args]!r})\n")
     return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+
+
+def pycolmap_model(cams, names, points, sizes, model="PINHOLE", extra=()):
+    """A ``pycolmap.Reconstruction`` built by the package itself from our cameras (list of
+    :class:`Camera`), image names, world points (P, 3) and image sizes [(h, w)], one COLMAP camera
+    per view. ``model`` and its ``extra`` (distortion) parameters follow COLMAP; each point is
+    observed wherever it projects in front of a camera and inside its image, at the pixel COLMAP's
+    own projection gives (its pixel centres sit at +0.5)."""
+    import pycolmap
+
+    rec = pycolmap.Reconstruction()
+    tracks = {}
+    for i, (cam, name, (h, w)) in enumerate(zip(cams, names, sizes), 1):
+        k = cam.intrinsic
+        focal = [k[0, 0]] if model.startswith("SIMPLE") or model == "RADIAL" else [k[0, 0], k[1, 1]]
+        ccam = pycolmap.Camera(model=model, width=w, height=h, camera_id=i,
+                               params=[*focal, k[0, 2] + 0.5, k[1, 2] + 0.5, *extra])
+        rec.add_camera_with_trivial_rig(ccam)
+        pose = pycolmap.Rigid3d(cam.extrinsic[:3])
+        xy = [ccam.img_from_cam(pose * p) if (pose * p)[2] > 0 else None for p in points]
+        seen = [j for j, q in enumerate(xy) if q is not None and 0 <= q[0] < w and 0 <= q[1] < h]
+        image = pycolmap.Image(name=name, camera_id=i, image_id=i,
+                               points2D=pycolmap.Point2DList([pycolmap.Point2D(xy[j]) for j in seen]))
+        rec.add_image_with_trivial_frame(image, pose)
+        for idx, j in enumerate(seen):
+            tracks.setdefault(j, []).append(pycolmap.TrackElement(i, idx))
+    for j, xyz in enumerate(points):
+        if len(tracks.get(j, [])) >= 2:
+            rec.add_point3D(np.asarray(xyz, float), pycolmap.Track(tracks[j]), np.array([j % 256, 7, 9], np.uint8))
+    return rec

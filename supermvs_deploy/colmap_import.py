@@ -1,0 +1,288 @@
+"""COLMAP import: a sparse model and its images to an MVSNet-layout scene.
+
+Reads the model with our own reader (:mod:`supermvs_deploy.colmap_formats`; binary or text).
+Cameras with lens distortion are undistorted first by COLMAP's undistorter (pycolmap, the
+'colmap' extra), so the network sees pinhole images; pinhole models need no pycolmap. Per view:
+the depth range comes from the 3D points the image observes (``depth_percentiles`` of their
+depths, widened by ``depth_margin`` of that span on both sides); a view observing fewer than
+``min_points`` points has no usable range and is left out, by name. Sources are ranked by
+MVSNet's view-selection score over shared 3D points (``colmap2mvsnet.py``: each shared point adds
+``exp(-(theta - 5)^2 / (2 sigma^2))`` for the baseline angle theta in degrees, sigma 1 below 5
+degrees and 10 above). Views are numbered in the order of their COLMAP names, so a video keeps
+its order. ``import.json``, written last, maps each view to its COLMAP name and image id and
+records each view's point count, reprojection error and the share of its points inside its range.
+
+Conventions as in :mod:`supermvs_deploy.scene` (world-to-camera extrinsics, pixel centres at
+integer coordinates, depth as z); COLMAP's half-pixel shift is applied by the format module.
+COLMAP's scale is arbitrary: the depth ranges follow the points, nothing assumes a unit.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import tempfile
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .colmap_formats import ColmapModel, model_files, read_model
+from .errors import OptionsError, SceneError
+from .formats import atomic_dir, check_replaceable, write_bytes_atomic, write_text_atomic
+from .geometry import project_points
+from .scene import Camera, read_image_u8, write_cam, write_image, write_pair
+
+MARKER = "import.json"
+# MVSNet's view-selection score (colmap2mvsnet.py): preferred baseline angle and spreads, in degrees.
+THETA0, SIGMA1, SIGMA2 = 5.0, 1.0, 10.0
+_COPY_AS = {".jpg": ".jpg", ".jpeg": ".jpg", ".png": ".png"}  # image types read_scene takes as they are
+
+
+@dataclass
+class ImportOptions:
+    """Options of :func:`import_colmap`; ``validate()`` names the first bad field."""
+
+    min_points: int = 10                                   # observed 3D points a view needs for a depth range
+    depth_percentiles: tuple[float, float] = (1.0, 99.0)   # of the observed points' depths
+    depth_margin: float = 0.1                              # share of that span added below and above
+    depth_num: int = 192
+    max_sources: int = 10
+
+    def validate(self) -> "ImportOptions":
+        if self.min_points < 1:
+            raise OptionsError(f"min_points: must be at least 1, got {self.min_points}")
+        lo, hi = self.depth_percentiles
+        if not 0 <= lo < hi <= 100:
+            raise OptionsError(f"depth_percentiles: need 0 <= low < high <= 100, got {lo}, {hi}")
+        if not self.depth_margin >= 0:
+            raise OptionsError(f"depth_margin: must be 0 or more, got {self.depth_margin}")
+        if self.depth_num < 2:
+            raise OptionsError(f"depth_num: must be at least 2, got {self.depth_num}")
+        if self.max_sources < 1:
+            raise OptionsError(f"max_sources: must be at least 1, got {self.max_sources}")
+        return self
+
+
+@dataclass
+class ImportReport:
+    out: Path
+    views: int = 0
+    skipped: dict = field(default_factory=dict)       # COLMAP name -> why it was left out
+    undistorted: bool = False
+    points: int = 0
+    median_reprojection_px: float = float("nan")      # over all observations of the kept views
+    min_share_in_range: float = float("nan")          # the worst view's share of its points inside its range
+    seconds: float = 0.0
+
+
+# ---------------------------------------------------------------- array functions
+
+def depths_to_range(z: np.ndarray, percentiles=(1.0, 99.0), margin: float = 0.1) -> tuple[float, float]:
+    """A depth range ``(depth_min, depth_max)`` from the depths ``(N,)`` (all > 0) of a view's points.
+
+    The percentiles' span widened by ``margin`` of itself on each side, and by at least 1 % of the
+    far depth (a flat scene facing the camera has almost no span); ``depth_min`` stays above half
+    the near percentile, so it is positive.
+    """
+    lo, hi = (float(v) for v in np.percentile(z, percentiles))
+    pad = max(margin * (hi - lo), 0.01 * hi)
+    return max(lo - pad, 0.5 * lo), hi + pad
+
+
+def tracks_to_view_scores(centers: np.ndarray, xyz: np.ndarray, track_point: np.ndarray,
+                          track_view: np.ndarray, chunk: int = 1 << 22) -> np.ndarray:
+    """MVSNet's view-selection scores ``(V, V)`` (symmetric, zero diagonal).
+
+    ``centers`` (V, 3) camera centres, ``xyz`` (P, 3) points, and the observations as two (T,)
+    arrays: point index and view index. Points are grouped by track length so each group is one
+    ``(n, L, L)`` array of baseline angles.
+    """
+    v = len(centers)
+    obs = np.unique(np.stack([track_point, track_view], 1), axis=0)  # a view counts once per point
+    tp, tv = obs[:, 0], obs[:, 1]
+    starts = np.flatnonzero(np.r_[True, tp[1:] != tp[:-1]])
+    lengths = np.diff(np.r_[starts, len(tp)])
+    scores = np.zeros(v * v)
+    for length in np.unique(lengths[lengths >= 2]):
+        group = starts[lengths == length]
+        step = max(1, chunk // (length * length))
+        for a in range(0, len(group), step):
+            first = group[a:a + step]
+            idx = first[:, None] + np.arange(length)               # (n, L)
+            views = tv[idx]
+            rays = centers[views] - xyz[tp[first]][:, None, :]     # (n, L, 3) point to camera
+            rays /= np.linalg.norm(rays, axis=2, keepdims=True)
+            cos = np.clip(np.einsum("nld,nmd->nlm", rays, rays), -1.0, 1.0)
+            theta = np.degrees(np.arccos(cos))
+            sigma = np.where(theta <= THETA0, SIGMA1, SIGMA2)
+            w = np.exp(-((theta - THETA0) ** 2) / (2 * sigma**2))
+            pair = views[:, :, None] * v + views[:, None, :]
+            off = ~np.eye(length, dtype=bool)[None].repeat(len(first), 0)
+            scores += np.bincount(pair[off], weights=w[off], minlength=v * v)
+    return scores.reshape(v, v)
+
+
+def scores_to_pairs(scores: np.ndarray, max_sources: int) -> dict[int, list[tuple[int, float]]]:
+    """Per view, its best ``max_sources`` sources with a positive score, best first."""
+    pairs = {}
+    for ref in range(len(scores)):
+        order = [int(j) for j in np.argsort(-scores[ref], kind="stable") if j != ref and scores[ref, j] > 0]
+        pairs[ref] = [(j, float(scores[ref, j])) for j in order[:max_sources]]
+    return pairs
+
+
+# ---------------------------------------------------------------- finding the input
+
+def locate_model(path, images=None) -> tuple[Path, Path]:
+    """``(model folder, images folder)`` for a model folder or a COLMAP workspace.
+
+    The model is ``path`` itself, ``path/sparse/0`` or ``path/sparse`` (of several numbered models
+    the one with the most images). The images are ``images`` when given, else the workspace's
+    ``images/`` (beside ``sparse/``), else the photo folder an ``sfm`` workspace records.
+    """
+    path = Path(path)
+    if not path.is_dir():
+        raise SceneError(path, "no such folder")
+    candidates = [path, path / "sparse" / "0", path / "sparse"]
+    numbered = sorted(p for p in (path / "sparse").glob("*") if p.is_dir() and p.name.isdigit())
+    model = next((p for p in candidates if model_files(p) is not None), None)
+    if model == path / "sparse" / "0" and len(numbered) > 1:
+        model = max(numbered, key=lambda p: len(read_model(p).images) if model_files(p) else -1)
+    if model is None:
+        raise SceneError(path, "no COLMAP model here, in sparse/0/ or sparse/ (cameras, images and points3D "
+                               "as .bin or .txt)")
+    if images is not None:
+        return model, Path(images)
+    roots = [model, *model.parents][:4]
+    for root in roots:
+        if (root / "images").is_dir():
+            return model, root / "images"
+        if (root / "sfm.json").is_file():
+            return model, Path(json.loads((root / "sfm.json").read_text())["photos"])
+    raise SceneError(model, "found the model but no images/ folder beside it; pass the images folder")
+
+
+# ---------------------------------------------------------------- the step
+
+def _undistort(model_dir: Path, images_dir: Path, work: Path, progress: bool) -> tuple[ColmapModel, Path]:
+    """COLMAP's undistorter into ``work``: the pinhole model and its images."""
+    from ._pycolmap import quiet, require_pycolmap, run_with_progress
+
+    pycolmap = require_pycolmap("Undistorting a COLMAP model with lens distortion")
+    n = len(read_model(model_dir).images)
+
+    def count():
+        return sum(1 for p in (work / "images").rglob("*") if p.is_file()) if (work / "images").is_dir() else 0
+
+    with quiet(pycolmap):
+        run_with_progress(lambda: pycolmap.undistort_images(str(work), str(model_dir), str(images_dir)),
+                          count, n, "undistort", "image", progress)
+    return read_model(work / "sparse"), work / "images"
+
+
+def import_colmap(model_dir, images_dir, out_dir, opts: ImportOptions | None = None, progress: bool = True,
+                  warn=print) -> ImportReport:
+    """Write the MVSNet-layout scene ``out_dir`` for the COLMAP model ``model_dir`` and its images."""
+    opts = (opts or ImportOptions()).validate()
+    t0 = time.perf_counter()
+    model_dir, images_dir, out = Path(model_dir), Path(images_dir), Path(out_dir)
+    check_replaceable(out, MARKER)
+    model = read_model(model_dir)
+    missing = [im for im in sorted(model.images.values(), key=lambda im: im.name)
+               if not (images_dir / im.name).is_file()]
+    if missing:
+        more = f" ({len(missing)} of {len(model.images)} model images are missing)" if len(missing) > 1 else ""
+        raise SceneError(images_dir / missing[0].name, f"missing image of model image {missing[0].id}{more}")
+    report = ImportReport(out=out)
+    record = {"model": str(model_dir), "images": str(images_dir), "options": asdict(opts)}
+    out.parent.mkdir(parents=True, exist_ok=True)
+    work = Path(tempfile.mkdtemp(prefix=f".{out.name}.", suffix=".undistort", dir=out.parent))
+    try:
+        if any(c.intrinsic() is None for c in model.cameras.values()):
+            model, images_dir = _undistort(model_dir, images_dir, work, progress)
+            report.undistorted = True
+        with atomic_dir(out, MARKER) as tmp:
+            _write_scene(model, images_dir, tmp, opts, report, record, progress, warn)
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    report.seconds = round(time.perf_counter() - t0, 3)
+    return report
+
+
+def _write_scene(model: ColmapModel, images_dir: Path, out: Path, opts: ImportOptions, report: ImportReport,
+                 record: dict, progress: bool, warn):
+    from tqdm import tqdm
+
+    pts = model.points
+    track_point = pts.track_point
+    images = sorted(model.images.values(), key=lambda im: im.name)
+    kept, rows = [], []
+    for im in images:
+        cam = model.cameras[im.camera_id]
+        k, e = cam.intrinsic(), im.extrinsic
+        sel = pts.track_image == im.id
+        xyz = pts.xyz[track_point[sel]]
+        uv, z = project_points(xyz, k, e)
+        front = z > 0
+        if front.sum() < opts.min_points:
+            report.skipped[im.name] = f"observes {int(front.sum())} 3D points in front of it (needs {opts.min_points})"
+            continue
+        dmin, dmax = depths_to_range(z[front], opts.depth_percentiles, opts.depth_margin)
+        observed = im.xys[pts.track_point2d[sel]] - 0.5  # COLMAP's pixel centres sit at +0.5
+        err = np.linalg.norm(uv[front] - observed[front], axis=1)
+        inside = float(np.mean((z[front] >= dmin) & (z[front] <= dmax)))
+        kept.append((im, Camera(extrinsic=e, intrinsic=k, depth_min=dmin, depth_max=dmax, depth_num=opts.depth_num)))
+        rows.append({"name": im.name, "image_id": im.id, "camera_id": im.camera_id, "points": int(front.sum()),
+                     "depth_min": dmin, "depth_max": dmax, "median_reprojection_px": round(float(np.median(err)), 4),
+                     "share_in_range": round(inside, 4), "_err": err})
+    if report.skipped:
+        names = ", ".join(list(report.skipped)[:10]) + (" ..." if len(report.skipped) > 10 else "")
+        warn(f"warning: left out {len(report.skipped)} view(s) with too few 3D points for a depth range: {names}")
+    if len(kept) < 2:
+        raise SceneError(record["model"], f"only {len(kept)} view(s) observe {opts.min_points} or more 3D points; "
+                                 "a scene needs at least 2")
+
+    kept_ids = np.array([im.id for im, _ in kept])
+    order = np.argsort(kept_ids)
+    where = np.minimum(np.searchsorted(kept_ids[order], pts.track_image), len(kept_ids) - 1)
+    obs = kept_ids[order][where] == pts.track_image
+    views = order[where[obs]]
+    centers = np.array([cam.center for _, cam in kept])
+    scores = tracks_to_view_scores(centers, pts.xyz, track_point[obs], views)
+    linked = np.flatnonzero(scores.max(axis=1) > 0)
+    if len(linked) < len(kept):  # a view without sources cannot get a depth map
+        lonely = [kept[v][0].name for v in range(len(kept)) if v not in set(linked)]
+        for name in lonely:
+            report.skipped[name] = "shares no 3D point with another view"
+        warn(f"warning: left out {len(lonely)} view(s) that share no 3D point with another: " + ", ".join(lonely[:10]))
+        kept, rows, scores = [kept[v] for v in linked], [rows[v] for v in linked], scores[np.ix_(linked, linked)]
+        if len(kept) < 2:
+            raise SceneError(record["model"], "no two views share a 3D point")
+    pairs = scores_to_pairs(scores, opts.max_sources)
+
+    for vid, (im, cam) in enumerate(tqdm(kept, desc="import", unit="view", disable=not progress)):
+        src = images_dir / im.name
+        copy_as = _COPY_AS.get(src.suffix.lower())
+        image = read_image_u8(src)  # every image is decoded: a truncated one stops the import here
+        cam_size = (model.cameras[im.camera_id].height, model.cameras[im.camera_id].width)
+        if image.shape[:2] != cam_size:
+            raise SceneError(src, f"is {image.shape[1]}x{image.shape[0]} but its camera {im.camera_id} says "
+                                  f"{cam_size[1]}x{cam_size[0]}")
+        if copy_as:
+            write_bytes_atomic(out / "images" / f"{vid:08d}{copy_as}", src.read_bytes())
+        else:
+            write_image(out / "images" / f"{vid:08d}.png", image)
+        write_cam(out / "cams" / f"{vid:08d}_cam.txt", cam)
+    write_pair(out / "pair.txt", pairs)
+
+    all_err = np.concatenate([r.pop("_err") for r in rows])
+    report.views = len(kept)
+    report.points = len(pts)
+    report.median_reprojection_px = round(float(np.median(all_err)), 4)
+    report.min_share_in_range = min(r["share_in_range"] for r in rows)
+    record.update({"undistorted": report.undistorted, "points": report.points,
+              "median_reprojection_px": report.median_reprojection_px, "min_share_in_range": report.min_share_in_range,
+              "views": {f"{vid:08d}": row for vid, row in enumerate(rows)}, "skipped": report.skipped})
+    write_text_atomic(out / MARKER, json.dumps(record, indent=2) + "\n")  # last: marks the scene complete

@@ -1,0 +1,150 @@
+import json
+import math
+import shutil
+
+import numpy as np
+import pytest
+
+from helpers import pycolmap_model
+from supermvs_deploy.colmap_import import (ImportOptions, depths_to_range, import_colmap, locate_model,
+                                           scores_to_pairs, tracks_to_view_scores)
+from supermvs_deploy.errors import FormatError, OptionsError, SceneError
+from supermvs_deploy.formats import read_pfm
+from supermvs_deploy.geometry import depth_to_points, project_points
+from supermvs_deploy.scene import read_scene
+
+pycolmap = pytest.importorskip("pycolmap")
+
+
+def _surface_points(scene, step=6):
+    """World points on the rendered surface: every ``step``-th pixel of each view's exact depth."""
+    pts = []
+    for vid, view in scene.views.items():
+        depth = read_pfm(scene.root / "depth_gt" / f"{vid:08d}.pfm")
+        world = depth_to_points(depth, view.camera.intrinsic, view.camera.extrinsic)[::step, ::step]
+        pts.append(world[depth[::step, ::step] > 0])
+    return np.concatenate(pts)
+
+
+def _workspace(tmp_path, synth_scene, model="PINHOLE", extra=(), points=None, binary=True):
+    """A COLMAP workspace (images/, sparse/0/) made by pycolmap from the synthetic scene's own cameras."""
+    scene = read_scene(synth_scene)
+    ws = tmp_path / "ws"
+    shutil.copytree(synth_scene / "images", ws / "images")
+    names = [scene.views[v].image_path.name for v in scene.ids]
+    cams = [scene.views[v].camera for v in scene.ids]
+    pts = _surface_points(scene) if points is None else points
+    rec = pycolmap_model(cams, names, pts, [(128, 160)] * len(cams), model=model, extra=extra)
+    (ws / "sparse" / "0").mkdir(parents=True)
+    (rec.write_binary if binary else rec.write_text)(str(ws / "sparse" / "0"))
+    return scene, ws
+
+
+@pytest.mark.parametrize("binary", [True, False])
+def test_import_gives_back_the_scene_cams(tmp_path, synth_scene, binary):
+    scene, ws = _workspace(tmp_path, synth_scene, binary=binary)
+    model_dir, images = locate_model(ws)
+    assert (model_dir, images) == (ws / "sparse" / "0", ws / "images")
+    report = import_colmap(model_dir, images, tmp_path / "out", progress=False, warn=pytest.fail)
+    out = read_scene(tmp_path / "out")
+    record = json.loads((tmp_path / "out" / "import.json").read_text())
+    assert report.views == len(scene.ids) and not report.undistorted and not report.skipped
+    assert report.median_reprojection_px < 1e-6 and report.min_share_in_range >= 0.98
+    for vid in out.ids:
+        name = record["views"][f"{vid:08d}"]["name"]
+        truth = next(v for v in scene.views.values() if v.image_path.name == name)
+        cam = out.views[vid].camera
+        np.testing.assert_allclose(cam.intrinsic, truth.camera.intrinsic, atol=1e-9)
+        np.testing.assert_allclose(cam.extrinsic, truth.camera.extrinsic, atol=1e-9)
+        assert out.views[vid].image_path.read_bytes() == truth.image_path.read_bytes()
+        depth = read_pfm(synth_scene / "depth_gt" / f"{truth.id:08d}.pfm")
+        inside = (depth >= cam.depth_min) & (depth <= cam.depth_max)
+        assert inside[depth > 0].mean() > 0.95  # the range found from sparse points holds the rendered surface
+        assert cam.depth_num == 192
+        # the best source by shared points is one of the renderer's own best three
+        best = record["views"][f"{out.sources(vid)[0]:08d}"]["name"]
+        assert best in [scene.views[s].image_path.name for s in scene.sources(truth.id, 3)]
+
+
+def test_distorted_model_is_undistorted_first(tmp_path, synth_scene):
+    scene, ws = _workspace(tmp_path, synth_scene, model="SIMPLE_RADIAL", extra=[0.05])
+    report = import_colmap(ws / "sparse" / "0", ws / "images", tmp_path / "out", progress=False)
+    assert report.undistorted and report.views == len(scene.ids)
+    # the undistorted keypoints, through our half-pixel shift, land where our pinhole cams project
+    assert report.median_reprojection_px < 0.05
+    out = read_scene(tmp_path / "out")
+    assert not list(tmp_path.glob(".out.*"))  # the undistorter's scratch folder is gone
+    k0 = scene.views[0].camera.intrinsic
+    for view in out.views.values():
+        assert view.camera.intrinsic[0, 0] == pytest.approx(k0[0, 0])  # COLMAP keeps the focal length
+
+
+def test_view_with_too_few_points_is_left_out_by_name(tmp_path, synth_scene):
+    scene = read_scene(synth_scene)
+    pts = _surface_points(scene)
+    far = scene.views[scene.ids[-1]].camera
+    # keep only points the last camera does not see, plus three it does
+    uv, z = project_points(pts, far.intrinsic, far.extrinsic)
+    seen = (z > 0) & (uv[:, 0] > -1) & (uv[:, 0] < 161) & (uv[:, 1] > -1) & (uv[:, 1] < 129)
+    pts = np.concatenate([pts[~seen], pts[seen][:3]])
+    _, ws = _workspace(tmp_path, synth_scene, points=pts)
+    warnings = []
+    report = import_colmap(ws / "sparse" / "0", ws / "images", tmp_path / "out", progress=False,
+                           warn=warnings.append)
+    name = scene.views[scene.ids[-1]].image_path.name
+    assert list(report.skipped) == [name] and report.views == len(scene.ids) - 1
+    assert len(warnings) == 1 and name in warnings[0]
+    assert len(read_scene(tmp_path / "out").ids) == len(scene.ids) - 1
+
+
+def test_bad_input_is_one_line_and_writes_nothing(tmp_path, synth_scene):
+    _, ws = _workspace(tmp_path, synth_scene)
+    out = tmp_path / "out"
+    gone = sorted((ws / "images").iterdir())[2]
+    gone.unlink()
+    with pytest.raises(SceneError, match=f"{gone.name}: missing image of model image"):
+        import_colmap(ws / "sparse" / "0", ws / "images", out, progress=False)
+    assert not out.exists()
+    shutil.copy(synth_scene / "images" / gone.name, gone)
+    points = ws / "sparse" / "0" / "points3D.bin"
+    points.write_bytes(points.read_bytes()[:-5])
+    with pytest.raises(FormatError, match="points3D.bin: truncated"):
+        import_colmap(ws / "sparse" / "0", ws / "images", out, progress=False)
+    assert not out.exists() and not list(tmp_path.glob(".out.*"))
+    (tmp_path / "mine").mkdir()
+    (tmp_path / "mine" / "notes.txt").write_text("keep me")
+    with pytest.raises(SceneError, match="mine: exists and was not written by this step"):
+        import_colmap(ws / "sparse" / "0", ws / "images", tmp_path / "mine", progress=False)
+    assert (tmp_path / "mine" / "notes.txt").read_text() == "keep me"
+    with pytest.raises(SceneError, match="no COLMAP model here"):
+        locate_model(ws / "images")
+    with pytest.raises(OptionsError, match="depth_percentiles"):
+        ImportOptions(depth_percentiles=(50, 10)).validate()
+
+
+def test_depths_to_range():
+    z = np.linspace(10, 20, 1001)
+    lo, hi = depths_to_range(z, (1, 99), 0.1)
+    assert lo == pytest.approx(10.1 - 0.98) and hi == pytest.approx(19.9 + 0.98)
+    np.testing.assert_allclose(depths_to_range(z * 1000, (1, 99), 0.1), (lo * 1000, hi * 1000))  # no units
+    lo, hi = depths_to_range(np.full(50, 4.0), (1, 99), 0.1)  # a flat wall still gets a range
+    assert 0 < lo < 4.0 < hi
+
+
+def test_view_scores_follow_mvsnet():
+    centers = np.array([[0.0, 0, 0], [1.0, 0, 0], [0, 2.0, 0]])
+    xyz = np.array([[0.5, 0, 10.0], [0.0, 1.0, 10.0]])
+    # point 0 seen by views 0, 1; point 1 by all three
+    scores = tracks_to_view_scores(centers, xyz, np.array([0, 0, 1, 1, 1]), np.array([0, 1, 0, 1, 2]))
+
+    def w(a, b, p):
+        ra, rb = centers[a] - p, centers[b] - p
+        theta = math.degrees(math.acos(ra @ rb / np.linalg.norm(ra) / np.linalg.norm(rb)))
+        sigma = 1.0 if theta <= 5 else 10.0
+        return math.exp(-((theta - 5) ** 2) / (2 * sigma**2))
+
+    assert scores[0, 1] == pytest.approx(w(0, 1, xyz[0]) + w(0, 1, xyz[1]))
+    assert scores[1, 2] == pytest.approx(w(1, 2, xyz[1])) and scores[2, 1] == scores[1, 2]
+    assert np.all(np.diag(scores) == 0)
+    pairs = scores_to_pairs(scores, 1)
+    assert len(pairs[0]) == 1 and pairs[0][0][0] == int(np.argmax(scores[0]))
