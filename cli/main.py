@@ -269,6 +269,50 @@ def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite
                f"{total:.2f} s per view on {runner.provider}")
 
 
+def _sfm_options(max_image_size, max_features, matcher, video, camera_mode, guided_matching, threads):
+    from supermvs_deploy.sfm import SfmOptions
+
+    return SfmOptions(max_image_size=max_image_size, max_features=max_features,
+                      matcher="sequential" if video else matcher, camera_mode=camera_mode,
+                      guided_matching=guided_matching, threads=threads or -1).validate()
+
+
+def _sfm_flags(fn):
+    """The structure-from-motion options, shared by sfm and reconstruct."""
+    flags = [
+        click.option("--max-image-size", default=1600, show_default=True,
+                     help="Long side SIFT sees, in pixels (photos are never upscaled)."),
+        click.option("--max-features", default=8192, show_default=True, help="SIFT features per photo."),
+        click.option("--matcher", type=click.Choice(["auto", "exhaustive", "sequential"]), default="auto",
+                     show_default=True, help="auto: exhaustive up to 60 photos, sequential beyond."),
+        click.option("--video", is_flag=True, help="Frames of a video, in name order: sequential matching."),
+        click.option("--camera-mode", type=click.Choice(["auto", "single", "per-image"]), default="auto",
+                     show_default=True, help="auto: photos of the same size and EXIF focal share a camera."),
+        click.option("--guided-matching", is_flag=True, help="Guided matching (more matches, slower)."),
+    ]
+    for flag in reversed(flags):
+        fn = flag(fn)
+    return fn
+
+
+@cli.command("sfm")
+@click.argument("photos", type=click.Path(file_okay=False))
+@click.option("--out", "out", required=True, type=click.Path(file_okay=False), help="COLMAP workspace to write.")
+@_sfm_flags
+@click.option("--threads", type=int, default=None, help="CPU threads (default: all cores).")
+def sfm_cmd(photos, out, max_image_size, max_features, matcher, video, camera_mode, guided_matching, threads):
+    """Structure from motion on the CPU (COLMAP through pycolmap, the 'colmap' extra): a folder of photos
+    to a COLMAP workspace (database.db, sparse/0, sfm.json)."""
+    from supermvs_deploy.sfm import run_sfm
+
+    opts = _sfm_options(max_image_size, max_features, matcher, video, camera_mode, guided_matching, threads)
+    report = run_sfm(photos, out, opts, warn=lambda m: click.echo(m, err=True))
+    times = ", ".join(f"{k} {v:.1f} s" for k, v in report.seconds.items())
+    click.echo(f"wrote {out}: {len(report.registered)} of {len(report.photos)} photos registered "
+               f"({report.matcher} matching), {report.points:,} points, mean reprojection "
+               f"{report.mean_reprojection_px:.2f} px ({times})")
+
+
 @cli.command("import-colmap")
 @click.argument("model", type=click.Path(file_okay=False))
 @click.option("--out", "out", required=True, type=click.Path(file_okay=False), help="MVSNet-layout scene to write.")

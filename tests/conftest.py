@@ -28,3 +28,37 @@ def exported(random_checkpoint, tmp_path_factory):
     out = tmp_path_factory.mktemp("onnx") / "model-onnx"
     export_model(random_checkpoint, out, log=lambda m: None)
     return out
+
+
+@pytest.fixture(scope="session")
+def photo_scene(tmp_path_factory):
+    """A rendered scene textured enough for SIFT: 10 views of 240x320 in DTU-like rows (millimetres)."""
+    out = tmp_path_factory.mktemp("photos") / "scene"
+    return synthesize(out, SynthOptions(views=10, height=240, width=320, seed=7, gt_spacing=4.0))
+
+
+@pytest.fixture(scope="session")
+def photos(photo_scene, tmp_path_factory):
+    """The rendered scene's images alone, plus one photo of noise that overlaps nothing."""
+    import shutil
+
+    import numpy as np
+
+    from supermvs_deploy.scene import write_image
+
+    folder = tmp_path_factory.mktemp("photos") / "photos"
+    shutil.copytree(photo_scene / "images", folder)
+    write_image(folder / "zz_noise.png", np.random.default_rng(0).random((240, 320, 3)))
+    return folder
+
+
+@pytest.fixture(scope="session")
+def sfm_workspace(photos, tmp_path_factory):
+    """``supermvs sfm`` of :func:`photos`, with its report and warnings."""
+    pytest.importorskip("pycolmap")
+    from supermvs_deploy.sfm import run_sfm
+
+    warnings = []
+    ws = tmp_path_factory.mktemp("sfm") / "ws"
+    report = run_sfm(photos, ws, progress=False, warn=warnings.append)
+    return ws, report, warnings

@@ -1,0 +1,274 @@
+"""Structure from motion: a folder of photos to a COLMAP sparse model, on the CPU through pycolmap.
+
+Steps, each with a progress bar: SIFT extraction (photos scaled to ``max_image_size`` on the long
+side, at most ``max_features`` per photo), matching (exhaustive for up to
+``exhaustive_max_images`` photos, sequential beyond or when asked: each photo against its
+``overlap`` successors by name and, quadratically, farther ones, as COLMAP's sequential matcher
+does for video), geometric verification and incremental mapping. The largest model is kept as
+``WS/sparse/0``; photos outside it are listed by name with what to try. ``WS/database.db`` is
+COLMAP's database, ``WS/sfm.json`` (written last) records the photo folder, what registered and
+the seconds per step. The workspace is built in a temporary folder and appears whole or not at all.
+
+Photos are the image files at the top of the folder (.jpg, .jpeg, .png, .tif, .tiff, .bmp, any case),
+in name order. Cameras: ``camera_mode`` ``auto`` shares one camera between consecutive photos of
+the same size and EXIF focal length (COLMAP's default), ``single`` one for all, ``per-image``
+one each.
+
+Conventions: COLMAP's model (world-to-camera poses, its own half-pixel convention, see
+:mod:`supermvs_deploy.colmap_formats`) at COLMAP's arbitrary scale: nothing assumes a unit.
+:func:`camera_center_agreement` compares recovered camera centres with known ones after a
+similarity alignment, the check to run where a calibration is known.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import shutil
+import sqlite3
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .errors import OptionsError, SceneError
+from .formats import atomic_dir, write_text_atomic
+
+MARKER = "sfm.json"
+PHOTO_EXTENSIONS = (".jpg", ".jpeg", ".png", ".tif", ".tiff", ".bmp")
+MATCHERS = ("auto", "exhaustive", "sequential")
+CAMERA_MODES = ("auto", "single", "per-image")
+ADVICE = ("try more features (--max-features 16384, --max-image-size 3200), --guided-matching, "
+          "--matcher sequential for video frames, or photos with more overlap and texture")
+
+
+@dataclass
+class SfmOptions:
+    """Options of :func:`run_sfm`; ``validate()`` names the first bad field."""
+
+    max_image_size: int = 1600       # long side SIFT sees, in pixels (photos are never upscaled)
+    max_features: int = 8192         # per photo
+    matcher: str = "auto"            # auto: exhaustive up to exhaustive_max_images photos, else sequential
+    exhaustive_max_images: int = 60
+    overlap: int = 10                # sequential: successors each photo is matched with
+    camera_mode: str = "auto"
+    camera_model: str = "SIMPLE_RADIAL"
+    guided_matching: bool = False
+    threads: int = -1                # -1: all cores
+    seed: int = 0
+
+    def validate(self) -> "SfmOptions":
+        if self.max_image_size < 100:
+            raise OptionsError(f"max_image_size: at least 100 pixels, got {self.max_image_size}")
+        if self.max_features < 100:
+            raise OptionsError(f"max_features: at least 100, got {self.max_features}")
+        if self.matcher not in MATCHERS:
+            raise OptionsError(f"matcher: expected one of {MATCHERS}, got {self.matcher!r}")
+        if self.exhaustive_max_images < 2:
+            raise OptionsError(f"exhaustive_max_images: at least 2, got {self.exhaustive_max_images}")
+        if self.overlap < 1:
+            raise OptionsError(f"overlap: at least 1, got {self.overlap}")
+        if self.camera_mode not in CAMERA_MODES:
+            raise OptionsError(f"camera_mode: expected one of {CAMERA_MODES}, got {self.camera_mode!r}")
+        from .colmap_formats import MODEL_IDS
+
+        if self.camera_model not in MODEL_IDS:
+            raise OptionsError(f"camera_model: not a COLMAP camera model: {self.camera_model!r}")
+        if self.threads == 0 or self.threads < -1:
+            raise OptionsError(f"threads: -1 (all cores) or a positive count, got {self.threads}")
+        return self
+
+    def matcher_for(self, n_photos: int) -> str:
+        if self.matcher != "auto":
+            return self.matcher
+        return "exhaustive" if n_photos <= self.exhaustive_max_images else "sequential"
+
+
+@dataclass
+class SfmReport:
+    workspace: Path
+    photos: list = field(default_factory=list)
+    registered: list = field(default_factory=list)
+    unregistered: list = field(default_factory=list)
+    matcher: str = ""
+    points: int = 0
+    mean_reprojection_px: float = float("nan")
+    seconds: dict = field(default_factory=dict)
+
+    @property
+    def model_dir(self) -> Path:
+        return self.workspace / "sparse" / "0"
+
+
+def list_photos(folder) -> list[str]:
+    """The photo file names at the top of ``folder``, in name order."""
+    folder = Path(folder)
+    if not folder.is_dir():
+        raise SceneError(folder, "no such folder")
+    return sorted(p.name for p in folder.iterdir() if p.is_file() and p.suffix.lower() in PHOTO_EXTENSIONS)
+
+
+# ---------------------------------------------------------------- the alignment check
+
+def align_similarity(src: np.ndarray, dst: np.ndarray) -> tuple[float, np.ndarray, np.ndarray]:
+    """The similarity ``dst ~ s R src + t`` of least squared error (Umeyama) for points (N, 3), N >= 3.
+
+    Returns ``(s, R (3, 3), t (3,))`` with ``R`` a proper rotation.
+    """
+    src, dst = np.asarray(src, np.float64), np.asarray(dst, np.float64)
+    ms, md = src.mean(0), dst.mean(0)
+    a, b = src - ms, dst - md
+    u, sig, vt = np.linalg.svd(b.T @ a / len(src))
+    d = np.diag([1.0, 1.0, np.sign(np.linalg.det(u @ vt)) or 1.0])
+    r = u @ d @ vt
+    s = float(np.trace(np.diag(sig) @ d) / (a**2).sum(1).mean())
+    return s, r, md - s * r @ ms
+
+
+def camera_center_agreement(estimated: np.ndarray, reference: np.ndarray) -> dict:
+    """How well recovered camera centres (N, 3) match known ones (N, 3) after a similarity alignment.
+
+    Errors are in the reference's units and as shares of its extent (the diagonal of the reference
+    centres' bounding box): ``median``, ``max``, ``extent``, ``median_share``, ``max_share``, ``scale``.
+    """
+    s, r, t = align_similarity(estimated, reference)
+    err = np.linalg.norm(s * np.asarray(estimated) @ r.T + t - reference, axis=1)
+    extent = float(np.linalg.norm(np.ptp(reference, axis=0)))
+    return {"cameras": len(err), "median": float(np.median(err)), "max": float(err.max()), "extent": extent,
+            "median_share": float(np.median(err)) / extent, "max_share": float(err.max()) / extent, "scale": s}
+
+
+# ---------------------------------------------------------------- the step
+
+def _count(db: Path, table: str, last: list) -> int:
+    """Rows COLMAP has committed to ``table`` so far (the last count while the database is busy)."""
+    try:
+        with sqlite3.connect(f"file:{db}?mode=ro", uri=True, timeout=0.2) as con:
+            last[0] = con.execute(f"SELECT COUNT(*) FROM {table}").fetchone()[0]
+    except sqlite3.Error:
+        pass
+    return last[0]
+
+
+def _sequential_pairs(n: int, overlap: int) -> int:
+    """How many pairs COLMAP's sequential matcher (quadratic overlap) forms among n photos."""
+    total = 0
+    for i in range(n):
+        near = set(range(i + 1, min(n, i + overlap + 1)))
+        near |= {i + 2**k for k in range(overlap) if i + 2**k < n}
+        total += len(near)
+    return total
+
+
+def run_sfm(photos_dir, workspace, opts: SfmOptions | None = None, progress: bool = True, warn=print) -> SfmReport:
+    """Photos to ``workspace`` (``database.db``, ``sparse/0``, ``sfm.json``); see the module docstring."""
+    from ._pycolmap import quiet, require_pycolmap
+
+    opts = (opts or SfmOptions()).validate()
+    photos_dir, ws = Path(photos_dir).resolve(), Path(workspace)
+    names = list_photos(photos_dir)
+    if not names:
+        raise SceneError(photos_dir, f"no photos here ({', '.join(PHOTO_EXTENSIONS)})")
+    if len(names) == 1:
+        raise SceneError(photos_dir / names[0], "the only photo: structure from motion needs at least 2 "
+                                                "overlapping photos (10 or more work best)")
+    pycolmap = require_pycolmap("Structure from motion")
+    report = SfmReport(workspace=ws, photos=names, matcher=opts.matcher_for(len(names)))
+    with quiet(pycolmap), atomic_dir(ws, MARKER) as tmp:
+        _run(pycolmap, photos_dir, names, tmp, opts, report, progress, warn)
+    return report
+
+
+def _run(pycolmap, photos_dir: Path, names: list, tmp: Path, opts: SfmOptions, report: SfmReport, progress, warn):
+    from tqdm import tqdm
+
+    from ._pycolmap import run_with_progress
+
+    db = tmp / "database.db"
+    n = len(names)
+    device = pycolmap.Device.cpu
+    pycolmap.set_random_seed(opts.seed)
+    t0 = time.perf_counter()
+    pycolmap.Database.open(db).close()
+    reader = pycolmap.ImageReaderOptions()
+    reader.camera_model = opts.camera_model
+    mode = {"auto": pycolmap.CameraMode.AUTO, "single": pycolmap.CameraMode.SINGLE,
+            "per-image": pycolmap.CameraMode.PER_IMAGE}[opts.camera_mode]
+    pycolmap.import_images(db, photos_dir, camera_mode=mode, image_names=names, options=reader)
+    with pycolmap.Database.open(db) as d:
+        imported = {im.name for im in d.read_all_images()}
+    unreadable = [name for name in names if name not in imported]
+    if unreadable:
+        warn(f"warning: {len(unreadable)} photo(s) could not be read and are left out: {', '.join(unreadable[:10])}")
+    if len(imported) < 2:
+        raise SceneError(photos_dir, f"only {len(imported)} readable photo(s); structure from motion needs at least 2")
+
+    ext = pycolmap.FeatureExtractionOptions()
+    ext.max_image_size = opts.max_image_size
+    ext.num_threads = opts.threads
+    ext.sift.max_num_features = opts.max_features
+    last = [0]
+    run_with_progress(lambda: pycolmap.extract_features(db, photos_dir, image_names=sorted(imported),
+                                                        camera_mode=mode, reader_options=reader,
+                                                        extraction_options=ext, device=device),
+                      lambda: _count(db, "keypoints", last), len(imported), "extract", "photo", progress)
+    t1 = time.perf_counter()
+
+    match = pycolmap.FeatureMatchingOptions()
+    match.num_threads = opts.threads
+    match.guided_matching = opts.guided_matching
+    m = len(imported)
+    last = [0]
+    if report.matcher == "exhaustive":
+        pairing = pycolmap.ExhaustivePairingOptions()
+        pairing.block_size = max(5, math.ceil(m / 5))  # COLMAP commits per block: blocks move the bar
+        total = m * (m - 1) // 2
+
+        def matching():
+            pycolmap.match_exhaustive(db, matching_options=match, pairing_options=pairing, device=device)
+    else:
+        pairing = pycolmap.SequentialPairingOptions()
+        pairing.overlap = opts.overlap
+        total = _sequential_pairs(m, opts.overlap)
+
+        def matching():
+            pycolmap.match_sequential(db, matching_options=match, pairing_options=pairing, device=device)
+    run_with_progress(matching, lambda: _count(db, "matches", last), total, f"match ({report.matcher})", "pair",
+                      progress)
+    t2 = time.perf_counter()
+
+    mapper = pycolmap.IncrementalPipelineOptions()
+    mapper.num_threads = opts.threads
+    mapper.random_seed = opts.seed
+    mapper.min_model_size = min(10, max(2, m // 2))  # COLMAP's 10 would discard every model of a small set
+    with tqdm(total=m, desc="map", unit="photo", disable=not progress) as bar:
+        def registered():
+            bar.update(1 if bar.n < m else 0)
+
+        models = pycolmap.incremental_mapping(db, photos_dir, tmp / "mapper", mapper,
+                                              initial_image_pair_callback=lambda: bar.update(min(2, m - bar.n)),
+                                              next_image_callback=registered)
+    t3 = time.perf_counter()
+    if not models:
+        raise SceneError(photos_dir, f"no model: no two of the {m} photos could be matched well enough to start "
+                                     f"one (do they overlap?); {ADVICE}")
+    best = max(models.values(), key=lambda r: r.num_reg_images())
+    (tmp / "sparse" / "0").mkdir(parents=True)
+    best.write(tmp / "sparse" / "0")
+    shutil.rmtree(tmp / "mapper", ignore_errors=True)
+
+    report.registered = sorted(best.images[i].name for i in best.reg_image_ids())
+    done = set(report.registered)
+    report.unregistered = [name for name in names if name not in done]
+    report.points = best.num_points3D()
+    report.mean_reprojection_px = round(float(best.compute_mean_reprojection_error()), 4)
+    report.seconds = {"extract": round(t1 - t0, 2), "match": round(t2 - t1, 2), "map": round(t3 - t2, 2)}
+    if report.unregistered:
+        warn(f"warning: {len(report.unregistered)} of {n} photos are not in the model: "
+             f"{', '.join(report.unregistered[:20])}{' ...' if len(report.unregistered) > 20 else ''}; {ADVICE}")
+    record = {"photos": str(photos_dir), "options": asdict(opts), "matcher": report.matcher,
+              "models": len(models), "registered": report.registered, "unregistered": report.unregistered,
+              "points": report.points, "mean_reprojection_px": report.mean_reprojection_px,
+              "seconds": report.seconds}
+    write_text_atomic(tmp / MARKER, json.dumps(record, indent=2) + "\n")  # last: marks the workspace complete

@@ -1,0 +1,61 @@
+import json
+
+import numpy as np
+import pytest
+
+from helpers import rotation
+from supermvs_deploy.colmap_formats import read_model
+from supermvs_deploy.errors import OptionsError, SceneError
+from supermvs_deploy.scene import read_scene, write_image
+from supermvs_deploy.sfm import ADVICE, SfmOptions, align_similarity, camera_center_agreement, run_sfm
+
+
+def test_similarity_alignment_recovers_a_known_transform():
+    rng = np.random.default_rng(3)
+    ref = rng.normal(size=(12, 3)) * 100
+    r = rotation((0.3, -1.2, 2.0))
+    est = (ref - [5, 1, 2]) @ r / 37.0  # the same cameras in another frame and scale
+    s, r_fit, t = align_similarity(est, ref)
+    np.testing.assert_allclose(s * est @ r_fit.T + t, ref, atol=1e-9)
+    assert s == pytest.approx(37.0) and np.linalg.det(r_fit) == pytest.approx(1.0)
+    moved = ref.copy()
+    moved[0] += [0, 0, 4.0]  # one camera 4 units off
+    agree = camera_center_agreement(est, moved)
+    assert agree["max"] > 2.0 and agree["median"] < 1.0
+    assert agree["extent"] == pytest.approx(np.linalg.norm(np.ptp(moved, axis=0)))
+    assert agree["max_share"] == pytest.approx(agree["max"] / agree["extent"])
+
+
+def test_sfm_recovers_the_rendered_cameras(sfm_workspace, photo_scene):
+    ws, report, warnings = sfm_workspace
+    truth = read_scene(photo_scene)
+    names = {v.image_path.name: v.camera for v in truth.views.values()}
+    assert sorted(report.registered) == sorted(names) and report.unregistered == ["zz_noise.png"]
+    assert len(warnings) == 1 and "zz_noise.png" in warnings[0] and ADVICE in warnings[0]
+    model = read_model(ws / "sparse" / "0")
+    est = np.array([-im.extrinsic[:3, :3].T @ im.tvec for im in model.images.values()])
+    ref = np.array([names[im.name].center for im in model.images.values()])
+    assert camera_center_agreement(est, ref)["max_share"] < 0.01
+    record = json.loads((ws / "sfm.json").read_text())
+    assert record["unregistered"] == ["zz_noise.png"] and record["matcher"] == "exhaustive"
+    assert set(record["seconds"]) == {"extract", "match", "map"} and (ws / "database.db").is_file()
+
+
+def test_sfm_bad_input_is_one_line_and_writes_nothing(tmp_path):
+    pytest.importorskip("pycolmap")
+    (tmp_path / "empty").mkdir()
+    with pytest.raises(SceneError, match="empty: no photos here"):
+        run_sfm(tmp_path / "empty", tmp_path / "ws", progress=False)
+    rng = np.random.default_rng(1)
+    write_image(tmp_path / "empty" / "a.png", rng.random((120, 160, 3)))
+    with pytest.raises(SceneError, match="a.png: the only photo"):
+        run_sfm(tmp_path / "empty", tmp_path / "ws", progress=False)
+    for name in "bcd":  # noise: photos that share nothing
+        write_image(tmp_path / "empty" / f"{name}.png", rng.random((120, 160, 3)))
+    with pytest.raises(SceneError, match="no model: no two of the 4 photos") as err:
+        run_sfm(tmp_path / "empty", tmp_path / "ws", progress=False)
+    assert "\n" not in str(err.value)
+    assert not (tmp_path / "ws").exists() and not list(tmp_path.glob(".ws.*"))
+    with pytest.raises(OptionsError, match="matcher"):
+        SfmOptions(matcher="vocab").validate()
+    assert SfmOptions().matcher_for(61) == "sequential" and SfmOptions().matcher_for(60) == "exhaustive"
