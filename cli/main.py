@@ -337,6 +337,28 @@ def import_colmap_cmd(model, out, images, min_points, depth_margin, max_sources)
                f"({report.seconds:.1f} s)")
 
 
+@cli.command("export-colmap")
+@click.argument("run_dir", type=click.Path(file_okay=False))
+@click.option("--out", "out", required=True, type=click.Path(file_okay=False),
+              help="COLMAP dense workspace to write (images/, sparse/, stereo/).")
+@click.option("--scene", "scene_dir", default=None, type=click.Path(file_okay=False),
+              help="The scene the run came from: an imported scene's COLMAP image names are kept.")
+@click.option("--min-confidence", default=0.5, show_default=True,
+              help="Depths of lower confidence are left out (COLMAP's fusion has no photometric filter).")
+@click.option("--input-type", type=click.Choice(["geometric", "photometric"]), default="geometric",
+              show_default=True, help="The map suffix, as COLMAP's stereo_fusion --input_type reads it.")
+@click.option("--text", is_flag=True, help="Write the sparse model as .txt instead of .bin.")
+def export_colmap_cmd(run_dir, out, scene_dir, min_confidence, input_type, text):
+    """Depth maps of a run (and normals from them) to an undistorted COLMAP dense workspace, where
+    COLMAP's own fusion and meshing continue (colmap stereo_fusion --workspace_path OUT)."""
+    from supermvs_deploy.colmap_export import ExportOptions, export_colmap, scene_names
+
+    opts = ExportOptions(min_confidence=min_confidence, input_type=input_type, binary=not text).validate()
+    report = export_colmap(run_dir, out, opts, names=scene_names(scene_dir) if scene_dir else None)
+    click.echo(f"wrote {out}: {report.views} depth and normal maps ({report.pixels:,} depths), "
+               f"{report.points:,} sparse points ({report.seconds:.1f} s)")
+
+
 @cli.command("demo")
 @click.option("--out", "out", default="demo_out", show_default=True, type=click.Path(file_okay=False))
 @click.option("--model", "model", default=None, help="Model to run (default: the bundled demo model).")

@@ -93,3 +93,26 @@ def sample_bilinear(image: np.ndarray, u: np.ndarray, v: np.ndarray, fill: float
     bottom = image[v1, u0] * (1 - fu) + image[v1, u1] * fu
     out = top * (1 - fv) + bottom * fv
     return np.where(inside, out, fill).astype(np.float32)
+
+
+def depth_to_normals(depth: np.ndarray, intrinsic: np.ndarray) -> np.ndarray:
+    """Unit surface normals ``(H, W, 3)`` in camera coordinates from a depth map ``(H, W)``.
+
+    From the cross product of the central differences of the back-projected points, turned to
+    face the camera (``n . x < 0``). Zero where a pixel or one of its four neighbours has no depth
+    (on the border too): there the surface is not known on both sides.
+    """
+    pts = depth_to_camera_points(depth, intrinsic)
+    valid = depth > 0
+    normals = np.zeros_like(pts)
+    inner = valid[1:-1, 1:-1] & valid[1:-1, 2:] & valid[1:-1, :-2] & valid[2:, 1:-1] & valid[:-2, 1:-1]
+    du = pts[1:-1, 2:] - pts[1:-1, :-2]
+    dv = pts[2:, 1:-1] - pts[:-2, 1:-1]
+    n = np.cross(du, dv)
+    length = np.linalg.norm(n, axis=-1, keepdims=True)
+    inner &= length[..., 0] > 0
+    n = np.where(inner[..., None], n / np.where(length > 0, length, 1.0), 0.0)
+    flip = np.sum(n * pts[1:-1, 1:-1], axis=-1) > 0
+    n[flip] *= -1
+    normals[1:-1, 1:-1] = n
+    return normals

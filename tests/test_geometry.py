@@ -1,7 +1,8 @@
 import numpy as np
 
 from helpers import asym_camera
-from supermvs_deploy.geometry import depth_to_points, project_points, relative_projection, sample_bilinear
+from supermvs_deploy.geometry import (depth_to_normals, depth_to_points, project_points, relative_projection,
+                                      sample_bilinear)
 
 
 def test_unproject_then_project_round_trip():
@@ -38,3 +39,18 @@ def test_sample_bilinear_is_exact_on_a_ramp():
     np.testing.assert_allclose(out[:4, 0], 2 * su[:4] + 3 * sv[:4], atol=1e-5)
     np.testing.assert_allclose(out[:4, 1], su[:4] - sv[:4], atol=1e-5)
     assert (out[4:] == -1).all()
+
+
+def test_normals_of_a_tilted_plane_face_the_camera():
+    cam = asym_camera(30, 40)
+    n_true = np.array([0.3, -0.2, -1.0]) / np.linalg.norm([0.3, -0.2, -1.0])  # camera frame, towards the camera
+    v, u = np.mgrid[0:30, 0:40].astype(np.float64)
+    rays = np.stack([u, v, np.ones_like(u)], -1) @ np.linalg.inv(cam.intrinsic).T
+    depth = -2.0 / (rays @ n_true)  # the plane n . x = -2 (2 units in front of the camera)
+    depth[10, 20] = 0  # a hole
+    normals = depth_to_normals(depth, cam.intrinsic)
+    inner = np.zeros((30, 40), bool)
+    inner[1:-1, 1:-1] = True
+    inner[9:12, 20] = inner[10, 19:22] = False  # the hole and its four neighbours have no normal
+    np.testing.assert_allclose(normals[inner], np.broadcast_to(n_true, (inner.sum(), 3)), atol=1e-9)
+    assert not normals[~inner].any()
