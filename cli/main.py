@@ -287,7 +287,7 @@ def _sfm_flags(fn):
                      show_default=True, help="auto: exhaustive up to 60 photos, sequential beyond."),
         click.option("--video", is_flag=True, help="Frames of a video, in name order: sequential matching."),
         click.option("--camera-mode", type=click.Choice(["auto", "single", "per-image"]), default="auto",
-                     show_default=True, help="auto: photos of the same size and EXIF focal share a camera."),
+                     show_default=True, help="auto: one shared camera when all photos have one size and EXIF focal."),
         click.option("--guided-matching", is_flag=True, help="Guided matching (more matches, slower)."),
     ]
     for flag in reversed(flags):
@@ -311,6 +311,51 @@ def sfm_cmd(photos, out, max_image_size, max_features, matcher, video, camera_mo
     click.echo(f"wrote {out}: {len(report.registered)} of {len(report.photos)} photos registered "
                f"({report.matcher} matching), {report.points:,} points, mean reprojection "
                f"{report.mean_reprojection_px:.2f} px ({times})")
+
+
+@cli.command("reconstruct")
+@click.argument("input_path", type=click.Path(file_okay=False))
+@click.option("--out", "out", required=True, type=click.Path(file_okay=False), help="Workspace to write.")
+@click.option("--model", "model", default=None,
+              help="Exported folder or .pt checkpoint (default: the bundled demo model).")
+@click.option("--views", default=5, show_default=True, help="Views per depth map, the reference included.")
+@click.option("--max-size", default="1152x1600", show_default=True,
+              help="Largest size HxW the network sees (images are never upscaled).")
+@_sfm_flags
+@click.option("--conf", default=0.5, show_default=True, help="Fusion: keep confidence above this.")
+@click.option("--min-views", default=3, show_default=True, help="Fusion: views that must agree, the reference included.")
+@click.option("--colmap-dense", is_flag=True, help="Also write WS/dense, a COLMAP dense workspace of the depth maps.")
+@click.option("--engine", type=click.Choice(["auto", "onnxruntime", "openvino"]), default="auto", show_default=True)
+@click.option("--precision", type=click.Choice(["auto", "fp32", "bf16"]), default="auto", show_default=True)
+@click.option("--device", type=click.Choice(["cpu", "cuda"]), default="cpu", show_default=True)
+@click.option("--threads", type=int, default=None, help="CPU threads (default: all cores).")
+def reconstruct_cmd(input_path, out, model, views, max_size, max_image_size, max_features, matcher, video,
+                    camera_mode, guided_matching, conf, min_views, colmap_dense, engine, precision, device, threads):
+    """A folder of photos, a COLMAP workspace or an MVSNet scene to WS/fused.ply: runs what is needed
+    (sfm, import, infer, fuse), each step skipped when it is already done, and prints a summary."""
+    from pathlib import Path
+
+    from supermvs_deploy.fusion import FuseOptions
+    from supermvs_deploy.infer import InferOptions
+    from supermvs_deploy.reconstruct import ReconstructOptions, format_summary, reconstruct
+
+    from .models import bundled_model, open_backend
+
+    opts = ReconstructOptions(
+        sfm=_sfm_options(max_image_size, max_features, matcher, video, camera_mode, guided_matching, threads),
+        infer=InferOptions(views=views, max_size=_size(max_size)),
+        fuse=FuseOptions(conf=conf, min_views=min_views), colmap_dense=colmap_dense).validate()
+
+    def backend():
+        runner, info = open_backend(model, device=device, engine=engine, precision=precision, threads=threads,
+                                    log=lambda m: click.echo(m, err=True))
+        click.echo(f"model {info['name']} on {runner.provider}", err=True)
+        return runner, info
+
+    summary = reconstruct(input_path, out, opts, open_backend=backend,
+                          model_name=str(Path(model) if model else bundled_model()),
+                          warn=lambda m: click.echo(m, err=True))
+    click.echo(format_summary(summary))
 
 
 @cli.command("import-colmap")

@@ -10,9 +10,9 @@ COLMAP's database, ``WS/sfm.json`` (written last) records the photo folder, what
 the seconds per step. The workspace is built in a temporary folder and appears whole or not at all.
 
 Photos are the image files at the top of the folder (.jpg, .jpeg, .png, .tif, .tiff, .bmp, any case),
-in name order. Cameras: ``camera_mode`` ``auto`` shares one camera between consecutive photos of
-the same size and EXIF focal length (COLMAP's default), ``single`` one for all, ``per-image``
-one each.
+in name order. Cameras: ``camera_mode`` ``auto`` gives all photos one shared camera when they have
+the same size and the same EXIF focal length (or none), as photos of one camera do, and one camera
+each otherwise; ``single`` and ``per-image`` force either.
 
 Conventions: COLMAP's model (world-to-camera poses, its own half-pixel convention, see
 :mod:`supermvs_deploy.colmap_formats`) at COLMAP's arbitrary scale: nothing assumes a unit.
@@ -92,6 +92,7 @@ class SfmReport:
     registered: list = field(default_factory=list)
     unregistered: list = field(default_factory=list)
     matcher: str = ""
+    camera_mode: str = ""            # what auto resolved to
     points: int = 0
     mean_reprojection_px: float = float("nan")
     seconds: dict = field(default_factory=dict)
@@ -190,12 +191,26 @@ def _run(pycolmap, photos_dir: Path, names: list, tmp: Path, opts: SfmOptions, r
     device = pycolmap.Device.cpu
     pycolmap.set_random_seed(opts.seed)
     t0 = time.perf_counter()
-    pycolmap.Database.open(db).close()
     reader = pycolmap.ImageReaderOptions()
     reader.camera_model = opts.camera_model
-    mode = {"auto": pycolmap.CameraMode.AUTO, "single": pycolmap.CameraMode.SINGLE,
-            "per-image": pycolmap.CameraMode.PER_IMAGE}[opts.camera_mode]
-    pycolmap.import_images(db, photos_dir, camera_mode=mode, image_names=names, options=reader)
+    modes = {"single": pycolmap.CameraMode.SINGLE, "per-image": pycolmap.CameraMode.PER_IMAGE}
+
+    def import_photos(mode):
+        db.unlink(missing_ok=True)
+        pycolmap.Database.open(db).close()
+        pycolmap.import_images(db, photos_dir, camera_mode=modes[mode], image_names=names, options=reader)
+        with pycolmap.Database.open(db) as d:
+            return d.read_all_cameras()
+
+    cams = import_photos("per-image" if opts.camera_mode == "auto" else opts.camera_mode)
+    report.camera_mode = opts.camera_mode
+    if opts.camera_mode == "auto":
+        # Photos of one camera (one size, one EXIF focal length or none) share it: separate focal lengths
+        # per photo leave depth and focal length trading off (measured: sparse points 6x farther off).
+        shared = len({(c.width, c.height, tuple(c.params), c.has_prior_focal_length) for c in cams}) == 1
+        report.camera_mode = "single" if shared else "per-image"
+        if shared:
+            import_photos("single")
     with pycolmap.Database.open(db) as d:
         imported = {im.name for im in d.read_all_images()}
     unreadable = [name for name in names if name not in imported]
@@ -210,7 +225,7 @@ def _run(pycolmap, photos_dir: Path, names: list, tmp: Path, opts: SfmOptions, r
     ext.sift.max_num_features = opts.max_features
     last = [0]
     run_with_progress(lambda: pycolmap.extract_features(db, photos_dir, image_names=sorted(imported),
-                                                        camera_mode=mode, reader_options=reader,
+                                                        reader_options=reader,
                                                         extraction_options=ext, device=device),
                       lambda: _count(db, "keypoints", last), len(imported), "extract", "photo", progress)
     t1 = time.perf_counter()
@@ -268,6 +283,7 @@ def _run(pycolmap, photos_dir: Path, names: list, tmp: Path, opts: SfmOptions, r
         warn(f"warning: {len(report.unregistered)} of {n} photos are not in the model: "
              f"{', '.join(report.unregistered[:20])}{' ...' if len(report.unregistered) > 20 else ''}; {ADVICE}")
     record = {"photos": str(photos_dir), "options": asdict(opts), "matcher": report.matcher,
+              "camera_mode": report.camera_mode,
               "models": len(models), "registered": report.registered, "unregistered": report.unregistered,
               "points": report.points, "mean_reprojection_px": report.mean_reprojection_px,
               "seconds": report.seconds}

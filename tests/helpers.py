@@ -45,12 +45,29 @@ def write_tiny_scene(root, n_views=3, height=48, width=64, seed=0) -> Path:
     return root
 
 
-def cli_without_torch(*args) -> subprocess.CompletedProcess:
-    """Run ``supermvs ARGS`` in a fresh interpreter where ``import torch`` fails."""
-    code = ("import sys; sys.modules['torch'] = None\n"
+def cli_without(module, *args) -> subprocess.CompletedProcess:
+    """Run ``supermvs ARGS`` in a fresh interpreter where ``import MODULE`` fails."""
+    code = (f"import sys; sys.modules[{module!r}] = None\n"
             "from supermvs_cli.main import cli\n"
             f"cli({[str(a) for a in args]!r})\n")
     return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+
+
+def cli_without_torch(*args) -> subprocess.CompletedProcess:
+    return cli_without("torch", *args)
+
+
+def surface_points(scene, step=6) -> np.ndarray:
+    """World points (P, 3) on a synthetic scene's surface: every ``step``-th pixel of each view's exact depth."""
+    from supermvs_deploy.formats import read_pfm
+    from supermvs_deploy.geometry import depth_to_points
+
+    pts = []
+    for vid, view in scene.views.items():
+        depth = read_pfm(scene.root / "depth_gt" / f"{vid:08d}.pfm")
+        world = depth_to_points(depth, view.camera.intrinsic, view.camera.extrinsic)[::step, ::step]
+        pts.append(world[depth[::step, ::step] > 0])
+    return np.concatenate(pts)
 
 
 def pycolmap_model(cams, names, points, sizes, model="PINHOLE", extra=()):

@@ -1,9 +1,14 @@
 import subprocess
 import sys
 
+import numpy as np
+import pytest
 from click.testing import CliRunner
 
+from helpers import cli_without, pycolmap_model, surface_points
 from supermvs_cli.main import cli
+from supermvs_deploy.errors import COLMAP_EXTRA
+from supermvs_deploy.scene import read_scene, write_image
 
 
 def test_synth_command(tmp_path):
@@ -34,3 +39,41 @@ def test_checkpoints_export_once_into_a_cache_keyed_by_the_exporter(random_check
     second = models.export_cached(random_checkpoint, "native", log=logs.append)
     assert second != first and (second / "manifest.json").is_file()
     assert len([m for m in logs if m.startswith("exporting")]) == 2
+
+
+def _one_line_error(res, fault):
+    assert res.exit_code == 1, res.output
+    lines = [ln for ln in res.output.splitlines() if ln.startswith("Error:")]
+    assert len(lines) == 1 and fault in lines[0] and "Traceback" not in res.output
+
+
+def test_colmap_commands_fail_in_one_line(tmp_path):
+    (tmp_path / "empty").mkdir()
+    _one_line_error(CliRunner().invoke(cli, ["reconstruct", str(tmp_path / "empty"), "--out", str(tmp_path / "ws")]),
+                    "empty: not a folder of photos")
+    _one_line_error(CliRunner().invoke(cli, ["import-colmap", str(tmp_path / "empty"), "--out", str(tmp_path / "s")]),
+                    "no COLMAP model here")
+    _one_line_error(CliRunner().invoke(cli, ["export-colmap", str(tmp_path / "empty"), "--out", str(tmp_path / "d")]),
+                    "missing pair.txt")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["empty"]  # nothing half-written
+
+
+def test_without_pycolmap_sfm_says_which_extra_and_pinhole_import_needs_none(tmp_path, synth_scene):
+    pytest.importorskip("pycolmap")
+    rng = np.random.default_rng(0)
+    for name in "ab":
+        write_image(tmp_path / "photos" / f"{name}.png", rng.random((32, 32, 3)))
+    proc = cli_without("pycolmap", "sfm", tmp_path / "photos", "--out", tmp_path / "ws")
+    assert proc.returncode == 1 and proc.stderr.strip().count("\n") == 0
+    assert f"needs pycolmap, which is in the 'colmap' extra: {COLMAP_EXTRA}" in proc.stderr
+    assert not (tmp_path / "ws").exists()
+    scene = read_scene(synth_scene)
+    cams = [scene.views[v].camera for v in scene.ids]
+    model = pycolmap_model(cams, [scene.views[v].image_path.name for v in scene.ids], surface_points(scene, 12),
+                           [(128, 160)] * len(cams))
+    (tmp_path / "model").mkdir()
+    model.write(str(tmp_path / "model"))
+    proc = cli_without("pycolmap", "import-colmap", tmp_path / "model", "--images", synth_scene / "images",
+                       "--out", tmp_path / "scene")
+    assert proc.returncode == 0, proc.stderr
+    assert len(read_scene(tmp_path / "scene").ids) == len(cams)

@@ -5,25 +5,15 @@ import shutil
 import numpy as np
 import pytest
 
-from helpers import pycolmap_model
+from helpers import pycolmap_model, surface_points
 from supermvs_deploy.colmap_import import (ImportOptions, depths_to_range, import_colmap, locate_model,
                                            scores_to_pairs, tracks_to_view_scores)
 from supermvs_deploy.errors import FormatError, OptionsError, SceneError
 from supermvs_deploy.formats import read_pfm
-from supermvs_deploy.geometry import depth_to_points, project_points
+from supermvs_deploy.geometry import project_points
 from supermvs_deploy.scene import read_scene
 
 pycolmap = pytest.importorskip("pycolmap")
-
-
-def _surface_points(scene, step=6):
-    """World points on the rendered surface: every ``step``-th pixel of each view's exact depth."""
-    pts = []
-    for vid, view in scene.views.items():
-        depth = read_pfm(scene.root / "depth_gt" / f"{vid:08d}.pfm")
-        world = depth_to_points(depth, view.camera.intrinsic, view.camera.extrinsic)[::step, ::step]
-        pts.append(world[depth[::step, ::step] > 0])
-    return np.concatenate(pts)
 
 
 def _workspace(tmp_path, synth_scene, model="PINHOLE", extra=(), points=None, binary=True):
@@ -33,7 +23,7 @@ def _workspace(tmp_path, synth_scene, model="PINHOLE", extra=(), points=None, bi
     shutil.copytree(synth_scene / "images", ws / "images")
     names = [scene.views[v].image_path.name for v in scene.ids]
     cams = [scene.views[v].camera for v in scene.ids]
-    pts = _surface_points(scene) if points is None else points
+    pts = surface_points(scene) if points is None else points
     rec = pycolmap_model(cams, names, pts, [(128, 160)] * len(cams), model=model, extra=extra)
     (ws / "sparse" / "0").mkdir(parents=True)
     (rec.write_binary if binary else rec.write_text)(str(ws / "sparse" / "0"))
@@ -81,7 +71,7 @@ def test_distorted_model_is_undistorted_first(tmp_path, synth_scene):
 
 def test_view_with_too_few_points_is_left_out_by_name(tmp_path, synth_scene):
     scene = read_scene(synth_scene)
-    pts = _surface_points(scene)
+    pts = surface_points(scene)
     far = scene.views[scene.ids[-1]].camera
     # keep only points the last camera does not see, plus three it does
     uv, z = project_points(pts, far.intrinsic, far.extrinsic)

@@ -1,0 +1,209 @@
+"""Reconstruct: a folder of photos, a COLMAP workspace or an MVSNet scene to a fused point cloud.
+
+Runs what the input needs, each step by its own module: ``sfm`` (photos only), ``import``
+(photos or a COLMAP model), ``infer``, ``fuse`` and, when asked, ``export`` (a COLMAP dense
+workspace). The workspace ``WS``::
+
+    WS/sfm/          COLMAP workspace of the photos (sfm.json)
+    WS/scene/        MVSNet-layout scene (import.json)
+    WS/run/          depth and confidence maps (run.json)
+    WS/fused.ply     the cloud (fuse.json)
+    WS/dense/        COLMAP dense workspace, with ``colmap_dense`` (export.json)
+    WS/summary.json  photos registered, views, depth maps, points, seconds per step
+
+Each step is skipped when its record (the file in brackets, written last) shows it finished
+from the same input and options; a step that runs makes every later step run again. Inference
+resumes view by view after an interruption. An MVSNet scene is read where it is.
+
+Conventions as in :mod:`supermvs_deploy.scene`; units are the input's (COLMAP's are arbitrary).
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import asdict, dataclass, field, replace
+from pathlib import Path
+
+from .colmap_export import ExportOptions, export_colmap, scene_names
+from .colmap_import import ImportOptions, import_colmap, locate_model
+from .errors import SceneError
+from .formats import write_text_atomic
+from .fusion import FuseOptions, fuse
+from .infer import InferOptions, infer_scene
+from .scene import read_scene
+from .sfm import PHOTO_EXTENSIONS, SfmOptions, list_photos, run_sfm
+
+# Photos of any size reach the network at most at DTU's evaluation size (about 2.6 s per view here).
+DEFAULT_MAX_SIZE = (1152, 1600)
+STEPS = ("sfm", "import", "infer", "fuse", "export")
+
+
+@dataclass
+class ReconstructOptions:
+    """One options object per step; ``validate()`` validates them all."""
+
+    sfm: SfmOptions = field(default_factory=SfmOptions)
+    colmap_import: ImportOptions = field(default_factory=ImportOptions)
+    infer: InferOptions = field(default_factory=lambda: InferOptions(max_size=DEFAULT_MAX_SIZE))
+    fuse: FuseOptions = field(default_factory=FuseOptions)
+    colmap_dense: bool = False
+    export: ExportOptions = field(default_factory=ExportOptions)
+
+    def validate(self) -> "ReconstructOptions":
+        for step in (self.sfm, self.colmap_import, self.infer, self.fuse, self.export):
+            step.validate()
+        return self
+
+
+@dataclass
+class ReconstructSummary:
+    workspace: Path
+    input: Path
+    kind: str                                      # photos, colmap or mvsnet
+    photos: int | None = None
+    registered: int | None = None
+    unregistered: list = field(default_factory=list)
+    views: int = 0
+    depth_maps: int = 0
+    points: int = 0
+    steps: dict = field(default_factory=dict)      # step -> {"status": ran|done before, "seconds": when it ran}
+    fused: Path | None = None
+
+    def to_dict(self) -> dict:
+        return {k: (str(v) if isinstance(v, Path) else v) for k, v in asdict(self).items()}
+
+
+def detect_input(path) -> tuple[str, Path]:
+    """``("mvsnet", scene)``, ``("colmap", workspace)`` or ``("photos", folder)`` for ``path``."""
+    path = Path(path)
+    if not path.is_dir():
+        raise SceneError(path, "no such folder")
+    if (path / "cams").is_dir() and (path / "pair.txt").is_file():
+        return "mvsnet", path
+    try:
+        locate_model(path)
+        return "colmap", path
+    except SceneError:
+        pass
+    for folder in (path, path / "images"):
+        if folder.is_dir() and list_photos(folder):
+            return "photos", folder
+    raise SceneError(path, f"not a folder of photos ({', '.join(PHOTO_EXTENSIONS)}), a COLMAP workspace (sparse/) "
+                           "or an MVSNet scene (images/, cams/, pair.txt)")
+
+
+def _plain(obj) -> dict:
+    """Options as JSON gives them back (tuples become lists), for comparing with a record."""
+    return json.loads(json.dumps(asdict(obj), default=str))
+
+
+def _record(path: Path) -> dict | None:
+    try:
+        return json.loads(path.read_text())
+    except (OSError, ValueError):
+        return None
+
+
+def reconstruct(input_path, workspace, opts: ReconstructOptions | None = None, open_backend=None,
+                model_name: str = "", progress: bool = True, warn=print) -> ReconstructSummary:
+    """Run the steps ``input_path`` needs into ``workspace``; see the module docstring.
+
+    ``open_backend()`` returns ``(backend, model info)`` for :func:`infer_scene`; it is called only
+    when inference runs. ``model_name`` identifies the model, so a changed model reruns inference.
+    """
+    opts = (opts or ReconstructOptions()).validate()
+    kind, source = detect_input(input_path)
+    ws = Path(workspace)
+    summary = ReconstructSummary(workspace=ws, input=Path(input_path), kind=kind, fused=ws / "fused.ply")
+    ran = False  # once a step runs, every later step runs too
+    before = (_record(ws / "summary.json") or {}).get("steps", {})
+
+    def step(name, done: bool, work):
+        nonlocal ran
+        if done and not ran:
+            summary.steps[name] = {"status": "done before", "seconds": before.get(name, {}).get("seconds")}
+            return None
+        t0 = time.perf_counter()
+        out = work()
+        summary.steps[name] = {"status": "ran", "seconds": round(time.perf_counter() - t0, 2)}
+        ran = True
+        return out
+
+    if kind == "photos":
+        sfm_dir = ws / "sfm"
+        rec = _record(sfm_dir / "sfm.json")
+        step("sfm", bool(rec) and rec.get("photos") == str(source.resolve()) and rec.get("options") == _plain(opts.sfm),
+             lambda: run_sfm(source, sfm_dir, opts.sfm, progress=progress, warn=warn))
+        rec = _record(sfm_dir / "sfm.json")
+        summary.photos = len(list_photos(source))
+        summary.registered = len(rec["registered"])
+        summary.unregistered = rec["unregistered"]
+        source = sfm_dir
+    if kind in ("photos", "colmap"):
+        model_dir, images_dir = locate_model(source)
+        scene_dir = ws / "scene"
+        rec = _record(scene_dir / "import.json")
+        step("import", bool(rec) and rec.get("model") == str(model_dir)
+             and rec.get("options") == _plain(opts.colmap_import),
+             lambda: import_colmap(model_dir, images_dir, scene_dir, opts.colmap_import, progress=progress, warn=warn))
+    else:
+        scene_dir = source
+
+    run_dir = ws / "run"
+    scene = read_scene(scene_dir, depth_line=opts.infer.depth_line, warn=warn)
+    summary.views = len(scene.ids)
+    rec = _record(run_dir / "run.json")
+    same = bool(rec) and rec.get("model", {}).get("id") == model_name and \
+        {k: v for k, v in rec.get("options", {}).items() if k != "overwrite"} == \
+        {k: v for k, v in _plain(opts.infer).items() if k != "overwrite"}
+    finished = same and all((run_dir / "depth" / f"{vid:08d}.pfm").is_file() for vid in scene.ids)
+
+    def infer():
+        backend, info = open_backend()
+        # a new scene or other options make every old depth map stale; otherwise finished views are kept
+        infer_opts = replace(opts.infer, overwrite=opts.infer.overwrite or ran or (bool(rec) and not same))
+        return infer_scene(scene_dir, run_dir, backend, infer_opts, model_info={**info, "id": model_name},
+                           progress=progress, warn=warn)
+
+    step("infer", finished, infer)
+    summary.depth_maps = sum((run_dir / "depth" / f"{vid:08d}.pfm").is_file() for vid in scene.ids)
+
+    rec = _record(ws / "fuse.json")
+    fused = step("fuse", bool(rec) and summary.fused.is_file() and rec.get("options") == _plain(opts.fuse),
+                 lambda: fuse(run_dir, summary.fused, opts.fuse, progress=progress, log=warn))
+    if fused is not None:
+        write_text_atomic(ws / "fuse.json", json.dumps({"options": _plain(opts.fuse), "points": fused.points,
+                                                        "seconds": fused.seconds}, indent=2) + "\n")
+    summary.points = _record(ws / "fuse.json")["points"]
+
+    if opts.colmap_dense:
+        rec = _record(ws / "dense" / "export.json")
+        step("export", bool(rec) and rec.get("options") == _plain(opts.export),
+             lambda: export_colmap(run_dir, ws / "dense", opts.export, names=scene_names(scene_dir), progress=progress))
+    write_text_atomic(ws / "summary.json", json.dumps(summary.to_dict(), indent=2) + "\n")
+    return summary
+
+
+def format_summary(summary: ReconstructSummary) -> str:
+    """The summary as a small table of steps, then the counts."""
+    rows = [f"{'step':<8} {'status':<12} {'seconds':>8}"]
+    total = 0.0
+    for name in STEPS:
+        if name in summary.steps:
+            status, seconds = summary.steps[name]["status"], summary.steps[name]["seconds"]
+            total += seconds if status == "ran" else 0.0
+            shown = "" if seconds is None else f"{seconds:.1f}" if status == "ran" else f"({seconds:.1f})"
+            rows.append(f"{name:<8} {status:<12} {shown:>8}")
+    rows.append(f"{'total':<8} {'this run':<12} {total:>8.1f}")
+    counts = []
+    if summary.photos is not None:
+        counts.append(f"photos {summary.photos}, registered {summary.registered} "
+                      f"({summary.registered / max(summary.photos, 1):.0%})")
+    counts.append(f"views {summary.views}, depth maps {summary.depth_maps}, points {summary.points:,}")
+    rows.append("; ".join(counts))
+    if summary.unregistered:
+        rows.append("not registered: " + ", ".join(summary.unregistered[:20])
+                    + (" ..." if len(summary.unregistered) > 20 else ""))
+    rows.append(f"wrote {summary.fused}")
+    return "\n".join(rows)

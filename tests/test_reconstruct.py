@@ -1,0 +1,93 @@
+import json
+from dataclasses import replace
+
+import numpy as np
+import pytest
+from scipy.spatial import cKDTree
+
+from supermvs_cli.models import open_backend
+from supermvs_deploy.colmap_formats import read_model
+from supermvs_deploy.errors import SceneError
+from supermvs_deploy.formats import read_ply
+from supermvs_deploy.fusion import FuseOptions
+from supermvs_deploy.reconstruct import ReconstructOptions, detect_input, format_summary, reconstruct
+
+
+def _backend(calls):
+    def opened():
+        calls.append(1)
+        return open_backend(None, log=lambda m: None)  # the bundled model
+    return opened
+
+
+@pytest.fixture(scope="module")
+def reconstructed(photos, tmp_path_factory):
+    pytest.importorskip("pycolmap")
+    ws = tmp_path_factory.mktemp("rec") / "ws"
+    calls, warnings = [], []
+    summary = reconstruct(photos, ws, open_backend=_backend(calls), model_name="bundled", progress=False,
+                          warn=warnings.append)
+    return ws, summary, calls, warnings
+
+
+def test_photos_to_a_cloud(reconstructed):
+    ws, summary, calls, warnings = reconstructed
+    assert summary.kind == "photos" and calls == [1]
+    assert [summary.steps[s]["status"] for s in ("sfm", "import", "infer", "fuse")] == ["ran"] * 4
+    assert (summary.photos, summary.registered, summary.unregistered) == (11, 10, ["zz_noise.png"])
+    assert any("zz_noise.png" in w for w in warnings)
+    assert summary.views == summary.depth_maps == 10
+    cloud = read_ply(ws / "fused.ply")["points"]
+    assert summary.points == len(cloud) > 10_000
+    assert json.loads((ws / "summary.json").read_text()) == json.loads(json.dumps(summary.to_dict()))
+    # The cloud sits where COLMAP triangulated the photos' features: import, inference and fusion kept its frame.
+    model = read_model(ws / "sfm" / "sparse" / "0")
+    centres = np.array([-im.extrinsic[:3, :3].T @ im.tvec for im in model.images.values()])
+    extent = np.linalg.norm(np.ptp(centres, axis=0))
+    assert np.median(cKDTree(cloud).query(model.points.xyz)[0]) < 0.005 * extent
+    table = format_summary(summary)
+    assert "sfm" in table and "not registered: zz_noise.png" in table and "registered 10 (91%)" in table
+
+
+def test_a_second_run_does_nothing_and_a_changed_step_reruns_alone(reconstructed, photos):
+    ws, first, _, _ = reconstructed
+    calls = []
+    again = reconstruct(photos, ws, open_backend=_backend(calls), model_name="bundled", progress=False,
+                        warn=lambda m: None)
+    assert calls == [] and {s["status"] for s in again.steps.values()} == {"done before"}
+    assert again.steps["infer"]["seconds"] == first.steps["infer"]["seconds"] and again.points == first.points
+    depth = sorted((ws / "run" / "depth").iterdir())
+    stamps = [p.stat().st_mtime_ns for p in depth]
+    opts = ReconstructOptions(fuse=FuseOptions(conf=0.6))
+    changed = reconstruct(photos, ws, opts, open_backend=_backend(calls), model_name="bundled", progress=False,
+                          warn=lambda m: None)
+    assert calls == [] and [changed.steps[s]["status"] for s in ("sfm", "import", "infer", "fuse")] == \
+        ["done before"] * 3 + ["ran"]
+    depth[0].unlink()  # an interrupted inference: the other views are kept
+    (ws / "run" / "run.json").unlink()
+    resumed = reconstruct(photos, ws, opts, open_backend=_backend(calls), model_name="bundled", progress=False,
+                          warn=lambda m: None)
+    assert calls == [1] and resumed.steps["infer"]["status"] == "ran" and resumed.depth_maps == 10
+    assert [p.stat().st_mtime_ns for p in depth[1:]] == stamps[1:]
+    opts = replace(opts, infer=replace(opts.infer, views=3))  # other inference options: every view again
+    reconstruct(photos, ws, opts, open_backend=_backend(calls), model_name="bundled", progress=False,
+                warn=lambda m: None)
+    assert all(p.stat().st_mtime_ns != s for p, s in zip(depth[1:], stamps[1:]))
+
+
+def test_an_mvsnet_scene_is_read_where_it_is(synth_scene, tmp_path):
+    calls = []
+    summary = reconstruct(synth_scene, tmp_path / "ws", open_backend=_backend(calls), model_name="bundled",
+                          progress=False, warn=lambda m: None)
+    assert summary.kind == "mvsnet" and list(summary.steps) == ["infer", "fuse"] and summary.points > 0
+    assert not (tmp_path / "ws" / "scene").exists()
+
+
+def test_what_is_not_an_input_is_one_line(tmp_path):
+    (tmp_path / "empty").mkdir()
+    with pytest.raises(SceneError, match="empty: not a folder of photos"):
+        reconstruct(tmp_path / "empty", tmp_path / "ws", progress=False)
+    assert not (tmp_path / "ws").exists()
+    (tmp_path / "empty" / "images").mkdir()
+    (tmp_path / "empty" / "images" / "a.jpg").write_bytes(b"x")
+    assert detect_input(tmp_path / "empty") == ("photos", tmp_path / "empty" / "images")
