@@ -1,7 +1,8 @@
 """Lazy access to pycolmap (the optional 'colmap' extra): only the steps that run COLMAP import it.
 
 COLMAP's calls block in C++ without the GIL, so :func:`run_with_progress` runs one in a thread
-and moves a tqdm bar from what it has written so far (database rows, files).
+and moves a tqdm bar from what it has written so far (files). Never from COLMAP's database: a
+second SQLite library in the process (Python's) breaks SQLite's locks on it (measured: SIGBUS).
 """
 
 from __future__ import annotations

@@ -32,7 +32,7 @@ from .formats import write_text_atomic
 from .fusion import FuseOptions, fuse
 from .infer import InferOptions, infer_scene
 from .scene import read_scene
-from .sfm import PHOTO_EXTENSIONS, SfmOptions, list_photos, run_sfm
+from .sfm import ADVICE, PHOTO_EXTENSIONS, SfmOptions, list_photos, run_sfm
 
 # Photos of any size reach the network at most at DTU's evaluation size (about 2.6 s per view here).
 DEFAULT_MAX_SIZE = (1152, 1600)
@@ -151,7 +151,7 @@ def reconstruct(input_path, workspace, opts: ReconstructOptions | None = None, o
         scene_dir = source
 
     run_dir = ws / "run"
-    scene = read_scene(scene_dir, depth_line=opts.infer.depth_line, warn=warn)
+    scene = read_scene(scene_dir, depth_line=opts.infer.depth_line, warn=lambda m: None)  # infer says it
     summary.views = len(scene.ids)
     rec = _record(run_dir / "run.json")
     same = bool(rec) and rec.get("model", {}).get("id") == model_name and \
@@ -204,6 +204,6 @@ def format_summary(summary: ReconstructSummary) -> str:
     rows.append("; ".join(counts))
     if summary.unregistered:
         rows.append("not registered: " + ", ".join(summary.unregistered[:20])
-                    + (" ..." if len(summary.unregistered) > 20 else ""))
+                    + (" ..." if len(summary.unregistered) > 20 else "") + f"; {ADVICE}")
     rows.append(f"wrote {summary.fused}")
     return "\n".join(rows)

@@ -24,8 +24,8 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import shutil
-import sqlite3
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -142,24 +142,28 @@ def camera_center_agreement(estimated: np.ndarray, reference: np.ndarray) -> dic
 
 # ---------------------------------------------------------------- the step
 
-def _count(db: Path, table: str, last: list) -> int:
-    """Rows COLMAP has committed to ``table`` so far (the last count while the database is busy)."""
-    try:
-        with sqlite3.connect(f"file:{db}?mode=ro", uri=True, timeout=0.2) as con:
-            last[0] = con.execute(f"SELECT COUNT(*) FROM {table}").fetchone()[0]
-    except sqlite3.Error:
-        pass
-    return last[0]
+def exhaustive_pairs(names: list, block: int) -> list:
+    """Every pair of ``names``, in chunks of one block of photos against another, so each chunk needs
+    the features of at most ``2 * block`` photos."""
+    blocks = [names[i:i + block] for i in range(0, len(names), block)]
+    chunks = []
+    for a, first in enumerate(blocks):
+        for b in range(a, len(blocks)):
+            chunk = [(x, y) for i, x in enumerate(first) for y in (first[i + 1:] if a == b else blocks[b])]
+            if chunk:
+                chunks.append(chunk)
+    return chunks
 
 
-def _sequential_pairs(n: int, overlap: int) -> int:
-    """How many pairs COLMAP's sequential matcher (quadratic overlap) forms among n photos."""
-    total = 0
+def sequential_pairs(names: list, overlap: int) -> list:
+    """COLMAP's sequential pairs (quadratic overlap): each photo with its ``overlap`` successors in name
+    order and with those ``2**k`` ahead, k < ``overlap``."""
+    n = len(names)
+    pairs = []
     for i in range(n):
-        near = set(range(i + 1, min(n, i + overlap + 1)))
-        near |= {i + 2**k for k in range(overlap) if i + 2**k < n}
-        total += len(near)
-    return total
+        ahead = set(range(i + 1, min(n, i + overlap + 1))) | {i + 2**k for k in range(overlap) if i + 2**k < n}
+        pairs += [(names[i], names[j]) for j in sorted(ahead)]
+    return pairs
 
 
 def run_sfm(photos_dir, workspace, opts: SfmOptions | None = None, progress: bool = True, warn=print) -> SfmReport:
@@ -181,10 +185,41 @@ def run_sfm(photos_dir, workspace, opts: SfmOptions | None = None, progress: boo
     return report
 
 
-def _run(pycolmap, photos_dir: Path, names: list, tmp: Path, opts: SfmOptions, report: SfmReport, progress, warn):
+def _match(pycolmap, db: Path, photos: list, opts: SfmOptions, matcher: str, progress: bool):
+    """Match and verify the pairs of ``matcher``, a chunk of pairs per call so the bar moves (see
+    :mod:`supermvs_deploy._pycolmap` for why the bar does not follow the database)."""
     from tqdm import tqdm
 
-    from ._pycolmap import run_with_progress
+    match = pycolmap.FeatureMatchingOptions()
+    match.num_threads = opts.threads
+    match.guided_matching = opts.guided_matching
+    device = pycolmap.Device.cpu
+    if any(ch.isspace() for name in photos for ch in name):  # COLMAP's pair lists split names at spaces
+        if matcher == "exhaustive":
+            pycolmap.match_exhaustive(db, matching_options=match, device=device)
+        else:
+            pairing = pycolmap.SequentialPairingOptions()
+            pairing.overlap = opts.overlap
+            pycolmap.match_sequential(db, matching_options=match, pairing_options=pairing, device=device)
+        return
+    if matcher == "exhaustive":
+        chunks = exhaustive_pairs(photos, max(2, math.ceil(len(photos) / 5)))
+    else:
+        pairs = sequential_pairs(photos, opts.overlap)
+        size = max(1, math.ceil(len(pairs) / 20))
+        chunks = [pairs[a:a + size] for a in range(0, len(pairs), size)]
+    pairing = pycolmap.ImportedPairingOptions()
+    pairing.match_list_path = db.with_name("pairs.txt")
+    with tqdm(total=sum(map(len, chunks)), desc=f"match ({matcher})", unit="pair", disable=not progress) as bar:
+        for chunk in chunks:
+            pairing.match_list_path.write_text("".join(f"{a} {b}\n" for a, b in chunk))
+            pycolmap.match_image_pairs(db, matching_options=match, pairing_options=pairing, device=device)
+            bar.update(len(chunk))
+    pairing.match_list_path.unlink()
+
+
+def _run(pycolmap, photos_dir: Path, names: list, tmp: Path, opts: SfmOptions, report: SfmReport, progress, warn):
+    from tqdm import tqdm
 
     db = tmp / "database.db"
     n = len(names)
@@ -223,40 +258,24 @@ def _run(pycolmap, photos_dir: Path, names: list, tmp: Path, opts: SfmOptions, r
     ext.max_image_size = opts.max_image_size
     ext.num_threads = opts.threads
     ext.sift.max_num_features = opts.max_features
-    last = [0]
-    run_with_progress(lambda: pycolmap.extract_features(db, photos_dir, image_names=sorted(imported),
-                                                        reader_options=reader,
-                                                        extraction_options=ext, device=device),
-                      lambda: _count(db, "keypoints", last), len(imported), "extract", "photo", progress)
+    photos = sorted(imported)
+    cores = opts.threads if opts.threads > 0 else os.cpu_count() or 1
+    step = max(2 * cores, math.ceil(len(photos) / 20))  # a call per chunk moves the bar; each keeps all cores busy
+    with tqdm(total=len(photos), desc="extract", unit="photo", disable=not progress) as bar:
+        for a in range(0, len(photos), step):
+            pycolmap.extract_features(db, photos_dir, image_names=photos[a:a + step], reader_options=reader,
+                                      extraction_options=ext, device=device)
+            bar.update(len(photos[a:a + step]))
     t1 = time.perf_counter()
-
-    match = pycolmap.FeatureMatchingOptions()
-    match.num_threads = opts.threads
-    match.guided_matching = opts.guided_matching
-    m = len(imported)
-    last = [0]
-    if report.matcher == "exhaustive":
-        pairing = pycolmap.ExhaustivePairingOptions()
-        pairing.block_size = max(5, math.ceil(m / 5))  # COLMAP commits per block: blocks move the bar
-        total = m * (m - 1) // 2
-
-        def matching():
-            pycolmap.match_exhaustive(db, matching_options=match, pairing_options=pairing, device=device)
-    else:
-        pairing = pycolmap.SequentialPairingOptions()
-        pairing.overlap = opts.overlap
-        total = _sequential_pairs(m, opts.overlap)
-
-        def matching():
-            pycolmap.match_sequential(db, matching_options=match, pairing_options=pairing, device=device)
-    run_with_progress(matching, lambda: _count(db, "matches", last), total, f"match ({report.matcher})", "pair",
-                      progress)
+    _match(pycolmap, db, photos, opts, report.matcher, progress)
     t2 = time.perf_counter()
+    m = len(photos)
 
     mapper = pycolmap.IncrementalPipelineOptions()
     mapper.num_threads = opts.threads
     mapper.random_seed = opts.seed
-    mapper.min_model_size = min(10, max(2, m // 2))  # COLMAP's 10 would discard every model of a small set
+    # COLMAP's 10 would discard the few photos of a hard set that do register; only the largest model is kept
+    mapper.min_model_size = min(3, m)
     with tqdm(total=m, desc="map", unit="photo", disable=not progress) as bar:
         def registered():
             bar.update(1 if bar.n < m else 0)
