@@ -280,9 +280,9 @@ def _sfm_options(max_image_size, max_features, matcher, video, camera_mode, guid
 def _sfm_flags(fn):
     """The structure-from-motion options, shared by sfm and reconstruct."""
     flags = [
-        click.option("--max-image-size", default=1600, show_default=True,
+        click.option("--max-image-size", default=1200, show_default=True,
                      help="Long side SIFT sees, in pixels (photos are never upscaled)."),
-        click.option("--max-features", default=8192, show_default=True, help="SIFT features per photo."),
+        click.option("--max-features", default=4096, show_default=True, help="SIFT features per photo."),
         click.option("--matcher", type=click.Choice(["auto", "exhaustive", "sequential"]), default="auto",
                      show_default=True, help="auto: exhaustive up to 60 photos, sequential beyond."),
         click.option("--video", is_flag=True, help="Frames of a video, in name order: sequential matching."),

@@ -47,8 +47,8 @@ ADVICE = ("try more features (--max-features 16384, --max-image-size 3200), --gu
 class SfmOptions:
     """Options of :func:`run_sfm`; ``validate()`` names the first bad field."""
 
-    max_image_size: int = 1600       # long side SIFT sees, in pixels (photos are never upscaled)
-    max_features: int = 8192         # per photo
+    max_image_size: int = 1200       # long side SIFT sees, in pixels (photos are never upscaled)
+    max_features: int = 4096         # per photo
     matcher: str = "auto"            # auto: exhaustive up to exhaustive_max_images photos, else sequential
     exhaustive_max_images: int = 60
     overlap: int = 10                # sequential: successors each photo is matched with
@@ -237,7 +237,7 @@ def _run(pycolmap, photos_dir: Path, names: list, tmp: Path, opts: SfmOptions, r
         with pycolmap.Database.open(db) as d:
             return d.read_all_cameras()
 
-    cams = import_photos("per-image" if opts.camera_mode == "auto" else opts.camera_mode)
+    cams = import_photos("per-image" if opts.camera_mode == "auto" else opts.camera_mode)  # sizes, EXIF focal
     report.camera_mode = opts.camera_mode
     if opts.camera_mode == "auto":
         # Photos of one camera (one size, one EXIF focal length or none) share it: separate focal lengths
@@ -258,6 +258,10 @@ def _run(pycolmap, photos_dir: Path, names: list, tmp: Path, opts: SfmOptions, r
     ext.max_image_size = opts.max_image_size
     ext.num_threads = opts.threads
     ext.sift.max_num_features = opts.max_features
+    # SIFT's upsampled first octave finds fine features small photos need; from 1000 px on, the cap on
+    # features fills without it (measured: the same count and matches, half the extraction time).
+    seen = min(opts.max_image_size, min(max(c.width, c.height) for c in cams))
+    ext.sift.first_octave = 0 if seen >= 1000 else -1
     photos = sorted(imported)
     cores = opts.threads if opts.threads > 0 else os.cpu_count() or 1
     step = max(2 * cores, math.ceil(len(photos) / 20))  # a call per chunk moves the bar; each keeps all cores busy
