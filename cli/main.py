@@ -145,14 +145,16 @@ def model_info_cmd(checkpoint, size, views):
               help="Write each view's final mask as PNG here.")
 @click.option("--depth-line", type=click.Choice(["interval", "minmax"]), default="interval", show_default=True,
               help="How to read the cam files' depth line.")
+@click.option("--workers", type=int, default=None,
+              help="Processes checking views in parallel (default: one per core).")
 def fuse_cmd(run_dir, out, conf, min_views, pixel_thresh, depth_thresh, method, voxel, outlier_std, num_sources,
-             depth_dir, mask_dir, depth_line):
+             depth_dir, mask_dir, depth_line, workers):
     """Fuse the depth maps of a run folder into one coloured point cloud (binary PLY)."""
     from supermvs_deploy.fusion import FuseOptions, fuse
 
     opts = FuseOptions(conf=conf, min_views=min_views, pixel_thresh=pixel_thresh, depth_thresh=depth_thresh,
                        method=method, voxel=voxel, outlier_std=outlier_std, num_sources=num_sources,
-                       depth_dir=depth_dir, mask_dir=mask_dir, depth_line=depth_line)
+                       depth_dir=depth_dir, mask_dir=mask_dir, depth_line=depth_line, workers=workers)
     report = fuse(run_dir, out, opts, progress=True, log=lambda m: click.echo(m, err=True))
     times = ", ".join(f"{k} {v:.2f} s" for k, v in report.seconds.items())
     click.echo(f"wrote {out}: {report.points:,} points from {len(report.per_view)} views ({times})")
@@ -252,14 +254,18 @@ def export_cmd(checkpoint, out, opset, sampler):
                    "in bf16, warping, SampleNet and regression in fp32; as accurate as fp32 on the held-out "
                    "scenes), else fp32. Explicit bf16 (torch autocast on the CPU) and fp16 (torch on CUDA) "
                    "are also offered for --backend torch; auto is fp32 there.")
+@click.option("--feature-cache-mb", default=1024, show_default=True,
+              help="Memory for feature maps kept for reuse across depth maps (about 110 MB a view at 1152x1600); "
+                   "0 recomputes every view's features for every map.")
 def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite, sampler, threads, depth_line,
-              engine, precision):
+              engine, precision, feature_cache_mb):
     """Depth and confidence maps for every view of a scene."""
     from supermvs_deploy.infer import InferOptions, infer_scene
 
     from .models import open_backend
 
-    opts = InferOptions(views=views, max_size=_size(max_size), overwrite=overwrite, depth_line=depth_line).validate()
+    opts = InferOptions(views=views, max_size=_size(max_size), overwrite=overwrite, depth_line=depth_line,
+                        feature_cache_mb=feature_cache_mb).validate()
     runner, info = open_backend(model, backend=backend, device=device, sampler=sampler, threads=threads,
                                 engine=engine, precision=precision, log=lambda m: click.echo(m, err=True))
     click.echo(f"model {info['name']} on {runner.provider}", err=True)

@@ -9,11 +9,15 @@ pieces. Contracts (names, shapes) are declared in :mod:`supermvs_deploy.manifest
   -> depth ``(1, h, w)``, confidence ``(1, h, w)``, sample_cost ``(1, D, h, w)``.
 - ``samplenet{k}``: sample_cost ``(1, D_{k-1}, h/2, w/2)``, depth ``(1, h/2, w/2)``,
   image ``(1, 3, H, W)``, depth_range -> hypotheses ``(1, D_k, h, w)``.
-- ``stage{k}``: features, proj, kinv, hypotheses, depth_range -> depth, confidence, sample_cost.
-- ``chain``: the pieces above in one graph, images ``(N, 3, H, W)``, proj ``(S, N-1, 4, 4)``, kinv
-  ``(S, 3, 3)``, depth_range -> depth ``(1, H, W)``, confidence ``(1, H, W)``. Same modules, same
-  order; one graph lets the engine plan memory over the whole chain (buffers of finished stages
-  reused by later ones) instead of each piece keeping its own.
+- ``stage{k}``: features, proj, kinv, hypotheses, previous_confidence ``(1, h/2, w/2)`` (stage k-1's confidence), depth_range
+  -> depth, confidence (the cascade's so far: ``network.cascade_confidence``), sample_cost.
+- ``chain``: the cascade after the feature net in one graph: the four feature maps of all views
+  ``features1..4`` ``(N, C_k, H/s_k, W/s_k)``, the reference image ``(1, 3, H, W)``, proj
+  ``(S, N-1, 4, 4)``, kinv ``(S, 3, 3)``, depth_range -> depth ``(1, H, W)``, confidence ``(1, H, W)``.
+  Same modules, same order; one graph lets the engine plan memory over the whole cascade (buffers of
+  finished stages reused by later ones) instead of each piece keeping its own. The feature net stays
+  a graph of its own so that each view's features are computed once per scene and reused by every
+  depth map that uses the view.
 """
 
 from __future__ import annotations
@@ -56,9 +60,9 @@ class StageGraph(nn.Module):
         super().__init__()
         self.stage = model.stages[k]
 
-    def forward(self, features, proj, kinv, hypotheses, depth_range):
+    def forward(self, features, proj, kinv, hypotheses, previous_confidence, depth_range):
         return self.stage(features[:1], features[1:].unsqueeze(0), proj.unsqueeze(0), kinv.unsqueeze(0),
-                          hypotheses, depth_range[:1], depth_range[1:])
+                          hypotheses, depth_range[:1], depth_range[1:], previous_confidence)
 
 
 class SampleNetGraph(nn.Module):
@@ -76,12 +80,12 @@ class ChainGraph(nn.Module):
         self.pieces = nn.ModuleDict(pieces)
         self.stages = stages
 
-    def forward(self, images, proj, kinv, depth_range):
-        feats = self.pieces["features"](images)
+    def forward(self, features1, features2, features3, features4, image, proj, kinv, depth_range):
+        feats = (features1, features2, features3, features4)
         depth, conf, cost = self.pieces["stage1"](feats[0], proj[0], kinv[0], depth_range)
         for k in range(1, self.stages):
-            hyp = self.pieces[f"samplenet{k + 1}"](cost, depth, images[:1], depth_range)
-            depth, conf, cost = self.pieces[f"stage{k + 1}"](feats[k], proj[k], kinv[k], hyp, depth_range)
+            hyp = self.pieces[f"samplenet{k + 1}"](cost, depth, image, depth_range)
+            depth, conf, cost = self.pieces[f"stage{k + 1}"](feats[k], proj[k], kinv[k], hyp, conf, depth_range)
         return depth, conf
 
 
@@ -95,5 +99,5 @@ def graph_modules(model: SuperMVS) -> dict[str, nn.Module]:
     for k in range(1, model.cfg.stages):
         mods[f"samplenet{k + 1}"] = SampleNetGraph(model, k)
         mods[f"stage{k + 1}"] = StageGraph(model, k)
-    mods["chain"] = ChainGraph(dict(mods), model.cfg.stages)
+    mods["chain"] = ChainGraph({k: v for k, v in mods.items() if k != "features"}, model.cfg.stages)
     return {name: mod.eval() for name, mod in mods.items()}

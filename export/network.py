@@ -24,12 +24,28 @@ from .regularization import CostRegNet, photometric_confidence, regress_depth, s
 from .samplenet import SampleNet
 
 
+def cascade_confidence(conf: torch.Tensor, previous: torch.Tensor | None) -> torch.Tensor:
+    """The network's confidence after a stage: this stage's photometric confidence ``(B, h, w)``
+    times the previous stages' ``(B, h/2, w/2)``, upsampled bilinearly.
+
+    A narrow late stage (8 planes over 4 % of the range) puts nearly all its mass near its
+    expected plane wherever the surface is, so its own confidence is ~1 everywhere and ranks
+    nothing; whether the coarse stages found the surface is what separates good depth from bad
+    (measured on held-out real frames: README, "The bundled model").
+    """
+    if previous is None:
+        return conf
+    return conf * F.interpolate(previous.unsqueeze(1), scale_factor=2.0, mode="bilinear",
+                                align_corners=False).squeeze(1)
+
+
 class Stage(nn.Module):
     """One cascade stage on given hypotheses.
 
     ``forward(ref (B, C, h, w), src (B, V, C, h, w), proj (B, V, 4, 4), kinv (B, 3, 3),
-    hyp (B, D, h, w), depth_min (B,), depth_max (B,))`` -> depth ``(B, h, w)``, confidence
-    ``(B, h, w)``, sample cost ``(B, D, h, w)``.
+    hyp (B, D, h, w), depth_min (B,), depth_max (B,), previous_confidence (B, h/2, w/2) or None)``
+    -> depth ``(B, h, w)``, confidence ``(B, h, w)`` (see :func:`cascade_confidence`), sample cost
+    ``(B, D, h, w)``.
     """
 
     def __init__(self, cfg: ModelConfig, k: int, sampler: str = "native"):
@@ -45,13 +61,14 @@ class Stage(nn.Module):
         """The probability volume ``P_k`` over the hypotheses, ``(B, D, h, w)``."""
         return torch.softmax(self.reg(cost_volume(ref, src, proj, kinv, hyp, self.chunk, self.sampler)), 1)
 
-    def forward(self, ref, src, proj, kinv, hyp, depth_min, depth_max):
-        return self.outputs(self.probability(ref, src, proj, kinv, hyp), hyp, depth_min, depth_max)
+    def forward(self, ref, src, proj, kinv, hyp, depth_min, depth_max, previous_confidence=None):
+        return self.outputs(self.probability(ref, src, proj, kinv, hyp), hyp, depth_min, depth_max,
+                            previous_confidence)
 
-    def outputs(self, prob, hyp, depth_min, depth_max):
+    def outputs(self, prob, hyp, depth_min, depth_max, previous_confidence=None):
         """Depth, confidence and sample cost from the probability volume over ``hyp``."""
         depth = regress_depth(prob, hyp)
-        conf = photometric_confidence(prob, self.confidence_planes)
+        conf = cascade_confidence(photometric_confidence(prob, self.confidence_planes), previous_confidence)
         spacing = self.range_share * (depth_max - depth_min) / self.planes
         return depth, conf, sample_cost(prob, hyp, depth, spacing)
 
@@ -98,8 +115,8 @@ class SuperMVS(nn.Module):
 
     ``forward(images (B, N, 3, H, W), proj (B, 4, N-1, 4, 4), kinv (B, 4, 3, 3),
     depth_min (B,), depth_max (B,))`` with view 0 the reference returns per-stage lists
-    ``depths`` and ``confidences``, each ``(B, H/s_k, W/s_k)``; the last is at full
-    resolution. ``H`` and ``W`` must be multiples of 64. With ``volumes=True`` (training) a
+    ``depths`` and ``confidences`` (:func:`cascade_confidence`), each ``(B, H/s_k, W/s_k)``; the
+    last is at full resolution. ``H`` and ``W`` must be multiples of 64. With ``volumes=True`` (training) a
     third list holds each stage's ``(probability, hypotheses)``, both ``(B, D_k, h, w)``.
     """
 
@@ -118,7 +135,7 @@ class SuperMVS(nn.Module):
         b, n = images.shape[:2]
         feats = self.features(images.flatten(0, 1))
         depths, confs, vols = [], [], []
-        depth = cost = None
+        depth = cost = conf = None
         for k, stage in enumerate(self.stages):
             f = feats[k].unflatten(0, (b, n))
             if k == 0:
@@ -126,7 +143,7 @@ class SuperMVS(nn.Module):
             else:
                 hyp = self.hypotheses[k - 1](cost, depth, images[:, 0], depth_min, depth_max)
             prob = stage.probability(f[:, 0], f[:, 1:], proj[:, k], kinv[:, k], hyp)
-            depth, conf, cost = stage.outputs(prob, hyp, depth_min, depth_max)
+            depth, conf, cost = stage.outputs(prob, hyp, depth_min, depth_max, conf)
             depths.append(depth)
             confs.append(conf)
             vols.append((prob, hyp))

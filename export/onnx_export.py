@@ -72,8 +72,9 @@ def _record_chain(recorder: _Recorder, rig):
     """Run the pieces one by one on ``rig`` (images, proj, kinv, depth_range) through ``recorder``,
     and record the whole chain's inputs and outputs as those of the ``chain`` graph."""
     depth, conf = run_chain(recorder, *rig, whole=False)
-    recorder.inputs["chain"] = dict(zip(("images", "proj", "kinv", "depth_range"),
-                                        (np.asarray(x, dtype=np.float32) for x in rig)))
+    images, proj, kinv, depth_range = (np.asarray(x, dtype=np.float32) for x in rig)
+    recorder.inputs["chain"] = {**recorder.outputs["features"], "image": images[:1], "proj": proj, "kinv": kinv,
+                                "depth_range": depth_range}
     recorder.outputs["chain"] = {"depth": depth[None], "confidence": conf[None]}
 
 

@@ -104,6 +104,8 @@ def time_backend(backend, height: int, width: int, views: int, repeat: int = 3, 
         t0 = time.perf_counter()
         run_chain(backend, *inputs, timings=t, whole=whole)
         t["total"] = time.perf_counter() - t0
+        if whole:  # in a scene each view's features are computed once, not once per depth map
+            t["total_with_feature_reuse"] = t["chain"] + t["features"] / views
         if i >= warmup:
             runs.append(t)
     pieces = {k: {"median": statistics.median(r[k] for r in runs), "min": min(r[k] for r in runs),
@@ -150,15 +152,17 @@ PIECES = piece_names(ModelConfig())
 
 
 def to_markdown(results: list, machine: str, throughput: dict | None = None, flops: dict | None = None) -> str:
-    rows = ["| backend | mode | provider | size | N | " + " | ".join(PIECES) + " | total s (min-max) | peak RSS GB |",
-            "|" + "---|" * (len(PIECES) + 7)]
+    rows = ["| backend | mode | provider | size | N | " + " | ".join(PIECES + ["chain"])
+            + " | total s (min-max) | with feature reuse s | peak RSS GB |",
+            "|" + "---|" * (len(PIECES) + 9)]
     for r in results:
         sec = r["seconds"]
-        cells = [f"{sec[p]['median']:.3f}" if p in sec else "-" for p in PIECES]
+        cells = [f"{sec[p]['median']:.3f}" if p in sec else "-" for p in PIECES + ["chain"]]
         tot = sec["total"]
+        reuse = f"{sec['total_with_feature_reuse']['median']:.2f}" if "total_with_feature_reuse" in sec else "-"
         rows.append(f"| {r['backend']} | {r['mode']} | {r['provider']} | {r['height']}x{r['width']} | "
                     f"{r['views']} | " + " | ".join(cells) + f" | {tot['median']:.2f} ({tot['min']:.2f}-{tot['max']:.2f}) | "
-                    f"{r['peak_rss_mb'] / 1024:.2f} |")
+                    f"{reuse} | {r['peak_rss_mb'] / 1024:.2f} |")
     text = f"Measured on {machine}; weights: {results[0].get('weights', '?') if results else '?'}.\n\n" + "\n".join(rows)
     if throughput:
         text += ("\n\nMatrix-multiply throughput of this machine (OpenVINO, 2048x2048, best of 5): "

@@ -82,7 +82,8 @@ def run_demo(out_dir, backend=None, model_info: dict | None = None, size=(512, 6
     ply = out / "fused.ply"
     rep = fuse(source, ply, fuse_opts, progress=progress, log=log)
     summary["fusion"] = {"points": rep.points, "seconds": rep.seconds, "ply": str(ply)}
-    summary["cloud"] = evaluate_clouds(ply, scene / "gt.ply", EvalOptions(tau=1.0, max_dist=20.0))
+    # A weak model can leave nothing that passes fusion's filters: say so instead of failing the demo.
+    summary["cloud"] = evaluate_clouds(ply, scene / "gt.ply", EvalOptions(tau=1.0, max_dist=20.0)) if rep.points else None
     summary["previews"] = str(source / "preview") if backend is not None else None
     write_text_atomic(out / "summary.json", json.dumps(summary, indent=2) + "\n")
     return summary
@@ -110,7 +111,8 @@ def format_summary(s: dict) -> str:
                      f"peak RSS {rj['peak_rss_mb']:.0f} MB")
     lines.append(f"fused cloud: {s['fusion']['points']:,} points, {s['fusion']['seconds']['total']:.1f} s "
                  f"(scene units: {s['units']})")
-    lines.append(format_cloud_metrics(s["cloud"]))
+    lines.append(format_cloud_metrics(s["cloud"]) if s["cloud"] else
+                 "cloud not scored: no point passed fusion's confidence and consistency filters")
     lines.append(f"point cloud: {s['fusion']['ply']}")
     if s.get("previews"):
         lines.append(f"previews:    {s['previews']}/")

@@ -16,6 +16,9 @@ class SceneError(SupermvsError):
         self.fault = fault
         super().__init__(f"{self.path}: {fault}")
 
+    def __reduce__(self):  # so it crosses process boundaries (parallel fusion) intact
+        return type(self), (self.path, self.fault)
+
 
 class FormatError(SceneError):
     """A PFM or PLY file cannot be parsed."""

@@ -19,13 +19,16 @@ consistent sources' re-projected depths (the loosest level's, for ``dynamic``), 
 reference pixel's ray; every view emits its own points, coloured from its image.
 
 Each reference view needs only its own maps and its sources' depth maps (kept in a small
-cache), and points stream to disk view by view, so memory stays bounded by a few views.
+cache), and points stream to disk view by view, so memory stays bounded by a few views per
+worker. Views are checked in parallel by ``workers`` processes (default: one per core), each with
+its own cache; the points are written in view order, so the file does not depend on the count.
 """
 
 from __future__ import annotations
 
+import os
 import time
-from collections import OrderedDict
+from collections import OrderedDict, deque
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -57,6 +60,7 @@ class FuseOptions:
     depth_dir: str = "depth"
     mask_dir: Path | None = None       # write per-view masks as PNG here
     depth_line: str = "interval"
+    workers: int | None = None         # processes checking views in parallel (None: one per core)
 
     def validate(self) -> "FuseOptions":
         if not 0 <= self.conf <= 1:
@@ -75,6 +79,8 @@ class FuseOptions:
             raise OptionsError(f"outlier_std: must be positive, got {self.outlier_std}")
         if self.num_sources < 1:
             raise OptionsError(f"num_sources: must be at least 1, got {self.num_sources}")
+        if self.workers is not None and self.workers < 1:
+            raise OptionsError(f"workers: must be at least 1, got {self.workers}")
         return self
 
 
@@ -145,7 +151,8 @@ def consistency(ref: ViewMaps, src: ViewMaps, valid: np.ndarray):
     return err, diff, zr
 
 
-def fuse_view(ref: ViewMaps, conf: np.ndarray | None, sources: list[ViewMaps], opts: FuseOptions):
+def fuse_view(ref: ViewMaps, conf: np.ndarray | None, sources: list[ViewMaps], opts: FuseOptions,
+              threads: int = 2):
     """The fused depth of one reference view: ``(H, W)`` float32, 0 where the pixel fails."""
     valid = ref.depth > 0
     if conf is not None:
@@ -155,8 +162,8 @@ def fuse_view(ref: ViewMaps, conf: np.ndarray | None, sources: list[ViewMaps], o
     if n == 0:
         return out
     d_ref = ref.depth[valid]
-    # NumPy and OpenCV release the GIL on large arrays: two sources at a time use both cores.
-    with ThreadPoolExecutor(max_workers=2) as pool:
+    # NumPy and OpenCV release the GIL on large arrays: two sources at a time use two cores.
+    with ThreadPoolExecutor(max_workers=threads) as pool:
         checks = pool.map(lambda src: consistency(ref, src, valid), sources)
         return _combine(out, valid, d_ref, checks, opts)
 
@@ -240,6 +247,8 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
     report = FuseReport()
     t_check = t_io = 0.0
     post = opts.voxel is not None or opts.outlier_std is not None
+    workers = min(opts.workers or len(os.sched_getaffinity(0)), len(pairs)) or 1
+    jobs = [(vid, [s for s, _ in pairs[vid][: opts.num_sources]], images[vid]) for vid in sorted(pairs)]
     with atomic_path(out_ply) as tmp, open(tmp, "wb") as f:
         # The vertex count is unknown until the end: write a fixed-width (zero-padded) count now
         # and patch it afterwards, so points stream straight into the file.
@@ -247,29 +256,15 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
         header_tail = ("\nproperty float x\nproperty float y\nproperty float z\n"
                        "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n")
         f.write((header_head + "0" * 12 + header_tail).encode("ascii"))
-        for vid in tqdm(sorted(pairs), desc="fuse", unit="view", disable=not progress):
-            ta = time.perf_counter()
-            ref = run.maps(vid)
-            conf = read_pfm(run_dir / "confidence" / f"{vid:08d}.pfm") if has_conf else None
-            if conf is not None and conf.shape != ref.depth.shape:
-                raise SceneError(run_dir / "confidence" / f"{vid:08d}.pfm",
-                                 f"size {conf.shape} differs from the depth map's {ref.depth.shape}")
-            srcs = [run.maps(s) for s, _ in pairs[vid][: opts.num_sources]]
-            tb = time.perf_counter()
-            fused = fuse_view(ref, conf, srcs, opts)
-            tc = time.perf_counter()
-            mask = fused > 0
-            if opts.mask_dir is not None:
-                write_image(Path(opts.mask_dir) / f"{vid:08d}.png", np.repeat(mask[..., None], 3, 2).astype(np.uint8) * 255)
-            colors = read_image_u8(images[vid])
-            if colors.shape[:2] != ref.depth.shape:
-                raise SceneError(images[vid], f"size {colors.shape[:2]} differs from the depth map's {ref.depth.shape}")
-            f.write(view_points(fused, mask, ref, colors).tobytes())
-            n = int(mask.sum())
-            report.per_view[vid] = n
-            report.points += n
-            t_io += (tb - ta) + (time.perf_counter() - tc)
-            t_check += tc - tb
+        bar = tqdm(total=len(jobs), desc="fuse", unit="view", disable=not progress)
+        for vid, points, seconds in _fused_views(run, jobs, has_conf, workers):
+            f.write(points.tobytes())
+            report.per_view[vid] = len(points)
+            report.points += len(points)
+            t_io += seconds[0]
+            t_check += seconds[1]
+            bar.update()
+        bar.close()
         f.seek(len(header_head))
         f.write(f"{report.points:012d}".encode("ascii"))
     report.seconds = {"read_and_write": round(t_io, 3), "consistency": round(t_check, 3)}
@@ -279,6 +274,72 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
         report.seconds["open3d_postprocess"] = round(time.perf_counter() - t1, 3)
     report.seconds["total"] = round(time.perf_counter() - t0, 3)
     return report
+
+
+def _fused_points(run: _Run, vid: int, sources: list[int], image: Path, has_conf: bool, threads: int):
+    """One view's fused points as PLY records, and the seconds spent (reading and writing, checking)."""
+    ta = time.perf_counter()
+    ref = run.maps(vid)
+    conf_path = run.root / "confidence" / f"{vid:08d}.pfm"
+    conf = read_pfm(conf_path) if has_conf else None
+    if conf is not None and conf.shape != ref.depth.shape:
+        raise SceneError(conf_path, f"size {conf.shape} differs from the depth map's {ref.depth.shape}")
+    srcs = [run.maps(s) for s in sources]
+    tb = time.perf_counter()
+    fused = fuse_view(ref, conf, srcs, run.opts, threads)
+    tc = time.perf_counter()
+    mask = fused > 0
+    if run.opts.mask_dir is not None:
+        write_image(Path(run.opts.mask_dir) / f"{vid:08d}.png", np.repeat(mask[..., None], 3, 2).astype(np.uint8) * 255)
+    colors = read_image_u8(image)
+    if colors.shape[:2] != ref.depth.shape:
+        raise SceneError(image, f"size {colors.shape[:2]} differs from the depth map's {ref.depth.shape}")
+    points = view_points(fused, mask, ref, colors)
+    return points, ((tb - ta) + (time.perf_counter() - tc), tc - tb)
+
+
+_WORKER_RUN: _Run | None = None  # each worker process's own maps cache
+
+
+def _worker_init(root: Path, opts: FuseOptions):
+    import cv2
+
+    global _WORKER_RUN
+    cv2.setNumThreads(1)  # the processes are the parallelism
+    _WORKER_RUN = _Run(root, opts, cache_size=opts.num_sources + 2)
+
+
+def _worker_view(vid, sources, image, has_conf):
+    return _fused_points(_WORKER_RUN, vid, sources, image, has_conf, threads=1)
+
+
+def _fused_views(run: _Run, jobs: list, has_conf: bool, workers: int):
+    """``(vid, points, seconds)`` for each job ``(vid, sources, image)``, in job order.
+
+    With several workers, each process takes the next view as it becomes free; at most two views a
+    worker are in flight, so finished points wait for the writer only briefly.
+    """
+    if workers == 1:
+        for vid, sources, image in jobs:
+            yield (vid, *_fused_points(run, vid, sources, image, has_conf, threads=2))
+        return
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    # forkserver: workers start clean, not forked from a process whose engines' thread pools
+    # (OpenVINO, OpenCV: reconstruct runs inference first) a fork would copy mid-state.
+    ctx = multiprocessing.get_context("forkserver")
+    with ProcessPoolExecutor(workers, mp_context=ctx, initializer=_worker_init,
+                             initargs=(run.root, run.opts)) as pool:
+        pending = deque()
+        for job in jobs:
+            pending.append((job[0], pool.submit(_worker_view, *job, has_conf)))
+            if len(pending) >= 2 * workers:
+                vid, fut = pending.popleft()
+                yield (vid, *fut.result())
+        while pending:
+            vid, fut = pending.popleft()
+            yield (vid, *fut.result())
 
 
 def view_points(fused: np.ndarray, mask: np.ndarray, ref: ViewMaps, colors: np.ndarray) -> np.ndarray:

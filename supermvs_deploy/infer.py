@@ -3,7 +3,13 @@
 Writes ``OUT/depth/NNNNNNNN.pfm``, ``OUT/confidence/NNNNNNNN.pfm``, ``OUT/cams/NNNNNNNN_cam.txt``
 (the camera of the processed image), ``OUT/images/NNNNNNNN.png`` (the image as the network
 saw it), ``OUT/preview/NNNNNNNN.png`` (colour-mapped depth and confidence side by side),
-``OUT/pair.txt`` and ``OUT/run.json`` (model, provider, median seconds per view of each engine call, peak memory).
+``OUT/pair.txt`` and ``OUT/run.json`` (model, provider, median seconds per view of each engine call, peak memory,
+the feature cache's hits and the estimated seconds per view without it).
+
+Each view's feature maps are computed once and reused by every depth map that uses the view
+(:class:`supermvs_deploy.runner.FeatureCache`, bounded by ``feature_cache_mb``); references are
+taken in an order where consecutive depth maps share views (:func:`reference_order`). Files are
+written by a background thread while the next depth map is computed.
 
 Conventions as in :mod:`supermvs_deploy.scene` and :mod:`supermvs_deploy.prepare`. Every
 file is written to a temporary name and renamed, and a view's depth map is written last,
@@ -19,6 +25,7 @@ import json
 import statistics
 import time
 from collections import OrderedDict
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
@@ -28,7 +35,7 @@ from .errors import OptionsError, SceneError, SupermvsError
 from .formats import write_pfm, write_text_atomic
 from .memory import peak_rss_mb
 from .prepare import network_size, prepare_view, stage_projections
-from .runner import run_chain
+from .runner import FeatureCache, run_cascade, run_chain
 from .scene import DEPTH_LINE_MODES, read_image, read_scene, write_cam, write_image, write_pair
 
 
@@ -42,6 +49,7 @@ class InferOptions:
     max_size: tuple[int, int] | None = None
     overwrite: bool = False
     depth_line: str = "interval"
+    feature_cache_mb: int = 1024         # feature maps kept for reuse (about 110 MB a view at 1152x1600)
 
     def validate(self) -> "InferOptions":
         if self.views < 2:
@@ -50,6 +58,8 @@ class InferOptions:
             raise OptionsError(f"max_size: at least 64x64, got {self.max_size[0]}x{self.max_size[1]}")
         if self.depth_line not in DEPTH_LINE_MODES:
             raise OptionsError(f"depth_line: expected one of {DEPTH_LINE_MODES}, got {self.depth_line!r}")
+        if self.feature_cache_mb < 0:
+            raise OptionsError(f"feature_cache_mb: must be >= 0, got {self.feature_cache_mb}")
         return self
 
 
@@ -71,6 +81,38 @@ def depth_preview(depth: np.ndarray, conf: np.ndarray, dmin: float, dmax: float)
     dc[depth <= 0] = 0
     cc = cv2.applyColorMap((np.clip(conf, 0, 1) * 255).astype(np.uint8), cv2.COLORMAP_VIRIDIS)
     return cv2.cvtColor(np.hstack([dc, cc]), cv2.COLOR_BGR2RGB)
+
+
+def reference_order(ids: list[int], pairs: dict, views: int) -> list[int]:
+    """``ids`` in an order where consecutive depth maps share views, so cached features get reused.
+
+    Each map uses its reference and first ``views - 1`` sources; the next reference is, among the
+    views the last few maps used, the one whose own map shares most with them (smallest id on
+    ties), else the smallest id left.
+    """
+    def used(r):
+        return {r, *[s for s, _ in pairs.get(r, [])][: views - 1]}
+
+    left, order, recent = set(ids), [], []
+    while left:
+        near = set().union(*recent) & left if recent else set()
+        if near:
+            pool = set().union(*recent)
+            nxt = min(near, key=lambda r: (-len(used(r) & pool), r))
+        else:
+            nxt = min(left)
+        order.append(nxt)
+        left.discard(nxt)
+        recent = (recent + [used(nxt)])[-4:]
+    return order
+
+
+def _write_view(out: Path, name: str, image, cam, depth, conf):
+    write_image(out / "images" / f"{name}.png", image)
+    write_cam(out / "cams" / f"{name}_cam.txt", cam)
+    write_pfm(out / "confidence" / f"{name}.pfm", conf)
+    write_image(out / "preview" / f"{name}.png", depth_preview(depth, conf, cam.depth_min, cam.depth_max))
+    write_pfm(out / "depth" / f"{name}.pfm", depth)  # last: its presence marks the view finished
 
 
 def infer_scene(scene_dir, out_dir, backend, opts: InferOptions | None = None, model_info: dict | None = None,
@@ -104,35 +146,47 @@ def infer_scene(scene_dir, out_dir, backend, opts: InferOptions | None = None, m
         cache.move_to_end(key)
         return cache[key]
 
-    per_piece: dict[str, list] = {}
-    t0 = time.perf_counter()
-    for vid in tqdm(sorted(sizes), desc="infer", unit="view", disable=not progress):
-        name = f"{vid:08d}"
-        if not opts.overwrite and (out / "depth" / f"{name}.pfm").is_file():
+    whole = getattr(backend, "prefers_chain", True)
+    features = FeatureCache(backend, opts.feature_cache_mb * 2**20) if whole else None
+    todo = []
+    for vid in sorted(sizes):
+        if not opts.overwrite and (out / "depth" / f"{vid:08d}.pfm").is_file():
             report.skipped_existing.append(vid)
-            continue
-        srcs = [s for s, _ in pairs[vid]][: opts.views - 1]
-        if not srcs:
+        elif not pairs[vid]:
             report.failed[vid] = f"view {vid} has no readable source view in pair.txt"
             warn(f"warning: skipping view {vid}: no readable source view in pair.txt")
-            continue
-        srcs += [srcs[0]] * (opts.views - 1 - len(srcs))  # pad by repeating the best source
-        size = targets[vid]
-        views = [prepared(i, size) for i in [vid] + srcs]
-        images = np.stack([img for img, _ in views]).transpose(0, 3, 1, 2)
-        ref_img, ref_cam = views[0]
-        proj, kinv = stage_projections(ref_cam, [cam for _, cam in views[1:]])
-        timings: dict = {}
-        depth, conf = run_chain(backend, images, proj, kinv, [ref_cam.depth_min, ref_cam.depth_max], timings)
-        for piece, sec in timings.items():
-            per_piece.setdefault(piece, []).append(sec)
-        write_image(out / "images" / f"{name}.png", ref_img)
-        write_cam(out / "cams" / f"{name}_cam.txt", ref_cam)
-        write_pfm(out / "confidence" / f"{name}.pfm", conf)
-        write_image(out / "preview" / f"{name}.png", depth_preview(depth, conf, ref_cam.depth_min, ref_cam.depth_max))
-        write_pfm(out / "depth" / f"{name}.pfm", depth)  # last: its presence marks the view finished
-        report.processed.append(vid)
-        report.sizes[vid] = list(size)
+        else:
+            todo.append(vid)
+    per_piece: dict[str, list] = {}
+    t0 = time.perf_counter()
+    with ThreadPoolExecutor(max_workers=1) as writer:
+        pending = []
+        for vid in tqdm(reference_order(todo, pairs, opts.views), desc="infer", unit="view", disable=not progress):
+            srcs = [s for s, _ in pairs[vid]][: opts.views - 1]
+            srcs += [srcs[0]] * (opts.views - 1 - len(srcs))  # pad by repeating the best source
+            size = targets[vid]
+            ids = [vid] + srcs
+            views = [prepared(i, size) for i in ids]
+            images = np.stack([img for img, _ in views]).transpose(0, 3, 1, 2)
+            ref_img, ref_cam = views[0]
+            proj, kinv = stage_projections(ref_cam, [cam for _, cam in views[1:]])
+            depth_range = [ref_cam.depth_min, ref_cam.depth_max]
+            timings: dict = {}
+            if features is not None:
+                timings["features"] = 0.0  # all hits: no feature net this map
+                feats = [features.get((i, size), images[j: j + 1], timings) for j, i in enumerate(ids)]
+                depth, conf = run_cascade(backend, feats, images[:1], proj, kinv, depth_range, timings)
+            else:
+                depth, conf = run_chain(backend, images, proj, kinv, depth_range, timings, whole=False)
+            for piece, sec in timings.items():
+                per_piece.setdefault(piece, []).append(sec)
+            pending.append(writer.submit(_write_view, out, f"{vid:08d}", ref_img, ref_cam, depth, conf))
+            if len(pending) > 1:  # at most one map being written while the next is computed
+                pending.pop(0).result()
+            report.processed.append(vid)
+            report.sizes[vid] = list(size)
+        for job in pending:
+            job.result()
 
     report.timings = {k: statistics.median(v) for k, v in per_piece.items()}
     run = {"model": model_info or {}, "provider": getattr(backend, "provider", "?"), "options": asdict(opts),
@@ -141,6 +195,11 @@ def infer_scene(scene_dir, out_dir, backend, opts: InferOptions | None = None, m
            "size": sorted({tuple(s) for s in report.sizes.values()}),
            "median_seconds_per_view": {k: round(v, 4) for k, v in report.timings.items()},
            "median_total_seconds_per_view": round(sum(report.timings.values()), 4),
+           "feature_cache": features.stats() if features is not None else None,
+           # Without reuse every map would run the feature net on all its views.
+           "estimated_seconds_per_view_without_reuse": (
+               round(sum(report.timings.values()) - report.timings.get("features", 0.0)
+                     + opts.views * features.stats()["seconds_per_view"], 4) if features is not None else None),
            "wall_seconds": round(time.perf_counter() - t0, 3),
            "peak_rss_mb": round(peak_rss_mb(), 1)}
     write_text_atomic(out / "run.json", json.dumps(run, indent=2, default=list) + "\n")

@@ -22,7 +22,9 @@ from .config import STAGE_SCALES, ModelConfig
 from .errors import ModelContractError
 
 FORMAT = "supermvs-onnx"
-VERSION = 3  # 2: the whole-chain graph; 3: reduced_precision_scopes, element-wise warping
+# 2: the whole-chain graph; 3: reduced_precision_scopes, element-wise warping; 4: cascade confidence,
+# the chain starts from the feature maps (features reused across depth maps)
+VERSION = 4
 STAGE_DIMS = {8: ("H8", "W8"), 4: ("H4", "W4"), 2: ("H2", "W2"), 1: ("H", "W")}
 
 
@@ -48,7 +50,8 @@ def contracts(cfg: ModelConfig) -> dict[str, dict]:
         h, w = STAGE_DIMS[s]
         ins = [("features", ["N", cfg.feature_channels[k], h, w]), ("proj", ["V", 4, 4]), ("kinv", [3, 3])]
         if k > 0:
-            ins.append(("hypotheses", [1, cfg.planes[k], h, w]))
+            ph, pw = STAGE_DIMS[STAGE_SCALES[k - 1]]
+            ins += [("hypotheses", [1, cfg.planes[k], h, w]), ("previous_confidence", [1, ph, pw])]
         ins.append(("depth_range", [2]))
         out[f"stage{k + 1}"] = {"inputs": ins, "outputs": [("depth", [1, h, w]), ("confidence", [1, h, w]),
                                                           ("sample_cost", [1, cfg.planes[k], h, w])]}
@@ -58,8 +61,9 @@ def contracts(cfg: ModelConfig) -> dict[str, dict]:
                 "inputs": [("sample_cost", [1, cfg.planes[k - 1], ph, pw]), ("depth", [1, ph, pw]),
                            ("image", [1, 3, "H", "W"]), ("depth_range", [2])],
                 "outputs": [("hypotheses", [1, cfg.planes[k], h, w])]}
-    out["chain"] = {"inputs": [("images", ["N", 3, "H", "W"]), ("proj", [cfg.stages, "V", 4, 4]),
-                               ("kinv", [cfg.stages, 3, 3]), ("depth_range", [2])],
+    out["chain"] = {"inputs": out["features"]["outputs"] + [("image", [1, 3, "H", "W"]),
+                                                            ("proj", [cfg.stages, "V", 4, 4]),
+                                                            ("kinv", [cfg.stages, 3, 3]), ("depth_range", [2])],
                     "outputs": [("depth", [1, "H", "W"]), ("confidence", [1, "H", "W"])]}
     return {name: out[name] for name in graph_names(cfg)}
 

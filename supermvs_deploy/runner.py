@@ -3,8 +3,10 @@
 Backends expose ``run(piece, inputs) -> {output: value}``, ``put(array)`` (host array to the
 backend's memory) and ``to_numpy(value)``; values stay in the backend's memory between
 pieces (on CUDA, ONNX Runtime OrtValues bound with I/O binding), so only the inputs and the
-final depth and confidence cross to the host. ``OnnxBackend`` (here, no PyTorch) runs the
-exported graphs; the PyTorch reference backend lives in ``supermvs_export.torch_backend``.
+final depth and confidence cross to the host; the exception are the per-view feature maps of the
+default path, which come back to the host so that :class:`FeatureCache` can reuse them across
+depth maps. ``OnnxBackend`` (here, no PyTorch) runs the exported graphs; the PyTorch reference
+backend lives in ``supermvs_export.torch_backend``.
 
 Conventions: view 0 is the reference; images ``(N, 3, H, W)`` float32 RGB in [0, 1]; per-stage
 projections ``(S, N-1, 4, 4)`` and inverse intrinsics ``(S, 3, 3)`` from
@@ -17,6 +19,7 @@ from __future__ import annotations
 import importlib.util
 import os
 import time
+from collections import OrderedDict
 from pathlib import Path
 
 import numpy as np
@@ -29,34 +32,59 @@ ENGINES = ("auto", "onnxruntime", "openvino")
 PRECISIONS = ("auto", "fp32", "bf16", "fp16")
 
 
-def run_chain(backend, images, proj, kinv, depth_range, timings: dict | None = None, whole: bool | None = None):
-    """Depth ``(H, W)`` and confidence ``(H, W)`` of the reference (view 0).
-
-    ``whole``: one call of the ``chain`` graph, so the engine plans memory over the whole chain
-    and keeps one set of buffers between runs; otherwise the pieces one at a time (per-piece
-    timings; the exporter's check). ``None``: what the backend runs best (``prefers_chain``).
-    ``timings``, when given, gets the wall seconds of each call added to it (``chain``, or each
-    piece).
-    """
-    cfg = backend.config
-    if whole is None:
-        whole = getattr(backend, "prefers_chain", True)
-
+def _timed(backend, timings):
     def run(name, inputs):
         t = time.perf_counter()
         out = backend.run(name, inputs)
         if timings is not None:
             timings[name] = timings.get(name, 0.0) + time.perf_counter() - t
         return out
+    return run
 
+
+def view_features(backend, image, timings: dict | None = None) -> list[np.ndarray]:
+    """The four feature maps of one view, host arrays ``(1, C_k, H/s_k, W/s_k)``: image ``(1, 3, H, W)``.
+
+    One view per call, so an engine that compiles for static shapes compiles the feature net once.
+    """
+    out = _timed(backend, timings)("features", {"images": backend.put(np.ascontiguousarray(image, dtype=np.float32))})
+    return [backend.to_numpy(out[f"features{k + 1}"]) for k in range(backend.config.stages)]
+
+
+def run_cascade(backend, features: list[list[np.ndarray]], image, proj, kinv, depth_range,
+                timings: dict | None = None):
+    """Depth ``(H, W)`` and confidence ``(H, W)`` from each view's feature maps (view 0 the
+    reference; :func:`view_features`), through the ``chain`` graph. ``image`` ``(1, 3, H, W)``."""
+    inputs = {f"features{k + 1}": backend.put(np.concatenate([f[k] for f in features]))
+              for k in range(backend.config.stages)}
+    inputs.update(image=backend.put(np.ascontiguousarray(image, dtype=np.float32)),
+                  proj=backend.put(np.ascontiguousarray(proj, dtype=np.float32)),
+                  kinv=backend.put(np.ascontiguousarray(kinv, dtype=np.float32)),
+                  depth_range=backend.put(np.asarray(depth_range, dtype=np.float32)))
+    out = _timed(backend, timings)("chain", inputs)
+    return backend.to_numpy(out["depth"])[0], backend.to_numpy(out["confidence"])[0]
+
+
+def run_chain(backend, images, proj, kinv, depth_range, timings: dict | None = None, whole: bool | None = None):
+    """Depth ``(H, W)`` and confidence ``(H, W)`` of the reference (view 0).
+
+    ``whole``: each view's features (:func:`view_features`), then one call of the ``chain`` graph,
+    so the engine plans memory over the whole cascade and keeps one set of buffers between runs;
+    otherwise the pieces one at a time (per-piece timings; the exporter's check). ``None``: what
+    the backend runs best (``prefers_chain``). ``timings``, when given, gets the wall seconds of
+    each call added to it (``features`` and ``chain``, or each piece).
+    """
+    cfg = backend.config
+    if whole is None:
+        whole = getattr(backend, "prefers_chain", True)
     images = np.ascontiguousarray(images, dtype=np.float32)
+    if whole:
+        feats = [view_features(backend, images[i: i + 1], timings) for i in range(len(images))]
+        return run_cascade(backend, feats, images[:1], proj, kinv, depth_range, timings)
+    run = _timed(backend, timings)
     proj = np.ascontiguousarray(proj, dtype=np.float32)
     kinv = np.ascontiguousarray(kinv, dtype=np.float32)
     rng = backend.put(np.asarray(depth_range, dtype=np.float32))
-    if whole:
-        out = run("chain", {"images": backend.put(images), "proj": backend.put(proj), "kinv": backend.put(kinv),
-                            "depth_range": rng})
-        return backend.to_numpy(out["depth"])[0], backend.to_numpy(out["confidence"])[0]
     feats = run("features", {"images": backend.put(images)})
     ref_image = backend.put(np.ascontiguousarray(images[:1]))
     out = None
@@ -66,9 +94,52 @@ def run_chain(backend, images, proj, kinv, depth_range, timings: dict | None = N
             hyp = run(f"samplenet{k + 1}", {"sample_cost": out["sample_cost"], "depth": out["depth"],
                                             "image": ref_image, "depth_range": rng})
             inputs["hypotheses"] = hyp["hypotheses"]
+            inputs["previous_confidence"] = out["confidence"]
         inputs["depth_range"] = rng
         out = run(f"stage{k + 1}", inputs)
     return backend.to_numpy(out["depth"])[0], backend.to_numpy(out["confidence"])[0]
+
+
+class FeatureCache:
+    """Each view's feature maps, computed once and kept while they fit in ``max_bytes``.
+
+    Least recently used views go first; a view needed again after that is recomputed (as fast as
+    reading it back from disk would be: the feature net is a small share of a depth map). Counts
+    hits and misses and the seconds spent computing, for run.json.
+    """
+
+    def __init__(self, backend, max_bytes: int):
+        self.backend, self.max_bytes = backend, max_bytes
+        self.maps: OrderedDict = OrderedDict()
+        self.bytes = 0
+        self.hits = self.misses = 0
+        self.seconds = 0.0
+
+    def get(self, key, image, timings: dict | None = None) -> list[np.ndarray]:
+        """Features of view ``key`` (``image`` ``(1, 3, H, W)``, computed on a miss; ``timings`` as
+        :func:`run_chain`'s)."""
+        if key in self.maps:
+            self.hits += 1
+            self.maps.move_to_end(key)
+            return self.maps[key]
+        self.misses += 1
+        t = time.perf_counter()
+        feats = view_features(self.backend, image, timings)
+        self.seconds += time.perf_counter() - t
+        size = sum(f.nbytes for f in feats)
+        while self.maps and self.bytes + size > self.max_bytes:
+            _, old = self.maps.popitem(last=False)
+            self.bytes -= sum(f.nbytes for f in old)
+        if size <= self.max_bytes:
+            self.maps[key] = feats
+            self.bytes += size
+        return feats
+
+    def stats(self) -> dict:
+        n = self.hits + self.misses
+        return {"hits": self.hits, "misses": self.misses, "hit_rate": round(self.hits / n, 4) if n else 0.0,
+                "seconds_per_view": round(self.seconds / self.misses, 4) if self.misses else 0.0,
+                "max_mb": round(self.max_bytes / 2**20, 1)}
 
 
 def resolve_precision(precision: str, engine: str, device: str = "cpu") -> str:

@@ -37,6 +37,9 @@ def test_demo_with_a_model_runs_the_onnx_path(exported, tmp_path):
     assert s["depth_error"]["all"]["pixels"] > 0 and s["run_json"]["provider"] == "CPUExecutionProvider"
     assert len(list((tmp_path / "d" / "run" / "depth").glob("*.pfm"))) == 5
     assert "depth error" in format_summary(s)
+    # Random weights: the cloud may be empty, and the summary then says so instead of scoring it.
+    assert (s["cloud"] is None) == (s["fusion"]["points"] == 0)
+    assert ("cloud not scored" in format_summary(s)) == (s["cloud"] is None)
 
 
 @pytest.mark.skipif(not HOLOLENS.is_dir(), reason=f"real test scene not present at {HOLOLENS}")

@@ -34,12 +34,19 @@ def test_openvino_bf16_runs(exported):
     assert d.shape == (128, 192) and np.isfinite(d).all()
 
 
-def _read_chain(folder, rig):
-    """The chain graph as OpenVINO reads it, reshaped to the inputs of ``rig``."""
+def _read_chain(folder, rig, name="chain"):
+    """The chain (or features) graph as OpenVINO reads it, reshaped to the inputs of ``rig``."""
     import openvino as ov
 
-    model = ov.Core().read_model(str(folder / "chain.onnx"))
-    model.reshape({k: list(np.shape(v)) for k, v in zip(("images", "proj", "kinv", "depth_range"), rig)})
+    from supermvs_deploy.config import STAGE_SCALES, ModelConfig
+
+    images, proj, kinv, depth_range = rig
+    n, _, h, w = images.shape
+    shapes = {f"features{k + 1}": [n, c, h // s, w // s]
+              for k, (c, s) in enumerate(zip(ModelConfig().feature_channels, STAGE_SCALES))}
+    shapes.update(image=[1, 3, h, w], proj=list(proj.shape), kinv=list(kinv.shape), depth_range=[2])
+    model = ov.Core().read_model(str(folder / f"{name}.onnx"))
+    model.reshape({"images": [1, 3, h, w]} if name == "features" else shapes)
     return model
 
 
@@ -62,13 +69,18 @@ def test_bf16_covers_the_feature_net_and_unets_only(exported):
     from supermvs_deploy.manifest import read_manifest
     from supermvs_deploy.runner import _reduce_precision
 
-    model = _read_chain(exported, synthetic_rig(3, 128, 192))
-    assert _reduce_precision(model, read_manifest(exported)["reduced_precision_scopes"]) > 0
+    rig = synthetic_rig(3, 128, 192)
+    scopes = read_manifest(exported)["reduced_precision_scopes"]
     types = {}
-    for op in model.get_ordered_ops():
-        if op.get_type_name() in ("Convolution", "ConvolutionBackpropData", "GridSample", "Softmax"):
-            types.setdefault((op.get_type_name(), op.get_friendly_name().split("/")[1]), set()).add(
-                op.get_output_element_type(0))
+    for name in ("features", "chain"):
+        model = _read_chain(exported, rig, name)
+        assert _reduce_precision(model, scopes) > 0
+        for op in model.get_ordered_ops():
+            if op.get_type_name() in ("Convolution", "ConvolutionBackpropData", "GridSample", "Softmax"):
+                if name == "features" and op.get_friendly_name().startswith("features"):
+                    continue  # the 1x1 output heads take the outputs' names, outside the scope: fp32, cheap
+                scope = "features" if name == "features" else op.get_friendly_name().split("/")[1]
+                types.setdefault((op.get_type_name(), scope), set()).add(op.get_output_element_type(0))
     for (kind, scope), seen in types.items():
         low = kind.startswith("Convolution") and scope in ("features", "stage1", "stage2", "stage3", "stage4")
         assert seen == {ov.Type.bf16 if low else ov.Type.f32}, (kind, scope, seen)

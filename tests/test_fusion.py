@@ -115,3 +115,19 @@ def test_real_scene_ground_truth_fuses_consistently(tmp_path):
     write_pfm(run / "depth" / "00000005.pfm", read_pfm(run / "depth" / "00000005.pfm") * 1.1)
     rep2 = fuse(run, tmp_path / "h2.ply", FuseOptions(min_views=2))
     assert rep2.per_view[5] < 0.1 * rep.per_view[5]
+
+
+def test_parallel_workers_write_the_same_cloud(synth_scene, tmp_path):
+    run = _run_from_gt(synth_scene, tmp_path / "run", corrupt={3: lambda d: d * 1.05})
+    one = fuse(run, tmp_path / "one.ply", FuseOptions(workers=1))
+    two = fuse(run, tmp_path / "two.ply", FuseOptions(workers=2))
+    assert one.points == two.points > 0 and one.per_view == two.per_view
+    assert (tmp_path / "one.ply").read_bytes() == (tmp_path / "two.ply").read_bytes()
+
+
+def test_a_fault_found_by_a_worker_is_one_error_naming_the_file(synth_scene, tmp_path):
+    run = _run_from_gt(synth_scene, tmp_path / "run")
+    (run / "depth" / "00000004.pfm").write_bytes(b"Pf\n16 16\n-1\n" + b"\0" * 10)  # truncated
+    with pytest.raises(SceneError, match="00000004.pfm"):
+        fuse(run, tmp_path / "f.ply", FuseOptions(workers=2))
+    assert not (tmp_path / "f.ply").exists()

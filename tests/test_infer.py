@@ -146,3 +146,34 @@ def test_real_scene_without_torch(exported, tmp_path):
         src = read_cam(HOLOLENS / "cams" / f"{p.stem}_cam.txt")
         assert cam.intrinsic[0, 0] < src.intrinsic[0, 0] * 0.6  # rescaled, not copied
         np.testing.assert_allclose(cam.extrinsic, src.extrinsic)
+
+
+def test_feature_reuse_gives_the_same_depth_maps(exported, synth_scene, tmp_path):
+    from supermvs_deploy.runner import OpenVinoBackend
+
+    backend = OpenVinoBackend(exported)  # the chain path, where features are reused
+    with_cache = infer_scene(synth_scene, tmp_path / "a", backend, InferOptions(views=4), progress=False)
+    without = infer_scene(synth_scene, tmp_path / "b", backend, InferOptions(views=4, feature_cache_mb=0),
+                          progress=False)
+    assert sorted(with_cache.processed) == sorted(without.processed) == list(range(6))
+    for vid in range(6):
+        for sub in ("depth", "confidence"):
+            np.testing.assert_array_equal(read_pfm(tmp_path / "a" / sub / f"{vid:08d}.pfm"),
+                                          read_pfm(tmp_path / "b" / sub / f"{vid:08d}.pfm"))
+    a = json.loads((tmp_path / "a" / "run.json").read_text())
+    b = json.loads((tmp_path / "b" / "run.json").read_text())
+    assert a["feature_cache"]["misses"] == 6 and a["feature_cache"]["hits"] == 6 * 4 - 6  # each view once
+    assert b["feature_cache"]["hits"] == 0 and b["feature_cache"]["misses"] == 6 * 4
+    assert a["estimated_seconds_per_view_without_reuse"] > a["median_seconds_per_view"]["chain"]
+
+
+def test_reference_order_visits_each_view_once_keeping_neighbours_together():
+    from supermvs_deploy.infer import reference_order
+
+    # A ring of 12 views, each paired with its neighbours: consecutive maps should share views.
+    pairs = {i: [((i + d) % 12, 1.0) for d in (1, -1, 2, -2)] for i in range(12)}
+    ids = [5, 0, 3, 11, 7, 1, 9, 2, 10, 4, 8, 6]
+    order = reference_order(ids, pairs, views=3)
+    assert sorted(order) == sorted(ids) and order[0] == 0
+    used = [{r, *[s for s, _ in pairs[r]][:2]} for r in order]
+    assert all(len(a & b) >= 1 for a, b in zip(used, used[1:]))

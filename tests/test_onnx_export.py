@@ -62,7 +62,10 @@ def test_contracts_cover_every_piece():
     c = contracts(ModelConfig())
     assert list(c) == ["features", "stage1", "samplenet2", "stage2", "samplenet3", "stage3", "samplenet4", "stage4",
                        "chain"]
-    assert c["chain"]["inputs"][1] == ("proj", [4, "V", 4, 4])
+    assert [n for n, _ in c["chain"]["inputs"]] == ["features1", "features2", "features3", "features4", "image",
+                                                    "proj", "kinv", "depth_range"]
+    assert c["chain"]["inputs"][5] == ("proj", [4, "V", 4, 4])
+    assert c["stage2"]["inputs"][4] == ("previous_confidence", [1, "H8", "W8"])
     assert c["chain"]["outputs"] == [("depth", [1, "H", "W"]), ("confidence", [1, "H", "W"])]
     assert c["samplenet2"]["outputs"] == [("hypotheses", [1, 16, "H4", "W4"])]
 

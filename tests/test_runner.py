@@ -22,7 +22,7 @@ def test_graph_by_graph_and_chain_parity_with_torch(exported):
         for whole in (True, False):
             t = {}
             results[name, whole] = run_chain(backend, *inputs, timings=t, whole=whole)
-            assert set(t) == ({"chain"} if whole else {"features", "stage1", "samplenet2", "stage2", "samplenet3",
+            assert set(t) == ({"features", "chain"} if whole else {"features", "stage1", "samplenet2", "stage2", "samplenet3",
                                                         "stage3", "samplenet4", "stage4"})
     # ONNX whole chain and ONNX pieces against the PyTorch pieces
     for key in (("onnx", True), ("onnx", False), ("torch", True)):

@@ -26,10 +26,12 @@ Loss per stage k (weights 0.25, 0.5, 1, 2, the paper's):
 - ``--flat-weight`` x the cross-entropy against uniform on synthetic pixels with no surface at all
   (backdrop), so a blank background reads as "no idea" rather than "sure".
 
+BatchNorm (``--batchnorm frozen``, the default): its statistics are set once, on whole samples of
+the mix, and kept through training, so training and deployment normalise alike (``train_mode``).
+
 Resumable: ``OUT/last.pt`` (model, optimizer, step). ``--snapshot FILE`` also keeps a small
 float16 copy of the weights and step (for committing; a run with no ``OUT/last.pt`` resumes from
-it with a fresh optimizer). Every ``--eval-every`` steps BatchNorm statistics are recalibrated on
-whole samples of the mix (see ``recalibrate``), held-out errors go to ``OUT/log.jsonl`` and the
+it with a fresh optimizer). Every ``--eval-every`` steps held-out errors go to ``OUT/log.jsonl`` and the
 weights to ``OUT/model.pt`` and ``OUT/model_stepN.pt``. bf16 autocast on the CPU: crops are kept
 at 128x192 because a 256x320 bf16 backward step segfaults in oneDNN's AMX code (torch 2.13.0+cpu).
 """
@@ -466,25 +468,41 @@ def evaluate(model, sets) -> dict:
                          "sparsification": round(sparsification_ratio(e, c), 4)}
             if bg:
                 rec[name]["background_confident"] = round(float(np.concatenate(bg).mean()), 4)
-    model.train()
     return rec
 
 
-def recalibrate(model, sources: dict, per_source: int, views: int):
-    """A copy of ``model`` whose BatchNorm statistics are the plain average over ``per_source``
-    whole samples of each data source (fp32, the cameras' own depth ranges, no jitter), in eval mode.
+def train_mode(model, frozen_bn: bool):
+    """Training mode; with ``frozen_bn`` BatchNorm keeps normalising with its stored statistics.
 
-    Training runs on batches of one crop, so BatchNorm normalises with each crop's own statistics,
-    while the running averages it keeps for inference follow the last few bf16 crops with
-    loosened ranges; deployment uses statistics averaged over whole samples instead.
+    Training sees one crop per step, so BatchNorm in training mode normalises every crop by its
+    own statistics while deployment uses stored averages: on the held-out DTU scan that mismatch
+    was the difference between 0.4 % and 3.5 % median error (a DTU frame is mostly backdrop, a
+    crop mostly object). Frozen, training and deployment normalise alike.
     """
-    def batches():
-        for i in range(per_source):
-            for src in sources.values():
-                yield src.whole(i, views)[0]
+    model.train()
+    if frozen_bn:
+        for m in model.modules():
+            if isinstance(m, torch.nn.modules.batchnorm._BatchNorm):
+                m.eval()
+    return model
 
+
+def mix_batches(sources: dict, per_source: int, views: int):
+    """``per_source`` whole samples of each data source (the cameras' own depth ranges, no jitter)."""
+    for i in range(per_source):
+        for src in sources.values():
+            yield src.whole(i, views)[0]
+
+
+def recalibrate(model, sources: dict, per_source: int, views: int):
+    """A copy of ``model`` whose BatchNorm statistics are the plain average over :func:`mix_batches`, in eval mode.
+
+    With ``--batchnorm batch`` training normalises each crop with its own statistics while the
+    running averages kept for inference follow the last few bf16 crops with loosened ranges;
+    deployment uses statistics averaged over whole samples instead.
+    """
     model = copy.deepcopy(model)
-    calibrate_batchnorm(model, batches())
+    calibrate_batchnorm(model, mix_batches(sources, per_source, views))
     return model
 
 
@@ -535,6 +553,9 @@ def main(argv=None):
     ap.add_argument("--calibration-samples", type=int, default=8,
                     help="whole samples per source averaged for the final BatchNorm statistics (2 at interim evaluations)")
     ap.add_argument("--snapshot", type=Path, default=None, help="also keep a float16 copy here (to commit)")
+    ap.add_argument("--batchnorm", choices=["frozen", "batch"], default="frozen",
+                    help="frozen: statistics set once on whole samples of the mix, then kept (see train_mode); "
+                         "batch: per-crop statistics in training, recalibrated at each evaluation")
     ap.add_argument("--recalibrate-only", action="store_true",
                     help="recalibrate OUT/last.pt, evaluate and save model.pt without training")
     args = ap.parse_args(argv)
@@ -566,19 +587,22 @@ def main(argv=None):
         model.load_state_dict({k: v.float() if v.is_floating_point() else v for k, v in state["model"].items()})
         step = int(state["step"])
         print(f"resumed from {args.snapshot} at step {step} (fresh optimizer)", flush=True)
-    model.train()
 
     sources = build_sources(args.mix, args.seed, args.synth_style, args.pseudo)
     names = sorted(sources)
     weights = np.array([args.mix[n] for n in names])
     weights = weights / weights.sum()
+    frozen = args.batchnorm == "frozen"
+    if frozen and step == 0:  # statistics of the data it will see, once, before any step
+        calibrate_batchnorm(model, mix_batches(sources, args.calibration_samples, args.views))
+    train_mode(model, frozen)
     sets = heldout_sets(args.views, args.pseudo, args.heldout.split(","))
     log = open(args.out / "log.jsonl", "a")
 
     def publish(model, step, samples):
-        """Recalibrate BatchNorm, log held-out errors, save model.pt and model_stepN.pt."""
-        final = recalibrate(model, sources, samples, args.views)
-        rec = {"step": step, "calibration_samples": samples, **evaluate(final, sets)}
+        """Log held-out errors (recalibrating BatchNorm first unless frozen), save model.pt and model_stepN.pt."""
+        final = copy.deepcopy(model).eval() if frozen else recalibrate(model, sources, samples, args.views)
+        rec = {"step": step, "calibration_samples": 0 if frozen else samples, **evaluate(final, sets)}
         print(json.dumps(rec), flush=True)
         log.write(json.dumps(rec) + "\n")
         log.flush()
@@ -597,6 +621,7 @@ def main(argv=None):
         print(f"already at step {step} (--stop-at {args.stop_at})", flush=True)
         return 0
     t_start = t_last = time.time()
+    recent: dict = {}  # source -> stage-4 training errors since the last log line
     while step < args.steps:
         rng = np.random.default_rng([args.seed, step])
         name = names[int(rng.choice(len(names), p=weights))]
@@ -614,10 +639,13 @@ def main(argv=None):
             torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
             opt.step()
         step += 1
+        recent.setdefault(name, []).append(terms[-1][1])
         if step % 20 == 0:
             rec = {"step": step, "source": name, "loss": round(float(loss.detach()), 4), "lr": lr,
                    "train_median_err": [round(t[1], 5) for t in terms],
+                   "recent_stage4_median": {k: round(float(np.nanmedian(v)), 5) for k, v in recent.items()},
                    "s_per_step": round((time.time() - t_last) / 20, 3)}
+            recent = {}
             t_last = time.time()
             print(json.dumps(rec), flush=True)
             log.write(json.dumps(rec) + "\n")
@@ -629,6 +657,7 @@ def main(argv=None):
             Path(str(last) + ".tmp").replace(last)
         if step % args.eval_every == 0 or done:
             publish(model, step, args.calibration_samples if done else 2)
+            train_mode(model, frozen)
         if done:
             break
     return 0
