@@ -32,7 +32,7 @@ from .formats import write_text_atomic
 from .fusion import FuseOptions, fuse
 from .infer import InferOptions, infer_scene
 from .scene import read_scene
-from .sfm import ADVICE, PHOTO_EXTENSIONS, SfmOptions, list_photos, run_sfm
+from .sfm import PHOTO_EXTENSIONS, SfmOptions, advice, list_photos, run_sfm
 
 # Photos of any size reach the network at most at DTU's evaluation size (about 2.6 s per view here).
 DEFAULT_MAX_SIZE = (1152, 1600)
@@ -62,6 +62,7 @@ class ReconstructSummary:
     input: Path
     kind: str                                      # photos, colmap or mvsnet
     photos: int | None = None
+    matcher: str | None = None
     registered: int | None = None
     unregistered: list = field(default_factory=list)
     views: int = 0
@@ -139,6 +140,7 @@ def reconstruct(input_path, workspace, opts: ReconstructOptions | None = None, o
         summary.photos = len(list_photos(source))
         summary.registered = len(rec["registered"])
         summary.unregistered = rec["unregistered"]
+        summary.matcher = rec["matcher"]
         source = sfm_dir
     if kind in ("photos", "colmap"):
         model_dir, images_dir = locate_model(source)
@@ -204,6 +206,6 @@ def format_summary(summary: ReconstructSummary) -> str:
     rows.append("; ".join(counts))
     if summary.unregistered:
         rows.append("not registered: " + ", ".join(summary.unregistered[:20])
-                    + (" ..." if len(summary.unregistered) > 20 else "") + f"; {ADVICE}")
+                    + (" ..." if len(summary.unregistered) > 20 else "") + f"; {advice(summary.matcher)}")
     rows.append(f"wrote {summary.fused}")
     return "\n".join(rows)

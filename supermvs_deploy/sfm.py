@@ -39,8 +39,13 @@ MARKER = "sfm.json"
 PHOTO_EXTENSIONS = (".jpg", ".jpeg", ".png", ".tif", ".tiff", ".bmp")
 MATCHERS = ("auto", "exhaustive", "sequential")
 CAMERA_MODES = ("auto", "single", "per-image")
-ADVICE = ("try more features (--max-features 16384, --max-image-size 3200), --guided-matching, "
-          "--matcher sequential for video frames, or photos with more overlap and texture")
+
+
+def advice(matcher: str) -> str:
+    """What to try when photos do not register, after matching with ``matcher``."""
+    other = "--matcher exhaustive" if matcher == "sequential" else "--matcher sequential for video frames"
+    return (f"try more features (--max-features 16384, --max-image-size 3200), --guided-matching, {other}, "
+            "or photos with more overlap and texture")
 
 
 @dataclass
@@ -290,7 +295,7 @@ def _run(pycolmap, photos_dir: Path, names: list, tmp: Path, opts: SfmOptions, r
     t3 = time.perf_counter()
     if not models:
         raise SceneError(photos_dir, f"no model: no two of the {m} photos could be matched well enough to start "
-                                     f"one (do they overlap?); {ADVICE}")
+                                     f"one (do they overlap?); {advice(report.matcher)}")
     best = max(models.values(), key=lambda r: r.num_reg_images())
     (tmp / "sparse" / "0").mkdir(parents=True)
     best.write(tmp / "sparse" / "0")
@@ -304,7 +309,7 @@ def _run(pycolmap, photos_dir: Path, names: list, tmp: Path, opts: SfmOptions, r
     report.seconds = {"extract": round(t1 - t0, 2), "match": round(t2 - t1, 2), "map": round(t3 - t2, 2)}
     if report.unregistered:
         warn(f"warning: {len(report.unregistered)} of {n} photos are not in the model: "
-             f"{', '.join(report.unregistered[:20])}{' ...' if len(report.unregistered) > 20 else ''}; {ADVICE}")
+             f"{', '.join(report.unregistered[:20])}{' ...' if len(report.unregistered) > 20 else ''}; {advice(report.matcher)}")
     record = {"photos": str(photos_dir), "options": asdict(opts), "matcher": report.matcher,
               "camera_mode": report.camera_mode,
               "models": len(models), "registered": report.registered, "unregistered": report.unregistered,

@@ -7,7 +7,7 @@ from helpers import rotation
 from supermvs_deploy.colmap_formats import read_model
 from supermvs_deploy.errors import OptionsError, SceneError
 from supermvs_deploy.scene import read_scene, write_image
-from supermvs_deploy.sfm import ADVICE, SfmOptions, align_similarity, camera_center_agreement, run_sfm
+from supermvs_deploy.sfm import SfmOptions, advice, align_similarity, camera_center_agreement, run_sfm
 
 
 def test_similarity_alignment_recovers_a_known_transform():
@@ -31,7 +31,7 @@ def test_sfm_recovers_the_rendered_cameras(sfm_workspace, photo_scene):
     truth = read_scene(photo_scene)
     names = {v.image_path.name: v.camera for v in truth.views.values()}
     assert sorted(report.registered) == sorted(names) and report.unregistered == ["zz_noise.png"]
-    assert len(warnings) == 1 and "zz_noise.png" in warnings[0] and ADVICE in warnings[0]
+    assert len(warnings) == 1 and "zz_noise.png" in warnings[0] and advice("exhaustive") in warnings[0]
     model = read_model(ws / "sparse" / "0")
     est = np.array([-im.extrinsic[:3, :3].T @ im.tvec for im in model.images.values()])
     ref = np.array([names[im.name].center for im in model.images.values()])
