@@ -325,8 +325,8 @@ def sfm_cmd(photos, out, max_image_size, max_features, matcher, video, camera_mo
 @click.option("--model", "model", default=None,
               help="Exported folder or .pt checkpoint (default: the bundled demo model).")
 @click.option("--views", default=5, show_default=True, help="Views per depth map, the reference included.")
-@click.option("--max-size", default="1152x1600", show_default=True,
-              help="Largest size HxW the network sees (images are never upscaled).")
+@click.option("--max-size", default="864x1152", show_default=True,
+              help="Largest size HxW the network sees (images are never upscaled; 1152x1600 is DTU's, 3x slower).")
 @_sfm_flags
 @click.option("--conf", default=0.5, show_default=True, help="Fusion: keep confidence above this.")
 @click.option("--min-views", default=3, show_default=True, help="Fusion: views that must agree, the reference included.")

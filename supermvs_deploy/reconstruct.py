@@ -34,8 +34,9 @@ from .infer import InferOptions, infer_scene
 from .scene import read_scene
 from .sfm import PHOTO_EXTENSIONS, SfmOptions, advice, list_photos, run_sfm
 
-# Photos of any size reach the network at most at DTU's evaluation size (about 2.6 s per view here).
-DEFAULT_MAX_SIZE = (1152, 1600)
+# Photos of any size reach the network at most at 864x1152: 3x faster than DTU's 1152x1600 here
+# (measured on 1600x1200 photos: 6.4 s against 19.4 s a view, this machine shared with a training run).
+DEFAULT_MAX_SIZE = (864, 1152)
 STEPS = ("sfm", "import", "infer", "fuse", "export")
 
 
