@@ -115,94 +115,149 @@ def _write_view(out: Path, name: str, image, cam, depth, conf):
     write_pfm(out / "depth" / f"{name}.pfm", depth)  # last: its presence marks the view finished
 
 
+@dataclass
+class ScenePlan:
+    """What a run of a scene has to do: each readable view's processed size, the pairs among
+    readable views, and the references still to compute (in :func:`reference_order`)."""
+
+    scene: object
+    targets: dict
+    pairs: dict
+    todo: list
+    skipped_existing: list
+    failed: dict
+
+
+def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print) -> ScenePlan:
+    """Read and check the scene, decide sizes and the references left to do (finished ones are
+    skipped unless ``opts.overwrite``); writes the run's ``pair.txt``."""
+    scene = read_scene(scene_dir, depth_line=opts.depth_line, warn=warn)  # a bad cam or pair stops here, before any work
+    out = Path(out_dir)
+    sizes, failed = {}, {}
+    for vid in scene.ids:
+        try:
+            sizes[vid] = read_image(scene.views[vid].image_path).shape[:2]
+        except SceneError as exc:
+            failed[vid] = str(exc)
+            warn(f"warning: skipping view {vid}: {exc}")
+    targets = {vid: network_size(*sizes[vid], opts.max_size) for vid in sizes}
+    pairs = {vid: [(s, sc) for s, sc in scene.pairs.get(vid, []) if s in sizes] for vid in sizes}
+    write_pair(out / "pair.txt", pairs)
+    todo, skipped = [], []
+    for vid in sorted(sizes):
+        if not opts.overwrite and (out / "depth" / f"{vid:08d}.pfm").is_file():
+            skipped.append(vid)
+        elif not pairs[vid]:
+            failed[vid] = f"view {vid} has no readable source view in pair.txt"
+            warn(f"warning: skipping view {vid}: no readable source view in pair.txt")
+        else:
+            todo.append(vid)
+    return ScenePlan(scene, targets, pairs, reference_order(todo, pairs, opts.views), skipped, failed)
+
+
+class DepthMapper:
+    """Depth maps of a plan's references on one backend: prepared views and (on the chain path)
+    feature maps are kept for the next references (:class:`~supermvs_deploy.runner.FeatureCache`)."""
+
+    def __init__(self, plan: ScenePlan, backend, opts: InferOptions):
+        self.plan, self.backend, self.opts = plan, backend, opts
+        self.views: OrderedDict = OrderedDict()
+        self.features = (FeatureCache(backend, opts.feature_cache_mb * 2**20)
+                         if getattr(backend, "prefers_chain", True) else None)
+
+    def prepared(self, vid, size):
+        key = (vid, size)
+        if key not in self.views:
+            view = self.plan.scene.views[vid]
+            self.views[key] = prepare_view(read_image(view.image_path), view.camera, size)
+            while len(self.views) > self.opts.views + 4:
+                self.views.popitem(last=False)
+        self.views.move_to_end(key)
+        return self.views[key]
+
+    def map(self, vid: int):
+        """``(image, camera, depth, confidence, timings)`` of reference ``vid`` as processed."""
+        srcs = [s for s, _ in self.plan.pairs[vid]][: self.opts.views - 1]
+        srcs += [srcs[0]] * (self.opts.views - 1 - len(srcs))  # pad by repeating the best source
+        size = self.plan.targets[vid]
+        ids = [vid] + srcs
+        views = [self.prepared(i, size) for i in ids]
+        images = np.stack([img for img, _ in views]).transpose(0, 3, 1, 2)
+        ref_img, ref_cam = views[0]
+        proj, kinv = stage_projections(ref_cam, [cam for _, cam in views[1:]])
+        depth_range = [ref_cam.depth_min, ref_cam.depth_max]
+        timings: dict = {}
+        if self.features is not None:
+            timings["features"] = 0.0  # all hits: no feature net this map
+            feats = [self.features.get((i, size), images[j: j + 1], timings) for j, i in enumerate(ids)]
+            depth, conf = run_cascade(self.backend, feats, images[:1], proj, kinv, depth_range, timings)
+        else:
+            depth, conf = run_chain(self.backend, images, proj, kinv, depth_range, timings, whole=False)
+        return ref_img, ref_cam, depth, conf, timings
+
+
+def map_and_write(mapper: DepthMapper, refs, out: Path, per_piece: dict, on_done=lambda vid: None) -> list:
+    """Compute and write the depth maps of ``refs``; files are written by a background thread while
+    the next map is computed. Adds each map's engine seconds to ``per_piece``; returns the refs done."""
+    done = []
+    with ThreadPoolExecutor(max_workers=1) as writer:
+        pending = []
+        for vid in refs:
+            ref_img, ref_cam, depth, conf, timings = mapper.map(vid)
+            for piece, sec in timings.items():
+                per_piece.setdefault(piece, []).append(sec)
+            pending.append((vid, writer.submit(_write_view, out, f"{vid:08d}", ref_img, ref_cam, depth, conf)))
+            while len(pending) > 1:  # at most one map being written while the next is computed
+                v, job = pending.pop(0)
+                job.result()
+                done.append(v)
+                on_done(v)
+        for v, job in pending:
+            job.result()
+            done.append(v)
+            on_done(v)
+    return done
+
+
+def write_run_json(out: Path, plan: ScenePlan, processed: list, per_piece: dict, cache_stats: dict | None,
+                   opts: InferOptions, model_info: dict | None, provider: str, wall: float, extra: dict | None = None):
+    """``run.json``: model, provider, options, views done, median seconds per view of each engine call, the
+    feature cache's figures and the estimated seconds per view without it, wall time, peak memory."""
+    timings = {k: statistics.median(v) for k, v in per_piece.items()}
+    run = {"model": model_info or {}, "provider": provider, "options": asdict(opts),
+           "views": {"processed": processed, "skipped_existing": plan.skipped_existing,
+                     "failed": {str(k): v for k, v in plan.failed.items()}},
+           "size": sorted({tuple(plan.targets[v]) for v in processed}),
+           "median_seconds_per_view": {k: round(v, 4) for k, v in timings.items()},
+           "median_total_seconds_per_view": round(sum(timings.values()), 4),
+           "feature_cache": cache_stats,
+           # Without reuse every map would run the feature net on all its views.
+           "estimated_seconds_per_view_without_reuse": (
+               round(sum(timings.values()) - timings.get("features", 0.0)
+                     + opts.views * cache_stats["seconds_per_view"], 4) if cache_stats else None),
+           "wall_seconds": round(wall, 3), "peak_rss_mb": round(peak_rss_mb(), 1), **(extra or {})}
+    write_text_atomic(out / "run.json", json.dumps(run, indent=2, default=list) + "\n")
+    return timings
+
+
 def infer_scene(scene_dir, out_dir, backend, opts: InferOptions | None = None, model_info: dict | None = None,
                 progress: bool = True, warn=print) -> InferReport:
     """Run ``backend`` (see :mod:`supermvs_deploy.runner`) over every view of a scene."""
     from tqdm import tqdm
 
     opts = (opts or InferOptions()).validate()
-    scene = read_scene(scene_dir, depth_line=opts.depth_line, warn=warn)  # a bad cam or pair stops here, before any work
     out = Path(out_dir)
-    report = InferReport()
-    sizes = {}
-    for vid in scene.ids:
-        try:
-            sizes[vid] = read_image(scene.views[vid].image_path).shape[:2]
-        except SceneError as exc:
-            report.failed[vid] = str(exc)
-            warn(f"warning: skipping view {vid}: {exc}")
-    targets = {vid: network_size(*sizes[vid], opts.max_size) for vid in sizes}
-
-    pairs = {vid: [(s, sc) for s, sc in scene.pairs.get(vid, []) if s in sizes] for vid in sizes}
-    write_pair(out / "pair.txt", pairs)
-    cache: OrderedDict = OrderedDict()
-
-    def prepared(vid, size):
-        key = (vid, size)
-        if key not in cache:
-            cache[key] = prepare_view(read_image(scene.views[vid].image_path), scene.views[vid].camera, size)
-            while len(cache) > opts.views + 4:
-                cache.popitem(last=False)
-        cache.move_to_end(key)
-        return cache[key]
-
-    whole = getattr(backend, "prefers_chain", True)
-    features = FeatureCache(backend, opts.feature_cache_mb * 2**20) if whole else None
-    todo = []
-    for vid in sorted(sizes):
-        if not opts.overwrite and (out / "depth" / f"{vid:08d}.pfm").is_file():
-            report.skipped_existing.append(vid)
-        elif not pairs[vid]:
-            report.failed[vid] = f"view {vid} has no readable source view in pair.txt"
-            warn(f"warning: skipping view {vid}: no readable source view in pair.txt")
-        else:
-            todo.append(vid)
+    plan = plan_scene(scene_dir, out, opts, warn)
+    mapper = DepthMapper(plan, backend, opts)
     per_piece: dict[str, list] = {}
     t0 = time.perf_counter()
-    with ThreadPoolExecutor(max_workers=1) as writer:
-        pending = []
-        for vid in tqdm(reference_order(todo, pairs, opts.views), desc="infer", unit="view", disable=not progress):
-            srcs = [s for s, _ in pairs[vid]][: opts.views - 1]
-            srcs += [srcs[0]] * (opts.views - 1 - len(srcs))  # pad by repeating the best source
-            size = targets[vid]
-            ids = [vid] + srcs
-            views = [prepared(i, size) for i in ids]
-            images = np.stack([img for img, _ in views]).transpose(0, 3, 1, 2)
-            ref_img, ref_cam = views[0]
-            proj, kinv = stage_projections(ref_cam, [cam for _, cam in views[1:]])
-            depth_range = [ref_cam.depth_min, ref_cam.depth_max]
-            timings: dict = {}
-            if features is not None:
-                timings["features"] = 0.0  # all hits: no feature net this map
-                feats = [features.get((i, size), images[j: j + 1], timings) for j, i in enumerate(ids)]
-                depth, conf = run_cascade(backend, feats, images[:1], proj, kinv, depth_range, timings)
-            else:
-                depth, conf = run_chain(backend, images, proj, kinv, depth_range, timings, whole=False)
-            for piece, sec in timings.items():
-                per_piece.setdefault(piece, []).append(sec)
-            pending.append(writer.submit(_write_view, out, f"{vid:08d}", ref_img, ref_cam, depth, conf))
-            if len(pending) > 1:  # at most one map being written while the next is computed
-                pending.pop(0).result()
-            report.processed.append(vid)
-            report.sizes[vid] = list(size)
-        for job in pending:
-            job.result()
-
-    report.timings = {k: statistics.median(v) for k, v in per_piece.items()}
-    run = {"model": model_info or {}, "provider": getattr(backend, "provider", "?"), "options": asdict(opts),
-           "views": {"processed": report.processed, "skipped_existing": report.skipped_existing,
-                     "failed": {str(k): v for k, v in report.failed.items()}},
-           "size": sorted({tuple(s) for s in report.sizes.values()}),
-           "median_seconds_per_view": {k: round(v, 4) for k, v in report.timings.items()},
-           "median_total_seconds_per_view": round(sum(report.timings.values()), 4),
-           "feature_cache": features.stats() if features is not None else None,
-           # Without reuse every map would run the feature net on all its views.
-           "estimated_seconds_per_view_without_reuse": (
-               round(sum(report.timings.values()) - report.timings.get("features", 0.0)
-                     + opts.views * features.stats()["seconds_per_view"], 4) if features is not None else None),
-           "wall_seconds": round(time.perf_counter() - t0, 3),
-           "peak_rss_mb": round(peak_rss_mb(), 1)}
-    write_text_atomic(out / "run.json", json.dumps(run, indent=2, default=list) + "\n")
+    with tqdm(total=len(plan.todo), desc="infer", unit="view", disable=not progress) as bar:
+        processed = map_and_write(mapper, plan.todo, out, per_piece, on_done=lambda v: bar.update())
+    cache_stats = mapper.features.stats() if mapper.features is not None else None
+    timings = write_run_json(out, plan, processed, per_piece, cache_stats, opts, model_info,
+                             getattr(backend, "provider", "?"), time.perf_counter() - t0)
+    report = InferReport(processed=processed, skipped_existing=plan.skipped_existing, failed=plan.failed,
+                         timings=timings, sizes={v: list(plan.targets[v]) for v in processed})
     if report.failed:
         raise InferError(f"{len(report.failed)} view(s) skipped ({', '.join(map(str, sorted(report.failed)))}); "
                          f"the other {len(report.processed) + len(report.skipped_existing)} are in {out}")

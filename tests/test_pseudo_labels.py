@@ -64,3 +64,13 @@ def test_confidence_and_mask_gate_the_labels(teacher_maps):
     out = filter_pseudo_depth(maps[ref], conf, srcs, mask=mask, conf_thresh=0.5)
     assert (out[:, : w // 2] == 0).all() and (out[h // 2:] == 0).all()
     assert (out[: h // 2, w // 2:] > 0).any()
+
+
+def test_depth_pinned_at_the_range_ends_is_dropped(teacher_maps):
+    scene, maps = teacher_maps
+    ref = 2
+    d = maps[ref].depth
+    lo, hi = float(d[d > 0].min()) * 0.99, float(np.percentile(d[d > 0], 50))  # the far half lies beyond the range
+    out, _ = labelled(scene, maps, ref, depth_range=(lo, hi))
+    kept = out[out > 0]
+    assert len(kept) > 0 and kept.max() < hi - 0.01 * (hi - lo)

@@ -12,7 +12,8 @@ Two steps, both resumable (a view whose output exists is not redone):
    ``--conf``, it lies inside the object mask (``SCENE/masks/NNNNNNNN.png``, object > 0, when the scene
    has masks) and at least ``--min-consistent`` source views agree with it geometrically
    (re-projection error < ``--pixel-thresh`` px and relative depth difference < ``--depth-thresh``,
-   the fusion module's check): ``OUT/depth/NNNNNNNN.pfm``, 0 where no label. ``OUT/summary.json``
+   the fusion module's check), and not at either end of the view's depth range (a surface beyond
+   the range is pinned there, consistently wrong): ``OUT/depth/NNNNNNNN.pfm``, 0 where no label. ``OUT/summary.json``
    gives each view's labelled share of the mask.
 
 The teacher is never a runtime dependency and never shipped: only its filtered depth maps are
@@ -35,12 +36,24 @@ from supermvs_deploy.scene import read_image, read_scene
 TEACHER = Path(__file__).resolve().parents[1].parent / "shared" / "models" / "patchmatchnet-dtu" / "module.pt"
 
 
+RANGE_MARGIN = 0.01  # share of the depth range at either end where the teacher's depth is not trusted
+
+
 def filter_pseudo_depth(ref: ViewMaps, conf: np.ndarray, sources: list[ViewMaps], mask: np.ndarray | None = None,
                         conf_thresh: float = 0.5, min_consistent: int = 3, pixel_thresh: float = 1.0,
-                        depth_thresh: float = 0.01) -> np.ndarray:
+                        depth_thresh: float = 0.01, depth_range: tuple[float, float] | None = None) -> np.ndarray:
     """The teacher's depth ``(H, W)`` where it is confident, inside ``mask`` and confirmed by at
-    least ``min_consistent`` of ``sources``; 0 elsewhere."""
+    least ``min_consistent`` of ``sources``; 0 elsewhere.
+
+    With ``depth_range`` (the range the teacher searched), depth at its ends is dropped too: a surface
+    beyond the range comes out pinned to the end, and neighbouring views agree on that wrong depth
+    (DTU scan 97's last camera row: labels at 880-952 mm for a range ending at 935).
+    """
     valid = (ref.depth > 0) & (conf > conf_thresh)
+    if depth_range is not None:
+        lo, hi = depth_range
+        margin = RANGE_MARGIN * (hi - lo)
+        valid &= (ref.depth > lo + margin) & (ref.depth < hi - margin)
     if mask is not None:
         valid &= mask
     out = np.zeros_like(ref.depth)
@@ -92,8 +105,9 @@ def run_filter(scene, out: Path, args, progress: bool = True) -> dict:
         mask = cv2.imread(str(mask_path), cv2.IMREAD_GRAYSCALE) > 0 if mask_path.is_file() else None
         srcs = [maps(s) for s in scene.sources(vid)]
         conf = read_pfm(out / "teacher_conf" / f"{vid:08d}.pfm")
+        cam = scene.views[vid].camera
         depth = filter_pseudo_depth(ref, conf, srcs, mask, args.conf, args.min_consistent, args.pixel_thresh,
-                                    args.depth_thresh)
+                                    args.depth_thresh, (cam.depth_min, cam.depth_max))
         write_pfm(out / "depth" / f"{vid:08d}.pfm", depth)
         area = int(mask.sum()) if mask is not None else depth.size
         summary[vid] = round(float((depth > 0).sum()) / max(area, 1), 4)
@@ -116,12 +130,14 @@ def main(argv=None):
     ap.add_argument("--pixel-thresh", type=float, default=1.0)
     ap.add_argument("--depth-thresh", type=float, default=0.01)
     ap.add_argument("--threads", type=int, default=None)
+    ap.add_argument("--filter-only", action="store_true", help="refilter existing teacher outputs")
     args = ap.parse_args(argv)
     if args.threads:
         import torch
         torch.set_num_threads(args.threads)
     scene = read_scene(args.scene)
-    run_teacher(scene, args.out, args.teacher, args.views)
+    if not args.filter_only:
+        run_teacher(scene, args.out, args.teacher, args.views)
     summary = run_filter(scene, args.out, args)
     shares = np.array(list(summary.values()))
     print(f"{args.scene.name}: {len(shares)} views, labelled share of the mask median {np.median(shares):.3f} "

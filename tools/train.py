@@ -250,17 +250,20 @@ class RealSource:
 
     ``scenes``: ``(scene_dir, depth_dir, suffix)`` per scene; ``views_allowed``: which of each scene's
     view ids may be references (None: all). Views are resized by a random factor in ``scales`` first.
-    16-bit PNG depth is read as integers times ``png_scale`` (millimetres to metres by default).
+    16-bit PNG depth is read as integers times ``png_scale`` (millimetres to metres by default). Views
+    with depth on less than ``min_labelled`` of their pixels are not used as references.
     """
 
-    def __init__(self, scenes, views_allowed=None, scales=(0.5, 1.0), png_scale: float = 0.001):
+    def __init__(self, scenes, views_allowed=None, scales=(0.5, 1.0), png_scale: float = 0.001,
+                 min_labelled: float = 0.02):
         self.png_scale = png_scale
         self.entries = []
         for i, (root, depth_dir, suffix) in enumerate(scenes):
             scene = read_scene(root)
             allowed = None if views_allowed is None else views_allowed[i]
             ids = [v for v in scene.ids if (allowed is None or v in allowed)
-                   and (Path(depth_dir) / f"{v:08d}{suffix}").is_file()]
+                   and (Path(depth_dir) / f"{v:08d}{suffix}").is_file()
+                   and (read_depth_map(Path(depth_dir) / f"{v:08d}{suffix}", png_scale) > 0).mean() >= min_labelled]
             self.entries.append((scene, Path(depth_dir), suffix, ids))
         self.scales = scales
         self.images: dict = {}
@@ -336,7 +339,10 @@ def build_sources(mix: dict, seed: int, style: str, pseudo_root: Path):
         missing = [p.name for p in dtu if not (pseudo_root / p.name / "depth").is_dir()]
         if missing:
             sys.exit(f"{pseudo_root}: no pseudo-labels for {', '.join(missing)} (run tools/pseudo_labels.py)")
-        sources["dtu"] = RealSource([(p, pseudo_root / p.name / "depth", ".pfm") for p in dtu], scales=(0.35, 1.0))
+        # Small scales: a crop then holds much of the object. At full scale a 128x192 crop of a DTU
+        # view is a patch of one surface, and the network, which sees whole frames when deployed,
+        # cannot place it (whole frames of the same views: 0.4-0.8 % median error; crops: 15-60 %).
+        sources["dtu"] = RealSource([(p, pseudo_root / p.name / "depth", ".pfm") for p in dtu], scales=(0.25, 0.6))
     return sources
 
 
