@@ -50,6 +50,7 @@ def test_photos_to_a_cloud(reconstructed):
 
 
 def test_a_second_run_does_nothing_and_a_changed_step_reruns_alone(reconstructed, photos):
+    pycolmap = pytest.importorskip("pycolmap")
     ws, first, _, _ = reconstructed
     calls = []
     again = reconstruct(photos, ws, open_backend=_backend(calls), model_name="bundled", progress=False,
@@ -73,6 +74,11 @@ def test_a_second_run_does_nothing_and_a_changed_step_reruns_alone(reconstructed
     reconstruct(photos, ws, opts, open_backend=_backend(calls), model_name="bundled", progress=False,
                 warn=lambda m: None)
     assert all(p.stat().st_mtime_ns != s for p, s in zip(depth[1:], stamps[1:]))
+    dense = reconstruct(photos, ws, replace(opts, colmap_dense=True), open_backend=_backend(calls),
+                        model_name="bundled", progress=False, warn=lambda m: None)
+    assert [s for s, v in dense.steps.items() if v["status"] == "ran"] == ["export"]
+    assert len(json.loads((ws / "dense" / "export.json").read_text())["views"]) == 10
+    assert pycolmap.Reconstruction(str(ws / "dense" / "sparse")).num_reg_images() == 10
 
 
 def test_an_mvsnet_scene_is_read_where_it_is(synth_scene, tmp_path):
