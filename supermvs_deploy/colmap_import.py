@@ -166,12 +166,11 @@ def locate_model(path, images=None) -> tuple[Path, Path]:
 
 # ---------------------------------------------------------------- the step
 
-def _undistort(model_dir: Path, images_dir: Path, work: Path, progress: bool) -> tuple[ColmapModel, Path]:
-    """COLMAP's undistorter into ``work``: the pinhole model and its images."""
+def _undistort(model_dir: Path, images_dir: Path, n: int, work: Path, progress: bool) -> tuple[ColmapModel, Path]:
+    """COLMAP's undistorter into ``work``: the pinhole model and its ``n`` images."""
     from ._pycolmap import quiet, require_pycolmap, run_with_progress
 
     pycolmap = require_pycolmap("Undistorting a COLMAP model with lens distortion")
-    n = len(read_model(model_dir).images)
 
     def count():
         return sum(1 for p in (work / "images").rglob("*") if p.is_file()) if (work / "images").is_dir() else 0
@@ -201,7 +200,7 @@ def import_colmap(model_dir, images_dir, out_dir, opts: ImportOptions | None = N
     work = Path(tempfile.mkdtemp(prefix=f".{out.name}.", suffix=".undistort", dir=out.parent))
     try:
         if any(c.intrinsic() is None for c in model.cameras.values()):
-            model, images_dir = _undistort(model_dir, images_dir, work, progress)
+            model, images_dir = _undistort(model_dir, images_dir, len(model.images), work, progress)
             report.undistorted = True
         with atomic_dir(out, MARKER) as tmp:
             _write_scene(model, images_dir, tmp, opts, report, record, progress, warn)

@@ -26,6 +26,7 @@ from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
 from .colmap_export import ExportOptions, export_colmap, scene_names
+from .colmap_formats import MODEL_FILES
 from .colmap_import import ImportOptions, import_colmap, locate_model
 from .errors import SceneError
 from .formats import write_text_atomic
@@ -83,11 +84,10 @@ def detect_input(path) -> tuple[str, Path]:
         raise SceneError(path, "no such folder")
     if (path / "cams").is_dir() and (path / "pair.txt").is_file():
         return "mvsnet", path
-    try:
-        locate_model(path)
+    if any((d / f"{name}{ext}").is_file() for d in (path, path / "sparse", path / "sparse" / "0")
+           for name in MODEL_FILES for ext in (".bin", ".txt")):
+        locate_model(path)  # a broken model or one without its images stops here, naming the file
         return "colmap", path
-    except SceneError:
-        pass
     for folder in (path, path / "images"):
         if folder.is_dir() and list_photos(folder):
             return "photos", folder

@@ -97,3 +97,7 @@ def test_what_is_not_an_input_is_one_line(tmp_path):
     (tmp_path / "empty" / "images").mkdir()
     (tmp_path / "empty" / "images" / "a.jpg").write_bytes(b"x")
     assert detect_input(tmp_path / "empty") == ("photos", tmp_path / "empty" / "images")
+    (tmp_path / "empty" / "sparse").mkdir()
+    (tmp_path / "empty" / "sparse" / "cameras.bin").write_bytes(b"")
+    with pytest.raises(SceneError, match="images.bin: missing model file"):  # a broken model is not photos
+        detect_input(tmp_path / "empty")
