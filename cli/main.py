@@ -257,15 +257,36 @@ def export_cmd(checkpoint, out, opset, sampler):
 @click.option("--feature-cache-mb", default=1024, show_default=True,
               help="Memory for feature maps kept for reuse across depth maps (about 110 MB a view at 1152x1600); "
                    "0 recomputes every view's features for every map.")
+@click.option("--cluster", default=None,
+              help="Run on a Ray cluster: ray://HOST:PORT (Ray Client), HOST:PORT of its head, or auto (a cluster this "
+                   "machine belongs to). The scene, the model and --out must be paths every node sees.")
+@click.option("--cluster-workers", type=int, default=None,
+              help="Ray workers (default: as many as the cluster's CPUs allow at --worker-cpus each).")
+@click.option("--worker-cpus", default=2, show_default=True, help="CPUs each Ray worker reserves for its engine.")
+@click.option("--group-size", default=8, show_default=True,
+              help="Consecutive references per Ray task (they share their views' features).")
 def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite, sampler, threads, depth_line,
-              engine, precision, feature_cache_mb):
+              engine, precision, feature_cache_mb, cluster, cluster_workers, worker_cpus, group_size):
     """Depth and confidence maps for every view of a scene."""
     from supermvs_deploy.infer import InferOptions, infer_scene
 
-    from .models import open_backend
+    from .models import model_folder, open_backend
 
     opts = InferOptions(views=views, max_size=_size(max_size), overwrite=overwrite, depth_line=depth_line,
                         feature_cache_mb=feature_cache_mb).validate()
+    if cluster:
+        from supermvs_deploy.cluster import ClusterOptions, infer_on_ray
+
+        if backend != "onnx" or device != "cpu":
+            raise click.UsageError("--cluster runs the exported graphs on the workers' CPUs (--backend onnx --device cpu)")
+        copts = ClusterOptions(address=cluster, worker_cpus=worker_cpus, workers=cluster_workers,
+                               group_size=group_size).validate()
+        folder, info = model_folder(model, sampler, log=lambda m: click.echo(m, err=True))
+        report = infer_on_ray(scene_dir, out, folder, opts, copts, engine=engine, precision=precision, model_info=info,
+                              warn=lambda m: click.echo(m, err=True))
+        click.echo(f"wrote {out}: {len(report.processed)} views ({len(report.skipped_existing)} already done) on "
+                   f"{cluster}, {sum(report.timings.values()):.2f} s per view per worker")
+        return
     runner, info = open_backend(model, backend=backend, device=device, sampler=sampler, threads=threads,
                                 engine=engine, precision=precision, log=lambda m: click.echo(m, err=True))
     click.echo(f"model {info['name']} on {runner.provider}", err=True)

@@ -125,8 +125,21 @@ def open_backend(model, backend: str = "onnx", device: str = "cpu", sampler: str
     from supermvs_deploy.runner import open_engine
 
     runner = open_engine(folder, engine=engine, device=device, precision=precision, threads=threads)
-    m = runner.manifest
-    return runner, {"name": str(path), "backend": "onnx", "engine": type(runner).__name__, "precision": runner.precision,
-                    "folder": str(folder), "checkpoint_meta": m.get("checkpoint_meta"),
-                    "checkpoint_sha256": m.get("checkpoint_sha256"), "manifest_sha256": sha256(folder / "manifest.json"),
-                    "sampler": m.get("sampler"), "opset": m.get("opset"), "config": m.get("config")}
+    return runner, {**folder_info(path, folder), "engine": type(runner).__name__, "precision": runner.precision}
+
+
+def model_folder(model, sampler: str = "native", log=print) -> tuple[Path, dict]:
+    """The export folder for ``--model`` (the bundled model, a folder, or a ``.pt`` exported into
+    the cache) and its model info for run.json, without opening an engine (a cluster's workers do)."""
+    path = Path(model) if model else bundled_model()
+    if not path.exists():
+        raise SupermvsError(f"{path}: model not found")
+    folder = export_cached(path, sampler, log) if path.is_file() else path
+    return folder, folder_info(path, folder)
+
+
+def folder_info(path: Path, folder: Path) -> dict:
+    m = read_manifest(folder)
+    return {"name": str(path), "backend": "onnx", "folder": str(folder), "checkpoint_meta": m.get("checkpoint_meta"),
+            "checkpoint_sha256": m.get("checkpoint_sha256"), "manifest_sha256": sha256(folder / "manifest.json"),
+            "sampler": m.get("sampler"), "opset": m.get("opset"), "config": m.get("config")}

@@ -61,21 +61,25 @@ def test_real_source_samples_match_their_cameras(real_like_scene):
     assert float(dmin) < float(gt[valid].min()) and float(gt.max()) < float(dmax)
 
 
-def test_source_crops_follow_the_reference_window():
+def test_crops_keep_the_geometry():
+    """Every view cropped to one window: ground truth back-projected from the reference crop lands,
+    in each source crop, where the source's own depth says the surface is."""
+    from supermvs_deploy.geometry import depth_to_points, sample_bilinear
+
     scene = train.render(SynthOptions(views=5, height=256, width=320, seed=21))
     v = train.synth_views(scene, 0, 5)
-    for seed in range(5):
-        c = train.crop_views(v, (64, 96), np.random.default_rng(seed))
-        d = float(np.median(c.gt[c.gt > 0]))
-        ref = c.cams[0]
-        centre = np.array([[(96 - 1) / 2 * d, (64 - 1) / 2 * d, d]]) @ np.linalg.inv(ref.intrinsic).T
-        r, t = ref.extrinsic[:3, :3], ref.extrinsic[:3, 3]
-        world = (centre - t) @ r
-        for cam in c.cams[1:]:
-            uv, _ = project_points(world, cam.intrinsic, cam.extrinsic)
-            # Centred in the source crop unless the window hit the image border there.
-            inside = (0 <= uv[0, 0] <= 95) and (0 <= uv[0, 1] <= 63)
-            assert inside
+    c = train.crop_views(v, (128, 192), np.random.default_rng(3))
+    assert c.images.shape == (5, 128, 192, 3) and c.gt.shape == (128, 192) and c.no_surface.shape == (128, 192)
+    ids = train.pick_views(scene.pairs, 0, 5)
+    pts = depth_to_points(c.gt, c.cams[0].intrinsic, c.cams[0].extrinsic)[c.gt > 0]
+    for j, cam in enumerate(c.cams[1:], 1):
+        uv, z = project_points(pts, cam.intrinsic, cam.extrinsic)
+        full = scene.depths[ids[j]]  # the source's uncropped depth, looked up through the crop offset
+        left, top = v.cams[j].intrinsic[0, 2] - cam.intrinsic[0, 2], v.cams[j].intrinsic[1, 2] - cam.intrinsic[1, 2]
+        ok = (uv[:, 0] + left >= 0) & (uv[:, 0] + left <= 319) & (uv[:, 1] + top >= 0) & (uv[:, 1] + top <= 255)
+        seen = sample_bilinear(full, uv[ok, 0] + left, uv[ok, 1] + top)
+        agree = np.abs(seen - z[ok]) < 0.01 * z[ok]
+        assert agree.mean() > 0.8
 
 
 def test_plane_cross_entropy_prefers_the_right_planes():

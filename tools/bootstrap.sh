@@ -22,7 +22,7 @@ fi
 [ -x "$VENV/bin/python" ] || "$PY" -m venv "$VENV"
 # The constraints file pins torch to the CPU build that lies on this project's machines (an
 # unpinned torch pulls a multi-GB CUDA build); the package itself asks only for torch>=2.2.
-"$VENV/bin/python" -m pip install -q --disable-pip-version-check -c tools/constraints.txt -e '.[export,test]' 2>&1 \
+"$VENV/bin/python" -m pip install -q --disable-pip-version-check -c tools/constraints.txt -e '.[export,test,colmap,ray]' 2>&1 \
   | grep -v '^WARNING: Location' || true
 "$VENV/bin/python" -c 'import supermvs_deploy, supermvs_cli, supermvs_export, torch, onnxruntime, open3d' \
   || { echo "error: .venv is incomplete; see the pip messages above" >&2; exit 1; }

@@ -13,8 +13,7 @@ Data (``--mix`` weights which source each step draws from):
 - ``dtu``: the real DTU scans supervised by teacher pseudo-labels (``tools/pseudo_labels.py``:
   confident, confirmed by >= 3 views, inside the object mask); one scan is held out for validation.
 
-Every sample is ``--size`` crops (128x192) of ``--views`` views, the sources' crops centred on where
-the reference crop's middle falls in them; real views are first resized by a random factor so
+Every sample is the same ``--size`` window (128x192) of ``--views`` views; real views are first resized by a random factor so
 the network meets many pixel scales; every view gets its own exposure, colour balance, sensor
 noise and (synthetic views) JPEG re-encoding; depth ranges are loosened as users give them.
 
@@ -54,7 +53,6 @@ import torch.nn.functional as F
 
 from supermvs_deploy.config import STAGE_SCALES, ModelConfig
 from supermvs_deploy.formats import read_pfm
-from supermvs_deploy.geometry import project_points
 from supermvs_deploy.prepare import network_size, prepare_view, stage_projections
 from supermvs_deploy.scene import Camera, read_image_u8, read_scene
 from supermvs_deploy.synth import SynthOptions, render
@@ -115,30 +113,20 @@ def pick_views(pairs: dict, ref: int, views: int, allowed=None) -> list[int]:
 
 
 def crop_views(v: Views, crop: tuple[int, int], rng) -> Views:
-    """A ``crop`` window of every view: random in the reference; in each source, centred on where
-    the reference window's middle pixel (at the median ground-truth depth inside it) projects."""
+    """The same random ``crop`` window of every view (intrinsics shifted to match).
+
+    Sources are not re-centred on where the reference window falls in them: with windows that
+    follow the reference (geometrically right: a winner-take-all over the same inputs finds the
+    depth as well as on whole images), the network failed on most DTU crops (median error 30-40 %
+    of the range, against 1-5 % with one window, held-out DTU crops at 0.6 scale), and in training
+    it never learnt them.
+    """
     ch, cw = crop
     h, w = v.images.shape[1:3]
     top, left = int(rng.integers(h - ch + 1)), int(rng.integers(w - cw + 1))
-    gt = v.gt[top: top + ch, left: left + cw]
-    ref = v.cams[0]
-    depth = float(np.median(gt[gt > 0])) if (gt > 0).any() else 0.5 * (ref.depth_min + ref.depth_max)
-    centre = np.array([[left + (cw - 1) / 2, top + (ch - 1) / 2, 1.0]]) * depth
-    point_cam = centre @ np.linalg.inv(ref.intrinsic).T
-    r, t = ref.extrinsic[:3, :3], ref.extrinsic[:3, 3]
-    world = (point_cam - t) @ r
-    images, cams = [v.images[0, top: top + ch, left: left + cw]], [ref.cropped(left, top)]
-    for img, cam in zip(v.images[1:], v.cams[1:]):
-        uv, z = project_points(world, cam.intrinsic, cam.extrinsic)
-        if z[0] > 0 and np.isfinite(uv).all():
-            sl = int(np.clip(round(uv[0, 0] - (cw - 1) / 2), 0, w - cw))
-            st = int(np.clip(round(uv[0, 1] - (ch - 1) / 2), 0, h - ch))
-        else:
-            sl, st = left, top
-        images.append(img[st: st + ch, sl: sl + cw])
-        cams.append(cam.cropped(sl, st))
     ns = v.no_surface[top: top + ch, left: left + cw] if v.no_surface is not None else None
-    return Views(np.stack(images), cams, gt, ns)
+    return Views(np.ascontiguousarray(v.images[:, top: top + ch, left: left + cw]),
+                 [c.cropped(left, top) for c in v.cams], v.gt[top: top + ch, left: left + cw], ns)
 
 
 def photometric_jitter(images: np.ndarray, rng, jpeg: bool) -> np.ndarray:
@@ -339,10 +327,8 @@ def build_sources(mix: dict, seed: int, style: str, pseudo_root: Path):
         missing = [p.name for p in dtu if not (pseudo_root / p.name / "depth").is_dir()]
         if missing:
             sys.exit(f"{pseudo_root}: no pseudo-labels for {', '.join(missing)} (run tools/pseudo_labels.py)")
-        # Small scales: a crop then holds much of the object. At full scale a 128x192 crop of a DTU
-        # view is a patch of one surface, and the network, which sees whole frames when deployed,
-        # cannot place it (whole frames of the same views: 0.4-0.8 % median error; crops: 15-60 %).
-        sources["dtu"] = RealSource([(p, pseudo_root / p.name / "depth", ".pfm") for p in dtu], scales=(0.25, 0.6))
+        # Small scales: a crop then holds much of the object, as the whole frames deployment sees do.
+        sources["dtu"] = RealSource([(p, pseudo_root / p.name / "depth", ".pfm") for p in dtu], scales=(0.25, 0.8))
     return sources
 
 

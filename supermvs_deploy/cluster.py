@@ -1,0 +1,160 @@
+"""Cluster: a scene's depth maps on a Ray cluster (``supermvs-infer --cluster``).
+
+The driver plans the run as a local run does (:func:`~supermvs_deploy.infer.plan_scene`: sizes,
+pairs, the references left to do, in an order where neighbours share views) and cuts that order
+into groups of ``group_size`` consecutive references, so that a group's depth maps share their
+views' features. Ray actors (one per ``worker_cpus`` CPUs of the cluster) each hold a compiled
+engine and a feature cache, and take groups as they become free (an ``ActorPool``). Each actor
+writes its depth maps into the output folder, a path every node sees, with the same atomic writes
+and the same rule as a local run (a view is finished when its depth map exists; a group retried
+after a failure skips what is already there). A worker that dies is restarted by Ray and its
+group retried, on any node; the driver shows one progress bar for the run and writes ``run.json``.
+
+The model is an export folder that every node can read at the same path (a ``.pt`` checkpoint is
+exported first, on the driver). Nothing else is shipped: each node needs ``supermvs-deploy`` (and
+``ray``) installed; see README, "Inference on a cluster".
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from .errors import DependencyError, OptionsError
+
+
+@dataclass
+class ClusterOptions:
+    """Options of :func:`infer_on_ray`; ``validate()`` names the first bad field."""
+
+    address: str = "auto"          # ray://HOST:PORT (Ray Client), HOST:PORT or auto (a cluster this machine is in)
+    worker_cpus: int = 2           # CPUs each worker reserves (its engine's threads)
+    workers: int | None = None     # None: as many as the cluster's CPUs allow
+    group_size: int = 8            # consecutive references per task (they share their views' features)
+
+    def validate(self) -> "ClusterOptions":
+        if not self.address:
+            raise OptionsError("address: give ray://HOST:PORT, HOST:PORT or auto")
+        if self.worker_cpus < 1:
+            raise OptionsError(f"worker_cpus: must be at least 1, got {self.worker_cpus}")
+        if self.workers is not None and self.workers < 1:
+            raise OptionsError(f"workers: must be at least 1, got {self.workers}")
+        if self.group_size < 1:
+            raise OptionsError(f"group_size: must be at least 1, got {self.group_size}")
+        return self
+
+
+def groups_of(order: list[int], size: int) -> list[list[int]]:
+    """``order`` cut into consecutive groups of at most ``size``."""
+    return [order[i: i + size] for i in range(0, len(order), size)]
+
+
+class DepthWorker:
+    """What one Ray actor runs: an engine on the export folder, and the maps of the groups it is given."""
+
+    def __init__(self, model_folder: str, engine: str, precision: str, threads: int):
+        from .runner import open_engine
+
+        self.backend = open_engine(model_folder, engine=engine, precision=precision, threads=threads)
+        self.mappers: dict = {}
+
+    def pid(self) -> int:
+        return os.getpid()
+
+    def run(self, scene_dir: str, out_dir: str, targets: dict, pairs: dict, opts, refs: list[int]) -> dict:
+        from .infer import DepthMapper, ScenePlan, map_and_write
+        from .scene import read_scene
+
+        key = (scene_dir, out_dir)
+        if key not in self.mappers:  # one per scene, so its caches carry over from group to group
+            scene = read_scene(scene_dir, depth_line=opts.depth_line, warn=lambda m: None)
+            self.mappers[key] = DepthMapper(ScenePlan(scene, targets, pairs, [], [], {}), self.backend, opts)
+        mapper = self.mappers[key]
+        out = Path(out_dir)
+        todo = [v for v in refs if opts.overwrite or not (out / "depth" / f"{v:08d}.pfm").is_file()]
+        per_piece: dict = {}
+        done = map_and_write(mapper, todo, out, per_piece)
+        stats = mapper.features.stats() if mapper.features is not None else None
+        return {"refs": refs, "done": done, "per_piece": per_piece, "cache": stats, "pid": os.getpid()}
+
+
+def cache_totals(stats: list[dict]) -> dict | None:
+    """The feature caches of several workers as one (:meth:`FeatureCache.stats` fields)."""
+    if not stats:
+        return None
+    hits, misses = sum(s["hits"] for s in stats), sum(s["misses"] for s in stats)
+    seconds = sum(s["seconds_per_view"] * s["misses"] for s in stats)
+    return {"hits": hits, "misses": misses, "hit_rate": round(hits / max(hits + misses, 1), 4),
+            "seconds_per_view": round(seconds / misses, 4) if misses else 0.0, "max_mb": stats[0]["max_mb"],
+            "workers": len(stats)}
+
+
+def connect(address: str):
+    """``ray`` connected to the cluster at ``address`` (``ray://`` through Ray Client)."""
+    try:
+        import ray
+    except ImportError:
+        raise DependencyError("--cluster needs ray, which is in the 'ray' extra: pip install "
+                              "'supermvs-deploy[ray]'") from None
+    if not ray.is_initialized():
+        try:
+            ray.init(address=address, logging_level="ERROR", log_to_driver=False)
+        except (ConnectionError, RuntimeError, ValueError) as exc:
+            raise DependencyError(f"--cluster {address}: cannot connect to a Ray cluster "
+                                  f"({str(exc).strip().splitlines()[0][:160]})") from None
+    return ray
+
+
+def infer_on_ray(scene_dir, out_dir, model_folder, opts, copts: ClusterOptions, engine: str = "auto",
+                 precision: str = "auto", model_info: dict | None = None, progress: bool = True, warn=print):
+    """Depth maps of every view of a scene, computed by Ray actors; returns an
+    :class:`~supermvs_deploy.infer.InferReport` like :func:`~supermvs_deploy.infer.infer_scene`."""
+    from tqdm import tqdm
+
+    from .infer import InferError, InferReport, plan_scene, write_run_json
+    from .runner import choose_engine, resolve_precision
+
+    opts = opts.validate()
+    copts = copts.validate()
+    out = Path(out_dir)
+    plan = plan_scene(scene_dir, out, opts, warn)
+    ray = connect(copts.address)
+    from ray.util import ActorPool
+
+    cpus = int(ray.cluster_resources().get("CPU", 0))
+    count = copts.workers or max(1, cpus // copts.worker_cpus)
+    groups = groups_of(plan.todo, copts.group_size)
+    count = max(1, min(count, len(groups)))
+    engine = choose_engine(engine, "cpu")
+    precision = resolve_precision(precision, engine, "cpu")
+    # Restarted when its process dies, and its task retried: a lost worker costs its group, not the run.
+    worker = ray.remote(num_cpus=copts.worker_cpus, max_restarts=-1, max_task_retries=-1)(DepthWorker)
+    actors = [worker.remote(str(Path(model_folder).resolve()), engine, precision, copts.worker_cpus)
+              for _ in range(count)]
+    pool = ActorPool(actors)
+    args = (str(Path(scene_dir).resolve()), str(out.resolve()), plan.targets, plan.pairs, opts)
+    per_piece: dict = {}
+    processed, last_cache = [], {}
+    t0 = time.perf_counter()
+    with tqdm(total=len(plan.todo), desc=f"infer on {count} Ray workers", unit="view", disable=not progress) as bar:
+        for res in pool.map_unordered(lambda a, refs: a.run.remote(*args, refs), groups):
+            for piece, secs in res["per_piece"].items():
+                per_piece.setdefault(piece, []).extend(secs)
+            processed += res["refs"]
+            if res["cache"] is not None:
+                last_cache[res["pid"]] = res["cache"]  # a worker's figures so far: its last report has them all
+            bar.update(len(res["refs"]))
+    for a in actors:
+        ray.kill(a)
+    timings = write_run_json(out, plan, sorted(processed), per_piece, cache_totals(list(last_cache.values())), opts,
+                             model_info, f"{count} Ray workers, {engine} CPU ({precision})", time.perf_counter() - t0,
+                             extra={"cluster": {"address": copts.address, "workers": count, "groups": len(groups),
+                                                "group_size": copts.group_size, "worker_cpus": copts.worker_cpus}})
+    report = InferReport(processed=sorted(processed), skipped_existing=plan.skipped_existing, failed=plan.failed,
+                         timings=timings, sizes={v: list(plan.targets[v]) for v in processed})
+    if report.failed:
+        raise InferError(f"{len(report.failed)} view(s) skipped ({', '.join(map(str, sorted(report.failed)))}); "
+                         f"the other {len(report.processed) + len(report.skipped_existing)} are in {out}")
+    return report

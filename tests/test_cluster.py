@@ -1,0 +1,126 @@
+"""supermvs-infer --cluster on a real local Ray cluster: a head and one more node on 127.0.0.1,
+started and stopped by the tests. Same depth maps as a single-process run; a worker killed mid-run
+leaves a complete, correct output."""
+
+import os
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from supermvs_deploy.cluster import ClusterOptions, groups_of
+from supermvs_deploy.errors import OptionsError
+from supermvs_deploy.formats import read_pfm
+from supermvs_deploy.infer import InferOptions, infer_scene
+from supermvs_deploy.synth import SynthOptions, synthesize
+
+ray = pytest.importorskip("ray", reason="the 'ray' extra is not installed")
+RAY = Path(sys.executable).parent / "ray"
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture(scope="module")
+def cluster():
+    """A two-node Ray cluster on this machine, one CPU each."""
+    import secrets
+
+    port = _free_port()
+    temp = tempfile.mkdtemp(prefix="ray", dir="/tmp")  # Ray's socket paths must stay short
+    # Ray authenticates every node and driver with one shared token (on by default since 2.5x).
+    saved = os.environ.get("RAY_AUTH_TOKEN")
+    os.environ["RAY_AUTH_TOKEN"] = secrets.token_hex(16)
+    env = {**os.environ, "RAY_USAGE_STATS_ENABLED": "0"}
+    common = ["--num-cpus", "1", "--node-ip-address", "127.0.0.1", "--disable-usage-stats"]
+    subprocess.run([str(RAY), "start", "--head", "--port", str(port), "--include-dashboard=false",
+                    "--temp-dir", temp, *common], check=True, capture_output=True, env=env)
+    try:
+        subprocess.run([str(RAY), "start", "--address", f"127.0.0.1:{port}", *common], check=True,
+                       capture_output=True, env=env)
+        yield f"127.0.0.1:{port}"
+    finally:
+        if ray.is_initialized():
+            ray.shutdown()
+        subprocess.run([str(RAY), "stop", "--force"], capture_output=True, env=env)
+        if saved is None:
+            os.environ.pop("RAY_AUTH_TOKEN")
+        else:
+            os.environ["RAY_AUTH_TOKEN"] = saved
+
+
+@pytest.fixture(scope="module")
+def scene(tmp_path_factory):
+    return synthesize(tmp_path_factory.mktemp("c") / "scene", SynthOptions(views=8, height=128, width=192, seed=6,
+                                                                           gt_spacing=4.0))
+
+
+@pytest.fixture(scope="module")
+def single(exported, scene, tmp_path_factory):
+    """The single-process run the cluster must reproduce (same engine, precision and threads)."""
+    from supermvs_deploy.runner import OpenVinoBackend
+
+    out = tmp_path_factory.mktemp("single") / "run"
+    infer_scene(scene, out, OpenVinoBackend(exported, precision="fp32", threads=1), InferOptions(views=4),
+                progress=False)
+    return out
+
+
+def _same_maps(a, b, n):
+    for vid in range(n):
+        for sub in ("depth", "confidence"):
+            np.testing.assert_array_equal(read_pfm(a / sub / f"{vid:08d}.pfm"), read_pfm(b / sub / f"{vid:08d}.pfm"))
+
+
+def test_cluster_run_matches_a_single_process_run(cluster, exported, scene, single, tmp_path):
+    from supermvs_deploy.cluster import infer_on_ray
+
+    rep = infer_on_ray(scene, tmp_path / "run", exported, InferOptions(views=4),
+                       ClusterOptions(address=cluster, worker_cpus=1, workers=2, group_size=3), precision="fp32",
+                       progress=False)
+    assert sorted(rep.processed) == list(range(8))
+    _same_maps(single, tmp_path / "run", 8)
+    import json
+
+    run = json.loads((tmp_path / "run" / "run.json").read_text())
+    assert run["cluster"]["workers"] == 2 and run["cluster"]["groups"] == 3
+    assert run["feature_cache"]["hits"] > 0 and run["feature_cache"]["workers"] == 2
+
+
+def test_a_worker_killed_mid_run_leaves_a_complete_correct_output(cluster, exported, scene, single, tmp_path):
+    out = tmp_path / "run"
+    driver = subprocess.Popen([sys.executable, "-m", "supermvs_cli.main", "infer", "--scene", str(scene), "--out",
+                               str(out), "--model", str(exported), "--views", "4", "--precision", "fp32",
+                               "--cluster", cluster, "--worker-cpus", "1", "--group-size", "1"],
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    killed = None
+    deadline = time.time() + 300
+    while killed is None and time.time() < deadline and driver.poll() is None:
+        if len(list((out / "depth").glob("*.pfm"))) >= 2:
+            pids = subprocess.run(["pgrep", "-f", "DepthWorker"], capture_output=True, text=True).stdout.split()
+            if pids:
+                killed = int(pids[0])
+                os.kill(killed, signal.SIGKILL)
+        time.sleep(0.05)
+    _, err = driver.communicate(timeout=600)
+    assert killed is not None, "the run ended before a worker could be killed"
+    assert driver.returncode == 0, err[-2000:]
+    _same_maps(single, out, 8)
+    assert not [p for p in out.rglob(".*") if p.is_file()]  # no temporaries under final names or left over
+
+
+def test_groups_and_options():
+    assert groups_of([5, 1, 2, 9, 4], 2) == [[5, 1], [2, 9], [4]]
+    with pytest.raises(OptionsError, match="worker_cpus"):
+        ClusterOptions(worker_cpus=0).validate()
+    with pytest.raises(OptionsError, match="group_size"):
+        ClusterOptions(group_size=0).validate()
