@@ -431,6 +431,38 @@ def export_colmap_cmd(run_dir, out, scene_dir, min_confidence, input_type, text)
                f"{report.points:,} sparse points ({report.seconds:.1f} s)")
 
 
+@cli.command("report")
+@click.argument("run_dir", type=click.Path(file_okay=False))
+@click.option("--out", "out", default=None, type=click.Path(dir_okay=False),
+              help="HTML page to write (default: RUN/report.html).")
+@click.option("--scene", "scene_dir", default=None, type=click.Path(file_okay=False),
+              help="The run's scene: its units, and error figures when it has depth_gt/.")
+@click.option("--cloud", "cloud", default=None, type=click.Path(dir_okay=False),
+              help="Fused PLY to show (default: fused.ply in RUN or beside it).")
+@click.option("--eval", "eval_json", default=None, type=click.Path(dir_okay=False),
+              help="supermvs-eval --json output to show.")
+@click.option("--max-points", default=300_000, show_default=True, help="Points the viewer gets (random subset).")
+def report_cmd(run_dir, out, scene_dir, cloud, eval_json, max_points):
+    """One self-contained HTML page of a run: summary, gallery, error figures, a 3D viewer of the cloud."""
+    import json
+    from pathlib import Path
+
+    from supermvs_deploy.errors import SceneError
+    from supermvs_deploy.report import ReportOptions, build_report
+
+    cloud_eval = None
+    if eval_json:
+        try:
+            cloud_eval = json.loads(Path(eval_json).read_text())
+        except (OSError, json.JSONDecodeError) as exc:
+            raise SceneError(eval_json, f"unreadable: {exc}") from None
+    out = out or str(Path(run_dir) / "report.html")
+    info = build_report(run_dir, out, scene_dir=scene_dir, cloud_path=cloud, cloud_eval=cloud_eval,
+                        options=ReportOptions(max_points=max_points), progress=True)
+    click.echo(f"wrote {info.path}: {info.views} views, {info.points_shown:,} of {info.points_total:,} points, "
+               f"{info.bytes / 1e6:.1f} MB")
+
+
 @cli.command("demo")
 @click.option("--out", "out", default="demo_out", show_default=True, type=click.Path(file_okay=False))
 @click.option("--model", "model", default=None, help="Model to run (default: the bundled demo model).")

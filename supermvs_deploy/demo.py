@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .evaluate import EvalOptions, evaluate_clouds, format_cloud_metrics
+from .evaluate import EvalOptions, evaluate_clouds, format_cloud_metrics, sparsification_ratio
 from .formats import read_pfm, write_text_atomic
 from .fusion import FuseOptions, fuse
 from .infer import InferOptions, infer_scene
@@ -25,15 +25,15 @@ from .synth import SynthOptions, synthesize
 DEMO_SEED_BASE = 950_000_000  # training uses seeds below 900,000,000, its held-out set 900,000,000 and up
 
 
-def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5) -> dict:
-    """Absolute depth error against ground truth, as shares of each view's depth range.
+def pixel_errors(run_dir, scene_dir) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """Per view, the absolute depth error of the pixels with ground truth, as shares of the view's
+    depth range, and their confidence: ``{stem: (err (N,), conf (N,))}``.
 
-    Over all pixels with ground truth, and over those whose confidence exceeds ``conf_thresh``.
     Ground truth of another size (a scene processed to multiples of 64) is resized and cropped
     as the images were, without mixing depths.
     """
     run_dir, scene_dir = Path(run_dir), Path(scene_dir)
-    errs, errs_conf = [], []
+    out = {}
     for p in sorted((run_dir / "depth").glob("*.pfm")):
         pred = read_pfm(p)
         gt = read_pfm(scene_dir / "depth_gt" / p.name)
@@ -42,9 +42,19 @@ def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5) -> dict:
         cam = read_cam(run_dir / "cams" / f"{p.stem}_cam.txt")
         conf = read_pfm(run_dir / "confidence" / p.name)
         valid = gt > 0
-        e = np.abs(pred - gt)[valid] / (cam.depth_max - cam.depth_min)
-        errs.append(e)
-        errs_conf.append(e[conf[valid] > conf_thresh])
+        out[p.stem] = (np.abs(pred - gt)[valid] / (cam.depth_max - cam.depth_min), conf[valid])
+    return out
+
+
+def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5) -> dict:
+    """Absolute depth error against ground truth (:func:`pixel_errors`), as shares of each view's depth range.
+
+    Over all pixels with ground truth, and over those whose confidence exceeds ``conf_thresh``;
+    ``sparsification`` is the mean error of the 50 % most confident pixels over the mean of all.
+    """
+    per_view = pixel_errors(run_dir, scene_dir).values()
+    errs = [e for e, _ in per_view]
+    errs_conf = [e[c > conf_thresh] for e, c in per_view]
     e = np.concatenate(errs) if errs else np.zeros(0)
     ec = np.concatenate(errs_conf) if errs_conf else np.zeros(0)
 
@@ -54,7 +64,9 @@ def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5) -> dict:
         return {"pixels": int(len(x)), "median": float(np.median(x)), "mean": float(x.mean()),
                 "p90": float(np.percentile(x, 90)), "within_1pct": float((x < 0.01).mean())}
 
-    return {"all": stats(e), "confident": stats(ec), "confident_share": float(len(ec) / max(len(e), 1))}
+    c = np.concatenate([c for _, c in per_view]) if errs else np.zeros(0)
+    return {"all": stats(e), "confident": stats(ec), "confident_share": float(len(ec) / max(len(e), 1)),
+            "sparsification": sparsification_ratio(e, c) if len(e) else None}
 
 
 def run_demo(out_dir, backend=None, model_info: dict | None = None, size=(512, 640), scene_views: int = 7,
@@ -85,6 +97,12 @@ def run_demo(out_dir, backend=None, model_info: dict | None = None, size=(512, 6
     # A weak model can leave nothing that passes fusion's filters: say so instead of failing the demo.
     summary["cloud"] = evaluate_clouds(ply, scene / "gt.ply", EvalOptions(tau=1.0, max_dist=20.0)) if rep.points else None
     summary["previews"] = str(source / "preview") if backend is not None else None
+    summary["report"] = None
+    if backend is not None:  # the report is of a run: without a model there is none
+        from .report import build_report
+
+        summary["report"] = str(build_report(source, out / "report.html", scene_dir=scene, cloud_path=ply,
+                                             cloud_eval=summary["cloud"]).path)
     write_text_atomic(out / "summary.json", json.dumps(summary, indent=2) + "\n")
     return summary
 
@@ -99,6 +117,9 @@ def format_depth_errors(res: dict, conf_thresh: float = 0.5) -> str:
                          f"  p90 {100 * d['p90']:.3f} %  within 1 %: {100 * d['within_1pct']:.1f} %"
                          f"  ({d['pixels']:,} pixels)")
     lines.append(f"confident pixels: {100 * res['confident_share']:.1f} %  (errors are shares of the depth range)")
+    if res.get("sparsification") is not None:
+        lines.append(f"sparsification: the 50 % most confident pixels' mean error is {res['sparsification']:.2f}x "
+                     "the mean over all (lower: confidence ranks error)")
     return "\n".join(lines)
 
 
@@ -116,4 +137,6 @@ def format_summary(s: dict) -> str:
     lines.append(f"point cloud: {s['fusion']['ply']}")
     if s.get("previews"):
         lines.append(f"previews:    {s['previews']}/")
+    if s.get("report"):
+        lines.append(f"report:      {s['report']}  (open it in a browser)")
     return "\n".join(lines)

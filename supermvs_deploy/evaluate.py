@@ -13,6 +13,10 @@ The DTU protocol (``dtu_masks``): the prediction is thinned to 0.2 mm, accuracy 
 predicted points inside the observability mask (``ObsMask/ObsMask{scan}_10.mat``),
 completeness only ground-truth points above the table plane (``ObsMask/Plane{scan}.mat``),
 both with a 20 mm cut-off.
+
+Depth maps against ground-truth depth: ``sparsification`` orders pixels by confidence and gives
+the mean error of the most confident share; a confidence that ranks error makes that curve fall
+as the share shrinks (its value at 50 % over the mean of all is the sparsification ratio).
 """
 
 from __future__ import annotations
@@ -140,6 +144,18 @@ def evaluate_dtu(pred_path, dtu_root, scan: int, down_sample: float = 0.2, max_d
     out = cloud_metrics(pred, gt, tau, max_dist, pred_mask=pred_mask, gt_mask=gt_mask)
     out["protocol"] = f"DTU scan {scan}"
     return out
+
+
+def sparsification(err: np.ndarray, conf: np.ndarray, shares=(0.5,)) -> list[float]:
+    """Mean error of the ``share`` most confident pixels, for each share; ``err``, ``conf`` are ``(N,)``."""
+    order = np.argsort(-conf, kind="stable")
+    ranked = err[order]
+    return [float(ranked[: max(int(round(len(err) * s)), 1)].mean()) if len(err) else float("nan") for s in shares]
+
+
+def sparsification_ratio(err: np.ndarray, conf: np.ndarray) -> float:
+    """Mean error of the 50 % most confident pixels over the mean error of all of them (lower is better)."""
+    return sparsification(err, conf, (0.5,))[0] / max(float(err.mean()), 1e-12)
 
 
 def format_cloud_metrics(res: dict) -> str:

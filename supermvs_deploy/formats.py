@@ -184,7 +184,7 @@ def read_ply(path) -> dict[str, np.ndarray]:
     """Read the vertices of a PLY (ascii or binary, either endianness) without Open3D.
 
     Returns ``{"points": (N, 3) float32}`` plus ``"colors"`` ``(N, 3)`` uint8 and
-    ``"normals"`` ``(N, 3)`` float32 when present. Faces and other elements are ignored
+    ``"normals"`` ``(N, 3)`` float32 and ``"quality"`` ``(N,)`` float32 when present. Faces and other elements are ignored
     when they follow the vertices.
     """
     path = Path(path)
@@ -241,4 +241,6 @@ def read_ply(path) -> dict[str, np.ndarray]:
         out["colors"] = np.stack([rec["red"], rec["green"], rec["blue"]], axis=1).astype(np.uint8)
     if {"nx", "ny", "nz"} <= set(names):
         out["normals"] = np.stack([rec["nx"], rec["ny"], rec["nz"]], axis=1).astype(np.float32)
+    if "quality" in names:
+        out["quality"] = np.asarray(rec["quality"], dtype=np.float32)
     return out

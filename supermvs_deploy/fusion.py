@@ -16,7 +16,9 @@ the reference included (``min_views=3`` is MVSNet's "at least 2 consistent sourc
 error is below i/4 px and the difference below i/1300; a pixel passes when at least i sources
 are consistent at some level i. The fused depth is the mean of the reference depth and the
 consistent sources' re-projected depths (the loosest level's, for ``dynamic``), placed on the
-reference pixel's ray; every view emits its own points, coloured from its image.
+reference pixel's ray; every view emits its own points, coloured from its image, with the
+reference pixel's confidence as the PLY's per-vertex ``quality`` (MeshLab's scalar field; 1 when
+the run has no confidence maps; Open3D's post-processing drops it).
 
 Each reference view needs only its own maps and its sources' depth maps (kept in a small
 cache), and points stream to disk view by view, so memory stays bounded by a few views per
@@ -41,7 +43,8 @@ from .formats import atomic_path, read_pfm
 from .scene import find_image, read_cam, read_image_u8, read_pair, write_image
 
 METHODS = ("filter", "dynamic")
-PLY_RECORD = np.dtype([("x", "<f4"), ("y", "<f4"), ("z", "<f4"), ("red", "u1"), ("green", "u1"), ("blue", "u1")])
+PLY_RECORD = np.dtype([("x", "<f4"), ("y", "<f4"), ("z", "<f4"), ("red", "u1"), ("green", "u1"), ("blue", "u1"),
+                       ("quality", "<f4")])
 DYNAMIC_LEVELS = tuple(range(2, 11))
 
 
@@ -223,7 +226,7 @@ class _Run:
 
 
 def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = False, log=None) -> FuseReport:
-    """Fuse the depth maps of ``run_dir`` into ``out_ply`` (binary PLY, float32 xyz, uchar rgb)."""
+    """Fuse the depth maps of ``run_dir`` into ``out_ply`` (binary PLY: float32 xyz, uchar rgb, float32 quality)."""
     opts = (opts or FuseOptions()).validate()
     run_dir = Path(run_dir)
     from tqdm import tqdm
@@ -254,7 +257,7 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
         # and patch it afterwards, so points stream straight into the file.
         header_head = "ply\nformat binary_little_endian 1.0\nelement vertex "
         header_tail = ("\nproperty float x\nproperty float y\nproperty float z\n"
-                       "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n")
+                       "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty float quality\nend_header\n")
         f.write((header_head + "0" * 12 + header_tail).encode("ascii"))
         bar = tqdm(total=len(jobs), desc="fuse", unit="view", disable=not progress)
         for vid, points, seconds in _fused_views(run, jobs, has_conf, workers):
@@ -294,7 +297,7 @@ def _fused_points(run: _Run, vid: int, sources: list[int], image: Path, has_conf
     colors = read_image_u8(image)
     if colors.shape[:2] != ref.depth.shape:
         raise SceneError(image, f"size {colors.shape[:2]} differs from the depth map's {ref.depth.shape}")
-    points = view_points(fused, mask, ref, colors)
+    points = view_points(fused, mask, ref, colors, conf)
     return points, ((tb - ta) + (time.perf_counter() - tc), tc - tb)
 
 
@@ -342,8 +345,12 @@ def _fused_views(run: _Run, jobs: list, has_conf: bool, workers: int):
             yield (vid, *fut.result())
 
 
-def view_points(fused: np.ndarray, mask: np.ndarray, ref: ViewMaps, colors: np.ndarray) -> np.ndarray:
-    """The world points of the masked pixels of one view, as PLY records (float32 xyz, uchar rgb)."""
+def view_points(fused: np.ndarray, mask: np.ndarray, ref: ViewMaps, colors: np.ndarray,
+                conf: np.ndarray | None = None) -> np.ndarray:
+    """The world points of the masked pixels of one view, as PLY records (float32 xyz, uchar rgb, quality).
+
+    ``fused`` and ``mask`` are ``(H, W)``, ``colors`` ``(H, W, 3)`` uint8, ``conf`` ``(H, W)`` or None (quality 1).
+    """
     vv, uu = np.nonzero(mask)
     d = fused[vv, uu]
     kinv = np.linalg.inv(ref.intrinsic)
@@ -358,6 +365,7 @@ def view_points(fused: np.ndarray, mask: np.ndarray, ref: ViewMaps, colors: np.n
         rec[axis] = a[i, 0] * ud + a[i, 1] * vd + a[i, 2] * d + b[i]
     rgb = colors[vv, uu]
     rec["red"], rec["green"], rec["blue"] = rgb[:, 0], rgb[:, 1], rgb[:, 2]
+    rec["quality"] = conf[vv, uu] if conf is not None else 1.0
     return rec
 
 

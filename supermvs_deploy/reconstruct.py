@@ -9,6 +9,7 @@ workspace). The workspace ``WS``::
     WS/run/          depth and confidence maps (run.json)
     WS/fused.ply     the cloud (fuse.json)
     WS/dense/        COLMAP dense workspace, with ``colmap_dense`` (export.json)
+    WS/report.html   the run's page: summary, gallery, 3D viewer (made again when a step ran)
     WS/summary.json  photos registered, views, depth maps, points, seconds per step
 
 Each step is skipped when its record (the file in brackets, written last) shows it finished
@@ -32,13 +33,14 @@ from .errors import SceneError
 from .formats import write_text_atomic
 from .fusion import FuseOptions, fuse
 from .infer import InferOptions, infer_scene
+from .report import build_report
 from .scene import read_scene
 from .sfm import PHOTO_EXTENSIONS, SfmOptions, advice, list_photos, run_sfm
 
 # Photos of any size reach the network at most at 864x1152: 3x faster than DTU's 1152x1600 here
 # (measured on 1600x1200 photos: 6.4 s against 19.4 s a view, this machine shared with a training run).
 DEFAULT_MAX_SIZE = (864, 1152)
-STEPS = ("sfm", "import", "infer", "fuse", "export")
+STEPS = ("sfm", "import", "infer", "fuse", "export", "report")
 
 
 @dataclass
@@ -72,6 +74,7 @@ class ReconstructSummary:
     points: int = 0
     steps: dict = field(default_factory=dict)      # step -> {"status": ran|done before, "seconds": when it ran}
     fused: Path | None = None
+    report: Path | None = None
 
     def to_dict(self) -> dict:
         return {k: (str(v) if isinstance(v, Path) else v) for k, v in asdict(self).items()}
@@ -184,6 +187,9 @@ def reconstruct(input_path, workspace, opts: ReconstructOptions | None = None, o
         rec = _record(ws / "dense" / "export.json")
         step("export", bool(rec) and rec.get("options") == _plain(opts.export),
              lambda: export_colmap(run_dir, ws / "dense", opts.export, names=scene_names(scene_dir), progress=progress))
+    summary.report = ws / "report.html"
+    step("report", summary.report.is_file(),
+         lambda: build_report(run_dir, summary.report, scene_dir=scene_dir, cloud_path=summary.fused))
     write_text_atomic(ws / "summary.json", json.dumps(summary.to_dict(), indent=2) + "\n")
     return summary
 
@@ -208,5 +214,5 @@ def format_summary(summary: ReconstructSummary) -> str:
     if summary.unregistered:
         rows.append("not registered: " + ", ".join(summary.unregistered[:20])
                     + (" ..." if len(summary.unregistered) > 20 else "") + f"; {advice(summary.matcher)}")
-    rows.append(f"wrote {summary.fused}")
+    rows.append(f"wrote {summary.fused}" + (f" and {summary.report}" if summary.report else ""))
     return "\n".join(rows)

@@ -7,7 +7,8 @@ import pytest
 from scipy.io import savemat
 
 from supermvs_deploy.errors import SceneError
-from supermvs_deploy.evaluate import EvalOptions, cloud_metrics, evaluate_clouds, evaluate_dtu, voxel_thin
+from supermvs_deploy.evaluate import (EvalOptions, cloud_metrics, evaluate_clouds, evaluate_dtu, sparsification,
+                                      sparsification_ratio, voxel_thin)
 from supermvs_deploy.formats import write_ply
 
 
@@ -94,3 +95,12 @@ def test_dtu_protocol_on_a_tiny_fixture(tmp_path):
     assert res["accuracy"] == pytest.approx(0.1) and res["completeness"] == pytest.approx(0.1)
     with pytest.raises(SceneError, match="stl099_total.ply"):
         evaluate_dtu(tmp_path / "pred.ply", tmp_path, 99)
+
+
+def test_sparsification_ranks_error():
+    rng = np.random.default_rng(0)
+    err = rng.exponential(size=10000)
+    assert sparsification_ratio(err, -err) < 0.35  # knows the error (0.31 is the oracle here)
+    assert 0.9 < sparsification_ratio(err, rng.random(10000)) < 1.1  # one that does not
+    curve = sparsification(err, -err, (1.0, 0.75, 0.5, 0.25))
+    assert curve == sorted(curve, reverse=True) and abs(curve[0] - err.mean()) < 1e-9

@@ -69,6 +69,15 @@ def test_tighter_thresholds_never_give_more_points(synth_scene, tmp_path):
                  FuseOptions(conf=0.5, min_views=5, pixel_thresh=1.0, depth_thresh=0.005)]:
         counts.append(fuse(run, tmp_path / "f.ply", opts).points)
     assert counts == sorted(counts, reverse=True) and counts[-1] < counts[0], counts
+    # every point carries its reference pixel's confidence, which passed the photometric filter
+    quality = read_ply(tmp_path / "f.ply")["quality"]
+    assert len(quality) == counts[-1] and quality.min() > 0.5 and quality.max() <= 1.0
+
+
+def test_without_confidence_quality_is_one(synth_scene, tmp_path):
+    run = _run_from_gt(synth_scene, tmp_path / "run")
+    fuse(run, tmp_path / "f.ply")
+    assert np.all(read_ply(tmp_path / "f.ply")["quality"] == 1.0)
 
 
 def test_dynamic_method_and_masks(synth_scene, tmp_path):

@@ -33,7 +33,9 @@ def reconstructed(photos, tmp_path_factory):
 def test_photos_to_a_cloud(reconstructed):
     ws, summary, calls, warnings = reconstructed
     assert summary.kind == "photos" and calls == [1]
-    assert [summary.steps[s]["status"] for s in ("sfm", "import", "infer", "fuse")] == ["ran"] * 4
+    assert [summary.steps[s]["status"] for s in ("sfm", "import", "infer", "fuse", "report")] == ["ran"] * 5
+    page = (ws / "report.html").read_text()
+    assert page.count('<figure>') == 10  # one card per registered view
     assert (summary.photos, summary.registered, summary.unregistered) == (11, 10, ["zz_noise.png"])
     assert any("zz_noise.png" in w for w in warnings)
     assert summary.views == summary.depth_maps == 10
@@ -62,8 +64,8 @@ def test_a_second_run_does_nothing_and_a_changed_step_reruns_alone(reconstructed
     opts = ReconstructOptions(fuse=FuseOptions(conf=0.6))
     changed = reconstruct(photos, ws, opts, open_backend=_backend(calls), model_name="bundled", progress=False,
                           warn=lambda m: None)
-    assert calls == [] and [changed.steps[s]["status"] for s in ("sfm", "import", "infer", "fuse")] == \
-        ["done before"] * 3 + ["ran"]
+    assert calls == [] and [changed.steps[s]["status"] for s in ("sfm", "import", "infer", "fuse", "report")] == \
+        ["done before"] * 3 + ["ran"] * 2
     depth[0].unlink()  # an interrupted inference: the other views are kept
     (ws / "run" / "run.json").unlink()
     resumed = reconstruct(photos, ws, opts, open_backend=_backend(calls), model_name="bundled", progress=False,
@@ -76,7 +78,7 @@ def test_a_second_run_does_nothing_and_a_changed_step_reruns_alone(reconstructed
     assert all(p.stat().st_mtime_ns != s for p, s in zip(depth[1:], stamps[1:]))
     dense = reconstruct(photos, ws, replace(opts, colmap_dense=True), open_backend=_backend(calls),
                         model_name="bundled", progress=False, warn=lambda m: None)
-    assert [s for s, v in dense.steps.items() if v["status"] == "ran"] == ["export"]
+    assert [s for s, v in dense.steps.items() if v["status"] == "ran"] == ["export", "report"]
     assert len(json.loads((ws / "dense" / "export.json").read_text())["views"]) == 10
     assert pycolmap.Reconstruction(str(ws / "dense" / "sparse")).num_reg_images() == 10
 
@@ -85,7 +87,8 @@ def test_an_mvsnet_scene_is_read_where_it_is(synth_scene, tmp_path):
     calls = []
     summary = reconstruct(synth_scene, tmp_path / "ws", open_backend=_backend(calls), model_name="bundled",
                           progress=False, warn=lambda m: None)
-    assert summary.kind == "mvsnet" and list(summary.steps) == ["infer", "fuse"] and summary.points > 0
+    assert summary.kind == "mvsnet" and list(summary.steps) == ["infer", "fuse", "report"] and summary.points > 0
+    assert "depth against ground truth" in (tmp_path / "ws" / "report.html").read_text().lower()  # its depth_gt
     assert not (tmp_path / "ws" / "scene").exists()
 
 

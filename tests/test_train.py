@@ -96,12 +96,6 @@ def test_plane_cross_entropy_prefers_the_right_planes():
     assert n == 3 and float(ce_right) < float(ce_wrong)
 
 
-def test_sparsification_ratio_ranks():
-    rng = np.random.default_rng(0)
-    err = rng.exponential(size=10000)
-    assert train.sparsification_ratio(err, -err) < 0.35  # knows the error (0.31 is the oracle here)
-    assert 0.9 < train.sparsification_ratio(err, rng.random(10000)) < 1.1  # one that does not
-
 
 def test_few_training_steps_then_resume_from_the_snapshot(tmp_path):
     out, snap = tmp_path / "run", tmp_path / "snap.pt"

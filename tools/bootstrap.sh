@@ -19,6 +19,10 @@ fi
 if ! { ldconfig -p 2>/dev/null || /sbin/ldconfig -p 2>/dev/null; } | grep -q 'libusb-1.0.so.0'; then
   apt_install libusb-1.0-0
 fi
+# The report's test opens pages in a real headless Chromium (Debian's): installed where we can, else it skips.
+if ! command -v chromium >/dev/null && is_root && command -v apt-get >/dev/null; then
+  apt_install chromium || echo "note: could not install chromium; the report's browser test will skip" >&2
+fi
 [ -x "$VENV/bin/python" ] || "$PY" -m venv "$VENV"
 # The constraints file pins torch to the CPU build that lies on this project's machines (an
 # unpinned torch pulls a multi-GB CUDA build); the package itself asks only for torch>=2.2.

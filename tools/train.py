@@ -52,6 +52,7 @@ import torch
 import torch.nn.functional as F
 
 from supermvs_deploy.config import STAGE_SCALES, ModelConfig
+from supermvs_deploy.evaluate import sparsification_ratio
 from supermvs_deploy.formats import read_pfm
 from supermvs_deploy.prepare import network_size, prepare_view, stage_projections
 from supermvs_deploy.scene import Camera, read_image_u8, read_scene
@@ -391,12 +392,6 @@ def stage_losses(depths, vols, gt, no_surface, dmin, dmax, ce_weight: float, fla
 
 
 # ---------------------------------------------------------------- evaluation
-
-
-def sparsification_ratio(err: np.ndarray, conf: np.ndarray) -> float:
-    """Mean error of the 50 % most confident pixels over the mean error of all of them."""
-    order = np.argsort(-conf, kind="stable")
-    return float(err[order[: max(len(err) // 2, 1)]].mean() / max(err.mean(), 1e-12))
 
 
 def heldout_sets(views: int, pseudo_root: Path, names=("synth", "hololens", "dtu")):

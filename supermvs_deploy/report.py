@@ -1,0 +1,348 @@
+"""The run report: one self-contained HTML page per run, opened offline in any browser.
+
+The page holds the run's summary (model and hashes, engine, precision, seconds per map and per
+piece, peak memory), a gallery of every view (image | depth | confidence, with colour bars in the
+scene's units), the depth error figures when the scene has ground truth (table, histogram,
+sparsification curve) or cloud figures from ``supermvs-eval --json``, and a 3D viewer of the fused
+cloud: three.js (vendored, see ``report_assets/``) with orbit controls, point size, colour by RGB
+or by confidence (the PLY's ``quality``) and the cameras drawn as frusta. Everything is inlined:
+images as JPEG data URIs, the cloud as base64 typed arrays, the viewer's script, so the page
+fetches nothing and works from ``file://``.
+
+The cloud is subsampled to ``max_points`` (a fixed-seed random subset) and its coordinates are
+quantised to 16 bits per axis of its bounding box (1/65535 of the extent, far below a point's
+on-screen size) to keep the page small.
+
+Conventions: world-to-camera extrinsics, integer pixel coordinates at pixel centres, depth as
+camera z; lengths in the scene's units (``scene.json``'s ``units`` when the scene records them).
+"""
+
+from __future__ import annotations
+
+import base64
+import html
+import io
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .errors import OptionsError, SceneError
+from .formats import read_pfm, read_ply, write_text_atomic
+from .scene import find_image, read_cam, read_image_u8
+
+ASSETS = Path(__file__).parent / "report_assets"
+SHARES = tuple(np.round(np.linspace(1.0, 0.05, 20), 4))
+
+
+@dataclass
+class ReportOptions:
+    max_points: int = 300_000  # points the viewer gets (a random subset beyond that)
+    thumb_width: int = 320  # gallery thumbnails' width in pixels
+    frustum: float = 0.06  # frustum depth as a share of the cloud's (or cameras') extent
+    jpeg_quality: int = 85
+
+    def validate(self) -> "ReportOptions":
+        if self.max_points < 1:
+            raise OptionsError(f"max_points must be >= 1, got {self.max_points}")
+        if not 16 <= self.thumb_width <= 4096:
+            raise OptionsError(f"thumb_width must be in [16, 4096], got {self.thumb_width}")
+        if not 0 < self.frustum <= 1:
+            raise OptionsError(f"frustum must be in (0, 1], got {self.frustum}")
+        if not 10 <= self.jpeg_quality <= 100:
+            raise OptionsError(f"jpeg_quality must be in [10, 100], got {self.jpeg_quality}")
+        return self
+
+
+@dataclass
+class ReportInfo:
+    path: Path
+    views: int
+    points_total: int
+    points_shown: int
+    bytes: int
+
+
+def depth_to_rgb(depth: np.ndarray, d_min: float, d_max: float) -> np.ndarray:
+    """``(H, W)`` depth to ``(H, W, 3)`` uint8 RGB (turbo, near = blue), pixels without depth grey."""
+    import cv2
+
+    t = np.clip((depth - d_min) / max(d_max - d_min, 1e-12), 0, 1)
+    rgb = cv2.applyColorMap(np.round(t * 255).astype(np.uint8), cv2.COLORMAP_TURBO)[..., ::-1].copy()
+    rgb[~(depth > 0)] = 64
+    return rgb
+
+
+def confidence_to_rgb(conf: np.ndarray) -> np.ndarray:
+    """``(H, W)`` confidence in [0, 1] to ``(H, W, 3)`` uint8 RGB (viridis, confident = yellow)."""
+    import cv2
+
+    t = np.clip(np.nan_to_num(conf), 0, 1)
+    return cv2.applyColorMap(np.round(t * 255).astype(np.uint8), cv2.COLORMAP_VIRIDIS)[..., ::-1].copy()
+
+
+def colorbar_rgb(colormap: str, width: int = 256, height: int = 12) -> np.ndarray:
+    """A horizontal colour bar, ``(height, width, 3)`` uint8, of ``"depth"`` or ``"confidence"``."""
+    ramp = np.tile(np.linspace(0, 1, width, dtype=np.float32), (height, 1))
+    return depth_to_rgb(ramp + 1, 1.0, 2.0) if colormap == "depth" else confidence_to_rgb(ramp)
+
+
+def camera_frusta(cams: list, sizes: list[tuple[int, int]], length: float) -> np.ndarray:
+    """Line segments drawing each camera as a pyramid ``length`` deep: ``(V * 16, 3)`` world points.
+
+    ``cams`` are :class:`~supermvs_deploy.scene.Camera`, ``sizes`` their images' ``(H, W)``.
+    """
+    segs = []
+    for cam, (h, w) in zip(cams, sizes):
+        r, t = cam.extrinsic[:3, :3], cam.extrinsic[:3, 3]
+        pix = np.array([[-0.5, -0.5, 1], [w - 0.5, -0.5, 1], [w - 0.5, h - 0.5, 1], [-0.5, h - 0.5, 1]]).T
+        corners = (r.T @ (np.linalg.inv(cam.intrinsic) @ pix * length - t[:, None])).T
+        c = cam.center
+        for i in range(4):
+            segs += [c, corners[i], corners[i], corners[(i + 1) % 4]]
+    return np.asarray(segs, dtype=np.float32).reshape(-1, 3)
+
+
+def subsample_cloud(cloud: dict, max_points: int, seed: int = 0) -> dict:
+    """At most ``max_points`` of a :func:`~supermvs_deploy.formats.read_ply` cloud (fixed-seed random subset)."""
+    n = len(cloud["points"])
+    if n <= max_points:
+        return cloud
+    keep = np.sort(np.random.default_rng(seed).choice(n, max_points, replace=False))
+    return {k: v[keep] for k, v in cloud.items()}
+
+
+def _b64(a: np.ndarray) -> str:
+    return base64.b64encode(np.ascontiguousarray(a).tobytes()).decode("ascii")
+
+
+def _jpeg(rgb: np.ndarray, width: int, quality: int) -> str:
+    import cv2
+
+    h, w = rgb.shape[:2]
+    if w > width:
+        rgb = cv2.resize(rgb, (width, max(1, round(h * width / w))), interpolation=cv2.INTER_AREA)
+    ok, buf = cv2.imencode(".jpg", rgb[..., ::-1], [cv2.IMWRITE_JPEG_QUALITY, quality])
+    if not ok:
+        raise SceneError("<report>", "JPEG encoding failed")
+    return "data:image/jpeg;base64," + base64.b64encode(buf.tobytes()).decode("ascii")
+
+
+def _png_figure(fig) -> str:
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=100, bbox_inches="tight")
+    return "data:image/png;base64," + base64.b64encode(buf.getvalue()).decode("ascii")
+
+
+def error_figures(per_view: dict) -> dict:
+    """Figures of :func:`supermvs_deploy.demo.pixel_errors`' output: numbers, histogram and sparsification PNGs."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from .evaluate import sparsification
+
+    err = np.concatenate([e for e, _ in per_view.values()])
+    conf = np.concatenate([c for _, c in per_view.values()])
+    stats = {"pixels": int(len(err)), "median": float(np.median(err)), "mean": float(err.mean()),
+             "within_1pct": float((err < 0.01).mean()),
+             "sparsification": sparsification(err, conf, (0.5,))[0] / max(float(err.mean()), 1e-12)}
+    fig, ax = plt.subplots(figsize=(5, 3))
+    ax.hist(np.clip(100 * err, 0, 5), bins=100, color="#4477aa")
+    ax.set_xlabel("depth error, % of the depth range (clipped at 5 %)")
+    ax.set_ylabel("pixels")
+    hist = _png_figure(fig)
+    plt.close(fig)
+    fig, ax = plt.subplots(figsize=(5, 3))
+    ax.plot(100 * np.array(SHARES), 100 * np.array(sparsification(err, conf, SHARES)), label="by confidence")
+    ax.plot(100 * np.array(SHARES), 100 * np.array(sparsification(err, -err, SHARES)), "--", label="oracle (by error)")
+    ax.axhline(100 * err.mean(), color="grey", lw=0.8, label="all pixels")
+    ax.invert_xaxis()
+    ax.set_xlabel("most confident pixels kept, %")
+    ax.set_ylabel("mean error, % of range")
+    ax.legend()
+    curve = _png_figure(fig)
+    plt.close(fig)
+    medians = {k: float(np.median(e)) if len(e) else None for k, (e, _) in per_view.items()}
+    return {"stats": stats, "histogram": hist, "sparsification": curve, "per_view_median": medians}
+
+
+def _units(scene_dir: Path | None) -> str:
+    meta = scene_dir / "scene.json" if scene_dir else None
+    if meta is not None and meta.is_file():
+        try:
+            return str(json.loads(meta.read_text()).get("units", "scene units"))
+        except (OSError, json.JSONDecodeError):
+            pass
+    return "scene units"
+
+
+def _table(rows) -> str:
+    return "<table>" + "".join(f"<tr><th>{html.escape(str(k))}</th><td>{html.escape(str(v))}</td></tr>"
+                               for k, v in rows) + "</table>"
+
+
+def _summary_rows(run: dict) -> list:
+    model = run.get("model", {})
+    rows = [("model", model.get("name", "?")), ("checkpoint sha256", model.get("checkpoint_sha256", "?")),
+            ("manifest sha256", model.get("manifest_sha256", "?")), ("engine", run.get("provider", "?")),
+            ("precision", model.get("precision", "?"))]
+    if "median_total_seconds_per_view" in run:
+        rows.append(("seconds per depth map (median)", f"{run['median_total_seconds_per_view']:.3f}"))
+    for piece, sec in (run.get("median_seconds_per_view") or {}).items():
+        rows.append((f"  seconds per map: {piece}", f"{sec:.3f}"))
+    for key, label in (("wall_seconds", "wall seconds"), ("peak_rss_mb", "peak memory, MB")):
+        if key in run:
+            rows.append((label, run[key]))
+    fc = run.get("feature_cache")
+    if fc:
+        rows.append(("feature cache", ", ".join(f"{k} {v}" for k, v in fc.items())))
+    views = run.get("views", {})
+    rows.append(("views processed / skipped / failed", f"{len(views.get('processed', []))} / "
+                 f"{len(views.get('skipped_existing', []))} / {len(views.get('failed', {}))}"))
+    return rows
+
+
+def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval: dict | None = None,
+                 options: ReportOptions | None = None, progress: bool = False) -> ReportInfo:
+    """Write the report page of ``run_dir`` to ``out_path`` (atomically) and say what it holds.
+
+    ``scene_dir`` adds ground-truth depth figures (when it has ``depth_gt/``) and the scene's
+    units; ``cloud_path`` is the fused PLY (default: ``fused.ply`` in the run folder or beside it);
+    ``cloud_eval`` is :func:`~supermvs_deploy.evaluate.cloud_metrics`' output.
+    """
+    from tqdm import tqdm
+
+    opts = (options or ReportOptions()).validate()
+    run_dir = Path(run_dir)
+    scene_dir = Path(scene_dir) if scene_dir is not None else None
+    run_json = run_dir / "run.json"
+    try:
+        run = json.loads(run_json.read_text())
+    except FileNotFoundError:
+        raise SceneError(run_json, "missing file (not a supermvs-infer run folder?)") from None
+    except (OSError, json.JSONDecodeError) as exc:
+        raise SceneError(run_json, f"unreadable: {exc}") from None
+    stems = sorted(p.stem for p in (run_dir / "depth").glob("*.pfm"))
+    if not stems:
+        raise SceneError(run_dir / "depth", "no depth maps")
+    units = _units(scene_dir)
+
+    cams, sizes, cards = [], [], []
+    for stem in tqdm(stems, desc="report", unit="view", disable=not progress):
+        depth = read_pfm(run_dir / "depth" / f"{stem}.pfm")
+        cam = read_cam(run_dir / "cams" / f"{stem}_cam.txt")
+        conf_path = run_dir / "confidence" / f"{stem}.pfm"
+        conf = read_pfm(conf_path) if conf_path.is_file() else None
+        image = find_image(run_dir / "images", int(stem)) if stem.isdigit() else None
+        cams.append(cam)
+        sizes.append(depth.shape)
+        cards.append({"stem": stem, "range": (cam.depth_min, cam.depth_max),
+                      "image": _jpeg(read_image_u8(image), opts.thumb_width, opts.jpeg_quality) if image else None,
+                      "depth": _jpeg(depth_to_rgb(depth, cam.depth_min, cam.depth_max), opts.thumb_width,
+                                     opts.jpeg_quality),
+                      "conf": _jpeg(confidence_to_rgb(conf), opts.thumb_width, opts.jpeg_quality)
+                      if conf is not None else None,
+                      "coverage": float((depth > 0).mean())})
+
+    errors = None
+    if scene_dir is not None and (scene_dir / "depth_gt").is_dir():
+        from .demo import pixel_errors
+
+        errors = error_figures(pixel_errors(run_dir, scene_dir))
+
+    if cloud_path is None:
+        for cand in (run_dir / "fused.ply", run_dir.parent / "fused.ply"):
+            if cand.is_file():
+                cloud_path = cand
+                break
+    viewer = _viewer_data(cloud_path, cams, sizes, opts)
+
+    page = _page(run, run_dir, units, cards, errors, cloud_eval, viewer, cloud_path)
+    write_text_atomic(out_path, page)
+    return ReportInfo(Path(out_path), len(stems), viewer["total"], viewer["shown"], len(page.encode("utf-8")))
+
+
+def _viewer_data(cloud_path, cams, sizes, opts: ReportOptions) -> dict:
+    """The viewer's payload: quantised points, colours, confidence, frusta, initial pose."""
+    centres = np.array([c.center for c in cams])
+    if cloud_path is not None:
+        cloud = read_ply(cloud_path)
+        pts = cloud["points"]
+        finite = np.isfinite(pts).all(axis=1)
+        cloud = {k: v[finite] for k, v in cloud.items()}
+    else:
+        cloud = {"points": np.zeros((0, 3), np.float32)}
+    total = len(cloud["points"])
+    cloud = subsample_cloud(cloud, opts.max_points)
+    pts = cloud["points"].astype(np.float64)
+    bounds = pts if len(pts) else centres
+    lo, hi = bounds.min(axis=0), bounds.max(axis=0)
+    span = np.maximum(hi - lo, 1e-9)
+    q = np.round((pts - lo) / span * 65535).astype(np.uint16) if len(pts) else np.zeros((0, 3), np.uint16)
+    colors = cloud.get("colors", np.full((len(pts), 3), 200, np.uint8))
+    quality = cloud.get("quality")
+    conf = np.round(np.clip(quality, 0, 1) * 255).astype(np.uint8) if quality is not None else None
+    extent = float(np.linalg.norm(np.ptp(np.concatenate([bounds, centres]), axis=0)))
+    frusta = camera_frusta(cams, sizes, opts.frustum * extent)
+    target = np.median(pts, axis=0) if len(pts) else centres.mean(axis=0)
+    first = cams[0]
+    up = -first.extrinsic[:3, :3].T @ np.array([0.0, 1.0, 0.0])  # image rows grow downwards
+    return {"total": total, "shown": len(pts), "lo": lo.tolist(), "span": span.tolist(), "points": _b64(q),
+            "colors": _b64(colors.astype(np.uint8)), "confidence": _b64(conf) if conf is not None else None,
+            "frusta": _b64(frusta), "target": target.tolist(), "eye": first.center.tolist(), "up": up.tolist(),
+            "extent": extent}
+
+
+def _page(run, run_dir, units, cards, errors, cloud_eval, viewer, cloud_path) -> str:
+    esc = html.escape
+    parts = [f"<h1>SuperMVS run: {esc(str(run_dir))}</h1>", "<h2>Summary</h2>", _table(_summary_rows(run))]
+    if errors is not None:
+        s = errors["stats"]
+        parts += ["<h2>Depth against ground truth</h2>", _table([
+            ("pixels with ground truth", f"{s['pixels']:,}"), ("median error, % of range", f"{100 * s['median']:.3f}"),
+            ("mean error, % of range", f"{100 * s['mean']:.3f}"), ("within 1 % of range", f"{100 * s['within_1pct']:.1f} %"),
+            ("sparsification (mean of the 50 % most confident / mean of all)", f"{s['sparsification']:.3f}")]),
+            f'<div class="figs"><img alt="error histogram" src="{errors["histogram"]}">'
+            f'<img alt="sparsification curve" src="{errors["sparsification"]}"></div>']
+    if cloud_eval:
+        rows = [(k, f"{v:.4g}" if isinstance(v, float) else v) for k, v in cloud_eval.items()]
+        parts += [f"<h2>Cloud against ground truth ({esc(units)})</h2>", _table(rows)]
+    n_shown, n_total = viewer["shown"], viewer["total"]
+    parts += [f"<h2>Fused cloud</h2><p>{esc(str(cloud_path)) if cloud_path else 'no fused cloud found'}: "
+              f"{n_total:,} points, {n_shown:,} shown; cameras as frusta. Drag to orbit, scroll to zoom, "
+              "right-drag to pan.</p>",
+              '<div class="controls"><label>point size <input id="size" type="range" min="0.5" max="8" step="0.5" '
+              'value="2"></label> <label>colour <select id="mode"><option value="rgb">RGB</option>'
+              '<option value="confidence">confidence</option></select></label> '
+              '<label><input id="frusta" type="checkbox" checked> cameras</label> '
+              '<button id="reset">reset view</button></div>',
+              '<div id="viewer"></div>']
+    bar_d = _jpeg(colorbar_rgb("depth"), 256, 95)
+    bar_c = _jpeg(colorbar_rgb("confidence"), 256, 95)
+    parts.append(f"<h2>Views ({len(cards)})</h2><div class='gallery'>")
+    medians = errors["per_view_median"] if errors else {}
+    for c in cards:
+        lo, hi = c["range"]
+        note = f", median error {100 * medians[c['stem']]:.2f} % of range" if medians.get(c["stem"]) is not None else ""
+        img = f'<img class="view" alt="image {c["stem"]}" src="{c["image"]}">' if c["image"] else "<span>no image</span>"
+        conf = (f'<img class="view" alt="confidence {c["stem"]}" src="{c["conf"]}">' if c["conf"]
+                else "<span>no confidence</span>")
+        parts.append(
+            f'<figure><figcaption>view {esc(c["stem"])}: depth {lo:.4g} to {hi:.4g} {esc(units)}, '
+            f'{100 * c["coverage"]:.0f} % with depth{note}</figcaption><div class="row">{img}'
+            f'<img class="view" alt="depth {c["stem"]}" src="{c["depth"]}">{conf}</div>'
+            f'<div class="bars"><span>depth {lo:.4g}</span><img class="bar" alt="depth colour bar" src="{bar_d}">'
+            f'<span>{hi:.4g} {esc(units)}</span> <span>confidence 0</span><img class="bar" alt="confidence colour bar" '
+            f'src="{bar_c}"><span>1</span></div></figure>')
+    parts.append("</div>")
+    css = (ASSETS / "report.css").read_text()
+    lib = (ASSETS / "viewer.js").read_text()
+    app = (ASSETS / "report.js").read_text()
+    data = json.dumps(viewer).replace("</", "<\\/")
+    return ("<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'><title>SuperMVS report</title>"
+            f"<style>{css}</style></head><body>{''.join(parts)}"
+            f"<script id='cloud-data' type='application/json'>{data}</script>"
+            f"<script>{lib}</script><script>{app}</script></body></html>\n")

@@ -1,0 +1,155 @@
+"""The run report: its pieces as arrays, the page's content, and the page in a real headless Chromium."""
+
+import json
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from helpers import asym_camera
+from supermvs_deploy.errors import OptionsError, SceneError
+from supermvs_deploy.formats import read_pfm, write_pfm
+from supermvs_deploy.fusion import fuse
+from supermvs_deploy.report import (ReportOptions, build_report, camera_frusta, confidence_to_rgb, depth_to_rgb,
+                                    subsample_cloud)
+
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+
+
+@pytest.fixture(scope="module")
+def run_with_cloud(synth_scene, tmp_path_factory):
+    """A run folder made from the synthetic scene's ground truth (0.3 % noise, confidence falling with it), fused."""
+    run = tmp_path_factory.mktemp("report") / "run"
+    shutil.copytree(synth_scene, run, ignore=shutil.ignore_patterns("gt.ply", "depth_gt"))
+    rng = np.random.default_rng(0)
+    (run / "depth").mkdir()
+    (run / "confidence").mkdir()
+    for p in sorted((synth_scene / "depth_gt").glob("*.pfm")):
+        gt = read_pfm(p)
+        noise = np.abs(rng.normal(0, 0.003, gt.shape))
+        write_pfm(run / "depth" / p.name, np.where(gt > 0, gt * (1 + noise), 0).astype(np.float32))
+        write_pfm(run / "confidence" / p.name, np.exp(-noise / 0.003).astype(np.float32))
+    (run / "run.json").write_text(json.dumps({"model": {"name": "test", "checkpoint_sha256": "ab" * 32,
+                                                        "precision": "fp32"}, "provider": "numpy",
+                                              "median_total_seconds_per_view": 1.5, "peak_rss_mb": 100.0,
+                                              "views": {"processed": [0, 1, 2, 3, 4, 5]}}))
+    points = fuse(run, run / "fused.ply").points
+    return run, points
+
+
+def test_colour_maps_and_frusta():
+    rgb = depth_to_rgb(np.array([[0.0, 1.0, 2.0]]), 1.0, 2.0)
+    assert rgb.shape == (1, 3, 3) and rgb.dtype == np.uint8 and (rgb[0, 0] == 64).all()
+    assert rgb[0, 1, 2] > rgb[0, 1, 0] and rgb[0, 2, 0] > rgb[0, 2, 2]  # near blue, far red
+    conf = confidence_to_rgb(np.array([[0.0, 1.0, np.nan]]))
+    assert conf[0, 1].sum() > conf[0, 0].sum() and (conf[0, 2] == conf[0, 0]).all()
+    cam = asym_camera(48, 64)
+    seg = camera_frusta([cam], [(48, 64)], 2.0)
+    assert seg.shape == (16, 3)
+    np.testing.assert_allclose(seg[0], cam.center, atol=1e-5)
+    # the far corners lie 2 units deep and project to the image's corners
+    corner = seg[1].astype(np.float64)
+    xc = cam.extrinsic[:3, :3] @ corner + cam.extrinsic[:3, 3]
+    uv = cam.intrinsic @ xc
+    assert abs(xc[2] - 2.0) < 1e-4 and np.allclose(uv[:2] / uv[2], [-0.5, -0.5], atol=1e-3)
+
+
+def test_subsample_and_options():
+    cloud = {"points": np.arange(30, dtype=np.float32).reshape(10, 3), "colors": np.zeros((10, 3), np.uint8)}
+    assert subsample_cloud(cloud, 20) is cloud
+    small = subsample_cloud(cloud, 4)
+    assert len(small["points"]) == len(small["colors"]) == 4
+    assert np.all(np.diff(small["points"][:, 0]) > 0)  # order kept
+    with pytest.raises(OptionsError, match="max_points"):
+        ReportOptions(max_points=0).validate()
+    with pytest.raises(OptionsError, match="thumb_width"):
+        ReportOptions(thumb_width=2).validate()
+
+
+def test_page_holds_every_view_figures_and_a_bounded_cloud(run_with_cloud, synth_scene, tmp_path):
+    run, points = run_with_cloud
+    info = build_report(run, tmp_path / "r.html", scene_dir=synth_scene, options=ReportOptions(max_points=5000))
+    page = (tmp_path / "r.html").read_text()
+    assert info.views == 6 and page.count("<figure>") == 6
+    assert info.points_total == points and info.points_shown == 5000
+    assert "sparsification curve" in page and "error histogram" in page and " mm" in page
+    assert "http://" not in page.replace("http://www.w3.org", "") and "https://" not in page  # nothing fetched
+    # a confidence that falls with the error ranks it: the page's sparsification figure says so
+    assert "sparsification (mean of the 50 % most confident" in page
+    bigger = build_report(run, tmp_path / "b.html", options=ReportOptions(max_points=50000))
+    assert bigger.bytes > info.bytes and not list(tmp_path.glob(".*"))
+
+
+def test_missing_run_json_is_one_error(tmp_path):
+    (tmp_path / "depth").mkdir()
+    with pytest.raises(SceneError, match="run.json: missing file"):
+        build_report(tmp_path, tmp_path / "r.html")
+    assert not (tmp_path / "r.html").exists()
+
+
+@pytest.fixture(scope="module")
+def browser():
+    if CHROMIUM is None:
+        pytest.skip("no Chromium here (Debian: apt-get install chromium; make test installs it when run as root)")
+    sync_api = pytest.importorskip("playwright.sync_api", reason="playwright is in the 'test' extra")
+    with sync_api.sync_playwright() as p:
+        # WebGL without a GPU needs SwiftShader; the network flags keep Chromium from calling home.
+        b = p.chromium.launch(executable_path=CHROMIUM, args=[
+            "--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--disable-background-networking",
+            "--disable-component-update", "--disable-sync", "--no-first-run"])
+        yield b
+        b.close()
+
+
+def open_page(browser, path: Path):
+    """Open ``path`` offline; returns the page, its console errors and the requests that left file://."""
+    ctx = browser.new_context(viewport={"width": 1200, "height": 900})
+    page = ctx.new_page()
+    errors, remote = [], []
+    page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    page.on("request", lambda r: remote.append(r.url) if not r.url.startswith(("file:", "data:")) else None)
+    page.goto(path.resolve().as_uri())
+    page.wait_for_function("window.supermvsReport && window.supermvsReport.ready", timeout=60_000)
+    return page, errors, remote
+
+
+def canvas_pixels(page) -> np.ndarray:
+    import cv2
+
+    png = page.locator("#viewer canvas").screenshot()
+    return cv2.imdecode(np.frombuffer(png, np.uint8), cv2.IMREAD_COLOR)
+
+
+def test_page_in_headless_chromium(browser, run_with_cloud, synth_scene, tmp_path):
+    run, points = run_with_cloud
+    build_report(run, tmp_path / "r.html", scene_dir=synth_scene, options=ReportOptions(max_points=20000))
+    page, errors, remote = open_page(browser, tmp_path / "r.html")
+    assert errors == [] and remote == []
+    state = page.evaluate("window.supermvsReport")
+    assert state["points"] == 20000 and state["total"] == points and state["cameras"] == 6
+    # every gallery image decoded
+    sizes = page.evaluate("[...document.images].map(i => i.complete ? i.naturalWidth : 0)")
+    assert len(sizes) >= 6 * 3 and min(sizes) > 0
+    drawn = canvas_pixels(page)
+    assert drawn.std() > 10  # not a blank canvas
+    lit = (np.abs(drawn.astype(int) - [17, 17, 17]).sum(axis=2) > 30).mean()
+    assert lit > 0.01
+    # colour by confidence changes the picture; hiding the cameras removes their lines
+    page.select_option("#mode", "confidence")
+    assert np.abs(canvas_pixels(page).astype(int) - drawn).mean() > 1
+    page.select_option("#mode", "rgb")
+    page.uncheck("#frusta")
+    assert not np.array_equal(canvas_pixels(page), drawn)
+    assert errors == []
+
+
+def test_an_empty_cloud_still_opens(browser, run_with_cloud, tmp_path):
+    run, _ = run_with_cloud
+    from supermvs_deploy.formats import write_ply
+
+    write_ply(tmp_path / "empty.ply", np.zeros((0, 3)), colors=np.zeros((0, 3), np.uint8))
+    build_report(run, tmp_path / "r.html", cloud_path=tmp_path / "empty.ply")
+    page, errors, _ = open_page(browser, tmp_path / "r.html")
+    assert errors == [] and page.evaluate("window.supermvsReport.points") == 0
