@@ -111,14 +111,24 @@ def infer_on_ray(scene_dir, out_dir, model_folder, opts, copts: ClusterOptions, 
                  precision: str = "auto", model_info: dict | None = None, progress: bool = True, warn=print):
     """Depth maps of every view of a scene, computed by Ray actors; returns an
     :class:`~supermvs_deploy.infer.InferReport` like :func:`~supermvs_deploy.infer.infer_scene`."""
+    from .formats import folder_lock, remove_stale_temporaries
+    from .scene import read_scene
+
+    opts = opts.validate()
+    copts = copts.validate()
+    out = Path(out_dir)
+    read_scene(scene_dir, depth_line=opts.depth_line, warn=lambda m: None)  # a bad cam or pair: nothing written
+    with folder_lock(out, "supermvs-infer"):  # the driver holds it for all its workers
+        remove_stale_temporaries(out)
+        return _run_on_ray(scene_dir, out, model_folder, opts, copts, engine, precision, model_info, progress, warn)
+
+
+def _run_on_ray(scene_dir, out: Path, model_folder, opts, copts, engine, precision, model_info, progress, warn):
     from tqdm import tqdm
 
     from .infer import InferError, InferReport, plan_scene, write_run_json
     from .runner import choose_engine, resolve_precision
 
-    opts = opts.validate()
-    copts = copts.validate()
-    out = Path(out_dir)
     plan = plan_scene(scene_dir, out, opts, warn)
     ray = connect(copts.address)
     from ray.util import ActorPool

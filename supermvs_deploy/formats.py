@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import FormatError
+from .errors import FormatError, SceneError
 
 _UMASK = os.umask(0)
 os.umask(_UMASK)
@@ -29,26 +29,31 @@ def atomic_path(path):
 
     The temporary keeps the target's suffix so writers that pick a format by extension
     (OpenCV) still work. On any exception the temporary is removed.
+    A full disk, a file-size limit or a folder that cannot be written ends in one
+    :class:`SceneError` naming ``path``.
     """
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=f".tmp{path.suffix}", dir=path.parent)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=f".tmp{path.suffix}", dir=path.parent)
+    except OSError as exc:
+        raise SceneError(path, f"cannot write: {exc.strerror or exc}") from None
     os.close(fd)
     try:
         yield Path(tmp)
         os.chmod(tmp, 0o666 & ~_UMASK)  # mkstemp makes 0600; outputs should read like any file
         os.replace(tmp, path)
-    except BaseException:
+    except BaseException as exc:
         with contextlib.suppress(FileNotFoundError):
             os.unlink(tmp)
+        if isinstance(exc, OSError):
+            raise SceneError(path, f"cannot write: {exc.strerror or exc}") from None
         raise
 
 
 def check_replaceable(path, marker: str):
     """Refuse (:class:`SceneError`) an output folder that exists, is not empty and lacks ``marker``
     (the file an earlier run of the same step wrote last): a user's unrelated folder is never replaced."""
-    from .errors import SceneError
-
     path = Path(path)
     if path.exists() and not (path.is_dir() and (not any(path.iterdir()) or (path / marker).is_file())):
         raise SceneError(path, f"exists and was not written by this step (no {marker}); choose another output")
@@ -80,6 +85,44 @@ def atomic_dir(path, marker: str):
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
+
+
+@contextlib.contextmanager
+def folder_lock(folder, what: str):
+    """Hold ``folder/run.lock`` exclusively while a step writes into ``folder``.
+
+    An advisory ``flock``: the kernel releases it when the process ends, SIGKILL included, so a
+    killed run never leaves the folder locked. A second writer gets one :class:`SceneError`.
+    """
+    import fcntl
+
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    f = open(folder / "run.lock", "a+")
+    try:
+        fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        f.close()
+        raise SceneError(folder, f"another {what} is writing into this folder (run.lock is held); "
+                                 "wait for it to finish or choose another output") from None
+    try:
+        f.truncate(0)
+        f.write(f"{os.getpid()}\n")
+        f.flush()
+        yield
+    finally:
+        f.close()
+
+
+def remove_stale_temporaries(folder) -> int:
+    """Delete what killed writers left: :func:`atomic_path`'s temporaries under ``folder``. Call it
+    only while holding :func:`folder_lock`, when no writer of this folder can be running."""
+    count = 0
+    for p in Path(folder).rglob(".*.tmp*"):
+        if p.is_file():
+            p.unlink(missing_ok=True)
+            count += 1
+    return count
 
 
 def write_bytes_atomic(path, data: bytes):
@@ -195,28 +238,38 @@ def read_ply(path) -> dict[str, np.ndarray]:
     end = raw.find(b"end_header")
     if not raw.startswith(b"ply") or end < 0:
         raise FormatError(path, "not a PLY file")
-    body_start = raw.index(b"\n", end) + 1
+    newline = raw.find(b"\n", end)
+    if newline < 0:
+        raise FormatError(path, "PLY header does not end with a line break")
+    body_start = newline + 1
     header = raw[:end].decode("ascii", errors="replace").splitlines()
     fmt, count, fields, in_vertex = None, None, [], False
-    for line in header:
+    for number, line in enumerate(header, 1):
         tok = line.split()
         if not tok:
             continue
-        if tok[0] == "format":
-            fmt = tok[1]
-        elif tok[0] == "element":
-            in_vertex = tok[1] == "vertex"
-            if in_vertex:
-                count = int(tok[2])
-            elif count is None:
-                raise FormatError(path, "PLY elements before 'vertex' are not supported")
-        elif tok[0] == "property" and in_vertex:
-            if tok[1] == "list" or tok[1] not in _PLY_TYPES:
-                raise FormatError(path, f"unsupported vertex property: {line.strip()}")
-            fields.append((tok[2], _PLY_TYPES[tok[1]]))
+        try:
+            if tok[0] == "format":
+                fmt = tok[1]
+            elif tok[0] == "element":
+                in_vertex = tok[1] == "vertex"
+                if in_vertex:
+                    count = int(tok[2])
+                    if count < 0:
+                        raise ValueError
+                elif count is None:
+                    raise FormatError(path, "PLY elements before 'vertex' are not supported")
+            elif tok[0] == "property" and in_vertex:
+                if tok[1] == "list" or tok[1] not in _PLY_TYPES:
+                    raise FormatError(path, f"unsupported vertex property: {line.strip()[:80]}")
+                fields.append((tok[2], _PLY_TYPES[tok[1]]))
+        except (IndexError, ValueError):
+            raise FormatError(path, f"malformed PLY header line {number}: {line.strip()[:80]!r}") from None
     if count is None or not fields:
         raise FormatError(path, "PLY has no vertex element")
     names = [f[0] for f in fields]
+    if len(set(names)) != len(names):
+        raise FormatError(path, "PLY vertex properties repeat a name")
     if not {"x", "y", "z"} <= set(names):
         raise FormatError(path, "PLY vertices lack x, y, z")
     if fmt == "ascii":

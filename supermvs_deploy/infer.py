@@ -14,7 +14,9 @@ written by a background thread while the next depth map is computed.
 Conventions as in :mod:`supermvs_deploy.scene` and :mod:`supermvs_deploy.prepare`. Every
 file is written to a temporary name and renamed, and a view's depth map is written last,
 so a view counts as finished when its depth map exists: a resumed run skips finished
-views unless ``overwrite``. A view whose image cannot be read is skipped with a warning
+views unless ``overwrite``. A run holds ``OUT/run.lock`` (:func:`~supermvs_deploy.formats.folder_lock`):
+a second run into the same folder stops with one line, and the holder first deletes the
+temporaries a killed run left. A view whose image cannot be read is skipped with a warning
 (also as a source of others); the run then ends with :class:`InferError` after writing
 everything else.
 """
@@ -32,7 +34,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import OptionsError, SceneError, SupermvsError
-from .formats import write_pfm, write_text_atomic
+from .formats import folder_lock, remove_stale_temporaries, write_pfm, write_text_atomic
 from .memory import peak_rss_mb
 from .prepare import network_size, prepare_view, stage_projections
 from .runner import FeatureCache, run_cascade, run_chain
@@ -247,15 +249,18 @@ def infer_scene(scene_dir, out_dir, backend, opts: InferOptions | None = None, m
 
     opts = (opts or InferOptions()).validate()
     out = Path(out_dir)
-    plan = plan_scene(scene_dir, out, opts, warn)
-    mapper = DepthMapper(plan, backend, opts)
-    per_piece: dict[str, list] = {}
-    t0 = time.perf_counter()
-    with tqdm(total=len(plan.todo), desc="infer", unit="view", disable=not progress) as bar:
-        processed = map_and_write(mapper, plan.todo, out, per_piece, on_done=lambda v: bar.update())
-    cache_stats = mapper.features.stats() if mapper.features is not None else None
-    timings = write_run_json(out, plan, processed, per_piece, cache_stats, opts, model_info,
-                             getattr(backend, "provider", "?"), time.perf_counter() - t0)
+    read_scene(scene_dir, depth_line=opts.depth_line, warn=lambda m: None)  # a bad cam or pair: nothing written
+    with folder_lock(out, "supermvs-infer"):
+        remove_stale_temporaries(out)
+        plan = plan_scene(scene_dir, out, opts, warn)  # what is finished, now that no one else writes here
+        mapper = DepthMapper(plan, backend, opts)
+        per_piece: dict[str, list] = {}
+        t0 = time.perf_counter()
+        with tqdm(total=len(plan.todo), desc="infer", unit="view", disable=not progress) as bar:
+            processed = map_and_write(mapper, plan.todo, out, per_piece, on_done=lambda v: bar.update())
+        cache_stats = mapper.features.stats() if mapper.features is not None else None
+        timings = write_run_json(out, plan, processed, per_piece, cache_stats, opts, model_info,
+                                 getattr(backend, "provider", "?"), time.perf_counter() - t0)
     report = InferReport(processed=processed, skipped_existing=plan.skipped_existing, failed=plan.failed,
                          timings=timings, sizes={v: list(plan.targets[v]) for v in processed})
     if report.failed:

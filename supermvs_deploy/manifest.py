@@ -10,6 +10,10 @@ loads a graph (as COLMAP's ``CheckModelContract`` does), together with each file
 ``sampler``, ``checkpoint_sha256``, ``reduced_precision_scopes`` (the node-name scopes an engine may
 run in bf16: the feature net and the 3D U-Nets), ``graphs`` (per piece: ``file``, ``sha256``,
 ``inputs``, ``outputs``, ``tolerance``, ``parity``).
+
+A model folder is untrusted input: a graph's ``file`` must be a plain name inside the folder,
+and a graph that refers to external tensor data (which the exporter never writes) is refused
+before an engine could follow its path out of the folder.
 """
 
 from __future__ import annotations
@@ -76,6 +80,29 @@ def sha256(path) -> str:
     return h.hexdigest()
 
 
+# An ONNX TensorProto's external data is a list of StringStringEntryProto {key: "location", value: path}:
+# field 1 (key) as bytes 0x0a 0x08 "location", then field 2 (value), 0x12 and a varint length.
+_EXTERNAL_KEY = b"\x0a\x08location\x12"
+
+
+def external_data_locations(path) -> list[str]:
+    """The external-data paths an ONNX file names (a scan of its protobuf bytes; [] for ours)."""
+    raw = Path(path).read_bytes()
+    out, i = [], raw.find(_EXTERNAL_KEY)
+    while i >= 0:
+        j, n, shift = i + len(_EXTERNAL_KEY), 0, 0
+        while j < len(raw) and shift < 64:
+            byte = raw[j]
+            j += 1
+            n |= (byte & 0x7F) << shift
+            shift += 7
+            if byte < 0x80:
+                break
+        out.append(raw[j:j + n].decode("utf-8", errors="replace"))
+        i = raw.find(_EXTERNAL_KEY, j)
+    return out
+
+
 def read_manifest(folder) -> dict:
     """Read and check ``manifest.json`` of an export folder (structure, config, files, checksums)."""
     folder = Path(folder)
@@ -103,12 +130,22 @@ def read_manifest(folder) -> dict:
         raise ModelContractError(f"{path}: graphs must be exactly {', '.join(expected)}")
     faults = []
     for name, entry in graphs.items():
-        file = folder / str(entry.get("file", ""))
+        fname = str(entry.get("file", "")) if isinstance(entry, dict) else ""
+        if not fname or Path(fname).name != fname or fname in (".", ".."):
+            faults.append(f"{name}: file {fname!r} is not a plain file name inside the model folder")
+            continue
+        file = folder / fname
+        if file.is_symlink() and folder.resolve() not in file.resolve().parents:
+            faults.append(f"{name}: {fname} is a symbolic link out of the model folder")
+            continue
         if not file.is_file():
             faults.append(f"{name}: missing file {file.name}")
             continue
         if sha256(file) != entry.get("sha256"):
             faults.append(f"{name}: {file.name} does not match its sha256 (tampered or corrupt)")
+        elif external_data_locations(file):
+            faults.append(f"{name}: {file.name} refers to external data {external_data_locations(file)[:3]} "
+                          "(the exporter never writes any): refused")
         for kind in ("inputs", "outputs"):
             declared = [(t.get("name"), t.get("shape")) for t in entry.get(kind, [])]
             if declared != [(n, s) for n, s in expected[name][kind]]:

@@ -340,7 +340,9 @@ class OpenVinoBackend:
 
     def run(self, name, inputs):
         req = self._request(name, inputs)
-        req.infer(inputs)
+        # share_inputs: the request reads the caller's arrays in place (the chain's feature maps are
+        # 550 MB at 1152x1600 with 5 views: copying them cost time and a second copy's memory)
+        req.infer({k: np.ascontiguousarray(v) for k, v in inputs.items()}, share_inputs=True)
         # Output buffers belong to the request and are reused by its next run: copy them out.
         return {n: req.get_output_tensor(i).data.copy() for i, n in enumerate(self.outputs[name])}
 

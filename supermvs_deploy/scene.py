@@ -345,25 +345,42 @@ def write_image(path, image: np.ndarray):
 
 # ---------------------------------------------------------------- scenes
 
+def _inside(root: Path):
+    """A check that a path below ``root`` resolves (through any symbolic link) to a place inside it."""
+    real = root.resolve()
+
+    def check(path: Path) -> Path:
+        target = path.resolve()
+        if target != real and real not in target.parents:
+            raise SceneError(path, f"symbolic link to {target}, outside the scene folder: refused "
+                                   "(copy the file into the scene)")
+        return path
+
+    return check
+
+
 def read_scene(root, depth_line: str = "interval", depth_num: int = DEFAULT_DEPTH_NUM, warn=print) -> Scene:
     """Read and validate an MVSNet-layout scene (cams and pairs now, images on demand).
 
     Every view named in pair.txt must have a cam file and an image file; the first fault
     found raises :class:`SceneError` naming the file. ``warn`` gets pair.txt's one line about
-    dropped entries (see :func:`read_pair`).
+    dropped entries (see :func:`read_pair`). A file (or folder) that is a symbolic link to a
+    place outside the scene folder is refused before it is read.
     """
     root = Path(root)
     if not root.is_dir():
         raise SceneError(root, "scene folder does not exist")
+    inside = _inside(root)
     for sub in ("images", "cams"):
         if not (root / sub).is_dir():
             raise SceneError(root / sub, "missing folder (an MVSNet scene has images/, cams/ and pair.txt)")
-    pairs = read_pair(root / "pair.txt", warn=warn)
+        inside(root / sub)
+    pairs = read_pair(inside(root / "pair.txt"), warn=warn)
     views = {}
     for vid in sorted(pairs):
-        cam = read_cam(root / "cams" / f"{vid:08d}_cam.txt", depth_line=depth_line, depth_num=depth_num)
+        cam = read_cam(inside(root / "cams" / f"{vid:08d}_cam.txt"), depth_line=depth_line, depth_num=depth_num)
         img = find_image(root / "images", vid)
         if img is None:
             raise SceneError(root / "images" / f"{vid:08d}.jpg", "missing image (looked for .jpg and .png)")
-        views[vid] = View(id=vid, image_path=img, camera=cam)
+        views[vid] = View(id=vid, image_path=inside(img), camera=cam)
     return Scene(root=root, views=views, pairs=pairs)

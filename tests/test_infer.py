@@ -90,6 +90,14 @@ def _truncate_image(root):
     p.write_bytes(p.read_bytes()[:100])
 
 
+def _link_outside(root, name):
+    """Replace ``name`` by a symbolic link to a copy outside the scene."""
+    p = root / name
+    outside = root.parent / ("outside-" + p.name)
+    p.rename(outside)
+    p.symlink_to(outside.resolve())
+
+
 @pytest.mark.parametrize("damage,fault", [
     (lambda r: (r / "cams" / "00000002_cam.txt").unlink(), "00000002_cam.txt: missing cam file"),
     (lambda r: (r / "cams" / "00000002_cam.txt").write_text("garbage\n"), "00000002_cam.txt: not a cam file"),
@@ -99,6 +107,8 @@ def _truncate_image(root):
     (lambda r: (r / "cams" / "00000000_cam.txt").write_text(
         (r / "cams" / "00000000_cam.txt").read_text().rsplit("\n", 2)[0] + "\n5 -0.1 64 1\n"), "inverted"),
     (lambda r: [shutil.rmtree(r / d) for d in ("cams", "images")] and (r / "pair.txt").unlink(), "missing folder"),
+    (lambda r: _link_outside(r, "images/00000001.png"), "00000001.png: symbolic link to"),
+    (lambda r: _link_outside(r, "cams"), "cams: symbolic link to"),
 ])
 def test_malformed_scenes_give_one_line(exported, tmp_path, damage, fault):
     scene = write_tiny_scene(tmp_path / "scene", n_views=3, height=64, width=64)
@@ -177,3 +187,42 @@ def test_reference_order_visits_each_view_once_keeping_neighbours_together():
     assert sorted(order) == sorted(ids) and order[0] == 0
     used = [{r, *[s for s, _ in pairs[r]][:2]} for r in order]
     assert all(len(a & b) >= 1 for a, b in zip(used, used[1:]))
+
+
+def test_a_second_run_into_the_same_folder_is_refused(exported, synth_scene, tmp_path):
+    from supermvs_deploy.errors import SceneError
+    from supermvs_deploy.formats import folder_lock
+
+    out = tmp_path / "run"
+    with folder_lock(out, "supermvs-infer"):  # another run holds the folder
+        with pytest.raises(SceneError, match="run.lock is held"):
+            infer_scene(synth_scene, out, OnnxBackend(exported), InferOptions(views=3), progress=False)
+        assert not (out / "depth").exists()
+        proc = _cli("infer", "--scene", synth_scene, "--out", out, "--model", exported)
+        assert proc.returncode == 1 and "run.lock is held" in proc.stderr and "Traceback" not in proc.stderr
+    (out / "depth").mkdir()
+    (out / "depth" / ".00000001.abc.tmp.pfm").write_bytes(b"half a file")  # what a killed run leaves
+    assert infer_scene(synth_scene, out, OnnxBackend(exported), InferOptions(views=3), progress=False).processed
+    assert not list(out.rglob(".*"))
+
+
+def test_a_full_disk_is_one_line_naming_the_file(exported, synth_scene, tmp_path):
+    """A file-size limit stands in for a full disk: the first write that fails stops the run with its path."""
+    import resource
+
+    def limit():
+        resource.setrlimit(resource.RLIMIT_FSIZE, (30_000, 30_000))  # a depth map of 128x128 is 64 KB
+
+    proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", "infer", "--scene", str(synth_scene),
+                           "--out", str(tmp_path / "run"), "--model", str(exported)],
+                          capture_output=True, text=True, preexec_fn=limit)
+    assert proc.returncode == 1 and "Traceback" not in proc.stderr, proc.stderr
+    last = proc.stderr.strip().splitlines()[-1]
+    assert last.startswith(f"Error: {tmp_path / 'run'}") and "cannot write: File too large" in last, last
+    for p in (tmp_path / "run").rglob("*.pfm"):
+        assert read_pfm(p).shape == (128, 128)  # whatever got a final name is whole
+    (tmp_path / "file").write_text("x")
+    out = tmp_path / "file" / "run"  # an output folder that cannot be made
+    proc = _cli("infer", "--scene", synth_scene, "--out", out, "--model", exported)
+    assert proc.returncode == 1 and "Traceback" not in proc.stderr and str(out) in proc.stderr, proc.stderr
+    assert [ln for ln in proc.stderr.splitlines() if ln.startswith("Error")] == [f"Error: {out}: Not a directory"]

@@ -69,6 +69,47 @@ def test_swapped_graph_breaks_the_session_contract(exported, tmp_path):
         OnnxBackend(copy)
 
 
+def test_graph_paths_out_of_the_folder_are_refused(exported, tmp_path):
+    from supermvs_deploy.manifest import sha256
+
+    copy = tmp_path / "m"
+    shutil.copytree(exported, copy)
+    m = json.loads((copy / "manifest.json").read_text())
+    m["graphs"]["stage2"]["file"] = "../../stage2.onnx"
+    (copy / "manifest.json").write_text(json.dumps(m))
+    with pytest.raises(ModelContractError, match="not a plain file name"):
+        OnnxBackend(copy)
+    m["graphs"]["stage2"]["file"] = "stage2.onnx"
+    (copy / "manifest.json").write_text(json.dumps(m))
+    (tmp_path / "elsewhere.onnx").write_bytes((copy / "stage2.onnx").read_bytes())
+    (copy / "stage2.onnx").unlink()
+    (copy / "stage2.onnx").symlink_to(tmp_path / "elsewhere.onnx")
+    with pytest.raises(ModelContractError, match="symbolic link out of the model folder"):
+        OnnxBackend(copy)
+
+
+def test_a_graph_with_external_data_is_refused(exported, tmp_path):
+    """A graph whose weights point at a file outside its folder (a crafted ONNX, matching hash) is never loaded."""
+    onnx = pytest.importorskip("onnx")
+    from onnx import external_data_helper
+
+    from supermvs_deploy.manifest import sha256
+
+    copy = tmp_path / "m"
+    shutil.copytree(exported, copy)
+    graph = onnx.load(str(copy / "stage2.onnx"))
+    tensor = graph.graph.initializer[0]
+    external_data_helper.set_external_data(tensor, location="../../../etc/passwd", offset=0, length=16)
+    tensor.data_location = onnx.TensorProto.EXTERNAL
+    tensor.ClearField("raw_data")
+    (copy / "stage2.onnx").write_bytes(graph.SerializeToString())
+    m = json.loads((copy / "manifest.json").read_text())
+    m["graphs"]["stage2"]["sha256"] = sha256(copy / "stage2.onnx")
+    (copy / "manifest.json").write_text(json.dumps(m))
+    with pytest.raises(ModelContractError, match=r"stage2.onnx refers to external data \['../../../etc/passwd'\]"):
+        OnnxBackend(copy)
+
+
 def test_cuda_is_refused_without_provider(exported):
     import onnxruntime as ort
 

@@ -1,0 +1,80 @@
+"""Runs that survive SIGKILL: infer and fuse killed at random moments, rerun, equal an uninterrupted run.
+
+Every file is written under a temporary name and renamed, and a view counts as done when its
+depth map exists, so a killed run leaves only whole files under final names and a rerun
+finishes the rest. ``SUPERMVS_KILLS`` sets the kills per command (default 3; the README's
+figure is from 10).
+"""
+
+import os
+import random
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+from supermvs_deploy.formats import read_pfm, read_ply
+from supermvs_deploy.synth import SynthOptions, synthesize
+
+KILLS = int(os.environ.get("SUPERMVS_KILLS", "3"))
+
+
+def _start(*args) -> subprocess.Popen:
+    return subprocess.Popen([sys.executable, "-m", "supermvs_cli.main", *map(str, args)],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, start_new_session=True)
+
+
+def _run(*args) -> float:
+    t = time.perf_counter()
+    proc = _start(*args)
+    _, err = proc.communicate()
+    assert proc.returncode == 0, err.decode()
+    return time.perf_counter() - t
+
+
+def _kill_at_random(args, seconds: float, rng: random.Random):
+    """Start ``args``, SIGKILL its whole process group after a random share of ``seconds``."""
+    proc = _start(*args)
+    time.sleep(rng.uniform(0.2, 1.0) * seconds)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+
+
+def _whole_files_only(run):
+    """Every depth and confidence map under a final name is complete (reads back at full size)."""
+    for sub in ("depth", "confidence"):
+        for p in (run / sub).glob("*.pfm") if (run / sub).is_dir() else ():
+            assert read_pfm(p).shape == (128, 192), p
+
+
+@pytest.fixture(scope="module")
+def scene12(tmp_path_factory):
+    return synthesize(tmp_path_factory.mktemp("kill") / "scene", SynthOptions(views=12, height=128, width=192, seed=5),
+                      progress=False)
+
+
+def test_infer_and_fuse_survive_sigkill(scene12, tmp_path):
+    rng = random.Random(0)
+    ref = tmp_path / "ref"
+    infer_s = _run("infer", "--scene", scene12, "--out", ref, "--threads", "1")
+    fuse_s = _run("fuse", "--input", ref, "--out", ref / "fused.ply")
+
+    run = tmp_path / "run"
+    for _ in range(KILLS):
+        _kill_at_random(["infer", "--scene", scene12, "--out", run, "--threads", "1"], infer_s, rng)
+        _whole_files_only(run)
+    _run("infer", "--scene", scene12, "--out", run, "--threads", "1")
+    for name in sorted(p.name for p in (ref / "depth").iterdir()):
+        for sub in ("depth", "confidence"):
+            np.testing.assert_array_equal(read_pfm(run / sub / name), read_pfm(ref / sub / name), err_msg=name)
+    assert not list(run.rglob(".*")), "the rerun clears the killed runs' temporaries"
+
+    ply = run / "fused.ply"
+    for _ in range(KILLS):
+        _kill_at_random(["fuse", "--input", run, "--out", ply], fuse_s, rng)
+        assert not ply.exists() or len(read_ply(ply)["points"]) == len(read_ply(ref / "fused.ply")["points"])
+    _run("fuse", "--input", run, "--out", ply)
+    assert ply.read_bytes() == (ref / "fused.ply").read_bytes()
