@@ -2,7 +2,8 @@
 
 Each (size, views, backend, mode) configuration runs in its own child process, so memory figures
 do not contaminate each other: the child's peak RSS on the CPU. Modes: ``chain`` (what infer runs:
-the whole-chain graph in one engine call) and ``pieces`` (the pieces one by one, for the per-piece
+on OpenVINO one graph from images to depth, elsewhere each view's features then the chain graph,
+with the per-map figure when features are reused across a scene) and ``pieces`` (the pieces one by one, for the per-piece
 breakdown; the PyTorch reference runs the same modules either way, so only ``pieces``). Runtime:
 median, min and max over ``repeat`` runs after ``warmup`` runs, per piece (features, stage 1,
 SampleNet k, stage k) and in total, on the synthetic rig of
@@ -26,7 +27,7 @@ from .errors import OptionsError, SupermvsError
 from .manifest import piece_names
 from .memory import peak_rss_mb
 from .prepare import check_network_size, synthetic_rig
-from .runner import cpu_runs_bf16, run_chain
+from .runner import FUSED, cpu_runs_bf16, run_chain
 
 PRESETS = {
     "dtu": [(1152, 1600, 5)],
@@ -104,7 +105,7 @@ def time_backend(backend, height: int, width: int, views: int, repeat: int = 3, 
         t0 = time.perf_counter()
         run_chain(backend, *inputs, timings=t, whole=whole)
         t["total"] = time.perf_counter() - t0
-        if whole:  # in a scene each view's features are computed once, not once per depth map
+        if "features" in t and "chain" in t:  # in a scene each view's features are computed once, not per map
             t["total_with_feature_reuse"] = t["chain"] + t["features"] / views
         if i >= warmup:
             runs.append(t)
@@ -157,7 +158,8 @@ def to_markdown(results: list, machine: str, throughput: dict | None = None, flo
             "|" + "---|" * (len(PIECES) + 9)]
     for r in results:
         sec = r["seconds"]
-        cells = [f"{sec[p]['median']:.3f}" if p in sec else "-" for p in PIECES + ["chain"]]
+        sec = {**sec, "chain": sec.get("chain", sec.get(FUSED))}
+        cells = [f"{sec[p]['median']:.3f}" if sec.get(p) else "-" for p in PIECES + ["chain"]]
         tot = sec["total"]
         reuse = f"{sec['total_with_feature_reuse']['median']:.2f}" if "total_with_feature_reuse" in sec else "-"
         rows.append(f"| {r['backend']} | {r['mode']} | {r['provider']} | {r['height']}x{r['width']} | "

@@ -336,7 +336,7 @@ def _records(lines):
 def _parse(path, lineno, tokens, kinds, what):
     try:
         return [k(t) for k, t in zip(kinds, tokens)]
-    except ValueError:
+    except (ValueError, OverflowError):
         raise FormatError(path, f"line {lineno}: bad {what}: {' '.join(tokens)[:80]!r}") from None
 
 
@@ -407,8 +407,12 @@ def _read_points_txt(path: Path) -> ColmapPoints:
         starts.append(starts[-1] + len(t) // 2)
     if not ids:
         return ColmapPoints.empty()
-    track = np.array(track, dtype=np.int64).reshape(-1, 2)
-    return ColmapPoints(ids=np.array(ids, np.int64), xyz=np.array(xyz, np.float64), rgb=np.array(rgb, np.uint8),
+    try:
+        track = np.array(track, dtype=np.int64).reshape(-1, 2)
+        ids = np.array(ids, np.int64)
+    except OverflowError:  # found by fuzzing: ids beyond 64 bits
+        raise FormatError(path, "a point or track id does not fit in 64 bits") from None
+    return ColmapPoints(ids=ids, xyz=np.array(xyz, np.float64), rgb=np.array(rgb, np.uint8),
                         error=np.array(err, np.float64), track_start=np.array(starts, np.int64),
                         track_image=track[:, 0], track_point2d=track[:, 1])
 

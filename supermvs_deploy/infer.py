@@ -37,7 +37,7 @@ from .errors import OptionsError, SceneError, SupermvsError
 from .formats import folder_lock, remove_stale_temporaries, write_pfm, write_text_atomic
 from .memory import peak_rss_mb
 from .prepare import network_size, prepare_view, stage_projections
-from .runner import FeatureCache, run_cascade, run_chain
+from .runner import FUSED, FeatureCache, run_cascade, run_chain
 from .scene import DEPTH_LINE_MODES, read_image, read_scene, write_cam, write_image, write_pair
 
 
@@ -164,8 +164,19 @@ class DepthMapper:
     def __init__(self, plan: ScenePlan, backend, opts: InferOptions):
         self.plan, self.backend, self.opts = plan, backend, opts
         self.views: OrderedDict = OrderedDict()
+        self._stacked: list[np.ndarray] = []
+        # Features reused across maps where the engine runs them as a graph of their own; OpenVINO
+        # runs them inside one graph with the cascade, which costs less than reuse saves (runner).
         self.features = (FeatureCache(backend, opts.feature_cache_mb * 2**20)
-                         if getattr(backend, "prefers_chain", True) else None)
+                         if getattr(backend, "prefers_chain", True) and FUSED not in getattr(backend, "models", {})
+                         else None)
+
+    def _buffers(self, feats) -> list[np.ndarray]:
+        """The chain's stacked feature inputs, allocated once per shape and refilled for every map."""
+        shapes = [(len(feats), *f.shape[1:]) for f in feats[0]]
+        if [b.shape for b in self._stacked] != shapes:
+            self._stacked = [np.empty(s, np.float32) for s in shapes]
+        return self._stacked
 
     def prepared(self, vid, size):
         key = (vid, size)
@@ -192,9 +203,10 @@ class DepthMapper:
         if self.features is not None:
             timings["features"] = 0.0  # all hits: no feature net this map
             feats = [self.features.get((i, size), images[j: j + 1], timings) for j, i in enumerate(ids)]
-            depth, conf = run_cascade(self.backend, feats, images[:1], proj, kinv, depth_range, timings)
+            depth, conf = run_cascade(self.backend, feats, images[:1], proj, kinv, depth_range, timings,
+                                      buffers=self._buffers(feats))
         else:
-            depth, conf = run_chain(self.backend, images, proj, kinv, depth_range, timings, whole=False)
+            depth, conf = run_chain(self.backend, images, proj, kinv, depth_range, timings)
         return ref_img, ref_cam, depth, conf, timings
 
 

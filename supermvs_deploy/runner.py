@@ -28,6 +28,7 @@ from .errors import DependencyError, ModelContractError
 from .manifest import check_contract, contracts, read_manifest
 
 DEVICES = ("cpu", "cuda")
+FUSED = "features+chain"  # OpenVINO's one graph from images to depth (see _fused_chain)
 ENGINES = ("auto", "onnxruntime", "openvino")
 PRECISIONS = ("auto", "fp32", "bf16", "fp16")
 
@@ -52,11 +53,23 @@ def view_features(backend, image, timings: dict | None = None) -> list[np.ndarra
 
 
 def run_cascade(backend, features: list[list[np.ndarray]], image, proj, kinv, depth_range,
-                timings: dict | None = None):
+                timings: dict | None = None, buffers: list[np.ndarray] | None = None):
     """Depth ``(H, W)`` and confidence ``(H, W)`` from each view's feature maps (view 0 the
-    reference; :func:`view_features`), through the ``chain`` graph. ``image`` ``(1, 3, H, W)``."""
-    inputs = {f"features{k + 1}": backend.put(np.concatenate([f[k] for f in features]))
-              for k in range(backend.config.stages)}
+    reference; :func:`view_features`), through the ``chain`` graph. ``image`` ``(1, 3, H, W)``.
+
+    ``buffers``: arrays ``(N, C_k, H/s_k, W/s_k)`` to stack the views' maps into, kept by the
+    caller from one depth map to the next. At 1152x1600 the stacked maps are 550 MB: allocating
+    them afresh for every map (page faults on new memory) cost a quarter of the engine's time.
+    """
+    stacked = []
+    for k in range(backend.config.stages):
+        if buffers is None:
+            stacked.append(np.concatenate([f[k] for f in features]))
+            continue
+        for j, f in enumerate(features):
+            np.copyto(buffers[k][j: j + 1], f[k])
+        stacked.append(buffers[k])
+    inputs = {f"features{k + 1}": backend.put(a) for k, a in enumerate(stacked)}
     inputs.update(image=backend.put(np.ascontiguousarray(image, dtype=np.float32)),
                   proj=backend.put(np.ascontiguousarray(proj, dtype=np.float32)),
                   kinv=backend.put(np.ascontiguousarray(kinv, dtype=np.float32)),
@@ -78,6 +91,11 @@ def run_chain(backend, images, proj, kinv, depth_range, timings: dict | None = N
     if whole is None:
         whole = getattr(backend, "prefers_chain", True)
     images = np.ascontiguousarray(images, dtype=np.float32)
+    if whole and FUSED in getattr(backend, "models", {}):
+        out = _timed(backend, timings)(FUSED, {
+            "images": images, "proj": np.ascontiguousarray(proj, dtype=np.float32),
+            "kinv": np.ascontiguousarray(kinv, dtype=np.float32), "depth_range": np.asarray(depth_range, np.float32)})
+        return out["depth"][0], out["confidence"][0]
     if whole:
         feats = [view_features(backend, images[i: i + 1], timings) for i in range(len(images))]
         return run_cascade(backend, feats, images[:1], proj, kinv, depth_range, timings)
@@ -222,6 +240,34 @@ def _unroll_source_sums(model, max_sources: int = 16) -> int:
     return count
 
 
+def _fused_chain(features, chain):
+    """One OpenVINO model from images to depth: the ``features`` graph's outputs wired into the
+    ``chain`` graph's feature inputs, the reference image sliced from the images.
+
+    Inputs ``images`` ``(N, 3, H, W)``, ``proj``, ``kinv``, ``depth_range``; outputs as the chain's.
+    On OpenVINO's CPU plugin the feature net inside the graph costs about a third of what it
+    costs run alone (no host round trip of 550 MB of feature maps at 1152x1600, no layout
+    conversions at the border), which is more than reusing features across depth maps saves.
+    """
+    import openvino as ov
+    import openvino.opset13 as ops
+
+    f, c = features.clone(), chain.clone()
+    images = f.input("images").get_node()
+    params = {p.get_friendly_name(): p for p in c.get_parameters()}
+    sources = {out.get_any_name(): out.get_node().input_value(0) for out in f.outputs}
+    for name, src in sources.items():
+        for target in params[name].output(0).get_target_inputs():
+            target.replace_source_output(src)
+    ref = ops.slice(images, np.array([0]), np.array([1]), np.array([1]), np.array([0]))
+    for target in params["image"].output(0).get_target_inputs():
+        target.replace_source_output(ref.output(0))
+    kept = [images] + [params[n] for n in ("proj", "kinv", "depth_range")]
+    model = ov.Model(c.get_results(), kept, FUSED)
+    model.validate_nodes_and_infer_types()
+    return model
+
+
 def _reduce_precision(model, scopes) -> int:
     """Run the float operations whose names lie in ``scopes`` (the manifest's
     ``reduced_precision_scopes``: the feature net and the 3D U-Nets) in bf16, everything else in fp32.
@@ -305,6 +351,8 @@ class OpenVinoBackend:
             check_contract(name, describe(model.inputs), describe(model.outputs), specs[name], path)
             self.models[name] = model
             self.outputs[name] = [p.get_any_name() for p in model.outputs]
+        self.models[FUSED] = _fused_chain(self.models["features"], self.models["chain"])
+        self.outputs[FUSED] = self.outputs["chain"]
         self._core, self._props = core, props
         self.provider = f"OpenVINO CPU ({precision})"
 
@@ -321,7 +369,8 @@ class OpenVinoBackend:
         if held is not None and held[0] == shapes:
             return held[1]
         self.requests.pop(name, None)  # free the old buffers before planning new ones
-        path = self.folder / self.manifest["graphs"][name]["file"]
+        graph = "chain" if name == FUSED else name
+        path = self.folder / self.manifest["graphs"][graph]["file"]
         try:
             model = self.models[name].clone()
             model.reshape({k: list(v) for k, v in shapes.items()})

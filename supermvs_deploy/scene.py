@@ -160,8 +160,8 @@ def parse_cam(text: str, path="<cam>", depth_line: str = "interval", depth_num: 
         if num < 2:
             raise SceneError(path, f"depth line: depth_num must be at least 2, found {depth[2]:g}")
         dmax = depth[3] if len(depth) == 4 else dmin + depth[1] * (num - 1)
-    if dmin < 0:
-        raise SceneError(path, f"negative depth_min {dmin:g}")
+    if not dmin > 0:  # depth 0 is the camera centre: no hypothesis can lie there (found by fuzzing)
+        raise SceneError(path, f"depth_min must be positive (in front of the camera), found {dmin:g}")
     if not dmax > dmin:
         raise SceneError(path, f"inverted or empty depth range: depth_min {dmin:g}, depth_max {dmax:g}")
     return Camera(extrinsic=ext, intrinsic=k, depth_min=float(dmin), depth_max=float(dmax), depth_num=int(num))

@@ -28,12 +28,9 @@ def test_bench_writes_runtime_and_memory_per_backend(exported, tmp_path):
     assert [(r["backend"], r["mode"]) for r in data["results"]] == [("onnx", "chain"), ("onnx", "pieces"),
                                                                     ("torch", "pieces")]
     for r in data["results"]:
-        want = ({"features", "chain", "total_with_feature_reuse"} if r["mode"] == "chain" else
+        want = ({"features+chain"} if r["mode"] == "chain" else  # OpenVINO: one graph, images to depth
                 {"features", "stage1", "samplenet2", "stage2", "samplenet3", "stage3", "samplenet4", "stage4"})
         assert set(r["seconds"]) == want | {"total"}
-        if r["mode"] == "chain":  # each view's features once a scene: a fifth of them per map here
-            s = r["seconds"]
-            assert s["total_with_feature_reuse"]["median"] < s["total"]["median"]
         assert r["seconds"]["total"]["median"] > 0 and r["peak_rss_mb"] > 50
     assert len({r["peak_rss_mb"] for r in data["results"]}) == 3  # separate processes
     assert data["matmul_gflops"]["fp32"] > 1 and data["matmul_gflops"]["bf16"] > 1

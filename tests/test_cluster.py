@@ -93,7 +93,7 @@ def test_cluster_run_matches_a_single_process_run(cluster, exported, scene, sing
 
     run = json.loads((tmp_path / "run" / "run.json").read_text())
     assert run["cluster"]["workers"] == 2 and run["cluster"]["groups"] == 3
-    assert run["feature_cache"]["hits"] > 0 and run["feature_cache"]["workers"] == 2
+    assert run["feature_cache"] is None  # OpenVINO workers run the feature net inside their one graph
 
 
 def test_a_worker_killed_mid_run_leaves_a_complete_correct_output(cluster, exported, scene, single, tmp_path):

@@ -159,9 +159,8 @@ def test_real_scene_without_torch(exported, tmp_path):
 
 
 def test_feature_reuse_gives_the_same_depth_maps(exported, synth_scene, tmp_path):
-    from supermvs_deploy.runner import OpenVinoBackend
-
-    backend = OpenVinoBackend(exported)  # the chain path, where features are reused
+    backend = OnnxBackend(exported)
+    backend.prefers_chain = True  # the chain path (ONNX Runtime's on CUDA), where features are reused
     with_cache = infer_scene(synth_scene, tmp_path / "a", backend, InferOptions(views=4), progress=False)
     without = infer_scene(synth_scene, tmp_path / "b", backend, InferOptions(views=4, feature_cache_mb=0),
                           progress=False)
@@ -175,6 +174,23 @@ def test_feature_reuse_gives_the_same_depth_maps(exported, synth_scene, tmp_path
     assert a["feature_cache"]["misses"] == 6 and a["feature_cache"]["hits"] == 6 * 4 - 6  # each view once
     assert b["feature_cache"]["hits"] == 0 and b["feature_cache"]["misses"] == 6 * 4
     assert a["estimated_seconds_per_view_without_reuse"] > a["median_seconds_per_view"]["chain"]
+
+
+def test_openvino_runs_features_and_chain_as_one_graph(exported, synth_scene, tmp_path):
+    """OpenVINO's fused graph (features wired into the chain) gives the maps of the reuse path."""
+    from supermvs_deploy.runner import FUSED, OpenVinoBackend
+
+    fused = OpenVinoBackend(exported)
+    infer_scene(synth_scene, tmp_path / "a", fused, InferOptions(views=4), progress=False)
+    assert FUSED in fused.requests and "chain" not in fused.requests
+    split = OpenVinoBackend(exported)
+    del split.models[FUSED]
+    infer_scene(synth_scene, tmp_path / "b", split, InferOptions(views=4), progress=False)
+    for vid in range(6):
+        for sub in ("depth", "confidence"):
+            np.testing.assert_allclose(read_pfm(tmp_path / "a" / sub / f"{vid:08d}.pfm"),
+                                       read_pfm(tmp_path / "b" / sub / f"{vid:08d}.pfm"), rtol=0, atol=1e-5)
+    assert json.loads((tmp_path / "a" / "run.json").read_text())["feature_cache"] is None
 
 
 def test_reference_order_visits_each_view_once_keeping_neighbours_together():
