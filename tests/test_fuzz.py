@@ -4,7 +4,7 @@ Each harness starts from a valid file of its format (made by our writers), appli
 list of mutations (truncation, byte flips, inserted or deleted runs, numbers swapped for huge,
 negative or non-finite ones) and calls the reader. The only acceptable outcomes are data and a
 :class:`SupermvsError`; any other exception, a run past the deadline or a huge allocation (the
-test process runs under a 4 GB address-space limit) fails. A short run is part of ``make test``;
+harness traces every case's allocations and allows 64 MB) fails. A short run is part of ``make test``;
 ``SUPERMVS_FUZZ_EXAMPLES=20000 python -m pytest tests/test_fuzz.py``
 is the long one. A crash found becomes a plain regression test below.
 """
@@ -12,7 +12,7 @@ is the long one. A crash found becomes a plain regression test below.
 import json
 import os
 import re
-import resource
+import tracemalloc
 import shutil
 from pathlib import Path
 
@@ -31,19 +31,29 @@ from supermvs_deploy.scene import format_cam, read_cam, read_image, read_pair, w
 EXAMPLES = int(os.environ.get("SUPERMVS_FUZZ_EXAMPLES", "120"))
 FUZZ = settings(max_examples=EXAMPLES, deadline=5000, derandomize=EXAMPLES <= 1000,
                 suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow], database=None)
+MAX_BYTES = 64 << 20  # the seeds are a few kB; 64 MB is generous
 HUGE = [b"0", b"-1", b"4294967296", b"100000", b"99999999999999999999", b"nan", b"inf", b"-inf", b"1e308", b""]
 
 
 @pytest.fixture(scope="module", autouse=True)
-def bounded_memory():
-    """A mutated size field must fail before allocating: cap the address space while the harnesses run."""
-    soft, hard = resource.getrlimit(resource.RLIMIT_AS)
-    cap = 4 << 30
-    if hard != resource.RLIM_INFINITY and hard < cap:
-        cap = hard
-    resource.setrlimit(resource.RLIMIT_AS, (cap, hard))
+def traced_memory():
+    """Python's and NumPy's allocations are traced, so a harness can bound each case's peak."""
+    tracemalloc.start()
     yield
-    resource.setrlimit(resource.RLIMIT_AS, (soft, hard))
+    tracemalloc.stop()
+
+
+def bounded(call, *args):
+    """``call(*args)``, failing if it allocated more than ``MAX_BYTES`` at its peak: a mutated size
+    field must fail before allocating (an address-space limit would also starve the suite's other
+    libraries' threads, which segfaulted)."""
+    tracemalloc.reset_peak()
+    base = tracemalloc.get_traced_memory()[0]
+    try:
+        return call(*args)
+    finally:
+        peak = tracemalloc.get_traced_memory()[1] - base
+        assert peak < MAX_BYTES, f"{call.__name__} allocated {peak / 2**20:.0f} MB for a small file"
 
 
 @st.composite
@@ -74,7 +84,7 @@ def mutated(draw, seed: bytes) -> bytes:
 def parses_or_refuses(read, path: Path, payload: bytes):
     path.write_bytes(payload)
     try:
-        read(path)
+        bounded(read, path)
     except SupermvsError:
         pass
 
@@ -127,7 +137,7 @@ def test_cam_parser(seeds, tmp_path, kind):
         (tmp_path / "c_cam.txt").write_bytes(payload)
         for line in ("interval", "minmax"):
             try:
-                cam = read_cam(tmp_path / "c_cam.txt", depth_line=line)
+                cam = bounded(read_cam, tmp_path / "c_cam.txt", line)
             except SupermvsError:
                 continue
             assert np.isfinite(cam.extrinsic).all() and np.isfinite(cam.intrinsic).all()
@@ -167,7 +177,7 @@ def test_manifest_reader(tmp_path):
     def run(payload):
         (tmp_path / "manifest.json").write_bytes(payload)
         try:
-            read_manifest(tmp_path)
+            bounded(read_manifest, tmp_path)
         except SupermvsError:
             pass
 
@@ -197,7 +207,7 @@ def test_colmap_model_reader(tmp_path, binary):
         shutil.copytree(seed_dir, work)
         (work / which).write_bytes(data.draw(mutated((seed_dir / which).read_bytes())))
         try:
-            read_model(work)
+            bounded(read_model, work)
         except SupermvsError:
             pass
 
