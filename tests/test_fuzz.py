@@ -234,3 +234,30 @@ def test_huge_pfm_header_fails_before_allocating(tmp_path):
     (tmp_path / "h.pfm").write_bytes(b"Pf\n100000 100000\n-1.0\n" + b"\0" * 16)
     with pytest.raises(SupermvsError, match="truncated PFM"):
         read_pfm(tmp_path / "h.pfm")
+
+
+@pytest.mark.parametrize("header,fault", [
+    (b"ply\nformat binary_little_endian 1.0\nelement vertex\nproperty float x\nend_header\n", "malformed PLY header"),
+    (b"ply\nformat binary_little_endian 1.0\nelement vertex \x00\nproperty float x\nend_header\n", "malformed PLY header"),
+    (b"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float x\nproperty float y\n"
+     b"property float z\nend_header\n1 2 3 4\n", "repeat a name"),
+    (b"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header", "does not end with a line break"),
+])
+def test_ply_headers_the_fuzzer_broke(tmp_path, header, fault):
+    (tmp_path / "a.ply").write_bytes(header)
+    with pytest.raises(SupermvsError, match=fault):
+        read_ply(tmp_path / "a.ply")
+
+
+def test_cam_with_depth_min_zero_is_refused(tmp_path):
+    (tmp_path / "c_cam.txt").write_bytes(_cam_seed(True).replace(b"0.5 5.0", b"0 5.0"))
+    with pytest.raises(SupermvsError, match="depth_min must be positive"):
+        read_cam(tmp_path / "c_cam.txt", depth_line="interval")
+
+
+def test_colmap_text_ids_beyond_64_bits(tmp_path):
+    from supermvs_deploy.colmap_formats import _read_points_txt
+
+    (tmp_path / "points3D.txt").write_text("99999999999999999999 0 0 1 10 20 30 0.5 1 0\n")
+    with pytest.raises(SupermvsError, match="does not fit in 64 bits"):
+        _read_points_txt(tmp_path / "points3D.txt")
