@@ -17,7 +17,7 @@ Two steps, both resumable (a view whose output exists is not redone):
    gives each view's labelled share of the mask.
 
 The teacher is never a runtime dependency and never shipped: only its filtered depth maps are
-used, by ``tools/train_real.py``. Images are fed at their own size (multiples of 8).
+used, by ``tools/train.py``. Images are fed at their own size (multiples of 8).
 """
 
 from __future__ import annotations
