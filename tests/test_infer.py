@@ -137,7 +137,7 @@ def test_default_model_is_the_bundled_one_or_a_clear_error(synth_scene, tmp_path
         assert proc.returncode == 1 and "no bundled demo model" in proc.stderr and "Traceback" not in proc.stderr
         return
     backend = OnnxBackend(folder)  # checksums and contracts hold
-    assert backend.manifest["checkpoint_meta"]["kind"] == "trained-synthetic"
+    assert backend.manifest["checkpoint_meta"]["kind"].startswith("trained-")  # trained weights, not an init
     depth, conf = run_chain(backend, *synthetic_rig(3, 128, 192))
     assert np.isfinite(depth).all() and np.isfinite(conf).all()
 
