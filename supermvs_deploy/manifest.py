@@ -85,9 +85,8 @@ def sha256(path) -> str:
 _EXTERNAL_KEY = b"\x0a\x08location\x12"
 
 
-def external_data_locations(path) -> list[str]:
-    """The external-data paths an ONNX file names (a scan of its protobuf bytes; [] for ours)."""
-    raw = Path(path).read_bytes()
+def external_data_locations(raw: bytes) -> list[str]:
+    """The external-data paths an ONNX file's bytes name (a scan of the protobuf; [] for ours)."""
     out, i = [], raw.find(_EXTERNAL_KEY)
     while i >= 0:
         j, n, shift = i + len(_EXTERNAL_KEY), 0, 0
@@ -141,10 +140,12 @@ def read_manifest(folder) -> dict:
         if not file.is_file():
             faults.append(f"{name}: missing file {file.name}")
             continue
-        if sha256(file) != entry.get("sha256"):
+        raw = file.read_bytes()  # read once: hashed and scanned from the same bytes
+        external = external_data_locations(raw)
+        if hashlib.sha256(raw).hexdigest() != entry.get("sha256"):
             faults.append(f"{name}: {file.name} does not match its sha256 (tampered or corrupt)")
-        elif external_data_locations(file):
-            faults.append(f"{name}: {file.name} refers to external data {external_data_locations(file)[:3]} "
+        elif external:
+            faults.append(f"{name}: {file.name} refers to external data {external[:3]} "
                           "(the exporter never writes any): refused")
         for kind in ("inputs", "outputs"):
             declared = [(t.get("name"), t.get("shape")) for t in entry.get(kind, [])]

@@ -142,13 +142,13 @@ def error_figures(per_view: dict) -> dict:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from .evaluate import sparsification
+    from .evaluate import sparsification, sparsification_ratio
 
     err = np.concatenate([e for e, _ in per_view.values()])
     conf = np.concatenate([c for _, c in per_view.values()])
     stats = {"pixels": int(len(err)), "median": float(np.median(err)), "mean": float(err.mean()),
              "within_1pct": float((err < 0.01).mean()),
-             "sparsification": sparsification(err, conf, (0.5,))[0] / max(float(err.mean()), 1e-12)}
+             "sparsification": sparsification_ratio(err, conf)}
     fig, ax = plt.subplots(figsize=(5, 3))
     ax.hist(np.clip(100 * err, 0, 5), bins=100, color="#4477aa")
     ax.set_xlabel("depth error, % of the depth range (clipped at 5 %)")
