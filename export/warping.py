@@ -55,8 +55,9 @@ def rays_to_grid(rays, hyp: torch.Tensor) -> torch.Tensor:
     depth = hyp.reshape(b, 1, d, h * w, 1)
     cam_z = depth * z + t_z
     front = cam_z > _MIN_Z
-    grid = torch.where(front, (depth * xy + t_xy) / torch.where(front, cam_z, torch.ones_like(cam_z)),
-                       torch.full_like(cam_z, _OUTSIDE))
+    # Scalars, not ones_like/full_like: exported, those become ConstantOfShape, which an engine that
+    # fixes the shapes folds into dense constants (660 MB at 1152x1600, held in memory and read per run).
+    grid = torch.where(front, (depth * xy + t_xy) / torch.where(front, cam_z, 1.0), _OUTSIDE)
     return grid.reshape(b, -1, d, h, w, 2)
 
 

@@ -61,6 +61,26 @@ def test_real_source_samples_match_their_cameras(real_like_scene):
     assert float(dmin) < float(gt[valid].min()) and float(gt.max()) < float(dmax)
 
 
+def test_masked_scenes_mark_the_backdrop_away_from_the_object(real_like_scene):
+    """With object masks, pixels well outside the mask are no_surface; the margin around the object
+    is not, and no labelled pixel is ever backdrop."""
+    src, root = real_like_scene
+    mask = train.read_mask(root / "masks" / "00000001.png")
+    back = train.mask_to_backdrop(mask, margin=0.03)
+    r = int(round(0.03 * mask.shape[1]))
+    near = cv2.dilate(mask.astype(np.uint8), np.ones((2 * r + 1, 2 * r + 1), np.uint8)) > 0
+    assert not (back & mask).any() and back.any() and back.mean() < (~mask).mean()
+    assert (back | near).all()  # everything beyond a square dilation of the margin is backdrop
+    source = train.RealSource([(root, root / "depth_gt", ".png", root / "masks")], scales=(0.6, 1.0))
+    for seed in range(4):
+        _, gt, no_surface = source.sample(0, np.random.default_rng(seed), (64, 128), 4)
+        assert not (no_surface & (gt > 0)).any()
+    v = source.views(source.entries[0], 1, 4, size=(128, 192))
+    assert v.no_surface.shape == v.gt.shape == (128, 192) and not (v.no_surface & (v.gt > 0)).any()
+    with pytest.raises(ValueError, match="mask"):
+        train.read_mask(root / "nothing.png")
+
+
 def test_crops_keep_the_geometry():
     """Every view cropped to one window: ground truth back-projected from the reference crop lands,
     in each source crop, where the source's own depth says the surface is."""

@@ -51,3 +51,24 @@ def test_points_behind_the_source_sample_zero():
     for sampler in ("native", "gather"):
         out = warp_sources(src, proj, torch.eye(3)[None], torch.full((1, 2, 8, 8), 3.0), sampler)
         assert (out == 0).all(), sampler
+
+
+def test_exported_warp_makes_no_per_hypothesis_constants(tmp_path):
+    """The grid of each plane chunk exports without ConstantOfShape: an engine that fixes the input
+    shapes folds each one into a dense constant (the warp once held 660 MB of them at 1152x1600)."""
+    import onnx
+
+    from supermvs_export.warping import rays_to_grid, source_rays
+
+    class Grid(torch.nn.Module):
+        def forward(self, xy, z, t_xy, t_z, hyp):
+            return rays_to_grid((xy, z, t_xy, t_z), hyp)
+
+    g = torch.Generator().manual_seed(0)
+    hyp = torch.rand(1, 3, 12, 20, generator=g) + 1
+    args = (*source_rays(torch.eye(4).repeat(1, 2, 1, 1), torch.eye(3)[None], 12, 20, 12, 20), hyp)
+    path = tmp_path / "grid.onnx"
+    torch.onnx.export(Grid(), args, str(path), input_names=["xy", "z", "t_xy", "t_z", "hyp"], opset_version=17,
+                      dynamic_axes={"xy": {3: "n"}, "z": {3: "n"}, "hyp": {1: "d", 2: "h", 3: "w"}}, dynamo=False)
+    ops = {n.op_type for n in onnx.load(str(path)).graph.node}
+    assert "Where" in ops and "ConstantOfShape" not in ops

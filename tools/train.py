@@ -22,8 +22,9 @@ Loss per stage k (weights 0.25, 0.5, 1, 2, the paper's):
 - ``--ce-weight`` x cross-entropy of the probability volume against the ground truth split
   between its two neighbouring planes (where it lies inside the stage's planes): the regression
   alone leaves the distribution's shape free, and confidence is read off that shape;
-- ``--flat-weight`` x the cross-entropy against uniform on synthetic pixels with no surface at all
-  (backdrop), so a blank background reads as "no idea" rather than "sure".
+- ``--flat-weight`` x the cross-entropy against uniform on pixels with no surface at all (synthetic
+  backdrop; DTU pixels well outside the object mask), so a blank background reads as "no idea"
+  rather than "sure".
 
 BatchNorm (``--batchnorm frozen``, the default): its statistics are set once, on whole samples of
 the mix, and kept through training, so training and deployment normalise alike (``train_mode``).
@@ -72,6 +73,7 @@ SHARED = Path(__file__).resolve().parents[1].parent / "shared"
 TRAIN_DATA = SHARED / "data" / "train"
 HOLO_VAL_FRAMES = 36          # the last frames of the HoloLens training sequence: validation only
 DTU_VAL_SCAN = "dtu-scan106"  # held out of training, scored against the teacher's pseudo-labels
+BACKDROP_MARGIN = 0.02        # share of the width around a DTU object mask that is neither object nor backdrop
 
 
 # ---------------------------------------------------------------- samples
@@ -237,7 +239,10 @@ class SynthSource:
 class RealSource:
     """Real views with per-view depth (sensor ground truth or pseudo-labels) from MVSNet-layout scenes.
 
-    ``scenes``: ``(scene_dir, depth_dir, suffix)`` per scene; ``views_allowed``: which of each scene's
+    ``scenes``: ``(scene_dir, depth_dir, suffix[, mask_dir])`` per scene. With ``mask_dir`` (object
+    masks, object > 0: DTU), pixels farther than ``BACKDROP_MARGIN`` of the image width from the
+    object are ``no_surface``, so a blank backdrop is trained to read "no idea" (the flat term);
+    the margin keeps object edges, where masks are loose, out of it. ``views_allowed``: which of each scene's
     view ids may be references (None: all). Views are resized by a random factor in ``scales`` first.
     16-bit PNG depth is read as integers times ``png_scale`` (millimetres to metres by default). Views
     with depth on less than ``min_labelled`` of their pixels are not used as references.
@@ -247,13 +252,13 @@ class RealSource:
                  min_labelled: float = 0.02):
         self.png_scale = png_scale
         self.entries = []
-        for i, (root, depth_dir, suffix) in enumerate(scenes):
+        for i, (root, depth_dir, suffix, *mask_dir) in enumerate(scenes):
             scene = read_scene(root)
             allowed = None if views_allowed is None else views_allowed[i]
             ids = [v for v in scene.ids if (allowed is None or v in allowed)
                    and (Path(depth_dir) / f"{v:08d}{suffix}").is_file()
                    and (read_depth_map(Path(depth_dir) / f"{v:08d}{suffix}", png_scale) > 0).mean() >= min_labelled]
-            self.entries.append((scene, Path(depth_dir), suffix, ids))
+            self.entries.append((scene, Path(depth_dir), suffix, ids, Path(mask_dir[0]) if mask_dir else None))
         self.scales = scales
         self.images: dict = {}
 
@@ -269,9 +274,10 @@ class RealSource:
         """The sample of ``ref``: resized by ``scale``, or prepared to ``size`` as infer does."""
         import cv2
 
-        scene, depth_dir, suffix, _ = entry
+        scene, depth_dir, suffix, _, mask_dir = entry
         ids = pick_views(scene.pairs, ref, views)
         gt = read_depth_map(depth_dir / f"{ref:08d}{suffix}", self.png_scale)
+        backdrop = None if mask_dir is None else mask_to_backdrop(read_mask(mask_dir / f"{ref:08d}.png"))
         imgs, cams = [], []
         for i in ids:
             img = self._image(scene, i).astype(np.float32) / 255.0
@@ -283,13 +289,18 @@ class RealSource:
                 cam = cam.scaled(nw / w, nh / h)
                 if i == ref:
                     gt = cv2.resize(gt, (nw, nh), interpolation=cv2.INTER_NEAREST)
+                    if backdrop is not None:
+                        backdrop = cv2.resize(backdrop.view(np.uint8), (nw, nh),
+                                              interpolation=cv2.INTER_NEAREST).astype(bool)
             else:
                 if i == ref:
                     gt, _ = prepare_view(gt, cam, size, nearest=True)
+                    if backdrop is not None:
+                        backdrop = prepare_view(backdrop.astype(np.float32), cam, size, nearest=True)[0] > 0.5
                 img, cam = prepare_view(img, cam, size)
             imgs.append(img)
             cams.append(cam)
-        return Views(np.stack(imgs), cams, gt)
+        return Views(np.stack(imgs), cams, gt, backdrop)
 
     def sample(self, step, rng, crop, views):
         entry = self.entries[int(rng.integers(len(self.entries)))]
@@ -305,6 +316,27 @@ class RealSource:
         ref = entry[3][(i * 7) % len(entry[3])]
         img = self._image(entry[0], ref)
         return to_inputs(self.views(entry, ref, views, size=network_size(*img.shape[:2], (512, 768))))
+
+
+def read_mask(path) -> np.ndarray:
+    """An object mask ``(H, W)`` bool (object > 0) from an 8-bit image."""
+    import cv2
+
+    m = cv2.imread(str(path), cv2.IMREAD_GRAYSCALE)
+    if m is None:
+        raise ValueError(f"{path}: not a readable mask image")
+    return m > 0
+
+
+def mask_to_backdrop(mask: np.ndarray, margin: float = None) -> np.ndarray:
+    """Backdrop ``(H, W)`` bool: pixels farther than ``margin`` (share of the width, default
+    ``BACKDROP_MARGIN``) from every object pixel of ``mask`` ``(H, W)``."""
+    import cv2
+
+    margin = BACKDROP_MARGIN if margin is None else margin
+    r = max(int(round(margin * mask.shape[1])), 1)
+    near = cv2.dilate(mask.astype(np.uint8), cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * r + 1, 2 * r + 1)))
+    return near == 0
 
 
 def holo_split(root=TRAIN_DATA / "hololens-000-train"):
@@ -329,7 +361,8 @@ def build_sources(mix: dict, seed: int, style: str, pseudo_root: Path):
         if missing:
             sys.exit(f"{pseudo_root}: no pseudo-labels for {', '.join(missing)} (run tools/pseudo_labels.py)")
         # Small scales: a crop then holds much of the object, as the whole frames deployment sees do.
-        sources["dtu"] = RealSource([(p, pseudo_root / p.name / "depth", ".pfm") for p in dtu], scales=(0.25, 0.8))
+        sources["dtu"] = RealSource([(p, pseudo_root / p.name / "depth", ".pfm", p / "masks") for p in dtu],
+                                    scales=(0.25, 0.8))
     return sources
 
 
@@ -412,14 +445,12 @@ def heldout_sets(views: int, pseudo_root: Path, names=("synth", "hololens", "dtu
                             for r in sorted(val)[::6]]
     dtu = TRAIN_DATA / DTU_VAL_SCAN
     if "dtu" in names and (pseudo_root / DTU_VAL_SCAN / "depth").is_dir():
-        import cv2
-
         src = RealSource([(dtu, pseudo_root / DTU_VAL_SCAN / "depth", ".pfm")])
         entry = src.entries[0]
         sets["dtu"] = []
         for r in entry[3][::16]:
             v = src.views(entry, r, views, size=(576, 768))
-            mask = cv2.imread(str(dtu / "masks" / f"{r:08d}.png"), cv2.IMREAD_GRAYSCALE).astype(np.float32)
+            mask = read_mask(dtu / "masks" / f"{r:08d}.png").astype(np.float32)
             mask, _ = prepare_view(mask, entry[0].views[r].camera, (576, 768), nearest=True)
             sets["dtu"].append(to_inputs(v)[:2] + (mask > 0,))
     return sets
