@@ -108,10 +108,27 @@ class ViewMaps:
         return np.dstack([self.depth, (self.depth > 0).astype(np.float32)])
 
 
-def consistency(ref: ViewMaps, src: ViewMaps, valid: np.ndarray):
-    """Re-projection error (px) and relative depth difference of the valid reference pixels
-    against one source, plus their re-projected depths: three ``(M,)`` float32 arrays
-    (``inf`` where the source has no depth there)."""
+@dataclass
+class RefPixels:
+    """The reference pixels a view's checks run on: columns ``u``, rows ``v`` and depths ``d``,
+    ``(M,)`` float32 each, in ``np.nonzero`` order of the mask they were taken from."""
+
+    u: np.ndarray
+    v: np.ndarray
+    d: np.ndarray
+
+
+def mask_to_pixels(ref: ViewMaps, valid: np.ndarray) -> RefPixels:
+    """The ``valid`` ``(H, W)`` pixels of ``ref``, gathered once for all of its sources (gathered
+    per source, this cost a third of each source's check)."""
+    vv, uu = np.nonzero(valid)
+    return RefPixels(uu.astype(np.float32), vv.astype(np.float32), ref.depth[vv, uu])
+
+
+def consistency(ref: ViewMaps, src: ViewMaps, pixels: RefPixels):
+    """Re-projection error (px) and relative depth difference of the reference ``pixels`` (see
+    :func:`mask_to_pixels`) against one source, plus their re-projected depths: three ``(M,)``
+    float32 arrays (``inf`` where the source has no depth there)."""
     import cv2
 
     h, w = ref.depth.shape
@@ -121,10 +138,7 @@ def consistency(ref: ViewMaps, src: ViewMaps, valid: np.ndarray):
     # the arithmetic in float32 (NumPy 2 promotes float32 arrays with float64 scalars).
     m = (src.intrinsic @ r @ np.linalg.inv(ref.intrinsic)).tolist()
     kt = (src.intrinsic @ t).tolist()
-    vv, uu = np.nonzero(valid)
-    u = uu.astype(np.float32)
-    v = vv.astype(np.float32)
-    d = ref.depth[vv, uu]
+    u, v, d = pixels.u, pixels.v, pixels.d
     zs = d * (m[2][0] * u + m[2][1] * v + m[2][2]) + kt[2]
     front = zs > 0
     zs[~front] = 1.0
@@ -164,11 +178,11 @@ def fuse_view(ref: ViewMaps, conf: np.ndarray | None, sources: list[ViewMaps], o
     out = np.zeros_like(ref.depth)
     if n == 0:
         return out
-    d_ref = ref.depth[valid]
+    pixels = mask_to_pixels(ref, valid)
     # NumPy and OpenCV release the GIL on large arrays: two sources at a time use two cores.
     with ThreadPoolExecutor(max_workers=threads) as pool:
-        checks = pool.map(lambda src: consistency(ref, src, valid), sources)
-        return _combine(out, valid, d_ref, checks, opts)
+        checks = pool.map(lambda src: consistency(ref, src, pixels), sources)
+        return _combine(out, valid, pixels.d, checks, opts)
 
 
 def _combine(out, valid, d_ref, checks, opts: FuseOptions):
@@ -179,7 +193,7 @@ def _combine(out, valid, d_ref, checks, opts: FuseOptions):
         for err, diff, z in checks:
             ok = (err < opts.pixel_thresh) & (diff < opts.depth_thresh)
             count += ok
-            total[ok] += z[ok]
+            np.add(total, z, out=total, where=ok)  # one pass; total[ok] += z[ok] gathers and scatters
         keep = count >= opts.min_views
     else:
         counts = np.zeros((len(DYNAMIC_LEVELS), n), np.int32)
@@ -190,7 +204,7 @@ def _combine(out, valid, d_ref, checks, opts: FuseOptions):
                 counts[li] += (err < lvl / 4.0) & (diff < lvl / 1300.0)
             loose = (err < DYNAMIC_LEVELS[-1] / 4.0) & (diff < DYNAMIC_LEVELS[-1] / 1300.0)
             count += loose
-            total[loose] += z[loose]
+            np.add(total, z, out=total, where=loose)
         keep = (counts >= np.array(DYNAMIC_LEVELS)[:, None]).any(0)
     fused = np.zeros(n, np.float32)
     fused[keep] = (total[keep] / count[keep]).astype(np.float32)

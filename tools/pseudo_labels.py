@@ -30,7 +30,7 @@ from pathlib import Path
 import numpy as np
 
 from supermvs_deploy.formats import read_pfm, write_pfm, write_text_atomic
-from supermvs_deploy.fusion import ViewMaps, consistency
+from supermvs_deploy.fusion import ViewMaps, consistency, mask_to_pixels
 from supermvs_deploy.scene import read_image, read_scene
 
 TEACHER = Path(__file__).resolve().parents[1].parent / "shared" / "models" / "patchmatchnet-dtu" / "module.pt"
@@ -60,8 +60,9 @@ def filter_pseudo_depth(ref: ViewMaps, conf: np.ndarray, sources: list[ViewMaps]
     if not valid.any():
         return out
     count = np.zeros(int(valid.sum()), np.int32)
+    pixels = mask_to_pixels(ref, valid)
     for src in sources:
-        err, diff, _ = consistency(ref, src, valid)
+        err, diff, _ = consistency(ref, src, pixels)
         count += (err < pixel_thresh) & (diff < depth_thresh)
     out[valid] = np.where(count >= min_consistent, ref.depth[valid], 0)
     return out
