@@ -125,37 +125,52 @@ def mask_to_pixels(ref: ViewMaps, valid: np.ndarray) -> RefPixels:
     return RefPixels(uu.astype(np.float32), vv.astype(np.float32), ref.depth[vv, uu])
 
 
+CHECK_BLOCK = 1 << 15  # pixels per pass of consistency(): its temporaries stay in the core's cache
+_REMAP_ROW = 1024      # cv2.remap takes maps of at most 32767 columns: points go in rows of this many
+
+
 def consistency(ref: ViewMaps, src: ViewMaps, pixels: RefPixels):
     """Re-projection error (px) and relative depth difference of the reference ``pixels`` (see
     :func:`mask_to_pixels`) against one source, plus their re-projected depths: three ``(M,)``
-    float32 arrays (``inf`` where the source has no depth there)."""
-    import cv2
+    float32 arrays (``inf`` where the source has no depth there).
 
-    h, w = ref.depth.shape
+    Every pixel is checked on its own, so the pixels go through in blocks of ``CHECK_BLOCK``: a
+    dozen element-wise passes over all of them at once went to memory and back each time, and
+    with every core fusing, memory bandwidth, not arithmetic, set the pace.
+    """
     rel = src.extrinsic @ np.linalg.inv(ref.extrinsic)
     r, t = rel[:3, :3], rel[:3, 3]
-    # Reference pixel -> source pixel: p_s ~ d (K_s R K_r^-1) p + K_s t. Python floats keep
-    # the arithmetic in float32 (NumPy 2 promotes float32 arrays with float64 scalars).
-    m = (src.intrinsic @ r @ np.linalg.inv(ref.intrinsic)).tolist()
-    kt = (src.intrinsic @ t).tolist()
-    u, v, d = pixels.u, pixels.v, pixels.d
+    # Reference pixel -> source pixel: p_s ~ d (K_s R K_r^-1) p + K_s t; and back from the source:
+    # p_r ~ ds (K_r R^T K_s^-1) p_s + K_r (-R^T t). Python floats keep the arithmetic in float32
+    # (NumPy 2 promotes float32 arrays with float64 scalars).
+    fwd = ((src.intrinsic @ r @ np.linalg.inv(ref.intrinsic)).tolist(), (src.intrinsic @ t).tolist())
+    back = ((ref.intrinsic @ r.T @ np.linalg.inv(src.intrinsic)).tolist(), (ref.intrinsic @ (-r.T @ t)).tolist())
+    n = len(pixels.d)
+    out = np.empty((3, n), np.float32)
+    for a in range(0, n, CHECK_BLOCK):
+        b = min(a + CHECK_BLOCK, n)
+        out[:, a:b] = _check_block(src.depth_and_valid, fwd, back, pixels.u[a:b], pixels.v[a:b], pixels.d[a:b])
+    return out[0], out[1], out[2]
+
+
+def _check_block(src_depth_and_valid, fwd, back, u, v, d):
+    """:func:`consistency` of the pixels ``u``, ``v`` with depths ``d`` ``(m,)``: ``(err, diff, zr)``."""
+    import cv2
+
+    (m, kt), (mb, kb) = fwd, back
     zs = d * (m[2][0] * u + m[2][1] * v + m[2][2]) + kt[2]
     front = zs > 0
     zs[~front] = 1.0
     us = (d * (m[0][0] * u + m[0][1] * v + m[0][2]) + kt[0]) / zs
     vs = (d * (m[1][0] * u + m[1][1] * v + m[1][2]) + kt[1]) / zs
     us[~front] = -1e6  # behind the source: sample nothing
-    # cv2.remap takes maps of at most 32767 columns: sample the M points in rows of w.
     n = len(u)
-    pad = (-n) % w
-    mapx = np.concatenate([us, np.full(pad, -1e6, np.float32)]).reshape(-1, w)
-    mapy = np.concatenate([vs, np.full(pad, -1e6, np.float32)]).reshape(-1, w)
-    both = cv2.remap(src.depth_and_valid, mapx, mapy, cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT,
+    pad = (-n) % _REMAP_ROW
+    mapx = np.concatenate([us, np.full(pad, -1e6, np.float32)]).reshape(-1, _REMAP_ROW)
+    mapy = np.concatenate([vs, np.full(pad, -1e6, np.float32)]).reshape(-1, _REMAP_ROW)
+    both = cv2.remap(src_depth_and_valid, mapx, mapy, cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT,
                      borderValue=0).reshape(-1, 2)[:n]
     ds, nz = both[:, 0], both[:, 1]  # bilinear depth, and the share of its weight on pixels with depth
-    # Source pixel -> reference: p_r ~ ds (K_r R^T K_s^-1) p_s + K_r (-R^T t).
-    mb = (ref.intrinsic @ r.T @ np.linalg.inv(src.intrinsic)).tolist()
-    kb = (ref.intrinsic @ (-r.T @ t)).tolist()
     zr = ds * (mb[2][0] * us + mb[2][1] * vs + mb[2][2]) + kb[2]
     good = (nz > 0.999) & (zr > 0)
     zr[~good] = 1.0
@@ -186,10 +201,23 @@ def fuse_view(ref: ViewMaps, conf: np.ndarray | None, sources: list[ViewMaps], o
 
 
 def _combine(out, valid, d_ref, checks, opts: FuseOptions):
+    """``out`` ``(H, W)`` with the fused depth of the ``valid`` pixels (0 where they fail), from the
+    reference depths ``d_ref`` ``(M,)`` and each source's ``(err, diff, z)``; block by block, as
+    :func:`consistency` (every source's figures of a block are combined while they are in cache)."""
+    checks = list(checks)
+    fused = np.zeros(len(d_ref), np.float32)
+    for a in range(0, len(d_ref), CHECK_BLOCK):
+        part = slice(a, a + CHECK_BLOCK)
+        fused[part] = _combine_block(d_ref[part], [(e[part], f[part], z[part]) for e, f, z in checks], opts)
+    out[valid] = fused
+    return out
+
+
+def _combine_block(d_ref, checks, opts: FuseOptions):
     n = len(d_ref)
     if opts.method == "filter":
         count = np.ones(n, np.int32)
-        total = d_ref.astype(np.float64).copy()
+        total = d_ref.astype(np.float64)
         for err, diff, z in checks:
             ok = (err < opts.pixel_thresh) & (diff < opts.depth_thresh)
             count += ok
@@ -198,7 +226,7 @@ def _combine(out, valid, d_ref, checks, opts: FuseOptions):
     else:
         counts = np.zeros((len(DYNAMIC_LEVELS), n), np.int32)
         count = np.ones(n, np.int32)
-        total = d_ref.astype(np.float64).copy()
+        total = d_ref.astype(np.float64)
         for err, diff, z in checks:
             for li, lvl in enumerate(DYNAMIC_LEVELS):
                 counts[li] += (err < lvl / 4.0) & (diff < lvl / 1300.0)
@@ -208,8 +236,7 @@ def _combine(out, valid, d_ref, checks, opts: FuseOptions):
         keep = (counts >= np.array(DYNAMIC_LEVELS)[:, None]).any(0)
     fused = np.zeros(n, np.float32)
     fused[keep] = (total[keep] / count[keep]).astype(np.float32)
-    out[valid] = fused
-    return out
+    return fused
 
 
 class _Run:

@@ -140,3 +140,24 @@ def test_a_fault_found_by_a_worker_is_one_error_naming_the_file(synth_scene, tmp
     with pytest.raises(SceneError, match="00000004.pfm"):
         fuse(run, tmp_path / "f.ply", FuseOptions(workers=2))
     assert not (tmp_path / "f.ply").exists()
+
+
+@pytest.mark.parametrize("method", ["filter", "dynamic"])
+def test_checks_in_blocks_give_the_same_cloud(synth_scene, tmp_path, monkeypatch, method):
+    """Pixels are checked and combined block by block (fusion.CHECK_BLOCK): blocks of 1000 pixels,
+    a last one cut short, give the same cloud as one block holding every pixel."""
+    import supermvs_deploy.fusion as fusion
+
+    rng = np.random.default_rng(2)
+    noisy = {v: (lambda d: np.where(d > 0, d * (1 + rng.normal(0, 0.003, d.shape)), 0).astype(np.float32))
+             for v in range(6)}
+    run = _run_from_gt(synth_scene, tmp_path / "run", corrupt=noisy)
+    opts = FuseOptions(method=method, workers=1)
+    clouds = []
+    for block in (10 ** 9, 1000):
+        monkeypatch.setattr(fusion, "CHECK_BLOCK", block)
+        fuse(run, tmp_path / f"{block}.ply", opts)
+        clouds.append(read_ply(tmp_path / f"{block}.ply"))
+    assert len(clouds[0]["points"]) > 10000
+    np.testing.assert_array_equal(clouds[0]["points"], clouds[1]["points"])
+    np.testing.assert_array_equal(clouds[0]["colors"], clouds[1]["colors"])
