@@ -343,6 +343,8 @@ def _fused_points(run: _Run, vid: int, sources: list[int], image: Path, has_conf
 
 
 _WORKER_RUN: _Run | None = None  # each worker process's own maps cache
+WORKER_GROUP = 3        # consecutive views a worker takes at a time
+WORKER_SPARE_MAPS = 6   # a worker's maps cache: its view's sources and this many more
 
 
 def _worker_init(root: Path, opts: FuseOptions):
@@ -350,17 +352,25 @@ def _worker_init(root: Path, opts: FuseOptions):
 
     global _WORKER_RUN
     cv2.setNumThreads(1)  # the processes are the parallelism
-    _WORKER_RUN = _Run(root, opts, cache_size=opts.num_sources + 2)
+    _WORKER_RUN = _Run(root, opts, cache_size=opts.num_sources + WORKER_SPARE_MAPS)
 
 
-def _worker_view(vid, sources, image, has_conf):
-    return _fused_points(_WORKER_RUN, vid, sources, image, has_conf, threads=1)
+def _worker_views(group, has_conf):
+    return [(vid, *_fused_points(_WORKER_RUN, vid, sources, image, has_conf, threads=1))
+            for vid, sources, image in group]
+
+
+def _group_size(views: int, workers: int) -> int:
+    """Views a worker takes at a time: up to ``WORKER_GROUP``, fewer in small scenes so that they still spread out."""
+    return max(1, min(WORKER_GROUP, views // (4 * workers)))
 
 
 def _fused_views(run: _Run, jobs: list, has_conf: bool, workers: int):
     """``(vid, points, seconds)`` for each job ``(vid, sources, image)``, in job order.
 
-    With several workers, each process takes the next view as it becomes free; at most two views a
+    With several workers, each process takes the next few consecutive views (up to
+    ``WORKER_GROUP``) as it becomes free, so its maps cache serves the sources they share (49 DTU
+    views, 2 workers: 243 depth maps read instead of 364 one view a task); at most two groups a
     worker are in flight, so finished points wait for the writer only briefly.
     """
     if workers == 1:
@@ -375,15 +385,14 @@ def _fused_views(run: _Run, jobs: list, has_conf: bool, workers: int):
     ctx = multiprocessing.get_context("forkserver")
     with ProcessPoolExecutor(workers, mp_context=ctx, initializer=_worker_init,
                              initargs=(run.root, run.opts)) as pool:
+        size = _group_size(len(jobs), workers)
         pending = deque()
-        for job in jobs:
-            pending.append((job[0], pool.submit(_worker_view, *job, has_conf)))
+        for i in range(0, len(jobs), size):
+            pending.append(pool.submit(_worker_views, jobs[i: i + size], has_conf))
             if len(pending) >= 2 * workers:
-                vid, fut = pending.popleft()
-                yield (vid, *fut.result())
+                yield from pending.popleft().result()
         while pending:
-            vid, fut = pending.popleft()
-            yield (vid, *fut.result())
+            yield from pending.popleft().result()
 
 
 def view_points(fused: np.ndarray, mask: np.ndarray, ref: ViewMaps, colors: np.ndarray,

@@ -126,7 +126,13 @@ def test_real_scene_ground_truth_fuses_consistently(tmp_path):
     assert rep2.per_view[5] < 0.1 * rep.per_view[5]
 
 
-def test_parallel_workers_write_the_same_cloud(synth_scene, tmp_path):
+@pytest.mark.parametrize("group", [None, 4])
+def test_parallel_workers_write_the_same_cloud(synth_scene, tmp_path, monkeypatch, group):
+    """Workers taking one view or groups of consecutive views (4 + 2 of the 6 here) at a time."""
+    import supermvs_deploy.fusion as fusion
+
+    if group is not None:
+        monkeypatch.setattr(fusion, "_group_size", lambda views, workers: group)
     run = _run_from_gt(synth_scene, tmp_path / "run", corrupt={3: lambda d: d * 1.05})
     one = fuse(run, tmp_path / "one.ply", FuseOptions(workers=1))
     two = fuse(run, tmp_path / "two.ply", FuseOptions(workers=2))
