@@ -189,9 +189,8 @@ def fuse_view(ref: ViewMaps, conf: np.ndarray | None, sources: list[ViewMaps], o
     valid = ref.depth > 0
     if conf is not None:
         valid &= conf > opts.conf
-    n = int(valid.sum())
     out = np.zeros_like(ref.depth)
-    if n == 0:
+    if not valid.any():
         return out
     pixels = mask_to_pixels(ref, valid)
     # NumPy and OpenCV release the GIL on large arrays: two sources at a time use two cores.

@@ -59,12 +59,12 @@ def filter_pseudo_depth(ref: ViewMaps, conf: np.ndarray, sources: list[ViewMaps]
     out = np.zeros_like(ref.depth)
     if not valid.any():
         return out
-    count = np.zeros(int(valid.sum()), np.int32)
     pixels = mask_to_pixels(ref, valid)
+    count = np.zeros(len(pixels.d), np.int32)
     for src in sources:
         err, diff, _ = consistency(ref, src, pixels)
         count += (err < pixel_thresh) & (diff < depth_thresh)
-    out[valid] = np.where(count >= min_consistent, ref.depth[valid], 0)
+    out[valid] = np.where(count >= min_consistent, pixels.d, 0)
     return out
 
 

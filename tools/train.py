@@ -328,7 +328,7 @@ def read_mask(path) -> np.ndarray:
     return m > 0
 
 
-def mask_to_backdrop(mask: np.ndarray, margin: float = None) -> np.ndarray:
+def mask_to_backdrop(mask: np.ndarray, margin: float | None = None) -> np.ndarray:
     """Backdrop ``(H, W)`` bool: pixels farther than ``margin`` (share of the width, default
     ``BACKDROP_MARGIN``) from every object pixel of ``mask`` ``(H, W)``."""
     import cv2
