@@ -102,6 +102,15 @@ def test_crops_keep_the_geometry():
         assert agree.mean() > 0.8
 
 
+def test_synthetic_scenes_hold_the_training_crop():
+    """Render sizes come from those a crop fits in; a crop larger than all of them is refused."""
+    sizes = {(o.height, o.width) for o in (train.scene_options(seed, holds=(192, 256)) for seed in range(40))}
+    assert sizes == {s for s in train.RENDER_SIZES if s[0] >= 192 and s[1] >= 256}
+    assert len({(o.height, o.width) for o in (train.scene_options(seed) for seed in range(40))}) == len(train.RENDER_SIZES)
+    with pytest.raises(ValueError, match="no render size holds"):
+        train.scene_options(0, holds=(1024, 1024))
+
+
 def test_plane_cross_entropy_prefers_the_right_planes():
     hyp = torch.linspace(1.0, 2.0, 8).view(1, 8, 1, 1).expand(1, 8, 2, 2).contiguous()
     gt = torch.full((1, 2, 2), 1.3)

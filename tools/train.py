@@ -73,6 +73,7 @@ SHARED = Path(__file__).resolve().parents[1].parent / "shared"
 TRAIN_DATA = SHARED / "data" / "train"
 HOLO_VAL_FRAMES = 36          # the last frames of the HoloLens training sequence: validation only
 DTU_VAL_SCAN = "dtu-scan106"  # held out of training, scored against the teacher's pseudo-labels
+BF16_MAX_PIXELS = 192 * 256   # larger bf16 crops crash torch's CPU backward (see main)
 BACKDROP_MARGIN = 0.02        # share of the width around a DTU object mask that is neither object nor backdrop
 
 
@@ -181,11 +182,15 @@ def training_sample(v: Views, crop, rng, jpeg: bool):
 
 
 def scene_options(seed: int, height: int | None = None, width: int | None = None, style: str = "classic",
-                  textures: tuple = ()) -> SynthOptions:
-    """Options of scene ``seed``; without a size, one of RENDER_SIZES (so pixel scales vary)."""
+                  textures: tuple = (), holds: tuple[int, int] = (0, 0)) -> SynthOptions:
+    """Options of scene ``seed``; without a size, one of RENDER_SIZES that ``holds`` a crop of that
+    size (so pixel scales vary)."""
     r = np.random.default_rng([seed, 17])
     if height is None:
-        height, width = RENDER_SIZES[int(r.integers(len(RENDER_SIZES)))]
+        sizes = [s for s in RENDER_SIZES if s[0] >= holds[0] and s[1] >= holds[1]]
+        if not sizes:
+            raise ValueError(f"no render size holds a {holds[0]}x{holds[1]} crop (sizes: {RENDER_SIZES})")
+        height, width = sizes[int(r.integers(len(sizes)))]
     return SynthOptions(views=int(r.integers(6, 10)), height=height, width=width, seed=seed,
                         scale=float(r.choice([1.0, 0.01, 0.001])), objects=int(r.integers(3, 9)),
                         azimuth_step=float(r.uniform(5.0, 11.0)), style=style, textures=textures)
@@ -215,13 +220,14 @@ class SynthSource:
         self.seed, self.style, self.textures = seed, style, textures
         self.pool: dict = {}
 
-    def scene(self, index):
-        return render(scene_options(self.seed * TRAIN_SEED_STRIDE + index, style=self.style, textures=self.textures))
+    def scene(self, index, crop):
+        return render(scene_options(self.seed * TRAIN_SEED_STRIDE + index, style=self.style, textures=self.textures,
+                                    holds=crop))
 
     def sample(self, step, rng, crop, views):
         index = step // NEW_SCENE_EVERY
         if index not in self.pool:
-            self.pool[index] = self.scene(index)
+            self.pool[index] = self.scene(index, crop)
             for old in [i for i in self.pool if i <= index - POOL]:
                 del self.pool[old]
         keys = sorted(self.pool)
@@ -580,6 +586,11 @@ def main(argv=None):
     if args.threads:
         torch.set_num_threads(args.threads)
     h, w = (int(x) for x in args.size.split("x"))
+    if args.precision == "bf16" and h * w > BF16_MAX_PIXELS:
+        # torch 2.13's CPU backward crashed the process (segmentation fault) in bf16 from 256x256 and
+        # 192x320 crops on, and ran at 192x256; fp32 ran at 256x320, at 5.7 s a step against bf16's 0.8 s at 192x256.
+        sys.exit(f"--size {args.size}: bf16 training is limited to {BF16_MAX_PIXELS} pixels here; "
+                 "use --precision fp32 for larger crops")
     args.out.mkdir(parents=True, exist_ok=True)
 
     torch.manual_seed(args.seed)
