@@ -591,6 +591,11 @@ def main(argv=None):
         # 192x320 crops on, and ran at 192x256; fp32 ran at 256x320, at 5.7 s a step against bf16's 0.8 s at 192x256.
         sys.exit(f"--size {args.size}: bf16 training is limited to {BF16_MAX_PIXELS} pixels here; "
                  "use --precision fp32 for larger crops")
+    if args.mix.get("synth"):
+        try:
+            scene_options(0, holds=(h, w))
+        except ValueError as exc:  # before minutes of set-up, not at the first synthetic sample
+            sys.exit(f"--size {args.size}: {exc}")
     args.out.mkdir(parents=True, exist_ok=True)
 
     torch.manual_seed(args.seed)
