@@ -181,13 +181,18 @@ def training_sample(v: Views, crop, rng, jpeg: bool):
     return to_inputs(v, *loosened_range(v.cams[0], rng))
 
 
+def render_sizes(holds: tuple[int, int]) -> list[tuple[int, int]]:
+    """The RENDER_SIZES that hold a crop of size ``holds`` (H, W)."""
+    return [s for s in RENDER_SIZES if s[0] >= holds[0] and s[1] >= holds[1]]
+
+
 def scene_options(seed: int, height: int | None = None, width: int | None = None, style: str = "classic",
                   textures: tuple = (), holds: tuple[int, int] = (0, 0)) -> SynthOptions:
     """Options of scene ``seed``; without a size, one of RENDER_SIZES that ``holds`` a crop of that
     size (so pixel scales vary)."""
     r = np.random.default_rng([seed, 17])
     if height is None:
-        sizes = [s for s in RENDER_SIZES if s[0] >= holds[0] and s[1] >= holds[1]]
+        sizes = render_sizes(holds)
         if not sizes:
             raise ValueError(f"no render size holds a {holds[0]}x{holds[1]} crop (sizes: {RENDER_SIZES})")
         height, width = sizes[int(r.integers(len(sizes)))]
@@ -591,11 +596,8 @@ def main(argv=None):
         # 192x320 crops on, and ran at 192x256; fp32 ran at 256x320, at 5.7 s a step against bf16's 0.8 s at 192x256.
         sys.exit(f"--size {args.size}: bf16 training is limited to {BF16_MAX_PIXELS} pixels here; "
                  "use --precision fp32 for larger crops")
-    if args.mix.get("synth"):
-        try:
-            scene_options(0, holds=(h, w))
-        except ValueError as exc:  # before minutes of set-up, not at the first synthetic sample
-            sys.exit(f"--size {args.size}: {exc}")
+    if args.mix.get("synth") and not render_sizes((h, w)):  # now, not after minutes of set-up
+        sys.exit(f"--size {args.size}: no render size holds a {h}x{w} crop (sizes: {RENDER_SIZES})")
     args.out.mkdir(parents=True, exist_ok=True)
 
     torch.manual_seed(args.seed)
