@@ -61,6 +61,26 @@ def test_real_source_samples_match_their_cameras(real_like_scene):
     assert float(dmin) < float(gt[valid].min()) and float(gt.max()) < float(dmax)
 
 
+def test_sequence_sources_step_by_the_stride_within_the_split(real_like_scene):
+    """Along a sequence: nearest multiples of the stride first, alternating sides, padded by the
+    nearest; a sample draws its sources from its own split's frames, never from the others."""
+    ids = [10, 11, 12, 13, 14, 15, 16]
+    assert train.sequence_views(ids, 13, 5, 1) == [13, 12, 14, 11, 15]
+    assert train.sequence_views(ids, 13, 5, 3) == [13, 10, 16, 10, 10]
+    assert train.sequence_views(ids, 10, 4, 2) == [10, 12, 14, 16]
+    with pytest.raises(ValueError, match="no other frame"):
+        train.sequence_views([10], 10, 3, 1)
+    src, root = real_like_scene
+    allowed = {0, 2, 4}  # the split: strides count its frames, so 1 steps from view 2 to 0 and 4
+    source = train.RealSource([(root, root / "depth_gt", ".png")], [allowed], strides=(1,))
+    v = source.views(source.entries[0], 2, 3, size=(128, 192), stride=1)
+    seen = [source.entries[0][0].views[i].camera for i in (2, 0, 4)]
+    for cam, want in zip(v.cams, seen):  # the cameras of views 2, 0 and 4 (prepared to the same size)
+        np.testing.assert_allclose(cam.extrinsic, want.extrinsic)
+    inputs, gt, _ = source.sample(0, np.random.default_rng(1), (64, 128), 3)
+    assert inputs[0].shape[1] == 3 and (gt > 0).any()
+
+
 def test_masked_scenes_mark_the_backdrop_away_from_the_object(real_like_scene):
     """With object masks, pixels well outside the mask are no_surface; the margin around the object
     is not, and no labelled pixel is ever backdrop."""
