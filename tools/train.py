@@ -33,8 +33,8 @@ the mix, and kept through training, so training and deployment normalise alike (
 Resumable: ``OUT/last.pt`` (model, optimizer, step). ``--snapshot FILE`` also keeps a small
 float16 copy of the weights and step (for committing; a run with no ``OUT/last.pt`` resumes from
 it with a fresh optimizer). Every ``--eval-every`` steps held-out errors go to ``OUT/log.jsonl`` and the
-weights to ``OUT/model.pt`` and ``OUT/model_stepN.pt``. bf16 autocast on the CPU: crops are kept
-at 128x192 because a 256x320 bf16 backward step segfaults in oneDNN's AMX code (torch 2.13.0+cpu).
+weights to ``OUT/model.pt`` and ``OUT/model_stepN.pt``. bf16 autocast on the CPU: crops are limited
+to ``BF16_MAX_PIXELS`` (192x256) because larger bf16 backward steps segfault in torch 2.13.0+cpu.
 """
 
 from __future__ import annotations
@@ -128,7 +128,7 @@ def sequence_views(ids: list[int], ref: int, views: int, stride: int) -> list[in
     only, the network's gross errors on held-out HoloLens frames went from 3.4 % of pixels to
     8.3 % with every third frame as sources, while the teacher's median did not move (1.58 -> 1.59 %).
     """
-    at = {v: i for i, v in enumerate(ids)}[ref]
+    at = ids.index(ref)
     out = [ref]
     k = 1
     while len(out) < views and (at - k * stride >= 0 or at + k * stride < len(ids)):
@@ -484,11 +484,11 @@ def heldout_sets(views: int, pseudo_root: Path, names=("synth", "hololens", "dtu
         _, val = holo_split(holo)
         src = RealSource([(holo, holo / "depth_gt", ".png")], [val])
         entry = src.entries[0]
-        sets["hololens"] = [to_inputs(src.views(entry, r, views, size=(320, 512)))[:2]
-                            for r in sorted(val)[::6]]
+        refs = sorted(val)[::6]
+        sets["hololens"] = [to_inputs(src.views(entry, r, views, size=(320, 512)))[:2] for r in refs]
         # The same frames with every third frame as sources: the baselines of a subsampled sequence.
         sets["hololens_wide"] = [to_inputs(src.views(entry, r, views, size=(320, 512), stride=3))[:2]
-                                 for r in sorted(val)[::6]]
+                                 for r in refs]
     dtu = TRAIN_DATA / DTU_VAL_SCAN
     if "dtu" in names and (pseudo_root / DTU_VAL_SCAN / "depth").is_dir():
         src = RealSource([(dtu, pseudo_root / DTU_VAL_SCAN / "depth", ".pfm")])
@@ -515,9 +515,7 @@ def evaluate(model, sets) -> dict:
                 per_stage[k].append(float(err[mask].abs().median()))
         if sets["synth"]:
             rec["synth_median"] = [round(float(np.median(x)), 5) for x in per_stage]
-        for name in ("hololens", "hololens_wide", "dtu"):
-            if name not in sets:
-                continue
+        for name in [n for n in sets if n != "synth"]:  # the real sets heldout_sets built
             errs, confs, bg = [], [], []
             for item in sets[name]:
                 (inputs, gt), extra = item[:2], item[2:]
