@@ -53,6 +53,7 @@ class Stage(nn.Module):
         self.planes = cfg.planes[k]
         self.range_share = cfg.ranges[k]
         self.confidence_planes = cfg.confidence_planes
+        self.window = cfg.regression_window[k]
         self.sampler = sampler
         self.chunk = planes_per_chunk(cfg.feature_channels[k], STAGE_SCALES[k])
         self.reg = CostRegNet(cfg.feature_channels[k], cfg.reg_base)
@@ -67,7 +68,7 @@ class Stage(nn.Module):
 
     def outputs(self, prob, hyp, depth_min, depth_max, previous_confidence=None):
         """Depth, confidence and sample cost from the probability volume over ``hyp``."""
-        depth = regress_depth(prob, hyp)
+        depth = regress_depth(prob, hyp, self.window)
         conf = cascade_confidence(photometric_confidence(prob, self.confidence_planes), previous_confidence)
         spacing = self.range_share * (depth_max - depth_min) / self.planes
         return depth, conf, sample_cost(prob, hyp, depth, spacing)

@@ -10,10 +10,14 @@ measured parity goes into ``manifest.json``.
 Tolerances (per output): depth and hypotheses 1e-4 of the depth range; confidence and sample
 cost 1e-3 absolute (probabilities whose worst pixel amplifies rounding; see TOLERANCE); features
 1e-4 of their largest magnitude. Pieces are checked on
-their largest error. The whole ``chain`` is checked on the 99.9th percentile: four stages
-compound float rounding, and at a few pixels it flips the confidence window's plane index (a
-floor) or a SampleNet placement, which moves those pixels' outputs by far more than rounding
-(trained demo weights: 1.5e-4 of the range and 1.1e-3 of confidence), hence 1e-3 and 1e-2 there.
+their largest error. The whole ``chain`` is checked on the 99th percentile: four stages
+compound float rounding, and at a few pixels it flips a discrete choice (the confidence window's
+plane index, a floor; a regression window's peak; a SampleNet placement), which moves those
+pixels' outputs by far more than rounding (trained demo weights: 1.5e-4 of the range and 1.1e-3
+of confidence), hence 1e-3 and 1e-2 there. One flip at a stage-1 pixel reaches every later stage
+through the upsampling: 88 full-resolution pixels (0.18 % of a 192x256 check) moved by up to
+6e-2 of confidence for one trained model, whose 99.5th percentile stayed at 6e-5. A wiring fault
+moves most pixels, so the 99th percentile still catches it while one flip passes.
 """
 
 from __future__ import annotations
@@ -44,7 +48,8 @@ CHECK_SHAPES = ((192, 256, 4), (128, 320, 2))  # other shapes the export is chec
 # rounding (the trained demo's stage 4 at 192x256: sample cost 1.4e-4 and confidence 1.5e-4 from ONNX
 # Runtime against PyTorch, depth 5e-6 of the range, once the warping merely reordered its products).
 TOLERANCE = {"depth": 1e-4, "hypotheses": 1e-4, "confidence": 1e-3, "sample_cost": 1e-3, "features": 1e-4}
-CHAIN_TOLERANCE = {"depth": 1e-3, "confidence": 1e-2}  # on the 99.9th percentile, see above
+CHAIN_TOLERANCE = {"depth": 1e-3, "confidence": 1e-2}  # on the 99th percentile, see above
+CHAIN_QUANTILE = 0.99
 
 
 class _Recorder:
@@ -112,11 +117,11 @@ def _stamp(model_proto, contract):
 
 
 def _parity(name, got: dict, want: dict, depth_span: float) -> dict:
-    """Max error (``chain``: 99.9th percentile) per output, normalised as TOLERANCE says."""
+    """Max error (``chain``: its CHAIN_QUANTILE) per output, normalised as TOLERANCE says."""
     errs = {}
     for key, ref in want.items():
         diff = np.abs(got[key] - ref)
-        diff = float(np.quantile(diff, 0.999) if name == "chain" else diff.max()) if ref.size else 0.0
+        diff = float(np.quantile(diff, CHAIN_QUANTILE) if name == "chain" else diff.max()) if ref.size else 0.0
         if key.startswith("features"):
             errs[key] = diff / (float(np.abs(ref).max()) + 1e-12)
         elif key in ("depth", "hypotheses"):

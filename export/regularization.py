@@ -48,9 +48,20 @@ class CostRegNet(nn.Module):
         return self.prob(x).squeeze(1)
 
 
-def regress_depth(prob: torch.Tensor, hyp: torch.Tensor) -> torch.Tensor:
-    """Expected depth ``sum_j L_j P_j``: prob, hyp ``(B, D, h, w)`` -> ``(B, h, w)``."""
-    return (prob * hyp).sum(1)
+def regress_depth(prob: torch.Tensor, hyp: torch.Tensor, window: int = 0) -> torch.Tensor:
+    """Expected depth ``sum_j L_j P_j``: prob, hyp ``(B, D, h, w)`` -> ``(B, h, w)``.
+
+    With ``window`` > 0 the expectation is over the planes within ``window`` of the most probable
+    one, renormalised: where the probability is split between two distant surfaces (a wide first
+    stage on real images), the full expectation lands between them, on neither.
+    """
+    if window <= 0:
+        return (prob * hyp).sum(1)
+    d = prob.shape[1]
+    index = torch.arange(d, dtype=prob.dtype, device=prob.device).view(1, d, 1, 1)
+    peak = prob.argmax(1, keepdim=True).to(prob.dtype)
+    near = prob * ((index - peak).abs() <= window).to(prob.dtype)
+    return (near * hyp).sum(1) / near.sum(1).clamp_min(1e-12)
 
 
 def photometric_confidence(prob: torch.Tensor, planes: int = 4) -> torch.Tensor:

@@ -28,6 +28,9 @@ class ModelConfig:
     patch_size: int = 8            # SampleNet patch embedding
     sample_channels: int = 32      # SampleNet width
     confidence_planes: int = 4     # photometric confidence: probability mass of the nearest planes
+    # Per stage, depth is the expectation over the planes within this many of the most probable
+    # one (0: over all planes, the paper's regression).
+    regression_window: tuple[int, ...] = (0, 0, 0, 0)
 
     @property
     def stages(self) -> int:
@@ -42,7 +45,7 @@ class ModelConfig:
         n = len(self.planes)
         if n != len(STAGE_SCALES):
             raise OptionsError(f"planes: the network has {len(STAGE_SCALES)} stages, got {n} plane counts")
-        for name in ("feature_channels", "ranges", "sampling"):
+        for name in ("feature_channels", "ranges", "sampling", "regression_window"):
             if len(getattr(self, name)) != n:
                 raise OptionsError(f"{name}: needs one value per stage ({n}), got {len(getattr(self, name))}")
         for k, d in enumerate(self.planes):
@@ -56,6 +59,9 @@ class ModelConfig:
                 raise OptionsError(f"sampling: stage {k + 1} is {s!r}; expected one of {SAMPLINGS}")
         if self.sampling[0] != "uniform":
             raise OptionsError("sampling: stage 1 has no previous depth and must be 'uniform'")
+        for k, r in enumerate(self.regression_window):
+            if not isinstance(r, int) or r < 0:
+                raise OptionsError(f"regression_window: stage {k + 1} has {r!r}; must be a whole number >= 0")
         for name in ("feature_base", "reg_base", "patch_size", "sample_channels", "confidence_planes"):
             if getattr(self, name) < 1:
                 raise OptionsError(f"{name}: must be positive, got {getattr(self, name)}")

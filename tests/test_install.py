@@ -6,6 +6,7 @@ with pip (from the machine's package index or wheel cache), and runs the install
 """
 
 import os
+import shutil
 import subprocess
 import sys
 import venv
@@ -31,7 +32,9 @@ def runtime_env(tmp_path_factory):
     assert proc.returncode == 0, proc.stderr[-2000:]
     env = {**os.environ, "SUPERMVS_CACHE": str(tmp / "cache")}
     env.pop("PYTHONPATH", None)
-    return bin_dir, env, tmp
+    yield bin_dir, env, tmp
+    # About 2 GB (OpenVINO, Open3D, ONNX Runtime): pytest keeps its last three runs' folders.
+    shutil.rmtree(tmp / "venv", ignore_errors=True)
 
 
 def run(bin_dir, env, *args, cwd=None):

@@ -32,6 +32,7 @@ def test_default_config_is_the_papers():
     assert cfg.planes == (48, 16, 8, 8) and cfg.ranges == (1.0, 0.38, 0.16, 0.04)
     assert cfg.feature_channels == (64, 32, 16, 8) and cfg.sampling[0] == "uniform"
     assert ModelConfig.from_dict(cfg.to_dict()) == cfg
+    assert cfg.regression_window == (0, 0, 0, 0)  # the paper regresses over all planes
 
 
 def test_uniform_ablation_has_no_samplenet():
@@ -41,7 +42,9 @@ def test_uniform_ablation_has_no_samplenet():
 
 
 @pytest.mark.parametrize("kw,field", [({"planes": (48, 16, 8, 6)}, "planes"), ({"ranges": (1, 0.38, 0.16, 2)}, "ranges"),
-                                      ({"sampling": ("nonuniform",) * 4}, "sampling")])
+                                      ({"sampling": ("nonuniform",) * 4}, "sampling"),
+                                      ({"regression_window": (2, 0, 0)}, "regression_window"),
+                                      ({"regression_window": (-1, 0, 0, 0)}, "regression_window")])
 def test_config_validate_names_field(kw, field):
     with pytest.raises(OptionsError, match=field):
         ModelConfig(**kw).validate()

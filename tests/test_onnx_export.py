@@ -83,3 +83,25 @@ def test_all_uniform_model_exports_with_the_same_signatures(tmp_path):
                                                                                 "depth_range"]
     depth, conf = run_chain(backend, *synthetic_rig(3, 128, 192, seed=4), whole=True)
     assert depth.shape == (128, 192) and np.isfinite(depth).all()
+
+
+def test_windowed_regression_exports_and_is_recorded(tmp_path):
+    """A stage-1 regression window is a graph change (ArgMax): the export's own parity checks pass
+    against PyTorch and the manifest's configuration carries the window for the runner."""
+    from dataclasses import replace
+
+    from supermvs_export.checkpoint import init_model, save_checkpoint
+    from supermvs_export.network import SuperMVS
+
+    base = init_model(seed=3)
+    model = SuperMVS(replace(base.cfg, regression_window=(2, 0, 0, 0)))
+    model.load_state_dict(base.state_dict())
+    ckpt = tmp_path / "windowed.pt"
+    save_checkpoint(ckpt, model.eval(), meta={"kind": "random-init"})
+    manifest = export_model(ckpt, tmp_path / "windowed", log=lambda m: None)
+    assert manifest["config"]["regression_window"] == [2, 0, 0, 0]
+    ops = {n.op_type for n in onnx.load(str(tmp_path / "windowed" / "stage1.onnx")).graph.node}
+    assert "ArgMax" in ops
+    assert "ArgMax" not in {n.op_type for n in onnx.load(str(tmp_path / "windowed" / "stage2.onnx")).graph.node}
+    backend = OnnxBackend(tmp_path / "windowed")
+    assert backend.config.regression_window == (2, 0, 0, 0)

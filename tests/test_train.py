@@ -149,12 +149,13 @@ def test_plane_cross_entropy_prefers_the_right_planes():
 def test_few_training_steps_then_resume_from_the_snapshot(tmp_path):
     out, snap = tmp_path / "run", tmp_path / "snap.pt"
     common = ["--out", str(out), "--mix", "synth=1", "--synth-style", "varied", "--heldout", "synth",
-              "--calibration-samples", "1", "--snapshot", str(snap), "--threads", "2"]
+              "--calibration-samples", "1", "--snapshot", str(snap), "--threads", "2", "--regression-window", "2,0,0,0"]
     assert train.main(common + ["--steps", "6", "--stop-at", "2", "--eval-every", "2"]) == 0
     from supermvs_export.checkpoint import load_model
 
     model, meta = load_model(out / "model.pt")
     assert meta["step"] == 2 and len(meta["heldout"]["synth_median"]) == 4
+    assert model.cfg.regression_window == (2, 0, 0, 0)  # the option reaches the checkpoint's configuration
     assert all(np.isfinite(meta["heldout"]["synth_median"]))
     state = torch.load(snap, weights_only=True)
     assert state["step"] == 2 and all(v.dtype == torch.float16 for v in state["model"].values() if v.is_floating_point())

@@ -46,7 +46,7 @@ import math
 import shutil
 import sys
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -581,6 +581,18 @@ def parse_mix(text: str) -> dict:
     return mix
 
 
+def parse_window(text: str) -> tuple[int, ...]:
+    try:
+        window = tuple(int(x) for x in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--regression-window: expected whole numbers like 2,0,0,0, "
+                                         f"got {text!r}") from None
+    if len(window) != len(STAGE_SCALES) or min(window) < 0:
+        raise argparse.ArgumentTypeError(f"--regression-window: one number >= 0 per stage "
+                                         f"({len(STAGE_SCALES)}), got {text!r}")
+    return window
+
+
 def save_snapshot(path: Path, model, step: int, meta: dict):
     """Float16 weights and the step, small enough to commit; resumed with a fresh optimizer."""
     state = {k: (v.half() if v.is_floating_point() else v) for k, v in model.state_dict().items()}
@@ -595,6 +607,9 @@ def main(argv=None):
     ap.add_argument("--out", required=True, type=Path)
     ap.add_argument("--init", type=Path, default=None, help="start from this checkpoint's weights")
     ap.add_argument("--uniform", action="store_true", help="train the all-uniform ablation (US)")
+    ap.add_argument("--regression-window", type=parse_window, default=None,
+                    help="per stage, regress depth over the planes within this many of the most probable "
+                         "(e.g. 2,0,0,0; 0 = all planes); default: the --init checkpoint's, else all planes")
     ap.add_argument("--mix", type=parse_mix, default=parse_mix("synth=0.4,hololens=0.3,dtu=0.3"))
     ap.add_argument("--synth-style", choices=["classic", "varied"], default="varied")
     ap.add_argument("--pseudo", type=Path, default=Path("train/pseudo"), help="tools/pseudo_labels.py outputs")
@@ -636,8 +651,15 @@ def main(argv=None):
     torch.manual_seed(args.seed)
     if args.init is not None:
         model, _ = load_model(args.init)
+        if args.regression_window is not None:
+            state = model.state_dict()
+            model = SuperMVS(replace(model.cfg, regression_window=args.regression_window))
+            model.load_state_dict(state)
     else:
-        model = SuperMVS(ModelConfig.uniform() if args.uniform else ModelConfig())
+        cfg = ModelConfig.uniform() if args.uniform else ModelConfig()
+        if args.regression_window is not None:
+            cfg = replace(cfg, regression_window=args.regression_window)
+        model = SuperMVS(cfg)
         for hyp in model.hypotheses:
             if hyp.samplenet is not None:
                 hyp.samplenet.zero_heads()  # start from uniform shares
