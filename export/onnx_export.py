@@ -10,14 +10,15 @@ measured parity goes into ``manifest.json``.
 Tolerances (per output): depth and hypotheses 1e-4 of the depth range; confidence and sample
 cost 1e-3 absolute (probabilities whose worst pixel amplifies rounding; see TOLERANCE); features
 1e-4 of their largest magnitude. Pieces are checked on
-their largest error. The whole ``chain`` is checked on the 99th percentile: four stages
+their largest error. The whole ``chain`` is checked on the 99.5th percentile: four stages
 compound float rounding, and at a few pixels it flips a discrete choice (the confidence window's
 plane index, a floor; a regression window's peak; a SampleNet placement), which moves those
 pixels' outputs by far more than rounding (trained demo weights: 1.5e-4 of the range and 1.1e-3
 of confidence), hence 1e-3 and 1e-2 there. One flip at a stage-1 pixel reaches every later stage
 through the upsampling: 88 full-resolution pixels (0.18 % of a 192x256 check) moved by up to
 6e-2 of confidence for one trained model, whose 99.5th percentile stayed at 6e-5. A wiring fault
-moves most pixels, so the 99th percentile still catches it while one flip passes.
+moves most pixels (a test swaps the chain's sources), so the 99.5th percentile still catches
+it while one or two flips pass.
 """
 
 from __future__ import annotations
@@ -48,8 +49,8 @@ CHECK_SHAPES = ((192, 256, 4), (128, 320, 2))  # other shapes the export is chec
 # rounding (the trained demo's stage 4 at 192x256: sample cost 1.4e-4 and confidence 1.5e-4 from ONNX
 # Runtime against PyTorch, depth 5e-6 of the range, once the warping merely reordered its products).
 TOLERANCE = {"depth": 1e-4, "hypotheses": 1e-4, "confidence": 1e-3, "sample_cost": 1e-3, "features": 1e-4}
-CHAIN_TOLERANCE = {"depth": 1e-3, "confidence": 1e-2}  # on the 99th percentile, see above
-CHAIN_QUANTILE = 0.99
+CHAIN_TOLERANCE = {"depth": 1e-3, "confidence": 1e-2}  # on CHAIN_QUANTILE, see above
+CHAIN_QUANTILE = 0.995
 
 
 class _Recorder:

@@ -60,7 +60,7 @@ class ModelConfig:
         if self.sampling[0] != "uniform":
             raise OptionsError("sampling: stage 1 has no previous depth and must be 'uniform'")
         for k, r in enumerate(self.regression_window):
-            if not isinstance(r, int) or r < 0:
+            if isinstance(r, bool) or not isinstance(r, int) or r < 0:
                 raise OptionsError(f"regression_window: stage {k + 1} has {r!r}; must be a whole number >= 0")
         for name in ("feature_base", "reg_base", "patch_size", "sample_channels", "confidence_planes"):
             if getattr(self, name) < 1:
@@ -70,7 +70,10 @@ class ModelConfig:
         return self
 
     def to_dict(self) -> dict:
-        return {k: list(v) if isinstance(v, tuple) else v for k, v in asdict(self).items()}
+        out = {k: list(v) if isinstance(v, tuple) else v for k, v in asdict(self).items()}
+        if not any(self.regression_window):  # the paper's regression: artifacts stay readable by older toolkits
+            del out["regression_window"]
+        return out
 
     @classmethod
     def from_dict(cls, data: dict) -> "ModelConfig":

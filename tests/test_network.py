@@ -33,6 +33,9 @@ def test_default_config_is_the_papers():
     assert cfg.feature_channels == (64, 32, 16, 8) and cfg.sampling[0] == "uniform"
     assert ModelConfig.from_dict(cfg.to_dict()) == cfg
     assert cfg.regression_window == (0, 0, 0, 0)  # the paper regresses over all planes
+    assert "regression_window" not in cfg.to_dict()  # so older toolkits still read such artifacts
+    windowed = ModelConfig(regression_window=(2, 0, 0, 0))
+    assert ModelConfig.from_dict(windowed.to_dict()) == windowed
 
 
 def test_uniform_ablation_has_no_samplenet():

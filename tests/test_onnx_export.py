@@ -56,6 +56,20 @@ def test_failed_check_reports_every_failure_and_writes_nothing(random_checkpoint
     assert not (tmp_path / "out").exists() and list(tmp_path.iterdir()) == []
 
 
+def test_chain_check_catches_a_wiring_fault(random_checkpoint, tmp_path, monkeypatch):
+    """The whole-chain graph is checked on a percentile, not its worst pixel: a chain that hands
+    the stages their sources' projections in the wrong order must still fail, pieces passing."""
+    from supermvs_export import graphs
+
+    forward = graphs.ChainGraph.forward
+    monkeypatch.setattr(graphs.ChainGraph, "forward", lambda self, *a: forward(self, *a[:5], a[5].flip(1), *a[6:]))
+    monkeypatch.setattr(onnx_export, "CHECK_SHAPES", ((192, 256, 4),))
+    with pytest.raises(ModelContractError) as err:
+        export_model(random_checkpoint, tmp_path / "out", log=lambda m: None)
+    faults = str(err.value).removeprefix("export check failed: ").split("; ")
+    assert faults and all(f.startswith("chain.") for f in faults), faults
+
+
 def test_contracts_cover_every_piece():
     from supermvs_deploy.config import ModelConfig
 

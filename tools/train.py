@@ -27,6 +27,10 @@ Loss per stage k (weights 0.25, 0.5, 1, 2, the paper's):
   backdrop; DTU pixels well outside the object mask), so a blank background reads as "no idea"
   rather than "sure".
 
+``--regression-window 2,0,0,0`` regresses each stage's depth over the planes near its most probable
+one (``ModelConfig.regression_window``; a graph change, no weights of its own); a resumed run keeps
+the window it was trained with and refuses a different one.
+
 BatchNorm (``--batchnorm frozen``, the default): its statistics are set once, on whole samples of
 the mix, and kept through training, so training and deployment normalise alike (``train_mode``).
 
@@ -593,6 +597,15 @@ def parse_window(text: str) -> tuple[int, ...]:
     return window
 
 
+def with_window(model, window):
+    """``model``'s weights under another regression window (``None``: unchanged); a window has no weights."""
+    if window is None or window == model.cfg.regression_window:
+        return model
+    out = SuperMVS(replace(model.cfg, regression_window=window))
+    out.load_state_dict(model.state_dict())
+    return out
+
+
 def save_snapshot(path: Path, model, step: int, meta: dict):
     """Float16 weights and the step, small enough to commit; resumed with a fresh optimizer."""
     state = {k: (v.half() if v.is_floating_point() else v) for k, v in model.state_dict().items()}
@@ -651,33 +664,33 @@ def main(argv=None):
     torch.manual_seed(args.seed)
     if args.init is not None:
         model, _ = load_model(args.init)
-        if args.regression_window is not None:
-            state = model.state_dict()
-            model = SuperMVS(replace(model.cfg, regression_window=args.regression_window))
-            model.load_state_dict(state)
     else:
-        cfg = ModelConfig.uniform() if args.uniform else ModelConfig()
-        if args.regression_window is not None:
-            cfg = replace(cfg, regression_window=args.regression_window)
-        model = SuperMVS(cfg)
+        model = SuperMVS(ModelConfig.uniform() if args.uniform else ModelConfig())
         for hyp in model.hypotheses:
             if hyp.samplenet is not None:
                 hyp.samplenet.zero_heads()  # start from uniform shares
-    model.float()
+    last = args.out / "last.pt"
+    resume = last if last.exists() else args.snapshot if args.snapshot is not None and args.snapshot.exists() else None
+    state = torch.load(resume, map_location="cpu", weights_only=True) if resume else None
+    window = args.regression_window
+    if state is not None and "config" in state:  # a window has no weights: the resumed run's own must hold
+        saved = ModelConfig.from_dict(state["config"]).regression_window
+        if window is not None and window != saved:
+            sys.exit(f"{resume}: trained with --regression-window {','.join(map(str, saved))}, "
+                     f"not {','.join(map(str, window))}: leave the option out to resume, or start a new --out")
+        window = saved
+    model = with_window(model, window).float()
     opt = torch.optim.Adam(model.parameters(), lr=args.lr)
     step = 0
-    last = args.out / "last.pt"
-    if last.exists():
-        state = torch.load(last, map_location="cpu", weights_only=True)
+    if resume == last:
         model.load_state_dict(state["model"])
         opt.load_state_dict(state["optim"])
         step = int(state["step"])
         print(f"resumed from {last} at step {step}", flush=True)
-    elif args.snapshot is not None and args.snapshot.exists():
-        state = torch.load(args.snapshot, map_location="cpu", weights_only=True)
+    elif resume is not None:
         model.load_state_dict({k: v.float() if v.is_floating_point() else v for k, v in state["model"].items()})
         step = int(state["step"])
-        print(f"resumed from {args.snapshot} at step {step} (fresh optimizer)", flush=True)
+        print(f"resumed from {resume} at step {step} (fresh optimizer)", flush=True)
 
     sources = build_sources(args.mix, args.seed, args.synth_style, args.pseudo)
     names = sorted(sources)
@@ -744,7 +757,8 @@ def main(argv=None):
         done = (step >= args.steps or (args.stop_at is not None and step >= args.stop_at)
                 or (args.minutes and time.time() - t_start > 60 * args.minutes))
         if step % 100 == 0 or done:
-            torch.save({"model": model.state_dict(), "optim": opt.state_dict(), "step": step}, str(last) + ".tmp")
+            torch.save({"model": model.state_dict(), "optim": opt.state_dict(), "step": step,
+                        "config": model.cfg.to_dict()}, str(last) + ".tmp")
             Path(str(last) + ".tmp").replace(last)
         if step % args.eval_every == 0 or done:
             publish(model, step, args.calibration_samples if done else 2)
