@@ -69,8 +69,7 @@ class Stage(nn.Module):
     def outputs(self, prob, hyp, depth_min, depth_max, previous_confidence=None):
         """Depth, confidence and sample cost from the probability volume over ``hyp``."""
         depth = regress_depth(prob, hyp, self.window)
-        conf = photometric_confidence(prob, self.confidence_planes, at_peak=self.window > 0)
-        conf = cascade_confidence(conf, previous_confidence)
+        conf = cascade_confidence(photometric_confidence(prob, self.confidence_planes), previous_confidence)
         spacing = self.range_share * (depth_max - depth_min) / self.planes
         return depth, conf, sample_cost(prob, hyp, depth, spacing)
 

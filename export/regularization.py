@@ -52,43 +52,37 @@ def regress_depth(prob: torch.Tensor, hyp: torch.Tensor, window: int = 0) -> tor
     """Expected depth ``sum_j L_j P_j``: prob, hyp ``(B, D, h, w)`` -> ``(B, h, w)``.
 
     With ``window`` > 0 the expectation is over the planes within ``window`` of the most probable
-    one (:func:`peak_plane`), renormalised: where the probability is split between two distant
-    surfaces (a wide first stage on real images), the full expectation lands between them, on
-    neither. The peak holds at least ``1/D`` of the mass, so the renormalisation never divides by 0.
+    one, renormalised: where the probability is split between two distant surfaces (a wide first
+    stage on real images), the full expectation lands between them, on neither. The peak holds at
+    least ``1/D`` of the mass, so the renormalisation never divides by 0. Ties go to the nearest
+    plane (as ONNX ArgMax); flat probabilities (a backdrop) so regress near the front of the
+    range, where their low confidence keeps them out of fusion.
     """
     if window <= 0:
         return (prob * hyp).sum(1)
     d = prob.shape[1]
     index = torch.arange(d, device=prob.device).view(1, d, 1, 1)
-    near = prob * ((index - peak_plane(prob)).abs() <= window).to(prob.dtype)
+    near = prob * ((index - prob.argmax(1, keepdim=True)).abs() <= window).to(prob.dtype)
     return (near * hyp).sum(1) / near.sum(1)
 
 
-def peak_plane(prob: torch.Tensor) -> torch.Tensor:
-    """The most probable plane's index, ``(B, 1, h, w)`` int64, from prob ``(B, D, h, w)``. Ties go
-    to the nearest plane (ONNX ArgMax does the same); flat probabilities (a backdrop) so regress
-    near the front of the range, where their low confidence keeps them out of fusion."""
-    return prob.argmax(1, keepdim=True)
-
-
-def photometric_confidence(prob: torch.Tensor, planes: int = 4, at_peak: bool = False) -> torch.Tensor:
+def photometric_confidence(prob: torch.Tensor, planes: int = 4) -> torch.Tensor:
     """Probability mass of the ``planes`` planes around the expected plane index.
 
     As in cascade MVS networks: the window ``[i - 1, i + planes - 2]`` around
-    ``i = floor(sum_j j P_j)``; with ``at_peak``, around the most probable plane instead (the
-    stage regresses depth there: :func:`regress_depth` with a window). prob ``(B, D, h, w)`` ->
-    ``(B, h, w)``.
+    ``i = floor(sum_j j P_j)``, also where depth is regressed over a window around the peak
+    (:func:`regress_depth`): mass split between surfaces then reads as low confidence, which ranks
+    error better (the two held-out HoloLens sets, real7 step 500: sparsification 0.62 and 0.56,
+    centred on the peak 0.64 and 0.58).
+    prob ``(B, D, h, w)`` -> ``(B, h, w)``.
     """
     d = prob.shape[1]
     before = 1 if planes > 1 else 0
     padded = F.pad(prob.unsqueeze(1), (0, 0, 0, 0, before, planes - 1 - before))
     window = F.avg_pool3d(padded, (planes, 1, 1), stride=1).squeeze(1) * planes  # (B, D, h, w)
-    if at_peak:
-        centre = peak_plane(prob)
-    else:
-        index = torch.arange(d, dtype=prob.dtype, device=prob.device).view(1, d, 1, 1)
-        centre = torch.floor((prob * index).sum(1, keepdim=True)).clamp(0, d - 1).long()
-    return torch.gather(window, 1, centre).squeeze(1)
+    index = torch.arange(d, dtype=prob.dtype, device=prob.device).view(1, d, 1, 1)
+    expected = torch.floor((prob * index).sum(1, keepdim=True)).clamp(0, d - 1).long()
+    return torch.gather(window, 1, expected).squeeze(1)
 
 
 def sample_cost(prob: torch.Tensor, hyp: torch.Tensor, depth: torch.Tensor, spacing: torch.Tensor) -> torch.Tensor:

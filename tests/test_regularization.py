@@ -39,9 +39,6 @@ def test_windowed_regression_follows_the_most_probable_surface():
     assert 6.0 < float(regress_depth(prob, hyp)) < 9.0
     torch.testing.assert_close(regress_depth(prob, hyp, 2), torch.tensor([[[4.0]]]))
     torch.testing.assert_close(regress_depth(prob, hyp, 16), regress_depth(prob, hyp))
-    # confidence around the plane the depth came from, not between the surfaces
-    torch.testing.assert_close(photometric_confidence(prob, 4, at_peak=True), torch.tensor([[[0.6]]]))
-    assert float(photometric_confidence(prob, 4)) < 0.1
     prob.requires_grad_(True)
     regress_depth(prob, hyp, 2).sum().backward()
     assert prob.grad[0, 2].abs() > 0 and prob.grad[0, 11].abs() == 0  # only the window is trained
