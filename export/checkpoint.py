@@ -13,6 +13,7 @@ import pickle
 import re
 import warnings
 import zipfile
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -142,3 +143,15 @@ def init_model(seed: int = 0, uniform: bool = False, calibrate: bool = True):
     if calibrate:
         calibrate_batchnorm(model, (calibration_inputs(seed=seed * 7 + s) for s in range(2)))
     return model.eval()
+
+
+def with_regression_window(model, window):
+    """``model``'s weights under another ``ModelConfig.regression_window`` (``None``: ``model``
+    itself). A window has no weights of its own, so a trained model can take one."""
+    from .network import SuperMVS
+
+    if window is None or tuple(window) == model.cfg.regression_window:
+        return model
+    out = SuperMVS(replace(model.cfg, regression_window=tuple(window)))
+    out.load_state_dict(model.state_dict())
+    return out.train(model.training)

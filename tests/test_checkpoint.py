@@ -7,7 +7,7 @@ import pytest
 import torch
 
 from supermvs_deploy.errors import CheckpointError
-from supermvs_export.checkpoint import init_model, load_model, read_checkpoint, save_checkpoint
+from supermvs_export.checkpoint import init_model, load_model, read_checkpoint, save_checkpoint, with_regression_window
 
 
 class _Hostile:
@@ -33,6 +33,16 @@ def test_round_trip(ckpt):
     assert meta["kind"] == "test"
     for (k, a), (_, b) in zip(model.state_dict().items(), ref.state_dict().items()):
         assert torch.equal(a, b), k
+
+
+def test_a_regression_window_keeps_the_weights_and_is_saved(ckpt, tmp_path):
+    model, _ = load_model(ckpt)
+    assert with_regression_window(model, None) is model and with_regression_window(model, (0, 0, 0, 0)) is model
+    windowed = with_regression_window(model, (2, 0, 0, 0))
+    assert windowed.cfg.regression_window == (2, 0, 0, 0) and not windowed.training
+    assert all(torch.equal(a, b) for a, b in zip(windowed.state_dict().values(), model.state_dict().values()))
+    save_checkpoint(tmp_path / "w.pt", windowed)
+    assert load_model(tmp_path / "w.pt")[0].cfg.regression_window == (2, 0, 0, 0)
 
 
 def test_bare_and_prefixed_state_dicts(ckpt, tmp_path):

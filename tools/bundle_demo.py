@@ -1,11 +1,12 @@
 """Bundle a trained checkpoint as the package's demo model.
 
-    python tools/bundle_demo.py train/nus/model.pt
+    python tools/bundle_demo.py train/nus/model.pt [--regression-window 2,0,0,0]
 
 Rounds the weights to float16 (the checkpoint is stored in float16, half the size; the graphs are
 exported from the rounded weights, so checkpoint and graphs agree), exports the ONNX graphs with
 their self-check into ``supermvs_deploy/models/demo/``, and keeps the float16 checkpoint there as
-``model.pt`` for ``--backend torch``.
+``model.pt`` for ``--backend torch``. ``--regression-window`` gives the trained weights another
+``ModelConfig.regression_window`` (a graph change with no weights; recorded in the meta).
 """
 
 from __future__ import annotations
@@ -17,8 +18,9 @@ from pathlib import Path
 
 import torch
 
-from supermvs_export.checkpoint import load_model, save_checkpoint
+from supermvs_export.checkpoint import load_model, save_checkpoint, with_regression_window
 from supermvs_export.onnx_export import export_model
+from train import parse_window
 
 DEST = Path(__file__).resolve().parents[1] / "supermvs_deploy" / "models" / "demo"
 
@@ -27,8 +29,13 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("checkpoint", type=Path)
     ap.add_argument("--out", type=Path, default=DEST)
+    ap.add_argument("--regression-window", type=parse_window, default=None,
+                    help="per stage, e.g. 2,0,0,0 (default: the checkpoint's)")
     args = ap.parse_args(argv)
     model, meta = load_model(args.checkpoint)
+    if args.regression_window is not None and args.regression_window != model.cfg.regression_window:
+        model = with_regression_window(model, args.regression_window)
+        meta = {**meta, "regression_window_set_at_bundling": list(args.regression_window)}
     with torch.no_grad():
         for t in list(model.parameters()) + list(model.buffers()):
             if t.is_floating_point():

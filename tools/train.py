@@ -50,7 +50,7 @@ import math
 import shutil
 import sys
 import time
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -63,7 +63,7 @@ from supermvs_deploy.formats import read_pfm
 from supermvs_deploy.prepare import network_size, prepare_view, stage_projections
 from supermvs_deploy.scene import Camera, read_image_u8, read_scene
 from supermvs_deploy.synth import SynthOptions, render
-from supermvs_export.checkpoint import calibrate_batchnorm, load_model, save_checkpoint
+from supermvs_export.checkpoint import calibrate_batchnorm, load_model, save_checkpoint, with_regression_window
 from supermvs_export.network import SuperMVS
 
 STAGE_WEIGHTS = (0.25, 0.5, 1.0, 2.0)
@@ -597,15 +597,6 @@ def parse_window(text: str) -> tuple[int, ...]:
     return window
 
 
-def with_window(model, window):
-    """``model``'s weights under another regression window (``None``: unchanged); a window has no weights."""
-    if window is None or window == model.cfg.regression_window:
-        return model
-    out = SuperMVS(replace(model.cfg, regression_window=window))
-    out.load_state_dict(model.state_dict())
-    return out
-
-
 def save_snapshot(path: Path, model, step: int, meta: dict):
     """Float16 weights and the step, small enough to commit; resumed with a fresh optimizer."""
     state = {k: (v.half() if v.is_floating_point() else v) for k, v in model.state_dict().items()}
@@ -679,7 +670,7 @@ def main(argv=None):
             sys.exit(f"{resume}: trained with --regression-window {','.join(map(str, saved))}, "
                      f"not {','.join(map(str, window))}: leave the option out to resume, or start a new --out")
         window = saved
-    model = with_window(model, window).float()
+    model = with_regression_window(model, window).float()
     opt = torch.optim.Adam(model.parameters(), lr=args.lr)
     step = 0
     if resume == last:
