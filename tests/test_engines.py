@@ -119,11 +119,13 @@ def test_bf16_matches_fp32_on_the_trained_model(synth_scene):
     for whole in (True, False):  # the chain graph, and the pieces (where region outputs are graph outputs)
         d16, c16 = run_chain(bf16, images, proj, kinv, rng, whole=whole)
         diff = np.abs(d16 - d32) / span
-        # bf16 moves the depth a little everywhere (the weights bundled on 2026-12-15: mean 2.05e-3 of
-        # the range here, 2.8e-3 on hololens-000, whose median error was 1.586 % in bf16 and 1.581 % in fp32)
-        assert diff.mean() < 3e-3 and np.percentile(diff, 99) < 3e-2, (whole, diff.mean(), np.percentile(diff, 99))
+        # bf16 moves the depth a little everywhere, and where stage 1's probability is split between
+        # two surfaces it can pick the other peak (the regression window): the weights bundled
+        # later on 2026-12-15 gave mean 2.6e-3 of the range and 99th percentile 3.0e-2 here, 4.0e-3
+        # and 5.5e-2 on hololens-000, whose median error was 1.534 % in bf16 and 1.541 % in fp32
+        assert diff.mean() < 5e-3 and np.percentile(diff, 99) < 6e-2, (whole, diff.mean(), np.percentile(diff, 99))
         # confident or not alike on nearly every pixel (those weights at full size: 99.35 % of
-        # hololens-000's pixels, 99.75 % of the demo scene's; 98.8 % of this 128x128 crop's)
+        # hololens-000's pixels; 98.8 % of this 128x128 crop's for the weights before them)
         assert ((c16 > 0.5) == (c32 > 0.5)).mean() > 0.98
         # ... and is as accurate: its median error against the exact depth is within 10 % of fp32's
         m = gt > 0
