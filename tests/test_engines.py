@@ -123,9 +123,9 @@ def test_bf16_matches_fp32_on_the_trained_model(synth_scene):
         # two surfaces it can pick the other peak (the regression window): the weights bundled
         # later on 2026-12-15 gave mean 2.6e-3 of the range and 99th percentile 3.0e-2 here, 4.0e-3
         # and 5.5e-2 on hololens-000, whose median error was 1.534 % in bf16 and 1.541 % in fp32
-        assert diff.mean() < 5e-3 and np.percentile(diff, 99) < 6e-2, (whole, diff.mean(), np.percentile(diff, 99))
+        assert diff.mean() < 4e-3 and np.percentile(diff, 99) < 4.5e-2, (whole, diff.mean(), np.percentile(diff, 99))
         # confident or not alike on nearly every pixel (those weights at full size: 99.35 % of
-        # hololens-000's pixels; 98.8 % of this 128x128 crop's for the weights before them)
+        # hololens-000's pixels)
         assert ((c16 > 0.5) == (c32 > 0.5)).mean() > 0.98
         # ... and is as accurate: its median error against the exact depth is within 10 % of fp32's
         m = gt > 0

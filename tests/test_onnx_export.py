@@ -67,7 +67,7 @@ def test_chain_check_catches_a_wiring_fault(random_checkpoint, tmp_path, monkeyp
     with pytest.raises(ModelContractError) as err:
         export_model(random_checkpoint, tmp_path / "out", log=lambda m: None)
     faults = str(err.value).removeprefix("export check failed: ").split("; ")
-    assert faults and all(f.startswith("chain.") for f in faults), faults
+    assert faults != [""] and all(f.startswith("chain.") for f in faults), faults
 
 
 def test_contracts_cover_every_piece():
@@ -100,20 +100,21 @@ def test_all_uniform_model_exports_with_the_same_signatures(tmp_path):
 
 
 def test_windowed_regression_exports_and_is_recorded(tmp_path):
-    """A stage-1 regression window is a graph change (ArgMax): the export's own parity checks pass
-    against PyTorch and the manifest's configuration carries the window for the runner."""
-    from dataclasses import replace
+    """A stage-1 regression window is a graph change (ArgMax), given to trained weights at bundling:
+    the export's own parity checks pass against PyTorch, and the manifest carries the window for the
+    runner and moves the held-out figures measured without it aside."""
+    import bundle_demo
 
     from supermvs_export.checkpoint import init_model, save_checkpoint
-    from supermvs_export.network import SuperMVS
 
-    base = init_model(seed=3)
-    model = SuperMVS(replace(base.cfg, regression_window=(2, 0, 0, 0)))
-    model.load_state_dict(base.state_dict())
-    ckpt = tmp_path / "windowed.pt"
-    save_checkpoint(ckpt, model.eval(), meta={"kind": "random-init"})
-    manifest = export_model(ckpt, tmp_path / "windowed", log=lambda m: None)
+    ckpt = tmp_path / "plain.pt"
+    save_checkpoint(ckpt, init_model(seed=3), meta={"kind": "random-init", "heldout": {"hololens": 0.02}})
+    assert bundle_demo.main([str(ckpt), "--regression-window", "2,0,0,0", "--out", str(tmp_path / "windowed")]) == 0
+    manifest = read_manifest(tmp_path / "windowed")
     assert manifest["config"]["regression_window"] == [2, 0, 0, 0]
+    meta = manifest["checkpoint_meta"]
+    assert meta["regression_window_set_at_bundling"] == [2, 0, 0, 0] and "heldout" not in meta
+    assert meta["heldout_before_window"] == {"hololens": 0.02}
     ops = {n.op_type for n in onnx.load(str(tmp_path / "windowed" / "stage1.onnx")).graph.node}
     assert "ArgMax" in ops
     assert "ArgMax" not in {n.op_type for n in onnx.load(str(tmp_path / "windowed" / "stage2.onnx")).graph.node}

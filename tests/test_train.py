@@ -160,6 +160,8 @@ def test_few_training_steps_then_resume_from_the_snapshot(tmp_path):
     assert model.cfg.regression_window == (2, 0, 0, 0)  # the option reaches the checkpoint's configuration
     state = torch.load(snap, weights_only=True)
     assert state["step"] == 2 and all(v.dtype == torch.float16 for v in state["model"].values() if v.is_floating_point())
+    with pytest.raises(SystemExit, match="last.pt: trained with --regression-window 2,0,0,0"):
+        train.main(common + ["--steps", "6", "--stop-at", "3", "--regression-window", "0,0,0,0"])
     (out / "last.pt").unlink()  # a new session: only the committed snapshot is left
     with pytest.raises(SystemExit, match="snap.pt: trained with --regression-window 2,0,0,0"):
         train.main(common + ["--steps", "6", "--stop-at", "3", "--regression-window", "0,0,0,0"])

@@ -20,7 +20,9 @@ import torch
 
 from supermvs_export.checkpoint import load_model, save_checkpoint, with_regression_window
 from supermvs_export.onnx_export import export_model
-from train import parse_window
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from train import parse_window  # noqa: E402
 
 DEST = Path(__file__).resolve().parents[1] / "supermvs_deploy" / "models" / "demo"
 
@@ -35,7 +37,9 @@ def main(argv=None):
     model, meta = load_model(args.checkpoint)
     if args.regression_window is not None and args.regression_window != model.cfg.regression_window:
         model = with_regression_window(model, args.regression_window)
-        meta = {**meta, "regression_window_set_at_bundling": list(args.regression_window)}
+        # the held-out figures training logged were measured without this window
+        meta = {**{k: v for k, v in meta.items() if k != "heldout"}, "heldout_before_window": meta.get("heldout"),
+                "regression_window_set_at_bundling": list(args.regression_window)}
     with torch.no_grad():
         for t in list(model.parameters()) + list(model.buffers()):
             if t.is_floating_point():

@@ -34,7 +34,7 @@ the window it was trained with and refuses a different one.
 BatchNorm (``--batchnorm frozen``, the default): its statistics are set once, on whole samples of
 the mix, and kept through training, so training and deployment normalise alike (``train_mode``).
 
-Resumable: ``OUT/last.pt`` (model, optimizer, step). ``--snapshot FILE`` also keeps a small
+Resumable: ``OUT/last.pt`` (model, optimizer, step, configuration). ``--snapshot FILE`` also keeps a small
 float16 copy of the weights and step (for committing; a run with no ``OUT/last.pt`` resumes from
 it with a fresh optimizer). Every ``--eval-every`` steps held-out errors go to ``OUT/log.jsonl`` and the
 weights to ``OUT/model.pt`` and ``OUT/model_stepN.pt``. bf16 autocast on the CPU: crops are limited
@@ -613,7 +613,8 @@ def main(argv=None):
     ap.add_argument("--uniform", action="store_true", help="train the all-uniform ablation (US)")
     ap.add_argument("--regression-window", type=parse_window, default=None,
                     help="per stage, regress depth over the planes within this many of the most probable "
-                         "(e.g. 2,0,0,0; 0 = all planes); default: the --init checkpoint's, else all planes")
+                         "(e.g. 2,0,0,0; 0 = all planes); default: a resumed run's, else the --init checkpoint's, "
+                         "else all planes")
     ap.add_argument("--mix", type=parse_mix, default=parse_mix("synth=0.4,hololens=0.3,dtu=0.3"))
     ap.add_argument("--synth-style", choices=["classic", "varied"], default="varied")
     ap.add_argument("--pseudo", type=Path, default=Path("train/pseudo"), help="tools/pseudo_labels.py outputs")
@@ -664,8 +665,9 @@ def main(argv=None):
     resume = last if last.exists() else args.snapshot if args.snapshot is not None and args.snapshot.exists() else None
     state = torch.load(resume, map_location="cpu", weights_only=True) if resume else None
     window = args.regression_window
-    if state is not None and "config" in state:  # a window has no weights: the resumed run's own must hold
-        saved = ModelConfig.from_dict(state["config"]).regression_window
+    if state is not None:  # a window has no weights: the resumed run's own must hold
+        # files from before the window was saved (or existed) were trained without one
+        saved = (ModelConfig.from_dict(state["config"]) if "config" in state else ModelConfig()).regression_window
         if window is not None and window != saved:
             sys.exit(f"{resume}: trained with --regression-window {','.join(map(str, saved))}, "
                      f"not {','.join(map(str, window))}: leave the option out to resume, or start a new --out")
