@@ -172,6 +172,8 @@ def export_model(checkpoint, out_dir, opset: int = DEFAULT_OPSET, sampler: str =
                             "tolerance": {o: CHAIN_TOLERANCE[o] if name == "chain" else
                                           TOLERANCE["features" if o.startswith("features") else o] for o in outs},
                             "parity": {}}
+            if name == "chain":
+                graphs[name]["parity_quantile"] = CHAIN_QUANTILE  # its parity is this quantile, not the worst pixel
             log(f"exported {name}")
 
         so = ort.SessionOptions()

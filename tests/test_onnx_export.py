@@ -21,6 +21,7 @@ def test_manifest_records_contracts_checksums_and_parity(exported):
         assert set(g["parity"]) == {"192x256x4", "128x320x2"}  # shapes other than the traced 128x192x3
         for shape, errs in g["parity"].items():
             assert all(errs[k] <= g["tolerance"][k] for k in errs), (name, shape, errs)
+    assert m["graphs"]["chain"]["parity_quantile"] == onnx_export.CHAIN_QUANTILE  # how the chain's parity reads
     # the graphs carry the contract's symbolic axes
     feats = onnx.load(str(exported / "features.onnx"))
     dims = [d.dim_param or d.dim_value for d in feats.graph.input[0].type.tensor_type.shape.dim]
