@@ -34,10 +34,9 @@ def main(argv=None):
     ap.add_argument("--regression-window", type=parse_window, default=None,
                     help="per stage, e.g. 2,0,0,0 (default: the checkpoint's)")
     args = ap.parse_args(argv)
-    model, meta = load_model(args.checkpoint)
-    if args.regression_window is not None and args.regression_window != model.cfg.regression_window:
-        model = with_regression_window(model, args.regression_window)
-        # the held-out figures training logged were measured without this window
+    trained, meta = load_model(args.checkpoint)
+    model = with_regression_window(trained, args.regression_window)
+    if model is not trained:  # the held-out figures training logged were measured without this window
         meta = {**{k: v for k, v in meta.items() if k != "heldout"}, "heldout_before_window": meta.get("heldout"),
                 "regression_window_set_at_bundling": list(args.regression_window)}
     with torch.no_grad():

@@ -58,6 +58,7 @@ import torch
 import torch.nn.functional as F
 
 from supermvs_deploy.config import STAGE_SCALES, ModelConfig
+from supermvs_deploy.errors import OptionsError
 from supermvs_deploy.evaluate import sparsification_ratio
 from supermvs_deploy.formats import read_pfm
 from supermvs_deploy.prepare import network_size, prepare_view, stage_projections
@@ -586,14 +587,15 @@ def parse_mix(text: str) -> dict:
 
 
 def parse_window(text: str) -> tuple[int, ...]:
+    """``--regression-window``: whole numbers, checked as ``ModelConfig`` checks them."""
     try:
         window = tuple(int(x) for x in text.split(","))
+        ModelConfig(regression_window=window).validate()
     except ValueError:
         raise argparse.ArgumentTypeError(f"--regression-window: expected whole numbers like 2,0,0,0, "
                                          f"got {text!r}") from None
-    if len(window) != len(STAGE_SCALES) or min(window) < 0:
-        raise argparse.ArgumentTypeError(f"--regression-window: one number >= 0 per stage "
-                                         f"({len(STAGE_SCALES)}), got {text!r}")
+    except OptionsError as exc:
+        raise argparse.ArgumentTypeError(f"--regression-window {text}: {exc}") from None
     return window
 
 
