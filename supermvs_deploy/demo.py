@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from .evaluate import EvalOptions, evaluate_clouds, format_cloud_metrics, sparsification_ratio
-from .formats import read_pfm, write_text_atomic
+from .formats import finished_files, read_pfm, write_text_atomic
 from .fusion import FuseOptions, fuse
 from .infer import InferOptions, infer_scene
 from .prepare import prepare_view
@@ -34,7 +34,7 @@ def pixel_errors(run_dir, scene_dir) -> dict[str, tuple[np.ndarray, np.ndarray]]
     """
     run_dir, scene_dir = Path(run_dir), Path(scene_dir)
     out = {}
-    for p in sorted((run_dir / "depth").glob("*.pfm")):
+    for p in finished_files(run_dir / "depth", "*.pfm"):
         pred = read_pfm(p)
         gt = read_pfm(scene_dir / "depth_gt" / p.name)
         if gt.shape != pred.shape:

@@ -125,6 +125,12 @@ def remove_stale_temporaries(folder) -> int:
     return count
 
 
+def finished_files(folder, pattern: str) -> list[Path]:
+    """The files in ``folder`` matching ``pattern`` (``"*.pfm"``), sorted, without :func:`atomic_path`'s
+    temporaries: they end in the target's suffix too, and a killed writer leaves them behind."""
+    return sorted(p for p in Path(folder).glob(pattern) if not p.name.startswith("."))
+
+
 def write_bytes_atomic(path, data: bytes):
     with atomic_path(path) as tmp:
         Path(tmp).write_bytes(data)

@@ -29,7 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import OptionsError, SceneError
-from .formats import read_pfm, read_ply, write_text_atomic
+from .formats import finished_files, read_pfm, read_ply, write_text_atomic
 from .scene import find_image, read_cam, read_image_u8
 
 ASSETS = Path(__file__).parent / "report_assets"
@@ -225,7 +225,7 @@ def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval:
         raise SceneError(run_json, "missing file (not a supermvs-infer run folder?)") from None
     except (OSError, json.JSONDecodeError) as exc:
         raise SceneError(run_json, f"unreadable: {exc}") from None
-    stems = sorted(p.stem for p in (run_dir / "depth").glob("*.pfm"))
+    stems = [p.stem for p in finished_files(run_dir / "depth", "*.pfm")]
     if not stems:
         raise SceneError(run_dir / "depth", "no depth maps")
     units = _units(scene_dir)

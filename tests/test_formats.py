@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from supermvs_deploy.errors import FormatError
-from supermvs_deploy.formats import atomic_path, read_pfm, read_ply, write_pfm, write_ply
+from supermvs_deploy.formats import atomic_path, finished_files, read_pfm, read_ply, write_pfm, write_ply
 
 
 @pytest.mark.parametrize("shape", [(7, 5), (4, 6, 3)])
@@ -71,3 +71,14 @@ def test_atomic_write_leaves_nothing_on_failure(tmp_path):
             tmp.write_bytes(b"half")
             raise RuntimeError("interrupted")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_finished_files_leave_out_a_writers_temporary(tmp_path):
+    """A temporary keeps the target's suffix; one left by a killed run is not an output."""
+    write_pfm(tmp_path / "00000000.pfm", np.zeros((2, 3), np.float32))
+    with atomic_path(tmp_path / "00000001.pfm") as tmp:
+        tmp.write_bytes(b"half")
+        assert tmp.name.endswith(".pfm") and len(list(tmp_path.glob("*.pfm"))) == 2
+        assert finished_files(tmp_path, "*.pfm") == [tmp_path / "00000000.pfm"]
+    assert finished_files(tmp_path, "*.pfm") == [tmp_path / "00000000.pfm", tmp_path / "00000001.pfm"]
+

@@ -16,7 +16,7 @@ import time
 import numpy as np
 import pytest
 
-from supermvs_deploy.formats import read_pfm, read_ply
+from supermvs_deploy.formats import finished_files, read_pfm, read_ply
 from supermvs_deploy.synth import SynthOptions, synthesize
 
 KILLS = int(os.environ.get("SUPERMVS_KILLS", "3"))
@@ -46,7 +46,7 @@ def _kill_at_random(args, seconds: float, rng: random.Random):
 def _whole_files_only(run):
     """Every depth and confidence map under a final name is complete (reads back at full size)."""
     for sub in ("depth", "confidence"):
-        for p in (run / sub).glob("*.pfm") if (run / sub).is_dir() else ():
+        for p in finished_files(run / sub, "*.pfm"):  # a killed writer's temporary may be partial
             assert read_pfm(p).shape == (128, 192), p
 
 
