@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from supermvs_deploy.config import ModelConfig
+from supermvs_deploy.config import WEIGHTLESS, ModelConfig
 from supermvs_deploy.errors import CheckpointError, OptionsError
 from supermvs_deploy.formats import write_bytes_atomic
 
@@ -145,13 +145,19 @@ def init_model(seed: int = 0, uniform: bool = False, calibrate: bool = True):
     return model.eval()
 
 
-def with_regression_window(model, window):
-    """``model``'s weights under another ``ModelConfig.regression_window`` (``None``: ``model``
-    itself). A window has no weights of its own, so a trained model can take one."""
+def with_graph_options(model, **options):
+    """``model``'s weights under other values of ``ModelConfig``'s weightless fields
+    (``config.WEIGHTLESS``: ``regression_window``, ``initial_spacing``); an option given as ``None``
+    keeps the model's own, and with nothing to change ``model`` itself is returned."""
     from .network import SuperMVS
 
-    if window is None or tuple(window) == model.cfg.regression_window:
+    unknown = sorted(set(options) - set(WEIGHTLESS))
+    if unknown:
+        raise ValueError(f"not a weightless configuration field: {', '.join(unknown)}")
+    changes = {k: tuple(v) if isinstance(v, list) else v for k, v in options.items() if v is not None}
+    changes = {k: v for k, v in changes.items() if v != getattr(model.cfg, k)}
+    if not changes:
         return model
-    out = SuperMVS(replace(model.cfg, regression_window=tuple(window)))
+    out = SuperMVS(replace(model.cfg, **changes))
     out.load_state_dict(model.state_dict())
     return out.train(model.training)

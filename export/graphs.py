@@ -46,12 +46,12 @@ class Stage1Graph(nn.Module):
     def __init__(self, model: SuperMVS):
         super().__init__()
         self.stage = model.stages[0]
-        self.planes, self.share = model.cfg.planes[0], model.cfg.ranges[0]
+        self.cfg = model.cfg
 
     def forward(self, features, proj, kinv, depth_range):
         ref, src = features[:1], features[1:].unsqueeze(0)
         dmin, dmax = depth_range[:1], depth_range[1:]
-        hyp = initial_hypotheses(ref, self.planes, self.share, dmin, dmax)
+        hyp = initial_hypotheses(ref, self.cfg, dmin, dmax)
         return self.stage(ref, src, proj.unsqueeze(0), kinv.unsqueeze(0), hyp, dmin, dmax)
 
 

@@ -3,7 +3,7 @@
 Pieces (each exported as one ONNX graph): ``FeatureNet`` over all views; ``Stage`` k =
 warping + variance cost volume (a few planes at a time) + 3D U-Net + depth regression, confidence and sample cost;
 ``HypothesisNet`` k (k >= 2) = SampleNet (or uniform shares) + hypothesis placement from
-the previous stage. Stage 1 builds its own uniform hypotheses over the whole range.
+the previous stage. Stage 1 builds its own hypotheses over the whole range (:func:`initial_hypotheses`).
 
 No Python-side data-dependent control flow, no ``.item()``, no matrix inverse in the graph:
 projections and inverse intrinsics come from the host.
@@ -74,11 +74,23 @@ class Stage(nn.Module):
         return depth, conf, sample_cost(prob, hyp, depth, spacing)
 
 
-def initial_hypotheses(ref: torch.Tensor, planes: int, range_share: float, depth_min, depth_max):
-    """Stage 1: uniform planes over ``range_share`` of the range, centred in it; ``(B, D, h, w)``."""
+def initial_hypotheses(ref: torch.Tensor, cfg: ModelConfig, depth_min, depth_max):
+    """Stage 1's ``cfg.planes[0]`` planes over ``cfg.ranges[0]`` of the range, centred in it,
+    ``(B, D, h, w)`` for ``ref`` ``(B, C, h, w)``: evenly spaced in depth, or with
+    ``cfg.initial_spacing == "log_depth"`` in log depth (plane j at ``d_lo (d_max / d_lo)^t_j``,
+    ``t_j`` the cell centres, ``d_lo = max(d_min, floor)``), so one plane step is the same share of
+    the depth everywhere: unit-free, as depth itself is.
+    """
     b, _, h, w = ref.shape
-    center = (0.5 * (depth_min + depth_max)).view(b, 1, 1).expand(b, h, w)
-    return uniform_hypotheses(center, planes, range_share * (depth_max - depth_min), depth_floor(depth_min, depth_max))
+    planes, share = cfg.planes[0], cfg.ranges[0]
+    floor = depth_floor(depth_min, depth_max)
+    if cfg.initial_spacing == "depth":
+        center = (0.5 * (depth_min + depth_max)).view(b, 1, 1).expand(b, h, w)
+        return uniform_hypotheses(center, planes, share * (depth_max - depth_min), floor)
+    low = torch.maximum(depth_min, floor).view(b, 1)
+    t = 0.5 + share * ((torch.arange(planes, dtype=ref.dtype, device=ref.device) + 0.5) / planes - 0.5)
+    hyp = low * torch.exp(t.view(1, planes) * torch.log(depth_max.view(b, 1) / low))
+    return hyp.view(b, planes, 1, 1).expand(b, planes, h, w)
 
 
 class HypothesisNet(nn.Module):
@@ -140,7 +152,7 @@ class SuperMVS(nn.Module):
         for k, stage in enumerate(self.stages):
             f = feats[k].unflatten(0, (b, n))
             if k == 0:
-                hyp = initial_hypotheses(f[:, 0], self.cfg.planes[0], self.cfg.ranges[0], depth_min, depth_max)
+                hyp = initial_hypotheses(f[:, 0], self.cfg, depth_min, depth_max)
             else:
                 hyp = self.hypotheses[k - 1](cost, depth, images[:, 0], depth_min, depth_max)
             prob = stage.probability(f[:, 0], f[:, 1:], proj[:, k], kinv[:, k], hyp)

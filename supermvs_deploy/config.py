@@ -5,6 +5,9 @@ Defaults are the paper's implementation section (SPEC section 1): four stages at
 H/4, H/2 and H with 64/32/16/8 feature channels, 48/16/8/8 planes, hypothesis ranges
 1.0/0.38/0.16/0.04 of ``d_max - d_min``, stage 1 uniform and the others placed by
 SampleNet. ``ModelConfig.uniform()`` is the paper's US ablation (every stage uniform).
+Two fields change graphs but have no weights, so trained weights can take them at bundling:
+``regression_window`` and ``initial_spacing``; at their defaults (the paper's) they are left out
+of the serialized form, which older toolkits then still read.
 """
 
 from __future__ import annotations
@@ -14,6 +17,11 @@ from dataclasses import asdict, dataclass, fields
 from .errors import OptionsError
 
 SAMPLINGS = ("uniform", "nonuniform")
+# Stage 1's planes: evenly spaced in depth (the paper) or in log depth, finer near the front of the
+# range, where a plane step moves the image most (hololens-000, 0.5-7 m: 46 % of its pixels in the
+# first 20 % of the range).
+SPACINGS = ("depth", "log_depth")
+WEIGHTLESS = ("regression_window", "initial_spacing")  # fields that change graphs, not weights
 STAGE_SCALES = (8, 4, 2, 1)  # each stage's resolution is H / scale
 
 
@@ -31,6 +39,7 @@ class ModelConfig:
     # Per stage, depth is the expectation over the planes within this many of the most probable
     # one (0: over all planes, the paper's regression).
     regression_window: tuple[int, ...] = (0, 0, 0, 0)
+    initial_spacing: str = "depth"
 
     @property
     def stages(self) -> int:
@@ -57,6 +66,8 @@ class ModelConfig:
         for k, s in enumerate(self.sampling):
             if s not in SAMPLINGS:
                 raise OptionsError(f"sampling: stage {k + 1} is {s!r}; expected one of {SAMPLINGS}")
+        if self.initial_spacing not in SPACINGS:
+            raise OptionsError(f"initial_spacing: {self.initial_spacing!r}; expected one of {SPACINGS}")
         if self.sampling[0] != "uniform":
             raise OptionsError("sampling: stage 1 has no previous depth and must be 'uniform'")
         for k, r in enumerate(self.regression_window):
@@ -71,8 +82,9 @@ class ModelConfig:
 
     def to_dict(self) -> dict:
         out = {k: list(v) if isinstance(v, tuple) else v for k, v in asdict(self).items()}
-        if not any(self.regression_window):  # the paper's regression: artifacts stay readable by older toolkits
-            del out["regression_window"]
+        for name in WEIGHTLESS:  # at the paper's defaults: artifacts stay readable by older toolkits
+            if getattr(self, name) == getattr(ModelConfig, name):
+                del out[name]
         return out
 
     @classmethod

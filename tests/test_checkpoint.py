@@ -7,7 +7,7 @@ import pytest
 import torch
 
 from supermvs_deploy.errors import CheckpointError
-from supermvs_export.checkpoint import init_model, load_model, read_checkpoint, save_checkpoint, with_regression_window
+from supermvs_export.checkpoint import init_model, load_model, read_checkpoint, save_checkpoint, with_graph_options
 
 
 class _Hostile:
@@ -35,14 +35,18 @@ def test_round_trip(ckpt):
         assert torch.equal(a, b), k
 
 
-def test_a_regression_window_keeps_the_weights_and_is_saved(ckpt, tmp_path):
+def test_weightless_options_keep_the_weights_and_are_saved(ckpt, tmp_path):
     model, _ = load_model(ckpt)
-    assert with_regression_window(model, None) is model and with_regression_window(model, (0, 0, 0, 0)) is model
-    windowed = with_regression_window(model, (2, 0, 0, 0))
-    assert windowed.cfg.regression_window == (2, 0, 0, 0) and not windowed.training
-    assert all(torch.equal(a, b) for a, b in zip(windowed.state_dict().values(), model.state_dict().values()))
-    save_checkpoint(tmp_path / "w.pt", windowed)
-    assert load_model(tmp_path / "w.pt")[0].cfg.regression_window == (2, 0, 0, 0)
+    assert with_graph_options(model) is model
+    assert with_graph_options(model, regression_window=None, initial_spacing="depth") is model
+    changed = with_graph_options(model, regression_window=(2, 0, 0, 0), initial_spacing="log_depth")
+    assert changed.cfg.regression_window == (2, 0, 0, 0) and changed.cfg.initial_spacing == "log_depth"
+    assert not changed.training
+    assert all(torch.equal(a, b) for a, b in zip(changed.state_dict().values(), model.state_dict().values()))
+    save_checkpoint(tmp_path / "w.pt", changed)
+    assert load_model(tmp_path / "w.pt")[0].cfg == changed.cfg
+    with pytest.raises(ValueError, match="planes"):
+        with_graph_options(model, planes=(8, 8, 8, 8))  # that one has weights
 
 
 def test_bare_and_prefixed_state_dicts(ckpt, tmp_path):

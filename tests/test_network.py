@@ -34,8 +34,9 @@ def test_default_config_is_the_papers():
     assert ModelConfig.from_dict(cfg.to_dict()) == cfg
     assert cfg.regression_window == (0, 0, 0, 0)  # the paper regresses over all planes
     assert "regression_window" not in cfg.to_dict()  # so older toolkits still read such artifacts
-    windowed = ModelConfig(regression_window=(2, 0, 0, 0))
-    assert ModelConfig.from_dict(windowed.to_dict()) == windowed
+    assert cfg.initial_spacing == "depth" and "initial_spacing" not in cfg.to_dict()
+    changed = ModelConfig(regression_window=(2, 0, 0, 0), initial_spacing="log_depth")
+    assert ModelConfig.from_dict(changed.to_dict()) == changed
 
 
 def test_uniform_ablation_has_no_samplenet():
@@ -47,7 +48,8 @@ def test_uniform_ablation_has_no_samplenet():
 @pytest.mark.parametrize("kw,field", [({"planes": (48, 16, 8, 6)}, "planes"), ({"ranges": (1, 0.38, 0.16, 2)}, "ranges"),
                                       ({"sampling": ("nonuniform",) * 4}, "sampling"),
                                       ({"regression_window": (2, 0, 0)}, "regression_window"),
-                                      ({"regression_window": (-1, 0, 0, 0)}, "regression_window")])
+                                      ({"regression_window": (-1, 0, 0, 0)}, "regression_window"),
+                                      ({"initial_spacing": "inverse"}, "initial_spacing")])
 def test_config_validate_names_field(kw, field):
     with pytest.raises(OptionsError, match=field):
         ModelConfig(**kw).validate()
@@ -61,3 +63,28 @@ def test_flop_count_per_piece(model):
     assert all(row["gflops"] > 0 for row in report["pieces"].values())
     bigger = count_flops(model, 256, 384, 3)
     assert bigger["gflops"] == pytest.approx(4 * report["gflops"], rel=0.02)  # convs scale with pixels
+
+
+@pytest.mark.parametrize("unit", [1.0, 1000.0])
+def test_log_depth_planes_step_by_one_ratio_over_the_range(unit):
+    """Stage 1 in log depth: increasing planes inside the range whose neighbours keep one depth
+    ratio (each plane step is the same share of the depth), the same in metres as in millimetres;
+    a range that starts at 0 starts at the floor instead."""
+    from supermvs_export.network import initial_hypotheses
+
+    cfg = ModelConfig(initial_spacing="log_depth")
+    ref = torch.zeros(2, 8, 3, 5)
+    dmin, dmax = torch.tensor([0.5, 0.0]) * unit, torch.tensor([7.0, 4.0]) * unit
+    hyp = initial_hypotheses(ref, cfg, dmin, dmax)
+    assert hyp.shape == (2, 48, 3, 5) and torch.equal(hyp[..., :1, :1].expand_as(hyp), hyp)
+    planes = hyp[0, :, 0, 0].double()
+    ratio = planes[1:] / planes[:-1]
+    assert torch.allclose(ratio, ratio[0], rtol=1e-5) and ratio[0] > 1
+    assert planes[0] > 0.5 * unit and planes[-1] < 7.0 * unit
+    assert torch.allclose(planes[0] * planes[-1], torch.tensor(0.5 * 7.0 * unit * unit, dtype=torch.float64),
+                          rtol=1e-4)  # symmetric about the range's geometric middle
+    floor = 1e-4 * 4.0 * unit
+    assert hyp[1].min() > floor and hyp[1].max() < 4.0 * unit
+    uniform = initial_hypotheses(ref, ModelConfig(), dmin, dmax)[0, :, 0, 0]
+    assert planes[1] - planes[0] < (uniform[1] - uniform[0]) / 4  # finer near the front (0.029 vs 0.135)
+

@@ -151,13 +151,14 @@ def test_few_training_steps_then_resume_from_the_snapshot(tmp_path):
     common = ["--out", str(out), "--mix", "synth=1", "--synth-style", "varied", "--heldout", "synth",
               "--calibration-samples", "1", "--snapshot", str(snap), "--threads", "2"]
     assert train.main(common + ["--steps", "6", "--stop-at", "2", "--eval-every", "2",
-                                "--regression-window", "2,0,0,0"]) == 0
+                                "--regression-window", "2,0,0,0", "--initial-spacing", "log_depth"]) == 0
     from supermvs_export.checkpoint import load_model
 
     model, meta = load_model(out / "model.pt")
     assert meta["step"] == 2 and len(meta["heldout"]["synth_median"]) == 4
     assert all(np.isfinite(meta["heldout"]["synth_median"]))
-    assert model.cfg.regression_window == (2, 0, 0, 0)  # the option reaches the checkpoint's configuration
+    assert model.cfg.regression_window == (2, 0, 0, 0)  # the options reach the checkpoint's configuration
+    assert model.cfg.initial_spacing == "log_depth"
     state = torch.load(snap, weights_only=True)
     assert state["step"] == 2 and all(v.dtype == torch.float16 for v in state["model"].values() if v.is_floating_point())
     with pytest.raises(SystemExit, match="last.pt: trained with --regression-window 2,0,0,0"):
@@ -165,7 +166,10 @@ def test_few_training_steps_then_resume_from_the_snapshot(tmp_path):
     (out / "last.pt").unlink()  # a new session: only the committed snapshot is left
     with pytest.raises(SystemExit, match="snap.pt: trained with --regression-window 2,0,0,0"):
         train.main(common + ["--steps", "6", "--stop-at", "3", "--regression-window", "0,0,0,0"])
+    with pytest.raises(SystemExit, match="snap.pt: trained with --initial-spacing log_depth, not depth"):
+        train.main(common + ["--steps", "6", "--stop-at", "3", "--initial-spacing", "depth"])
     assert train.main(common + ["--steps", "6", "--stop-at", "3", "--eval-every", "100"]) == 0
     log = [json.loads(line) for line in (out / "log.jsonl").read_text().splitlines()]
     assert log[-1]["step"] == 3 and torch.load(out / "last.pt", weights_only=True)["step"] == 3
-    assert load_model(out / "model.pt")[0].cfg.regression_window == (2, 0, 0, 0)  # resumed with its window
+    resumed = load_model(out / "model.pt")[0].cfg  # resumed with its own options
+    assert resumed.regression_window == (2, 0, 0, 0) and resumed.initial_spacing == "log_depth"

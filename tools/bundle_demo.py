@@ -1,12 +1,13 @@
 """Bundle a trained checkpoint as the package's demo model.
 
-    python tools/bundle_demo.py train/nus/model.pt [--regression-window 2,0,0,0]
+    python tools/bundle_demo.py train/nus/model.pt [--regression-window 2,0,0,0] [--initial-spacing log_depth]
 
 Rounds the weights to float16 (the checkpoint is stored in float16, half the size; the graphs are
 exported from the rounded weights, so checkpoint and graphs agree), exports the ONNX graphs with
 their self-check into ``supermvs_deploy/models/demo/``, and keeps the float16 checkpoint there as
-``model.pt`` for ``--backend torch``. ``--regression-window`` gives the trained weights another
-``ModelConfig.regression_window`` (a graph change with no weights; recorded in the meta).
+``model.pt`` for ``--backend torch``. ``--regression-window`` and ``--initial-spacing`` give the
+trained weights other values of those ``ModelConfig`` fields (graph changes with no weights;
+recorded in the meta).
 """
 
 from __future__ import annotations
@@ -18,7 +19,8 @@ from pathlib import Path
 
 import torch
 
-from supermvs_export.checkpoint import load_model, save_checkpoint, with_regression_window
+from supermvs_deploy.config import SPACINGS, WEIGHTLESS
+from supermvs_export.checkpoint import load_model, save_checkpoint, with_graph_options
 from supermvs_export.onnx_export import export_model
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -33,12 +35,15 @@ def main(argv=None):
     ap.add_argument("--out", type=Path, default=DEST)
     ap.add_argument("--regression-window", type=parse_window, default=None,
                     help="per stage, e.g. 2,0,0,0 (default: the checkpoint's)")
+    ap.add_argument("--initial-spacing", choices=SPACINGS, default=None, help="default: the checkpoint's")
     args = ap.parse_args(argv)
     trained, meta = load_model(args.checkpoint)
-    model = with_regression_window(trained, args.regression_window)
-    if model is not trained:  # the held-out figures training logged were measured without this window
-        meta = {**{k: v for k, v in meta.items() if k != "heldout"}, "heldout_before_window": meta.get("heldout"),
-                "regression_window_set_at_bundling": list(args.regression_window)}
+    model = with_graph_options(trained, regression_window=args.regression_window,
+                               initial_spacing=args.initial_spacing)
+    if model is not trained:  # the held-out figures training logged were measured without these
+        changed = {k: getattr(model.cfg, k) for k in WEIGHTLESS if getattr(model.cfg, k) != getattr(trained.cfg, k)}
+        meta = {**{k: v for k, v in meta.items() if k != "heldout"}, "heldout_before_bundling": meta.get("heldout"),
+                "set_at_bundling": changed}
     with torch.no_grad():
         for t in list(model.parameters()) + list(model.buffers()):
             if t.is_floating_point():

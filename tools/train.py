@@ -28,8 +28,9 @@ Loss per stage k (weights 0.25, 0.5, 1, 2, the paper's):
   rather than "sure".
 
 ``--regression-window 2,0,0,0`` regresses each stage's depth over the planes near its most probable
-one (``ModelConfig.regression_window``; a graph change, no weights of its own); a resumed run keeps
-the window it was trained with and refuses a different one.
+one (``ModelConfig.regression_window``); ``--initial-spacing log_depth`` spaces stage 1's planes
+evenly in log depth (``ModelConfig.initial_spacing``). Both are graph changes with no weights of
+their own; a resumed run keeps the values it was trained with and refuses others.
 
 BatchNorm (``--batchnorm frozen``, the default): its statistics are set once, on whole samples of
 the mix, and kept through training, so training and deployment normalise alike (``train_mode``).
@@ -57,14 +58,14 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from supermvs_deploy.config import STAGE_SCALES, ModelConfig
+from supermvs_deploy.config import SPACINGS, STAGE_SCALES, ModelConfig
 from supermvs_deploy.errors import OptionsError
 from supermvs_deploy.evaluate import sparsification_ratio
 from supermvs_deploy.formats import read_pfm
 from supermvs_deploy.prepare import network_size, prepare_view, stage_projections
 from supermvs_deploy.scene import Camera, read_image_u8, read_scene
 from supermvs_deploy.synth import SynthOptions, render
-from supermvs_export.checkpoint import calibrate_batchnorm, load_model, save_checkpoint, with_regression_window
+from supermvs_export.checkpoint import calibrate_batchnorm, load_model, save_checkpoint, with_graph_options
 from supermvs_export.network import SuperMVS
 
 STAGE_WEIGHTS = (0.25, 0.5, 1.0, 2.0)
@@ -599,6 +600,11 @@ def parse_window(text: str) -> tuple[int, ...]:
     return window
 
 
+def option_text(value) -> str:
+    """A configuration value as its command-line option spells it."""
+    return ",".join(map(str, value)) if isinstance(value, tuple) else str(value)
+
+
 def save_snapshot(path: Path, model, step: int, meta: dict):
     """Float16 weights and the step, small enough to commit; resumed with a fresh optimizer."""
     state = {k: (v.half() if v.is_floating_point() else v) for k, v in model.state_dict().items()}
@@ -617,6 +623,9 @@ def main(argv=None):
                     help="per stage, regress depth over the planes within this many of the most probable "
                          "(e.g. 2,0,0,0; 0 = all planes); default: a resumed run's, else the --init checkpoint's, "
                          "else all planes")
+    ap.add_argument("--initial-spacing", choices=SPACINGS, default=None,
+                    help="stage 1's planes evenly in depth or in log depth; default: a resumed run's, "
+                         "else the --init checkpoint's, else depth")
     ap.add_argument("--mix", type=parse_mix, default=parse_mix("synth=0.4,hololens=0.3,dtu=0.3"))
     ap.add_argument("--synth-style", choices=["classic", "varied"], default="varied")
     ap.add_argument("--pseudo", type=Path, default=Path("train/pseudo"), help="tools/pseudo_labels.py outputs")
@@ -666,15 +675,17 @@ def main(argv=None):
     last = args.out / "last.pt"
     resume = last if last.exists() else args.snapshot if args.snapshot is not None and args.snapshot.exists() else None
     state = torch.load(resume, map_location="cpu", weights_only=True) if resume else None
-    window = args.regression_window
-    if state is not None:  # a window has no weights: the resumed run's own must hold
-        # files from before the window was saved (or existed) were trained without one
-        saved = (ModelConfig.from_dict(state["config"]) if "config" in state else ModelConfig()).regression_window
-        if window is not None and window != saved:
-            sys.exit(f"{resume}: trained with --regression-window {','.join(map(str, saved))}, "
-                     f"not {','.join(map(str, window))}: leave the option out to resume, or start a new --out")
-        window = saved
-    model = with_regression_window(model, window).float()
+    options = {"regression_window": args.regression_window, "initial_spacing": args.initial_spacing}
+    if state is not None:  # these have no weights: the resumed run's own must hold
+        # files from before the configuration was saved were trained with the defaults
+        saved = ModelConfig.from_dict(state["config"]) if "config" in state else ModelConfig()
+        for name, value in options.items():
+            if value is not None and value != getattr(saved, name):
+                flag = "--" + name.replace("_", "-")
+                sys.exit(f"{resume}: trained with {flag} {option_text(getattr(saved, name))}, not "
+                         f"{option_text(value)}: leave the option out to resume, or start a new --out")
+            options[name] = getattr(saved, name)
+    model = with_graph_options(model, **options).float()
     opt = torch.optim.Adam(model.parameters(), lr=args.lr)
     step = 0
     if resume == last:
