@@ -42,8 +42,8 @@ def main(argv=None):
                                initial_spacing=args.initial_spacing)
     if model is not trained:  # the held-out figures training logged were measured without these
         changed = {k: getattr(model.cfg, k) for k in WEIGHTLESS if getattr(model.cfg, k) != getattr(trained.cfg, k)}
-        meta = {**{k: v for k, v in meta.items() if k != "heldout"}, "heldout_before_bundling": meta.get("heldout"),
-                "set_at_bundling": changed}
+        held = {"heldout_before_bundling": meta["heldout"]} if "heldout" in meta else {}
+        meta = {**{k: v for k, v in meta.items() if k != "heldout"}, **held, "set_at_bundling": changed}
     with torch.no_grad():
         for t in list(model.parameters()) + list(model.buffers()):
             if t.is_floating_point():
