@@ -154,10 +154,9 @@ def with_graph_options(model, **options):
     unknown = sorted(set(options) - set(WEIGHTLESS))
     if unknown:
         raise ValueError(f"not a weightless configuration field: {', '.join(unknown)}")
-    changes = {k: tuple(v) if isinstance(v, list) else v for k, v in options.items() if v is not None}
-    changes = {k: v for k, v in changes.items() if v != getattr(model.cfg, k)}
-    if not changes:
+    cfg = replace(model.cfg, **{k: tuple(v) if isinstance(v, list) else v for k, v in options.items() if v is not None})
+    if not model.cfg.weightless_changes(cfg):
         return model
-    out = SuperMVS(replace(model.cfg, **changes))
+    out = SuperMVS(cfg)
     out.load_state_dict(model.state_dict())
     return out.train(model.training)

@@ -79,7 +79,8 @@ def initial_hypotheses(ref: torch.Tensor, cfg: ModelConfig, depth_min, depth_max
     ``(B, D, h, w)`` for ``ref`` ``(B, C, h, w)``: evenly spaced in depth, or with
     ``cfg.initial_spacing == "log_depth"`` in log depth (plane j at ``d_lo (d_max / d_lo)^t_j``,
     ``t_j`` the cell centres, ``d_lo = max(d_min, floor)``), so one plane step is the same share of
-    the depth everywhere: unit-free, as depth itself is.
+    the depth everywhere: unit-free, as depth itself is. The planes span the ratio ``d_max / d_lo``:
+    a range that starts near 0 puts most of them close to the camera.
     """
     b, _, h, w = ref.shape
     planes, share = cfg.planes[0], cfg.ranges[0]
@@ -88,7 +89,8 @@ def initial_hypotheses(ref: torch.Tensor, cfg: ModelConfig, depth_min, depth_max
         center = (0.5 * (depth_min + depth_max)).view(b, 1, 1).expand(b, h, w)
         return uniform_hypotheses(center, planes, share * (depth_max - depth_min), floor)
     low = torch.maximum(depth_min, floor).view(b, 1)
-    t = 0.5 + share * ((torch.arange(planes, dtype=ref.dtype, device=ref.device) + 0.5) / planes - 0.5)
+    # in the range's dtype: under bf16 autocast ``ref`` is bf16, and planes rounded to it are uneven
+    t = 0.5 + share * ((torch.arange(planes, dtype=depth_min.dtype, device=depth_min.device) + 0.5) / planes - 0.5)
     hyp = low * torch.exp(t.view(1, planes) * torch.log(depth_max.view(b, 1) / low))
     return hyp.view(b, planes, 1, 1).expand(b, planes, h, w)
 

@@ -82,10 +82,16 @@ class ModelConfig:
 
     def to_dict(self) -> dict:
         out = {k: list(v) if isinstance(v, tuple) else v for k, v in asdict(self).items()}
-        for name in WEIGHTLESS:  # at the paper's defaults: artifacts stay readable by older toolkits
-            if getattr(self, name) == getattr(ModelConfig, name):
-                del out[name]
+        changed = ModelConfig().weightless_changes(self)
+        for name in set(WEIGHTLESS) - set(changed):  # the paper's: artifacts stay readable by older toolkits
+            del out[name]
         return out
+
+    def weightless_changes(self, other: "ModelConfig") -> dict:
+        """The ``WEIGHTLESS`` fields whose values ``other`` changes, ``{name: other's value}``."""
+        def plain(v):
+            return tuple(v) if isinstance(v, list) else v
+        return {k: getattr(other, k) for k in WEIGHTLESS if plain(getattr(other, k)) != plain(getattr(self, k))}
 
     @classmethod
     def from_dict(cls, data: dict) -> "ModelConfig":

@@ -10,6 +10,7 @@ and renames it into place, so an interrupted run never leaves a half-written fil
 from __future__ import annotations
 
 import contextlib
+import fnmatch
 import os
 import re
 import tempfile
@@ -21,6 +22,7 @@ from .errors import FormatError, SceneError
 
 _UMASK = os.umask(0)
 os.umask(_UMASK)
+_TEMPORARY = ".*.tmp*"  # the names atomic_path gives its temporaries
 
 
 @contextlib.contextmanager
@@ -118,7 +120,7 @@ def remove_stale_temporaries(folder) -> int:
     """Delete what killed writers left: :func:`atomic_path`'s temporaries under ``folder``. Call it
     only while holding :func:`folder_lock`, when no writer of this folder can be running."""
     count = 0
-    for p in Path(folder).rglob(".*.tmp*"):
+    for p in Path(folder).rglob(_TEMPORARY):
         if p.is_file():
             p.unlink(missing_ok=True)
             count += 1
@@ -128,7 +130,7 @@ def remove_stale_temporaries(folder) -> int:
 def finished_files(folder, pattern: str) -> list[Path]:
     """The files in ``folder`` matching ``pattern`` (``"*.pfm"``), sorted, without :func:`atomic_path`'s
     temporaries: they end in the target's suffix too, and a killed writer leaves them behind."""
-    return sorted(p for p in Path(folder).glob(pattern) if not p.name.startswith("."))
+    return sorted(p for p in Path(folder).glob(pattern) if not fnmatch.fnmatch(p.name, _TEMPORARY))
 
 
 def write_bytes_atomic(path, data: bytes):

@@ -16,7 +16,7 @@ import pytest
 
 from supermvs_deploy.cluster import ClusterOptions, groups_of
 from supermvs_deploy.errors import OptionsError
-from supermvs_deploy.formats import read_pfm
+from supermvs_deploy.formats import finished_files, read_pfm
 from supermvs_deploy.infer import InferOptions, infer_scene
 from supermvs_deploy.synth import SynthOptions, synthesize
 
@@ -105,7 +105,7 @@ def test_a_worker_killed_mid_run_leaves_a_complete_correct_output(cluster, expor
     killed = None
     deadline = time.time() + 300
     while killed is None and time.time() < deadline and driver.poll() is None:
-        if len(list((out / "depth").glob("*.pfm"))) >= 2:
+        if len(finished_files(out / "depth", "*.pfm")) >= 2:
             pids = subprocess.run(["pgrep", "-f", "DepthWorker"], capture_output=True, text=True).stdout.split()
             if pids:
                 killed = int(pids[0])

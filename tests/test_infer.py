@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from helpers import HOLOLENS, cli_without_torch, write_tiny_scene
-from supermvs_deploy.formats import read_pfm
+from supermvs_deploy.formats import finished_files, read_pfm
 from supermvs_deploy.infer import InferError, InferOptions, infer_scene
 from supermvs_deploy.runner import OnnxBackend
 from supermvs_deploy.scene import read_cam, read_image
@@ -235,8 +235,9 @@ def test_a_full_disk_is_one_line_naming_the_file(exported, synth_scene, tmp_path
     assert proc.returncode == 1 and "Traceback" not in proc.stderr, proc.stderr
     last = proc.stderr.strip().splitlines()[-1]
     assert last.startswith(f"Error: {tmp_path / 'run'}") and "cannot write: File too large" in last, last
-    for p in (tmp_path / "run").rglob("*.pfm"):
-        assert read_pfm(p).shape == (128, 128)  # whatever got a final name is whole
+    for sub in ("depth", "confidence"):
+        for p in finished_files(tmp_path / "run" / sub, "*.pfm"):
+            assert read_pfm(p).shape == (128, 128)  # whatever got a final name is whole
     (tmp_path / "file").write_text("x")
     out = tmp_path / "file" / "run"  # an output folder that cannot be made
     proc = _cli("infer", "--scene", synth_scene, "--out", out, "--model", exported)

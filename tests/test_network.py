@@ -87,4 +87,6 @@ def test_log_depth_planes_step_by_one_ratio_over_the_range(unit):
     assert hyp[1].min() > floor and hyp[1].max() < 4.0 * unit
     uniform = initial_hypotheses(ref, ModelConfig(), dmin, dmax)[0, :, 0, 0]
     assert planes[1] - planes[0] < (uniform[1] - uniform[0]) / 4  # finer near the front (0.029 vs 0.135)
+    # bf16 features (training's autocast) leave the planes in the range's precision
+    assert torch.equal(initial_hypotheses(ref.bfloat16(), cfg, dmin, dmax), hyp)
 

@@ -119,7 +119,7 @@ def test_weightless_options_export_and_are_recorded(tmp_path):
     assert meta["set_at_bundling"] == {"regression_window": [2, 0, 0, 0], "initial_spacing": "log_depth"}
     assert "heldout" not in meta and meta["heldout_before_bundling"] == {"hololens": 0.02}
     ops = {n.op_type for n in onnx.load(str(tmp_path / "windowed" / "stage1.onnx")).graph.node}
-    assert "ArgMax" in ops
+    assert {"ArgMax", "Log", "Exp"} <= ops  # the window and the log-depth planes are in the graph
     assert "ArgMax" not in {n.op_type for n in onnx.load(str(tmp_path / "windowed" / "stage2.onnx")).graph.node}
     backend = OnnxBackend(tmp_path / "windowed")
     assert backend.config.regression_window == (2, 0, 0, 0) and backend.config.initial_spacing == "log_depth"

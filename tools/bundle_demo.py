@@ -19,7 +19,7 @@ from pathlib import Path
 
 import torch
 
-from supermvs_deploy.config import SPACINGS, WEIGHTLESS
+from supermvs_deploy.config import SPACINGS
 from supermvs_export.checkpoint import load_model, save_checkpoint, with_graph_options
 from supermvs_export.onnx_export import export_model
 
@@ -41,7 +41,7 @@ def main(argv=None):
     model = with_graph_options(trained, regression_window=args.regression_window,
                                initial_spacing=args.initial_spacing)
     if model is not trained:  # the held-out figures training logged were measured without these
-        changed = {k: getattr(model.cfg, k) for k in WEIGHTLESS if getattr(model.cfg, k) != getattr(trained.cfg, k)}
+        changed = {**meta.get("set_at_bundling", {}), **trained.cfg.weightless_changes(model.cfg)}
         held = {"heldout_before_bundling": meta["heldout"]} if "heldout" in meta else {}
         meta = {**{k: v for k, v in meta.items() if k != "heldout"}, **held, "set_at_bundling": changed}
     with torch.no_grad():
