@@ -19,7 +19,7 @@ from pathlib import Path
 
 import torch
 
-from supermvs_deploy.config import SPACINGS
+from supermvs_deploy.config import SPACINGS, WEIGHTLESS
 from supermvs_export.checkpoint import load_model, save_checkpoint, with_graph_options
 from supermvs_export.onnx_export import export_model
 
@@ -38,8 +38,7 @@ def main(argv=None):
     ap.add_argument("--initial-spacing", choices=SPACINGS, default=None, help="default: the checkpoint's")
     args = ap.parse_args(argv)
     trained, meta = load_model(args.checkpoint)
-    model = with_graph_options(trained, regression_window=args.regression_window,
-                               initial_spacing=args.initial_spacing)
+    model = with_graph_options(trained, **{name: getattr(args, name) for name in WEIGHTLESS})
     if model is not trained:  # the held-out figures training logged were measured without these
         changed = {**meta.get("set_at_bundling", {}), **trained.cfg.weightless_changes(model.cfg)}
         held = {"heldout_before_bundling": meta["heldout"]} if "heldout" in meta else {}

@@ -58,7 +58,7 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from supermvs_deploy.config import SPACINGS, STAGE_SCALES, ModelConfig
+from supermvs_deploy.config import SPACINGS, STAGE_SCALES, WEIGHTLESS, ModelConfig
 from supermvs_deploy.errors import OptionsError
 from supermvs_deploy.evaluate import sparsification_ratio
 from supermvs_deploy.formats import read_pfm
@@ -675,7 +675,7 @@ def main(argv=None):
     last = args.out / "last.pt"
     resume = last if last.exists() else args.snapshot if args.snapshot is not None and args.snapshot.exists() else None
     state = torch.load(resume, map_location="cpu", weights_only=True) if resume else None
-    options = {"regression_window": args.regression_window, "initial_spacing": args.initial_spacing}
+    options = {name: getattr(args, name) for name in WEIGHTLESS}  # each has its --option of the same name
     if state is not None:  # these have no weights: the resumed run's own must hold
         # files from before the configuration was saved were trained with the defaults
         saved = ModelConfig.from_dict(state["config"]) if "config" in state else ModelConfig()
