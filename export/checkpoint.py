@@ -72,8 +72,11 @@ def read_checkpoint(path) -> tuple[ModelConfig, dict, dict]:
             raise CheckpointError(f"{path}: {exc}") from None
         state = obj.get("state_dict")
         meta = obj.get("meta") or {}
-    else:
-        cfg = ModelConfig()
+    else:  # a bare state dict, a wrapped one, or tools/train.py's {"model", "step", "config"}
+        try:
+            cfg = ModelConfig.from_dict(obj["config"]) if isinstance(obj.get("config"), dict) else ModelConfig()
+        except OptionsError as exc:
+            raise CheckpointError(f"{path}: {exc}") from None
         state = obj.get("state_dict", obj.get("model", obj))
     if not isinstance(state, dict) or not state or not all(isinstance(v, torch.Tensor) for v in state.values()):
         raise CheckpointError(f"{path}: no state_dict of tensors found")

@@ -58,6 +58,21 @@ def test_bare_and_prefixed_state_dicts(ckpt, tmp_path):
         assert torch.equal(model.state_dict()["features.heads.0.weight"], state["features.heads.0.weight"])
 
 
+def test_training_files_keep_their_configuration(ckpt, tmp_path):
+    # tools/train.py's last.pt and float16 snapshots: {"model", "step", "config"}, not this format
+    model, _ = load_model(ckpt)
+    logged = with_graph_options(model, initial_spacing="log_depth", regression_window=(2, 0, 0, 0))
+    half = {k: v.half() if v.is_floating_point() else v for k, v in logged.state_dict().items()}
+    torch.save({"model": half, "step": 7, "config": logged.cfg.to_dict()}, tmp_path / "snap.pt")
+    loaded, _ = load_model(tmp_path / "snap.pt")
+    assert loaded.cfg == logged.cfg
+    assert torch.equal(loaded.state_dict()["features.heads.0.weight"], half["features.heads.0.weight"].float())
+    torch.save({"model": half, "step": 7, "config": {**logged.cfg.to_dict(), "initial_spacing": "cubic"}},
+               tmp_path / "odd.pt")
+    with pytest.raises(CheckpointError, match=r"odd\.pt.*initial_spacing"):
+        read_checkpoint(tmp_path / "odd.pt")
+
+
 def test_mismatched_keys_are_named(ckpt, tmp_path):
     _, state, _ = read_checkpoint(ckpt)
     state = dict(state)
