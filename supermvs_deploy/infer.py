@@ -8,8 +8,8 @@ the feature cache's hits and the estimated seconds per view without it).
 
 Each view's feature maps are computed once and reused by every depth map that uses the view
 (:class:`supermvs_deploy.runner.FeatureCache`, bounded by ``feature_cache_mb``); references are
-taken in an order where consecutive depth maps share views (:func:`reference_order`). Files are
-written by a background thread while the next depth map is computed.
+taken in an order where consecutive depth maps share views (:func:`reference_order`). While a
+depth map is computed, background threads read the next map's new images and write the last one's files.
 
 Conventions as in :mod:`supermvs_deploy.scene` and :mod:`supermvs_deploy.prepare`. Every
 file is written to a temporary name and renamed, and a view's depth map is written last,
@@ -136,12 +136,20 @@ def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print) -> ScenePlan:
     scene = read_scene(scene_dir, depth_line=opts.depth_line, warn=warn)  # a bad cam or pair stops here, before any work
     out = Path(out_dir)
     sizes, failed = {}, {}
-    for vid in scene.ids:
+
+    def size_of(vid):
         try:
-            sizes[vid] = read_image(scene.views[vid].image_path).shape[:2]
+            return read_image(scene.views[vid].image_path).shape[:2]
         except SceneError as exc:
-            failed[vid] = str(exc)
-            warn(f"warning: skipping view {vid}: {exc}")
+            return exc
+
+    with ThreadPoolExecutor(max_workers=2) as pool:  # decoding releases the GIL: both cores read
+        for vid, size in zip(scene.ids, pool.map(size_of, scene.ids)):
+            if isinstance(size, SceneError):
+                failed[vid] = str(size)
+                warn(f"warning: skipping view {vid}: {size}")
+            else:
+                sizes[vid] = size
     targets = {vid: network_size(*sizes[vid], opts.max_size) for vid in sizes}
     pairs = {vid: [(s, sc) for s, sc in scene.pairs.get(vid, []) if s in sizes] for vid in sizes}
     write_pair(out / "pair.txt", pairs)
@@ -164,6 +172,8 @@ class DepthMapper:
     def __init__(self, plan: ScenePlan, backend, opts: InferOptions):
         self.plan, self.backend, self.opts = plan, backend, opts
         self.views: OrderedDict = OrderedDict()
+        self._images: np.ndarray | None = None
+        self._loading: dict = {}  # (view, size) -> future of _load, from prefetch
         self._stacked: list[np.ndarray] = []
         # Features reused across maps where the engine runs them as a graph of their own; OpenVINO
         # runs them inside one graph with the cascade, which costs less than reuse saves (runner).
@@ -178,25 +188,51 @@ class DepthMapper:
             self._stacked = [np.empty(s, np.float32) for s in shapes]
         return self._stacked
 
+    def _load(self, vid, size):
+        view = self.plan.scene.views[vid]
+        image, cam = prepare_view(read_image(view.image_path), view.camera, size)
+        # Planar once per view: transposing the stacked views for every map cost 0.5 s a map at 1152x1600.
+        return np.ascontiguousarray(image.transpose(2, 0, 1)), cam
+
+    def inputs(self, vid: int) -> tuple[list[int], tuple[int, int]]:
+        """The views of reference ``vid``'s depth map (itself first) and their processed size."""
+        srcs = [s for s, _ in self.plan.pairs[vid]][: self.opts.views - 1]
+        srcs += [srcs[0]] * (self.opts.views - 1 - len(srcs))  # pad by repeating the best source
+        return [vid] + srcs, self.plan.targets[vid]
+
+    def prefetch(self, vid: int, reader):
+        """Start preparing, on the ``reader`` executor, the views of ``vid``'s map that are not kept:
+        image decoding then overlaps the engine's work on the current map."""
+        ids, size = self.inputs(vid)
+        for i in ids:
+            if (i, size) not in self.views and (i, size) not in self._loading:
+                self._loading[(i, size)] = reader.submit(self._load, i, size)
+
     def prepared(self, vid, size):
+        """``(image (3, H, W) float32, camera)`` of a view at the network size, kept for the next maps."""
         key = (vid, size)
         if key not in self.views:
-            view = self.plan.scene.views[vid]
-            self.views[key] = prepare_view(read_image(view.image_path), view.camera, size)
+            job = self._loading.pop(key, None)
+            self.views[key] = job.result() if job is not None else self._load(vid, size)
             while len(self.views) > self.opts.views + 4:
                 self.views.popitem(last=False)
         self.views.move_to_end(key)
         return self.views[key]
 
-    def map(self, vid: int):
-        """``(image, camera, depth, confidence, timings)`` of reference ``vid`` as processed."""
-        srcs = [s for s, _ in self.plan.pairs[vid]][: self.opts.views - 1]
-        srcs += [srcs[0]] * (self.opts.views - 1 - len(srcs))  # pad by repeating the best source
-        size = self.plan.targets[vid]
-        ids = [vid] + srcs
+    def map(self, vid: int, next_vid: int | None = None, reader=None):
+        """``(image, camera, depth, confidence, timings)`` of reference ``vid`` as processed; with
+        ``next_vid`` and a ``reader`` executor, that map's views are prefetched while this one runs."""
+        ids, size = self.inputs(vid)
         views = [self.prepared(i, size) for i in ids]
-        images = np.stack([img for img, _ in views]).transpose(0, 3, 1, 2)
-        ref_img, ref_cam = views[0]
+        if next_vid is not None:
+            self.prefetch(next_vid, reader)
+        shape = (len(views), *views[0][0].shape)
+        if self._images is None or self._images.shape != shape:  # refilled, not allocated, for every map
+            self._images = np.empty(shape, np.float32)
+        for j, (img, _) in enumerate(views):
+            np.copyto(self._images[j], img)
+        images = self._images
+        ref_img, ref_cam = views[0][0].transpose(1, 2, 0), views[0][1]
         proj, kinv = stage_projections(ref_cam, [cam for _, cam in views[1:]])
         depth_range = [ref_cam.depth_min, ref_cam.depth_max]
         timings: dict = {}
@@ -211,13 +247,13 @@ class DepthMapper:
 
 
 def map_and_write(mapper: DepthMapper, refs, out: Path, per_piece: dict, on_done=lambda vid: None) -> list:
-    """Compute and write the depth maps of ``refs``; files are written by a background thread while
-    the next map is computed. Adds each map's engine seconds to ``per_piece``; returns the refs done."""
+    """Compute and write the depth maps of ``refs``; the next map's images are read and files are
+    written by background threads while a map is computed. Adds each map's engine seconds to ``per_piece``; returns the refs done."""
     done = []
-    with ThreadPoolExecutor(max_workers=1) as writer:
+    with ThreadPoolExecutor(max_workers=1) as writer, ThreadPoolExecutor(max_workers=1) as reader:
         pending = []
-        for vid in refs:
-            ref_img, ref_cam, depth, conf, timings = mapper.map(vid)
+        for vid, next_vid in zip(refs, [*refs[1:], None]):
+            ref_img, ref_cam, depth, conf, timings = mapper.map(vid, next_vid, reader)
             for piece, sec in timings.items():
                 per_piece.setdefault(piece, []).append(sec)
             pending.append((vid, writer.submit(_write_view, out, f"{vid:08d}", ref_img, ref_cam, depth, conf)))

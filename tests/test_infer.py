@@ -3,6 +3,7 @@ import os
 import shutil
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -174,6 +175,26 @@ def test_feature_reuse_gives_the_same_depth_maps(exported, synth_scene, tmp_path
     assert a["feature_cache"]["misses"] == 6 and a["feature_cache"]["hits"] == 6 * 4 - 6  # each view once
     assert b["feature_cache"]["hits"] == 0 and b["feature_cache"]["misses"] == 6 * 4
     assert a["estimated_seconds_per_view_without_reuse"] > a["median_seconds_per_view"]["chain"]
+
+
+def test_each_image_is_read_once_and_the_next_maps_in_the_background(exported, synth_scene, tmp_path, monkeypatch):
+    import threading
+
+    import supermvs_deploy.infer as infer
+
+    reads = []
+
+    def counting(path):
+        reads.append((Path(path).name, threading.current_thread() is threading.main_thread()))
+        return read_image(path)
+
+    monkeypatch.setattr(infer, "read_image", counting)
+    infer_scene(synth_scene, tmp_path / "run", OnnxBackend(exported), InferOptions(views=4), progress=False)
+    names = [f"{i:08d}.png" for i in range(6)]
+    # once each to plan the run (sizes, readability), then once each into the kept views
+    assert sorted(n for n, _ in reads) == sorted(names * 2)
+    loads = reads[6:]
+    assert any(main for _, main in loads) and not all(main for _, main in loads)  # later maps' views: prefetched
 
 
 def test_openvino_runs_features_and_chain_as_one_graph(exported, synth_scene, tmp_path):
