@@ -248,7 +248,8 @@ class DepthMapper:
 
 def map_and_write(mapper: DepthMapper, refs, out: Path, per_piece: dict, on_done=lambda vid: None) -> list:
     """Compute and write the depth maps of ``refs``; the next map's images are read and files are
-    written by background threads while a map is computed. Adds each map's engine seconds to ``per_piece``; returns the refs done."""
+    written by background threads while a map is computed. Adds each map's engine seconds to
+    ``per_piece``; returns the refs done."""
     done = []
     with ThreadPoolExecutor(max_workers=1) as writer, ThreadPoolExecutor(max_workers=1) as reader:
         pending = []

@@ -334,7 +334,6 @@ def write_image(path, image: np.ndarray):
     img = np.asarray(image)
     if img.dtype != np.uint8:
         img = np.clip(np.round(img * 255.0), 0, 255).astype(np.uint8)
-    img = np.ascontiguousarray(img)  # OpenCV reads rows; a transposed view would be refused
     if img.ndim == 3:
         img = cv2.cvtColor(img, cv2.COLOR_RGB2BGR)
     path = Path(path)
