@@ -78,6 +78,7 @@ def read_checkpoint(path) -> tuple[ModelConfig, dict, dict]:
         except OptionsError as exc:
             raise CheckpointError(f"{path}: {exc}") from None
         state = obj.get("state_dict", obj.get("model", obj))
+        meta = obj["meta"] if isinstance(obj.get("meta"), dict) else {}
     if not isinstance(state, dict) or not state or not all(isinstance(v, torch.Tensor) for v in state.values()):
         raise CheckpointError(f"{path}: no state_dict of tensors found")
     state = {k[len("module."):] if k.startswith("module.") else k: v for k, v in state.items()}

@@ -85,6 +85,13 @@ def depth_preview(depth: np.ndarray, conf: np.ndarray, dmin: float, dmax: float)
     return cv2.cvtColor(np.hstack([dc, cc]), cv2.COLOR_BGR2RGB)
 
 
+def map_views(vid: int, pairs: dict, views: int) -> list[int]:
+    """The views of reference ``vid``'s depth map: itself, then its first ``views - 1`` sources,
+    padded by repeating the best source where it has fewer."""
+    srcs = [s for s, _ in pairs.get(vid, [])][: views - 1]
+    return [vid, *srcs, *srcs[:1] * (views - 1 - len(srcs))]
+
+
 def reference_order(ids: list[int], pairs: dict, views: int) -> list[int]:
     """``ids`` in an order where consecutive depth maps share views, so cached features get reused.
 
@@ -93,7 +100,7 @@ def reference_order(ids: list[int], pairs: dict, views: int) -> list[int]:
     ties), else the smallest id left.
     """
     def used(r):
-        return {r, *[s for s, _ in pairs.get(r, [])][: views - 1]}
+        return set(map_views(r, pairs, views))
 
     left, order, recent = set(ids), [], []
     while left:
@@ -195,18 +202,24 @@ class DepthMapper:
         return np.ascontiguousarray(image.transpose(2, 0, 1)), cam
 
     def inputs(self, vid: int) -> tuple[list[int], tuple[int, int]]:
-        """The views of reference ``vid``'s depth map (itself first) and their processed size."""
-        srcs = [s for s, _ in self.plan.pairs[vid]][: self.opts.views - 1]
-        srcs += [srcs[0]] * (self.opts.views - 1 - len(srcs))  # pad by repeating the best source
-        return [vid] + srcs, self.plan.targets[vid]
+        """The views of reference ``vid``'s depth map (:func:`map_views`) and their processed size."""
+        return map_views(vid, self.plan.pairs, self.opts.views), self.plan.targets[vid]
 
     def prefetch(self, vid: int, reader):
-        """Start preparing, on the ``reader`` executor, the views of ``vid``'s map that are not kept:
-        image decoding then overlaps the engine's work on the current map."""
+        """Start preparing, on the ``reader`` executor, the views of ``vid``'s map that are not kept
+        (image decoding then overlaps the engine's work on the current map), and keep those that are.
+        Prefetched views wait outside the kept ones' bound: at most one map's worth."""
         ids, size = self.inputs(vid)
-        for i in ids:
-            if (i, size) not in self.views and (i, size) not in self._loading:
-                self._loading[(i, size)] = reader.submit(self._load, i, size)
+        for key in ((i, size) for i in ids):
+            if key in self.views:
+                self.views.move_to_end(key)  # not evicted by this map's new views before the next uses it
+            elif key not in self._loading:
+                self._loading[key] = reader.submit(self._load, *key)
+
+    def drop_prefetched(self):
+        """Forget prefetches not taken (a run that stopped early); a mapper kept for later runs
+        would otherwise hand out their results, or their errors, then."""
+        self._loading.clear()
 
     def prepared(self, vid, size):
         """``(image (3, H, W) float32, camera)`` of a view at the network size, kept for the next maps."""
@@ -224,7 +237,7 @@ class DepthMapper:
         ``next_vid`` and a ``reader`` executor, that map's views are prefetched while this one runs."""
         ids, size = self.inputs(vid)
         views = [self.prepared(i, size) for i in ids]
-        if next_vid is not None:
+        if next_vid is not None and reader is not None:
             self.prefetch(next_vid, reader)
         shape = (len(views), *views[0][0].shape)
         if self._images is None or self._images.shape != shape:  # refilled, not allocated, for every map
@@ -253,20 +266,23 @@ def map_and_write(mapper: DepthMapper, refs, out: Path, per_piece: dict, on_done
     done = []
     with ThreadPoolExecutor(max_workers=1) as writer, ThreadPoolExecutor(max_workers=1) as reader:
         pending = []
-        for vid, next_vid in zip(refs, [*refs[1:], None]):
-            ref_img, ref_cam, depth, conf, timings = mapper.map(vid, next_vid, reader)
-            for piece, sec in timings.items():
-                per_piece.setdefault(piece, []).append(sec)
-            pending.append((vid, writer.submit(_write_view, out, f"{vid:08d}", ref_img, ref_cam, depth, conf)))
-            while len(pending) > 1:  # at most one map being written while the next is computed
-                v, job = pending.pop(0)
+        try:
+            for vid, next_vid in zip(refs, [*refs[1:], None]):
+                ref_img, ref_cam, depth, conf, timings = mapper.map(vid, next_vid, reader)
+                for piece, sec in timings.items():
+                    per_piece.setdefault(piece, []).append(sec)
+                pending.append((vid, writer.submit(_write_view, out, f"{vid:08d}", ref_img, ref_cam, depth, conf)))
+                while len(pending) > 1:  # at most one map being written while the next is computed
+                    v, job = pending.pop(0)
+                    job.result()
+                    done.append(v)
+                    on_done(v)
+            for v, job in pending:
                 job.result()
                 done.append(v)
                 on_done(v)
-        for v, job in pending:
-            job.result()
-            done.append(v)
-            on_done(v)
+        finally:
+            mapper.drop_prefetched()
     return done
 
 

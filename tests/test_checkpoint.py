@@ -63,9 +63,9 @@ def test_training_files_keep_their_configuration(ckpt, tmp_path):
     model, _ = load_model(ckpt)
     logged = with_graph_options(model, initial_spacing="log_depth", regression_window=(2, 0, 0, 0))
     half = {k: v.half() if v.is_floating_point() else v for k, v in logged.state_dict().items()}
-    torch.save({"model": half, "step": 7, "config": logged.cfg.to_dict()}, tmp_path / "snap.pt")
-    loaded, _ = load_model(tmp_path / "snap.pt")
-    assert loaded.cfg == logged.cfg
+    torch.save({"model": half, "step": 7, "config": logged.cfg.to_dict(), "meta": {"step": 7}}, tmp_path / "snap.pt")
+    loaded, meta = load_model(tmp_path / "snap.pt")
+    assert loaded.cfg == logged.cfg and meta == {"step": 7}
     assert torch.equal(loaded.state_dict()["features.heads.0.weight"], half["features.heads.0.weight"].float())
     torch.save({"model": half, "step": 7, "config": {**logged.cfg.to_dict(), "initial_spacing": "cubic"}},
                tmp_path / "odd.pt")

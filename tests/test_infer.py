@@ -194,7 +194,8 @@ def test_each_image_is_read_once_and_the_next_maps_in_the_background(exported, s
     # once each to plan the run (sizes, readability), then once each into the kept views
     assert sorted(n for n, _ in reads) == sorted(names * 2)
     loads = reads[6:]
-    assert any(main for _, main in loads) and not all(main for _, main in loads)  # later maps' views: prefetched
+    # the first map's four views on the main thread, the two the later maps add read ahead by the reader
+    assert sum(main for _, main in loads) == 4
 
 
 def test_openvino_runs_features_and_chain_as_one_graph(exported, synth_scene, tmp_path):
