@@ -215,6 +215,16 @@ def test_openvino_runs_features_and_chain_as_one_graph(exported, synth_scene, tm
     assert json.loads((tmp_path / "a" / "run.json").read_text())["feature_cache"] is None
 
 
+def test_map_views_pad_with_the_best_source():
+    from supermvs_deploy.infer import map_views
+
+    pairs = {0: [(3, 0.9), (1, 0.5), (2, 0.1)], 1: [(0, 0.7)]}
+    assert map_views(0, pairs, 3) == [0, 3, 1]
+    assert map_views(0, pairs, 6) == [0, 3, 1, 2, 3, 3]
+    assert map_views(1, pairs, 4) == [1, 0, 0, 0]
+    assert map_views(2, pairs, 4) == [2]  # no sources: nothing to pad with (such views are skipped)
+
+
 def test_reference_order_visits_each_view_once_keeping_neighbours_together():
     from supermvs_deploy.infer import reference_order
 
