@@ -46,6 +46,15 @@ def _refusal(path, exc) -> CheckpointError:
                            f"({detail}); read with torch.load(weights_only=True), none of its code was run")
 
 
+def saved_config(obj: dict, path) -> ModelConfig:
+    """The configuration a training file (tools/train.py's ``{"model", "step", "config"}``) or other
+    dict checkpoint saved; the defaults for files from before configurations were saved."""
+    try:
+        return ModelConfig.from_dict(obj["config"]) if isinstance(obj.get("config"), dict) else ModelConfig()
+    except OptionsError as exc:
+        raise CheckpointError(f"{path}: {exc}") from None
+
+
 def read_checkpoint(path) -> tuple[ModelConfig, dict, dict]:
     """Load ``(config, state_dict, meta)`` from a checkpoint file, safely."""
     path = Path(path)
@@ -72,11 +81,8 @@ def read_checkpoint(path) -> tuple[ModelConfig, dict, dict]:
             raise CheckpointError(f"{path}: {exc}") from None
         state = obj.get("state_dict")
         meta = obj.get("meta") or {}
-    else:  # a bare state dict, a wrapped one, or tools/train.py's {"model", "step", "config"}
-        try:
-            cfg = ModelConfig.from_dict(obj["config"]) if isinstance(obj.get("config"), dict) else ModelConfig()
-        except OptionsError as exc:
-            raise CheckpointError(f"{path}: {exc}") from None
+    else:  # a bare state dict, a wrapped one, or a training file
+        cfg = saved_config(obj, path)
         state = obj.get("state_dict", obj.get("model", obj))
         meta = obj["meta"] if isinstance(obj.get("meta"), dict) else {}
     if not isinstance(state, dict) or not state or not all(isinstance(v, torch.Tensor) for v in state.values()):

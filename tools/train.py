@@ -65,7 +65,8 @@ from supermvs_deploy.formats import read_pfm
 from supermvs_deploy.prepare import network_size, prepare_view, stage_projections
 from supermvs_deploy.scene import Camera, read_image_u8, read_scene
 from supermvs_deploy.synth import SynthOptions, render
-from supermvs_export.checkpoint import calibrate_batchnorm, load_model, save_checkpoint, with_graph_options
+from supermvs_export.checkpoint import (calibrate_batchnorm, load_model, save_checkpoint, saved_config,
+                                         with_graph_options)
 from supermvs_export.network import SuperMVS
 
 STAGE_WEIGHTS = (0.25, 0.5, 1.0, 2.0)
@@ -677,8 +678,7 @@ def main(argv=None):
     state = torch.load(resume, map_location="cpu", weights_only=True) if resume else None
     options = {name: getattr(args, name) for name in WEIGHTLESS}  # each has its --option of the same name
     if state is not None:  # these have no weights: the resumed run's own must hold
-        # files from before the configuration was saved were trained with the defaults
-        saved = ModelConfig.from_dict(state["config"]) if "config" in state else ModelConfig()
+        saved = saved_config(state, resume)
         for name, value in options.items():
             if value is not None and value != getattr(saved, name):
                 flag = "--" + name.replace("_", "-")
