@@ -9,12 +9,21 @@ from .warping import rays_to_grid, sample, source_rays
 CHUNK_ELEMENTS = 8  # per-source volume elements per full-resolution pixel held at once
 
 
-def variance_volume(ref: torch.Tensor, warped: torch.Tensor) -> torch.Tensor:
+def variance_volume(ref: torch.Tensor, warped: torch.Tensor, seen: torch.Tensor | None = None,
+                    min_seen: int = 0) -> torch.Tensor:
     """Per-channel variance across views.
 
-    ref ``(B, C, h, w)``, warped ``(B, V, C, D, h, w)`` (V sources) -> ``(B, C, D, h, w)``.
+    ref ``(B, C, h, w)``, warped ``(B, V, C, D, h, w)`` (V sources) -> ``(B, C, D, h, w)``. With
+    ``min_seen`` > 0 and ``seen`` ``(B, V, D, h, w)`` (whether each source sees each sample), the
+    variance is over the reference and the sources that see the sample wherever at least
+    ``min_seen`` do, and over all views elsewhere. An unseen sample is zero (the sampler pads with
+    zeros), so only the count changes.
     """
     n = warped.shape[1] + 1
+    if min_seen > 0:
+        count = seen.sum(1, dtype=ref.dtype).unsqueeze(1)                       # (B, 1, D, h, w)
+        # the view count as a traced size (a Python number would be frozen into the graph)
+        n = torch.where(count >= min_seen, count, count * 0 + warped.shape[1]) + 1.0
     ref = ref.unsqueeze(2)
     total = warped.sum(1) + ref
     total_sq = (warped * warped).sum(1) + ref * ref
@@ -33,12 +42,22 @@ def planes_per_chunk(channels: int, scale: int) -> int:
     return max(1, CHUNK_ELEMENTS * scale * scale // channels)
 
 
+def seen_by_sources(grid: torch.Tensor) -> torch.Tensor:
+    """Whether each sample of grid ``(B, V, D, h, w, 2)`` lies inside its source image (between the
+    centres of its first and last pixels; points behind the camera are outside) -> ``(B, V, D, h, w)``."""
+    return grid.abs().amax(-1) <= 1.0
+
+
 def cost_volume(ref: torch.Tensor, src: torch.Tensor, proj: torch.Tensor, kinv: torch.Tensor, hyp: torch.Tensor,
-                chunk: int, sampler: str = "native") -> torch.Tensor:
+                chunk: int, sampler: str = "native", min_seen: int = 0) -> torch.Tensor:
     """Variance volume of ref ``(B, C, h, w)`` and sources ``(B, V, C, h, w)`` warped onto hypotheses
     ``(B, D, h, w)``, ``chunk`` planes at a time -> ``(B, C, D, h, w)`` (the same values as warping
-    all planes at once; the graph's intermediates shrink by ``D / chunk``)."""
+    all planes at once; the graph's intermediates shrink by ``D / chunk``). ``min_seen``: see
+    :func:`variance_volume`."""
     rays = source_rays(proj, kinv, *hyp.shape[2:], *src.shape[3:])  # once per stage, shared by every chunk
-    parts = [variance_volume(ref, sample(src, rays_to_grid(rays, hyp[:, j: j + chunk]), sampler))
-             for j in range(0, hyp.shape[1], chunk)]
+    parts = []
+    for j in range(0, hyp.shape[1], chunk):
+        grid = rays_to_grid(rays, hyp[:, j: j + chunk])
+        seen = seen_by_sources(grid) if min_seen > 0 else None
+        parts.append(variance_volume(ref, sample(src, grid, sampler), seen, min_seen))
     return parts[0] if len(parts) == 1 else torch.cat(parts, 2)

@@ -54,13 +54,15 @@ class Stage(nn.Module):
         self.range_share = cfg.ranges[k]
         self.confidence_planes = cfg.confidence_planes
         self.window = cfg.regression_window[k]
+        self.min_seen = cfg.min_seen_sources
         self.sampler = sampler
         self.chunk = planes_per_chunk(cfg.feature_channels[k], STAGE_SCALES[k])
         self.reg = CostRegNet(cfg.feature_channels[k], cfg.reg_base)
 
     def probability(self, ref, src, proj, kinv, hyp):
         """The probability volume ``P_k`` over the hypotheses, ``(B, D, h, w)``."""
-        return torch.softmax(self.reg(cost_volume(ref, src, proj, kinv, hyp, self.chunk, self.sampler)), 1)
+        return torch.softmax(self.reg(cost_volume(ref, src, proj, kinv, hyp, self.chunk, self.sampler,
+                                                      self.min_seen)), 1)
 
     def forward(self, ref, src, proj, kinv, hyp, depth_min, depth_max, previous_confidence=None):
         return self.outputs(self.probability(ref, src, proj, kinv, hyp), hyp, depth_min, depth_max,

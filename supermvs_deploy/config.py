@@ -5,9 +5,9 @@ Defaults are the paper's implementation section (SPEC section 1): four stages at
 H/4, H/2 and H with 64/32/16/8 feature channels, 48/16/8/8 planes, hypothesis ranges
 1.0/0.38/0.16/0.04 of ``d_max - d_min``, stage 1 uniform and the others placed by
 SampleNet. ``ModelConfig.uniform()`` is the paper's US ablation (every stage uniform).
-Two fields change graphs but have no weights, so trained weights can take them at bundling:
-``regression_window`` and ``initial_spacing``; at their defaults (the paper's) they are left out
-of the serialized form, which older toolkits then still read.
+Three fields change graphs but have no weights, so trained weights can take them at bundling:
+``regression_window``, ``initial_spacing`` and ``min_seen_sources``; at their defaults (the
+paper's) they are left out of the serialized form, which older toolkits then still read.
 """
 
 from __future__ import annotations
@@ -21,7 +21,7 @@ SAMPLINGS = ("uniform", "nonuniform")
 # range, where a plane step moves the image most (hololens-000, 0.5-7 m: 46 % of its pixels in the
 # first 20 % of the range).
 SPACINGS = ("depth", "log_depth")
-WEIGHTLESS = ("regression_window", "initial_spacing")  # fields that change graphs, not weights
+WEIGHTLESS = ("regression_window", "initial_spacing", "min_seen_sources")  # fields that change graphs, not weights
 STAGE_SCALES = (8, 4, 2, 1)  # each stage's resolution is H / scale
 
 
@@ -40,6 +40,11 @@ class ModelConfig:
     # one (0: over all planes, the paper's regression).
     regression_window: tuple[int, ...] = (0, 0, 0, 0)
     initial_spacing: str = "depth"
+    # The cost volume's variance: 0, over all views (the paper's; a source that does not see a sample
+    # adds a zero, which favours depths where every source sees the pixel: farther ones, for a camera
+    # moving sideways); k > 0, over the reference and the sources that see the sample wherever at
+    # least k of them do, else over all views.
+    min_seen_sources: int = 0
 
     @property
     def stages(self) -> int:
@@ -73,6 +78,9 @@ class ModelConfig:
         for k, r in enumerate(self.regression_window):
             if isinstance(r, bool) or not isinstance(r, int) or r < 0:
                 raise OptionsError(f"regression_window: stage {k + 1} has {r!r}; must be a whole number >= 0")
+        if isinstance(self.min_seen_sources, bool) or not isinstance(self.min_seen_sources, int) \
+                or self.min_seen_sources < 0:
+            raise OptionsError(f"min_seen_sources: {self.min_seen_sources!r}; must be a whole number >= 0")
         for name in ("feature_base", "reg_base", "patch_size", "sample_channels", "confidence_planes"):
             if getattr(self, name) < 1:
                 raise OptionsError(f"{name}: must be positive, got {getattr(self, name)}")

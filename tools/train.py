@@ -29,8 +29,9 @@ Loss per stage k (weights 0.25, 0.5, 1, 2, the paper's):
 
 ``--regression-window 2,0,0,0`` regresses each stage's depth over the planes near its most probable
 one (``ModelConfig.regression_window``); ``--initial-spacing log_depth`` spaces stage 1's planes
-evenly in log depth (``ModelConfig.initial_spacing``). Both are graph changes with no weights of
-their own; a resumed run keeps the values it was trained with and refuses others.
+evenly in log depth (``ModelConfig.initial_spacing``); ``--min-seen-sources 1`` takes each sample's
+variance over the sources that see it (``ModelConfig.min_seen_sources``). All are graph changes with
+no weights of their own; a resumed run keeps the values it was trained with and refuses others.
 
 BatchNorm (``--batchnorm frozen``, the default): its statistics are set once, on whole samples of
 the mix, and kept through training, so training and deployment normalise alike (``train_mode``).
@@ -601,6 +602,14 @@ def parse_window(text: str) -> tuple[int, ...]:
     return window
 
 
+def parse_min_seen(text: str) -> int:
+    """``--min-seen-sources``: a whole number, checked as ``ModelConfig`` checks it."""
+    try:
+        return ModelConfig(min_seen_sources=int(text)).validate().min_seen_sources
+    except (ValueError, OptionsError):
+        raise argparse.ArgumentTypeError(f"--min-seen-sources: expected a whole number >= 0, got {text!r}") from None
+
+
 def option_text(value) -> str:
     """A configuration value as its command-line option spells it."""
     return ",".join(map(str, value)) if isinstance(value, tuple) else str(value)
@@ -627,6 +636,10 @@ def main(argv=None):
     ap.add_argument("--initial-spacing", choices=SPACINGS, default=None,
                     help="stage 1's planes evenly in depth or in log depth; default: a resumed run's, "
                          "else the --init checkpoint's, else depth")
+    ap.add_argument("--min-seen-sources", type=parse_min_seen, default=None,
+                    help="cost variance over the sources that see each sample where at least this many do "
+                         "(0: over all views, the paper's); default: a resumed run's, else the --init "
+                         "checkpoint's, else 0")
     ap.add_argument("--mix", type=parse_mix, default=parse_mix("synth=0.4,hololens=0.3,dtu=0.3"))
     ap.add_argument("--synth-style", choices=["classic", "varied"], default="varied")
     ap.add_argument("--pseudo", type=Path, default=Path("train/pseudo"), help="tools/pseudo_labels.py outputs")
