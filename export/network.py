@@ -54,7 +54,7 @@ class Stage(nn.Module):
         self.range_share = cfg.ranges[k]
         self.confidence_planes = cfg.confidence_planes
         self.window = cfg.regression_window[k]
-        self.min_seen = cfg.min_seen_sources
+        self.min_seen = cfg.min_seen_sources[k]
         self.sampler = sampler
         self.chunk = planes_per_chunk(cfg.feature_channels[k], STAGE_SCALES[k])
         self.reg = CostRegNet(cfg.feature_channels[k], cfg.reg_base)

@@ -40,11 +40,11 @@ class ModelConfig:
     # one (0: over all planes, the paper's regression).
     regression_window: tuple[int, ...] = (0, 0, 0, 0)
     initial_spacing: str = "depth"
-    # The cost volume's variance: 0, over all views (the paper's; a source that does not see a sample
-    # adds a zero, which favours depths where every source sees the pixel: farther ones, for a camera
-    # moving sideways); k > 0, over the reference and the sources that see the sample wherever at
-    # least k of them do, else over all views.
-    min_seen_sources: int = 0
+    # Per stage, the cost volume's variance: 0, over all views (the paper's; a source that does not
+    # see a sample adds a zero, which favours depths where every source sees the pixel: farther ones,
+    # for a camera moving sideways); k > 0, over the reference and the sources that see the sample
+    # wherever at least k of them do, else over all views.
+    min_seen_sources: tuple[int, ...] = (0, 0, 0, 0)
 
     @property
     def stages(self) -> int:
@@ -59,7 +59,7 @@ class ModelConfig:
         n = len(self.planes)
         if n != len(STAGE_SCALES):
             raise OptionsError(f"planes: the network has {len(STAGE_SCALES)} stages, got {n} plane counts")
-        for name in ("feature_channels", "ranges", "sampling", "regression_window"):
+        for name in ("feature_channels", "ranges", "sampling", "regression_window", "min_seen_sources"):
             if len(getattr(self, name)) != n:
                 raise OptionsError(f"{name}: needs one value per stage ({n}), got {len(getattr(self, name))}")
         for k, d in enumerate(self.planes):
@@ -75,12 +75,10 @@ class ModelConfig:
             raise OptionsError(f"initial_spacing: {self.initial_spacing!r}; expected one of {SPACINGS}")
         if self.sampling[0] != "uniform":
             raise OptionsError("sampling: stage 1 has no previous depth and must be 'uniform'")
-        for k, r in enumerate(self.regression_window):
-            if isinstance(r, bool) or not isinstance(r, int) or r < 0:
-                raise OptionsError(f"regression_window: stage {k + 1} has {r!r}; must be a whole number >= 0")
-        if isinstance(self.min_seen_sources, bool) or not isinstance(self.min_seen_sources, int) \
-                or self.min_seen_sources < 0:
-            raise OptionsError(f"min_seen_sources: {self.min_seen_sources!r}; must be a whole number >= 0")
+        for name in ("regression_window", "min_seen_sources"):
+            for k, r in enumerate(getattr(self, name)):
+                if isinstance(r, bool) or not isinstance(r, int) or r < 0:
+                    raise OptionsError(f"{name}: stage {k + 1} has {r!r}; must be a whole number >= 0")
         for name in ("feature_base", "reg_base", "patch_size", "sample_channels", "confidence_planes"):
             if getattr(self, name) < 1:
                 raise OptionsError(f"{name}: must be positive, got {getattr(self, name)}")

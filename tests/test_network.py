@@ -35,8 +35,8 @@ def test_default_config_is_the_papers():
     assert cfg.regression_window == (0, 0, 0, 0)  # the paper regresses over all planes
     assert "regression_window" not in cfg.to_dict()  # so older toolkits still read such artifacts
     assert cfg.initial_spacing == "depth" and "initial_spacing" not in cfg.to_dict()
-    assert cfg.min_seen_sources == 0 and "min_seen_sources" not in cfg.to_dict()
-    changed = ModelConfig(regression_window=(2, 0, 0, 0), initial_spacing="log_depth", min_seen_sources=1)
+    assert cfg.min_seen_sources == (0, 0, 0, 0) and "min_seen_sources" not in cfg.to_dict()
+    changed = ModelConfig(regression_window=(2, 0, 0, 0), initial_spacing="log_depth", min_seen_sources=(1, 1, 0, 0))
     assert ModelConfig.from_dict(changed.to_dict()) == changed
 
 
@@ -51,8 +51,9 @@ def test_uniform_ablation_has_no_samplenet():
                                       ({"regression_window": (2, 0, 0)}, "regression_window"),
                                       ({"regression_window": (-1, 0, 0, 0)}, "regression_window"),
                                       ({"initial_spacing": "inverse"}, "initial_spacing"),
-                                      ({"min_seen_sources": -1}, "min_seen_sources"),
-                                      ({"min_seen_sources": 1.5}, "min_seen_sources")])
+                                      ({"min_seen_sources": (1, 1, 0)}, "min_seen_sources"),
+                                      ({"min_seen_sources": (-1, 0, 0, 0)}, "min_seen_sources"),
+                                      ({"min_seen_sources": (1.5, 0, 0, 0)}, "min_seen_sources")])
 def test_config_validate_names_field(kw, field):
     with pytest.raises(OptionsError, match=field):
         ModelConfig(**kw).validate()

@@ -111,18 +111,20 @@ def test_weightless_options_export_and_are_recorded(tmp_path):
     ckpt = tmp_path / "plain.pt"
     save_checkpoint(ckpt, init_model(seed=3), meta={"kind": "random-init", "heldout": {"hololens": 0.02}})
     assert bundle_demo.main([str(ckpt), "--regression-window", "2,0,0,0", "--initial-spacing", "log_depth",
-                             "--min-seen-sources", "1", "--out", str(tmp_path / "windowed")]) == 0
+                             "--min-seen-sources", "1,1,0,0", "--out", str(tmp_path / "windowed")]) == 0
     manifest = read_manifest(tmp_path / "windowed")
     assert manifest["config"]["regression_window"] == [2, 0, 0, 0]
     assert manifest["config"]["initial_spacing"] == "log_depth"
     meta = manifest["checkpoint_meta"]
-    assert manifest["config"]["min_seen_sources"] == 1
+    assert manifest["config"]["min_seen_sources"] == [1, 1, 0, 0]
     assert meta["set_at_bundling"] == {"regression_window": [2, 0, 0, 0], "initial_spacing": "log_depth",
-                                       "min_seen_sources": 1}
+                                       "min_seen_sources": [1, 1, 0, 0]}
     assert "heldout" not in meta and meta["heldout_before_bundling"] == {"hololens": 0.02}
     ops = {n.op_type for n in onnx.load(str(tmp_path / "windowed" / "stage1.onnx")).graph.node}
     assert {"ArgMax", "Log", "Exp"} <= ops  # the window and the log-depth planes are in the graph
-    assert "ArgMax" not in {n.op_type for n in onnx.load(str(tmp_path / "windowed" / "stage2.onnx")).graph.node}
+    later = {n.op_type for n in onnx.load(str(tmp_path / "windowed" / "stage3.onnx")).graph.node}
+    assert "ArgMax" not in later and "ReduceMax" not in later  # stage 3 has neither the window nor the seen count
+    assert "ReduceMax" in {n.op_type for n in onnx.load(str(tmp_path / "windowed" / "stage2.onnx")).graph.node}
     backend = OnnxBackend(tmp_path / "windowed")
     assert backend.config.regression_window == (2, 0, 0, 0) and backend.config.initial_spacing == "log_depth"
-    assert backend.config.min_seen_sources == 1
+    assert backend.config.min_seen_sources == (1, 1, 0, 0)

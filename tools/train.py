@@ -30,7 +30,7 @@ Loss per stage k (weights 0.25, 0.5, 1, 2, the paper's):
 ``--regression-window 2,0,0,0`` regresses each stage's depth over the planes near its most probable
 one (``ModelConfig.regression_window``); ``--initial-spacing log_depth`` spaces stage 1's planes
 evenly in log depth (``ModelConfig.initial_spacing``); ``--min-seen-sources 1`` takes each sample's
-variance over the sources that see it (``ModelConfig.min_seen_sources``). All are graph changes with
+variance over the sources that see it, per stage (``ModelConfig.min_seen_sources``). All are graph changes with
 no weights of their own; a resumed run keeps the values it was trained with and refuses others.
 
 BatchNorm (``--batchnorm frozen``, the default): its statistics are set once, on whole samples of
@@ -589,25 +589,25 @@ def parse_mix(text: str) -> dict:
     return mix
 
 
-def parse_window(text: str) -> tuple[int, ...]:
-    """``--regression-window``: whole numbers, checked as ``ModelConfig`` checks them."""
-    try:
-        window = tuple(int(x) for x in text.split(","))
-        ModelConfig(regression_window=window).validate()
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"--regression-window: expected whole numbers like 2,0,0,0, "
-                                         f"got {text!r}") from None
-    except OptionsError as exc:
-        raise argparse.ArgumentTypeError(f"--regression-window {text}: {exc}") from None
-    return window
+def per_stage_parser(field: str, example: str):
+    """An argparse type for the per-stage ``ModelConfig`` field ``field`` (whole numbers, one per
+    stage, like ``example``), checked as ``ModelConfig`` checks it."""
+    option = "--" + field.replace("_", "-")
+
+    def parse(text: str) -> tuple[int, ...]:
+        try:
+            values = tuple(int(x) for x in text.split(","))
+            ModelConfig(**{field: values}).validate()
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{option}: expected whole numbers like {example}, got {text!r}") from None
+        except OptionsError as exc:
+            raise argparse.ArgumentTypeError(f"{option} {text}: {exc}") from None
+        return values
+    return parse
 
 
-def parse_min_seen(text: str) -> int:
-    """``--min-seen-sources``: a whole number, checked as ``ModelConfig`` checks it."""
-    try:
-        return ModelConfig(min_seen_sources=int(text)).validate().min_seen_sources
-    except (ValueError, OptionsError):
-        raise argparse.ArgumentTypeError(f"--min-seen-sources: expected a whole number >= 0, got {text!r}") from None
+parse_window = per_stage_parser("regression_window", "2,0,0,0")
+parse_min_seen = per_stage_parser("min_seen_sources", "1,1,0,0")
 
 
 def option_text(value) -> str:
@@ -637,9 +637,9 @@ def main(argv=None):
                     help="stage 1's planes evenly in depth or in log depth; default: a resumed run's, "
                          "else the --init checkpoint's, else depth")
     ap.add_argument("--min-seen-sources", type=parse_min_seen, default=None,
-                    help="cost variance over the sources that see each sample where at least this many do "
-                         "(0: over all views, the paper's); default: a resumed run's, else the --init "
-                         "checkpoint's, else 0")
+                    help="per stage, the cost variance over the sources that see each sample where at least "
+                         "this many do (e.g. 1,1,0,0; 0 = over all views, the paper's); default: a resumed "
+                         "run's, else the --init checkpoint's, else all zeros")
     ap.add_argument("--mix", type=parse_mix, default=parse_mix("synth=0.4,hololens=0.3,dtu=0.3"))
     ap.add_argument("--synth-style", choices=["classic", "varied"], default="varied")
     ap.add_argument("--pseudo", type=Path, default=Path("train/pseudo"), help="tools/pseudo_labels.py outputs")
