@@ -45,7 +45,10 @@ def planes_per_chunk(channels: int, scale: int) -> int:
 def seen_by_sources(grid: torch.Tensor) -> torch.Tensor:
     """Whether each sample of grid ``(B, V, D, h, w, 2)`` lies inside its source image (between the
     centres of its first and last pixels; points behind the camera are outside) -> ``(B, V, D, h, w)``."""
-    return grid.abs().amax(-1) <= 1.0
+    # the two coordinates apart, not a reduction over the last axis: OpenVINO fuses this into the
+    # element-wise pass that writes the grid, where a ReduceMax re-read every grid (0.26 s of a
+    # 1152x1600 map over the four stages)
+    return torch.maximum(grid[..., 0].abs(), grid[..., 1].abs()) <= 1.0
 
 
 def cost_volume(ref: torch.Tensor, src: torch.Tensor, proj: torch.Tensor, kinv: torch.Tensor, hyp: torch.Tensor,

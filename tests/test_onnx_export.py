@@ -123,8 +123,9 @@ def test_weightless_options_export_and_are_recorded(tmp_path):
     ops = {n.op_type for n in onnx.load(str(tmp_path / "windowed" / "stage1.onnx")).graph.node}
     assert {"ArgMax", "Log", "Exp"} <= ops  # the window and the log-depth planes are in the graph
     later = {n.op_type for n in onnx.load(str(tmp_path / "windowed" / "stage3.onnx")).graph.node}
-    assert "ArgMax" not in later and "ReduceMax" not in later  # stage 3 has neither the window nor the seen count
-    assert "ReduceMax" in {n.op_type for n in onnx.load(str(tmp_path / "windowed" / "stage2.onnx")).graph.node}
+    # the seen count's "inside the image" test is the only LessOrEqual: in stage 2, not in stage 3
+    assert "ArgMax" not in later and "LessOrEqual" not in later
+    assert "LessOrEqual" in {n.op_type for n in onnx.load(str(tmp_path / "windowed" / "stage2.onnx")).graph.node}
     backend = OnnxBackend(tmp_path / "windowed")
     assert backend.config.regression_window == (2, 0, 0, 0) and backend.config.initial_spacing == "log_depth"
     assert backend.config.min_seen_sources == (1, 1, 0, 0)
