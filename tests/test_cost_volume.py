@@ -33,7 +33,6 @@ def test_chunk_sizes_follow_the_stage_resolution():
     assert [planes_per_chunk(c, s) for c, s in ((64, 8), (32, 4), (16, 2), (8, 1))] == [8, 4, 2, 1]
 
 
-
 def test_variance_over_the_sources_that_see_each_sample():
     g = torch.Generator().manual_seed(2)
     ref = torch.randn(1, 3, 4, 5, generator=g)

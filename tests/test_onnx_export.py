@@ -102,8 +102,9 @@ def test_all_uniform_model_exports_with_the_same_signatures(tmp_path):
 
 def test_weightless_options_export_and_are_recorded(tmp_path):
     """A stage-1 regression window (ArgMax), log-depth stage-1 planes and the variance over the
-    sources that see each sample are graph changes given to trained weights at bundling: the export's own parity checks pass against PyTorch, and the
-    manifest carries them for the runner and moves the held-out figures measured without them aside."""
+    sources that see each sample are graph changes given to trained weights at bundling: the
+    export's own parity checks pass against PyTorch, and the manifest carries them for the runner
+    and moves the held-out figures measured without them aside."""
     import bundle_demo
 
     from supermvs_export.checkpoint import init_model, save_checkpoint

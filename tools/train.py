@@ -29,9 +29,10 @@ Loss per stage k (weights 0.25, 0.5, 1, 2, the paper's):
 
 ``--regression-window 2,0,0,0`` regresses each stage's depth over the planes near its most probable
 one (``ModelConfig.regression_window``); ``--initial-spacing log_depth`` spaces stage 1's planes
-evenly in log depth (``ModelConfig.initial_spacing``); ``--min-seen-sources 1`` takes each sample's
-variance over the sources that see it, per stage (``ModelConfig.min_seen_sources``). All are graph changes with
-no weights of their own; a resumed run keeps the values it was trained with and refuses others.
+evenly in log depth (``ModelConfig.initial_spacing``); ``--min-seen-sources 1,1,1,0`` takes each
+sample's variance over the sources that see it at stages 1-3 (``ModelConfig.min_seen_sources``). All
+are graph changes with no weights of their own; a resumed run keeps the values it was trained with
+and refuses others.
 
 BatchNorm (``--batchnorm frozen``, the default): its statistics are set once, on whole samples of
 the mix, and kept through training, so training and deployment normalise alike (``train_mode``).
