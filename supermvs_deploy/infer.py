@@ -179,21 +179,19 @@ class DepthMapper:
     def __init__(self, plan: ScenePlan, backend, opts: InferOptions):
         self.plan, self.backend, self.opts = plan, backend, opts
         self.views: OrderedDict = OrderedDict()
-        self._images: np.ndarray | None = None
         self._loading: dict = {}  # (view, size) -> future of _load, from prefetch
-        self._stacked: list[np.ndarray] = []
+        self._buffers: dict = {}  # the engines' stacked inputs, refilled for every map
         # Features reused across maps where the engine runs them as a graph of their own; OpenVINO
         # runs them inside one graph with the cascade, which costs less than reuse saves (runner).
         self.features = (FeatureCache(backend, opts.feature_cache_mb * 2**20)
                          if getattr(backend, "prefers_chain", True) and FUSED not in getattr(backend, "models", {})
                          else None)
 
-    def _buffers(self, feats) -> list[np.ndarray]:
-        """The chain's stacked feature inputs, allocated once per shape and refilled for every map."""
-        shapes = [(len(feats), *f.shape[1:]) for f in feats[0]]
-        if [b.shape for b in self._stacked] != shapes:
-            self._stacked = [np.empty(s, np.float32) for s in shapes]
-        return self._stacked
+    def _buffer(self, key, shape) -> np.ndarray:
+        """A float32 input buffer named ``key``, allocated once per shape and refilled for every map."""
+        if key not in self._buffers or self._buffers[key].shape != shape:
+            self._buffers[key] = np.empty(shape, np.float32)
+        return self._buffers[key]
 
     def _load(self, vid, size):
         view = self.plan.scene.views[vid]
@@ -239,12 +237,9 @@ class DepthMapper:
         views = [self.prepared(i, size) for i in ids]
         if next_vid is not None and reader is not None:
             self.prefetch(next_vid, reader)
-        shape = (len(views), *views[0][0].shape)
-        if self._images is None or self._images.shape != shape:  # refilled, not allocated, for every map
-            self._images = np.empty(shape, np.float32)
+        images = self._buffer("images", (len(views), *views[0][0].shape))
         for j, (img, _) in enumerate(views):
-            np.copyto(self._images[j], img)
-        images = self._images
+            np.copyto(images[j], img)
         ref_img, ref_cam = views[0][0].transpose(1, 2, 0), views[0][1]
         proj, kinv = stage_projections(ref_cam, [cam for _, cam in views[1:]])
         depth_range = [ref_cam.depth_min, ref_cam.depth_max]
@@ -252,8 +247,9 @@ class DepthMapper:
         if self.features is not None:
             timings["features"] = 0.0  # all hits: no feature net this map
             feats = [self.features.get((i, size), images[j: j + 1], timings) for j, i in enumerate(ids)]
+            stacked = [self._buffer(("features", k), (len(feats), *f.shape[1:])) for k, f in enumerate(feats[0])]
             depth, conf = run_cascade(self.backend, feats, images[:1], proj, kinv, depth_range, timings,
-                                      buffers=self._buffers(feats))
+                                      buffers=stacked)
         else:
             depth, conf = run_chain(self.backend, images, proj, kinv, depth_range, timings)
         return ref_img, ref_cam, depth, conf, timings
@@ -264,6 +260,12 @@ def map_and_write(mapper: DepthMapper, refs, out: Path, per_piece: dict, on_done
     written by background threads while a map is computed. Adds each map's engine seconds to
     ``per_piece``; returns the refs done."""
     done = []
+
+    def finish(v, job):
+        job.result()
+        done.append(v)
+        on_done(v)
+
     with ThreadPoolExecutor(max_workers=1) as writer, ThreadPoolExecutor(max_workers=1) as reader:
         pending = []
         try:
@@ -273,14 +275,9 @@ def map_and_write(mapper: DepthMapper, refs, out: Path, per_piece: dict, on_done
                     per_piece.setdefault(piece, []).append(sec)
                 pending.append((vid, writer.submit(_write_view, out, f"{vid:08d}", ref_img, ref_cam, depth, conf)))
                 while len(pending) > 1:  # at most one map being written while the next is computed
-                    v, job = pending.pop(0)
-                    job.result()
-                    done.append(v)
-                    on_done(v)
+                    finish(*pending.pop(0))
             for v, job in pending:
-                job.result()
-                done.append(v)
-                on_done(v)
+                finish(v, job)
         finally:
             mapper.drop_prefetched()
     return done

@@ -590,10 +590,15 @@ def parse_mix(text: str) -> dict:
     return mix
 
 
+def option_flag(field: str) -> str:
+    """The command-line option of a ``ModelConfig`` field: ``--min-seen-sources`` for ``min_seen_sources``."""
+    return "--" + field.replace("_", "-")
+
+
 def per_stage_parser(field: str, example: str):
     """An argparse type for the per-stage ``ModelConfig`` field ``field`` (whole numbers, one per
     stage, like ``example``), checked as ``ModelConfig`` checks it."""
-    option = "--" + field.replace("_", "-")
+    option = option_flag(field)
 
     def parse(text: str) -> tuple[int, ...]:
         try:
@@ -695,8 +700,7 @@ def main(argv=None):
         saved = saved_config(state, resume)
         for name, value in options.items():
             if value is not None and value != getattr(saved, name):
-                flag = "--" + name.replace("_", "-")
-                sys.exit(f"{resume}: trained with {flag} {option_text(getattr(saved, name))}, not "
+                sys.exit(f"{resume}: trained with {option_flag(name)} {option_text(getattr(saved, name))}, not "
                          f"{option_text(value)}: leave the option out to resume, or start a new --out")
             options[name] = getattr(saved, name)
     model = with_graph_options(model, **options).float()
