@@ -6,6 +6,7 @@ import pytest
 
 from supermvs_deploy.bench import PRESETS, parse_configs, to_markdown
 from supermvs_deploy.errors import OptionsError
+from supermvs_deploy.runner import cpu_runs_bf16
 
 
 def test_presets_and_sizes():
@@ -33,7 +34,9 @@ def test_bench_writes_runtime_and_memory_per_backend(exported, tmp_path):
         assert set(r["seconds"]) == want | {"total"}
         assert r["seconds"]["total"]["median"] > 0 and r["peak_rss_mb"] > 50
     assert len({r["peak_rss_mb"] for r in data["results"]}) == 3  # separate processes
-    assert data["matmul_gflops"]["fp32"] > 1 and data["matmul_gflops"]["bf16"] > 1
+    # bf16 only where OpenVINO runs it natively (elsewhere it would quietly measure fp32 again)
+    assert set(data["matmul_gflops"]) == ({"fp32", "bf16"} if cpu_runs_bf16() else {"fp32"})
+    assert all(v > 1 for v in data["matmul_gflops"].values())
     assert data["conv_gflops"]["128x192x3"]["stage4"] > 0
     md = (tmp_path / "b.md").read_text()
     assert "CasMVSNet (paper)" in md and "| torch |" in md and "GFLOP/s" in md
