@@ -8,7 +8,6 @@ PyTorch unless such an export is needed.
 from __future__ import annotations
 
 import importlib.util
-import os
 from pathlib import Path
 
 from supermvs_deploy.errors import EXPORT_EXTRA, DependencyError, SupermvsError
@@ -27,7 +26,9 @@ def bundled_model() -> Path:
 
 
 def cache_root() -> Path:
-    return Path(os.environ.get("SUPERMVS_CACHE", Path.home() / ".cache" / "supermvs")) / "exports"
+    from supermvs_deploy.runner import cache_home
+
+    return cache_home() / "exports"
 
 
 def exporter_digest() -> str:

@@ -321,8 +321,12 @@ def infer_scene(scene_dir, out_dir, backend, opts: InferOptions | None = None, m
         with tqdm(total=len(plan.todo), desc="infer", unit="view", disable=not progress) as bar:
             processed = map_and_write(mapper, plan.todo, out, per_piece, on_done=lambda v: bar.update())
         cache_stats = mapper.features.stats() if mapper.features is not None else None
+        # OpenVINO's compile (or load from its cache) happens in the first map: how long, and which.
+        compile_info = ({"cache_dir": backend.cache_dir and str(backend.cache_dir), "graphs": backend.compiled}
+                        if hasattr(backend, "compiled") else None)
         timings = write_run_json(out, plan, processed, per_piece, cache_stats, opts, model_info,
-                                 getattr(backend, "provider", "?"), time.perf_counter() - t0)
+                                 getattr(backend, "provider", "?"), time.perf_counter() - t0,
+                                 extra={"engine_compile": compile_info})
     report = InferReport(processed=processed, skipped_existing=plan.skipped_existing, failed=plan.failed,
                          timings=timings, sizes={v: list(plan.targets[v]) for v in processed})
     if report.failed:

@@ -16,7 +16,10 @@ in the scene's units.
 
 from __future__ import annotations
 
+import contextlib
+import hashlib
 import importlib.util
+import json
 import os
 import time
 from collections import OrderedDict
@@ -24,7 +27,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import DependencyError, ModelContractError
+from .errors import DependencyError, ModelContractError, SceneError
+from .formats import write_bytes_atomic
 from .manifest import check_contract, contracts, read_manifest
 
 DEVICES = ("cpu", "cuda")
@@ -180,14 +184,14 @@ def choose_engine(engine: str = "auto", device: str = "cpu") -> str:
 def open_engine(folder, engine: str = "auto", device: str = "cpu", precision: str = "auto",
                 threads: int | None = None):
     """The backend for an export folder. ``auto``: OpenVINO on the CPU when it is installed (the
-    fastest here, same graphs, fp32 parity ~1e-6), else ONNX Runtime; ONNX Runtime for CUDA.
-    Precision as :func:`resolve_precision`."""
+    fastest here, same graphs, fp32 parity ~1e-6; compiled graphs kept in :func:`engine_cache_dir`),
+    else ONNX Runtime; ONNX Runtime for CUDA. Precision as :func:`resolve_precision`."""
     if precision not in PRECISIONS:
         raise DependencyError(f"precision: expected one of {PRECISIONS}, got {precision!r}")
     engine = choose_engine(engine, device)
     precision = resolve_precision(precision, engine, device)
     if engine == "openvino":
-        return OpenVinoBackend(folder, device=device, precision=precision, threads=threads)
+        return OpenVinoBackend(folder, device=device, precision=precision, threads=threads, cache_dir=engine_cache_dir())
     if precision != "fp32":
         raise DependencyError(f"--precision {precision}: ONNX Runtime runs these graphs in fp32 only here "
                               "(use --engine openvino for bf16 on the CPU)")
@@ -301,6 +305,108 @@ def _reduce_precision(model, scopes) -> int:
     return len(region)
 
 
+# Compiled graphs kept across runs, at most: about 40 MB for each image size at 1152x1600.
+ENGINE_CACHE_BYTES = 1 << 30
+
+
+def cache_home() -> Path:
+    """The toolkit's cache folder: ``$SUPERMVS_CACHE``, else ``~/.cache/supermvs``."""
+    return Path(os.environ.get("SUPERMVS_CACHE") or Path.home() / ".cache" / "supermvs")
+
+
+def engine_cache_dir() -> Path | None:
+    """Where compiled OpenVINO graphs are kept across runs (:func:`_compile_cached`):
+    ``openvino/`` in :func:`cache_home`; ``None`` (compile every run) where it cannot be made."""
+    path = cache_home() / "openvino"
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except OSError:
+        return None
+    return path if os.access(path, os.W_OK | os.X_OK) else None
+
+
+def _graph_digest(model):
+    """SHA-256 (a ``hashlib`` object) of ``model``'s operations in order: type, version,
+    attributes, where each input comes from, output types and shapes, constants' values, and the
+    inputs' and outputs' order and tensor names. Layer names are left out (the runner's own nodes get counters that differ from model to model); computed
+    in memory, so a full disk or a file-size limit does not stop a run here."""
+    ops = model.get_ordered_ops()
+    index = {op.get_instance_id(): i for i, op in enumerate(ops)}
+    key = hashlib.sha256()
+    for op in ops:
+        info = op.get_type_info()
+        sources = [(index[v.get_node().get_instance_id()], v.get_index()) for v in op.input_values()]
+        outputs = [(str(o.get_element_type()), str(o.get_partial_shape())) for o in op.outputs()]
+        key.update(repr((info.name, info.version_id, sorted(op.get_attributes().items()), sources,
+                         outputs)).encode())
+        if info.name == "Constant":
+            key.update(op.get_data().tobytes())
+    # The compiled model's inputs and outputs keep their order and names from here.
+    ends = [(index[p.get_instance_id()], sorted(p.output(0).get_names())) for p in model.get_parameters()]
+    ends += [(index[r.get_instance_id()], sorted(r.input_value(0).get_names())) for r in model.get_results()]
+    key.update(repr(ends).encode())
+    return key
+
+
+def _compile_cached(core, model, props: dict, cache_dir: Path | None):
+    """``(compiled model, whether it came from cache_dir)``: ``model`` compiled for the CPU.
+
+    An entry is keyed on the graph as it will be compiled (weights included, layer names left
+    out), the compile options, OpenVINO's version and the CPU (a folder shared by machines of
+    another kind must not hand them a blob for other instructions). Our own entries rather than
+    OpenVINO's ``CACHE_DIR``: each holds the SHA-256 of its blob before it, so a damaged or
+    cut-short entry is compiled anew, and is written under a temporary name and renamed, so a
+    killed run or two workers writing at once leave none half-written.
+    """
+    import openvino as ov
+
+    if cache_dir is None:
+        return core.compile_model(model, "CPU", props), False
+    key = _graph_digest(model)
+    key.update(json.dumps([props, ov.get_version(), core.get_property("CPU", "FULL_DEVICE_NAME"),
+                           core.get_property("CPU", "OPTIMIZATION_CAPABILITIES")], sort_keys=True).encode())
+    entry = cache_dir / f"{key.hexdigest()[:32]}.blob"
+    try:
+        data = entry.read_bytes()
+    except OSError:
+        data = b""
+    if len(data) > 32 and hashlib.sha256(data[32:]).digest() == data[:32]:
+        try:
+            compiled = core.import_model(data[32:], "CPU", props)
+        except Exception:  # an intact blob this OpenVINO cannot import after all: compile anew
+            pass
+        else:
+            with contextlib.suppress(OSError):
+                os.utime(entry)  # its age is the time since it was last used
+            return compiled, True
+    compiled = core.compile_model(model, "CPU", props)
+    blob = compiled.export_model().getvalue()
+    try:
+        write_bytes_atomic(entry, hashlib.sha256(blob).digest() + blob)
+    except SceneError:
+        pass  # a full or read-only cache costs the next run a compile, not this one its result
+    _prune_engine_cache(cache_dir, entry)
+    return compiled, False
+
+
+def _prune_engine_cache(cache_dir: Path, keep: Path):
+    """Delete the least recently used entries of ``cache_dir`` beyond :data:`ENGINE_CACHE_BYTES`
+    in all (``keep``, the entry just written, stays)."""
+    entries = []
+    for path in cache_dir.glob("*.blob"):
+        with contextlib.suppress(OSError):
+            st = path.stat()
+            entries.append((st.st_mtime, st.st_size, path))
+    total = sum(size for _, size, _ in entries)
+    for _, size, path in sorted(entries, key=lambda e: e[0]):
+        if total <= ENGINE_CACHE_BYTES:
+            break
+        if path != keep:
+            with contextlib.suppress(OSError):
+                path.unlink()
+            total -= size
+
+
 def cpu_runs_bf16() -> bool:
     """Whether OpenVINO's CPU plugin runs bf16 natively here (AVX512-BF16 or AMX)."""
     try:
@@ -315,9 +421,12 @@ class OpenVinoBackend:
 
     ``precision``: ``fp32``, or ``bf16``: the feature net and the 3D U-Nets in bf16, the warping,
     variance, SampleNet and depth regression in fp32 (see :func:`_reduce_precision`).
+    ``cache_dir``: where compiled graphs are kept across runs (``None``: compile every run);
+    ``compiled`` records each graph's compile seconds and whether it came from there.
     """
 
-    def __init__(self, folder, device: str = "cpu", precision: str = "fp32", threads: int | None = None):
+    def __init__(self, folder, device: str = "cpu", precision: str = "fp32", threads: int | None = None,
+                 cache_dir: Path | None = None):
         try:
             import openvino as ov
         except ImportError as exc:
@@ -335,6 +444,7 @@ class OpenVinoBackend:
         props = {"INFERENCE_PRECISION_HINT": "f32", "PERFORMANCE_HINT": "LATENCY"}
         if threads:
             props["INFERENCE_NUM_THREADS"] = threads
+        self.cache_dir, self.compiled = cache_dir, {}
         specs = contracts(self.config)
         self.models, self.requests, self.outputs = {}, {}, {}
         for name, entry in self.manifest["graphs"].items():
@@ -377,10 +487,12 @@ class OpenVinoBackend:
             _unroll_source_sums(model)
             if self.precision == "bf16":
                 _reduce_precision(model, self.manifest["reduced_precision_scopes"])
-            compiled = self._core.compile_model(model, "CPU", self._props)
+            start = time.perf_counter()
+            compiled, from_cache = _compile_cached(self._core, model, self._props, self.cache_dir)
         except Exception as exc:
             raise ModelContractError(f"{path}: OpenVINO cannot compile it for inputs {shapes}: "
                                      f"{str(exc).strip().splitlines()[0][:200]}") from None
+        self.compiled[name] = {"seconds": round(time.perf_counter() - start, 3), "from_cache": from_cache}
         self.requests[name] = (shapes, compiled.create_infer_request())
         return self.requests[name][1]
 

@@ -62,3 +62,12 @@ def sfm_workspace(photos, tmp_path_factory):
     ws = tmp_path_factory.mktemp("sfm") / "ws"
     report = run_sfm(photos, ws, progress=False, warn=warnings.append)
     return ws, report, warnings
+
+
+@pytest.fixture(scope="session", autouse=True)
+def engine_cache(tmp_path_factory):
+    """The toolkit's cache (exports, compiled graphs) in the session's temporary folder, not the
+    user's ~/.cache (Ray workers started by the tests inherit it)."""
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv("SUPERMVS_CACHE", str(tmp_path_factory.mktemp("cache")))
+        yield

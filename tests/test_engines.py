@@ -143,3 +143,59 @@ def test_auto_precision_is_bf16_only_where_openvino_runs_it(exported):
     assert open_engine(exported, engine="onnxruntime").precision == "fp32"
     # the defaults: the engine is chosen first, then its precision
     assert open_engine(exported).precision == ("bf16" if cpu_runs_bf16() else "fp32")
+
+
+def test_compiled_graphs_are_kept_across_runs(exported, tmp_path):
+    rig = synthetic_rig(3, 128, 128, seed=5)
+    first = OpenVinoBackend(exported, cache_dir=tmp_path)
+    d1, c1 = run_chain(first, *rig)
+    assert [info["from_cache"] for info in first.compiled.values()] == [False]
+    assert list(tmp_path.glob("*.blob"))
+    again = OpenVinoBackend(exported, cache_dir=tmp_path)
+    d2, c2 = run_chain(again, *rig)
+    assert [info["from_cache"] for info in again.compiled.values()] == [True]
+    assert np.array_equal(d1, d2) and np.array_equal(c1, c2)
+    # Another size is another entry, compiled once.
+    other = OpenVinoBackend(exported, cache_dir=tmp_path)
+    run_chain(other, *synthetic_rig(3, 128, 192, seed=5))
+    assert [info["from_cache"] for info in other.compiled.values()] == [False]
+
+
+def test_the_compile_cache_keeps_the_most_recently_used_within_its_bound(exported, tmp_path, monkeypatch):
+    import supermvs_deploy.runner as runner
+
+    small, large = synthetic_rig(3, 128, 128, seed=7), synthetic_rig(3, 128, 192, seed=7)
+    run_chain(OpenVinoBackend(exported, cache_dir=tmp_path), *small)
+    (first,) = tmp_path.glob("*.blob")
+    monkeypatch.setattr(runner, "ENGINE_CACHE_BYTES", first.stat().st_size * 3 // 2)  # room for one
+    run_chain(OpenVinoBackend(exported, cache_dir=tmp_path), *large)
+    (kept,) = tmp_path.glob("*.blob")
+    assert kept != first  # the older entry went, the one just written stayed
+    again = OpenVinoBackend(exported, cache_dir=tmp_path)
+    run_chain(again, *small)
+    assert [info["from_cache"] for info in again.compiled.values()] == [False]
+
+
+def test_a_damaged_cache_entry_costs_a_compile_not_a_wrong_result(exported, tmp_path):
+    rig = synthetic_rig(3, 128, 128, seed=6)
+    d1, c1 = run_chain(OpenVinoBackend(exported, cache_dir=tmp_path), *rig)
+    for blob in tmp_path.glob("*.blob"):
+        blob.chmod(0o600)
+        blob.write_bytes(blob.read_bytes()[:1000])  # a write cut short
+    damaged = OpenVinoBackend(exported, cache_dir=tmp_path)
+    d2, c2 = run_chain(damaged, *rig)
+    assert [info["from_cache"] for info in damaged.compiled.values()] == [False]
+    assert np.array_equal(d1, d2) and np.array_equal(c1, c2)
+
+
+def test_engine_cache_dir_follows_the_environment(monkeypatch, tmp_path):
+    from supermvs_deploy.runner import engine_cache_dir
+
+    monkeypatch.setenv("SUPERMVS_CACHE", str(tmp_path / "mine"))
+    assert engine_cache_dir() == tmp_path / "mine" / "openvino" and (tmp_path / "mine" / "openvino").is_dir()
+    monkeypatch.delenv("SUPERMVS_CACHE")
+    monkeypatch.setenv("HOME", str(tmp_path / "home"))
+    assert engine_cache_dir() == tmp_path / "home" / ".cache" / "supermvs" / "openvino"
+    (tmp_path / "a-file").write_text("")
+    monkeypatch.setenv("SUPERMVS_CACHE", str(tmp_path / "a-file"))
+    assert engine_cache_dir() is None  # cannot be made: compile every run rather than fail

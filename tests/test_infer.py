@@ -212,7 +212,9 @@ def test_openvino_runs_features_and_chain_as_one_graph(exported, synth_scene, tm
         for sub in ("depth", "confidence"):
             np.testing.assert_allclose(read_pfm(tmp_path / "a" / sub / f"{vid:08d}.pfm"),
                                        read_pfm(tmp_path / "b" / sub / f"{vid:08d}.pfm"), rtol=0, atol=1e-5)
-    assert json.loads((tmp_path / "a" / "run.json").read_text())["feature_cache"] is None
+    run = json.loads((tmp_path / "a" / "run.json").read_text())
+    assert run["feature_cache"] is None
+    assert run["engine_compile"] == {"cache_dir": None, "graphs": fused.compiled} and FUSED in fused.compiled
 
 
 def test_map_views_pad_with_the_best_source():
