@@ -40,8 +40,9 @@ the mix, and kept through training, so training and deployment normalise alike (
 Resumable: ``OUT/last.pt`` (model, optimizer, step, configuration). ``--snapshot FILE`` also keeps a small
 float16 copy of the weights and step (for committing; a run with no ``OUT/last.pt`` resumes from
 it with a fresh optimizer). Every ``--eval-every`` steps held-out errors go to ``OUT/log.jsonl`` and the
-weights to ``OUT/model.pt`` and ``OUT/model_stepN.pt``. bf16 autocast on the CPU: crops are limited
-to ``BF16_MAX_PIXELS`` (192x256) because larger bf16 backward steps segfault in torch 2.13.0+cpu.
+weights to ``OUT/model.pt`` and ``OUT/model_stepN.pt``. bf16 autocast on a CPU that runs bf16 natively,
+fp32 elsewhere (``--precision``): bf16 crops are limited to ``BF16_MAX_PIXELS`` (192x256) because
+larger bf16 backward steps segfault in torch 2.13.0+cpu.
 """
 
 from __future__ import annotations
@@ -65,6 +66,7 @@ from supermvs_deploy.errors import OptionsError
 from supermvs_deploy.evaluate import sparsification_ratio
 from supermvs_deploy.formats import read_pfm
 from supermvs_deploy.prepare import network_size, prepare_view, stage_projections
+from supermvs_deploy.runner import cpu_runs_bf16
 from supermvs_deploy.scene import Camera, read_image_u8, read_scene
 from supermvs_deploy.synth import SynthOptions, render
 from supermvs_export.checkpoint import (calibrate_batchnorm, load_model, save_checkpoint, saved_config,
@@ -661,7 +663,9 @@ def main(argv=None):
     ap.add_argument("--flat-weight", type=float, default=0.1)
     ap.add_argument("--eval-every", type=int, default=1000)
     ap.add_argument("--heldout", default="synth,hololens,dtu", help="validation sets to score at each evaluation")
-    ap.add_argument("--precision", choices=["bf16", "fp32"], default="bf16")
+    ap.add_argument("--precision", choices=["auto", "bf16", "fp32"], default="auto",
+                    help="auto: bf16 autocast where the CPU runs bf16 natively (AVX512-BF16 or AMX), else fp32 "
+                         "(emulated bf16 took 2.5x fp32's time on an AVX2-only CPU)")
     ap.add_argument("--threads", type=int, default=None)
     ap.add_argument("--calibration-samples", type=int, default=8,
                     help="whole samples per source averaged for the final BatchNorm statistics (2 at interim evaluations)")
@@ -674,6 +678,8 @@ def main(argv=None):
     args = ap.parse_args(argv)
     if args.threads:
         torch.set_num_threads(args.threads)
+    if args.precision == "auto":
+        args.precision = "bf16" if cpu_runs_bf16() else "fp32"
     h, w = (int(x) for x in args.size.split("x"))
     if args.precision == "bf16" and h * w > BF16_MAX_PIXELS:
         # torch 2.13's CPU backward crashed the process (segmentation fault) in bf16 from 256x256 and
