@@ -27,7 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import DependencyError, ModelContractError, SceneError
+from .errors import DependencyError, ModelContractError
 from .formats import write_bytes_atomic
 from .manifest import check_contract, contracts, read_manifest
 
@@ -317,12 +317,22 @@ def cache_home() -> Path:
 def engine_cache_dir() -> Path | None:
     """Where compiled OpenVINO graphs are kept across runs (:func:`_compile_cached`):
     ``openvino/`` in :func:`cache_home`; ``None`` (compile every run) where it cannot be made."""
-    path = cache_home() / "openvino"
     try:
+        path = cache_home() / "openvino"
         path.mkdir(parents=True, exist_ok=True)
-    except OSError:
+    except (OSError, RuntimeError):  # RuntimeError: no home folder (HOME unset, no passwd entry)
         return None
     return path if os.access(path, os.W_OK | os.X_OK) else None
+
+
+def _cpu_flags() -> str:
+    """The CPU's instruction-set flags (Linux), for cache keys: a brand name such as "AMD EPYC"
+    can stand for CPUs with and without AVX-512."""
+    try:
+        with open("/proc/cpuinfo") as f:
+            return next((line for line in f if line.startswith("flags")), "")
+    except OSError:
+        return ""
 
 
 def _graph_digest(model):
@@ -364,13 +374,14 @@ def _compile_cached(core, model, props: dict, cache_dir: Path | None):
         return core.compile_model(model, "CPU", props), False
     key = _graph_digest(model)
     key.update(json.dumps([props, ov.get_version(), core.get_property("CPU", "FULL_DEVICE_NAME"),
-                           core.get_property("CPU", "OPTIMIZATION_CAPABILITIES")], sort_keys=True).encode())
+                           core.get_property("CPU", "OPTIMIZATION_CAPABILITIES"), _cpu_flags()],
+                          sort_keys=True).encode())
     entry = cache_dir / f"{key.hexdigest()[:32]}.blob"
     try:
         data = entry.read_bytes()
     except OSError:
         data = b""
-    if len(data) > 32 and hashlib.sha256(data[32:]).digest() == data[:32]:
+    if len(data) > 32 and hashlib.sha256(memoryview(data)[32:]).digest() == data[:32]:
         try:
             compiled = core.import_model(data[32:], "CPU", props)
         except Exception:  # an intact blob this OpenVINO cannot import after all: compile anew
@@ -380,20 +391,25 @@ def _compile_cached(core, model, props: dict, cache_dir: Path | None):
                 os.utime(entry)  # its age is the time since it was last used
             return compiled, True
     compiled = core.compile_model(model, "CPU", props)
-    blob = compiled.export_model().getvalue()
     try:
+        blob = compiled.export_model().getvalue()
         write_bytes_atomic(entry, hashlib.sha256(blob).digest() + blob)
-    except SceneError:
-        pass  # a full or read-only cache costs the next run a compile, not this one its result
-    _prune_engine_cache(cache_dir, entry)
+        _prune_engine_cache(cache_dir, entry)
+    except Exception:  # a full, read-only or flaky cache costs the next run a compile, not this one its result
+        pass
     return compiled, False
 
 
 def _prune_engine_cache(cache_dir: Path, keep: Path):
     """Delete the least recently used entries of ``cache_dir`` beyond :data:`ENGINE_CACHE_BYTES`
-    in all (``keep``, the entry just written, stays)."""
+    in all (``keep``, the entry just written, stays), and temporaries a killed writer left over an
+    hour ago (a younger one may be another process's write in progress)."""
+    for path in cache_dir.glob(".*.tmp.blob"):
+        with contextlib.suppress(OSError):
+            if time.time() - path.stat().st_mtime > 3600:
+                path.unlink()
     entries = []
-    for path in cache_dir.glob("*.blob"):
+    for path in cache_dir.glob("[0-9a-f]*.blob"):
         with contextlib.suppress(OSError):
             st = path.stat()
             entries.append((st.st_mtime, st.st_size, path))

@@ -1,10 +1,13 @@
+import hashlib
+import os
+import time
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 from supermvs_deploy.errors import DependencyError
-from supermvs_deploy.runner import OnnxBackend, OpenVinoBackend, open_engine, run_chain
+from supermvs_deploy.runner import FUSED, OnnxBackend, OpenVinoBackend, open_engine, run_chain
 from supermvs_deploy.prepare import synthetic_rig
 
 
@@ -164,28 +167,41 @@ def test_compiled_graphs_are_kept_across_runs(exported, tmp_path):
 def test_the_compile_cache_keeps_the_most_recently_used_within_its_bound(exported, tmp_path, monkeypatch):
     import supermvs_deploy.runner as runner
 
-    small, large = synthetic_rig(3, 128, 128, seed=7), synthetic_rig(3, 128, 192, seed=7)
-    run_chain(OpenVinoBackend(exported, cache_dir=tmp_path), *small)
-    (first,) = tmp_path.glob("*.blob")
-    monkeypatch.setattr(runner, "ENGINE_CACHE_BYTES", first.stat().st_size * 3 // 2)  # room for one
-    run_chain(OpenVinoBackend(exported, cache_dir=tmp_path), *large)
-    (kept,) = tmp_path.glob("*.blob")
-    assert kept != first  # the older entry went, the one just written stayed
-    again = OpenVinoBackend(exported, cache_dir=tmp_path)
-    run_chain(again, *small)
-    assert [info["from_cache"] for info in again.compiled.values()] == [False]
+    rig = synthetic_rig(3, 128, 128, seed=7)
+
+    def entries_after(threads):  # the thread count is a compile option: one entry each
+        before = set(tmp_path.glob("*.blob"))
+        backend = OpenVinoBackend(exported, cache_dir=tmp_path, threads=threads)
+        run_chain(backend, *rig)
+        return set(tmp_path.glob("*.blob")) - before, backend
+
+    (a,), _ = entries_after(1)
+    (b,), _ = entries_after(2)
+    monkeypatch.setattr(runner, "ENGINE_CACHE_BYTES", a.stat().st_size * 5 // 2)  # room for two
+    assert entries_after(1)[1].compiled[FUSED]["from_cache"]  # a is used again: b is now the oldest
+    stale = tmp_path / ".x.abc.tmp.blob"  # a killed writer's temporary
+    stale.write_bytes(b"x")
+    os.utime(stale, (time.time() - 7200,) * 2)
+    (c,), _ = entries_after(None)
+    assert set(tmp_path.glob("*.blob")) == {a, c}  # b went; so did the old temporary (a dot-file)
+    assert not stale.exists()
 
 
 def test_a_damaged_cache_entry_costs_a_compile_not_a_wrong_result(exported, tmp_path):
     rig = synthetic_rig(3, 128, 128, seed=6)
     d1, c1 = run_chain(OpenVinoBackend(exported, cache_dir=tmp_path), *rig)
-    for blob in tmp_path.glob("*.blob"):
-        blob.chmod(0o600)
-        blob.write_bytes(blob.read_bytes()[:1000])  # a write cut short
-    damaged = OpenVinoBackend(exported, cache_dir=tmp_path)
-    d2, c2 = run_chain(damaged, *rig)
-    assert [info["from_cache"] for info in damaged.compiled.values()] == [False]
-    assert np.array_equal(d1, d2) and np.array_equal(c1, c2)
+    (entry,) = tmp_path.glob("*.blob")
+    garbage = b"not a compiled model" * 100
+    for content in (entry.read_bytes()[:1000],  # a write cut short
+                    hashlib.sha256(garbage).digest() + garbage):  # intact, but OpenVINO cannot import it
+        entry.write_bytes(content)
+        damaged = OpenVinoBackend(exported, cache_dir=tmp_path)
+        d2, c2 = run_chain(damaged, *rig)
+        assert [info["from_cache"] for info in damaged.compiled.values()] == [False]
+        assert np.array_equal(d1, d2) and np.array_equal(c1, c2)
+        again = OpenVinoBackend(exported, cache_dir=tmp_path)  # the entry was written anew
+        run_chain(again, *rig)
+        assert [info["from_cache"] for info in again.compiled.values()] == [True]
 
 
 def test_engine_cache_dir_follows_the_environment(monkeypatch, tmp_path):

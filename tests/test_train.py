@@ -11,6 +11,7 @@ import torch
 import train
 from supermvs_deploy.formats import read_pfm, write_pfm
 from supermvs_deploy.geometry import project_points
+from supermvs_deploy.runner import cpu_runs_bf16
 from supermvs_deploy.scene import read_scene
 from supermvs_deploy.synth import SynthOptions, synthesize
 
@@ -157,6 +158,7 @@ def test_few_training_steps_then_resume_from_the_snapshot(tmp_path):
 
     model, meta = load_model(out / "model.pt")
     assert meta["step"] == 2 and len(meta["heldout"]["synth_median"]) == 4
+    assert meta["precision"] == ("bf16" if cpu_runs_bf16() else "fp32")  # --precision auto, as resolved here
     assert all(np.isfinite(meta["heldout"]["synth_median"]))
     assert model.cfg.regression_window == (2, 0, 0, 0)  # the options reach the checkpoint's configuration
     assert model.cfg.initial_spacing == "log_depth" and model.cfg.min_seen_sources == (1, 0, 0, 0)

@@ -664,8 +664,9 @@ def main(argv=None):
     ap.add_argument("--eval-every", type=int, default=1000)
     ap.add_argument("--heldout", default="synth,hololens,dtu", help="validation sets to score at each evaluation")
     ap.add_argument("--precision", choices=["auto", "bf16", "fp32"], default="auto",
-                    help="auto: bf16 autocast where the CPU runs bf16 natively (AVX512-BF16 or AMX), else fp32 "
-                         "(emulated bf16 took 2.5x fp32's time on an AVX2-only CPU)")
+                    help="auto: bf16 autocast where the CPU runs bf16 natively (AVX512-BF16 or AMX) and the crop "
+                         "is within BF16_MAX_PIXELS, else fp32 (emulated bf16 took 2.5x fp32's time on an "
+                         "AVX2-only CPU)")
     ap.add_argument("--threads", type=int, default=None)
     ap.add_argument("--calibration-samples", type=int, default=8,
                     help="whole samples per source averaged for the final BatchNorm statistics (2 at interim evaluations)")
@@ -678,9 +679,10 @@ def main(argv=None):
     args = ap.parse_args(argv)
     if args.threads:
         torch.set_num_threads(args.threads)
-    if args.precision == "auto":
-        args.precision = "bf16" if cpu_runs_bf16() else "fp32"
     h, w = (int(x) for x in args.size.split("x"))
+    if args.precision == "auto":  # bf16 only where it is native and the crop is one it runs at
+        args.precision = "bf16" if cpu_runs_bf16() and h * w <= BF16_MAX_PIXELS else "fp32"
+        print(f"precision: {args.precision}", flush=True)
     if args.precision == "bf16" and h * w > BF16_MAX_PIXELS:
         # torch 2.13's CPU backward crashed the process (segmentation fault) in bf16 from 256x256 and
         # 192x320 crops on, and ran at 192x256; fp32 ran at 256x320, at 5.7 s a step against bf16's 0.8 s at 192x256.
@@ -742,6 +744,7 @@ def main(argv=None):
         log.flush()
         meta = {"kind": "trained-mixed", "step": step, "seed": args.seed, "mix": args.mix, "heldout": rec,
                 "size": args.size, "views": args.views, "uniform": args.uniform, "synth_style": args.synth_style,
+                "precision": args.precision,
                 "init": str(args.init) if args.init else None}
         save_checkpoint(args.out / "model.pt", final, meta=meta)
         shutil.copyfile(args.out / "model.pt", args.out / f"model_step{step}.pt")
