@@ -191,7 +191,8 @@ def open_engine(folder, engine: str = "auto", device: str = "cpu", precision: st
     engine = choose_engine(engine, device)
     precision = resolve_precision(precision, engine, device)
     if engine == "openvino":
-        return OpenVinoBackend(folder, device=device, precision=precision, threads=threads, cache_dir=engine_cache_dir())
+        return OpenVinoBackend(folder, device=device, precision=precision, threads=threads,
+                               cache_dir=engine_cache_dir())
     if precision != "fp32":
         raise DependencyError(f"--precision {precision}: ONNX Runtime runs these graphs in fp32 only here "
                               "(use --engine openvino for bf16 on the CPU)")
@@ -338,8 +339,9 @@ def _cpu_flags() -> str:
 def _graph_digest(model):
     """SHA-256 (a ``hashlib`` object) of ``model``'s operations in order: type, version,
     attributes, where each input comes from, output types and shapes, constants' values, and the
-    inputs' and outputs' order and tensor names. Layer names are left out (the runner's own nodes get counters that differ from model to model); computed
-    in memory, so a full disk or a file-size limit does not stop a run here."""
+    inputs' and outputs' order and tensor names. Layer names are left out (the runner's own nodes
+    get counters that differ from model to model); computed in memory, so a full disk or a
+    file-size limit does not stop a run here."""
     ops = model.get_ordered_ops()
     index = {op.get_instance_id(): i for i, op in enumerate(ops)}
     key = hashlib.sha256()
