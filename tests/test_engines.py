@@ -148,20 +148,25 @@ def test_auto_precision_is_bf16_only_where_openvino_runs_it(exported):
     assert open_engine(exported).precision == ("bf16" if cpu_runs_bf16() else "fp32")
 
 
+def from_cache(backend) -> list:
+    """Whether each graph the backend compiled came from its compile cache."""
+    return [info["from_cache"] for info in backend.compiled.values()]
+
+
 def test_compiled_graphs_are_kept_across_runs(exported, tmp_path):
     rig = synthetic_rig(3, 128, 128, seed=5)
     first = OpenVinoBackend(exported, cache_dir=tmp_path)
     d1, c1 = run_chain(first, *rig)
-    assert [info["from_cache"] for info in first.compiled.values()] == [False]
+    assert from_cache(first) == [False]
     assert list(tmp_path.glob("*.blob"))
     again = OpenVinoBackend(exported, cache_dir=tmp_path)
     d2, c2 = run_chain(again, *rig)
-    assert [info["from_cache"] for info in again.compiled.values()] == [True]
+    assert from_cache(again) == [True]
     assert np.array_equal(d1, d2) and np.array_equal(c1, c2)
     # Another size is another entry, compiled once.
     other = OpenVinoBackend(exported, cache_dir=tmp_path)
     run_chain(other, *synthetic_rig(3, 128, 192, seed=5))
-    assert [info["from_cache"] for info in other.compiled.values()] == [False]
+    assert from_cache(other) == [False]
 
 
 def test_the_compile_cache_keeps_the_most_recently_used_within_its_bound(exported, tmp_path, monkeypatch):
@@ -197,11 +202,11 @@ def test_a_damaged_cache_entry_costs_a_compile_not_a_wrong_result(exported, tmp_
         entry.write_bytes(content)
         damaged = OpenVinoBackend(exported, cache_dir=tmp_path)
         d2, c2 = run_chain(damaged, *rig)
-        assert [info["from_cache"] for info in damaged.compiled.values()] == [False]
+        assert from_cache(damaged) == [False]
         assert np.array_equal(d1, d2) and np.array_equal(c1, c2)
         again = OpenVinoBackend(exported, cache_dir=tmp_path)  # the entry was written anew
         run_chain(again, *rig)
-        assert [info["from_cache"] for info in again.compiled.values()] == [True]
+        assert from_cache(again) == [True]
 
 
 def test_engine_cache_dir_follows_the_environment(monkeypatch, tmp_path):
