@@ -12,12 +12,13 @@ def place_hypotheses(prob: torch.Tensor, center: torch.Tensor, span: torch.Tenso
 
     ``prob`` ``(B, D, h, w)`` sums to 1 over planes; intervals ``dd_j = P_j * span``; with
     ``S_j = sum_{i<=j} dd_i`` the planes are ``L_j = center - (S_{D/2-1} + S_{D/2}) / 2 + S_j``,
-    so ``center`` ``(B, h, w)`` sits midway between the two middle planes. ``span`` and
-    ``floor`` are ``(B,)``: the hypothesis range ``R_k (d_max - d_min)`` and the smallest
-    depth allowed. Returns ``(B, D, h, w)``, increasing along planes where ``prob > 0``.
+    so ``center`` ``(B, h, w)`` sits midway between the two middle planes. ``span`` is the
+    hypothesis range, ``(B,)`` (``R_k (d_max - d_min)``) or per pixel ``(B, 1, h, w)``
+    (:func:`log_depth_span`); ``floor`` ``(B,)`` the smallest depth allowed. Returns
+    ``(B, D, h, w)``, increasing along planes where ``prob > 0``.
     """
     d = prob.shape[1]
-    cum = torch.cumsum(prob * span.view(-1, 1, 1, 1), 1)
+    cum = torch.cumsum(prob * (span.view(-1, 1, 1, 1) if span.dim() == 1 else span), 1)
     mid = 0.5 * (cum[:, d // 2 - 1: d // 2] + cum[:, d // 2: d // 2 + 1])
     hyp = center.unsqueeze(1) - mid + cum
     return torch.maximum(hyp, floor.view(-1, 1, 1, 1))
@@ -28,6 +29,20 @@ def uniform_hypotheses(center: torch.Tensor, planes: int, span: torch.Tensor, fl
     b, h, w = center.shape
     prob = torch.full((b, planes, h, w), 1.0 / planes, dtype=center.dtype, device=center.device)
     return place_hypotheses(prob, center, span, floor)
+
+
+def log_depth_ratio(depth_min: torch.Tensor, depth_max: torch.Tensor) -> torch.Tensor:
+    """``ln(d_max / d_lo)``, ``(B,)``, with ``d_lo = max(d_min, floor)``: the range's extent in log depth."""
+    return torch.log(depth_max / torch.maximum(depth_min, depth_floor(depth_min, depth_max)))
+
+
+def log_depth_span(share: float, depth: torch.Tensor, depth_min: torch.Tensor, depth_max: torch.Tensor) -> torch.Tensor:
+    """The span of ``share`` of the range in log depth around ``depth`` ``(B, 1, h, w)``, in depth units
+    (to first order): ``share ln(d_max / d_lo) depth``, ``(B, 1, h, w)``. Where the range is loose, a span
+    that is one share of ``d_max - d_min`` everywhere is far wider than the surface's uncertainty near
+    the camera and no finer far from it; this one keeps the same relative width at every depth.
+    """
+    return share * log_depth_ratio(depth_min, depth_max).view(-1, 1, 1, 1) * depth
 
 
 def depth_floor(depth_min: torch.Tensor, depth_max: torch.Tensor) -> torch.Tensor:

@@ -19,7 +19,7 @@ from supermvs_deploy.config import STAGE_SCALES, ModelConfig
 
 from .cost_volume import cost_volume, planes_per_chunk
 from .features import FeatureNet
-from .hypotheses import depth_floor, place_hypotheses, uniform_hypotheses
+from .hypotheses import depth_floor, log_depth_ratio, log_depth_span, place_hypotheses, uniform_hypotheses
 from .regularization import CostRegNet, photometric_confidence, regress_depth, sample_cost
 from .samplenet import SampleNet
 
@@ -93,7 +93,7 @@ def initial_hypotheses(ref: torch.Tensor, cfg: ModelConfig, depth_min, depth_max
     low = torch.maximum(depth_min, floor).view(b, 1)
     # in the range's dtype: under bf16 autocast ``ref`` is bf16, and planes rounded to it are uneven
     t = 0.5 + share * ((torch.arange(planes, dtype=depth_min.dtype, device=depth_min.device) + 0.5) / planes - 0.5)
-    hyp = low * torch.exp(t.view(1, planes) * torch.log(depth_max.view(b, 1) / low))
+    hyp = low * torch.exp(t.view(1, planes) * log_depth_ratio(depth_min, depth_max).view(b, 1))
     return hyp.view(b, planes, 1, 1).expand(b, planes, h, w)
 
 
@@ -102,7 +102,8 @@ class HypothesisNet(nn.Module):
 
     ``forward(cost (B, D_{k-1}, h/2, w/2), depth (B, h/2, w/2), image (B, 3, H, W),
     depth_min (B,), depth_max (B,))`` -> hypotheses ``(B, D_k, h, w)``. With uniform sampling
-    there is no SampleNet and the shares are 1/D.
+    there is no SampleNet and the shares are 1/D. They span ``cfg.ranges[k]`` of the range in depth
+    or, with ``cfg.later_spacing == "log_depth"``, in log depth (:func:`hypotheses.log_depth_span`).
     """
 
     def __init__(self, cfg: ModelConfig, k: int):
@@ -110,12 +111,14 @@ class HypothesisNet(nn.Module):
         self.planes = cfg.planes[k]
         self.range_share = cfg.ranges[k]
         self.scale = STAGE_SCALES[k]
+        self.log_spans = cfg.later_spacing == "log_depth"
         self.samplenet = (SampleNet(cfg.planes[k - 1], cfg.planes[k], cfg.patch_size, cfg.sample_channels)
                           if cfg.sampling[k] == "nonuniform" else None)
 
     def forward(self, cost, depth, image, depth_min, depth_max):
         depth = F.interpolate(depth.unsqueeze(1), scale_factor=2.0, mode="bilinear", align_corners=False)
-        span = self.range_share * (depth_max - depth_min)
+        span = (log_depth_span(self.range_share, depth, depth_min, depth_max) if self.log_spans
+                else self.range_share * (depth_max - depth_min))
         floor = depth_floor(depth_min, depth_max)
         if self.samplenet is None:
             return uniform_hypotheses(depth.squeeze(1), self.planes, span, floor)

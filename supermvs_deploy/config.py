@@ -5,8 +5,8 @@ Defaults are the paper's implementation section (SPEC section 1): four stages at
 H/4, H/2 and H with 64/32/16/8 feature channels, 48/16/8/8 planes, hypothesis ranges
 1.0/0.38/0.16/0.04 of ``d_max - d_min``, stage 1 uniform and the others placed by
 SampleNet. ``ModelConfig.uniform()`` is the paper's US ablation (every stage uniform).
-Three fields change graphs but have no weights, so trained weights can take them at bundling:
-``regression_window``, ``initial_spacing`` and ``min_seen_sources``; at their defaults (the
+Four fields change graphs but have no weights, so trained weights can take them at bundling:
+``regression_window``, ``initial_spacing``, ``later_spacing`` and ``min_seen_sources``; at their defaults (the
 paper's) they are left out of the serialized form, which older toolkits then still read.
 """
 
@@ -20,8 +20,10 @@ SAMPLINGS = ("uniform", "nonuniform")
 # Stage 1's planes: evenly spaced in depth (the paper) or in log depth, finer near the front of the
 # range, where a plane step moves the image most (hololens-000, 0.5-7 m: 46 % of its pixels in the
 # first 20 % of the range).
+# Later stages' hypothesis spans: a share of the range in depth (the paper: the same span at every
+# pixel) or of the range in log depth around the previous stage's depth (a span proportional to it).
 SPACINGS = ("depth", "log_depth")
-WEIGHTLESS = ("regression_window", "initial_spacing", "min_seen_sources")  # fields that change graphs, not weights
+WEIGHTLESS = ("regression_window", "initial_spacing", "later_spacing", "min_seen_sources")  # fields that change graphs, not weights
 STAGE_SCALES = (8, 4, 2, 1)  # each stage's resolution is H / scale
 
 
@@ -40,6 +42,7 @@ class ModelConfig:
     # one (0: over all planes, the paper's regression).
     regression_window: tuple[int, ...] = (0, 0, 0, 0)
     initial_spacing: str = "depth"
+    later_spacing: str = "depth"
     # Per stage, the cost volume's variance: 0, over all views (the paper's; a source that does not
     # see a sample adds a zero, which favours depths where every source sees the pixel: farther ones,
     # for a camera moving sideways); k > 0, over the reference and the sources that see the sample
@@ -71,8 +74,9 @@ class ModelConfig:
         for k, s in enumerate(self.sampling):
             if s not in SAMPLINGS:
                 raise OptionsError(f"sampling: stage {k + 1} is {s!r}; expected one of {SAMPLINGS}")
-        if self.initial_spacing not in SPACINGS:
-            raise OptionsError(f"initial_spacing: {self.initial_spacing!r}; expected one of {SPACINGS}")
+        for name in ("initial_spacing", "later_spacing"):
+            if getattr(self, name) not in SPACINGS:
+                raise OptionsError(f"{name}: {getattr(self, name)!r}; expected one of {SPACINGS}")
         if self.sampling[0] != "uniform":
             raise OptionsError("sampling: stage 1 has no previous depth and must be 'uniform'")
         for name in ("regression_window", "min_seen_sources"):

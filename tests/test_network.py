@@ -1,3 +1,5 @@
+from dataclasses import replace
+
 import pytest
 import torch
 
@@ -35,8 +37,10 @@ def test_default_config_is_the_papers():
     assert cfg.regression_window == (0, 0, 0, 0)  # the paper regresses over all planes
     assert "regression_window" not in cfg.to_dict()  # so older toolkits still read such artifacts
     assert cfg.initial_spacing == "depth" and "initial_spacing" not in cfg.to_dict()
+    assert cfg.later_spacing == "depth" and "later_spacing" not in cfg.to_dict()
     assert cfg.min_seen_sources == (0, 0, 0, 0) and "min_seen_sources" not in cfg.to_dict()
-    changed = ModelConfig(regression_window=(2, 0, 0, 0), initial_spacing="log_depth", min_seen_sources=(1, 1, 0, 0))
+    changed = ModelConfig(regression_window=(2, 0, 0, 0), initial_spacing="log_depth", later_spacing="log_depth",
+                          min_seen_sources=(1, 1, 0, 0))
     assert ModelConfig.from_dict(changed.to_dict()) == changed
 
 
@@ -51,6 +55,7 @@ def test_uniform_ablation_has_no_samplenet():
                                       ({"regression_window": (2, 0, 0)}, "regression_window"),
                                       ({"regression_window": (-1, 0, 0, 0)}, "regression_window"),
                                       ({"initial_spacing": "inverse"}, "initial_spacing"),
+                                      ({"later_spacing": "inverse"}, "later_spacing"),
                                       ({"min_seen_sources": (1, 1, 0)}, "min_seen_sources"),
                                       ({"min_seen_sources": (-1, 0, 0, 0)}, "min_seen_sources"),
                                       ({"min_seen_sources": (1.5, 0, 0, 0)}, "min_seen_sources")])
@@ -94,3 +99,41 @@ def test_log_depth_planes_step_by_one_ratio_over_the_range(unit):
     # bf16 features (training's autocast) leave the planes in the range's precision
     assert torch.equal(initial_hypotheses(ref.bfloat16(), cfg, dmin, dmax), hyp)
 
+
+
+@pytest.mark.parametrize("sampling", ["nonuniform", "uniform"])
+def test_log_depth_spans_follow_the_previous_depth(sampling):
+    """Later stages in log depth: each pixel's hypotheses span the same share of its depth, so a pixel
+    twice as deep gets a span twice as wide, in any unit; in depth the span is one share of the range
+    everywhere. Both centred on the previous depth, with the same weights."""
+    from supermvs_export.hypotheses import log_depth_ratio
+    from supermvs_export.network import HypothesisNet
+
+    torch.manual_seed(0)
+    cfg = ModelConfig() if sampling == "nonuniform" else ModelConfig.uniform()
+    in_depth = HypothesisNet(cfg, 1).eval()
+    in_log = HypothesisNet(replace(cfg, later_spacing="log_depth"), 1).eval()
+    in_log.load_state_dict(in_depth.state_dict())
+    for unit in (1.0, 1000.0):
+        dmin, dmax = torch.tensor([0.5 * unit]), torch.tensor([7.0 * unit])
+        depth = torch.full((1, 4, 8), 2.0 * unit)  # stage 1's depth: 2 on the left half, 4 on the right
+        depth[:, :, 4:] = 4.0 * unit  # (no plane reaches the floor: the ratio below is of whole spans)
+        cost = torch.softmax(torch.randn(1, cfg.planes[0], 4, 8), 1)
+        image = torch.rand(1, 3, 32, 64)
+        with torch.no_grad():
+            spans_log = in_log(cost, depth, image, dmin, dmax)
+            spans_depth = in_depth(cost, depth, image, dmin, dmax)
+        width_log = (spans_log[0, -1] - spans_log[0, 0])
+        width_depth = (spans_depth[0, -1] - spans_depth[0, 0])
+        near, far = (slice(None), slice(0, 6)), (slice(None), slice(10, 16))  # away from the step
+        share = cfg.ranges[1] * float(log_depth_ratio(dmin, dmax))
+        if sampling == "uniform":  # planes at the cell centres of the span: D - 1 of D cells apart
+            d = cfg.planes[1]
+            assert torch.allclose(width_log[near], torch.tensor(2 * share * unit * (d - 1) / d), rtol=1e-4)
+            assert torch.allclose(width_log[far], torch.tensor(4 * share * unit * (d - 1) / d), rtol=1e-4)
+            assert torch.allclose(width_depth, torch.tensor(cfg.ranges[1] * 6.5 * unit * (d - 1) / d), rtol=1e-4)
+        ratio = (width_log / width_depth).double()
+        assert torch.allclose(ratio[far], 2 * ratio[near], rtol=1e-4)  # same SampleNet shares, twice the span
+        mid = cfg.planes[1] // 2
+        centre = 0.5 * (spans_log[0, mid - 1] + spans_log[0, mid])
+        assert torch.allclose(centre[near], torch.tensor(2.0 * unit), rtol=1e-4)

@@ -153,7 +153,7 @@ def test_few_training_steps_then_resume_from_the_snapshot(tmp_path):
               "--calibration-samples", "1", "--snapshot", str(snap), "--threads", "2"]
     assert train.main(common + ["--steps", "6", "--stop-at", "2", "--eval-every", "2",
                                 "--regression-window", "2,0,0,0", "--initial-spacing", "log_depth",
-                                "--min-seen-sources", "1,0,0,0"]) == 0
+                                "--later-spacing", "log_depth", "--min-seen-sources", "1,0,0,0"]) == 0
     from supermvs_export.checkpoint import load_model
 
     model, meta = load_model(out / "model.pt")
@@ -161,7 +161,8 @@ def test_few_training_steps_then_resume_from_the_snapshot(tmp_path):
     assert meta["precision"] == ("bf16" if cpu_runs_bf16() else "fp32")  # --precision auto, as resolved here
     assert all(np.isfinite(meta["heldout"]["synth_median"]))
     assert model.cfg.regression_window == (2, 0, 0, 0)  # the options reach the checkpoint's configuration
-    assert model.cfg.initial_spacing == "log_depth" and model.cfg.min_seen_sources == (1, 0, 0, 0)
+    assert model.cfg.initial_spacing == model.cfg.later_spacing == "log_depth"
+    assert model.cfg.min_seen_sources == (1, 0, 0, 0)
     state = torch.load(snap, weights_only=True)
     assert state["step"] == 2 and all(v.dtype == torch.float16 for v in state["model"].values() if v.is_floating_point())
     with pytest.raises(SystemExit, match="last.pt: trained with --regression-window 2,0,0,0"):

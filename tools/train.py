@@ -29,7 +29,8 @@ Loss per stage k (weights 0.25, 0.5, 1, 2, the paper's):
 
 ``--regression-window 2,0,0,0`` regresses each stage's depth over the planes near its most probable
 one (``ModelConfig.regression_window``); ``--initial-spacing log_depth`` spaces stage 1's planes
-evenly in log depth (``ModelConfig.initial_spacing``); ``--min-seen-sources 1,1,1,0`` takes each
+evenly in log depth (``ModelConfig.initial_spacing``) and ``--later-spacing log_depth`` gives the
+later stages spans in log depth (``ModelConfig.later_spacing``); ``--min-seen-sources 1,1,1,0`` takes each
 sample's variance over the sources that see it at stages 1-3 (``ModelConfig.min_seen_sources``). All
 are graph changes with no weights of their own; a resumed run keeps the values it was trained with
 and refuses others.
@@ -644,6 +645,10 @@ def main(argv=None):
     ap.add_argument("--initial-spacing", choices=SPACINGS, default=None,
                     help="stage 1's planes evenly in depth or in log depth; default: a resumed run's, "
                          "else the --init checkpoint's, else depth")
+    ap.add_argument("--later-spacing", choices=SPACINGS, default=None,
+                    help="stages 2-4's hypothesis spans as a share of the range in depth or in log depth "
+                         "(proportional to the previous stage's depth); default: a resumed run's, else the --init "
+                         "checkpoint's, else depth")
     ap.add_argument("--min-seen-sources", type=parse_min_seen, default=None,
                     help="per stage, the cost variance over the sources that see each sample where at least "
                          "this many do (e.g. 1,1,0,0; 0 = over all views, the paper's); default: a resumed "
