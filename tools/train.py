@@ -86,6 +86,9 @@ SHARED = Path(__file__).resolve().parents[1].parent / "shared"
 TRAIN_DATA = SHARED / "data" / "train"
 HOLO_VAL_FRAMES = 36          # the last frames of the HoloLens training sequence: validation only
 HOLO_STRIDES = (1, 2, 3, 4, 5)  # frame strides of HoloLens training sources (sequence_views)
+# A loose range as users of the sensor give it (the evaluation scene's cameras say 0.5-7 m), where the
+# training frames' ranges are their own ground truth's: the held-out set "hololens_loose" uses it.
+HOLO_LOOSE_RANGE = (0.5, 7.0)
 DTU_VAL_SCAN = "dtu-scan106"  # held out of training, scored against the teacher's pseudo-labels
 BF16_MAX_PIXELS = 192 * 256   # larger bf16 crops crash torch's CPU backward (see main)
 BACKDROP_MARGIN = 0.02        # share of the width around a DTU object mask that is neither object nor backdrop
@@ -501,6 +504,9 @@ def heldout_sets(views: int, pseudo_root: Path, names=("synth", "hololens", "dtu
         # The same frames with every third frame as sources: the baselines of a subsampled sequence.
         sets["hololens_wide"] = [to_inputs(src.views(entry, r, views, size=(320, 512), stride=3))[:2]
                                  for r in refs]
+        # The same again with the loose range: errors are shares of that range.
+        sets["hololens_loose"] = [to_inputs(src.views(entry, r, views, size=(320, 512), stride=3),
+                                            *HOLO_LOOSE_RANGE)[:2] for r in refs]
     dtu = TRAIN_DATA / DTU_VAL_SCAN
     if "dtu" in names and (pseudo_root / DTU_VAL_SCAN / "depth").is_dir():
         src = RealSource([(dtu, pseudo_root / DTU_VAL_SCAN / "depth", ".pfm")])
