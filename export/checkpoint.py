@@ -157,7 +157,7 @@ def init_model(seed: int = 0, uniform: bool = False, calibrate: bool = True):
 
 def with_graph_options(model, **options):
     """``model``'s weights under other values of ``ModelConfig``'s weightless fields
-    (``config.WEIGHTLESS``: ``regression_window``, ``initial_spacing``, ``later_spacing``,
+    (``config.WEIGHTLESS``: ``ranges``, ``regression_window``, ``initial_spacing``, ``later_spacing``,
     ``min_seen_sources``); an option given as ``None`` keeps the model's own, and with nothing to
     change ``model`` itself is returned."""
     from .network import SuperMVS

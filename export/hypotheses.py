@@ -38,9 +38,9 @@ def log_depth_ratio(depth_min: torch.Tensor, depth_max: torch.Tensor) -> torch.T
 
 def log_depth_span(share: float, depth: torch.Tensor, depth_min: torch.Tensor, depth_max: torch.Tensor) -> torch.Tensor:
     """The span of ``share`` of the range in log depth around ``depth`` ``(B, 1, h, w)``, in depth units
-    (to first order): ``share ln(d_max / d_lo) depth``, ``(B, 1, h, w)``. Where the range is loose, a span
-    that is one share of ``d_max - d_min`` everywhere is far wider than the surface's uncertainty near
-    the camera and no finer far from it; this one keeps the same relative width at every depth.
+    (to first order): ``share ln(d_max / d_lo) depth``, ``(B, 1, h, w)``. Where the range is loose, one
+    share of ``d_max - d_min`` at every pixel is far too wide near the camera and narrow far from it;
+    this span keeps the same width relative to the depth everywhere.
     """
     return share * log_depth_ratio(depth_min, depth_max).view(-1, 1, 1, 1) * depth
 

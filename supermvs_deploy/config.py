@@ -5,9 +5,10 @@ Defaults are the paper's implementation section (SPEC section 1): four stages at
 H/4, H/2 and H with 64/32/16/8 feature channels, 48/16/8/8 planes, hypothesis ranges
 1.0/0.38/0.16/0.04 of ``d_max - d_min``, stage 1 uniform and the others placed by
 SampleNet. ``ModelConfig.uniform()`` is the paper's US ablation (every stage uniform).
-Four fields change graphs but have no weights, so trained weights can take them at bundling:
-``regression_window``, ``initial_spacing``, ``later_spacing`` and ``min_seen_sources``; at their defaults (the
-paper's) they are left out of the serialized form, which older toolkits then still read.
+Five fields change graphs but have no weights, so trained weights can take them at bundling:
+``ranges``, ``regression_window``, ``initial_spacing``, ``later_spacing`` and ``min_seen_sources``;
+at their defaults (the paper's) the last four are left out of the serialized form, which older
+toolkits then still read.
 """
 
 from __future__ import annotations
@@ -23,7 +24,9 @@ SAMPLINGS = ("uniform", "nonuniform")
 # Later stages' hypothesis spans: a share of the range in depth (the paper: the same span at every
 # pixel) or of the range in log depth around the previous stage's depth (a span proportional to it).
 SPACINGS = ("depth", "log_depth")
-WEIGHTLESS = ("regression_window", "initial_spacing", "later_spacing", "min_seen_sources")  # fields that change graphs, not weights
+# Fields that change graphs, not weights; those of OPTIONAL are left out of artifacts at their defaults.
+OPTIONAL = ("regression_window", "initial_spacing", "later_spacing", "min_seen_sources")
+WEIGHTLESS = ("ranges",) + OPTIONAL
 STAGE_SCALES = (8, 4, 2, 1)  # each stage's resolution is H / scale
 
 
@@ -93,7 +96,7 @@ class ModelConfig:
     def to_dict(self) -> dict:
         out = {k: list(v) if isinstance(v, tuple) else v for k, v in asdict(self).items()}
         changed = ModelConfig().weightless_changes(self)
-        for name in set(WEIGHTLESS) - set(changed):  # the paper's: artifacts stay readable by older toolkits
+        for name in set(OPTIONAL) - set(changed):  # the paper's: artifacts stay readable by older toolkits
             del out[name]
         return out
 

@@ -39,8 +39,10 @@ def test_weightless_options_keep_the_weights_and_are_saved(ckpt, tmp_path):
     model, _ = load_model(ckpt)
     assert with_graph_options(model) is model
     assert with_graph_options(model, regression_window=None, initial_spacing="depth") is model
-    changed = with_graph_options(model, regression_window=(2, 0, 0, 0), initial_spacing="log_depth")
+    changed = with_graph_options(model, regression_window=(2, 0, 0, 0), initial_spacing="log_depth",
+                                 ranges=[1, 0.3, 0.12, 0.03])
     assert changed.cfg.regression_window == (2, 0, 0, 0) and changed.cfg.initial_spacing == "log_depth"
+    assert changed.cfg.ranges == (1, 0.3, 0.12, 0.03)
     assert not changed.training
     assert all(torch.equal(a, b) for a, b in zip(changed.state_dict().values(), model.state_dict().values()))
     save_checkpoint(tmp_path / "w.pt", changed)

@@ -38,6 +38,7 @@ def test_default_config_is_the_papers():
     assert "regression_window" not in cfg.to_dict()  # so older toolkits still read such artifacts
     assert cfg.initial_spacing == "depth" and "initial_spacing" not in cfg.to_dict()
     assert cfg.later_spacing == "depth" and "later_spacing" not in cfg.to_dict()
+    assert cfg.to_dict()["ranges"] == [1.0, 0.38, 0.16, 0.04]  # weightless, but always written
     assert cfg.min_seen_sources == (0, 0, 0, 0) and "min_seen_sources" not in cfg.to_dict()
     changed = ModelConfig(regression_window=(2, 0, 0, 0), initial_spacing="log_depth", later_spacing="log_depth",
                           min_seen_sources=(1, 1, 0, 0))

@@ -101,8 +101,8 @@ def test_all_uniform_model_exports_with_the_same_signatures(tmp_path):
 
 
 def test_weightless_options_export_and_are_recorded(tmp_path):
-    """A stage-1 regression window (ArgMax), log-depth stage-1 planes, log-depth later spans and the
-    variance over the sources that see each sample are graph changes given to trained weights at bundling: the
+    """A stage-1 regression window (ArgMax), log-depth stage-1 planes, log-depth later spans, other
+    span shares and the variance over the sources that see each sample are graph changes given to trained weights at bundling: the
     export's own parity checks pass against PyTorch, and the manifest carries them for the runner
     and moves the held-out figures measured without them aside."""
     import bundle_demo
@@ -112,15 +112,17 @@ def test_weightless_options_export_and_are_recorded(tmp_path):
     ckpt = tmp_path / "plain.pt"
     save_checkpoint(ckpt, init_model(seed=3), meta={"kind": "random-init", "heldout": {"hololens": 0.02}})
     assert bundle_demo.main([str(ckpt), "--regression-window", "2,0,0,0", "--initial-spacing", "log_depth",
-                             "--later-spacing", "log_depth", "--min-seen-sources", "1,1,0,0",
+                             "--later-spacing", "log_depth", "--ranges", "1,0.3,0.12,0.03", "--min-seen-sources", "1,1,0,0",
                              "--out", str(tmp_path / "windowed")]) == 0
     manifest = read_manifest(tmp_path / "windowed")
     assert manifest["config"]["regression_window"] == [2, 0, 0, 0]
     assert manifest["config"]["initial_spacing"] == manifest["config"]["later_spacing"] == "log_depth"
+    assert manifest["config"]["ranges"] == [1.0, 0.3, 0.12, 0.03]
     meta = manifest["checkpoint_meta"]
     assert manifest["config"]["min_seen_sources"] == [1, 1, 0, 0]
     assert meta["set_at_bundling"] == {"regression_window": [2, 0, 0, 0], "initial_spacing": "log_depth",
-                                       "later_spacing": "log_depth", "min_seen_sources": [1, 1, 0, 0]}
+                                       "later_spacing": "log_depth", "ranges": [1.0, 0.3, 0.12, 0.03],
+                                       "min_seen_sources": [1, 1, 0, 0]}
     assert "heldout" not in meta and meta["heldout_before_bundling"] == {"hololens": 0.02}
     ops = {n.op_type for n in onnx.load(str(tmp_path / "windowed" / "stage1.onnx")).graph.node}
     assert {"ArgMax", "Log", "Exp"} <= ops  # the window and the log-depth planes are in the graph

@@ -153,7 +153,8 @@ def test_few_training_steps_then_resume_from_the_snapshot(tmp_path):
               "--calibration-samples", "1", "--snapshot", str(snap), "--threads", "2"]
     assert train.main(common + ["--steps", "6", "--stop-at", "2", "--eval-every", "2",
                                 "--regression-window", "2,0,0,0", "--initial-spacing", "log_depth",
-                                "--later-spacing", "log_depth", "--min-seen-sources", "1,0,0,0"]) == 0
+                                "--later-spacing", "log_depth", "--ranges", "1,0.3,0.12,0.03",
+                                "--min-seen-sources", "1,0,0,0"]) == 0
     from supermvs_export.checkpoint import load_model
 
     model, meta = load_model(out / "model.pt")
@@ -162,7 +163,7 @@ def test_few_training_steps_then_resume_from_the_snapshot(tmp_path):
     assert all(np.isfinite(meta["heldout"]["synth_median"]))
     assert model.cfg.regression_window == (2, 0, 0, 0)  # the options reach the checkpoint's configuration
     assert model.cfg.initial_spacing == model.cfg.later_spacing == "log_depth"
-    assert model.cfg.min_seen_sources == (1, 0, 0, 0)
+    assert model.cfg.min_seen_sources == (1, 0, 0, 0) and model.cfg.ranges == (1, 0.3, 0.12, 0.03)
     state = torch.load(snap, weights_only=True)
     assert state["step"] == 2 and all(v.dtype == torch.float16 for v in state["model"].values() if v.is_floating_point())
     with pytest.raises(SystemExit, match="last.pt: trained with --regression-window 2,0,0,0"):
@@ -172,6 +173,10 @@ def test_few_training_steps_then_resume_from_the_snapshot(tmp_path):
         train.main(common + ["--steps", "6", "--stop-at", "3", "--regression-window", "0,0,0,0"])
     with pytest.raises(SystemExit, match="snap.pt: trained with --initial-spacing log_depth, not depth"):
         train.main(common + ["--steps", "6", "--stop-at", "3", "--initial-spacing", "depth"])
+    with pytest.raises(SystemExit, match=r"snap.pt: trained with --ranges 1.0,0.3,0.12,0.03, not 1.0,0.38,0.16,0.04"):
+        train.main(common + ["--steps", "6", "--stop-at", "3", "--ranges", "1,0.38,0.16,0.04"])
+    with pytest.raises(SystemExit):  # argparse: "--ranges 1,0.3,0.12,2: ranges: stage 4 has 2.0; must be in (0, 1]"
+        train.main(common + ["--ranges", "1,0.3,0.12,2"])
     assert train.main(common + ["--steps", "6", "--stop-at", "3", "--eval-every", "100"]) == 0
     log = [json.loads(line) for line in (out / "log.jsonl").read_text().splitlines()]
     assert log[-1]["step"] == 3 and torch.load(out / "last.pt", weights_only=True)["step"] == 3

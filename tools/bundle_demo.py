@@ -1,13 +1,13 @@
 """Bundle a trained checkpoint as the package's demo model.
 
     python tools/bundle_demo.py train/nus/model.pt [--regression-window 2,0,0,0] [--initial-spacing log_depth]
-        [--later-spacing log_depth] [--min-seen-sources 1,1,0,0]
+        [--later-spacing log_depth] [--ranges 1,0.3,0.12,0.03] [--min-seen-sources 1,1,0,0]
 
 Rounds the weights to float16 (the checkpoint is stored in float16, half the size; the graphs are
 exported from the rounded weights, so checkpoint and graphs agree), exports the ONNX graphs with
 their self-check into ``supermvs_deploy/models/demo/``, and keeps the float16 checkpoint there as
 ``model.pt`` for ``--backend torch``. ``--regression-window``, ``--initial-spacing``,
-``--later-spacing`` and ``--min-seen-sources`` give the trained weights other values of those ``ModelConfig`` fields (graph
+``--later-spacing``, ``--ranges`` and ``--min-seen-sources`` give the trained weights other values of those ``ModelConfig`` fields (graph
 changes with no weights; recorded in the meta).
 """
 
@@ -25,7 +25,7 @@ from supermvs_export.checkpoint import load_model, save_checkpoint, with_graph_o
 from supermvs_export.onnx_export import export_model
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from train import parse_min_seen, parse_window  # noqa: E402
+from train import parse_min_seen, parse_ranges, parse_window  # noqa: E402
 
 DEST = Path(__file__).resolve().parents[1] / "supermvs_deploy" / "models" / "demo"
 
@@ -38,6 +38,8 @@ def main(argv=None):
                     help="per stage, e.g. 2,0,0,0 (default: the checkpoint's)")
     ap.add_argument("--initial-spacing", choices=SPACINGS, default=None, help="default: the checkpoint's")
     ap.add_argument("--later-spacing", choices=SPACINGS, default=None, help="default: the checkpoint's")
+    ap.add_argument("--ranges", type=parse_ranges, default=None,
+                    help="per stage, e.g. 1,0.3,0.12,0.03 (default: the checkpoint's)")
     ap.add_argument("--min-seen-sources", type=parse_min_seen, default=None,
                     help="per stage, e.g. 1,1,0,0 (default: the checkpoint's)")
     args = ap.parse_args(argv)

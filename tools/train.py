@@ -604,17 +604,18 @@ def option_flag(field: str) -> str:
     return "--" + field.replace("_", "-")
 
 
-def per_stage_parser(field: str, example: str):
-    """An argparse type for the per-stage ``ModelConfig`` field ``field`` (whole numbers, one per
+def per_stage_parser(field: str, example: str, kind=int):
+    """An argparse type for the per-stage ``ModelConfig`` field ``field`` (values of ``kind``, one per
     stage, like ``example``), checked as ``ModelConfig`` checks it."""
     option = option_flag(field)
+    what = "whole numbers" if kind is int else "numbers"
 
-    def parse(text: str) -> tuple[int, ...]:
+    def parse(text: str) -> tuple:
         try:
-            values = tuple(int(x) for x in text.split(","))
+            values = tuple(kind(x) for x in text.split(","))
             ModelConfig(**{field: values}).validate()
         except ValueError:
-            raise argparse.ArgumentTypeError(f"{option}: expected whole numbers like {example}, got {text!r}") from None
+            raise argparse.ArgumentTypeError(f"{option}: expected {what} like {example}, got {text!r}") from None
         except OptionsError as exc:
             raise argparse.ArgumentTypeError(f"{option} {text}: {exc}") from None
         return values
@@ -623,6 +624,7 @@ def per_stage_parser(field: str, example: str):
 
 parse_window = per_stage_parser("regression_window", "2,0,0,0")
 parse_min_seen = per_stage_parser("min_seen_sources", "1,1,0,0")
+parse_ranges = per_stage_parser("ranges", "1,0.3,0.12,0.03", float)
 
 
 def option_text(value) -> str:
@@ -655,6 +657,9 @@ def main(argv=None):
                     help="stages 2-4's hypothesis spans as a share of the range in depth or in log depth "
                          "(proportional to the previous stage's depth); default: a resumed run's, else the --init "
                          "checkpoint's, else depth")
+    ap.add_argument("--ranges", type=parse_ranges, default=None,
+                    help="per stage, the hypotheses' span as a share of the range (e.g. 1,0.3,0.12,0.03); "
+                         "default: a resumed run's, else the --init checkpoint's, else the paper's 1,0.38,0.16,0.04")
     ap.add_argument("--min-seen-sources", type=parse_min_seen, default=None,
                     help="per stage, the cost variance over the sources that see each sample where at least "
                          "this many do (e.g. 1,1,0,0; 0 = over all views, the paper's); default: a resumed "
