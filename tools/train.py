@@ -30,7 +30,8 @@ Loss per stage k (weights 0.25, 0.5, 1, 2, the paper's):
 ``--regression-window 2,0,0,0`` regresses each stage's depth over the planes near its most probable
 one (``ModelConfig.regression_window``); ``--initial-spacing log_depth`` spaces stage 1's planes
 evenly in log depth (``ModelConfig.initial_spacing``) and ``--later-spacing log_depth`` gives the
-later stages spans in log depth (``ModelConfig.later_spacing``); ``--min-seen-sources 1,1,1,0`` takes each
+later stages spans in log depth (``ModelConfig.later_spacing``), ``--ranges 1,0.3,0.12,0.03`` sets the
+stages' shares of the range (``ModelConfig.ranges``); ``--min-seen-sources 1,1,1,0`` takes each
 sample's variance over the sources that see it at stages 1-3 (``ModelConfig.min_seen_sources``). All
 are graph changes with no weights of their own; a resumed run keeps the values it was trained with
 and refuses others.
@@ -646,24 +647,20 @@ def main(argv=None):
     ap.add_argument("--out", required=True, type=Path)
     ap.add_argument("--init", type=Path, default=None, help="start from this checkpoint's weights")
     ap.add_argument("--uniform", action="store_true", help="train the all-uniform ablation (US)")
-    ap.add_argument("--regression-window", type=parse_window, default=None,
-                    help="per stage, regress depth over the planes within this many of the most probable "
-                         "(e.g. 2,0,0,0; 0 = all planes); default: a resumed run's, else the --init checkpoint's, "
-                         "else all planes")
-    ap.add_argument("--initial-spacing", choices=SPACINGS, default=None,
-                    help="stage 1's planes evenly in depth or in log depth; default: a resumed run's, "
-                         "else the --init checkpoint's, else depth")
-    ap.add_argument("--later-spacing", choices=SPACINGS, default=None,
-                    help="stages 2-4's hypothesis spans as a share of the range in depth or in log depth "
-                         "(proportional to the previous stage's depth); default: a resumed run's, else the --init "
-                         "checkpoint's, else depth")
-    ap.add_argument("--ranges", type=parse_ranges, default=None,
-                    help="per stage, the hypotheses' span as a share of the range (e.g. 1,0.3,0.12,0.03); "
-                         "default: a resumed run's, else the --init checkpoint's, else the paper's 1,0.38,0.16,0.04")
-    ap.add_argument("--min-seen-sources", type=parse_min_seen, default=None,
-                    help="per stage, the cost variance over the sources that see each sample where at least "
-                         "this many do (e.g. 1,1,0,0; 0 = over all views, the paper's); default: a resumed "
-                         "run's, else the --init checkpoint's, else all zeros")
+    # the weightless graph options: a resumed run keeps its own, else the --init checkpoint's, else these
+    for flag, kind, what, default in (
+            ("--regression-window", {"type": parse_window}, "per stage, regress depth over the planes within "
+             "this many of the most probable (e.g. 2,0,0,0; 0 = all planes)", "all planes"),
+            ("--initial-spacing", {"choices": SPACINGS}, "stage 1's planes evenly in depth or in log depth", "depth"),
+            ("--later-spacing", {"choices": SPACINGS}, "stages 2-4's hypothesis spans as a share of the range "
+             "in depth or in log depth (proportional to the previous stage's depth)", "depth"),
+            ("--ranges", {"type": parse_ranges}, "per stage, the hypotheses' span as a share of the range "
+             "(e.g. 1,0.3,0.12,0.03)", "the paper's 1,0.38,0.16,0.04"),
+            ("--min-seen-sources", {"type": parse_min_seen}, "per stage, the cost variance over the sources "
+             "that see each sample where at least this many do (e.g. 1,1,0,0; 0 = over all views, the "
+             "paper's)", "all zeros")):
+        ap.add_argument(flag, default=None, **kind,
+                        help=f"{what}; default: a resumed run's, else the --init checkpoint's, else {default}")
     ap.add_argument("--mix", type=parse_mix, default=parse_mix("synth=0.4,hololens=0.3,dtu=0.3"))
     ap.add_argument("--synth-style", choices=["classic", "varied"], default="varied")
     ap.add_argument("--pseudo", type=Path, default=Path("train/pseudo"), help="tools/pseudo_labels.py outputs")
