@@ -7,8 +7,8 @@ Rounds the weights to float16 (the checkpoint is stored in float16, half the siz
 exported from the rounded weights, so checkpoint and graphs agree), exports the ONNX graphs with
 their self-check into ``supermvs_deploy/models/demo/``, and keeps the float16 checkpoint there as
 ``model.pt`` for ``--backend torch``. ``--regression-window``, ``--initial-spacing``,
-``--later-spacing``, ``--ranges`` and ``--min-seen-sources`` give the trained weights other values of those ``ModelConfig`` fields (graph
-changes with no weights; recorded in the meta).
+``--later-spacing``, ``--ranges`` and ``--min-seen-sources`` give the trained weights other values
+of those ``ModelConfig`` fields (graph changes with no weights; recorded in the meta).
 """
 
 from __future__ import annotations
