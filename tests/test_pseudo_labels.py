@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from pseudo_labels import filter_pseudo_depth
+from pseudo_labels import filter_pseudo_depth, main
 from supermvs_deploy.formats import read_pfm
 from supermvs_deploy.fusion import ViewMaps
 from supermvs_deploy.scene import read_scene
@@ -74,3 +74,10 @@ def test_depth_pinned_at_the_range_ends_is_dropped(teacher_maps):
     out, _ = labelled(scene, maps, ref, depth_range=(lo, hi))
     kept = out[out > 0]
     assert len(kept) > 0 and kept.max() < hi - 0.01 * (hi - lo)
+
+
+def test_refiltering_without_teacher_outputs_names_the_file(synth_scene, tmp_path):
+    with pytest.raises(SystemExit) as exc:
+        main([str(synth_scene), "--out", str(tmp_path / "labels"), "--filter-only"])
+    assert "teacher" in str(exc.value) and "00000000.pfm" in str(exc.value)
+    assert not (tmp_path / "labels" / "depth" / "00000000.pfm").exists()  # nothing written before the fault

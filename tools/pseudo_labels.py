@@ -29,6 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
+from supermvs_deploy.errors import SupermvsError
 from supermvs_deploy.formats import read_pfm, write_pfm, write_text_atomic
 from supermvs_deploy.fusion import ViewMaps, consistency, mask_to_pixels
 from supermvs_deploy.scene import read_image, read_scene
@@ -136,10 +137,13 @@ def main(argv=None):
     if args.threads:
         import torch
         torch.set_num_threads(args.threads)
-    scene = read_scene(args.scene)
-    if not args.filter_only:
-        run_teacher(scene, args.out, args.teacher, args.views)
-    summary = run_filter(scene, args.out, args)
+    try:  # a missing or malformed file (a scene, a teacher output that is not there): one line, no traceback
+        scene = read_scene(args.scene)
+        if not args.filter_only:
+            run_teacher(scene, args.out, args.teacher, args.views)
+        summary = run_filter(scene, args.out, args)
+    except SupermvsError as exc:
+        sys.exit(str(exc))
     shares = np.array(list(summary.values()))
     print(f"{args.scene.name}: {len(shares)} views, labelled share of the mask median {np.median(shares):.3f} "
           f"(min {shares.min():.3f})")
