@@ -31,9 +31,10 @@ def uniform_hypotheses(center: torch.Tensor, planes: int, span: torch.Tensor, fl
     return place_hypotheses(prob, center, span, floor)
 
 
-def log_depth_ratio(depth_min: torch.Tensor, depth_max: torch.Tensor) -> torch.Tensor:
-    """``ln(d_max / d_lo)``, ``(B,)``, with ``d_lo = max(d_min, floor)``: the range's extent in log depth."""
-    return torch.log(depth_max / torch.maximum(depth_min, depth_floor(depth_min, depth_max)))
+def log_depth_extent(depth_min: torch.Tensor, depth_max: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """The range in log depth: its start ``d_lo = max(d_min, floor)`` and extent ``ln(d_max / d_lo)``, both ``(B,)``."""
+    low = torch.maximum(depth_min, depth_floor(depth_min, depth_max))
+    return low, torch.log(depth_max / low)
 
 
 def log_depth_span(share: float, depth: torch.Tensor, depth_min: torch.Tensor, depth_max: torch.Tensor) -> torch.Tensor:
@@ -42,7 +43,7 @@ def log_depth_span(share: float, depth: torch.Tensor, depth_min: torch.Tensor, d
     share of ``d_max - d_min`` at every pixel is far too wide near the camera and narrow far from it;
     this span keeps the same width relative to the depth everywhere.
     """
-    return share * log_depth_ratio(depth_min, depth_max).view(-1, 1, 1, 1) * depth
+    return share * log_depth_extent(depth_min, depth_max)[1].view(-1, 1, 1, 1) * depth
 
 
 def depth_floor(depth_min: torch.Tensor, depth_max: torch.Tensor) -> torch.Tensor:

@@ -19,7 +19,7 @@ from supermvs_deploy.config import STAGE_SCALES, ModelConfig
 
 from .cost_volume import cost_volume, planes_per_chunk
 from .features import FeatureNet
-from .hypotheses import depth_floor, log_depth_ratio, log_depth_span, place_hypotheses, uniform_hypotheses
+from .hypotheses import depth_floor, log_depth_extent, log_depth_span, place_hypotheses, uniform_hypotheses
 from .regularization import CostRegNet, photometric_confidence, regress_depth, sample_cost
 from .samplenet import SampleNet
 
@@ -86,14 +86,13 @@ def initial_hypotheses(ref: torch.Tensor, cfg: ModelConfig, depth_min, depth_max
     """
     b, _, h, w = ref.shape
     planes, share = cfg.planes[0], cfg.ranges[0]
-    floor = depth_floor(depth_min, depth_max)
     if cfg.initial_spacing == "depth":
         center = (0.5 * (depth_min + depth_max)).view(b, 1, 1).expand(b, h, w)
-        return uniform_hypotheses(center, planes, share * (depth_max - depth_min), floor)
-    low = torch.maximum(depth_min, floor).view(b, 1)
+        return uniform_hypotheses(center, planes, share * (depth_max - depth_min), depth_floor(depth_min, depth_max))
+    low, ratio = log_depth_extent(depth_min, depth_max)
     # in the range's dtype: under bf16 autocast ``ref`` is bf16, and planes rounded to it are uneven
     t = 0.5 + share * ((torch.arange(planes, dtype=depth_min.dtype, device=depth_min.device) + 0.5) / planes - 0.5)
-    hyp = low * torch.exp(t.view(1, planes) * log_depth_ratio(depth_min, depth_max).view(b, 1))
+    hyp = low.view(b, 1) * torch.exp(t.view(1, planes) * ratio.view(b, 1))
     return hyp.view(b, planes, 1, 1).expand(b, planes, h, w)
 
 

@@ -107,7 +107,7 @@ def test_log_depth_spans_follow_the_previous_depth(sampling):
     """Later stages in log depth: each pixel's hypotheses span the same share of its depth, so a pixel
     twice as deep gets a span twice as wide, in any unit; in depth the span is one share of the range
     everywhere. Both centred on the previous depth, with the same weights."""
-    from supermvs_export.hypotheses import log_depth_ratio
+    from supermvs_export.hypotheses import log_depth_extent
     from supermvs_export.network import HypothesisNet
 
     torch.manual_seed(0)
@@ -127,7 +127,7 @@ def test_log_depth_spans_follow_the_previous_depth(sampling):
         width_log = (spans_log[0, -1] - spans_log[0, 0])
         width_depth = (spans_depth[0, -1] - spans_depth[0, 0])
         near, far = (slice(None), slice(0, 6)), (slice(None), slice(10, 16))  # away from the step
-        share = cfg.ranges[1] * float(log_depth_ratio(dmin, dmax))
+        share = cfg.ranges[1] * float(log_depth_extent(dmin, dmax)[1])
         if sampling == "uniform":  # planes at the cell centres of the span: D - 1 of D cells apart
             d = cfg.planes[1]
             assert torch.allclose(width_log[near], torch.tensor(2 * share * unit * (d - 1) / d), rtol=1e-4)

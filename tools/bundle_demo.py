@@ -20,12 +20,12 @@ from pathlib import Path
 
 import torch
 
-from supermvs_deploy.config import SPACINGS, WEIGHTLESS
+from supermvs_deploy.config import WEIGHTLESS
 from supermvs_export.checkpoint import load_model, save_checkpoint, with_graph_options
 from supermvs_export.onnx_export import export_model
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from train import parse_min_seen, parse_ranges, parse_window  # noqa: E402
+from train import add_graph_options  # noqa: E402
 
 DEST = Path(__file__).resolve().parents[1] / "supermvs_deploy" / "models" / "demo"
 
@@ -34,14 +34,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("checkpoint", type=Path)
     ap.add_argument("--out", type=Path, default=DEST)
-    ap.add_argument("--regression-window", type=parse_window, default=None,
-                    help="per stage, e.g. 2,0,0,0 (default: the checkpoint's)")
-    ap.add_argument("--initial-spacing", choices=SPACINGS, default=None, help="default: the checkpoint's")
-    ap.add_argument("--later-spacing", choices=SPACINGS, default=None, help="default: the checkpoint's")
-    ap.add_argument("--ranges", type=parse_ranges, default=None,
-                    help="per stage, e.g. 1,0.3,0.12,0.03 (default: the checkpoint's)")
-    ap.add_argument("--min-seen-sources", type=parse_min_seen, default=None,
-                    help="per stage, e.g. 1,1,0,0 (default: the checkpoint's)")
+    add_graph_options(ap, "the checkpoint's")
     args = ap.parse_args(argv)
     trained, meta = load_model(args.checkpoint)
     model = with_graph_options(trained, **{name: getattr(args, name) for name in WEIGHTLESS})

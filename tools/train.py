@@ -502,12 +502,11 @@ def heldout_sets(views: int, pseudo_root: Path, names=("synth", "hololens", "dtu
         entry = src.entries[0]
         refs = sorted(val)[::6]
         sets["hololens"] = [to_inputs(src.views(entry, r, views, size=(320, 512)))[:2] for r in refs]
-        # The same frames with every third frame as sources: the baselines of a subsampled sequence.
-        sets["hololens_wide"] = [to_inputs(src.views(entry, r, views, size=(320, 512), stride=3))[:2]
-                                 for r in refs]
-        # The same again with the loose range: errors are shares of that range.
-        sets["hololens_loose"] = [to_inputs(src.views(entry, r, views, size=(320, 512), stride=3),
-                                            *HOLO_LOOSE_RANGE)[:2] for r in refs]
+        # The same frames with every third frame as sources: the baselines of a subsampled sequence;
+        # and those again with the loose range (errors are shares of that range).
+        wide = [src.views(entry, r, views, size=(320, 512), stride=3) for r in refs]
+        sets["hololens_wide"] = [to_inputs(v)[:2] for v in wide]
+        sets["hololens_loose"] = [to_inputs(v, *HOLO_LOOSE_RANGE)[:2] for v in wide]
     dtu = TRAIN_DATA / DTU_VAL_SCAN
     if "dtu" in names and (pseudo_root / DTU_VAL_SCAN / "depth").is_dir():
         src = RealSource([(dtu, pseudo_root / DTU_VAL_SCAN / "depth", ".pfm")])
@@ -628,6 +627,30 @@ parse_min_seen = per_stage_parser("min_seen_sources", "1,1,0,0")
 parse_ranges = per_stage_parser("ranges", "1,0.3,0.12,0.03", float)
 
 
+# Each weightless ModelConfig field's command-line option (``option_flag``): argparse keywords, what it
+# sets, and the paper's value.
+GRAPH_OPTIONS = {
+    "regression_window": ({"type": parse_window}, "per stage, regress depth over the planes within this many "
+                          "of the most probable (e.g. 2,0,0,0; 0 = all planes)", "all planes"),
+    "initial_spacing": ({"choices": SPACINGS}, "stage 1's planes evenly in depth or in log depth", "depth"),
+    "later_spacing": ({"choices": SPACINGS}, "stages 2-4's hypothesis spans as a share of the range in depth "
+                      "or in log depth (proportional to the previous stage's depth)", "depth"),
+    "ranges": ({"type": parse_ranges}, "per stage, the hypotheses' span as a share of the range "
+               "(e.g. 1,0.3,0.12,0.03)", "the paper's 1,0.38,0.16,0.04"),
+    "min_seen_sources": ({"type": parse_min_seen}, "per stage, the cost variance over the sources that see "
+                         "each sample where at least this many do (e.g. 1,1,0,0; 0 = over all views, the "
+                         "paper's)", "all zeros"),
+}
+
+
+def add_graph_options(ap, default: str):
+    """One option per ``WEIGHTLESS`` field, each defaulting to ``None``; ``default`` says in the help
+    what ``None`` means (``{paper}`` stands for the paper's value)."""
+    for name in WEIGHTLESS:
+        kind, what, paper = GRAPH_OPTIONS[name]
+        ap.add_argument(option_flag(name), default=None, **kind, help=f"{what}; default: {default.format(paper=paper)}")
+
+
 def option_text(value) -> str:
     """A configuration value as its command-line option spells it."""
     return ",".join(map(str, value)) if isinstance(value, tuple) else str(value)
@@ -647,20 +670,7 @@ def main(argv=None):
     ap.add_argument("--out", required=True, type=Path)
     ap.add_argument("--init", type=Path, default=None, help="start from this checkpoint's weights")
     ap.add_argument("--uniform", action="store_true", help="train the all-uniform ablation (US)")
-    # the weightless graph options: a resumed run keeps its own, else the --init checkpoint's, else these
-    for flag, kind, what, default in (
-            ("--regression-window", {"type": parse_window}, "per stage, regress depth over the planes within "
-             "this many of the most probable (e.g. 2,0,0,0; 0 = all planes)", "all planes"),
-            ("--initial-spacing", {"choices": SPACINGS}, "stage 1's planes evenly in depth or in log depth", "depth"),
-            ("--later-spacing", {"choices": SPACINGS}, "stages 2-4's hypothesis spans as a share of the range "
-             "in depth or in log depth (proportional to the previous stage's depth)", "depth"),
-            ("--ranges", {"type": parse_ranges}, "per stage, the hypotheses' span as a share of the range "
-             "(e.g. 1,0.3,0.12,0.03)", "the paper's 1,0.38,0.16,0.04"),
-            ("--min-seen-sources", {"type": parse_min_seen}, "per stage, the cost variance over the sources "
-             "that see each sample where at least this many do (e.g. 1,1,0,0; 0 = over all views, the "
-             "paper's)", "all zeros")):
-        ap.add_argument(flag, default=None, **kind,
-                        help=f"{what}; default: a resumed run's, else the --init checkpoint's, else {default}")
+    add_graph_options(ap, "a resumed run's, else the --init checkpoint's, else {paper}")
     ap.add_argument("--mix", type=parse_mix, default=parse_mix("synth=0.4,hololens=0.3,dtu=0.3"))
     ap.add_argument("--synth-style", choices=["classic", "varied"], default="varied")
     ap.add_argument("--pseudo", type=Path, default=Path("train/pseudo"), help="tools/pseudo_labels.py outputs")
