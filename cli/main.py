@@ -257,6 +257,9 @@ def export_cmd(checkpoint, out, opset, sampler):
 @click.option("--feature-cache-mb", default=1024, show_default=True,
               help="Memory for feature maps kept for reuse across depth maps (about 110 MB a view at 1152x1600); "
                    "0 recomputes every view's features for every map.")
+@click.option("--masks", default=None,
+              help="Folder of object masks, NNNNNNNN.png per view at its image's size (object > 0, as DTU's): "
+                   "depth and confidence are 0 outside them, so fusion leaves the background out.")
 @click.option("--cluster", default=None,
               help="Run on a Ray cluster: ray://HOST:PORT (Ray Client), HOST:PORT of its head, or auto (a cluster this "
                    "machine belongs to). The scene, the model and --out must be paths every node sees.")
@@ -266,14 +269,14 @@ def export_cmd(checkpoint, out, opset, sampler):
 @click.option("--group-size", default=8, show_default=True,
               help="Consecutive references per Ray task (they share their views' features).")
 def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite, sampler, threads, depth_line,
-              engine, precision, feature_cache_mb, cluster, cluster_workers, worker_cpus, group_size):
+              engine, precision, feature_cache_mb, masks, cluster, cluster_workers, worker_cpus, group_size):
     """Depth and confidence maps for every view of a scene."""
     from supermvs_deploy.infer import InferOptions, infer_scene
 
     from .models import model_folder, open_backend
 
     opts = InferOptions(views=views, max_size=_size(max_size), overwrite=overwrite, depth_line=depth_line,
-                        feature_cache_mb=feature_cache_mb).validate()
+                        feature_cache_mb=feature_cache_mb, masks=masks).validate()
     if cluster:
         from supermvs_deploy.cluster import ClusterOptions, infer_on_ray
 

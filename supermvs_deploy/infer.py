@@ -19,6 +19,12 @@ a second run into the same folder stops with one line, and the holder first dele
 temporaries a killed run left. A view whose image cannot be read is skipped with a warning
 (also as a source of others); the run then ends with :class:`InferError` after writing
 everything else.
+
+With ``masks`` (a folder of ``NNNNNNNN.png`` object masks, one per view and of its image's size,
+object wherever a channel is above 0: :func:`~supermvs_deploy.scene.read_mask`) each depth map and
+confidence map is 0 outside its view's mask, resampled to the processed size as the image is
+(nearest); the network still sees whole images, and a missing or mis-sized mask stops the run
+before any work. Fusion then gives the background no points.
 """
 
 from __future__ import annotations
@@ -38,7 +44,7 @@ from .formats import folder_lock, remove_stale_temporaries, write_pfm, write_tex
 from .memory import peak_rss_mb
 from .prepare import network_size, prepare_view, stage_projections
 from .runner import FUSED, FeatureCache, run_cascade, run_chain
-from .scene import DEPTH_LINE_MODES, read_image, read_scene, write_cam, write_image, write_pair
+from .scene import DEPTH_LINE_MODES, read_image, read_mask, read_scene, write_cam, write_image, write_pair
 
 
 class InferError(SupermvsError):
@@ -52,6 +58,7 @@ class InferOptions:
     overwrite: bool = False
     depth_line: str = "interval"
     feature_cache_mb: int = 1024         # feature maps kept for reuse (about 110 MB a view at 1152x1600)
+    masks: str | None = None             # folder of object masks: depth and confidence 0 outside them
 
     def validate(self) -> "InferOptions":
         if self.views < 2:
@@ -62,7 +69,12 @@ class InferOptions:
             raise OptionsError(f"depth_line: expected one of {DEPTH_LINE_MODES}, got {self.depth_line!r}")
         if self.feature_cache_mb < 0:
             raise OptionsError(f"feature_cache_mb: must be >= 0, got {self.feature_cache_mb}")
+        if self.masks is not None and not Path(self.masks).is_dir():
+            raise OptionsError(f"masks: not a folder: {self.masks}")
         return self
+
+    def mask_file(self, vid: int) -> Path:
+        return Path(self.masks) / f"{vid:08d}.png"
 
 
 @dataclass
@@ -138,7 +150,7 @@ class ScenePlan:
 
 
 def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print) -> ScenePlan:
-    """Read and check the scene, decide sizes and the references left to do (finished ones are
+    """Read and check the scene (and the masks of the views to do), decide sizes and the references left to do (finished ones are
     skipped unless ``opts.overwrite``); writes the run's ``pair.txt``."""
     scene = read_scene(scene_dir, depth_line=opts.depth_line, warn=warn)  # a bad cam or pair stops here, before any work
     out = Path(out_dir)
@@ -159,7 +171,6 @@ def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print) -> ScenePlan:
                 sizes[vid] = size
     targets = {vid: network_size(*sizes[vid], opts.max_size) for vid in sizes}
     pairs = {vid: [(s, sc) for s, sc in scene.pairs.get(vid, []) if s in sizes] for vid in sizes}
-    write_pair(out / "pair.txt", pairs)
     todo, skipped = [], []
     for vid in sorted(sizes):
         if not opts.overwrite and (out / "depth" / f"{vid:08d}.pfm").is_file():
@@ -169,6 +180,13 @@ def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print) -> ScenePlan:
             warn(f"warning: skipping view {vid}: no readable source view in pair.txt")
         else:
             todo.append(vid)
+    if opts.masks is not None:
+        with ThreadPoolExecutor(max_workers=2) as pool:
+            for vid, shape in zip(todo, pool.map(lambda v: read_mask(opts.mask_file(v)).shape, todo)):
+                if shape != tuple(sizes[vid]):
+                    raise SceneError(opts.mask_file(vid), f"mask is {shape[1]}x{shape[0]}, its image "
+                                                          f"{sizes[vid][1]}x{sizes[vid][0]}")
+    write_pair(out / "pair.txt", pairs)
     return ScenePlan(scene, targets, pairs, reference_order(todo, pairs, opts.views), skipped, failed)
 
 
@@ -252,6 +270,10 @@ class DepthMapper:
                                       buffers=stacked)
         else:
             depth, conf = run_chain(self.backend, images, proj, kinv, depth_range, timings)
+        if self.opts.masks is not None:
+            mask, _ = prepare_view(read_mask(self.opts.mask_file(vid)).view(np.uint8),
+                                   self.plan.scene.views[vid].camera, size, nearest=True)
+            depth, conf = (np.where(mask > 0, m, np.float32(0)) for m in (depth, conf))
         return ref_img, ref_cam, depth, conf, timings
 
 

@@ -299,17 +299,24 @@ def read_image_u8(path) -> np.ndarray:
     return img if img.dtype == np.uint8 else (img >> 8).astype(np.uint8)
 
 
-def _decode(path) -> tuple[np.ndarray, float]:
+def read_mask(path) -> np.ndarray:
+    """An object mask ``(H, W)`` bool from an image file: object wherever a channel is above 0
+    (DTU's masks; COLMAP's convention, where black pixels are left out)."""
+    img, _ = _decode(path, "mask")
+    return img.max(axis=2) > 0
+
+
+def _decode(path, what: str = "image") -> tuple[np.ndarray, float]:
     """Decode to RGB (or RGB-promoted grayscale) in the file's own sample type, with its full scale."""
     import cv2
 
     path = Path(path)
     data = np.fromfile(path, dtype=np.uint8) if path.is_file() else None
     if data is None:
-        raise SceneError(path, "missing image")
+        raise SceneError(path, f"missing {what}")
     img = cv2.imdecode(data, cv2.IMREAD_UNCHANGED) if data.size else None
     if img is None:
-        raise SceneError(path, "unreadable image (truncated or not an image)")
+        raise SceneError(path, f"unreadable {what} (truncated or not an image)")
     if img.dtype == np.uint8:
         scale = 255.0
     elif img.dtype == np.uint16:

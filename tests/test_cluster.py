@@ -96,6 +96,24 @@ def test_cluster_run_matches_a_single_process_run(cluster, exported, scene, sing
     assert run["feature_cache"] is None  # OpenVINO workers run the feature net inside their one graph
 
 
+def test_cluster_workers_apply_the_masks(cluster, exported, scene, tmp_path):
+    import cv2
+
+    from supermvs_deploy.cluster import infer_on_ray
+    from supermvs_deploy.runner import OpenVinoBackend
+
+    masks = tmp_path / "masks"
+    masks.mkdir()
+    for vid in range(8):
+        cv2.imwrite(str(masks / f"{vid:08d}.png"), np.tile((np.arange(192) < 100 + vid).astype(np.uint8), (128, 1)))
+    opts = InferOptions(views=4, masks=str(masks))
+    infer_scene(scene, tmp_path / "single", OpenVinoBackend(exported, precision="fp32", threads=1), opts, progress=False)
+    infer_on_ray(scene, tmp_path / "run", exported, opts, ClusterOptions(address=cluster, worker_cpus=1, workers=2,
+                                                                          group_size=3), precision="fp32", progress=False)
+    _same_maps(tmp_path / "single", tmp_path / "run", 8)
+    assert (read_pfm(tmp_path / "run" / "depth" / "00000000.pfm")[:, 100:] == 0).all()  # 128x192 is not cropped
+
+
 def test_a_worker_killed_mid_run_leaves_a_complete_correct_output(cluster, exported, scene, single, tmp_path):
     out = tmp_path / "run"
     driver = subprocess.Popen([sys.executable, "-m", "supermvs_cli.main", "infer", "--scene", str(scene), "--out",

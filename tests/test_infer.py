@@ -5,11 +5,13 @@ import subprocess
 import sys
 from pathlib import Path
 
+import cv2
 import numpy as np
 import pytest
 
 from helpers import HOLOLENS, cli_without_torch, write_tiny_scene
 from supermvs_deploy.formats import finished_files, read_pfm
+from supermvs_deploy.errors import OptionsError
 from supermvs_deploy.infer import InferError, InferOptions, infer_scene
 from supermvs_deploy.runner import OnnxBackend
 from supermvs_deploy.scene import read_cam, read_image
@@ -175,6 +177,42 @@ def test_feature_reuse_gives_the_same_depth_maps(exported, synth_scene, tmp_path
     assert a["feature_cache"]["misses"] == 6 and a["feature_cache"]["hits"] == 6 * 4 - 6  # each view once
     assert b["feature_cache"]["hits"] == 0 and b["feature_cache"]["misses"] == 6 * 4
     assert a["estimated_seconds_per_view_without_reuse"] > a["median_seconds_per_view"]["chain"]
+
+
+def test_masks_zero_depth_and_confidence_outside_the_object(exported, synth_scene, tmp_path):
+    """The masked run equals the plain one inside each mask and is 0 outside it, through the crop
+    (128x160 is processed at 128x128: 16 columns off each side); a missing or mis-sized mask stops
+    the run before anything is written."""
+    from supermvs_deploy.errors import SceneError
+
+    masks = tmp_path / "masks"
+    masks.mkdir()
+    for vid in range(6):
+        m = np.zeros((128, 160), np.uint8)
+        m[10 + vid:, : 100 - vid] = 255  # rows from 10 + vid, columns before 100 - vid in the original image
+        cv2.imwrite(str(masks / f"{vid:08d}.png"), m)
+    backend = OnnxBackend(exported)
+    infer_scene(synth_scene, tmp_path / "plain", backend, InferOptions(views=3), progress=False)
+    infer_scene(synth_scene, tmp_path / "masked", backend, InferOptions(views=3, masks=str(masks)), progress=False)
+    for vid in range(6):
+        keep = np.zeros((128, 128), bool)
+        keep[10 + vid:, : 100 - vid - 16] = True
+        for sub in ("depth", "confidence"):
+            plain, masked = (read_pfm(tmp_path / r / sub / f"{vid:08d}.pfm") for r in ("plain", "masked"))
+            np.testing.assert_array_equal(masked[keep], plain[keep])
+            assert (masked[~keep] == 0).all() and (plain[~keep] > 0).any()
+    assert json.loads((tmp_path / "masked" / "run.json").read_text())["options"]["masks"] == str(masks)
+    (masks / "00000004.png").unlink()
+    proc = _cli("infer", "--scene", synth_scene, "--out", tmp_path / "missing", "--model", exported, "--masks", masks)
+    assert proc.returncode != 0 and "Traceback" not in proc.stderr
+    assert proc.stderr.strip().splitlines()[-1].endswith("00000004.png: missing mask")
+    cv2.imwrite(str(masks / "00000004.png"), np.zeros((64, 80), np.uint8))
+    with pytest.raises(SceneError, match="00000004.png: mask is 80x64, its image 160x128"):
+        infer_scene(synth_scene, tmp_path / "small", backend, InferOptions(views=3, masks=str(masks)), progress=False)
+    for run in ("missing", "small"):
+        assert not (tmp_path / run / "depth").exists() or not any((tmp_path / run / "depth").iterdir())
+    with pytest.raises(OptionsError, match="masks: not a folder"):
+        InferOptions(masks=str(tmp_path / "nowhere")).validate()
 
 
 def test_each_image_is_read_once_and_the_next_maps_in_the_background(exported, synth_scene, tmp_path, monkeypatch):

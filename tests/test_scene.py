@@ -6,7 +6,7 @@ from helpers import HOLOLENS, asym_camera, write_tiny_scene
 from supermvs_deploy.errors import SceneError
 from supermvs_deploy.formats import read_pfm
 from supermvs_deploy.geometry import depth_to_points, project_points
-from supermvs_deploy.scene import (format_pair, parse_cam, read_cam, read_image, read_pair,
+from supermvs_deploy.scene import (format_pair, parse_cam, read_cam, read_image, read_mask, read_pair,
                                    read_scene, write_cam, write_image, write_pair)
 
 EXT = "extrinsic\n1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0 1\n\n"
@@ -115,6 +115,24 @@ def test_truncated_image_names_file(tmp_path):
     (tmp_path / "t.png").write_bytes(data[: len(data) // 3])
     with pytest.raises(SceneError, match="t.png: unreadable image"):
         read_image(tmp_path / "t.png")
+
+
+def test_masks_gray_and_colour_object_above_zero(tmp_path):
+    gray = np.zeros((6, 7), np.uint8)
+    gray[1:3, 2:6] = 255
+    gray[5, 0] = 1  # any value above 0 is object
+    cv2.imwrite(str(tmp_path / "g.png"), gray)
+    np.testing.assert_array_equal(read_mask(tmp_path / "g.png"), gray > 0)
+    colour = np.zeros((6, 7, 3), np.uint8)
+    colour[4, 3, 2] = 200  # one channel is enough
+    cv2.imwrite(str(tmp_path / "c.png"), colour)
+    m = read_mask(tmp_path / "c.png")
+    assert m.shape == (6, 7) and m.sum() == 1 and m[4, 3]
+    with pytest.raises(SceneError, match="nothing.png: missing mask"):
+        read_mask(tmp_path / "nothing.png")
+    (tmp_path / "t.png").write_bytes((tmp_path / "g.png").read_bytes()[:20])
+    with pytest.raises(SceneError, match="t.png: unreadable mask"):
+        read_mask(tmp_path / "t.png")
 
 
 def test_read_scene_and_sources(tmp_path):

@@ -32,7 +32,7 @@ import numpy as np
 from supermvs_deploy.errors import SupermvsError
 from supermvs_deploy.formats import read_pfm, write_pfm, write_text_atomic
 from supermvs_deploy.fusion import ViewMaps, consistency, mask_to_pixels
-from supermvs_deploy.scene import read_image, read_scene
+from supermvs_deploy.scene import read_image, read_mask, read_scene
 
 TEACHER = Path(__file__).resolve().parents[1].parent / "shared" / "models" / "patchmatchnet-dtu" / "module.pt"
 
@@ -92,7 +92,6 @@ def run_teacher(scene, out: Path, teacher_path: Path, views: int, progress: bool
 
 
 def run_filter(scene, out: Path, args, progress: bool = True) -> dict:
-    import cv2
     from tqdm import tqdm
 
     def maps(vid):
@@ -104,7 +103,7 @@ def run_filter(scene, out: Path, args, progress: bool = True) -> dict:
     for vid in tqdm(scene.ids, desc="filter", unit="view", disable=not progress):
         ref = maps(vid)
         mask_path = scene.root / "masks" / f"{vid:08d}.png"
-        mask = cv2.imread(str(mask_path), cv2.IMREAD_GRAYSCALE) > 0 if mask_path.is_file() else None
+        mask = read_mask(mask_path) if mask_path.is_file() else None
         srcs = [maps(s) for s in scene.sources(vid)]
         conf = read_pfm(out / "teacher_conf" / f"{vid:08d}.pfm")
         cam = scene.views[vid].camera

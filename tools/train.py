@@ -69,7 +69,7 @@ from supermvs_deploy.evaluate import sparsification_ratio
 from supermvs_deploy.formats import read_pfm
 from supermvs_deploy.prepare import network_size, prepare_view, stage_projections
 from supermvs_deploy.runner import cpu_runs_bf16
-from supermvs_deploy.scene import Camera, read_image_u8, read_scene
+from supermvs_deploy.scene import Camera, read_image_u8, read_mask, read_scene
 from supermvs_deploy.synth import SynthOptions, render
 from supermvs_export.checkpoint import (calibrate_batchnorm, load_model, save_checkpoint, saved_config,
                                          with_graph_options)
@@ -374,16 +374,6 @@ class RealSource:
         ref = entry[3][(i * 7) % len(entry[3])]
         img = self._image(entry[0], ref)
         return to_inputs(self.views(entry, ref, views, size=network_size(*img.shape[:2], (512, 768))))
-
-
-def read_mask(path) -> np.ndarray:
-    """An object mask ``(H, W)`` bool (object > 0) from an 8-bit image."""
-    import cv2
-
-    m = cv2.imread(str(path), cv2.IMREAD_GRAYSCALE)
-    if m is None:
-        raise ValueError(f"{path}: not a readable mask image")
-    return m > 0
 
 
 def mask_to_backdrop(mask: np.ndarray, margin: float | None = None) -> np.ndarray:
