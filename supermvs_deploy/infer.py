@@ -150,8 +150,8 @@ class ScenePlan:
 
 
 def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print) -> ScenePlan:
-    """Read and check the scene (and the masks of the views to do), decide sizes and the references left to do (finished ones are
-    skipped unless ``opts.overwrite``); writes the run's ``pair.txt``."""
+    """Read and check the scene (and the masks of the views to do), decide sizes and the references
+    left to do (finished ones are skipped unless ``opts.overwrite``); writes the run's ``pair.txt``."""
     scene = read_scene(scene_dir, depth_line=opts.depth_line, warn=warn)  # a bad cam or pair stops here, before any work
     out = Path(out_dir)
     sizes, failed = {}, {}
