@@ -355,12 +355,16 @@ def sfm_cmd(photos, out, max_image_size, max_features, matcher, video, camera_mo
 @click.option("--conf", default=0.5, show_default=True, help="Fusion: keep confidence above this.")
 @click.option("--min-views", default=3, show_default=True, help="Fusion: views that must agree, the reference included.")
 @click.option("--colmap-dense", is_flag=True, help="Also write WS/dense, a COLMAP dense workspace of the depth maps.")
+@click.option("--masks", default=None,
+              help="Object masks, so the background gets no points: NAME.png for each photo or COLMAP image NAME "
+                   "(COLMAP's mask_path layout), NNNNNNNN.png per view for an MVSNet scene; object > 0.")
 @click.option("--engine", type=click.Choice(["auto", "onnxruntime", "openvino"]), default="auto", show_default=True)
 @click.option("--precision", type=click.Choice(["auto", "fp32", "bf16"]), default="auto", show_default=True)
 @click.option("--device", type=click.Choice(["cpu", "cuda"]), default="cpu", show_default=True)
 @click.option("--threads", type=int, default=None, help="CPU threads (default: all cores).")
 def reconstruct_cmd(input_path, out, model, views, max_size, max_image_size, max_features, matcher, video,
-                    camera_mode, guided_matching, conf, min_views, colmap_dense, engine, precision, device, threads):
+                    camera_mode, guided_matching, conf, min_views, colmap_dense, masks, engine, precision, device,
+                    threads):
     """A folder of photos, a COLMAP workspace or an MVSNet scene to WS/fused.ply: runs what is needed
     (sfm, import, infer, fuse), each step skipped when it is already done, and prints a summary."""
     from pathlib import Path
@@ -374,7 +378,7 @@ def reconstruct_cmd(input_path, out, model, views, max_size, max_image_size, max
     opts = ReconstructOptions(
         sfm=_sfm_options(max_image_size, max_features, matcher, video, camera_mode, guided_matching, threads),
         infer=InferOptions(views=views, max_size=_size(max_size)),
-        fuse=FuseOptions(conf=conf, min_views=min_views), colmap_dense=colmap_dense).validate()
+        fuse=FuseOptions(conf=conf, min_views=min_views), colmap_dense=colmap_dense, masks=masks).validate()
 
     def backend():
         runner, info = open_backend(model, device=device, engine=engine, precision=precision, threads=threads,
@@ -397,12 +401,16 @@ def reconstruct_cmd(input_path, out, model, views, max_size, max_image_size, max
 @click.option("--depth-margin", default=0.1, show_default=True,
               help="Share of the points' depth span (1st to 99th percentile) added below and above.")
 @click.option("--max-sources", default=10, show_default=True, help="Sources per view in pair.txt.")
-def import_colmap_cmd(model, out, images, min_points, depth_margin, max_sources):
+@click.option("--masks", default=None,
+              help="Object masks in COLMAP's mask_path layout (NAME.png for image NAME, object > 0): written as "
+                   "the scene's masks/ (undistorted with the images), for supermvs-infer --masks.")
+def import_colmap_cmd(model, out, images, min_points, depth_margin, max_sources, masks):
     """A COLMAP sparse model (binary or text; a model folder or a workspace) and its images to an
     MVSNet-layout scene. Distorted cameras are undistorted first (needs the 'colmap' extra)."""
     from supermvs_deploy.colmap_import import ImportOptions, import_colmap, locate_model
 
-    opts = ImportOptions(min_points=min_points, depth_margin=depth_margin, max_sources=max_sources).validate()
+    opts = ImportOptions(min_points=min_points, depth_margin=depth_margin, max_sources=max_sources,
+                         masks=masks).validate()
     model_dir, images_dir = locate_model(model, images)
     report = import_colmap(model_dir, images_dir, out, opts, warn=lambda m: click.echo(m, err=True))
     click.echo(f"wrote {out}: {report.views} views from {model_dir}"

@@ -11,6 +11,9 @@ MVSNet's view-selection score over shared 3D points (``colmap2mvsnet.py``: each 
 degrees and 10 above). Views are numbered in the order of their COLMAP names, so a video keeps
 its order. ``import.json``, written last, maps each view to its COLMAP name and image id and
 records each view's point count, reprojection error and the share of its points inside its range.
+With ``masks`` (COLMAP's ``mask_path`` layout: ``NAME.png`` for image ``NAME``, object where a
+channel is above 0) each view's mask is written as ``masks/NNNNNNNN.png`` (0 or 255), resampled
+onto the undistorted image where the camera had lens distortion, for ``supermvs-infer --masks``.
 
 Conventions as in :mod:`supermvs_deploy.scene` (world-to-camera extrinsics, pixel centres at
 integer coordinates, depth as z); COLMAP's half-pixel shift is applied by the format module.
@@ -32,7 +35,7 @@ from .colmap_formats import ColmapModel, model_files, read_model
 from .errors import OptionsError, SceneError
 from .formats import atomic_dir, check_replaceable, write_bytes_atomic, write_text_atomic
 from .geometry import project_points
-from .scene import Camera, read_image_u8, write_cam, write_image, write_pair
+from .scene import Camera, read_image_u8, read_mask, write_cam, write_image, write_pair
 
 MARKER = "import.json"
 # MVSNet's view-selection score (colmap2mvsnet.py): preferred baseline angle and spreads, in degrees.
@@ -49,6 +52,7 @@ class ImportOptions:
     depth_margin: float = 0.1                              # share of that span added below and above
     depth_num: int = 192
     max_sources: int = 10
+    masks: str | None = None                               # COLMAP-layout object masks (NAME.png per image)
 
     def validate(self) -> "ImportOptions":
         if self.min_points < 1:
@@ -62,6 +66,8 @@ class ImportOptions:
             raise OptionsError(f"depth_num: must be at least 2, got {self.depth_num}")
         if self.max_sources < 1:
             raise OptionsError(f"max_sources: must be at least 1, got {self.max_sources}")
+        if self.masks is not None and not Path(self.masks).is_dir():
+            raise OptionsError(f"masks: not a folder: {self.masks}")
         return self
 
 
@@ -122,6 +128,25 @@ def tracks_to_view_scores(centers: np.ndarray, xyz: np.ndarray, track_point: np.
             off = ~np.eye(length, dtype=bool)[None].repeat(len(first), 0)
             scores += np.bincount(pair[off], weights=w[off], minlength=v * v)
     return scores.reshape(v, v)
+
+
+def mask_to_undistorted(mask: np.ndarray, distorted, pinhole) -> np.ndarray:
+    """The object mask ``(h, w)`` bool of a camera with lens distortion, resampled (nearest) onto
+    the pixels ``(H, W)`` of the pinhole camera the undistorter made of it; both are
+    :class:`~supermvs_deploy.colmap_formats.ColmapCamera`. Pixels seeing outside the original image
+    are background. Needs pycolmap (its camera models' distortion)."""
+    from ._pycolmap import require_pycolmap
+
+    pycolmap = require_pycolmap("Undistorting masks")
+    cam = pycolmap.Camera(model=distorted.model, width=distorted.width, height=distorted.height,
+                          params=list(distorted.params))
+    v, u = np.mgrid[0: pinhole.height, 0: pinhole.width]
+    rays = np.stack([u.ravel(), v.ravel(), np.ones(u.size)], 1) @ np.linalg.inv(pinhole.intrinsic()).T
+    xy = np.rint(cam.img_from_cam(rays) - 0.5)  # COLMAP's pixel centres sit at +0.5
+    inside = (xy[:, 0] >= 0) & (xy[:, 1] >= 0) & (xy[:, 0] < mask.shape[1]) & (xy[:, 1] < mask.shape[0])
+    out = np.zeros(u.size, bool)
+    out[inside] = mask[xy[inside, 1].astype(int), xy[inside, 0].astype(int)]
+    return out.reshape(pinhole.height, pinhole.width)
 
 
 def scores_to_pairs(scores: np.ndarray, max_sources: int) -> dict[int, list[tuple[int, float]]]:
@@ -194,6 +219,13 @@ def import_colmap(model_dir, images_dir, out_dir, opts: ImportOptions | None = N
     if missing:
         more = f" ({len(missing)} of {len(model.images)} model images are missing)" if len(missing) > 1 else ""
         raise SceneError(images_dir / missing[0].name, f"missing image of model image {missing[0].id}{more}")
+    if opts.masks is not None:
+        for im in sorted(model.images.values(), key=lambda im: im.name):
+            cam, path = model.cameras[im.camera_id], Path(opts.masks) / f"{im.name}.png"
+            shape = read_mask(path).shape  # before any work: a missing or unreadable mask stops here
+            if shape != (cam.height, cam.width):
+                raise SceneError(path, f"mask is {shape[1]}x{shape[0]}, its image {cam.width}x{cam.height}")
+    distorted = {im.name: model.cameras[im.camera_id] for im in model.images.values()}
     report = ImportReport(out=out)
     record = {"model": str(model_dir), "images": str(images_dir), "options": asdict(opts)}
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -203,7 +235,8 @@ def import_colmap(model_dir, images_dir, out_dir, opts: ImportOptions | None = N
             model, images_dir = _undistort(model_dir, images_dir, len(model.images), work, progress)
             report.undistorted = True
         with atomic_dir(out, MARKER) as tmp:
-            _write_scene(model, images_dir, tmp, opts, report, record, progress, warn)
+            _write_scene(model, images_dir, tmp, opts, report, record, progress, warn,
+                         distorted if report.undistorted else None)
     finally:
         shutil.rmtree(work, ignore_errors=True)
     report.seconds = round(time.perf_counter() - t0, 3)
@@ -211,7 +244,8 @@ def import_colmap(model_dir, images_dir, out_dir, opts: ImportOptions | None = N
 
 
 def _write_scene(model: ColmapModel, images_dir: Path, out: Path, opts: ImportOptions, report: ImportReport,
-                 record: dict, progress: bool, warn):
+                 record: dict, progress: bool, warn, distorted: dict | None = None):
+    """``distorted``: each image's camera before undistortion (by name), where it was undistorted."""
     from tqdm import tqdm
 
     pts = model.points
@@ -274,6 +308,11 @@ def _write_scene(model: ColmapModel, images_dir: Path, out: Path, opts: ImportOp
         else:
             write_image(out / "images" / f"{vid:08d}.png", image)
         write_cam(out / "cams" / f"{vid:08d}_cam.txt", cam)
+        if opts.masks is not None:
+            mask = read_mask(Path(opts.masks) / f"{im.name}.png")
+            if distorted is not None:
+                mask = mask_to_undistorted(mask, distorted[im.name], model.cameras[im.camera_id])
+            write_image(out / "masks" / f"{vid:08d}.png", mask.astype(np.uint8) * 255)
     write_pair(out / "pair.txt", pairs)
 
     all_err = np.concatenate([r.pop("_err") for r in rows])

@@ -14,7 +14,9 @@ workspace). The workspace ``WS``::
 
 Each step is skipped when its record (the file in brackets, written last) shows it finished
 from the same input and options; a step that runs makes every later step run again. Inference
-resumes view by view after an interruption. An MVSNet scene is read where it is.
+resumes view by view after an interruption. An MVSNet scene is read where it is. Object masks
+(``masks``) go to the import in COLMAP's layout, and from the scene it writes to inference; an
+MVSNet scene's masks go to inference as they are.
 
 Conventions as in :mod:`supermvs_deploy.scene`; units are the input's (COLMAP's are arbitrary).
 """
@@ -29,7 +31,7 @@ from pathlib import Path
 from .colmap_export import ExportOptions, export_colmap, scene_names
 from .colmap_formats import MODEL_FILES
 from .colmap_import import ImportOptions, import_colmap, locate_model
-from .errors import SceneError
+from .errors import OptionsError, SceneError
 from .formats import write_text_atomic
 from .fusion import FuseOptions, fuse
 from .infer import InferOptions, infer_scene
@@ -53,10 +55,15 @@ class ReconstructOptions:
     fuse: FuseOptions = field(default_factory=FuseOptions)
     colmap_dense: bool = False
     export: ExportOptions = field(default_factory=ExportOptions)
+    # Object masks: COLMAP's layout (NAME.png) for photos and COLMAP input, which the import turns
+    # into the scene's masks/; an MVSNet scene's own layout (NNNNNNNN.png) otherwise.
+    masks: str | None = None
 
     def validate(self) -> "ReconstructOptions":
         for step in (self.sfm, self.colmap_import, self.infer, self.fuse, self.export):
             step.validate()
+        if self.masks is not None and not Path(self.masks).is_dir():
+            raise OptionsError(f"masks: not a folder: {self.masks}")
         return self
 
 
@@ -149,12 +156,17 @@ def reconstruct(input_path, workspace, opts: ReconstructOptions | None = None, o
     if kind in ("photos", "colmap"):
         model_dir, images_dir = locate_model(source)
         scene_dir = ws / "scene"
+        if opts.masks is not None:
+            opts = replace(opts, colmap_import=replace(opts.colmap_import, masks=opts.masks),
+                           infer=replace(opts.infer, masks=str(scene_dir / "masks")))
         rec = _record(scene_dir / "import.json")
         step("import", bool(rec) and rec.get("model") == str(model_dir)
              and rec.get("options") == _plain(opts.colmap_import),
              lambda: import_colmap(model_dir, images_dir, scene_dir, opts.colmap_import, progress=progress, warn=warn))
     else:
         scene_dir = source
+        if opts.masks is not None:
+            opts = replace(opts, infer=replace(opts.infer, masks=opts.masks))
 
     run_dir = ws / "run"
     scene = read_scene(scene_dir, depth_line=opts.infer.depth_line, warn=lambda m: None)  # infer says it

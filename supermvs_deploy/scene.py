@@ -335,7 +335,7 @@ def _decode(path, what: str = "image") -> tuple[np.ndarray, float]:
 
 
 def write_image(path, image: np.ndarray):
-    """Write float RGB in [0, 1] (or uint8 RGB) ``(H, W, 3)`` as an 8-bit image, atomically."""
+    """Write float RGB in [0, 1] (or uint8 RGB) ``(H, W, 3)``, or gray ``(H, W)``, as an 8-bit image, atomically."""
     import cv2
 
     img = np.asarray(image)

@@ -11,7 +11,7 @@ from supermvs_deploy.colmap_import import (ImportOptions, depths_to_range, impor
 from supermvs_deploy.errors import FormatError, OptionsError, SceneError
 from supermvs_deploy.formats import read_pfm
 from supermvs_deploy.geometry import project_points
-from supermvs_deploy.scene import read_scene
+from supermvs_deploy.scene import read_image, read_mask, read_scene
 
 pycolmap = pytest.importorskip("pycolmap")
 
@@ -67,6 +67,75 @@ def test_distorted_model_is_undistorted_first(tmp_path, synth_scene):
     k0 = scene.views[0].camera.intrinsic
     for view in out.views.values():
         assert view.camera.intrinsic[0, 0] == pytest.approx(k0[0, 0])  # COLMAP keeps the focal length
+
+
+def _disc_masks(ws, names, centres, radius):
+    """COLMAP-layout masks (NAME.png): a disc of ``radius`` px around each image's centre (u, v)."""
+    import cv2
+
+    masks = ws / "masks"
+    masks.mkdir()
+    v, u = np.mgrid[0:128, 0:160]
+    for name, (cu, cv) in zip(names, centres):
+        cv2.imwrite(str(masks / f"{name}.png"), (((u - cu) ** 2 + (v - cv) ** 2 <= radius**2) * 255).astype(np.uint8))
+    return masks
+
+
+def test_masks_follow_their_images_by_name(tmp_path, synth_scene):
+    scene, ws = _workspace(tmp_path, synth_scene)
+    names = sorted(p.name for p in (ws / "images").iterdir())
+    masks = _disc_masks(ws, names, [(40 + 5 * i, 30 + 3 * i) for i in range(len(names))], 12)
+    import_colmap(ws / "sparse" / "0", ws / "images", tmp_path / "out", ImportOptions(masks=str(masks)), progress=False)
+    record = json.loads((tmp_path / "out" / "import.json").read_text())
+    assert record["options"]["masks"] == str(masks)
+    for key, row in record["views"].items():
+        np.testing.assert_array_equal(read_mask(tmp_path / "out" / "masks" / f"{key}.png"),
+                                      read_mask(masks / f"{row['name']}.png"))
+    gone = masks / f"{names[3]}.png"
+    gone.rename(tmp_path / "kept.png")
+    with pytest.raises(SceneError, match=f"{gone.name}: missing mask"):
+        import_colmap(ws / "sparse" / "0", ws / "images", tmp_path / "out2", ImportOptions(masks=str(masks)),
+                      progress=False)
+    import cv2
+
+    cv2.imwrite(str(gone), np.zeros((64, 160), np.uint8))
+    with pytest.raises(SceneError, match=f"{gone.name}: mask is 160x64, its image 160x128"):
+        import_colmap(ws / "sparse" / "0", ws / "images", tmp_path / "out2", ImportOptions(masks=str(masks)),
+                      progress=False)
+    assert not (tmp_path / "out2").exists() and not list(tmp_path.glob(".out2.*"))
+    with pytest.raises(OptionsError, match="masks: not a folder"):
+        ImportOptions(masks=str(tmp_path / "nowhere")).validate()
+
+
+def test_masks_of_distorted_cameras_are_undistorted_with_the_images(tmp_path, synth_scene):
+    """A disc around where a surface point lies in each distorted image comes out as a disc around
+    where the undistorted pinhole camera sees that point."""
+    from supermvs_deploy.geometry import depth_to_points
+
+    scene, ws = _workspace(tmp_path, synth_scene, model="SIMPLE_RADIAL", extra=[0.05])
+    rec = pycolmap.Reconstruction(str(ws / "sparse" / "0"))
+    names, centres, world = [], [], {}
+    for im in rec.images.values():
+        view = next(v for v in scene.views.values() if v.image_path.name == im.name)
+        depth = read_pfm(synth_scene / "depth_gt" / f"{view.id:08d}.pfm")
+        r, c = np.argwhere(depth[95:110, 20:40] > 0)[0] + (95, 20)  # towards a corner, where the distortion shows
+        x = depth_to_points(depth, view.camera.intrinsic, view.camera.extrinsic)[r, c]
+        uv = rec.cameras[im.camera_id].img_from_cam(pycolmap.Rigid3d(view.camera.extrinsic[:3]) * x) - 0.5
+        names.append(im.name), centres.append(uv), world.__setitem__(im.name, x)
+    masks = _disc_masks(ws, names, centres, 6)
+    report = import_colmap(ws / "sparse" / "0", ws / "images", tmp_path / "out", ImportOptions(masks=str(masks)),
+                           progress=False)
+    assert report.undistorted
+    out = read_scene(tmp_path / "out")
+    record = json.loads((tmp_path / "out" / "import.json").read_text())
+    for vid, view in out.views.items():
+        mask = read_mask(tmp_path / "out" / "masks" / f"{vid:08d}.png")
+        uv, _ = project_points(world[record["views"][f"{vid:08d}"]["name"]][None], view.camera.intrinsic,
+                               view.camera.extrinsic)
+        rows, cols = np.nonzero(mask)
+        assert mask.shape == read_image(view.image_path).shape[:2]
+        assert abs(cols.mean() - uv[0, 0]) < 0.75 and abs(rows.mean() - uv[0, 1]) < 0.75
+        assert 0.8 * np.pi * 36 < mask.sum() < 1.25 * np.pi * 36
 
 
 def test_view_with_too_few_points_is_left_out_by_name(tmp_path, synth_scene):

@@ -8,7 +8,7 @@ from scipy.spatial import cKDTree
 from supermvs_cli.models import open_backend
 from supermvs_deploy.colmap_formats import read_model
 from supermvs_deploy.errors import SceneError
-from supermvs_deploy.formats import read_ply
+from supermvs_deploy.formats import read_pfm, read_ply
 from supermvs_deploy.fusion import FuseOptions
 from supermvs_deploy.reconstruct import ReconstructOptions, detect_input, format_summary, reconstruct
 
@@ -83,6 +83,33 @@ def test_a_second_run_does_nothing_and_a_changed_step_reruns_alone(reconstructed
     assert pycolmap.Reconstruction(str(ws / "dense" / "sparse")).num_reg_images() == 10
 
 
+def _column_masks(folder, names, shape, columns):
+    import cv2
+
+    folder.mkdir()
+    for name in names:
+        m = np.zeros(shape, np.uint8)
+        m[:, :columns] = 255
+        cv2.imwrite(str(folder / f"{name}.png"), m)
+    return folder
+
+
+def test_masks_reach_the_import_and_inference(reconstructed, photos, tmp_path):
+    import shutil
+
+    ws, first, _, _ = reconstructed
+    shutil.copytree(ws, tmp_path / "ws")
+    masks = _column_masks(tmp_path / "masks", [p.name for p in sorted(photos.iterdir())], (240, 320), 160)
+    calls = []
+    masked = reconstruct(photos, tmp_path / "ws", ReconstructOptions(masks=str(masks)), open_backend=_backend(calls),
+                         model_name="bundled", progress=False, warn=lambda m: None)
+    assert [masked.steps[s]["status"] for s in ("sfm", "import", "infer", "fuse")] == ["done before"] + ["ran"] * 3
+    scene_masks = tmp_path / "ws" / "scene" / "masks"
+    assert len(list(scene_masks.iterdir())) == masked.views == 10
+    assert json.loads((tmp_path / "ws" / "run" / "run.json").read_text())["options"]["masks"] == str(scene_masks)
+    assert 0 < masked.points < 0.75 * first.points  # half of each photo is left out
+
+
 def test_an_mvsnet_scene_is_read_where_it_is(synth_scene, tmp_path):
     calls = []
     summary = reconstruct(synth_scene, tmp_path / "ws", open_backend=_backend(calls), model_name="bundled",
@@ -90,6 +117,12 @@ def test_an_mvsnet_scene_is_read_where_it_is(synth_scene, tmp_path):
     assert summary.kind == "mvsnet" and list(summary.steps) == ["infer", "fuse", "report"] and summary.points > 0
     assert "depth against ground truth" in (tmp_path / "ws" / "report.html").read_text().lower()  # its depth_gt
     assert not (tmp_path / "ws" / "scene").exists()
+    masks = _column_masks(tmp_path / "masks", [f"{v:08d}" for v in range(6)], (128, 160), 80)
+    reconstruct(synth_scene, tmp_path / "ws", ReconstructOptions(masks=str(masks)), open_backend=_backend(calls),
+                model_name="bundled", progress=False, warn=lambda m: None)
+    assert json.loads((tmp_path / "ws" / "run" / "run.json").read_text())["options"]["masks"] == str(masks)
+    depth = read_pfm(tmp_path / "ws" / "run" / "depth" / "00000000.pfm")  # 128x160 -> 128x128, 16 columns cropped
+    assert (depth[:, 80 - 16:] == 0).all() and (depth[:, : 80 - 16] > 0).any()
 
 
 def test_what_is_not_an_input_is_one_line(tmp_path):
