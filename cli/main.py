@@ -262,7 +262,7 @@ def export_cmd(checkpoint, out, opset, sampler):
                    "depth and confidence are 0 outside them, so fusion leaves the background out.")
 @click.option("--cluster", default=None,
               help="Run on a Ray cluster: ray://HOST:PORT (Ray Client), HOST:PORT of its head, or auto (a cluster this "
-                   "machine belongs to). The scene, the model and --out must be paths every node sees.")
+                   "machine belongs to). The scene, the model, --masks and --out must be paths every node sees.")
 @click.option("--cluster-workers", type=int, default=None,
               help="Ray workers (default: as many as the cluster's CPUs allow at --worker-cpus each).")
 @click.option("--worker-cpus", default=2, show_default=True, help="CPUs each Ray worker reserves for its engine.")

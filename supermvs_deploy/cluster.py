@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import os
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from .errors import DependencyError, OptionsError
@@ -144,7 +144,9 @@ def _run_on_ray(scene_dir, out: Path, model_folder, opts, copts, engine, precisi
     actors = [worker.remote(str(Path(model_folder).resolve()), engine, precision, copts.worker_cpus)
               for _ in range(count)]
     pool = ActorPool(actors)
-    args = (str(Path(scene_dir).resolve()), str(out.resolve()), plan.targets, plan.pairs, opts)
+    # Workers start in the head's folder, not the driver's: every path they get is absolute.
+    masks = opts.masks and str(Path(opts.masks).resolve())
+    args = (str(Path(scene_dir).resolve()), str(out.resolve()), plan.targets, plan.pairs, replace(opts, masks=masks))
     per_piece: dict = {}
     processed, last_cache = [], {}
     t0 = time.perf_counter()

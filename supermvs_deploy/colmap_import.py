@@ -130,7 +130,7 @@ def tracks_to_view_scores(centers: np.ndarray, xyz: np.ndarray, track_point: np.
     return scores.reshape(v, v)
 
 
-def mask_to_undistorted(mask: np.ndarray, distorted, pinhole) -> np.ndarray:
+def mask_to_undistorted(mask: np.ndarray, distorted, pinhole, rows: int = 256) -> np.ndarray:
     """The object mask ``(h, w)`` bool of a camera with lens distortion, resampled (nearest) onto
     the pixels ``(H, W)`` of the pinhole camera the undistorter made of it; both are
     :class:`~supermvs_deploy.colmap_formats.ColmapCamera`. Pixels seeing outside the original image
@@ -140,13 +140,16 @@ def mask_to_undistorted(mask: np.ndarray, distorted, pinhole) -> np.ndarray:
     pycolmap = require_pycolmap("Undistorting masks")
     cam = pycolmap.Camera(model=distorted.model, width=distorted.width, height=distorted.height,
                           params=list(distorted.params))
-    v, u = np.mgrid[0: pinhole.height, 0: pinhole.width]
-    rays = np.stack([u.ravel(), v.ravel(), np.ones(u.size)], 1) @ np.linalg.inv(pinhole.intrinsic()).T
-    xy = np.rint(cam.img_from_cam(rays) - 0.5)  # COLMAP's pixel centres sit at +0.5
-    inside = (xy[:, 0] >= 0) & (xy[:, 1] >= 0) & (xy[:, 0] < mask.shape[1]) & (xy[:, 1] < mask.shape[0])
-    out = np.zeros(u.size, bool)
-    out[inside] = mask[xy[inside, 1].astype(int), xy[inside, 0].astype(int)]
-    return out.reshape(pinhole.height, pinhole.width)
+    kinv = np.linalg.inv(pinhole.intrinsic())
+    out = np.zeros((pinhole.height, pinhole.width), bool)
+    for top in range(0, pinhole.height, rows):  # in bands: a 12 MP image's rays at once would take 1 GB
+        v, u = np.mgrid[top: min(top + rows, pinhole.height), 0: pinhole.width]
+        xy = np.rint(cam.img_from_cam(np.stack([u.ravel(), v.ravel(), np.ones(u.size)], 1) @ kinv.T) - 0.5)
+        inside = (xy[:, 0] >= 0) & (xy[:, 1] >= 0) & (xy[:, 0] < mask.shape[1]) & (xy[:, 1] < mask.shape[0])
+        band = np.zeros(u.size, bool)  # COLMAP's pixel centres sit at +0.5, hence the shift above
+        band[inside] = mask[xy[inside, 1].astype(int), xy[inside, 0].astype(int)]
+        out[top: top + len(v)] = band.reshape(v.shape)
+    return out
 
 
 def scores_to_pairs(scores: np.ndarray, max_sources: int) -> dict[int, list[tuple[int, float]]]:

@@ -66,7 +66,8 @@ def prepare_view(image: np.ndarray, cam: Camera, size: tuple[int, int], nearest:
 
     Returns the ``(H, W, ...)`` float32 image and the camera with its intrinsics scaled and
     shifted to match (exact at pixel centres, see ``Camera.scaled``). ``nearest`` resamples
-    without mixing values (for depth maps).
+    without mixing values (depth maps, masks), pixel centres aligned as the camera's are (OpenCV's
+    ``INTER_NEAREST`` takes ``floor(x / s)``, up to half a source pixel towards the top left).
     """
     import cv2
 
@@ -75,7 +76,7 @@ def prepare_view(image: np.ndarray, cam: Camera, size: tuple[int, int], nearest:
     s = max(th / h, tw / w)
     rh, rw = max(th, int(np.ceil(h * s - 1e-6))), max(tw, int(np.ceil(w * s - 1e-6)))
     if (rh, rw) != (h, w):
-        interp = cv2.INTER_NEAREST if nearest else cv2.INTER_AREA if s < 1 else cv2.INTER_LINEAR
+        interp = cv2.INTER_NEAREST_EXACT if nearest else cv2.INTER_AREA if s < 1 else cv2.INTER_LINEAR
         image = cv2.resize(image, (rw, rh), interpolation=interp)
         cam = cam.scaled(rw / w, rh / h)
     top, left = (rh - th) // 2, (rw - tw) // 2

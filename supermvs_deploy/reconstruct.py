@@ -64,6 +64,8 @@ class ReconstructOptions:
             step.validate()
         if self.masks is not None and not Path(self.masks).is_dir():
             raise OptionsError(f"masks: not a folder: {self.masks}")
+        if self.colmap_import.masks is not None or self.infer.masks is not None:
+            raise OptionsError("masks: give them as ReconstructOptions.masks, which routes them to the steps")
         return self
 
 
@@ -110,6 +112,13 @@ def _plain(obj) -> dict:
     return json.loads(json.dumps(asdict(obj), default=str))
 
 
+def _same_options(recorded, obj) -> bool:
+    """Whether a record's options are ``obj``'s; a field the record predates counts as its default."""
+    if not isinstance(recorded, dict):
+        return False
+    return {**_plain(type(obj)()), **recorded} == _plain(obj)
+
+
 def _record(path: Path) -> dict | None:
     try:
         return json.loads(path.read_text())
@@ -145,7 +154,7 @@ def reconstruct(input_path, workspace, opts: ReconstructOptions | None = None, o
     if kind == "photos":
         sfm_dir = ws / "sfm"
         rec = _record(sfm_dir / "sfm.json")
-        step("sfm", bool(rec) and rec.get("photos") == str(source.resolve()) and rec.get("options") == _plain(opts.sfm),
+        step("sfm", bool(rec) and rec.get("photos") == str(source.resolve()) and _same_options(rec.get("options"), opts.sfm),
              lambda: run_sfm(source, sfm_dir, opts.sfm, progress=progress, warn=warn))
         rec = _record(sfm_dir / "sfm.json")
         summary.photos = len(list_photos(source))
@@ -161,7 +170,7 @@ def reconstruct(input_path, workspace, opts: ReconstructOptions | None = None, o
                            infer=replace(opts.infer, masks=str(scene_dir / "masks")))
         rec = _record(scene_dir / "import.json")
         step("import", bool(rec) and rec.get("model") == str(model_dir)
-             and rec.get("options") == _plain(opts.colmap_import),
+             and _same_options(rec.get("options"), opts.colmap_import),
              lambda: import_colmap(model_dir, images_dir, scene_dir, opts.colmap_import, progress=progress, warn=warn))
     else:
         scene_dir = source
@@ -173,8 +182,7 @@ def reconstruct(input_path, workspace, opts: ReconstructOptions | None = None, o
     summary.views = len(scene.ids)
     rec = _record(run_dir / "run.json")
     same = bool(rec) and rec.get("model", {}).get("id") == model_name and \
-        {k: v for k, v in rec.get("options", {}).items() if k != "overwrite"} == \
-        {k: v for k, v in _plain(opts.infer).items() if k != "overwrite"}
+        _same_options({**rec.get("options", {}), "overwrite": opts.infer.overwrite}, opts.infer)
     finished = same and all((run_dir / "depth" / f"{vid:08d}.pfm").is_file() for vid in scene.ids)
 
     def infer():
@@ -188,7 +196,7 @@ def reconstruct(input_path, workspace, opts: ReconstructOptions | None = None, o
     summary.depth_maps = sum((run_dir / "depth" / f"{vid:08d}.pfm").is_file() for vid in scene.ids)
 
     rec = _record(ws / "fuse.json")
-    fused = step("fuse", bool(rec) and summary.fused.is_file() and rec.get("options") == _plain(opts.fuse),
+    fused = step("fuse", bool(rec) and summary.fused.is_file() and _same_options(rec.get("options"), opts.fuse),
                  lambda: fuse(run_dir, summary.fused, opts.fuse, progress=progress, log=warn))
     if fused is not None:
         write_text_atomic(ws / "fuse.json", json.dumps({"options": _plain(opts.fuse), "points": fused.points,
@@ -197,7 +205,7 @@ def reconstruct(input_path, workspace, opts: ReconstructOptions | None = None, o
 
     if opts.colmap_dense:
         rec = _record(ws / "dense" / "export.json")
-        step("export", bool(rec) and rec.get("options") == _plain(opts.export),
+        step("export", bool(rec) and _same_options(rec.get("options"), opts.export),
              lambda: export_colmap(run_dir, ws / "dense", opts.export, names=scene_names(scene_dir), progress=progress))
     summary.report = ws / "report.html"
     step("report", summary.report.is_file(),

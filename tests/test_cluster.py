@@ -96,7 +96,8 @@ def test_cluster_run_matches_a_single_process_run(cluster, exported, scene, sing
     assert run["feature_cache"] is None  # OpenVINO workers run the feature net inside their one graph
 
 
-def test_cluster_workers_apply_the_masks(cluster, exported, scene, tmp_path):
+def test_cluster_workers_apply_the_masks(cluster, exported, scene, tmp_path, monkeypatch):
+    """Masks given relative to the driver's folder: the workers start in the head's."""
     import cv2
 
     from supermvs_deploy.cluster import infer_on_ray
@@ -106,7 +107,8 @@ def test_cluster_workers_apply_the_masks(cluster, exported, scene, tmp_path):
     masks.mkdir()
     for vid in range(8):
         cv2.imwrite(str(masks / f"{vid:08d}.png"), np.tile((np.arange(192) < 100 + vid).astype(np.uint8), (128, 1)))
-    opts = InferOptions(views=4, masks=str(masks))
+    monkeypatch.chdir(tmp_path)
+    opts = InferOptions(views=4, masks="masks")
     infer_scene(scene, tmp_path / "single", OpenVinoBackend(exported, precision="fp32", threads=1), opts, progress=False)
     infer_on_ray(scene, tmp_path / "run", exported, opts, ClusterOptions(address=cluster, worker_cpus=1, workers=2,
                                                                           group_size=3), precision="fp32", progress=False)

@@ -209,8 +209,8 @@ def test_masks_zero_depth_and_confidence_outside_the_object(exported, synth_scen
     cv2.imwrite(str(masks / "00000004.png"), np.zeros((64, 80), np.uint8))
     with pytest.raises(SceneError, match="00000004.png: mask is 80x64, its image 160x128"):
         infer_scene(synth_scene, tmp_path / "small", backend, InferOptions(views=3, masks=str(masks)), progress=False)
-    for run in ("missing", "small"):
-        assert not (tmp_path / run / "depth").exists() or not any((tmp_path / run / "depth").iterdir())
+    for run in ("missing", "small"):  # stopped while planning: not even pair.txt
+        assert sorted(p.name for p in (tmp_path / run).iterdir()) == ["run.lock"]
     with pytest.raises(OptionsError, match="masks: not a folder"):
         InferOptions(masks=str(tmp_path / "nowhere")).validate()
 

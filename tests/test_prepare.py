@@ -42,6 +42,16 @@ def test_prepared_camera_sees_the_prepared_image(size):
     assert cam2.intrinsic[0, 0] / cam2.intrinsic[1, 1] == pytest.approx(cam.intrinsic[0, 0] / cam.intrinsic[1, 1], rel=1e-2)
 
 
+def test_nearest_resampling_keeps_pixel_centres():
+    """A third of the size: output pixel i covers source pixels 3i..3i+2, so its centre is source 3i+1."""
+    cam = asym_camera(192, 384)
+    index = np.tile(np.arange(384, dtype=np.float32), (192, 1))
+    out, cam2 = prepare_view(index, cam, (64, 128), nearest=True)
+    np.testing.assert_array_equal(out[0], 3 * np.arange(128) + 1)
+    # the camera agrees: the new pixel u sits at source u * 3 + 1 (integer pixel centres on both)
+    assert cam2.intrinsic[0, 2] == pytest.approx((cam.intrinsic[0, 2] - 1) / 3)
+
+
 def test_stage_projections_shapes_and_scaling():
     ref, src = asym_camera(), asym_camera(axis_angle=(0.2, 0, 0), t=(0.5, 0, 2))
     proj, kinv = stage_projections(ref, [src, src])

@@ -7,7 +7,7 @@ from scipy.spatial import cKDTree
 
 from supermvs_cli.models import open_backend
 from supermvs_deploy.colmap_formats import read_model
-from supermvs_deploy.errors import SceneError
+from supermvs_deploy.errors import OptionsError, SceneError
 from supermvs_deploy.formats import read_pfm, read_ply
 from supermvs_deploy.fusion import FuseOptions
 from supermvs_deploy.reconstruct import ReconstructOptions, detect_input, format_summary, reconstruct
@@ -99,6 +99,18 @@ def test_masks_reach_the_import_and_inference(reconstructed, photos, tmp_path):
 
     ws, first, _, _ = reconstructed
     shutil.copytree(ws, tmp_path / "ws")
+    calls = []
+    reconstruct(photos, tmp_path / "ws", open_backend=_backend(calls), model_name="bundled", progress=False,
+                warn=lambda m: None)  # back to the default options (the test before changed them)
+    for record in ("scene/import.json", "run/run.json"):  # as written before masks existed: still done
+        path = tmp_path / "ws" / record
+        data = json.loads(path.read_text())
+        del data["options"]["masks"]
+        path.write_text(json.dumps(data))
+    calls = []
+    again = reconstruct(photos, tmp_path / "ws", open_backend=_backend(calls), model_name="bundled", progress=False,
+                        warn=lambda m: None)
+    assert calls == [] and {s["status"] for s in again.steps.values()} == {"done before"}
     masks = _column_masks(tmp_path / "masks", [p.name for p in sorted(photos.iterdir())], (240, 320), 160)
     calls = []
     masked = reconstruct(photos, tmp_path / "ws", ReconstructOptions(masks=str(masks)), open_backend=_backend(calls),
@@ -108,6 +120,8 @@ def test_masks_reach_the_import_and_inference(reconstructed, photos, tmp_path):
     assert len(list(scene_masks.iterdir())) == masked.views == 10
     assert json.loads((tmp_path / "ws" / "run" / "run.json").read_text())["options"]["masks"] == str(scene_masks)
     assert 0 < masked.points < 0.75 * first.points  # half of each photo is left out
+    with pytest.raises(OptionsError, match="masks: give them as ReconstructOptions.masks"):
+        ReconstructOptions(infer=replace(ReconstructOptions().infer, masks=str(masks))).validate()
 
 
 def test_an_mvsnet_scene_is_read_where_it_is(synth_scene, tmp_path):

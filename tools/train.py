@@ -345,10 +345,10 @@ class RealSource:
                 img = cv2.resize(img, (nw, nh), interpolation=cv2.INTER_AREA if scale < 1 else cv2.INTER_LINEAR)
                 cam = cam.scaled(nw / w, nh / h)
                 if i == ref:
-                    gt = cv2.resize(gt, (nw, nh), interpolation=cv2.INTER_NEAREST)
+                    gt = cv2.resize(gt, (nw, nh), interpolation=cv2.INTER_NEAREST_EXACT)  # centres as the camera's
                     if backdrop is not None:
                         backdrop = cv2.resize(backdrop.view(np.uint8), (nw, nh),
-                                              interpolation=cv2.INTER_NEAREST).astype(bool)
+                                              interpolation=cv2.INTER_NEAREST_EXACT).astype(bool)
             else:
                 if i == ref:
                     gt, _ = prepare_view(gt, cam, size, nearest=True)
