@@ -300,14 +300,16 @@ def read_image_u8(path) -> np.ndarray:
 
 
 def read_mask(path) -> np.ndarray:
-    """An object mask ``(H, W)`` bool from an image file: object wherever a channel is above 0
-    (DTU's masks; COLMAP's convention, where black pixels are left out)."""
-    img, _ = _decode(path, "mask")
-    return img.max(axis=2) > 0
+    """An object mask ``(H, W)`` bool from an image file: object wherever a colour channel is above
+    0 (DTU's masks; COLMAP's convention, where black pixels are left out), or, in an image with an
+    alpha channel (a cut-out), wherever alpha is."""
+    img, _ = _decode(path, "mask", alpha=True)
+    return (img[..., 3] if img.shape[2] == 4 else img.max(axis=2)) > 0
 
 
-def _decode(path, what: str = "image") -> tuple[np.ndarray, float]:
-    """Decode to RGB (or RGB-promoted grayscale) in the file's own sample type, with its full scale."""
+def _decode(path, what: str = "image", alpha: bool = False) -> tuple[np.ndarray, float]:
+    """Decode to RGB (or RGB-promoted grayscale; RGBA with ``alpha`` where the file has it) in the
+    file's own sample type, with its full scale."""
     import cv2
 
     path = Path(path)
@@ -326,7 +328,7 @@ def _decode(path, what: str = "image") -> tuple[np.ndarray, float]:
     if img.ndim == 2:
         img = cv2.cvtColor(img, cv2.COLOR_GRAY2RGB)
     elif img.shape[2] == 4:
-        img = cv2.cvtColor(img, cv2.COLOR_BGRA2RGB)
+        img = cv2.cvtColor(img, cv2.COLOR_BGRA2RGBA if alpha else cv2.COLOR_BGRA2RGB)
     elif img.shape[2] == 3:
         img = cv2.cvtColor(img, cv2.COLOR_BGR2RGB)
     else:

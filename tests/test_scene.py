@@ -128,6 +128,10 @@ def test_masks_gray_and_colour_object_above_zero(tmp_path):
     cv2.imwrite(str(tmp_path / "c.png"), colour)
     m = read_mask(tmp_path / "c.png")
     assert m.shape == (6, 7) and m.sum() == 1 and m[4, 3]
+    cutout = np.full((6, 7, 4), 255, np.uint8)  # a cut-out: white everywhere, the object in alpha
+    cutout[..., 3] = gray
+    cv2.imwrite(str(tmp_path / "a.png"), cutout)
+    np.testing.assert_array_equal(read_mask(tmp_path / "a.png"), gray > 0)
     with pytest.raises(SceneError, match="nothing.png: missing mask"):
         read_mask(tmp_path / "nothing.png")
     (tmp_path / "t.png").write_bytes((tmp_path / "g.png").read_bytes()[:20])
