@@ -228,7 +228,8 @@ def import_colmap(model_dir, images_dir, out_dir, opts: ImportOptions | None = N
             shape = read_mask(path).shape  # before any work: a missing or unreadable mask stops here
             if shape != (cam.height, cam.width):
                 raise SceneError(path, f"mask is {shape[1]}x{shape[0]}, its image {cam.width}x{cam.height}")
-    distorted = {im.name: model.cameras[im.camera_id] for im in model.images.values()}
+    # each image's camera before any undistortion: where its mask is resampled from
+    distorted = {im.name: model.cameras[im.camera_id] for im in model.images.values()} if opts.masks else None
     report = ImportReport(out=out)
     record = {"model": str(model_dir), "images": str(images_dir), "options": asdict(opts)}
     out.parent.mkdir(parents=True, exist_ok=True)

@@ -270,11 +270,16 @@ class DepthMapper:
                                       buffers=stacked)
         else:
             depth, conf = run_chain(self.backend, images, proj, kinv, depth_range, timings)
-        if self.opts.masks is not None:
-            mask, _ = prepare_view(read_mask(self.opts.mask_file(vid)).view(np.uint8),
-                                   self.plan.scene.views[vid].camera, size, nearest=True)
-            depth, conf = (np.where(mask > 0, m, np.float32(0)) for m in (depth, conf))
         return ref_img, ref_cam, depth, conf, timings
+
+    def masked(self, vid: int, depth: np.ndarray, conf: np.ndarray):
+        """``(depth, confidence)`` of reference ``vid``, 0 outside its object mask where the run has
+        masks (the mask resampled to the processed size as the image was)."""
+        if self.opts.masks is None:
+            return depth, conf
+        mask, _ = prepare_view(read_mask(self.opts.mask_file(vid)).view(np.uint8), self.plan.scene.views[vid].camera,
+                               depth.shape, nearest=True)
+        return tuple(np.where(mask > 0, m, np.float32(0)) for m in (depth, conf))
 
 
 def map_and_write(mapper: DepthMapper, refs, out: Path, per_piece: dict, on_done=lambda vid: None) -> list:
@@ -282,6 +287,9 @@ def map_and_write(mapper: DepthMapper, refs, out: Path, per_piece: dict, on_done
     written by background threads while a map is computed. Adds each map's engine seconds to
     ``per_piece``; returns the refs done."""
     done = []
+
+    def write(vid, ref_img, ref_cam, depth, conf):  # on the writer thread: the mask's decoding overlaps the engine
+        _write_view(out, f"{vid:08d}", ref_img, ref_cam, *mapper.masked(vid, depth, conf))
 
     def finish(v, job):
         job.result()
@@ -295,7 +303,7 @@ def map_and_write(mapper: DepthMapper, refs, out: Path, per_piece: dict, on_done
                 ref_img, ref_cam, depth, conf, timings = mapper.map(vid, next_vid, reader)
                 for piece, sec in timings.items():
                     per_piece.setdefault(piece, []).append(sec)
-                pending.append((vid, writer.submit(_write_view, out, f"{vid:08d}", ref_img, ref_cam, depth, conf)))
+                pending.append((vid, writer.submit(write, vid, ref_img, ref_cam, depth, conf)))
                 while len(pending) > 1:  # at most one map being written while the next is computed
                     finish(*pending.pop(0))
             for v, job in pending:

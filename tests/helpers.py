@@ -45,6 +45,15 @@ def write_tiny_scene(root, n_views=3, height=48, width=64, seed=0) -> Path:
     return root
 
 
+def write_masks(folder, masks: dict) -> Path:
+    """Object masks ``folder/NAME.png`` (0 or 255) from ``{NAME: (H, W) bool}``; returns ``folder``."""
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    for name, mask in masks.items():
+        write_image(folder / f"{name}.png", np.asarray(mask, bool).astype(np.uint8) * 255)
+    return folder
+
+
 def cli_without(module, *args) -> subprocess.CompletedProcess:
     """Run ``supermvs ARGS`` in a fresh interpreter where ``import MODULE`` fails."""
     code = (f"import sys; sys.modules[{module!r}] = None\n"

@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from helpers import write_masks
 from supermvs_deploy.cluster import ClusterOptions, groups_of
 from supermvs_deploy.errors import OptionsError
 from supermvs_deploy.formats import finished_files, read_pfm
@@ -98,20 +99,16 @@ def test_cluster_run_matches_a_single_process_run(cluster, exported, scene, sing
 
 def test_cluster_workers_apply_the_masks(cluster, exported, scene, tmp_path, monkeypatch):
     """Masks given relative to the driver's folder: the workers start in the head's."""
-    import cv2
-
     from supermvs_deploy.cluster import infer_on_ray
     from supermvs_deploy.runner import OpenVinoBackend
 
-    masks = tmp_path / "masks"
-    masks.mkdir()
-    for vid in range(8):
-        cv2.imwrite(str(masks / f"{vid:08d}.png"), np.tile((np.arange(192) < 100 + vid).astype(np.uint8), (128, 1)))
+    write_masks(tmp_path / "masks", {f"{vid:08d}": np.tile(np.arange(192) < 100 + vid, (128, 1)) for vid in range(8)})
     monkeypatch.chdir(tmp_path)
     opts = InferOptions(views=4, masks="masks")
-    infer_scene(scene, tmp_path / "single", OpenVinoBackend(exported, precision="fp32", threads=1), opts, progress=False)
-    infer_on_ray(scene, tmp_path / "run", exported, opts, ClusterOptions(address=cluster, worker_cpus=1, workers=2,
-                                                                          group_size=3), precision="fp32", progress=False)
+    infer_scene(scene, tmp_path / "single", OpenVinoBackend(exported, precision="fp32", threads=1), opts,
+                progress=False)
+    copts = ClusterOptions(address=cluster, worker_cpus=1, workers=2, group_size=3)
+    infer_on_ray(scene, tmp_path / "run", exported, opts, copts, precision="fp32", progress=False)
     _same_maps(tmp_path / "single", tmp_path / "run", 8)
     assert (read_pfm(tmp_path / "run" / "depth" / "00000000.pfm")[:, 100:] == 0).all()  # 128x192 is not cropped
 

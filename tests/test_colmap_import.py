@@ -5,7 +5,7 @@ import shutil
 import numpy as np
 import pytest
 
-from helpers import pycolmap_model, surface_points
+from helpers import pycolmap_model, surface_points, write_masks
 from supermvs_deploy.colmap_import import (ImportOptions, depths_to_range, import_colmap, locate_model,
                                            scores_to_pairs, tracks_to_view_scores)
 from supermvs_deploy.errors import FormatError, OptionsError, SceneError
@@ -71,14 +71,9 @@ def test_distorted_model_is_undistorted_first(tmp_path, synth_scene):
 
 def _disc_masks(ws, names, centres, radius):
     """COLMAP-layout masks (NAME.png): a disc of ``radius`` px around each image's centre (u, v)."""
-    import cv2
-
-    masks = ws / "masks"
-    masks.mkdir()
     v, u = np.mgrid[0:128, 0:160]
-    for name, (cu, cv) in zip(names, centres):
-        cv2.imwrite(str(masks / f"{name}.png"), (((u - cu) ** 2 + (v - cv) ** 2 <= radius**2) * 255).astype(np.uint8))
-    return masks
+    return write_masks(ws / "masks", {name: (u - cu) ** 2 + (v - cv) ** 2 <= radius**2
+                                      for name, (cu, cv) in zip(names, centres)})
 
 
 def test_masks_follow_their_images_by_name(tmp_path, synth_scene):
@@ -96,9 +91,7 @@ def test_masks_follow_their_images_by_name(tmp_path, synth_scene):
     with pytest.raises(SceneError, match=f"{gone.name}: missing mask"):
         import_colmap(ws / "sparse" / "0", ws / "images", tmp_path / "out2", ImportOptions(masks=str(masks)),
                       progress=False)
-    import cv2
-
-    cv2.imwrite(str(gone), np.zeros((64, 160), np.uint8))
+    write_masks(masks, {names[3]: np.zeros((64, 160), bool)})
     with pytest.raises(SceneError, match=f"{gone.name}: mask is 160x64, its image 160x128"):
         import_colmap(ws / "sparse" / "0", ws / "images", tmp_path / "out2", ImportOptions(masks=str(masks)),
                       progress=False)

@@ -5,11 +5,10 @@ import subprocess
 import sys
 from pathlib import Path
 
-import cv2
 import numpy as np
 import pytest
 
-from helpers import HOLOLENS, cli_without_torch, write_tiny_scene
+from helpers import HOLOLENS, cli_without_torch, write_masks, write_tiny_scene
 from supermvs_deploy.formats import finished_files, read_pfm
 from supermvs_deploy.errors import OptionsError
 from supermvs_deploy.infer import InferError, InferOptions, infer_scene
@@ -185,12 +184,9 @@ def test_masks_zero_depth_and_confidence_outside_the_object(exported, synth_scen
     the run before anything is written."""
     from supermvs_deploy.errors import SceneError
 
-    masks = tmp_path / "masks"
-    masks.mkdir()
-    for vid in range(6):
-        m = np.zeros((128, 160), np.uint8)
-        m[10 + vid:, : 100 - vid] = 255  # rows from 10 + vid, columns before 100 - vid in the original image
-        cv2.imwrite(str(masks / f"{vid:08d}.png"), m)
+    rows, cols = np.mgrid[0:128, 0:160]
+    # rows from 10 + vid, columns before 100 - vid in the original image
+    masks = write_masks(tmp_path / "masks", {f"{vid:08d}": (rows >= 10 + vid) & (cols < 100 - vid) for vid in range(6)})
     backend = OnnxBackend(exported)
     infer_scene(synth_scene, tmp_path / "plain", backend, InferOptions(views=3), progress=False)
     infer_scene(synth_scene, tmp_path / "masked", backend, InferOptions(views=3, masks=str(masks)), progress=False)
@@ -206,7 +202,7 @@ def test_masks_zero_depth_and_confidence_outside_the_object(exported, synth_scen
     proc = _cli("infer", "--scene", synth_scene, "--out", tmp_path / "missing", "--model", exported, "--masks", masks)
     assert proc.returncode != 0 and "Traceback" not in proc.stderr
     assert proc.stderr.strip().splitlines()[-1].endswith("00000004.png: missing mask")
-    cv2.imwrite(str(masks / "00000004.png"), np.zeros((64, 80), np.uint8))
+    write_masks(masks, {"00000004": np.zeros((64, 80), bool)})
     with pytest.raises(SceneError, match="00000004.png: mask is 80x64, its image 160x128"):
         infer_scene(synth_scene, tmp_path / "small", backend, InferOptions(views=3, masks=str(masks)), progress=False)
     for run in ("missing", "small"):  # stopped while planning: not even pair.txt

@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 from scipy.spatial import cKDTree
 
+from helpers import write_masks
 from supermvs_cli.models import open_backend
 from supermvs_deploy.colmap_formats import read_model
 from supermvs_deploy.errors import OptionsError, SceneError
@@ -84,14 +85,7 @@ def test_a_second_run_does_nothing_and_a_changed_step_reruns_alone(reconstructed
 
 
 def _column_masks(folder, names, shape, columns):
-    import cv2
-
-    folder.mkdir()
-    for name in names:
-        m = np.zeros(shape, np.uint8)
-        m[:, :columns] = 255
-        cv2.imwrite(str(folder / f"{name}.png"), m)
-    return folder
+    return write_masks(folder, {name: np.arange(shape[1])[None].repeat(shape[0], 0) < columns for name in names})
 
 
 def test_masks_reach_the_import_and_inference(reconstructed, photos, tmp_path):
