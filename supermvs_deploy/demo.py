@@ -18,39 +18,74 @@ from .evaluate import EvalOptions, evaluate_clouds, format_cloud_metrics, sparsi
 from .formats import finished_files, read_pfm, write_text_atomic
 from .fusion import FuseOptions, fuse
 from .infer import InferOptions, infer_scene
+from .geometry import depth_to_points, project_points
 from .prepare import prepare_view
-from .scene import read_cam
+from .scene import read_cam, read_pair
 from .synth import SynthOptions, synthesize
 
 DEMO_SEED_BASE = 950_000_000  # training uses seeds below 900,000,000, its held-out set 900,000,000 and up
 
 
-def pixel_errors(run_dir, scene_dir) -> dict[str, tuple[np.ndarray, np.ndarray]]:
-    """Per view, the absolute depth error of the pixels with ground truth, as shares of the view's
-    depth range, and their confidence: ``{stem: (err (N,), conf (N,))}``.
-
-    Ground truth of another size (a scene processed to multiples of 64) is resized and cropped
-    as the images were, without mixing depths.
-    """
-    run_dir, scene_dir = Path(run_dir), Path(scene_dir)
-    out = {}
+def _with_ground_truth(run_dir: Path, scene_dir: Path):
+    """Per finished view: its stem, predicted depth, ground truth at the prediction's size and the
+    run's camera. Ground truth of another size (a scene processed to multiples of 64) is resized
+    and cropped as the images were, without mixing depths."""
     for p in finished_files(run_dir / "depth", "*.pfm"):
         pred = read_pfm(p)
         gt = read_pfm(scene_dir / "depth_gt" / p.name)
         if gt.shape != pred.shape:
             gt, _ = prepare_view(gt, read_cam(scene_dir / "cams" / f"{p.stem}_cam.txt"), pred.shape, nearest=True)
-        cam = read_cam(run_dir / "cams" / f"{p.stem}_cam.txt")
-        conf = read_pfm(run_dir / "confidence" / p.name)
+        yield p.stem, pred, gt, read_cam(run_dir / "cams" / f"{p.stem}_cam.txt")
+
+
+def pixel_errors(run_dir, scene_dir) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """Per view, the absolute depth error of the pixels with ground truth, as shares of the view's
+    depth range, and their confidence: ``{stem: (err (N,), conf (N,))}``."""
+    run_dir, scene_dir = Path(run_dir), Path(scene_dir)
+    out = {}
+    for stem, pred, gt, cam in _with_ground_truth(run_dir, scene_dir):
+        conf = read_pfm(run_dir / "confidence" / f"{stem}.pfm")
         valid = gt > 0
-        out[p.stem] = (np.abs(pred - gt)[valid] / (cam.depth_max - cam.depth_min), conf[valid])
+        out[stem] = (np.abs(pred - gt)[valid] / (cam.depth_max - cam.depth_min), conf[valid])
     return out
+
+
+def matching_errors(run_dir, scene_dir) -> dict[str, np.ndarray] | None:
+    """Figures free of the depth range, over pixels with ground truth and depth: ``source_px``
+    ``(N,)``, how far apart the predicted and the true surface point land in the view's best
+    source (pair.txt's first, the run's or else the scene's), in that source's pixels: the match's
+    error; ``relative`` ``(N,)``, ``|d - d_true| / d_true``. None where there is no pair.txt.
+
+    A share of the range says as much about how loose the range is as about the depth: the same
+    matching error reads as a larger share in a scene whose range hugs its surfaces.
+    """
+    run_dir, scene_dir = Path(run_dir), Path(scene_dir)
+    pair_path = next((p for p in (run_dir / "pair.txt", scene_dir / "pair.txt") if p.is_file()), None)
+    if pair_path is None:
+        return None
+    pairs = read_pair(pair_path, warn=lambda m: None)
+    px, rel = [], []
+    for stem, pred, gt, cam in _with_ground_truth(run_dir, scene_dir):
+        srcs = pairs.get(int(stem), [])
+        src_cam = run_dir / "cams" / f"{srcs[0][0]:08d}_cam.txt" if srcs else None
+        if src_cam is None or not src_cam.is_file():
+            continue
+        src = read_cam(src_cam)
+        valid = (gt > 0) & (pred > 0)
+        uv_true, _ = project_points(depth_to_points(gt, cam.intrinsic, cam.extrinsic)[valid], src.intrinsic, src.extrinsic)
+        uv_pred, _ = project_points(depth_to_points(pred, cam.intrinsic, cam.extrinsic)[valid], src.intrinsic,
+                                    src.extrinsic)
+        px.append(np.linalg.norm(uv_pred - uv_true, axis=1))
+        rel.append(np.abs(pred - gt)[valid] / gt[valid])
+    return {"source_px": np.concatenate(px), "relative": np.concatenate(rel)} if px else None
 
 
 def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5) -> dict:
     """Absolute depth error against ground truth (:func:`pixel_errors`), as shares of each view's depth range.
 
     Over all pixels with ground truth, and over those whose confidence exceeds ``conf_thresh``;
-    ``sparsification`` is the mean error of the 50 % most confident pixels over the mean of all.
+    ``sparsification`` is the mean error of the 50 % most confident pixels over the mean of all;
+    ``matching``: medians of :func:`matching_errors` (None without a pair.txt).
     """
     per_view = pixel_errors(run_dir, scene_dir).values()
     errs = [e for e, _ in per_view]
@@ -65,8 +100,12 @@ def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5) -> dict:
                 "p90": float(np.percentile(x, 90)), "within_1pct": float((x < 0.01).mean())}
 
     c = np.concatenate([c for _, c in per_view]) if errs else np.zeros(0)
+    m = matching_errors(run_dir, scene_dir)
     return {"all": stats(e), "confident": stats(ec), "confident_share": float(len(ec) / max(len(e), 1)),
-            "sparsification": sparsification_ratio(e, c) if len(e) else None}
+            "sparsification": sparsification_ratio(e, c) if len(e) else None,
+            "matching": None if m is None else {"pixels": int(len(m["source_px"])),
+                                                "median_source_px": float(np.median(m["source_px"])),
+                                                "median_relative": float(np.median(m["relative"]))}}
 
 
 def run_demo(out_dir, backend=None, model_info: dict | None = None, size=(512, 640), scene_views: int = 7,
@@ -120,6 +159,10 @@ def format_depth_errors(res: dict, conf_thresh: float = 0.5) -> str:
     if res.get("sparsification") is not None:
         lines.append(f"sparsification: the 50 % most confident pixels' mean error is {res['sparsification']:.2f}x "
                      "the mean over all (lower: confidence ranks error)")
+    if res.get("matching"):
+        m = res["matching"]
+        lines.append(f"matching: median {m['median_source_px']:.3f} px off in the best source, relative depth "
+                     f"error median {100 * m['median_relative']:.3f} %  (free of the depth range)")
     return "\n".join(lines)
 
 

@@ -188,7 +188,7 @@ def load_textures(paths: tuple) -> list[np.ndarray]:
     return out
 
 
-def _look_at(center: np.ndarray, target: np.ndarray) -> np.ndarray:
+def look_at(center: np.ndarray, target: np.ndarray) -> np.ndarray:
     z = target - center
     z /= np.linalg.norm(z)
     x = np.cross(z, [0.0, 0.0, 1.0])
@@ -248,7 +248,7 @@ def _cameras(rng, opts: SynthOptions) -> list[Camera]:
         r = rng.uniform(*RING_RADIUS)
         center = r * np.array([math.cos(el) * math.cos(az), math.cos(el) * math.sin(az), math.sin(el)])
         target = np.array([0.0, 0.0, 30.0]) + rng.normal(0, 10, size=3)
-        e = _look_at(center, target)
+        e = look_at(center, target)
         # Asymmetric intrinsics (fx != fy, principal point off centre) so swapped axes show.
         k = np.array([[focal, 0.0, opts.width / 2 + 0.013 * opts.width],
                       [0.0, focal * 1.012, opts.height / 2 - 0.017 * opts.height],
@@ -257,8 +257,8 @@ def _cameras(rng, opts: SynthOptions) -> list[Camera]:
     return cams
 
 
-def _render(o3d, raycaster, cam: Camera, height: int, width: int):
-    """Cast one ray per pixel; returns depth (H, W) in mm, hit points, geometry ids, normals."""
+def cast_view(o3d, raycaster, cam: Camera, height: int, width: int):
+    """Cast one ray per pixel of ``cam`` (millimetres); returns depth (H, W) in mm, hit points, geometry ids, normals."""
     v, u = np.mgrid[0:height, 0:width]
     pix = np.stack([u.ravel(), v.ravel(), np.ones(u.size)], axis=1).astype(np.float64)
     r = cam.extrinsic[:3, :3]
@@ -278,7 +278,7 @@ def _shade(albedo: np.ndarray, normals: np.ndarray, light: np.ndarray) -> np.nda
     return albedo * (0.35 + 0.65 * lambert[:, None])
 
 
-def _view_selection(depths, cams, max_sources: int, stride: int = 4) -> dict[int, list[tuple[int, float]]]:
+def view_selection(depths, cams, max_sources: int, stride: int = 4) -> dict[int, list[tuple[int, float]]]:
     """MVSNet's score: over co-visible reference pixels, sum of a baseline-angle weight (peak at 5 deg)."""
     pairs = {}
     for r, (dr, cr) in enumerate(zip(depths, cams)):
@@ -313,7 +313,7 @@ def _view_selection(depths, cams, max_sources: int, stride: int = 4) -> dict[int
     return pairs
 
 
-def _sample_triangles(mesh, spacing: float, rng):
+def sample_triangles(mesh, spacing: float, rng):
     """Uniform random points on a mesh's surface (about one per spacing^2), with face normals."""
     v = np.asarray(mesh.vertices)
     f = np.asarray(mesh.triangles)
@@ -330,11 +330,12 @@ def _sample_triangles(mesh, spacing: float, rng):
     return pts, normals
 
 
-def _surface_samples(meshes, texture, light, cams, depths, spacing: float, min_views: int, rng):
-    """Points on the meshes seen (inside the image, not occluded) by at least ``min_views`` cameras."""
+def surface_samples(meshes, colour, cams, depths, spacing: float, min_views: int, rng):
+    """Points on the meshes seen (inside the image, not occluded) by at least ``min_views`` cameras,
+    and their colours ``colour(points (M, 3), mesh ids (M,), normals (M, 3)) -> (M, 3)``."""
     pts_all, col_all = [], []
     for gid, m in enumerate(meshes):
-        pts, nrm = _sample_triangles(m, spacing, rng)
+        pts, nrm = sample_triangles(m, spacing, rng)
         seen = np.zeros(len(pts), np.int32)
         for cam, dep in zip(cams, depths):
             todo = np.flatnonzero(seen < min_views)
@@ -346,8 +347,7 @@ def _surface_samples(meshes, texture, light, cams, depths, spacing: float, min_v
             vis = np.abs(d_seen - z[ok]) <= 0.005 * z[ok]
             seen[todo[ok][vis]] += 1
         keep = seen >= min_views
-        ids = np.full(int(keep.sum()), gid)
-        col_all.append(_shade(texture.albedo(pts[keep], ids, nrm[keep]), nrm[keep], light))
+        col_all.append(colour(pts[keep], np.full(int(keep.sum()), gid), nrm[keep]))
         pts_all.append(pts[keep])
     return np.concatenate(pts_all), np.concatenate(col_all)
 
@@ -361,7 +361,7 @@ class RenderedScene:
     cameras: list
     depths: list
     pairs: dict
-    _surface: tuple  # what gt.ply needs: meshes, texture, light, cameras and depths in mm
+    _surface: tuple  # what gt.ply needs: meshes, colour(points, ids, normals), cameras and depths in mm, rng
 
 
 def render(opts: SynthOptions | None = None, progress: bool = False) -> RenderedScene:
@@ -391,7 +391,7 @@ def render(opts: SynthOptions | None = None, progress: bool = False) -> Rendered
 
     images, depths = [], []
     for cam in tqdm(cams, desc="render", unit="view", disable=not progress):
-        depth, points, valid, ids, normals = _render(o3d, raycaster, cam, opts.height, opts.width)
+        depth, points, valid, ids, normals = cast_view(o3d, raycaster, cam, opts.height, opts.width)
         img = np.empty((opts.height * opts.width, 3), np.float32)
         img[:] = background
         pv, iv, nv = points[valid], ids[valid], normals[valid]
@@ -403,6 +403,9 @@ def render(opts: SynthOptions | None = None, progress: bool = False) -> Rendered
         images.append(img.reshape(opts.height, opts.width, 3))
         depths.append(depth)
 
+    def colour(points, ids, normals):
+        return _shade(texture.albedo(points, ids, normals), normals, light)
+
     s = opts.scale
     scaled_cams = []
     for cam, depth in zip(cams, depths):
@@ -413,25 +416,30 @@ def render(opts: SynthOptions | None = None, progress: bool = False) -> Rendered
         scaled_cams.append(Camera(extrinsic=e, intrinsic=cam.intrinsic, depth_min=float(lo_d * 0.92 * s),
                                   depth_max=float(hi_d * 1.06 * s), depth_num=192))
     return RenderedScene(images=images, cameras=scaled_cams, depths=[(d * s).astype(np.float32) for d in depths],
-                         pairs=_view_selection(depths, cams, opts.max_sources),
-                         _surface=(meshes, texture, light, cams, depths, rng))
+                         pairs=view_selection(depths, cams, opts.max_sources),
+                         _surface=(meshes, colour, cams, depths, rng))
 
 
-def synthesize(out_dir, opts: SynthOptions | None = None, progress: bool = False) -> Path:
-    """Render a synthetic scene and write it into ``out_dir`` (see the module docstring)."""
-    opts = (opts or SynthOptions()).validate()
+def write_scene(out_dir, scene: RenderedScene, gt_points, gt_colors, meta: dict) -> Path:
+    """Write a rendered scene in the layout of the module docstring: ``gt.ply`` from ``gt_points``
+    ``(M, 3)`` (scene units) and ``gt_colors`` ``(M, 3)``, ``scene.json`` from ``meta``."""
     out = Path(out_dir)
-    scene = render(opts, progress=progress)
     for i, (img, cam, depth) in enumerate(zip(scene.images, scene.cameras, scene.depths)):
         write_image(out / "images" / f"{i:08d}.png", img)
         write_cam(out / "cams" / f"{i:08d}_cam.txt", cam)
         write_pfm(out / "depth_gt" / f"{i:08d}.pfm", depth)
     write_pair(out / "pair.txt", scene.pairs)
-    meshes, texture, light, cams_mm, depths_mm, rng = scene._surface
-    pts, cols = _surface_samples(meshes, texture, light, cams_mm, depths_mm, opts.gt_spacing,
-                                  opts.gt_min_views, rng)
-    write_ply(out / "gt.ply", pts * opts.scale, colors=cols)
-    meta = {"generator": "supermvs_deploy.synth", "options": {**asdict(opts), "textures": [str(t) for t in opts.textures]},
-            "units": "mm" if opts.scale == 1.0 else f"mm x {opts.scale:g}", "gt_points": int(len(pts))}
+    write_ply(out / "gt.ply", gt_points, colors=gt_colors)
     write_text_atomic(out / "scene.json", json.dumps(meta, indent=2) + "\n")
     return out
+
+
+def synthesize(out_dir, opts: SynthOptions | None = None, progress: bool = False) -> Path:
+    """Render a synthetic scene and write it into ``out_dir`` (see the module docstring)."""
+    opts = (opts or SynthOptions()).validate()
+    scene = render(opts, progress=progress)
+    meshes, colour, cams_mm, depths_mm, rng = scene._surface
+    pts, cols = surface_samples(meshes, colour, cams_mm, depths_mm, opts.gt_spacing, opts.gt_min_views, rng)
+    meta = {"generator": "supermvs_deploy.synth", "options": {**asdict(opts), "textures": [str(t) for t in opts.textures]},
+            "units": "mm" if opts.scale == 1.0 else f"mm x {opts.scale:g}", "gt_points": int(len(pts))}
+    return write_scene(out_dir, scene, pts * opts.scale, cols, meta)

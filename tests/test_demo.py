@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from helpers import HOLOLENS
-from supermvs_deploy.demo import depth_errors, format_summary, run_demo
+from supermvs_deploy.demo import depth_errors, format_depth_errors, format_summary, matching_errors, run_demo
 from supermvs_deploy.formats import read_pfm, write_pfm
 from supermvs_deploy.runner import OnnxBackend
 from supermvs_deploy.scene import read_cam
@@ -23,6 +23,32 @@ def test_depth_errors_measure_shares_of_the_range(synth_scene, tmp_path):
     e = depth_errors(run, synth_scene)
     assert e["all"]["median"] == pytest.approx(0.002, rel=1e-3) and e["all"]["within_1pct"] == 1.0
     assert 0.3 < e["confident_share"] < 0.7
+
+
+def test_matching_errors_are_free_of_the_range(synth_scene, tmp_path):
+    """Depth 1 % too far reads 1 % relative error whatever the range; its match is off by a share of a
+    pixel that doubles with a 2 % error; exact depth is 0 px off; no pair.txt, no figures."""
+    def run_with(scale, name):
+        run = tmp_path / name
+        shutil.copytree(synth_scene / "cams", run / "cams")
+        for i in range(6):
+            gt = read_pfm(synth_scene / "depth_gt" / f"{i:08d}.pfm")
+            write_pfm(run / "depth" / f"{i:08d}.pfm", gt * scale)
+            write_pfm(run / "confidence" / f"{i:08d}.pfm", np.ones_like(gt))
+        return run
+
+    exact, one, two = (matching_errors(run_with(f, n), synth_scene) for f, n in ((1.0, "a"), (1.01, "b"), (1.02, "c")))
+    assert np.median(exact["source_px"]) < 1e-6
+    assert np.median(one["relative"]) == pytest.approx(0.01, rel=1e-5)
+    assert 0.2 < np.median(one["source_px"]) < 5
+    assert np.median(two["source_px"]) == pytest.approx(2 * np.median(one["source_px"]), rel=0.05)
+    res = depth_errors(tmp_path / "b", synth_scene)
+    assert res["matching"]["median_relative"] == pytest.approx(0.01, rel=1e-5)
+    assert "px off in the best source" in format_depth_errors(res)
+    bare = tmp_path / "bare"
+    shutil.copytree(synth_scene / "depth_gt", bare / "depth_gt")
+    shutil.copytree(synth_scene / "cams", bare / "cams")
+    assert matching_errors(tmp_path / "b", bare) is None and depth_errors(tmp_path / "b", bare)["matching"] is None
 
 
 def test_demo_without_model_fuses_ground_truth(tmp_path):

@@ -75,10 +75,13 @@ from supermvs_export.checkpoint import (calibrate_batchnorm, load_model, save_ch
                                          with_graph_options)
 from supermvs_export.network import SuperMVS
 
+from relief_scenes import ReliefOptions, render_relief  # tools/, beside this file
+
 STAGE_WEIGHTS = (0.25, 0.5, 1.0, 2.0)
 ERROR_UNITS = 512.0           # loss measures depth error in 1/512 of the depth range
 TRAIN_SEED_STRIDE = 1_000_000  # scene seeds for training: seed * stride + index
 HELDOUT_SEED_BASE = 900_000_000  # held-out scenes; the demo uses DEMO_SEED_BASE and above
+RELIEF_HELDOUT_SEEDS = (1, 2)    # the second generator's held-out scenes (README's figures use 3, 11, 42)
 POOL = 24
 NEW_SCENE_EVERY = 10  # steps (of all sources) per new synthetic scene: rendering costs about 2 steps
 CALIBRATION_OFFSET = 500_000  # training-stream scene indices past any run's reach, for BatchNorm statistics
@@ -476,15 +479,20 @@ def stage_losses(depths, vols, gt, no_surface, dmin, dmax, ce_weight: float, fla
 # ---------------------------------------------------------------- evaluation
 
 
-def heldout_sets(views: int, pseudo_root: Path, names=("synth", "hololens", "dtu")):
-    """Validation samples: synthetic scenes (classic and varied), held-out HoloLens frames, the
-    held-out DTU scan (against its pseudo-labels, with its object mask); those of ``names`` whose data is here."""
+def heldout_sets(views: int, pseudo_root: Path, names=("synth", "relief", "hololens", "dtu")):
+    """Validation samples: synthetic scenes (classic and varied), scenes of the second generator
+    (``relief_scenes``, never trained on), held-out HoloLens frames, the held-out DTU scan (against
+    its pseudo-labels, with its object mask); those of ``names`` whose data is here."""
     sets = {"synth": []}
     for i, style in enumerate(("classic", "varied") if "synth" in names else ()):
         scene = render(scene_options(HELDOUT_SEED_BASE + i, 512, 640, style=style,
                                      textures=texture_files() if style == "varied" else ()))
         for ref in [r for r in scene.pairs if scene.pairs[r]][:2]:
             sets["synth"].append(to_inputs(synth_views(scene, ref, views))[:2])
+    for seed in RELIEF_HELDOUT_SEEDS if "relief" in names else ():
+        scene = render_relief(ReliefOptions(views=views, seed=seed))
+        for ref in [r for r in scene.pairs if scene.pairs[r]][:2]:
+            sets.setdefault("relief", []).append(to_inputs(synth_views(scene, ref, views))[:2])
     holo = TRAIN_DATA / "hololens-000-train"
     if "hololens" in names and holo.is_dir():
         _, val = holo_split(holo)
@@ -523,7 +531,7 @@ def evaluate(model, sets) -> dict:
                 per_stage[k].append(float(err[mask].abs().median()))
         if sets["synth"]:
             rec["synth_median"] = [round(float(np.median(x)), 5) for x in per_stage]
-        for name in [n for n in sets if n != "synth"]:  # the real sets heldout_sets built
+        for name in [n for n in sets if n != "synth"]:  # the relief and real sets heldout_sets built
             errs, confs, bg = [], [], []
             for item in sets[name]:
                 (inputs, gt), extra = item[:2], item[2:]
@@ -675,7 +683,7 @@ def main(argv=None):
     ap.add_argument("--ce-weight", type=float, default=0.5)
     ap.add_argument("--flat-weight", type=float, default=0.1)
     ap.add_argument("--eval-every", type=int, default=1000)
-    ap.add_argument("--heldout", default="synth,hololens,dtu", help="validation sets to score at each evaluation")
+    ap.add_argument("--heldout", default="synth,relief,hololens,dtu", help="validation sets to score at each evaluation")
     ap.add_argument("--precision", choices=["auto", "bf16", "fp32"], default="auto",
                     help="auto: bf16 autocast where the CPU runs bf16 natively (AVX512-BF16 or AMX) and the crop "
                          "is within BF16_MAX_PIXELS, else fp32 (emulated bf16 took 2.5x fp32's time on an "
