@@ -129,7 +129,7 @@ def _run_on_ray(scene_dir, out: Path, model_folder, opts, copts, engine, precisi
     from .infer import InferError, InferReport, plan_scene, write_run_json
     from .runner import choose_engine, resolve_precision
 
-    plan = plan_scene(scene_dir, out, opts, warn)
+    plan = plan_scene(scene_dir, out, opts, warn, model_info)
     ray = connect(copts.address)
     from ray.util import ActorPool
 

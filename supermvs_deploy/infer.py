@@ -14,7 +14,10 @@ depth map is computed, background threads read the next map's new images and wri
 Conventions as in :mod:`supermvs_deploy.scene` and :mod:`supermvs_deploy.prepare`. Every
 file is written to a temporary name and renamed, and a view's depth map is written last,
 so a view counts as finished when its depth map exists: a resumed run skips finished
-views unless ``overwrite``. A run holds ``OUT/run.lock`` (:func:`~supermvs_deploy.formats.folder_lock`):
+views unless ``overwrite``. ``OUT/maps.json`` says what the maps were made with (the model's
+checkpoint and configuration, and the options that change a map: :func:`made_with`), written
+before the first map: a resumed run with anything else stops before any work, and so does one
+after an interrupted ``overwrite`` (the folder then holds maps of both). A run holds ``OUT/run.lock`` (:func:`~supermvs_deploy.formats.folder_lock`):
 a second run into the same folder stops with one line, and the holder first deletes the
 temporaries a killed run left. A view whose image cannot be read is skipped with a warning
 (also as a source of others); the run then ends with :class:`InferError` after writing
@@ -40,7 +43,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import OptionsError, SceneError, SupermvsError
-from .formats import folder_lock, remove_stale_temporaries, write_pfm, write_text_atomic
+from .formats import finished_files, folder_lock, remove_stale_temporaries, write_pfm, write_text_atomic
 from .memory import peak_rss_mb
 from .prepare import network_size, prepare_view, stage_projections
 from .runner import FUSED, FeatureCache, run_cascade, run_chain
@@ -136,6 +139,59 @@ def _write_view(out: Path, name: str, image, cam, depth, conf):
     write_pfm(out / "depth" / f"{name}.pfm", depth)  # last: its presence marks the view finished
 
 
+MADE_WITH = "maps.json"
+
+
+def made_with(opts: InferOptions, model_info: dict | None) -> dict:
+    """What decides a run's depth maps: the model (checkpoint hash and configuration) and the options
+    that change a map. Not the engine or its precision (bf16 and fp32 maps differ by about 1e-3 of
+    the range, and a cluster may mix machines of both kinds), nor the feature cache (same maps)."""
+    model = model_info or {}
+    return {"model": {"checkpoint_sha256": model.get("checkpoint_sha256"), "config": model.get("config")},
+            "views": opts.views, "max_size": list(opts.max_size) if opts.max_size else None,
+            "depth_line": opts.depth_line, "masks": opts.masks and str(Path(opts.masks).resolve())}
+
+
+def _differences(before: dict, now: dict) -> list[str]:
+    out = []
+    for key in now:
+        if before.get(key) == now[key]:
+            continue
+        if key == "model":
+            was, new = before.get(key) or {}, now[key]
+            if was.get("checkpoint_sha256") != new["checkpoint_sha256"]:
+                out.append(f"model checkpoint {str(was.get('checkpoint_sha256'))[:12]} -> "
+                           f"{str(new['checkpoint_sha256'])[:12]}")
+            else:
+                out.append("model configuration")
+        else:
+            out.append(f"{key} {before.get(key)} -> {now[key]}")
+    return out
+
+
+def check_made_with(out: Path, record: dict, overwrite: bool):
+    """Stop (one line) a resumed run whose finished maps were made otherwise (see the module docstring)."""
+    path = out / MADE_WITH
+    if overwrite or not path.is_file() or not finished_files(out / "depth", "*.pfm"):
+        return
+    try:
+        before = json.loads(path.read_text())
+        was, interrupted = before["made_with"], before["overwriting"]
+    except (OSError, ValueError, KeyError, TypeError) as exc:
+        raise SceneError(path, f"unreadable ({exc}); pass --overwrite to redo the maps") from None
+    if interrupted:
+        raise OptionsError(f"{out}: an --overwrite run into it was interrupted, so it holds maps made both ways; "
+                           "pass --overwrite again")
+    changed = _differences(was, record)
+    if changed:
+        raise OptionsError(f"{out}: its finished depth maps were made with other settings ({'; '.join(changed)}); "
+                           "pass --overwrite to redo them, or choose another output folder")
+
+
+def write_made_with(out: Path, record: dict, overwriting: bool):
+    write_text_atomic(out / MADE_WITH, json.dumps({"made_with": record, "overwriting": overwriting}, indent=2) + "\n")
+
+
 @dataclass
 class ScenePlan:
     """What a run of a scene has to do: each readable view's processed size, the pairs among
@@ -147,13 +203,17 @@ class ScenePlan:
     todo: list
     skipped_existing: list
     failed: dict
+    made_with: dict = field(default_factory=dict)  # maps.json's record (made_with()); workers' plans have none
 
 
-def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print) -> ScenePlan:
-    """Read and check the scene (and the masks of the views to do), decide sizes and the references
-    left to do (finished ones are skipped unless ``opts.overwrite``); writes the run's ``pair.txt``."""
-    scene = read_scene(scene_dir, depth_line=opts.depth_line, warn=warn)  # a bad cam or pair stops here, before any work
+def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print, model_info: dict | None = None) -> ScenePlan:
+    """Read and check the scene (and the masks of the views to do) and the maps already there
+    (:func:`check_made_with`), decide sizes and the references left to do (finished ones are
+    skipped unless ``opts.overwrite``); writes the run's ``pair.txt`` and ``maps.json``."""
     out = Path(out_dir)
+    record = made_with(opts, model_info)
+    check_made_with(out, record, opts.overwrite)
+    scene = read_scene(scene_dir, depth_line=opts.depth_line, warn=warn)  # a bad cam or pair stops here, before any work
     sizes, failed = {}, {}
 
     def size_of(vid):
@@ -187,7 +247,8 @@ def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print) -> ScenePlan:
                     raise SceneError(opts.mask_file(vid), f"mask is {shape[1]}x{shape[0]}, its image "
                                                           f"{sizes[vid][1]}x{sizes[vid][0]}")
     write_pair(out / "pair.txt", pairs)
-    return ScenePlan(scene, targets, pairs, reference_order(todo, pairs, opts.views), skipped, failed)
+    write_made_with(out, record, overwriting=opts.overwrite and bool(todo))
+    return ScenePlan(scene, targets, pairs, reference_order(todo, pairs, opts.views), skipped, failed, record)
 
 
 class DepthMapper:
@@ -316,7 +377,8 @@ def map_and_write(mapper: DepthMapper, refs, out: Path, per_piece: dict, on_done
 def write_run_json(out: Path, plan: ScenePlan, processed: list, per_piece: dict, cache_stats: dict | None,
                    opts: InferOptions, model_info: dict | None, provider: str, wall: float, extra: dict | None = None):
     """``run.json``: model, provider, options, views done, median seconds per view of each engine call, the
-    feature cache's figures and the estimated seconds per view without it, wall time, peak memory."""
+    feature cache's figures and the estimated seconds per view without it, wall time, peak memory.
+    Called when every reference was tried, so an ``overwrite`` run's ``maps.json`` is settled too."""
     timings = {k: statistics.median(v) for k, v in per_piece.items()}
     run = {"model": model_info or {}, "provider": provider, "options": asdict(opts),
            "views": {"processed": processed, "skipped_existing": plan.skipped_existing,
@@ -331,6 +393,7 @@ def write_run_json(out: Path, plan: ScenePlan, processed: list, per_piece: dict,
                      + opts.views * cache_stats["seconds_per_view"], 4) if cache_stats else None),
            "wall_seconds": round(wall, 3), "peak_rss_mb": round(peak_rss_mb(), 1), **(extra or {})}
     write_text_atomic(out / "run.json", json.dumps(run, indent=2, default=list) + "\n")
+    write_made_with(out, plan.made_with, overwriting=False)
     return timings
 
 
@@ -344,7 +407,7 @@ def infer_scene(scene_dir, out_dir, backend, opts: InferOptions | None = None, m
     read_scene(scene_dir, depth_line=opts.depth_line, warn=lambda m: None)  # a bad cam or pair: nothing written
     with folder_lock(out, "supermvs-infer"):
         remove_stale_temporaries(out)
-        plan = plan_scene(scene_dir, out, opts, warn)  # what is finished, now that no one else writes here
+        plan = plan_scene(scene_dir, out, opts, warn, model_info)  # what is finished, now that no one else writes here
         mapper = DepthMapper(plan, backend, opts)
         per_piece: dict[str, list] = {}
         t0 = time.perf_counter()

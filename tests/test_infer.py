@@ -51,6 +51,63 @@ def test_run_folder_layout_and_resume(exported, synth_scene, tmp_path):
     assert not [p for p in out.rglob(".*")]  # no temporaries
 
 
+def test_a_resume_with_other_settings_stops_before_any_work(exported, synth_scene, tmp_path):
+    """Finished maps made with another model or options are not mixed with new ones: the run stops in
+    one line naming what changed, before writing anything; --overwrite redoes them, and an interrupted
+    --overwrite run must be finished with --overwrite."""
+    backend = OnnxBackend(exported)
+    out = tmp_path / "run"
+    model = {"checkpoint_sha256": "a" * 64, "config": {"planes": [48, 16, 8, 8]}}
+    infer_scene(synth_scene, out, backend, InferOptions(views=3), model_info=model, progress=False)
+    (out / "depth" / "00000004.pfm").unlink()  # an interrupted run
+    masks = write_masks(tmp_path / "masks", {f"{i:08d}": np.ones((128, 160), bool) for i in range(6)})
+    def files():  # run.lock aside: every run takes it
+        return {p: p.stat().st_mtime_ns for p in out.rglob("*") if p.is_file() and p.name != "run.lock"}
+
+    before = files()
+    for opts, info, fault in ((InferOptions(views=4), model, "views 3 -> 4"),
+                              (InferOptions(views=3), {**model, "checkpoint_sha256": "b" * 64},
+                               "model checkpoint aaaaaaaaaaaa -> bbbbbbbbbbbb"),
+                              (InferOptions(views=3), {**model, "config": {"planes": [32, 16, 8, 8]}},
+                               "model configuration"),
+                              (InferOptions(views=3, masks=str(masks)), model, "masks None -> ")):
+        with pytest.raises(OptionsError, match="pass --overwrite") as err:
+            infer_scene(synth_scene, out, backend, opts, model_info=info, progress=False)
+        assert fault in str(err.value) and "\n" not in str(err.value)
+    assert files() == before  # nothing written
+    # the feature cache and the engine's precision do not change a map's settings
+    assert infer_scene(synth_scene, out, backend, InferOptions(views=3, feature_cache_mb=0), model_info=model,
+                       progress=False).processed == [4]
+
+    class Dies:  # the engine fails in the middle of an --overwrite run, as a killed process would
+        def __init__(self, backend, calls):
+            self.backend, self.left = backend, calls
+
+        def __getattr__(self, name):
+            return getattr(self.backend, name)
+
+        def run(self, name, inputs):
+            self.left -= 1
+            if self.left < 0:
+                raise RuntimeError("killed")
+            return self.backend.run(name, inputs)
+
+    with pytest.raises(RuntimeError, match="killed"):
+        infer_scene(synth_scene, out, Dies(backend, 20), InferOptions(views=4, overwrite=True), model_info=model,
+                    progress=False)
+    for views in (3, 4):  # maps of both kinds in the folder now: neither setting may resume it
+        with pytest.raises(OptionsError, match="interrupted"):
+            infer_scene(synth_scene, out, backend, InferOptions(views=views), model_info=model, progress=False)
+    assert infer_scene(synth_scene, out, backend, InferOptions(views=4, overwrite=True), model_info=model,
+                       progress=False).processed == list(range(6))
+    assert infer_scene(synth_scene, out, backend, InferOptions(views=4), model_info=model,
+                       progress=False).skipped_existing == list(range(6))
+    proc = _cli("infer", "--scene", synth_scene, "--out", out, "--model", exported, "--views", "3")
+    assert proc.returncode == 1 and "Traceback" not in proc.stderr
+    errors = [ln for ln in proc.stderr.splitlines() if ln.startswith("Error")]
+    assert len(errors) == 1 and "views 4 -> 3" in errors[0]
+
+
 def test_onnx_matches_torch_backend_end_to_end(random_checkpoint, exported, synth_scene, tmp_path):
     for backend in ("onnx", "torch"):
         model = exported if backend == "onnx" else random_checkpoint
