@@ -329,13 +329,18 @@ def _sfm_flags(fn):
 @click.argument("photos", type=click.Path(file_okay=False))
 @click.option("--out", "out", required=True, type=click.Path(file_okay=False), help="COLMAP workspace to write.")
 @_sfm_flags
+@click.option("--masks", default=None, type=click.Path(file_okay=False),
+              help="Object masks NAME.png for each photo NAME (COLMAP's layout; object > 0): no features outside.")
 @click.option("--threads", type=int, default=None, help="CPU threads (default: all cores).")
-def sfm_cmd(photos, out, max_image_size, max_features, matcher, video, camera_mode, guided_matching, threads):
+def sfm_cmd(photos, out, max_image_size, max_features, matcher, video, camera_mode, guided_matching, masks, threads):
     """Structure from motion on the CPU (COLMAP through pycolmap, the 'colmap' extra): a folder of photos
     to a COLMAP workspace (database.db, sparse/0, sfm.json)."""
     from supermvs_deploy.sfm import run_sfm
 
-    opts = _sfm_options(max_image_size, max_features, matcher, video, camera_mode, guided_matching, threads)
+    from dataclasses import replace
+
+    opts = replace(_sfm_options(max_image_size, max_features, matcher, video, camera_mode, guided_matching, threads),
+                   masks=masks).validate()
     report = run_sfm(photos, out, opts, warn=lambda m: click.echo(m, err=True))
     times = ", ".join(f"{k} {v:.1f} s" for k, v in report.seconds.items())
     click.echo(f"wrote {out}: {len(report.registered)} of {len(report.photos)} photos registered "

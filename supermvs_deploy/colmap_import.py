@@ -35,7 +35,7 @@ from .colmap_formats import ColmapModel, model_files, read_model
 from .errors import OptionsError, SceneError
 from .formats import atomic_dir, check_replaceable, write_bytes_atomic, write_text_atomic
 from .geometry import project_points
-from .scene import Camera, read_image_u8, read_mask, write_cam, write_image, write_pair
+from .scene import Camera, read_image_u8, read_mask, read_mask_sized, write_cam, write_image, write_pair
 
 MARKER = "import.json"
 # MVSNet's view-selection score (colmap2mvsnet.py): preferred baseline angle and spreads, in degrees.
@@ -224,10 +224,8 @@ def import_colmap(model_dir, images_dir, out_dir, opts: ImportOptions | None = N
         raise SceneError(images_dir / missing[0].name, f"missing image of model image {missing[0].id}{more}")
     if opts.masks is not None:
         for im in sorted(model.images.values(), key=lambda im: im.name):
-            cam, path = model.cameras[im.camera_id], Path(opts.masks) / f"{im.name}.png"
-            shape = read_mask(path).shape  # before any work: a missing or unreadable mask stops here
-            if shape != (cam.height, cam.width):
-                raise SceneError(path, f"mask is {shape[1]}x{shape[0]}, its image {cam.width}x{cam.height}")
+            cam = model.cameras[im.camera_id]  # before any work: a missing, unreadable or mis-sized mask stops here
+            read_mask_sized(Path(opts.masks) / f"{im.name}.png", cam.height, cam.width)
     # each image's camera before any undistortion: where its mask is resampled from
     distorted = {im.name: model.cameras[im.camera_id] for im in model.images.values()} if opts.masks else None
     report = ImportReport(out=out)

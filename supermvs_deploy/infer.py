@@ -47,7 +47,8 @@ from .formats import finished_files, folder_lock, remove_stale_temporaries, writ
 from .memory import peak_rss_mb
 from .prepare import network_size, prepare_view, stage_projections
 from .runner import FUSED, FeatureCache, run_cascade, run_chain
-from .scene import DEPTH_LINE_MODES, read_image, read_mask, read_scene, write_cam, write_image, write_pair
+from .scene import (DEPTH_LINE_MODES, read_image, read_mask, read_mask_sized, read_scene, write_cam, write_image,
+                    write_pair)
 
 
 class InferError(SupermvsError):
@@ -242,10 +243,7 @@ def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print, model_info: d
             todo.append(vid)
     if opts.masks is not None:
         with ThreadPoolExecutor(max_workers=2) as pool:
-            for vid, shape in zip(todo, pool.map(lambda v: read_mask(opts.mask_file(v)).shape, todo)):
-                if shape != tuple(sizes[vid]):
-                    raise SceneError(opts.mask_file(vid), f"mask is {shape[1]}x{shape[0]}, its image "
-                                                          f"{sizes[vid][1]}x{sizes[vid][0]}")
+            list(pool.map(lambda v: read_mask_sized(opts.mask_file(v), *sizes[v]), todo))
     write_pair(out / "pair.txt", pairs)
     write_made_with(out, record, overwriting=opts.overwrite and bool(todo))
     return ScenePlan(scene, targets, pairs, reference_order(todo, pairs, opts.views), skipped, failed, record)

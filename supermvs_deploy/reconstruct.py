@@ -15,8 +15,9 @@ workspace). The workspace ``WS``::
 Each step is skipped when its record (the file in brackets, written last) shows it finished
 from the same input and options; a step that runs makes every later step run again. Inference
 resumes view by view after an interruption. An MVSNet scene is read where it is. Object masks
-(``masks``) go to the import in COLMAP's layout, and from the scene it writes to inference; an
-MVSNet scene's masks go to inference as they are.
+(``masks``, COLMAP's layout for photos and COLMAP input) go to structure from motion (no features
+outside them) and the import, and from the scene it writes to inference; an MVSNet scene's masks
+go to inference as they are.
 
 Conventions as in :mod:`supermvs_deploy.scene`; units are the input's (COLMAP's are arbitrary).
 """
@@ -64,7 +65,7 @@ class ReconstructOptions:
             step.validate()
         if self.masks is not None and not Path(self.masks).is_dir():
             raise OptionsError(f"masks: not a folder: {self.masks}")
-        if self.colmap_import.masks is not None or self.infer.masks is not None:
+        if self.sfm.masks is not None or self.colmap_import.masks is not None or self.infer.masks is not None:
             raise OptionsError("masks: give them as ReconstructOptions.masks, which routes them to the steps")
         return self
 
@@ -153,6 +154,8 @@ def reconstruct(input_path, workspace, opts: ReconstructOptions | None = None, o
 
     if kind == "photos":
         sfm_dir = ws / "sfm"
+        if opts.masks is not None:  # no features, so no matches, on the background
+            opts = replace(opts, sfm=replace(opts.sfm, masks=opts.masks))
         rec = _record(sfm_dir / "sfm.json")
         step("sfm", bool(rec) and rec.get("photos") == str(source.resolve()) and _same_options(rec.get("options"), opts.sfm),
              lambda: run_sfm(source, sfm_dir, opts.sfm, progress=progress, warn=warn))

@@ -307,6 +307,15 @@ def read_mask(path) -> np.ndarray:
     return (img[..., 3] if img.shape[2] == 4 else img.max(axis=2)) > 0
 
 
+def read_mask_sized(path, height: int, width: int) -> np.ndarray:
+    """:func:`read_mask`, refusing a mask of another size than its image's ``height x width``
+    (:class:`SceneError` naming the file)."""
+    mask = read_mask(path)
+    if mask.shape != (height, width):
+        raise SceneError(path, f"mask is {mask.shape[1]}x{mask.shape[0]}, its image {width}x{height}")
+    return mask
+
+
 def _decode(path, what: str = "image", alpha: bool = False) -> tuple[np.ndarray, float]:
     """Decode to RGB (or RGB-promoted grayscale; RGBA with ``alpha`` where the file has it) in the
     file's own sample type, with its full scale."""

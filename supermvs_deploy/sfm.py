@@ -9,6 +9,10 @@ does for video), geometric verification and incremental mapping. The largest mod
 COLMAP's database, ``WS/sfm.json`` (written last) records the photo folder, what registered and
 the seconds per step. The workspace is built in a temporary folder and appears whole or not at all.
 
+With ``masks`` (COLMAP's layout, ``NAME.png`` for photo ``NAME``, object where a channel is above
+0 or, with an alpha channel, where alpha is) no features are extracted outside the objects, so
+nothing is matched on a background. Every photo needs its mask, of its size.
+
 Photos are the image files at the top of the folder (.jpg, .jpeg, .png, .tif, .tiff, .bmp, any case),
 in name order. Cameras: ``camera_mode`` ``auto`` gives all photos one shared camera when they have
 the same size and the same EXIF focal length (or none), as photos of one camera do, and one camera
@@ -62,6 +66,7 @@ class SfmOptions:
     guided_matching: bool = False
     threads: int = -1                # -1: all cores
     seed: int = 0
+    masks: str | None = None         # object masks, COLMAP's layout (NAME.png): no features outside them
 
     def validate(self) -> "SfmOptions":
         if self.max_image_size < 100:
@@ -82,6 +87,8 @@ class SfmOptions:
             raise OptionsError(f"camera_model: not a COLMAP camera model: {self.camera_model!r}")
         if self.threads == 0 or self.threads < -1:
             raise OptionsError(f"threads: -1 (all cores) or a positive count, got {self.threads}")
+        if self.masks is not None and not Path(self.masks).is_dir():
+            raise OptionsError(f"masks: not a folder: {self.masks}")
         return self
 
     def matcher_for(self, n_photos: int) -> str:
@@ -223,6 +230,23 @@ def _match(pycolmap, db: Path, photos: list, opts: SfmOptions, matcher: str, pro
     pairing.match_list_path.unlink()
 
 
+def _extraction_masks(pycolmap, db: Path, masks: Path, out: Path) -> Path:
+    """Each imported photo's mask (``masks/NAME.png``, read as everywhere in the toolkit:
+    :func:`~supermvs_deploy.scene.read_mask`) checked against the photo's size and written to
+    ``out/NAME.png`` as 0 or 255, which COLMAP's extraction reads as grey levels (black: no
+    features). A missing, unreadable or mis-sized mask stops the run, naming the file."""
+    from .scene import read_mask_sized, write_image
+
+    with pycolmap.Database.open(db) as d:
+        cams = {c.camera_id: c for c in d.read_all_cameras()}
+        images = d.read_all_images()
+    for im in images:
+        cam = cams[im.camera_id]
+        mask = read_mask_sized(masks / f"{im.name}.png", cam.height, cam.width)
+        write_image(out / f"{im.name}.png", mask.astype(np.uint8) * 255)
+    return out
+
+
 def _run(pycolmap, photos_dir: Path, names: list, tmp: Path, opts: SfmOptions, report: SfmReport, progress, warn):
     from tqdm import tqdm
 
@@ -259,6 +283,8 @@ def _run(pycolmap, photos_dir: Path, names: list, tmp: Path, opts: SfmOptions, r
     if len(imported) < 2:
         raise SceneError(photos_dir, f"only {len(imported)} readable photo(s); structure from motion needs at least 2")
 
+    if opts.masks is not None:
+        reader.mask_path = str(_extraction_masks(pycolmap, db, Path(opts.masks), tmp / "masks"))
     ext = pycolmap.FeatureExtractionOptions()
     ext.max_image_size = opts.max_image_size
     ext.num_threads = opts.threads
@@ -275,6 +301,7 @@ def _run(pycolmap, photos_dir: Path, names: list, tmp: Path, opts: SfmOptions, r
             pycolmap.extract_features(db, photos_dir, image_names=photos[a:a + step], reader_options=reader,
                                       extraction_options=ext, device=device)
             bar.update(len(photos[a:a + step]))
+    shutil.rmtree(tmp / "masks", ignore_errors=True)  # the features are extracted: not part of the workspace
     t1 = time.perf_counter()
     _match(pycolmap, db, photos, opts, report.matcher, progress)
     t2 = time.perf_counter()

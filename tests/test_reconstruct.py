@@ -88,7 +88,7 @@ def _column_masks(folder, names, shape, columns):
     return write_masks(folder, {name: np.arange(shape[1])[None].repeat(shape[0], 0) < columns for name in names})
 
 
-def test_masks_reach_the_import_and_inference(reconstructed, photos, tmp_path):
+def test_masks_reach_sfm_the_import_and_inference(reconstructed, photos, tmp_path):
     import shutil
 
     ws, first, _, _ = reconstructed
@@ -96,7 +96,7 @@ def test_masks_reach_the_import_and_inference(reconstructed, photos, tmp_path):
     calls = []
     reconstruct(photos, tmp_path / "ws", open_backend=_backend(calls), model_name="bundled", progress=False,
                 warn=lambda m: None)  # back to the default options (the test before changed them)
-    for record in ("scene/import.json", "run/run.json"):  # as written before masks existed: still done
+    for record in ("sfm/sfm.json", "scene/import.json", "run/run.json"):  # as written before masks existed: still done
         path = tmp_path / "ws" / record
         data = json.loads(path.read_text())
         del data["options"]["masks"]
@@ -109,7 +109,8 @@ def test_masks_reach_the_import_and_inference(reconstructed, photos, tmp_path):
     calls = []
     masked = reconstruct(photos, tmp_path / "ws", ReconstructOptions(masks=str(masks)), open_backend=_backend(calls),
                          model_name="bundled", progress=False, warn=lambda m: None)
-    assert [masked.steps[s]["status"] for s in ("sfm", "import", "infer", "fuse")] == ["done before"] + ["ran"] * 3
+    assert [masked.steps[s]["status"] for s in ("sfm", "import", "infer", "fuse")] == ["ran"] * 4
+    assert json.loads((tmp_path / "ws" / "sfm" / "sfm.json").read_text())["options"]["masks"] == str(masks)
     scene_masks = tmp_path / "ws" / "scene" / "masks"
     assert len(list(scene_masks.iterdir())) == masked.views == 10
     assert json.loads((tmp_path / "ws" / "run" / "run.json").read_text())["options"]["masks"] == str(scene_masks)

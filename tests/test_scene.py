@@ -6,8 +6,8 @@ from helpers import HOLOLENS, asym_camera, write_tiny_scene
 from supermvs_deploy.errors import SceneError
 from supermvs_deploy.formats import read_pfm
 from supermvs_deploy.geometry import depth_to_points, project_points
-from supermvs_deploy.scene import (format_pair, parse_cam, read_cam, read_image, read_mask, read_pair,
-                                   read_scene, write_cam, write_image, write_pair)
+from supermvs_deploy.scene import (format_pair, parse_cam, read_cam, read_image, read_mask, read_mask_sized,
+                                   read_pair, read_scene, write_cam, write_image, write_pair)
 
 EXT = "extrinsic\n1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0 1\n\n"
 INT = "intrinsic\n100 0 32\n0 90 24\n0 0 1\n\n"
@@ -137,6 +137,9 @@ def test_masks_gray_and_colour_object_above_zero(tmp_path):
     (tmp_path / "t.png").write_bytes((tmp_path / "g.png").read_bytes()[:20])
     with pytest.raises(SceneError, match="t.png: unreadable mask"):
         read_mask(tmp_path / "t.png")
+    np.testing.assert_array_equal(read_mask_sized(tmp_path / "g.png", 6, 7), gray > 0)
+    with pytest.raises(SceneError, match="g.png: mask is 7x6, its image 6x7"):  # width x height, as image tools say
+        read_mask_sized(tmp_path / "g.png", 7, 6)
 
 
 def test_read_scene_and_sources(tmp_path):

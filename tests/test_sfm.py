@@ -59,3 +59,37 @@ def test_sfm_bad_input_is_one_line_and_writes_nothing(tmp_path):
     with pytest.raises(OptionsError, match="matcher"):
         SfmOptions(matcher="vocab").validate()
     assert SfmOptions().matcher_for(61) == "sequential" and SfmOptions().matcher_for(60) == "exhaustive"
+
+
+def _keypoint_columns(db):
+    import pycolmap
+
+    with pycolmap.Database.open(db) as d:
+        return {im.name: d.read_keypoints(im.image_id)[:, 0] for im in d.read_all_images()}
+
+
+def test_masks_keep_features_on_the_object(photos, sfm_workspace, tmp_path):
+    """No SIFT feature outside an object mask (here: the photos' right quarter is 'background');
+    without masks there are many. Missing or mis-sized masks stop the run naming the file."""
+    from helpers import write_masks
+
+    names = sorted(p.name for p in photos.iterdir())
+    keep = np.ones((240, 320), bool)
+    keep[:, 240:] = False
+    masks = write_masks(tmp_path / "masks", {n: keep for n in names})
+    report = run_sfm(photos, tmp_path / "ws", SfmOptions(masks=str(masks)), progress=False, warn=lambda m: None)
+    assert len(report.registered) >= 8
+    masked = _keypoint_columns(tmp_path / "ws" / "database.db")
+    plain = _keypoint_columns(sfm_workspace[0] / "database.db")
+    assert all(len(x) > 50 and x.max() < 240 for x in masked.values())  # COLMAP's x: pixel centres at +0.5
+    assert sum(int((x >= 240).sum()) for x in plain.values()) > 500
+    assert not (tmp_path / "ws" / "masks").exists()
+    (masks / f"{names[3]}.png").unlink()
+    with pytest.raises(SceneError, match=f"{names[3]}.png"):
+        run_sfm(photos, tmp_path / "ws2", SfmOptions(masks=str(masks)), progress=False, warn=lambda m: None)
+    write_masks(masks, {names[3]: keep[:200]})
+    with pytest.raises(SceneError, match="mask is 320x200, its image 320x240"):
+        run_sfm(photos, tmp_path / "ws2", SfmOptions(masks=str(masks)), progress=False, warn=lambda m: None)
+    assert not (tmp_path / "ws2").exists()
+    with pytest.raises(OptionsError, match="masks: not a folder"):
+        SfmOptions(masks=str(tmp_path / "nowhere")).validate()
