@@ -54,7 +54,8 @@ def matching_errors(run_dir, scene_dir) -> dict[str, np.ndarray] | None:
     """Figures free of the depth range, over pixels with ground truth and depth: ``source_px``
     ``(N,)``, how far apart the predicted and the true surface point land in the view's best
     source (pair.txt's first, the run's or else the scene's), in that source's pixels: the match's
-    error; ``relative`` ``(N,)``, ``|d - d_true| / d_true``. None where there is no pair.txt.
+    error; ``relative`` ``(N,)``, ``|d - d_true| / d_true``; pixels either point of which is behind
+    the source are left out. None where there is no pair.txt or no such pixel.
 
     A share of the range says as much about how loose the range is as about the depth: the same
     matching error reads as a larger share in a scene whose range hugs its surfaces.
@@ -75,9 +76,12 @@ def matching_errors(run_dir, scene_dir) -> dict[str, np.ndarray] | None:
         uv_true, _ = project_points(depth_to_points(gt, cam.intrinsic, cam.extrinsic)[valid], src.intrinsic, src.extrinsic)
         uv_pred, _ = project_points(depth_to_points(pred, cam.intrinsic, cam.extrinsic)[valid], src.intrinsic,
                                     src.extrinsic)
-        px.append(np.linalg.norm(uv_pred - uv_true, axis=1))
-        rel.append(np.abs(pred - gt)[valid] / gt[valid])
-    return {"source_px": np.concatenate(px), "relative": np.concatenate(rel)} if px else None
+        dist = np.linalg.norm(uv_pred - uv_true, axis=1)
+        seen = np.isfinite(dist)  # a point behind the source camera has no image there
+        px.append(dist[seen])
+        rel.append((np.abs(pred - gt)[valid] / gt[valid])[seen])
+    px, rel = (np.concatenate(x) if x else np.zeros(0) for x in (px, rel))
+    return {"source_px": px, "relative": rel} if len(px) else None
 
 
 def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5) -> dict:

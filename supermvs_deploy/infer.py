@@ -143,12 +143,13 @@ def _write_view(out: Path, name: str, image, cam, depth, conf):
 MADE_WITH = "maps.json"
 
 
-def made_with(opts: InferOptions, model_info: dict | None) -> dict:
-    """What decides a run's depth maps: the model (checkpoint hash and configuration) and the options
-    that change a map. Not the engine or its precision (bf16 and fp32 maps differ by about 1e-3 of
-    the range, and a cluster may mix machines of both kinds), nor the feature cache (same maps)."""
+def made_with(scene_dir, opts: InferOptions, model_info: dict | None) -> dict:
+    """What decides a run's depth maps: the scene, the model (checkpoint hash and configuration) and
+    the options that change a map. Not the engine or its precision (bf16 and fp32 maps differ by
+    about 1e-3 of the range, and a cluster may mix machines of both kinds), nor the feature cache."""
     model = model_info or {}
-    return {"model": {"checkpoint_sha256": model.get("checkpoint_sha256"), "config": model.get("config")},
+    return {"scene": str(Path(scene_dir).resolve()),
+            "model": {"checkpoint_sha256": model.get("checkpoint_sha256"), "config": model.get("config")},
             "views": opts.views, "max_size": list(opts.max_size) if opts.max_size else None,
             "depth_line": opts.depth_line, "masks": opts.masks and str(Path(opts.masks).resolve())}
 
@@ -156,40 +157,66 @@ def made_with(opts: InferOptions, model_info: dict | None) -> dict:
 def _differences(before: dict, now: dict) -> list[str]:
     out = []
     for key in now:
-        if before.get(key) == now[key]:
+        if key not in before or before[key] == now[key]:  # a field the record predates: not known to differ
             continue
         if key == "model":
-            was, new = before.get(key) or {}, now[key]
+            was, new = before[key] or {}, now[key]
             if was.get("checkpoint_sha256") != new["checkpoint_sha256"]:
                 out.append(f"model checkpoint {str(was.get('checkpoint_sha256'))[:12]} -> "
                            f"{str(new['checkpoint_sha256'])[:12]}")
             else:
                 out.append("model configuration")
         else:
-            out.append(f"{key} {before.get(key)} -> {now[key]}")
+            out.append(f"{key} {before[key]} -> {now[key]}")
     return out
 
 
-def check_made_with(out: Path, record: dict, overwrite: bool):
-    """Stop (one line) a resumed run whose finished maps were made otherwise (see the module docstring)."""
+def read_made_with(out: Path) -> dict | None:
+    """``out``'s ``maps.json`` (``{"made_with": ..., "overwriting": bool}``), None where there is none."""
     path = out / MADE_WITH
-    if overwrite or not path.is_file() or not finished_files(out / "depth", "*.pfm"):
-        return
+    if not path.is_file():
+        return None
     try:
-        before = json.loads(path.read_text())
-        was, interrupted = before["made_with"], before["overwriting"]
-    except (OSError, ValueError, KeyError, TypeError) as exc:
+        rec = json.loads(path.read_text())
+        if not isinstance(rec.get("made_with"), dict) or not isinstance(rec.get("overwriting"), bool):
+            raise ValueError("made_with or overwriting missing")
+        return rec
+    except (OSError, ValueError, AttributeError) as exc:
         raise SceneError(path, f"unreadable ({exc}); pass --overwrite to redo the maps") from None
-    if interrupted:
-        raise OptionsError(f"{out}: an --overwrite run into it was interrupted, so it holds maps made both ways; "
-                           "pass --overwrite again")
-    changed = _differences(was, record)
-    if changed:
-        raise OptionsError(f"{out}: its finished depth maps were made with other settings ({'; '.join(changed)}); "
-                           "pass --overwrite to redo them, or choose another output folder")
+
+
+def stale_maps(out: Path, record: dict) -> str | None:
+    """Why ``out``'s finished depth maps cannot be kept for a run with ``record`` (:func:`made_with`):
+    made with other settings, or an ``overwrite`` run was interrupted (the folder holds maps of both).
+    None when they can: no finished map, or no ``maps.json`` (a folder from before it existed)."""
+    before = read_made_with(out)
+    if before is None or not finished_files(out / "depth", "*.pfm"):
+        return None
+    if before["overwriting"]:
+        return "an --overwrite run into it was interrupted, so it holds maps made both ways"
+    changed = _differences(before["made_with"], record)
+    return f"its finished depth maps were made with other settings ({'; '.join(changed)})" if changed else None
+
+
+def check_made_with(out: Path, record: dict, overwrite: bool) -> bool:
+    """Stop (one line) a resumed run whose finished maps :func:`stale_maps` says cannot be kept.
+    Returns whether an ``overwrite`` run replaces maps made otherwise, or made in an unknown way
+    (a folder from before ``maps.json``, which a plain resume keeps as it always did)."""
+    if not finished_files(out / "depth", "*.pfm"):
+        return False
+    if overwrite:
+        try:
+            return read_made_with(out) is None or stale_maps(out, record) is not None
+        except SceneError:  # an unreadable record: every map is redone anyway
+            return True
+    why = stale_maps(out, record)
+    if why is not None:
+        raise OptionsError(f"{out}: {why}; pass --overwrite to redo them, or choose another output folder")
+    return False
 
 
 def write_made_with(out: Path, record: dict, overwriting: bool):
+    """``maps.json``; ``overwriting`` while an ``overwrite`` run replaces maps made otherwise."""
     write_text_atomic(out / MADE_WITH, json.dumps({"made_with": record, "overwriting": overwriting}, indent=2) + "\n")
 
 
@@ -205,15 +232,20 @@ class ScenePlan:
     skipped_existing: list
     failed: dict
     made_with: dict = field(default_factory=dict)  # maps.json's record (made_with()); workers' plans have none
+    mixing: bool = False  # an overwrite run replacing maps made otherwise: maps.json flags it meanwhile
+
+    def record_maps(self, out: Path):
+        """Write ``maps.json`` just before the first map (see :func:`check_made_with`)."""
+        write_made_with(out, self.made_with, overwriting=self.mixing and bool(self.todo))
 
 
 def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print, model_info: dict | None = None) -> ScenePlan:
     """Read and check the scene (and the masks of the views to do) and the maps already there
     (:func:`check_made_with`), decide sizes and the references left to do (finished ones are
-    skipped unless ``opts.overwrite``); writes the run's ``pair.txt`` and ``maps.json``."""
+    skipped unless ``opts.overwrite``); writes the run's ``pair.txt``."""
     out = Path(out_dir)
-    record = made_with(opts, model_info)
-    check_made_with(out, record, opts.overwrite)
+    record = made_with(scene_dir, opts, model_info)
+    mixing = check_made_with(out, record, opts.overwrite)
     scene = read_scene(scene_dir, depth_line=opts.depth_line, warn=warn)  # a bad cam or pair stops here, before any work
     sizes, failed = {}, {}
 
@@ -245,8 +277,7 @@ def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print, model_info: d
         with ThreadPoolExecutor(max_workers=2) as pool:
             list(pool.map(lambda v: read_mask_sized(opts.mask_file(v), *sizes[v]), todo))
     write_pair(out / "pair.txt", pairs)
-    write_made_with(out, record, overwriting=opts.overwrite and bool(todo))
-    return ScenePlan(scene, targets, pairs, reference_order(todo, pairs, opts.views), skipped, failed, record)
+    return ScenePlan(scene, targets, pairs, reference_order(todo, pairs, opts.views), skipped, failed, record, mixing)
 
 
 class DepthMapper:
@@ -407,6 +438,7 @@ def infer_scene(scene_dir, out_dir, backend, opts: InferOptions | None = None, m
         remove_stale_temporaries(out)
         plan = plan_scene(scene_dir, out, opts, warn, model_info)  # what is finished, now that no one else writes here
         mapper = DepthMapper(plan, backend, opts)
+        plan.record_maps(out)
         per_piece: dict[str, list] = {}
         t0 = time.perf_counter()
         with tqdm(total=len(plan.todo), desc="infer", unit="view", disable=not progress) as bar:

@@ -35,7 +35,7 @@ from .colmap_import import ImportOptions, import_colmap, locate_model
 from .errors import OptionsError, SceneError
 from .formats import write_text_atomic
 from .fusion import FuseOptions, fuse
-from .infer import InferOptions, infer_scene
+from .infer import InferOptions, infer_scene, made_with, read_made_with, stale_maps
 from .report import build_report
 from .scene import read_scene
 from .sfm import PHOTO_EXTENSIONS, SfmOptions, advice, list_photos, run_sfm
@@ -120,6 +120,15 @@ def _same_options(recorded, obj) -> bool:
     return {**_plain(type(obj)()), **recorded} == _plain(obj)
 
 
+def _maps_record(run_dir: Path) -> dict:
+    """The run folder's ``maps.json`` (:func:`~supermvs_deploy.infer.read_made_with`), ``{}`` where there
+    is none, ``{"unreadable": True}`` where it cannot be read (inference then redoes every map)."""
+    try:
+        return read_made_with(run_dir) or {}
+    except SceneError:
+        return {"unreadable": True}
+
+
 def _record(path: Path) -> dict | None:
     try:
         return json.loads(path.read_text())
@@ -186,12 +195,17 @@ def reconstruct(input_path, workspace, opts: ReconstructOptions | None = None, o
     rec = _record(run_dir / "run.json")
     same = bool(rec) and rec.get("model", {}).get("id") == model_name and \
         _same_options({**rec.get("options", {}), "overwrite": opts.infer.overwrite}, opts.infer)
-    finished = same and all((run_dir / "depth" / f"{vid:08d}.pfm").is_file() for vid in scene.ids)
+    maps = _maps_record(run_dir)
+    finished = same and not maps.get("overwriting") and \
+        all((run_dir / "depth" / f"{vid:08d}.pfm").is_file() for vid in scene.ids)
 
     def infer():
         backend, info = open_backend()
-        # a new scene or other options make every old depth map stale; otherwise finished views are kept
-        infer_opts = replace(opts.infer, overwrite=opts.infer.overwrite or ran or (bool(rec) and not same))
+        # A new scene or other options make every old depth map stale, and so does maps.json (an
+        # interrupted run has no run.json); otherwise finished views are kept.
+        stale = bool(rec) and not same or maps.get("unreadable") or \
+            stale_maps(run_dir, made_with(scene_dir, opts.infer, {**info, "id": model_name})) is not None
+        infer_opts = replace(opts.infer, overwrite=opts.infer.overwrite or ran or stale)
         return infer_scene(scene_dir, run_dir, backend, infer_opts, model_info={**info, "id": model_name},
                            progress=progress, warn=warn)
 

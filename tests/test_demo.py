@@ -85,3 +85,5 @@ def test_depth_errors_resample_ground_truth_of_another_size(tmp_path):
         write_cam(run / "cams" / f"{i:08d}_cam.txt", cam2)
     e = depth_errors(run, HOLOLENS)
     assert e["all"]["pixels"] > 0 and e["all"]["median"] == 0.0
+    # the matching figure projects with the run's (processed) cameras: exact depth lands exactly
+    assert e["matching"]["pixels"] > 0 and e["matching"]["median_source_px"] < 1e-6

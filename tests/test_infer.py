@@ -102,6 +102,12 @@ def test_a_resume_with_other_settings_stops_before_any_work(exported, synth_scen
                        progress=False).processed == list(range(6))
     assert infer_scene(synth_scene, out, backend, InferOptions(views=4), model_info=model,
                        progress=False).skipped_existing == list(range(6))
+    # an --overwrite run with the same settings (another engine, say) leaves one kind of map when killed
+    with pytest.raises(RuntimeError, match="killed"):
+        infer_scene(synth_scene, out, Dies(backend, 20), InferOptions(views=4, overwrite=True), model_info=model,
+                    progress=False)
+    assert infer_scene(synth_scene, out, backend, InferOptions(views=4), model_info=model,
+                       progress=False).processed == []
     proc = _cli("infer", "--scene", synth_scene, "--out", out, "--model", exported, "--views", "3")
     assert proc.returncode == 1 and "Traceback" not in proc.stderr
     errors = [ln for ln in proc.stderr.splitlines() if ln.startswith("Error")]

@@ -146,3 +146,30 @@ def test_what_is_not_an_input_is_one_line(tmp_path):
     (tmp_path / "empty" / "sparse" / "cameras.bin").write_bytes(b"")
     with pytest.raises(SceneError, match="images.bin: missing model file"):  # a broken model is not photos
         detect_input(tmp_path / "empty")
+
+
+def test_an_interrupted_inference_with_other_options_is_redone_not_refused(synth_scene, tmp_path):
+    """Killed during inference (no run.json yet), then run with other --views: reconstruct passes
+    --overwrite itself (maps.json says how the maps were made); killed during that overwrite, a run
+    with the first options again redoes the maps instead of keeping a mix."""
+    from supermvs_deploy.infer import InferOptions, read_made_with
+
+    ws = tmp_path / "ws"
+    opts = ReconstructOptions()
+    reconstruct(synth_scene, ws, opts, open_backend=_backend([]), model_name="bundled", progress=False,
+                warn=lambda m: None)
+    (ws / "run" / "run.json").unlink()  # as if inference had been killed ...
+    (ws / "run" / "depth" / "00000002.pfm").unlink()  # ... before its last map
+    four = replace(opts, infer=InferOptions(views=4))
+    summary = reconstruct(synth_scene, ws, four, open_backend=_backend([]), model_name="bundled", progress=False,
+                          warn=lambda m: None)
+    run = json.loads((ws / "run" / "run.json").read_text())
+    assert summary.steps["infer"]["status"] == "ran" and run["views"]["processed"] == list(range(6))
+    assert read_made_with(ws / "run")["made_with"]["views"] == 4
+    record = read_made_with(ws / "run")  # as if a run back to 5 views had been killed after its first map
+    (ws / "run" / "maps.json").write_text(json.dumps({**record, "overwriting": True}))
+    again = reconstruct(synth_scene, ws, four, open_backend=_backend([]), model_name="bundled", progress=False,
+                        warn=lambda m: None)
+    assert again.steps["infer"]["status"] == "ran"
+    assert json.loads((ws / "run" / "run.json").read_text())["views"]["processed"] == list(range(6))
+    assert read_made_with(ws / "run")["overwriting"] is False

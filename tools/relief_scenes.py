@@ -14,8 +14,9 @@ so how the model does on them says whether it learned stereo matching or that ge
 - **materials**: colour regions of a 3D Voronoi partition times Fourier noise (random plane waves,
   periods 2.5-60 mm), some objects with weak contrast;
 - **light**: ambient plus two coloured directional lights with cast shadows (ray cast to each
-  light, so shadows are multi-view consistent); per view a small exposure change and sensor
-  noise (not consistent, as in photographs).
+  light, so shadows are multi-view consistent); 2x2 rays a pixel averaged (less aliasing of the
+  finest waves, as a lens blurs); per view a small exposure change and sensor noise (not
+  consistent, as in photographs).
 
 Millimetres, like DTU; writes the same layout as ``supermvs synth`` (``images/``, ``cams/``,
 ``pair.txt``, ``depth_gt/``, ``gt.ply``, ``scene.json``), so ``supermvs-infer``, ``supermvs
@@ -63,6 +64,8 @@ class ReliefOptions:
 
         if self.views < 2:
             raise OptionsError(f"views: need at least 2, got {self.views}")
+        if self.seed < 0:
+            raise OptionsError(f"seed: must be >= 0, got {self.seed}")
         if self.height < 16 or self.width < 16:
             raise OptionsError(f"size: at least 16x16, got {self.height}x{self.width}")
         if self.objects < 0:
