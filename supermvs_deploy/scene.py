@@ -322,6 +322,8 @@ def _decode(path, what: str = "image", alpha: bool = False) -> tuple[np.ndarray,
     import cv2
 
     path = Path(path)
+    if path.is_dir():
+        raise SceneError(path, f"a folder, not {'an' if what[0] in 'aeiou' else 'a'} {what} file")
     data = np.fromfile(path, dtype=np.uint8) if path.is_file() else None
     if data is None:
         raise SceneError(path, f"missing {what}")

@@ -134,6 +134,11 @@ def test_masks_gray_and_colour_object_above_zero(tmp_path):
     np.testing.assert_array_equal(read_mask(tmp_path / "a.png"), gray > 0)
     with pytest.raises(SceneError, match="nothing.png: missing mask"):
         read_mask(tmp_path / "nothing.png")
+    (tmp_path / "dir.png").mkdir()
+    with pytest.raises(SceneError, match="dir.png: a folder, not a mask file"):
+        read_mask(tmp_path / "dir.png")
+    with pytest.raises(SceneError, match="dir.png: a folder, not an image file"):
+        read_image(tmp_path / "dir.png")
     (tmp_path / "t.png").write_bytes((tmp_path / "g.png").read_bytes()[:20])
     with pytest.raises(SceneError, match="t.png: unreadable mask"):
         read_mask(tmp_path / "t.png")
