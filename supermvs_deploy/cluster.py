@@ -144,7 +144,7 @@ def _run_on_ray(scene_dir, out: Path, model_folder, opts, copts, engine, precisi
     actors = [worker.remote(str(Path(model_folder).resolve()), engine, precision, copts.worker_cpus)
               for _ in range(count)]
     pool = ActorPool(actors)
-    plan.record_maps(out)  # connected and workers made: the maps are about to change
+    plan.record_maps(out)  # connected: the maps are about to change
     # Workers start in the head's folder, not the driver's: every path they get is absolute.
     masks = opts.masks and str(Path(opts.masks).resolve())
     args = (str(Path(scene_dir).resolve()), str(out.resolve()), plan.targets, plan.pairs, replace(opts, masks=masks))

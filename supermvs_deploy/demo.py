@@ -54,8 +54,9 @@ def matching_errors(run_dir, scene_dir) -> dict[str, np.ndarray] | None:
     """Figures free of the depth range, over pixels with ground truth and depth: ``source_px``
     ``(N,)``, how far apart the predicted and the true surface point land in the view's best
     source (pair.txt's first, the run's or else the scene's), in that source's pixels: the match's
-    error; ``relative`` ``(N,)``, ``|d - d_true| / d_true``; pixels either point of which is behind
-    the source are left out. None where there is no pair.txt or no such pixel.
+    error (pixels whose true point is behind the source are left out; a predicted point behind it
+    counts as infinitely far); ``relative`` ``(M,)``, ``|d - d_true| / d_true``. None where there
+    is no pair.txt or no such pixel.
 
     A share of the range says as much about how loose the range is as about the depth: the same
     matching error reads as a larger share in a scene whose range hugs its surfaces.
@@ -76,10 +77,11 @@ def matching_errors(run_dir, scene_dir) -> dict[str, np.ndarray] | None:
         uv_true, _ = project_points(depth_to_points(gt, cam.intrinsic, cam.extrinsic)[valid], src.intrinsic, src.extrinsic)
         uv_pred, _ = project_points(depth_to_points(pred, cam.intrinsic, cam.extrinsic)[valid], src.intrinsic,
                                     src.extrinsic)
-        dist = np.linalg.norm(uv_pred - uv_true, axis=1)
-        seen = np.isfinite(dist)  # a point behind the source camera has no image there
-        px.append(dist[seen])
-        rel.append((np.abs(pred - gt)[valid] / gt[valid])[seen])
+        # a true point behind the source has no match to miss; a predicted one there missed it
+        seen = np.isfinite(uv_true).all(1)
+        dist = np.linalg.norm(uv_pred[seen] - uv_true[seen], axis=1)
+        px.append(np.where(np.isfinite(dist), dist, np.inf))
+        rel.append(np.abs(pred - gt)[valid] / gt[valid])
     px, rel = (np.concatenate(x) if x else np.zeros(0) for x in (px, rel))
     return {"source_px": px, "relative": rel} if len(px) else None
 
@@ -89,7 +91,7 @@ def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5) -> dict:
 
     Over all pixels with ground truth, and over those whose confidence exceeds ``conf_thresh``;
     ``sparsification`` is the mean error of the 50 % most confident pixels over the mean of all;
-    ``matching``: medians of :func:`matching_errors` (None without a pair.txt).
+    ``matching``: medians of :func:`matching_errors` (None where it gives none).
     """
     per_view = pixel_errors(run_dir, scene_dir).values()
     errs = [e for e, _ in per_view]

@@ -14,10 +14,11 @@ depth map is computed, background threads read the next map's new images and wri
 Conventions as in :mod:`supermvs_deploy.scene` and :mod:`supermvs_deploy.prepare`. Every
 file is written to a temporary name and renamed, and a view's depth map is written last,
 so a view counts as finished when its depth map exists: a resumed run skips finished
-views unless ``overwrite``. ``OUT/maps.json`` says what the maps were made with (the model's
-checkpoint and configuration, and the options that change a map: :func:`made_with`), written
-before the first map: a resumed run with anything else stops before any work, and so does one
-after an interrupted ``overwrite`` (the folder then holds maps of both). A run holds ``OUT/run.lock`` (:func:`~supermvs_deploy.formats.folder_lock`):
+views unless ``overwrite``, which redoes every map (and removes those of views it cannot redo).
+``OUT/maps.json`` says what the maps were made with (the scene, the model's checkpoint and
+configuration, and the options that change a map: :func:`made_with`), written just before the
+first map: a resumed run with anything else stops before any work, and so does one after an
+interrupted ``overwrite`` (the folder may then hold maps of both kinds). A run holds ``OUT/run.lock`` (:func:`~supermvs_deploy.formats.folder_lock`):
 a second run into the same folder stops with one line, and the holder first deletes the
 temporaries a killed run left. A view whose image cannot be read is skipped with a warning
 (also as a source of others); the run then ends with :class:`InferError` after writing
@@ -178,37 +179,35 @@ def read_made_with(out: Path) -> dict | None:
         return None
     try:
         rec = json.loads(path.read_text())
-        if not isinstance(rec.get("made_with"), dict) or not isinstance(rec.get("overwriting"), bool):
-            raise ValueError("made_with or overwriting missing")
+        made, model = rec["made_with"], rec["made_with"]["model"]
+        if not (isinstance(made, dict) and isinstance(model, dict) and isinstance(rec["overwriting"], bool)):
+            raise ValueError("made_with, its model or overwriting of the wrong type")
         return rec
-    except (OSError, ValueError, AttributeError) as exc:
-        raise SceneError(path, f"unreadable ({exc}); pass --overwrite to redo the maps") from None
+    except (OSError, ValueError, KeyError, TypeError) as exc:
+        raise SceneError(path, f"unreadable ({exc!r}); pass --overwrite to redo the maps") from None
 
 
 def stale_maps(out: Path, record: dict) -> str | None:
     """Why ``out``'s finished depth maps cannot be kept for a run with ``record`` (:func:`made_with`):
-    made with other settings, or an ``overwrite`` run was interrupted (the folder holds maps of both).
-    None when they can: no finished map, or no ``maps.json`` (a folder from before it existed)."""
+    made with other settings, or an ``overwrite`` run was interrupted (the folder may hold maps of
+    both kinds). None when they can: no finished map, or no ``maps.json`` (a folder from before it
+    existed, resumed as it always was)."""
     before = read_made_with(out)
     if before is None or not finished_files(out / "depth", "*.pfm"):
         return None
     if before["overwriting"]:
-        return "an --overwrite run into it was interrupted, so it holds maps made both ways"
+        return "an --overwrite run into it was interrupted, so it may hold maps made both ways"
     changed = _differences(before["made_with"], record)
     return f"its finished depth maps were made with other settings ({'; '.join(changed)})" if changed else None
 
 
 def check_made_with(out: Path, record: dict, overwrite: bool) -> bool:
     """Stop (one line) a resumed run whose finished maps :func:`stale_maps` says cannot be kept.
-    Returns whether an ``overwrite`` run replaces maps made otherwise, or made in an unknown way
-    (a folder from before ``maps.json``, which a plain resume keeps as it always did)."""
-    if not finished_files(out / "depth", "*.pfm"):
-        return False
+    Returns whether the run replaces finished maps (``overwrite`` with maps there), so that
+    ``maps.json`` flags the folder until it is done: killed half-way it holds maps of two runs,
+    whatever made the caller overwrite (a rerun import leaves every setting here the same)."""
     if overwrite:
-        try:
-            return read_made_with(out) is None or stale_maps(out, record) is not None
-        except SceneError:  # an unreadable record: every map is redone anyway
-            return True
+        return bool(finished_files(out / "depth", "*.pfm"))
     why = stale_maps(out, record)
     if why is not None:
         raise OptionsError(f"{out}: {why}; pass --overwrite to redo them, or choose another output folder")
@@ -232,7 +231,7 @@ class ScenePlan:
     skipped_existing: list
     failed: dict
     made_with: dict = field(default_factory=dict)  # maps.json's record (made_with()); workers' plans have none
-    mixing: bool = False  # an overwrite run replacing maps made otherwise: maps.json flags it meanwhile
+    mixing: bool = False  # an overwrite run replacing finished maps: maps.json flags it meanwhile
 
     def record_maps(self, out: Path):
         """Write ``maps.json`` just before the first map (see :func:`check_made_with`)."""
@@ -276,6 +275,10 @@ def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print, model_info: d
     if opts.masks is not None:
         with ThreadPoolExecutor(max_workers=2) as pool:
             list(pool.map(lambda v: read_mask_sized(opts.mask_file(v), *sizes[v]), todo))
+    if opts.overwrite:  # every map redone or gone: a view that cannot be redone keeps no map of the last run
+        for vid in failed:
+            for sub in ("depth", "confidence"):
+                (out / sub / f"{vid:08d}.pfm").unlink(missing_ok=True)
     write_pair(out / "pair.txt", pairs)
     return ScenePlan(scene, targets, pairs, reference_order(todo, pairs, opts.views), skipped, failed, record, mixing)
 

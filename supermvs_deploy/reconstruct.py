@@ -122,7 +122,7 @@ def _same_options(recorded, obj) -> bool:
 
 def _maps_record(run_dir: Path) -> dict:
     """The run folder's ``maps.json`` (:func:`~supermvs_deploy.infer.read_made_with`), ``{}`` where there
-    is none, ``{"unreadable": True}`` where it cannot be read (inference then redoes every map)."""
+    is none, ``{"unreadable": True}`` where it cannot be read (if inference runs, it redoes every map)."""
     try:
         return read_made_with(run_dir) or {}
     except SceneError:

@@ -102,12 +102,20 @@ def test_a_resume_with_other_settings_stops_before_any_work(exported, synth_scen
                        progress=False).processed == list(range(6))
     assert infer_scene(synth_scene, out, backend, InferOptions(views=4), model_info=model,
                        progress=False).skipped_existing == list(range(6))
-    # an --overwrite run with the same settings (another engine, say) leaves one kind of map when killed
+    # killed, any --overwrite run flags the folder: what made the caller redo the maps may be nothing
+    # maps.json records (a scene imported again into the same folder, say)
     with pytest.raises(RuntimeError, match="killed"):
         infer_scene(synth_scene, out, Dies(backend, 20), InferOptions(views=4, overwrite=True), model_info=model,
                     progress=False)
-    assert infer_scene(synth_scene, out, backend, InferOptions(views=4), model_info=model,
-                       progress=False).processed == []
+    with pytest.raises(OptionsError, match="interrupted"):
+        infer_scene(synth_scene, out, backend, InferOptions(views=4), model_info=model, progress=False)
+    # --overwrite redoes every map or removes it: a view it cannot read keeps no map of the last run
+    scene = tmp_path / "scene"
+    shutil.copytree(synth_scene, scene)
+    (scene / "images" / "00000003.png").write_bytes(b"not a png")
+    with pytest.raises(InferError, match="1 view"):
+        infer_scene(scene, out, backend, InferOptions(views=4, overwrite=True), model_info=model, progress=False)
+    assert not (out / "depth" / "00000003.pfm").exists() and len(finished_files(out / "depth", "*.pfm")) == 5
     proc = _cli("infer", "--scene", synth_scene, "--out", out, "--model", exported, "--views", "3")
     assert proc.returncode == 1 and "Traceback" not in proc.stderr
     errors = [ln for ln in proc.stderr.splitlines() if ln.startswith("Error")]
