@@ -299,12 +299,12 @@ def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite
                f"{total:.2f} s per view on {runner.provider}")
 
 
-def _sfm_options(max_image_size, max_features, matcher, video, camera_mode, guided_matching, threads):
+def _sfm_options(max_image_size, max_features, matcher, video, camera_mode, guided_matching, threads, masks=None):
     from supermvs_deploy.sfm import SfmOptions
 
     return SfmOptions(max_image_size=max_image_size, max_features=max_features,
                       matcher="sequential" if video else matcher, camera_mode=camera_mode,
-                      guided_matching=guided_matching, threads=threads or -1).validate()
+                      guided_matching=guided_matching, threads=threads or -1, masks=masks).validate()
 
 
 def _sfm_flags(fn):
@@ -337,10 +337,7 @@ def sfm_cmd(photos, out, max_image_size, max_features, matcher, video, camera_mo
     to a COLMAP workspace (database.db, sparse/0, sfm.json)."""
     from supermvs_deploy.sfm import run_sfm
 
-    from dataclasses import replace
-
-    opts = replace(_sfm_options(max_image_size, max_features, matcher, video, camera_mode, guided_matching, threads),
-                   masks=masks).validate()
+    opts = _sfm_options(max_image_size, max_features, matcher, video, camera_mode, guided_matching, threads, masks)
     report = run_sfm(photos, out, opts, warn=lambda m: click.echo(m, err=True))
     times = ", ".join(f"{k} {v:.1f} s" for k, v in report.seconds.items())
     click.echo(f"wrote {out}: {len(report.registered)} of {len(report.photos)} photos registered "

@@ -17,8 +17,8 @@ import numpy as np
 from .evaluate import EvalOptions, evaluate_clouds, format_cloud_metrics, sparsification_ratio
 from .formats import finished_files, read_pfm, write_text_atomic
 from .fusion import FuseOptions, fuse
-from .infer import InferOptions, infer_scene
 from .geometry import depth_to_points, project_points
+from .infer import InferOptions, infer_scene
 from .prepare import prepare_view
 from .scene import read_cam, read_pair
 from .synth import SynthOptions, synthesize
@@ -38,16 +38,49 @@ def _with_ground_truth(run_dir: Path, scene_dir: Path):
         yield p.stem, pred, gt, read_cam(run_dir / "cams" / f"{p.stem}_cam.txt")
 
 
+def _range_errors(run_dir: Path, stem: str, pred, gt, cam) -> tuple[np.ndarray, np.ndarray]:
+    """One view's absolute depth error where there is ground truth, as shares of its depth range,
+    and the confidence there: ``(err (N,), conf (N,))``."""
+    conf = read_pfm(run_dir / "confidence" / f"{stem}.pfm")
+    valid = gt > 0
+    return np.abs(pred - gt)[valid] / (cam.depth_max - cam.depth_min), conf[valid]
+
+
 def pixel_errors(run_dir, scene_dir) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     """Per view, the absolute depth error of the pixels with ground truth, as shares of the view's
     depth range, and their confidence: ``{stem: (err (N,), conf (N,))}``."""
     run_dir, scene_dir = Path(run_dir), Path(scene_dir)
-    out = {}
-    for stem, pred, gt, cam in _with_ground_truth(run_dir, scene_dir):
-        conf = read_pfm(run_dir / "confidence" / f"{stem}.pfm")
-        valid = gt > 0
-        out[stem] = (np.abs(pred - gt)[valid] / (cam.depth_max - cam.depth_min), conf[valid])
-    return out
+    return {stem: _range_errors(run_dir, stem, pred, gt, cam)
+            for stem, pred, gt, cam in _with_ground_truth(run_dir, scene_dir)}
+
+
+def _best_sources(run_dir: Path, scene_dir: Path) -> dict | None:
+    """pair.txt's sources (the run's, else the scene's), None where neither has one."""
+    path = next((p for p in (run_dir / "pair.txt", scene_dir / "pair.txt") if p.is_file()), None)
+    return None if path is None else read_pair(path, warn=lambda m: None)
+
+
+def _match_errors(run_dir: Path, pairs: dict, stem: str, pred, gt, cam) -> tuple[np.ndarray, np.ndarray] | None:
+    """One view's :func:`matching_errors` ``(source_px, relative)``; None without a best source in the run."""
+    srcs = pairs.get(int(stem), [])
+    src_cam = run_dir / "cams" / f"{srcs[0][0]:08d}_cam.txt" if srcs else None
+    if src_cam is None or not src_cam.is_file():
+        return None
+    src = read_cam(src_cam)
+    valid = (gt > 0) & (pred > 0)
+    uv_true, _ = project_points(depth_to_points(gt, cam.intrinsic, cam.extrinsic)[valid], src.intrinsic, src.extrinsic)
+    uv_pred, _ = project_points(depth_to_points(pred, cam.intrinsic, cam.extrinsic)[valid], src.intrinsic, src.extrinsic)
+    # a true point behind the source has no match to miss; a predicted one there missed it
+    seen = np.isfinite(uv_true).all(1)
+    dist = np.linalg.norm(uv_pred[seen] - uv_true[seen], axis=1)
+    return np.where(np.isfinite(dist), dist, np.inf), np.abs(pred - gt)[valid] / gt[valid]
+
+
+def _joined(parts: list) -> dict[str, np.ndarray] | None:
+    """The views' :func:`_match_errors` (None for a view without one) as :func:`matching_errors` gives them."""
+    parts = [p for p in parts if p is not None]
+    px = np.concatenate([p[0] for p in parts]) if parts else np.zeros(0)
+    return {"source_px": px, "relative": np.concatenate([p[1] for p in parts])} if len(px) else None
 
 
 def matching_errors(run_dir, scene_dir) -> dict[str, np.ndarray] | None:
@@ -62,28 +95,10 @@ def matching_errors(run_dir, scene_dir) -> dict[str, np.ndarray] | None:
     matching error reads as a larger share in a scene whose range hugs its surfaces.
     """
     run_dir, scene_dir = Path(run_dir), Path(scene_dir)
-    pair_path = next((p for p in (run_dir / "pair.txt", scene_dir / "pair.txt") if p.is_file()), None)
-    if pair_path is None:
+    pairs = _best_sources(run_dir, scene_dir)
+    if pairs is None:
         return None
-    pairs = read_pair(pair_path, warn=lambda m: None)
-    px, rel = [], []
-    for stem, pred, gt, cam in _with_ground_truth(run_dir, scene_dir):
-        srcs = pairs.get(int(stem), [])
-        src_cam = run_dir / "cams" / f"{srcs[0][0]:08d}_cam.txt" if srcs else None
-        if src_cam is None or not src_cam.is_file():
-            continue
-        src = read_cam(src_cam)
-        valid = (gt > 0) & (pred > 0)
-        uv_true, _ = project_points(depth_to_points(gt, cam.intrinsic, cam.extrinsic)[valid], src.intrinsic, src.extrinsic)
-        uv_pred, _ = project_points(depth_to_points(pred, cam.intrinsic, cam.extrinsic)[valid], src.intrinsic,
-                                    src.extrinsic)
-        # a true point behind the source has no match to miss; a predicted one there missed it
-        seen = np.isfinite(uv_true).all(1)
-        dist = np.linalg.norm(uv_pred[seen] - uv_true[seen], axis=1)
-        px.append(np.where(np.isfinite(dist), dist, np.inf))
-        rel.append(np.abs(pred - gt)[valid] / gt[valid])
-    px, rel = (np.concatenate(x) if x else np.zeros(0) for x in (px, rel))
-    return {"source_px": px, "relative": rel} if len(px) else None
+    return _joined([_match_errors(run_dir, pairs, *view) for view in _with_ground_truth(run_dir, scene_dir)])
 
 
 def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5) -> dict:
@@ -93,7 +108,14 @@ def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5) -> dict:
     ``sparsification`` is the mean error of the 50 % most confident pixels over the mean of all;
     ``matching``: medians of :func:`matching_errors` (None where it gives none).
     """
-    per_view = pixel_errors(run_dir, scene_dir).values()
+    run_dir, scene_dir = Path(run_dir), Path(scene_dir)
+    pairs = _best_sources(run_dir, scene_dir)
+    per_view, matched = [], []
+    for view in _with_ground_truth(run_dir, scene_dir):  # each view read once for both kinds of figure
+        per_view.append(_range_errors(run_dir, *view))
+        if pairs is not None:
+            matched.append(_match_errors(run_dir, pairs, *view))
+    m = _joined(matched)
     errs = [e for e, _ in per_view]
     errs_conf = [e[c > conf_thresh] for e, c in per_view]
     e = np.concatenate(errs) if errs else np.zeros(0)
@@ -106,7 +128,6 @@ def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5) -> dict:
                 "p90": float(np.percentile(x, 90)), "within_1pct": float((x < 0.01).mean())}
 
     c = np.concatenate([c for _, c in per_view]) if errs else np.zeros(0)
-    m = matching_errors(run_dir, scene_dir)
     return {"all": stats(e), "confident": stats(ec), "confident_share": float(len(ec) / max(len(e), 1)),
             "sparsification": sparsification_ratio(e, c) if len(e) else None,
             "matching": None if m is None else {"pixels": int(len(m["source_px"])),

@@ -234,7 +234,12 @@ class ScenePlan:
     mixing: bool = False  # an overwrite run replacing finished maps: maps.json flags it meanwhile
 
     def record_maps(self, out: Path):
-        """Write ``maps.json`` just before the first map (see :func:`check_made_with`)."""
+        """Just before the first map: write ``maps.json`` (see :func:`check_made_with`); an overwrite
+        run redoes every map or removes it, so views it cannot redo keep no map of the last run."""
+        if self.mixing:
+            for vid in self.failed:
+                for sub in ("depth", "confidence"):
+                    (out / sub / f"{vid:08d}.pfm").unlink(missing_ok=True)
         write_made_with(out, self.made_with, overwriting=self.mixing and bool(self.todo))
 
 
@@ -275,10 +280,6 @@ def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print, model_info: d
     if opts.masks is not None:
         with ThreadPoolExecutor(max_workers=2) as pool:
             list(pool.map(lambda v: read_mask_sized(opts.mask_file(v), *sizes[v]), todo))
-    if opts.overwrite:  # every map redone or gone: a view that cannot be redone keeps no map of the last run
-        for vid in failed:
-            for sub in ("depth", "confidence"):
-                (out / sub / f"{vid:08d}.pfm").unlink(missing_ok=True)
     write_pair(out / "pair.txt", pairs)
     return ScenePlan(scene, targets, pairs, reference_order(todo, pairs, opts.views), skipped, failed, record, mixing)
 

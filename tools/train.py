@@ -483,16 +483,17 @@ def heldout_sets(views: int, pseudo_root: Path, names=("synth", "relief", "holol
     """Validation samples: synthetic scenes (classic and varied), scenes of the second generator
     (``relief_scenes``, never trained on), held-out HoloLens frames, the held-out DTU scan (against
     its pseudo-labels, with its object mask); those of ``names`` whose data is here."""
+    def samples(scene):  # the first two references with sources, whole
+        refs = [r for r in scene.pairs if scene.pairs[r]][:2]
+        return [to_inputs(synth_views(scene, ref, views))[:2] for ref in refs]
+
     sets = {"synth": []}
     for i, style in enumerate(("classic", "varied") if "synth" in names else ()):
-        scene = render(scene_options(HELDOUT_SEED_BASE + i, 512, 640, style=style,
-                                     textures=texture_files() if style == "varied" else ()))
-        for ref in [r for r in scene.pairs if scene.pairs[r]][:2]:
-            sets["synth"].append(to_inputs(synth_views(scene, ref, views))[:2])
-    for seed in RELIEF_HELDOUT_SEEDS if "relief" in names else ():
-        scene = render_relief(ReliefOptions(views=views, seed=seed))
-        for ref in [r for r in scene.pairs if scene.pairs[r]][:2]:
-            sets.setdefault("relief", []).append(to_inputs(synth_views(scene, ref, views))[:2])
+        sets["synth"] += samples(render(scene_options(HELDOUT_SEED_BASE + i, 512, 640, style=style,
+                                                      textures=texture_files() if style == "varied" else ())))
+    if "relief" in names:
+        sets["relief"] = [x for seed in RELIEF_HELDOUT_SEEDS
+                          for x in samples(render_relief(ReliefOptions(views=views, seed=seed)))]
     holo = TRAIN_DATA / "hololens-000-train"
     if "hololens" in names and holo.is_dir():
         _, val = holo_split(holo)
