@@ -180,3 +180,23 @@ def test_few_training_steps_then_resume_from_the_snapshot(tmp_path):
     assert log[-1]["step"] == 3 and torch.load(out / "last.pt", weights_only=True)["step"] == 3
     resumed = load_model(out / "model.pt")[0].cfg  # resumed with its own options
     assert resumed.regression_window == (2, 0, 0, 0) and resumed.initial_spacing == "log_depth"
+
+
+def test_a_run_from_init_keeps_its_batchnorm_statistics_unless_told(tmp_path):
+    from supermvs_export.checkpoint import init_model, load_model, save_checkpoint
+
+    init = tmp_path / "init.pt"
+    save_checkpoint(init, init_model(seed=3), meta={"kind": "random"})
+
+    def stats(path):
+        model = load_model(path)[0]
+        return torch.cat([b.flatten().float() for n, b in model.named_buffers() if n.endswith(("running_mean", "running_var"))])
+
+    before = stats(init)
+    for flag, kept in (([], True), (["--calibrate-batchnorm"], False)):
+        out = tmp_path / ("kept" if kept else "calibrated")
+        assert train.main(["--out", str(out), "--init", str(init), "--mix", "synth=1", "--heldout", "synth",
+                           "--calibration-samples", "1", "--threads", "2", "--steps", "1", "--eval-every", "1"]
+                          + flag) == 0
+        after = stats(out / "model.pt")  # one step taken: frozen statistics do not follow the crops
+        assert torch.allclose(after, before, rtol=1e-3, atol=1e-5) == kept

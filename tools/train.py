@@ -38,6 +38,10 @@ and refuses others.
 
 BatchNorm (``--batchnorm frozen``, the default): its statistics are set once, on whole samples of
 the mix, and kept through training, so training and deployment normalise alike (``train_mode``).
+A run from ``--init`` keeps that checkpoint's statistics, the ones its weights were trained with
+(``--calibrate-batchnorm`` sets them anew): recalibrating the bundled model on 8 samples a source,
+with no training step, took held-out HoloLens from 1.77 % to 2.25 % and scan 106 from 81.6 % to 65.7 %
+within 1 %.
 
 Resumable: ``OUT/last.pt`` (model, optimizer, step, configuration). ``--snapshot FILE`` also keeps a small
 float16 copy of the weights and step (for committing; a run with no ``OUT/last.pt`` resumes from
@@ -692,6 +696,9 @@ def main(argv=None):
     ap.add_argument("--threads", type=int, default=None)
     ap.add_argument("--calibration-samples", type=int, default=8,
                     help="whole samples per source averaged for the final BatchNorm statistics (2 at interim evaluations)")
+    ap.add_argument("--calibrate-batchnorm", action="store_true",
+                    help="with --init: set BatchNorm statistics anew on the mix before the first step "
+                         "(default: keep the checkpoint's)")
     ap.add_argument("--snapshot", type=Path, default=None, help="also keep a float16 copy here (to commit)")
     ap.add_argument("--batchnorm", choices=["frozen", "batch"], default="frozen",
                     help="frozen: statistics set once on whole samples of the mix, then kept (see train_mode); "
@@ -751,7 +758,8 @@ def main(argv=None):
     weights = np.array([args.mix[n] for n in names])
     weights = weights / weights.sum()
     frozen = args.batchnorm == "frozen"
-    if frozen and step == 0:  # statistics of the data it will see, once, before any step
+    if frozen and step == 0 and (args.init is None or args.calibrate_batchnorm):
+        # statistics of the data it will see, once, before any step; --init's own were trained with
         calibrate_batchnorm(model, mix_batches(sources, args.calibration_samples, args.views))
     train_mode(model, frozen)
     sets = heldout_sets(args.views, args.pseudo, args.heldout.split(","))
