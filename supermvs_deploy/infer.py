@@ -103,19 +103,29 @@ def depth_preview(depth: np.ndarray, conf: np.ndarray, dmin: float, dmax: float)
 
 
 def map_views(vid: int, pairs: dict, views: int) -> list[int]:
-    """The views of reference ``vid``'s depth map: itself, then its first ``views - 1`` sources,
-    padded by repeating the best source where it has fewer."""
-    srcs = [s for s, _ in pairs.get(vid, [])][: views - 1]
-    return [vid, *srcs, *srcs[:1] * (views - 1 - len(srcs))]
+    """The views of reference ``vid``'s depth map: itself, then its first ``views - 1`` sources, or
+    all it has where it has fewer. The anchors pad a short list by repeating the best source; that
+    counts it twice in the variance, and measured worse (hololens-000 with three sources a view:
+    1.505 % of the range padded to five views against 1.427 % with the four it has)."""
+    return [vid, *[s for s, _ in pairs.get(vid, [])][: views - 1]]
 
 
 def reference_order(ids: list[int], pairs: dict, views: int) -> list[int]:
     """``ids`` in an order where consecutive depth maps share views, so cached features get reused.
 
-    Each map uses its reference and first ``views - 1`` sources; the next reference is, among the
-    views the last few maps used, the one whose own map shares most with them (smallest id on
-    ties), else the smallest id left.
+    Maps with the most views come first, then those with fewer (an engine compiled for one
+    number of views recompiles when it changes: once per number, not per map). Within each, the
+    next reference is, among the views the last few maps used, the one whose own map shares
+    most with them (smallest id on ties), else the smallest id left.
     """
+    counts: dict[int, list[int]] = {}
+    for r in ids:
+        counts.setdefault(len(map_views(r, pairs, views)), []).append(r)
+    return [r for n in sorted(counts, reverse=True) for r in _neighbour_order(counts[n], pairs, views)]
+
+
+def _neighbour_order(ids: list[int], pairs: dict, views: int) -> list[int]:
+    """``ids`` with each next reference among the views the last few maps used (see :func:`reference_order`)."""
     def used(r):
         return set(map_views(r, pairs, views))
 

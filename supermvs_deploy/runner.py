@@ -440,7 +440,7 @@ class OpenVinoBackend:
     ``precision``: ``fp32``, or ``bf16``: the feature net and the 3D U-Nets in bf16, the warping,
     variance, SampleNet and depth regression in fp32 (see :func:`_reduce_precision`).
     ``cache_dir``: where compiled graphs are kept across runs (``None``: compile every run);
-    ``compiled`` records each graph's compile seconds and whether it came from there.
+    ``compiled`` records each graph's compile seconds, how many compiles and whether all came from there.
     """
 
     def __init__(self, folder, device: str = "cpu", precision: str = "fp32", threads: int | None = None,
@@ -510,7 +510,10 @@ class OpenVinoBackend:
         except Exception as exc:
             raise ModelContractError(f"{path}: OpenVINO cannot compile it for inputs {shapes}: "
                                      f"{str(exc).strip().splitlines()[0][:200]}") from None
-        self.compiled[name] = {"seconds": round(time.perf_counter() - start, 3), "from_cache": from_cache}
+        # Summed over the run's compiles (one per number of views a map has, see infer.reference_order).
+        held = self.compiled.get(name, {"seconds": 0.0, "from_cache": True, "compiles": 0})
+        self.compiled[name] = {"seconds": round(held["seconds"] + time.perf_counter() - start, 3),
+                               "from_cache": held["from_cache"] and from_cache, "compiles": held["compiles"] + 1}
         self.requests[name] = (shapes, compiled.create_infer_request())
         return self.requests[name][1]
 

@@ -93,17 +93,9 @@ class Scene:
         return sorted(self.pairs) if self.pairs else sorted(self.views)
 
     def sources(self, ref: int, count: int | None = None) -> list[int]:
-        """The best ``count`` source ids of ``ref`` from pair.txt.
-
-        A list shorter than ``count`` is padded by repeating its best source, as the anchors
-        do; an empty list stays empty.
-        """
-        ids = [i for i, _ in self.pairs.get(ref, [])]
-        if count is None:
-            return ids
-        if ids and len(ids) < count:
-            ids = ids + [ids[0]] * (count - len(ids))
-        return ids[:count]
+        """The best ``count`` source ids of ``ref`` from pair.txt (all of them without ``count``;
+        fewer where the list is shorter: never padded, see :func:`supermvs_deploy.infer.map_views`)."""
+        return [i for i, _ in self.pairs.get(ref, [])][:count]
 
 
 # ---------------------------------------------------------------- cams

@@ -322,14 +322,42 @@ def test_openvino_runs_features_and_chain_as_one_graph(exported, synth_scene, tm
     assert run["engine_compile"] == {"cache_dir": None, "graphs": fused.compiled} and FUSED in fused.compiled
 
 
-def test_map_views_pad_with_the_best_source():
+def test_map_views_take_the_sources_there_are():
     from supermvs_deploy.infer import map_views
 
     pairs = {0: [(3, 0.9), (1, 0.5), (2, 0.1)], 1: [(0, 0.7)]}
     assert map_views(0, pairs, 3) == [0, 3, 1]
-    assert map_views(0, pairs, 6) == [0, 3, 1, 2, 3, 3]
-    assert map_views(1, pairs, 4) == [1, 0, 0, 0]
-    assert map_views(2, pairs, 4) == [2]  # no sources: nothing to pad with (such views are skipped)
+    assert map_views(0, pairs, 6) == [0, 3, 1, 2]  # never padded with a repeated source
+    assert map_views(1, pairs, 4) == [1, 0]
+    assert map_views(2, pairs, 4) == [2]  # no sources (such views are skipped)
+
+
+def test_maps_with_fewer_views_come_after_the_others():
+    from supermvs_deploy.infer import map_views, reference_order
+
+    pairs = {i: [((i + d) % 8, 1.0) for d in (1, -1, 2)][: 1 if i in (2, 5) else 3] for i in range(8)}
+    counts = [len(map_views(r, pairs, 4)) for r in reference_order(list(range(8)), pairs, views=4)]
+    assert counts == [4] * 6 + [2] * 2
+
+
+def test_a_short_source_list_gives_the_map_of_the_views_it_has(exported, synth_scene, tmp_path):
+    """A view with fewer sources than --views asks for gets the map of as many views as it has
+    (the anchors' padding with a repeated source would give another); the engine compiles once
+    for each number of views."""
+    from supermvs_deploy.runner import FUSED, OpenVinoBackend
+    from supermvs_deploy.scene import read_pair, write_pair
+
+    scene = tmp_path / "scene"
+    shutil.copytree(synth_scene, scene)
+    pairs = read_pair(scene / "pair.txt")
+    write_pair(scene / "pair.txt", {v: s[:2] if v in (1, 4) else s for v, s in pairs.items()})
+    backend = OpenVinoBackend(exported)
+    infer_scene(scene, tmp_path / "a", backend, InferOptions(views=4), progress=False)
+    assert backend.compiled[FUSED]["compiles"] == 2
+    infer_scene(scene, tmp_path / "b", OpenVinoBackend(exported), InferOptions(views=3), progress=False)
+    for vid in range(6):
+        a, b = (read_pfm(tmp_path / r / "depth" / f"{vid:08d}.pfm") for r in "ab")
+        assert np.array_equal(a, b) == (vid in (1, 4)), vid
 
 
 def test_reference_order_visits_each_view_once_keeping_neighbours_together():

@@ -152,7 +152,7 @@ def test_read_scene_and_sources(tmp_path):
     scene = read_scene(root)
     assert scene.ids == [0, 1, 2]
     assert scene.sources(0) == [1, 2]
-    assert scene.sources(0, 4) == [1, 2, 1, 1]  # padded with the best source
+    assert scene.sources(0, 1) == [1] and scene.sources(0, 4) == [1, 2]  # never padded
     assert scene.views[2].image_path.name == "00000002.png"
 
 
