@@ -94,7 +94,7 @@ class Scene:
 
     def sources(self, ref: int, count: int | None = None) -> list[int]:
         """The best ``count`` source ids of ``ref`` from pair.txt (all of them without ``count``;
-        fewer where the list is shorter: never padded, see :func:`supermvs_deploy.infer.map_views`)."""
+        fewer where the list is shorter: never padded with a repeated source, which would count twice)."""
         return [i for i, _ in self.pairs.get(ref, [])][:count]
 
 

@@ -19,7 +19,8 @@ the network meets many pixel scales; every view gets its own exposure, colour ba
 noise and (synthetic views) JPEG re-encoding; depth ranges are loosened as users give them.
 
 Loss per stage k (weights 0.25, 0.5, 1, 2, the paper's):
-- smooth L1 of the regressed depth against ground truth, in 1/512 of the depth range (unit-free);
+- smooth L1 of the regressed depth against ground truth, in 1/512 of the depth range (unit-free;
+  quadratic below ``--l1-beta`` of those units, 1 by default);
 - ``--ce-weight`` x cross-entropy of the probability volume against the ground truth split
   between its two neighbouring planes (where it lies inside the stage's planes): the regression
   alone leaves the distribution's shape free, and confidence is read off that shape;
@@ -458,15 +459,16 @@ def plane_cross_entropy(prob, hyp, gt, mask):
     return ce[inside].sum(), int(inside.sum())
 
 
-def stage_losses(depths, vols, gt, no_surface, dmin, dmax, ce_weight: float, flat_weight: float):
-    """Per stage: (loss term, median |error| as a share of the range) over valid pixels."""
+def stage_losses(depths, vols, gt, no_surface, dmin, dmax, ce_weight: float, flat_weight: float, l1_beta: float = 1.0):
+    """Per stage: (loss term, median |error| as a share of the range) over valid pixels; the smooth
+    L1 is quadratic below ``l1_beta`` units (1/ERROR_UNITS of the range)."""
     out = []
     for k, ((err, mask), (prob, hyp)) in enumerate(zip(stage_residuals(depths, gt, dmin, dmax), vols)):
         scale = STAGE_SCALES[k]
         loss = depths[k].sum() * 0.0
         med = float("nan")
         if mask.any():
-            loss = loss + F.smooth_l1_loss(err[mask] * ERROR_UNITS, torch.zeros_like(err[mask]), beta=1.0)
+            loss = loss + F.smooth_l1_loss(err[mask] * ERROR_UNITS, torch.zeros_like(err[mask]), beta=l1_beta)
             med = float(err[mask].detach().abs().median())
             if ce_weight:
                 total, count = plane_cross_entropy(prob, hyp, gt[:, ::scale, ::scale], mask)
@@ -687,6 +689,8 @@ def main(argv=None):
     ap.add_argument("--lr", type=float, default=1e-3)
     ap.add_argument("--ce-weight", type=float, default=0.5)
     ap.add_argument("--flat-weight", type=float, default=0.1)
+    ap.add_argument("--l1-beta", type=float, default=1.0,
+                    help="the smooth L1's quadratic zone, in 1/512 of the range (1 = 0.2 %%: where fine errors live)")
     ap.add_argument("--eval-every", type=int, default=1000)
     ap.add_argument("--heldout", default="synth,relief,hololens,dtu", help="validation sets to score at each evaluation")
     ap.add_argument("--precision", choices=["auto", "bf16", "fp32"], default="auto",
@@ -798,7 +802,8 @@ def main(argv=None):
             g["lr"] = lr
         with torch.autocast("cpu", dtype=torch.bfloat16, enabled=args.precision == "bf16"):
             depths, _, vols = model(*inputs, volumes=True)
-        terms = stage_losses(depths, vols, gt, no_surface, inputs[3], inputs[4], args.ce_weight, args.flat_weight)
+        terms = stage_losses(depths, vols, gt, no_surface, inputs[3], inputs[4], args.ce_weight, args.flat_weight,
+                             args.l1_beta)
         loss = sum(wt * t[0] for wt, t in zip(STAGE_WEIGHTS, terms))
         opt.zero_grad(set_to_none=True)
         if torch.isfinite(loss):
