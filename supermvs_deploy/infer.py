@@ -48,8 +48,8 @@ from .formats import finished_files, folder_lock, remove_stale_temporaries, writ
 from .memory import peak_rss_mb
 from .prepare import network_size, prepare_view, stage_projections
 from .runner import FUSED, FeatureCache, run_cascade, run_chain
-from .scene import (DEPTH_LINE_MODES, read_image, read_mask, read_mask_sized, read_scene, write_cam, write_image,
-                    write_pair)
+from .scene import (DEPTH_LINE_MODES, read_image, read_mask, read_mask_sized, read_pair, read_scene, write_cam,
+                    write_image, write_pair)
 
 
 class InferError(SupermvsError):
@@ -162,7 +162,8 @@ def made_with(scene_dir, opts: InferOptions, model_info: dict | None) -> dict:
     return {"scene": str(Path(scene_dir).resolve()),
             "model": {"checkpoint_sha256": model.get("checkpoint_sha256"), "config": model.get("config")},
             "views": opts.views, "max_size": list(opts.max_size) if opts.max_size else None,
-            "depth_line": opts.depth_line, "masks": opts.masks and str(Path(opts.masks).resolve())}
+            "depth_line": opts.depth_line, "masks": opts.masks and str(Path(opts.masks).resolve()),
+            "sources": "unpadded"}  # see map_views; records without it are from toolkits that padded
 
 
 def _differences(before: dict, now: dict) -> list[str]:
@@ -208,7 +209,20 @@ def stale_maps(out: Path, record: dict) -> str | None:
     if before["overwriting"]:
         return "an --overwrite run into it was interrupted, so it may hold maps made both ways"
     changed = _differences(before["made_with"], record)
+    if "sources" not in before["made_with"] and _padded(out, before["made_with"].get("views")):
+        changed.append("short source lists padded -> unpadded")
     return f"its finished depth maps were made with other settings ({'; '.join(changed)})" if changed else None
+
+
+def _padded(out: Path, views) -> bool:
+    """Whether a finished map in ``out`` had fewer sources in the run's ``pair.txt`` than ``views - 1``
+    (a toolkit before :func:`map_views` stopped padding made it with a repeated source)."""
+    try:
+        pairs = read_pair(out / "pair.txt", warn=lambda m: None)
+    except SceneError:
+        return True  # cannot tell: do not keep them silently
+    finished = {int(p.stem) for p in finished_files(out / "depth", "*.pfm") if p.stem.isdigit()}
+    return isinstance(views, int) and any(0 < len(pairs.get(v, [])) < views - 1 for v in finished)
 
 
 def check_made_with(out: Path, record: dict, overwrite: bool) -> bool:
@@ -423,6 +437,7 @@ def write_run_json(out: Path, plan: ScenePlan, processed: list, per_piece: dict,
     feature cache's figures and the estimated seconds per view without it, wall time, peak memory.
     Called when every reference was tried, so an ``overwrite`` run's ``maps.json`` is settled too."""
     timings = {k: statistics.median(v) for k, v in per_piece.items()}
+    views_per_map = statistics.mean([len(map_views(v, plan.pairs, opts.views)) for v in processed] or [opts.views])
     run = {"model": model_info or {}, "provider": provider, "options": asdict(opts),
            "views": {"processed": processed, "skipped_existing": plan.skipped_existing,
                      "failed": {str(k): v for k, v in plan.failed.items()}},
@@ -433,7 +448,7 @@ def write_run_json(out: Path, plan: ScenePlan, processed: list, per_piece: dict,
            # Without reuse every map would run the feature net on all its views.
            "estimated_seconds_per_view_without_reuse": (
                round(sum(timings.values()) - timings.get("features", 0.0)
-                     + opts.views * cache_stats["seconds_per_view"], 4) if cache_stats else None),
+                     + views_per_map * cache_stats["seconds_per_view"], 4) if cache_stats else None),
            "wall_seconds": round(wall, 3), "peak_rss_mb": round(peak_rss_mb(), 1), **(extra or {})}
     write_text_atomic(out / "run.json", json.dumps(run, indent=2, default=list) + "\n")
     write_made_with(out, plan.made_with, overwriting=False)
@@ -458,7 +473,7 @@ def infer_scene(scene_dir, out_dir, backend, opts: InferOptions | None = None, m
         with tqdm(total=len(plan.todo), desc="infer", unit="view", disable=not progress) as bar:
             processed = map_and_write(mapper, plan.todo, out, per_piece, on_done=lambda v: bar.update())
         cache_stats = mapper.features.stats() if mapper.features is not None else None
-        # OpenVINO's compile (or load from its cache) happens in the first map: how long, and which.
+        # OpenVINO's compiles (or loads from its cache) happen in the first map of each number of views.
         compile_info = ({"cache_dir": backend.cache_dir and str(backend.cache_dir), "graphs": backend.compiled}
                         if hasattr(backend, "compiled") else None)
         timings = write_run_json(out, plan, processed, per_piece, cache_stats, opts, model_info,

@@ -490,7 +490,8 @@ class OpenVinoBackend:
         Static shapes let OpenVINO plan one set of buffers for the whole graph and reuse it on
         every run (1152x1600: 3.7 GB peak with the symbolic axes left open, 2.6 GB without), and
         let :func:`_unroll_source_sums` see the number of sources; a scene's views share one
-        size, so it compiles once.
+        size, and its maps come grouped by their number of views (``infer.reference_order``), so
+        it compiles once for each number.
         """
         shapes = {k: tuple(np.shape(v)) for k, v in inputs.items()}
         held = self.requests.get(name)

@@ -335,9 +335,11 @@ def test_map_views_take_the_sources_there_are():
 def test_maps_with_fewer_views_come_after_the_others():
     from supermvs_deploy.infer import map_views, reference_order
 
-    pairs = {i: [((i + d) % 8, 1.0) for d in (1, -1, 2)][: 1 if i in (2, 5) else 3] for i in range(8)}
-    counts = [len(map_views(r, pairs, 4)) for r in reference_order(list(range(8)), pairs, views=4)]
-    assert counts == [4] * 6 + [2] * 2
+    # A ring where every other view has one source fewer: neighbour order alone would alternate.
+    pairs = {i: [((i + d) % 12, 1.0) for d in (1, -1, 2, -2)][: 3 if i % 2 else 4] for i in range(12)}
+    order = reference_order(list(range(12)), pairs, views=5)
+    assert sorted(order) == list(range(12))
+    assert [len(map_views(r, pairs, 5)) for r in order] == [5] * 6 + [4] * 6
 
 
 def test_a_short_source_list_gives_the_map_of_the_views_it_has(exported, synth_scene, tmp_path):
@@ -358,6 +360,16 @@ def test_a_short_source_list_gives_the_map_of_the_views_it_has(exported, synth_s
     for vid in range(6):
         a, b = (read_pfm(tmp_path / r / "depth" / f"{vid:08d}.pfm") for r in "ab")
         assert np.array_equal(a, b) == (vid in (1, 4)), vid
+    for run, views, short in (("a", 4, True), ("b", 3, False)):  # maps.json as toolkits that padded wrote it
+        rec = json.loads((tmp_path / run / "maps.json").read_text())
+        del rec["made_with"]["sources"]
+        (tmp_path / run / "maps.json").write_text(json.dumps(rec))
+        (tmp_path / run / "depth" / "00000000.pfm").unlink()
+        if short:  # views 1 and 4 were made with a repeated source: not kept silently
+            with pytest.raises(OptionsError, match=r"other settings \(short source lists padded -> unpadded\)"):
+                infer_scene(scene, tmp_path / run, backend, InferOptions(views=views), progress=False)
+        else:  # no list was short: nothing was padded, the maps are kept
+            assert infer_scene(scene, tmp_path / run, backend, InferOptions(views=views), progress=False).processed == [0]
 
 
 def test_reference_order_visits_each_view_once_keeping_neighbours_together():

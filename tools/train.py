@@ -136,7 +136,7 @@ def read_depth_map(path, png_scale: float = 0.001) -> np.ndarray:
 
 def pick_views(pairs: dict, ref: int, views: int, allowed=None) -> list[int]:
     """The reference and its best ``views - 1`` sources (from ``allowed`` when given), padded by
-    repeating the best source."""
+    repeating the best source: a batch needs one number of views (``supermvs-infer`` pads nothing)."""
     srcs = [s for s, _ in pairs[ref] if allowed is None or s in allowed][: views - 1]
     srcs += [srcs[0]] * (views - 1 - len(srcs))
     return [ref] + srcs
