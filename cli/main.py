@@ -231,12 +231,15 @@ def export_cmd(checkpoint, out, opset, sampler):
                f"worst parity vs PyTorch {worst:.1e} (normalised)")
 
 
+VIEWS_HELP = "Views per depth map, the reference included (fewer where a view has fewer sources)."
+
+
 @cli.command("infer")
 @click.option("--scene", "scene_dir", required=True, type=click.Path(file_okay=False), help="MVSNet-layout scene.")
 @click.option("--out", "out", required=True, type=click.Path(file_okay=False), help="Run folder to write.")
 @click.option("--model", "model", default=None,
               help="Exported folder or .pt checkpoint (default: the bundled demo model).")
-@click.option("--views", default=5, show_default=True, help="Views per depth map, the reference included (fewer where a view has fewer sources).")
+@click.option("--views", default=5, show_default=True, help=VIEWS_HELP)
 @click.option("--max-size", default=None, help="Largest processed size HxW (images are never upscaled).")
 @click.option("--device", type=click.Choice(["cpu", "cuda"]), default="cpu", show_default=True)
 @click.option("--backend", type=click.Choice(["onnx", "torch"]), default="onnx", show_default=True,
@@ -350,7 +353,7 @@ def sfm_cmd(photos, out, max_image_size, max_features, matcher, video, camera_mo
 @click.option("--out", "out", required=True, type=click.Path(file_okay=False), help="Workspace to write.")
 @click.option("--model", "model", default=None,
               help="Exported folder or .pt checkpoint (default: the bundled demo model).")
-@click.option("--views", default=5, show_default=True, help="Views per depth map, the reference included (fewer where a view has fewer sources).")
+@click.option("--views", default=5, show_default=True, help=VIEWS_HELP)
 @click.option("--max-size", default="864x1152", show_default=True,
               help="Largest size HxW the network sees (images are never upscaled; 1152x1600 is DTU's, 3x slower).")
 @_sfm_flags
@@ -480,7 +483,7 @@ def report_cmd(run_dir, out, scene_dir, cloud, eval_json, max_points):
 @click.option("--out", "out", default="demo_out", show_default=True, type=click.Path(file_okay=False))
 @click.option("--model", "model", default=None, help="Model to run (default: the bundled demo model).")
 @click.option("--size", default="512x640", show_default=True, help="Scene size HxW (multiples of 64).")
-@click.option("--views", default=5, show_default=True, help="Views per depth map, the reference included (fewer where a view has fewer sources).")
+@click.option("--views", default=5, show_default=True, help=VIEWS_HELP)
 @click.option("--seed", default=0, show_default=True, help="Which held-out scene.")
 def demo_cmd(out, model, size, views, seed):
     """Reconstruct a held-out synthetic scene end to end and print how well it went."""
