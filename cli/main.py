@@ -263,6 +263,9 @@ VIEWS_HELP = "Views per depth map, the reference included (fewer where a view ha
 @click.option("--masks", default=None,
               help="Folder of object masks, NNNNNNNN.png per view at its image's size (object > 0, as DTU's): "
                    "depth and confidence are 0 outside them, so fusion leaves the background out.")
+@click.option("--source-scale", default=1.25, show_default=True,
+              help="Take each view's sources in bands of this scale change (sources imaging the scene at about "
+                   "the view's scale first, then the pair list's order); 0 keeps pair.txt's order.")
 @click.option("--cluster", default=None,
               help="Run on a Ray cluster: ray://HOST:PORT (Ray Client), HOST:PORT of its head, or auto (a cluster this "
                    "machine belongs to). The scene, the model, --masks and --out must be paths every node sees.")
@@ -272,14 +275,15 @@ VIEWS_HELP = "Views per depth map, the reference included (fewer where a view ha
 @click.option("--group-size", default=8, show_default=True,
               help="Consecutive references per Ray task (they share their views' features).")
 def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite, sampler, threads, depth_line,
-              engine, precision, feature_cache_mb, masks, cluster, cluster_workers, worker_cpus, group_size):
+              engine, precision, feature_cache_mb, masks, source_scale, cluster, cluster_workers, worker_cpus,
+              group_size):
     """Depth and confidence maps for every view of a scene."""
     from supermvs_deploy.infer import InferOptions, infer_scene
 
     from .models import model_folder, open_backend
 
     opts = InferOptions(views=views, max_size=_size(max_size), overwrite=overwrite, depth_line=depth_line,
-                        feature_cache_mb=feature_cache_mb, masks=masks).validate()
+                        feature_cache_mb=feature_cache_mb, masks=masks, source_scale=source_scale).validate()
     if cluster:
         from supermvs_deploy.cluster import ClusterOptions, infer_on_ray
 

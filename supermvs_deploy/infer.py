@@ -6,7 +6,9 @@ saw it), ``OUT/preview/NNNNNNNN.png`` (colour-mapped depth and confidence side b
 ``OUT/pair.txt`` and ``OUT/run.json`` (model, provider, median seconds per view of each engine call, peak memory,
 the feature cache's hits and the estimated seconds per view without it).
 
-Each view's feature maps are computed once and reused by every depth map that uses the view
+Each reference's sources are the pair list's, taken in bands of scale change from the reference
+(:func:`~supermvs_deploy.view_selection.rank_by_scale`, ``source_scale``); ``OUT/pair.txt`` holds
+the lists in the order used. Each view's feature maps are computed once and reused by every depth map that uses the view
 (:class:`supermvs_deploy.runner.FeatureCache`, bounded by ``feature_cache_mb``); references are
 taken in an order where consecutive depth maps share views (:func:`reference_order`). While a
 depth map is computed, background threads read the next map's new images and write the last one's files.
@@ -34,6 +36,7 @@ before any work. Fusion then gives the background no points.
 from __future__ import annotations
 
 import json
+import math
 import statistics
 import time
 from collections import OrderedDict
@@ -46,10 +49,11 @@ import numpy as np
 from .errors import OptionsError, SceneError, SupermvsError
 from .formats import finished_files, folder_lock, remove_stale_temporaries, write_pfm, write_text_atomic
 from .memory import peak_rss_mb
-from .prepare import network_size, prepare_view, stage_projections
+from .prepare import network_size, prepare_view, prepared_camera, stage_projections
 from .runner import FUSED, FeatureCache, run_cascade, run_chain
 from .scene import (DEPTH_LINE_MODES, read_image, read_mask, read_mask_sized, read_pair, read_scene, write_cam,
                     write_image, write_pair)
+from .view_selection import DEFAULT_SCALE_LIMIT, rank_by_scale
 
 
 class InferError(SupermvsError):
@@ -64,6 +68,7 @@ class InferOptions:
     depth_line: str = "interval"
     feature_cache_mb: int = 1024         # feature maps kept for reuse (about 110 MB a view at 1152x1600)
     masks: str | None = None             # folder of object masks: depth and confidence 0 outside them
+    source_scale: float = DEFAULT_SCALE_LIMIT  # sources in bands of this scale change (view_selection); 0: as listed
 
     def validate(self) -> "InferOptions":
         if self.views < 2:
@@ -76,6 +81,8 @@ class InferOptions:
             raise OptionsError(f"feature_cache_mb: must be >= 0, got {self.feature_cache_mb}")
         if self.masks is not None and not Path(self.masks).is_dir():
             raise OptionsError(f"masks: not a folder: {self.masks}")
+        if not (self.source_scale == 0 or (math.isfinite(self.source_scale) and self.source_scale > 1)):
+            raise OptionsError(f"source_scale: 0 (the pair list's order) or a factor above 1, got {self.source_scale}")
         return self
 
     def mask_file(self, vid: int) -> Path:
@@ -163,7 +170,8 @@ def made_with(scene_dir, opts: InferOptions, model_info: dict | None) -> dict:
             "model": {"checkpoint_sha256": model.get("checkpoint_sha256"), "config": model.get("config")},
             "views": opts.views, "max_size": list(opts.max_size) if opts.max_size else None,
             "depth_line": opts.depth_line, "masks": opts.masks and str(Path(opts.masks).resolve()),
-            "sources": "unpadded"}  # see map_views; records without it are from toolkits that padded
+            "sources": "unpadded",  # see map_views; records without it are from toolkits that padded
+            "source_scale": opts.source_scale}  # records without it: the pair list's order (check_source_order)
 
 
 def _differences(before: dict, now: dict) -> list[str]:
@@ -223,6 +231,26 @@ def _padded(out: Path, views) -> bool:
         return True  # cannot tell: do not keep them silently
     finished = {int(p.stem) for p in finished_files(out / "depth", "*.pfm") if p.stem.isdigit()}
     return isinstance(views, int) and any(0 < len(pairs.get(v, [])) < views - 1 for v in finished)
+
+
+def check_source_order(out: Path, pairs: dict, views: int):
+    """Stop (one line) a resumed run into a folder whose ``maps.json`` predates source ranking
+    (:func:`~supermvs_deploy.view_selection.rank_by_scale`: the maps used the pair list's order)
+    where a finished map would now get other views from ``pairs``."""
+    before = read_made_with(out)
+    if before is None or "source_scale" in before["made_with"]:
+        return
+    finished = [int(p.stem) for p in finished_files(out / "depth", "*.pfm") if p.stem.isdigit()]
+    if not finished:
+        return
+    try:
+        old = read_pair(out / "pair.txt", warn=lambda m: None)
+    except SceneError:
+        old = {}  # cannot tell: do not keep them silently
+    if any(set(map_views(v, old, views)) != set(map_views(v, pairs, views)) for v in finished if v in pairs):
+        raise OptionsError(f"{out}: its finished depth maps used the pair list's sources in its order, where this run "
+                           "ranks them by scale; pass --overwrite to redo them, --source-scale 0 to keep the old "
+                           "order, or choose another output folder")
 
 
 def check_made_with(out: Path, record: dict, overwrite: bool) -> bool:
@@ -292,6 +320,10 @@ def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print, model_info: d
                 sizes[vid] = size
     targets = {vid: network_size(*sizes[vid], opts.max_size) for vid in sizes}
     pairs = {vid: [(s, sc) for s, sc in scene.pairs.get(vid, []) if s in sizes] for vid in sizes}
+    cameras = {vid: prepared_camera(scene.views[vid].camera, sizes[vid], targets[vid]) for vid in sizes}
+    pairs = rank_by_scale(pairs, cameras, opts.source_scale)
+    if not opts.overwrite:
+        check_source_order(out, pairs, opts.views)
     todo, skipped = [], []
     for vid in sorted(sizes):
         if not opts.overwrite and (out / "depth" / f"{vid:08d}.pfm").is_file():

@@ -73,17 +73,32 @@ def prepare_view(image: np.ndarray, cam: Camera, size: tuple[int, int], nearest:
 
     th, tw = size
     h, w = image.shape[:2]
-    s = max(th / h, tw / w)
-    rh, rw = max(th, int(np.ceil(h * s - 1e-6))), max(tw, int(np.ceil(w * s - 1e-6)))
+    (rh, rw), (top, left) = _resize_and_crop(h, w, size)
     if (rh, rw) != (h, w):
-        interp = cv2.INTER_NEAREST_EXACT if nearest else cv2.INTER_AREA if s < 1 else cv2.INTER_LINEAR
+        interp = cv2.INTER_NEAREST_EXACT if nearest else cv2.INTER_AREA if max(th / h, tw / w) < 1 else cv2.INTER_LINEAR
         image = cv2.resize(image, (rw, rh), interpolation=interp)
-        cam = cam.scaled(rw / w, rh / h)
-    top, left = (rh - th) // 2, (rw - tw) // 2
     if top or left or (rh, rw) != (th, tw):
         image = image[top: top + th, left: left + tw]
+    return np.ascontiguousarray(image, dtype=np.float32), prepared_camera(cam, (h, w), size)
+
+
+def _resize_and_crop(h: int, w: int, size: tuple[int, int]):
+    """The resized size ``(rh, rw)`` covering ``size`` and the crop's ``(top, left)`` (see :func:`prepare_view`)."""
+    th, tw = size
+    s = max(th / h, tw / w)
+    rh, rw = max(th, int(np.ceil(h * s - 1e-6))), max(tw, int(np.ceil(w * s - 1e-6)))
+    return (rh, rw), ((rh - th) // 2, (rw - tw) // 2)
+
+
+def prepared_camera(cam: Camera, image_size: tuple[int, int], size: tuple[int, int]) -> Camera:
+    """The camera of an ``image_size`` ``(h, w)`` image after :func:`prepare_view` to ``size``."""
+    h, w = image_size
+    (rh, rw), (top, left) = _resize_and_crop(h, w, size)
+    if (rh, rw) != (h, w):
+        cam = cam.scaled(rw / w, rh / h)
+    if top or left:
         cam = cam.cropped(left, top)
-    return np.ascontiguousarray(image, dtype=np.float32), cam
+    return cam
 
 
 def synthetic_rig(views: int, height: int, width: int, seed: int = 0):

@@ -422,3 +422,47 @@ def test_a_full_disk_is_one_line_naming_the_file(exported, synth_scene, tmp_path
     proc = _cli("infer", "--scene", synth_scene, "--out", out, "--model", exported)
     assert proc.returncode == 1 and "Traceback" not in proc.stderr and str(out) in proc.stderr, proc.stderr
     assert [ln for ln in proc.stderr.splitlines() if ln.startswith("Error")] == [f"Error: {out}: Not a directory"]
+
+
+def test_sources_are_ranked_by_scale_and_an_older_folder_keeps_only_maps_with_the_same_sources(tmp_path):
+    """View 3 stands far behind the others: the views of the near group take each other first (the
+    run's pair.txt holds the order used); a folder from a toolkit that took pair.txt's order is
+    resumed only where a finished map's views stay the same, or with --source-scale 0."""
+    from dataclasses import replace
+
+    from supermvs_deploy.formats import write_pfm
+    from supermvs_deploy.infer import made_with, plan_scene, write_made_with
+    from supermvs_deploy.scene import read_pair, write_cam, write_pair
+
+    scene = write_tiny_scene(tmp_path / "scene", n_views=4, height=64, width=64)
+    cam = read_cam(scene / "cams" / "00000003_cam.txt")
+    e = cam.extrinsic.copy()
+    e[2, 3] += 2.0  # 2 units farther back along its axis: 1.4x to 5x smaller over the depth range
+    write_cam(scene / "cams" / "00000003_cam.txt", replace(cam, extrinsic=e))
+    listed = {0: [(3, 9.0), (1, 8.0), (2, 7.0)], 1: [(0, 9.0), (2, 8.0), (3, 7.0)],
+              2: [(3, 9.0), (1, 8.0), (0, 7.0)], 3: [(0, 9.0), (1, 8.0), (2, 7.0)]}
+    write_pair(scene / "pair.txt", listed)
+    out = tmp_path / "run"
+    plan = plan_scene(scene, out, InferOptions(views=3), warn=lambda m: None)
+    ranked = {v: [s for s, _ in lst] for v, lst in read_pair(out / "pair.txt").items()}
+    assert ranked == {0: [1, 2, 3], 1: [0, 2, 3], 2: [1, 0, 3], 3: [0, 1, 2]}
+    assert {v: [s for s, _ in lst] for v, lst in plan.pairs.items()} == ranked
+    assert [s for s, _ in plan_scene(scene, tmp_path / "as-listed", InferOptions(views=3, source_scale=0),
+                                     warn=lambda m: None).pairs[0]] == [3, 1, 2]
+
+    old = {k: v for k, v in made_with(scene, InferOptions(views=3), None).items() if k != "source_scale"}
+    for finished, resumes in ((3, True), (0, False)):
+        shutil.rmtree(out)
+        write_made_with(out, old, overwriting=False)
+        write_pair(out / "pair.txt", listed)  # the older toolkit's run: the listed order
+        write_pfm(out / "depth" / f"{finished:08d}.pfm", np.ones((64, 64), np.float32))
+        if resumes:  # view 3's map used views 0 and 1 either way
+            assert plan_scene(scene, out, InferOptions(views=3), warn=lambda m: None).todo
+        else:
+            with pytest.raises(OptionsError, match="ranks them by scale") as err:
+                plan_scene(scene, out, InferOptions(views=3), warn=lambda m: None)
+            assert "\n" not in str(err.value)
+            assert 0 not in plan_scene(scene, out, InferOptions(views=3, source_scale=0), warn=lambda m: None).todo
+    for bad in (1.0, 0.5, -2.0, float("nan"), float("inf")):
+        with pytest.raises(OptionsError, match="source_scale"):
+            InferOptions(source_scale=bad).validate()

@@ -1,0 +1,77 @@
+"""Source views for each reference: the pair list's ranking, taken in bands of scale change, so
+that sources which image the scene at about the reference's scale come first.
+
+Conventions: extrinsics are 4x4 world-to-camera, intrinsics in pixels of the images the network
+sees (after resizing), depth is the camera-space z.
+
+Why: the network compares a reference pixel's features with the source's features at the
+re-projected point, each computed at its own view's scale. A source much nearer the surface (or
+zoomed in) images it larger, and there the features of the right depth no longer match: on DTU
+scan 106, whose 15 views from an outer ring (about 870 mm from the object) are paired by the
+scan's pair list with views from the inner ring (about 595 mm: 1.46x larger), the bundled model
+put those views' surface 240-350 mm too near with confidence 0.5-0.8, where the teacher network
+agreed within 1 % of the range on 83 % of the inner ring's labelled pixels. View selection for
+multi-view stereo has long weighed scale for the same reason (Goesele et al., ICCV 2007). Sources
+are taken band by band (scale change within ``limit``, within ``limit ** 2``, ...), each band in
+the pair list's order: a graded rule, so that a reference whose sources all differ in scale
+still gets the nearest ones first, and no source is dropped.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .geometry import camera_to_world, world_to_camera
+from .scene import Camera
+
+DEPTH_SAMPLES = 16  # depths along the reference's principal ray, spaced evenly in log depth
+DEFAULT_SCALE_LIMIT = 1.25
+
+
+def focal(cam: Camera) -> float:
+    """The geometric mean of the focal lengths in pixels."""
+    return float(np.sqrt(abs(cam.intrinsic[0, 0] * cam.intrinsic[1, 1])))
+
+
+def magnification(ref: Camera, src: Camera, depths: np.ndarray) -> np.ndarray:
+    """How much larger the source images a point than the reference does, for points on the
+    reference's principal ray at ``depths`` ``(D,)``: ``(f_src / z_src) / (f_ref / d)`` -> ``(D,)``;
+    NaN where the point is at or behind the source camera."""
+    kinv = np.linalg.inv(ref.intrinsic.astype(np.float64))
+    ray = kinv @ np.array([ref.intrinsic[0, 2], ref.intrinsic[1, 2], 1.0])
+    points = camera_to_world(depths[:, None] * ray[None] / ray[2], ref.extrinsic.astype(np.float64))
+    z = world_to_camera(points, src.extrinsic.astype(np.float64))[:, 2]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(z > 0, (focal(src) / z) / (focal(ref) / depths), np.nan)
+
+
+def scale_change(ref: Camera, src: Camera) -> float:
+    """The factor (>= 1, either way) between the scales at which the two views image the
+    reference's scene: the median over depths spaced in log depth across the reference's depth
+    range of :func:`magnification` or its inverse; infinite where the source sees none of them."""
+    lo = max(ref.depth_min, 1e-6 * ref.depth_max)
+    depths = np.geomspace(lo, max(ref.depth_max, lo * (1 + 1e-6)), DEPTH_SAMPLES)
+    m = magnification(ref, src, depths)
+    m = m[np.isfinite(m) & (m > 0)]
+    return float(np.exp(np.median(np.abs(np.log(m))))) if m.size else float("inf")
+
+
+def scale_band(change: float, limit: float) -> float:
+    """The band of a :func:`scale_change`: 0 within ``limit``, 1 within ``limit ** 2``, ... (inf for inf)."""
+    if not np.isfinite(change):
+        return float("inf")
+    return float(max(np.ceil(np.log(change) / np.log(limit) - 1e-9), 1.0) - 1.0)
+
+
+def rank_by_scale(pairs: dict, cameras: dict, limit: float) -> dict:
+    """``pairs`` (``{ref: [(source, score), ...]}``) with each list ordered by the band of the
+    source's :func:`scale_change` from the reference (:func:`scale_band`), then by the list's own
+    order; ``cameras`` ``{view: Camera}`` as the network sees the views (after resizing). ``limit``
+    0 keeps the lists as they are."""
+    if not limit:
+        return {ref: list(lst) for ref, lst in pairs.items()}
+    out = {}
+    for ref, lst in pairs.items():
+        bands = [scale_band(scale_change(cameras[ref], cameras[s]), limit) for s, _ in lst]
+        out[ref] = [lst[i] for i in sorted(range(len(lst)), key=lambda i: (bands[i], i))]
+    return out
