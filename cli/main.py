@@ -264,8 +264,8 @@ VIEWS_HELP = "Views per depth map, the reference included (fewer where a view ha
               help="Folder of object masks, NNNNNNNN.png per view at its image's size (object > 0, as DTU's): "
                    "depth and confidence are 0 outside them, so fusion leaves the background out.")
 @click.option("--source-scale", default=1.25, show_default=True,
-              help="Take each view's sources in bands of this scale change (sources imaging the scene at about "
-                   "the view's scale first, then the pair list's order); 0 keeps pair.txt's order.")
+              help="Sources that image the scene at more than this factor of the view's own scale (either way) "
+                   "go after the others in its pair list; 0 keeps pair.txt's order.")
 @click.option("--cluster", default=None,
               help="Run on a Ray cluster: ray://HOST:PORT (Ray Client), HOST:PORT of its head, or auto (a cluster this "
                    "machine belongs to). The scene, the model, --masks and --out must be paths every node sees.")

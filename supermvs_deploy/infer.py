@@ -6,9 +6,10 @@ saw it), ``OUT/preview/NNNNNNNN.png`` (colour-mapped depth and confidence side b
 ``OUT/pair.txt`` and ``OUT/run.json`` (model, provider, median seconds per view of each engine call, peak memory,
 the feature cache's hits and the estimated seconds per view without it).
 
-Each reference's sources are the pair list's, taken in bands of scale change from the reference
-(:func:`~supermvs_deploy.view_selection.rank_by_scale`, ``source_scale``); ``OUT/pair.txt`` holds
-the lists in the order used. Each view's feature maps are computed once and reused by every depth map that uses the view
+Each reference's sources are the pair list's, those that image the scene at more than
+``source_scale`` times (or 1 / ``source_scale``) the reference's scale moved after the others
+(:func:`~supermvs_deploy.view_selection.rank_by_scale`); ``OUT/pair.txt`` holds the lists in the
+order used. Each view's feature maps are computed once and reused by every depth map that uses the view
 (:class:`supermvs_deploy.runner.FeatureCache`, bounded by ``feature_cache_mb``); references are
 taken in an order where consecutive depth maps share views (:func:`reference_order`). While a
 depth map is computed, background threads read the next map's new images and write the last one's files.
@@ -68,7 +69,7 @@ class InferOptions:
     depth_line: str = "interval"
     feature_cache_mb: int = 1024         # feature maps kept for reuse (about 110 MB a view at 1152x1600)
     masks: str | None = None             # folder of object masks: depth and confidence 0 outside them
-    source_scale: float = DEFAULT_SCALE_LIMIT  # sources in bands of this scale change (view_selection); 0: as listed
+    source_scale: float = DEFAULT_SCALE_LIMIT  # sources beyond this scale change go last (view_selection); 0: as listed
 
     def validate(self) -> "InferOptions":
         if self.views < 2:

@@ -1,5 +1,5 @@
-"""Source views for each reference: the pair list's ranking, taken in bands of scale change, so
-that sources which image the scene at about the reference's scale come first.
+"""Source views for each reference: the pair list's ranking, with the sources that image the scene
+at another scale than the reference moved behind the others.
 
 Conventions: extrinsics are 4x4 world-to-camera, intrinsics in pixels of the images the network
 sees (after resizing), depth is the camera-space z.
@@ -11,10 +11,11 @@ scan 106, whose 15 views from an outer ring (about 870 mm from the object) are p
 scan's pair list with views from the inner ring (about 595 mm: 1.46x larger), the bundled model
 put those views' surface 240-350 mm too near with confidence 0.5-0.8, where the teacher network
 agreed within 1 % of the range on 83 % of the inner ring's labelled pixels. View selection for
-multi-view stereo has long weighed scale for the same reason (Goesele et al., ICCV 2007). Sources
-are taken band by band (scale change within ``limit``, within ``limit ** 2``, ...), each band in
-the pair list's order: a graded rule, so that a reference whose sources all differ in scale
-still gets the nearest ones first, and no source is dropped.
+multi-view stereo has long weighed scale for the same reason (Goesele et al., ICCV 2007). Two
+groups, each in the pair list's order, and no source dropped: a reference whose sources all differ
+in scale keeps them as listed. (Bands of scale change, each in the list's order, measured worse on
+scan 106: among sources all too far in scale, the list's ranking of overlap mattered more than
+which was nearest in scale.)
 """
 
 from __future__ import annotations
@@ -56,22 +57,15 @@ def scale_change(ref: Camera, src: Camera) -> float:
     return float(np.exp(np.median(np.abs(np.log(m))))) if m.size else float("inf")
 
 
-def scale_band(change: float, limit: float) -> float:
-    """The band of a :func:`scale_change`: 0 within ``limit``, 1 within ``limit ** 2``, ... (inf for inf)."""
-    if not np.isfinite(change):
-        return float("inf")
-    return float(max(np.ceil(np.log(change) / np.log(limit) - 1e-9), 1.0) - 1.0)
-
-
 def rank_by_scale(pairs: dict, cameras: dict, limit: float) -> dict:
-    """``pairs`` (``{ref: [(source, score), ...]}``) with each list ordered by the band of the
-    source's :func:`scale_change` from the reference (:func:`scale_band`), then by the list's own
-    order; ``cameras`` ``{view: Camera}`` as the network sees the views (after resizing). ``limit``
-    0 keeps the lists as they are."""
+    """``pairs`` (``{ref: [(source, score), ...]}``) with, in each list, the sources whose
+    :func:`scale_change` from the reference exceeds ``limit`` moved after the others, both groups
+    in the list's order; ``cameras`` ``{view: Camera}`` as the network sees the views (after
+    resizing). ``limit`` 0 keeps the lists as they are."""
     if not limit:
         return {ref: list(lst) for ref, lst in pairs.items()}
     out = {}
     for ref, lst in pairs.items():
-        bands = [scale_band(scale_change(cameras[ref], cameras[s]), limit) for s, _ in lst]
-        out[ref] = [lst[i] for i in sorted(range(len(lst)), key=lambda i: (bands[i], i))]
+        near = [scale_change(cameras[ref], cameras[s]) <= limit for s, _ in lst]
+        out[ref] = [p for p, ok in zip(lst, near) if ok] + [p for p, ok in zip(lst, near) if not ok]
     return out

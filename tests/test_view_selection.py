@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from helpers import asym_camera
-from supermvs_deploy.view_selection import magnification, rank_by_scale, scale_band, scale_change
+from supermvs_deploy.view_selection import magnification, rank_by_scale, scale_change
 
 
 def _moved_along_axis(cam, distance):
@@ -36,20 +36,15 @@ def test_scale_change_is_a_factor_either_way_and_infinite_for_a_source_that_sees
     assert scale_change(ref, _moved_along_axis(ref, 10.0)) == float("inf")
 
 
-def test_scale_bands():
-    assert [scale_band(x, 1.25) for x in (1.0, 1.2, 1.25, 1.3, 1.25 ** 2, 1.6, float("inf"))] == \
-        [0, 0, 0, 1, 1, 2, float("inf")]
-
-
 def test_sources_at_the_reference_scale_come_first_and_none_is_dropped():
-    """Two rings as DTU's: the outer ring's references get outer-ring sources first, each band in the
-    pair list's order; the inner ring's lists are unchanged; limit 0 keeps every list."""
+    """Two rings as DTU's: the outer ring's references get outer-ring sources first, both groups in
+    the pair list's order; the inner ring's lists are unchanged; limit 0 keeps every list."""
     ref = replace(asym_camera(), depth_min=1.5, depth_max=3.0)
     cams = {0: ref, 1: _moved_along_axis(ref, 0.05), 2: _moved_along_axis(ref, -0.02),
             3: _moved_along_axis(ref, 1.0), 4: _moved_along_axis(ref, 0.9)}  # 3, 4: the inner ring
     pairs = {0: [(3, 9.0), (1, 8.0), (4, 7.0), (2, 6.0)], 3: [(4, 5.0), (0, 4.0), (1, 3.0)]}
     ranked = rank_by_scale(pairs, cams, 1.25)
     assert ranked[0] == [(1, 8.0), (2, 6.0), (3, 9.0), (4, 7.0)]
-    assert ranked[3] == [(4, 5.0), (0, 4.0), (1, 3.0)]  # 0 and 1 are both about 1.6x: one band, listed order
+    assert ranked[3] == [(4, 5.0), (0, 4.0), (1, 3.0)]  # 0 and 1 both about 1.6x: as listed
     assert rank_by_scale(pairs, cams, 0) == pairs
     assert all(sorted(ranked[r]) == sorted(pairs[r]) for r in pairs)
