@@ -31,16 +31,15 @@ DEFAULT_SCALE_LIMIT = 1.25
 
 def focal(cam: Camera) -> float:
     """The geometric mean of the focal lengths in pixels."""
-    return float(np.sqrt(abs(cam.intrinsic[0, 0] * cam.intrinsic[1, 1])))
+    return float(np.sqrt(cam.intrinsic[0, 0] * cam.intrinsic[1, 1]))
 
 
 def magnification(ref: Camera, src: Camera, depths: np.ndarray) -> np.ndarray:
     """How much larger the source images a point than the reference does, for points on the
     reference's principal ray at ``depths`` ``(D,)``: ``(f_src / z_src) / (f_ref / d)`` -> ``(D,)``;
     NaN where the point is at or behind the source camera."""
-    kinv = np.linalg.inv(ref.intrinsic.astype(np.float64))
-    ray = kinv @ np.array([ref.intrinsic[0, 2], ref.intrinsic[1, 2], 1.0])
-    points = camera_to_world(depths[:, None] * ray[None] / ray[2], ref.extrinsic.astype(np.float64))
+    on_axis = np.stack([np.zeros_like(depths), np.zeros_like(depths), depths], 1)  # the principal point's ray
+    points = camera_to_world(on_axis, ref.extrinsic.astype(np.float64))
     z = world_to_camera(points, src.extrinsic.astype(np.float64))[:, 2]
     with np.errstate(divide="ignore", invalid="ignore"):
         return np.where(z > 0, (focal(src) / z) / (focal(ref) / depths), np.nan)
@@ -50,9 +49,7 @@ def scale_change(ref: Camera, src: Camera) -> float:
     """The factor (>= 1, either way) between the scales at which the two views image the
     reference's scene: the median over depths spaced in log depth across the reference's depth
     range of :func:`magnification` or its inverse; infinite where the source sees none of them."""
-    lo = max(ref.depth_min, 1e-6 * ref.depth_max)
-    depths = np.geomspace(lo, max(ref.depth_max, lo * (1 + 1e-6)), DEPTH_SAMPLES)
-    m = magnification(ref, src, depths)
+    m = magnification(ref, src, np.geomspace(ref.depth_min, ref.depth_max, DEPTH_SAMPLES))
     m = m[np.isfinite(m) & (m > 0)]
     return float(np.exp(np.median(np.abs(np.log(m))))) if m.size else float("inf")
 
