@@ -466,3 +466,21 @@ def test_sources_are_ranked_by_scale_and_an_older_folder_keeps_only_maps_with_th
     for bad in (1.0, 0.5, -2.0, float("nan"), float("inf")):
         with pytest.raises(OptionsError, match="source_scale"):
             InferOptions(source_scale=bad).validate()
+
+
+def test_scale_ranking_sees_the_images_as_the_network_does(tmp_path):
+    """View 3 is view 0's camera with a photo of twice the resolution (focal lengths doubled): kept at
+    its size it images the scene 2x larger and goes last; with --max-size bringing it down to the
+    others' size it images the scene as view 0 does and keeps its place."""
+    from supermvs_deploy.infer import plan_scene
+    from supermvs_deploy.scene import write_cam, write_image, write_pair
+
+    scene = write_tiny_scene(tmp_path / "scene", n_views=4, height=64, width=64)
+    cam = read_cam(scene / "cams" / "00000000_cam.txt")
+    write_cam(scene / "cams" / "00000003_cam.txt", cam.scaled(2.0, 2.0))
+    write_image(scene / "images" / "00000003.png", np.random.default_rng(1).random((128, 128, 3)))
+    write_pair(scene / "pair.txt", {0: [(3, 9.0), (1, 8.0), (2, 7.0)], 1: [(0, 9.0)], 2: [(0, 9.0)], 3: [(0, 9.0)]})
+    for max_size, first in ((None, 1), ((64, 64), 3)):
+        opts = InferOptions(views=3, max_size=max_size)
+        plan = plan_scene(scene, tmp_path / f"run{first}", opts, warn=lambda m: None)
+        assert plan.pairs[0][0][0] == first, max_size
