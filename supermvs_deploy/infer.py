@@ -234,24 +234,25 @@ def _padded(out: Path, views) -> bool:
     return isinstance(views, int) and any(0 < len(pairs.get(v, [])) < views - 1 for v in finished)
 
 
-def check_source_order(out: Path, pairs: dict, views: int):
-    """Stop (one line) a resumed run into a folder whose ``maps.json`` predates source ranking
-    (:func:`~supermvs_deploy.view_selection.rank_by_scale`: the maps used the pair list's order)
-    where a finished map would now get other views from ``pairs``."""
+def reranked_views(listed: dict, ranked: dict, views: int) -> set[int]:
+    """The references whose map gets another set of views from ``ranked`` than from ``listed``."""
+    return {v for v in ranked if set(map_views(v, listed, views)) != set(map_views(v, ranked, views))}
+
+
+def check_source_order(out: Path, reranked: set[int]):
+    """Stop (one line) a resumed run into a folder whose maps were made in the pair list's order (its
+    ``maps.json`` predates source ranking, or there is none) where a finished map is among the
+    ``reranked`` references (:func:`reranked_views`): its views would differ now."""
     before = read_made_with(out)
-    if before is None or "source_scale" in before["made_with"]:
-        return
-    finished = [int(p.stem) for p in finished_files(out / "depth", "*.pfm") if p.stem.isdigit()]
-    if not finished:
-        return
-    try:
-        old = read_pair(out / "pair.txt", warn=lambda m: None)
-    except SceneError:
-        old = {}  # cannot tell: do not keep them silently
-    if any(set(map_views(v, old, views)) != set(map_views(v, pairs, views)) for v in finished if v in pairs):
-        raise OptionsError(f"{out}: its finished depth maps used the pair list's sources in its order, where this run "
-                           "ranks them by scale; pass --overwrite to redo them, --source-scale 0 to keep the old "
-                           "order, or choose another output folder")
+    if before is not None and "source_scale" in before["made_with"]:
+        return  # stale_maps compares the factors
+    finished = {int(p.stem) for p in finished_files(out / "depth", "*.pfm") if p.stem.isdigit()}
+    changed = sorted(finished & reranked)
+    if changed:
+        raise OptionsError(f"{out}: its finished depth maps took pair.txt's sources in its order, where this run "
+                           f"ranks them by scale (other views for {len(changed)} of them, view {changed[0]} first); "
+                           "pass --overwrite to redo them, --source-scale 0 to keep the order, or choose another "
+                           "output folder")
 
 
 def check_made_with(out: Path, record: dict, overwrite: bool) -> bool:
@@ -321,10 +322,11 @@ def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print, model_info: d
                 sizes[vid] = size
     targets = {vid: network_size(*sizes[vid], opts.max_size) for vid in sizes}
     pairs = {vid: [(s, sc) for s, sc in scene.pairs.get(vid, []) if s in sizes] for vid in sizes}
-    cameras = {vid: prepared_camera(scene.views[vid].camera, sizes[vid], targets[vid]) for vid in sizes}
-    pairs = rank_by_scale(pairs, cameras, opts.source_scale)
+    ranked = rank_by_scale(pairs, lambda v, ref: prepared_camera(scene.views[v].camera, sizes[v], targets[ref]),
+                           opts.source_scale)
     if not opts.overwrite:
-        check_source_order(out, pairs, opts.views)
+        check_source_order(out, reranked_views(pairs, ranked, opts.views))
+    pairs = ranked
     todo, skipped = [], []
     for vid in sorted(sizes):
         if not opts.overwrite and (out / "depth" / f"{vid:08d}.pfm").is_file():

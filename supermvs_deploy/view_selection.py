@@ -2,7 +2,7 @@
 at another scale than the reference moved behind the others.
 
 Conventions: extrinsics are 4x4 world-to-camera, intrinsics in pixels of the images the network
-sees (after resizing), depth is the camera-space z.
+sees (after resizing to the reference's size), depth is the camera-space z.
 
 Why: the network compares a reference pixel's features with the source's features at the
 re-projected point, each computed at its own view's scale. A source much nearer the surface (or
@@ -47,22 +47,24 @@ def magnification(ref: Camera, src: Camera, depths: np.ndarray) -> np.ndarray:
 
 def scale_change(ref: Camera, src: Camera) -> float:
     """The factor (>= 1, either way) between the scales at which the two views image the
-    reference's scene: the median over depths spaced in log depth across the reference's depth
-    range of :func:`magnification` or its inverse; infinite where the source sees none of them."""
+    reference's scene: ``exp(median |log m|)`` of the :func:`magnification` ``m`` at depths spaced
+    in log depth across the reference's depth range; infinite where the source sees none of them."""
     m = magnification(ref, src, np.geomspace(ref.depth_min, ref.depth_max, DEPTH_SAMPLES))
     m = m[np.isfinite(m) & (m > 0)]
     return float(np.exp(np.median(np.abs(np.log(m))))) if m.size else float("inf")
 
 
-def rank_by_scale(pairs: dict, cameras: dict, limit: float) -> dict:
+def rank_by_scale(pairs: dict, camera, limit: float) -> dict:
     """``pairs`` (``{ref: [(source, score), ...]}``) with, in each list, the sources whose
     :func:`scale_change` from the reference exceeds ``limit`` moved after the others, both groups
-    in the list's order; ``cameras`` ``{view: Camera}`` as the network sees the views (after
-    resizing). ``limit`` 0 keeps the lists as they are."""
+    in the list's order. ``camera(view, ref)`` is the :class:`Camera` of ``view`` as the network
+    sees it in ``ref``'s depth map (every view of a map is resized to the reference's size, so a
+    photo of twice the resolution is no larger there; a longer focal length is). ``limit`` 0 keeps
+    the lists as they are."""
     if not limit:
         return {ref: list(lst) for ref, lst in pairs.items()}
     out = {}
     for ref, lst in pairs.items():
-        near = [scale_change(cameras[ref], cameras[s]) <= limit for s, _ in lst]
+        near = [scale_change(camera(ref, ref), camera(s, ref)) <= limit for s, _ in lst]
         out[ref] = [p for p, ok in zip(lst, near) if ok] + [p for p, ok in zip(lst, near) if not ok]
     return out

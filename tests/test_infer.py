@@ -463,15 +463,26 @@ def test_sources_are_ranked_by_scale_and_an_older_folder_keeps_only_maps_with_th
                 plan_scene(scene, out, InferOptions(views=3), warn=lambda m: None)
             assert "\n" not in str(err.value)
             assert 0 not in plan_scene(scene, out, InferOptions(views=3, source_scale=0), warn=lambda m: None).todo
+    shutil.rmtree(out)  # a folder from before maps.json: the same rule
+    write_pfm(out / "depth" / "00000000.pfm", np.ones((64, 64), np.float32))
+    with pytest.raises(OptionsError, match="ranks them by scale"):
+        plan_scene(scene, out, InferOptions(views=3), warn=lambda m: None)
+    shutil.rmtree(out)  # this toolkit's folder, resumed with another factor: other settings
+    write_made_with(out, made_with(scene, InferOptions(views=3), None), overwriting=False)
+    write_pfm(out / "depth" / "00000000.pfm", np.ones((64, 64), np.float32))
+    with pytest.raises(OptionsError, match=r"other settings \(source_scale 1.25 -> 1.5\)"):
+        plan_scene(scene, out, InferOptions(views=3, source_scale=1.5), warn=lambda m: None)
     for bad in (1.0, 0.5, -2.0, float("nan"), float("inf")):
         with pytest.raises(OptionsError, match="source_scale"):
             InferOptions(source_scale=bad).validate()
 
 
 def test_scale_ranking_sees_the_images_as_the_network_does(tmp_path):
-    """View 3 is view 0's camera with a photo of twice the resolution (focal lengths doubled): kept at
-    its size it images the scene 2x larger and goes last; with --max-size bringing it down to the
-    others' size it images the scene as view 0 does and keeps its place."""
+    """Every view of a map is resized to the reference's size: a photo from view 0's camera at twice
+    the resolution (focal lengths doubled) images the scene as view 0 does there and keeps its
+    place; one at the same resolution with twice the focal length (a zoom) goes last."""
+    from dataclasses import replace
+
     from supermvs_deploy.infer import plan_scene
     from supermvs_deploy.scene import write_cam, write_image, write_pair
 
@@ -479,8 +490,12 @@ def test_scale_ranking_sees_the_images_as_the_network_does(tmp_path):
     cam = read_cam(scene / "cams" / "00000000_cam.txt")
     write_cam(scene / "cams" / "00000003_cam.txt", cam.scaled(2.0, 2.0))
     write_image(scene / "images" / "00000003.png", np.random.default_rng(1).random((128, 128, 3)))
-    write_pair(scene / "pair.txt", {0: [(3, 9.0), (1, 8.0), (2, 7.0)], 1: [(0, 9.0)], 2: [(0, 9.0)], 3: [(0, 9.0)]})
-    for max_size, first in ((None, 1), ((64, 64), 3)):
-        opts = InferOptions(views=3, max_size=max_size)
-        plan = plan_scene(scene, tmp_path / f"run{first}", opts, warn=lambda m: None)
-        assert plan.pairs[0][0][0] == first, max_size
+    k = cam.intrinsic.copy()
+    k[0, 0] *= 2
+    k[1, 1] *= 2
+    write_cam(scene / "cams" / "00000002_cam.txt", replace(cam, intrinsic=k))
+    write_pair(scene / "pair.txt", {0: [(2, 9.0), (3, 8.0), (1, 7.0)], 1: [(0, 9.0)], 2: [(0, 9.0)], 3: [(0, 9.0)]})
+    for max_size in (None, (64, 64)):
+        plan = plan_scene(scene, tmp_path / f"run{max_size}", InferOptions(views=3, max_size=max_size),
+                          warn=lambda m: None)
+        assert [s for s, _ in plan.pairs[0]] == [3, 1, 2], max_size

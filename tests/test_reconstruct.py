@@ -173,3 +173,25 @@ def test_an_interrupted_inference_with_other_options_is_redone_not_refused(synth
     assert again.steps["infer"]["status"] == "ran"
     assert json.loads((ws / "run" / "run.json").read_text())["views"]["processed"] == list(range(6))
     assert read_made_with(ws / "run")["overwriting"] is False
+
+
+def test_maps_from_a_toolkit_before_the_source_ranking_are_redone(synth_scene, tmp_path):
+    """An interrupted inference whose maps.json predates the ranking (no source_scale): reconstruct
+    redoes every map rather than keep maps whose sources it cannot vouch for (or stop with advice
+    about flags it does not have)."""
+    from supermvs_deploy.infer import read_made_with
+
+    ws = tmp_path / "ws"
+    opts = ReconstructOptions()
+    reconstruct(synth_scene, ws, opts, open_backend=_backend([]), model_name="bundled", progress=False,
+                warn=lambda m: None)
+    (ws / "run" / "run.json").unlink()
+    (ws / "run" / "depth" / "00000002.pfm").unlink()
+    record = read_made_with(ws / "run")
+    del record["made_with"]["source_scale"]
+    (ws / "run" / "maps.json").write_text(json.dumps(record))
+    summary = reconstruct(synth_scene, ws, opts, open_backend=_backend([]), model_name="bundled", progress=False,
+                          warn=lambda m: None)
+    assert summary.steps["infer"]["status"] == "ran"
+    assert json.loads((ws / "run" / "run.json").read_text())["views"]["processed"] == list(range(6))
+    assert "source_scale" in read_made_with(ws / "run")["made_with"]

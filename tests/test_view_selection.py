@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from helpers import asym_camera
-from supermvs_deploy.view_selection import magnification, rank_by_scale, scale_change
+from supermvs_deploy.view_selection import DEPTH_SAMPLES, magnification, rank_by_scale, scale_change
 
 
 def _moved_along_axis(cam, distance):
@@ -36,6 +36,19 @@ def test_scale_change_is_a_factor_either_way_and_infinite_for_a_source_that_sees
     assert scale_change(ref, _moved_along_axis(ref, 10.0)) == float("inf")
 
 
+def test_scale_change_over_the_depth_range_of_sources_beside_and_ahead():
+    ref = replace(asym_camera(), depth_min=1.0, depth_max=4.0)
+    beside = replace(ref, extrinsic=ref.extrinsic.copy())
+    beside.extrinsic[:3, 3] += np.array([0.7, -0.4, 0.0])  # a baseline across the axis: every depth as far
+    assert scale_change(ref, beside) == pytest.approx(1.0)
+    # Half a unit ahead with 0.8x the focal length: m(d) = 0.8 d / (d - 0.5), 1.6x at d = 1 and 0.91x at
+    # d = 4, so the change is taken on |log m| (a median of log m would let the two sides cancel).
+    ahead = _moved_along_axis(ref, 0.5)
+    ahead = replace(ahead, intrinsic=ahead.intrinsic * np.array([[0.8], [0.8], [1.0]]))
+    d = np.geomspace(1.0, 4.0, DEPTH_SAMPLES)
+    assert scale_change(ref, ahead) == pytest.approx(np.exp(np.median(np.abs(np.log(0.8 * d / (d - 0.5))))))
+
+
 def test_sources_at_the_reference_scale_come_first_and_none_is_dropped():
     """Two rings as DTU's: the outer ring's references get outer-ring sources first, both groups in
     the pair list's order; the inner ring's lists are unchanged; limit 0 keeps every list."""
@@ -43,8 +56,8 @@ def test_sources_at_the_reference_scale_come_first_and_none_is_dropped():
     cams = {0: ref, 1: _moved_along_axis(ref, 0.05), 2: _moved_along_axis(ref, -0.02),
             3: _moved_along_axis(ref, 1.0), 4: _moved_along_axis(ref, 0.9)}  # 3, 4: the inner ring
     pairs = {0: [(3, 9.0), (1, 8.0), (4, 7.0), (2, 6.0)], 3: [(4, 5.0), (0, 4.0), (1, 3.0)]}
-    ranked = rank_by_scale(pairs, cams, 1.25)
+    ranked = rank_by_scale(pairs, lambda v, ref: cams[v], 1.25)
     assert ranked[0] == [(1, 8.0), (2, 6.0), (3, 9.0), (4, 7.0)]
     assert ranked[3] == [(4, 5.0), (0, 4.0), (1, 3.0)]  # 0 and 1 both about 1.6x: as listed
-    assert rank_by_scale(pairs, cams, 0) == pairs
+    assert rank_by_scale(pairs, lambda v, ref: cams[v], 0) == pairs
     assert all(sorted(ranked[r]) == sorted(pairs[r]) for r in pairs)
