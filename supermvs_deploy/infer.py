@@ -172,7 +172,7 @@ def made_with(scene_dir, opts: InferOptions, model_info: dict | None) -> dict:
             "views": opts.views, "max_size": list(opts.max_size) if opts.max_size else None,
             "depth_line": opts.depth_line, "masks": opts.masks and str(Path(opts.masks).resolve()),
             "sources": "unpadded",  # see map_views; records without it are from toolkits that padded
-            "source_scale": opts.source_scale}  # records without it: the pair list's order (check_source_order)
+            "source_scale": opts.source_scale}  # records without it: the pair list's order (see stale_maps)
 
 
 def _differences(before: dict, now: dict) -> list[str]:
@@ -207,19 +207,30 @@ def read_made_with(out: Path) -> dict | None:
         raise SceneError(path, f"unreadable ({exc!r}); pass --overwrite to redo the maps") from None
 
 
-def stale_maps(out: Path, record: dict) -> str | None:
+def stale_maps(out: Path, record: dict, reranked: set[int] | None = None) -> str | None:
     """Why ``out``'s finished depth maps cannot be kept for a run with ``record`` (:func:`made_with`):
     made with other settings, or an ``overwrite`` run was interrupted (the folder may hold maps of
     both kinds). None when they can: no finished map, or no ``maps.json`` (a folder from before it
-    existed, resumed as it always was)."""
+    existed, resumed as it always was) unless the source ranking changes a finished map's views.
+    ``reranked``: the references the ranking gives other views (:func:`reranked_views`); None where
+    not known, so that every finished map made before the ranking counts."""
     before = read_made_with(out)
-    if before is None or not finished_files(out / "depth", "*.pfm"):
+    finished = finished_files(out / "depth", "*.pfm")
+    if not finished:
         return None
-    if before["overwriting"]:
-        return "an --overwrite run into it was interrupted, so it may hold maps made both ways"
-    changed = _differences(before["made_with"], record)
-    if "sources" not in before["made_with"] and _padded(out, before["made_with"].get("views")):
-        changed.append("short source lists padded -> unpadded")
+    changed = []
+    if before is not None:
+        if before["overwriting"]:
+            return "an --overwrite run into it was interrupted, so it may hold maps made both ways"
+        changed = _differences(before["made_with"], record)
+        if "sources" not in before["made_with"] and _padded(out, before["made_with"].get("views")):
+            changed.append("short source lists padded -> unpadded")
+    if (before is None or "source_scale" not in before["made_with"]) and record["source_scale"]:
+        ids = {int(p.stem) for p in finished if p.stem.isdigit()}
+        n = len(ids if reranked is None else ids & reranked)
+        if n:
+            changed.append(f"pair.txt's order -> this run ranks them by scale, giving {n} finished maps other "
+                           "views; --source-scale 0 keeps the order")
     return f"its finished depth maps were made with other settings ({'; '.join(changed)})" if changed else None
 
 
@@ -239,30 +250,14 @@ def reranked_views(listed: dict, ranked: dict, views: int) -> set[int]:
     return {v for v in ranked if set(map_views(v, listed, views)) != set(map_views(v, ranked, views))}
 
 
-def check_source_order(out: Path, reranked: set[int]):
-    """Stop (one line) a resumed run into a folder whose maps were made in the pair list's order (its
-    ``maps.json`` predates source ranking, or there is none) where a finished map is among the
-    ``reranked`` references (:func:`reranked_views`): its views would differ now."""
-    before = read_made_with(out)
-    if before is not None and "source_scale" in before["made_with"]:
-        return  # stale_maps compares the factors
-    finished = {int(p.stem) for p in finished_files(out / "depth", "*.pfm") if p.stem.isdigit()}
-    changed = sorted(finished & reranked)
-    if changed:
-        raise OptionsError(f"{out}: its finished depth maps took pair.txt's sources in its order, where this run "
-                           f"ranks them by scale (other views for {len(changed)} of them, view {changed[0]} first); "
-                           "pass --overwrite to redo them, --source-scale 0 to keep the order, or choose another "
-                           "output folder")
-
-
-def check_made_with(out: Path, record: dict, overwrite: bool) -> bool:
+def check_made_with(out: Path, record: dict, overwrite: bool, reranked: set[int] | None = None) -> bool:
     """Stop (one line) a resumed run whose finished maps :func:`stale_maps` says cannot be kept.
     Returns whether the run replaces finished maps (``overwrite`` with maps there), so that
     ``maps.json`` flags the folder until it is done: killed half-way it holds maps of two runs,
     whatever made the caller overwrite (a rerun import leaves every setting here the same)."""
     if overwrite:
         return bool(finished_files(out / "depth", "*.pfm"))
-    why = stale_maps(out, record)
+    why = stale_maps(out, record, reranked)
     if why is not None:
         raise OptionsError(f"{out}: {why}; pass --overwrite to redo them, or choose another output folder")
     return False
@@ -303,7 +298,6 @@ def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print, model_info: d
     skipped unless ``opts.overwrite``); writes the run's ``pair.txt``."""
     out = Path(out_dir)
     record = made_with(scene_dir, opts, model_info)
-    mixing = check_made_with(out, record, opts.overwrite)
     scene = read_scene(scene_dir, depth_line=opts.depth_line, warn=warn)  # a bad cam or pair stops here, before any work
     sizes, failed = {}, {}
 
@@ -324,8 +318,7 @@ def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print, model_info: d
     pairs = {vid: [(s, sc) for s, sc in scene.pairs.get(vid, []) if s in sizes] for vid in sizes}
     ranked = rank_by_scale(pairs, lambda v, ref: prepared_camera(scene.views[v].camera, sizes[v], targets[ref]),
                            opts.source_scale)
-    if not opts.overwrite:
-        check_source_order(out, reranked_views(pairs, ranked, opts.views))
+    mixing = check_made_with(out, record, opts.overwrite, reranked_views(pairs, ranked, opts.views))
     pairs = ranked
     todo, skipped = [], []
     for vid in sorted(sizes):

@@ -33,7 +33,7 @@ from .colmap_export import ExportOptions, export_colmap, scene_names
 from .colmap_formats import MODEL_FILES
 from .colmap_import import ImportOptions, import_colmap, locate_model
 from .errors import OptionsError, SceneError
-from .formats import finished_files, write_text_atomic
+from .formats import write_text_atomic
 from .fusion import FuseOptions, fuse
 from .infer import InferOptions, infer_scene, made_with, read_made_with, stale_maps
 from .report import build_report
@@ -202,12 +202,9 @@ def reconstruct(input_path, workspace, opts: ReconstructOptions | None = None, o
     def infer():
         backend, info = open_backend()
         # A new scene or other options make every old depth map stale, and so does maps.json (an
-        # interrupted run has no run.json), and maps from a toolkit before the source ranking (infer
-        # would refuse them where the ranking changes a map's views; redoing them all is simpler here);
-        # otherwise finished views are kept.
-        before_ranking = "source_scale" not in maps.get("made_with", {}) and \
-            bool(finished_files(run_dir / "depth", "*.pfm"))
-        stale = bool(rec) and not same or maps.get("unreadable") or before_ranking or \
+        # interrupted run has no run.json; maps made before the source ranking count whole here, as
+        # no plan says which the ranking changes); otherwise finished views are kept.
+        stale = bool(rec) and not same or maps.get("unreadable") or \
             stale_maps(run_dir, made_with(scene_dir, opts.infer, {**info, "id": model_name})) is not None
         infer_opts = replace(opts.infer, overwrite=opts.infer.overwrite or ran or stale)
         return infer_scene(scene_dir, run_dir, backend, infer_opts, model_info={**info, "id": model_name},

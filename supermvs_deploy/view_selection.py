@@ -65,6 +65,7 @@ def rank_by_scale(pairs: dict, camera, limit: float) -> dict:
         return {ref: list(lst) for ref, lst in pairs.items()}
     out = {}
     for ref, lst in pairs.items():
-        near = [scale_change(camera(ref, ref), camera(s, ref)) <= limit for s, _ in lst]
+        own = camera(ref, ref)
+        near = [scale_change(own, camera(s, ref)) <= limit for s, _ in lst]
         out[ref] = [p for p, ok in zip(lst, near) if ok] + [p for p, ok in zip(lst, near) if not ok]
     return out
