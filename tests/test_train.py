@@ -11,7 +11,6 @@ import torch
 import train
 from supermvs_deploy.formats import read_pfm, write_pfm
 from supermvs_deploy.geometry import project_points
-from supermvs_deploy.runner import cpu_runs_bf16
 from supermvs_deploy.scene import read_mask, read_scene
 from supermvs_deploy.synth import SynthOptions, synthesize
 
@@ -145,6 +144,20 @@ def test_plane_cross_entropy_prefers_the_right_planes():
 
 
 
+def test_a_step_with_an_overflowing_gradient_is_skipped():
+    layer = torch.nn.Linear(2, 1)
+    torch.nn.init.constant_(layer.weight, 1e-3)
+    opt = torch.optim.Adam(layer.parameters(), lr=0.1)
+    before = [p.detach().clone() for p in layer.parameters()]
+    x = torch.tensor([[3e38, 1.0]])
+    loss = layer(x).sum()
+    assert torch.isfinite(loss) and not train.optimizer_step(layer, opt, loss)  # its gradient's norm overflows
+    assert all(torch.equal(a, b) for a, b in zip(before, layer.parameters())) and not opt.state
+    assert not train.optimizer_step(layer, opt, layer(x).sum() * float("nan"))
+    assert train.optimizer_step(layer, opt, layer(torch.ones(1, 2)).sum())
+    assert all(torch.isfinite(p).all() and not torch.equal(a, p) for a, p in zip(before, layer.parameters()))
+
+
 def test_few_training_steps_then_resume_from_the_snapshot(tmp_path):
     out, snap = tmp_path / "run", tmp_path / "snap.pt"
     common = ["--out", str(out), "--mix", "synth=1", "--synth-style", "varied", "--heldout", "synth",
@@ -157,7 +170,7 @@ def test_few_training_steps_then_resume_from_the_snapshot(tmp_path):
 
     model, meta = load_model(out / "model.pt")
     assert meta["step"] == 2 and len(meta["heldout"]["synth_median"]) == 4
-    assert meta["precision"] == ("bf16" if cpu_runs_bf16() else "fp32")  # --precision auto, as resolved here
+    assert meta["precision"] == ("bf16" if train.trains_bf16() else "fp32")  # --precision auto, as resolved here
     assert all(np.isfinite(meta["heldout"]["synth_median"]))
     assert model.cfg.regression_window == (2, 0, 0, 0)  # the options reach the checkpoint's configuration
     assert model.cfg.initial_spacing == model.cfg.later_spacing == "log_depth"

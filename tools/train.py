@@ -47,9 +47,10 @@ within 1 %.
 Resumable: ``OUT/last.pt`` (model, optimizer, step, configuration). ``--snapshot FILE`` also keeps a small
 float16 copy of the weights and step (for committing; a run with no ``OUT/last.pt`` resumes from
 it with a fresh optimizer). Every ``--eval-every`` steps held-out errors go to ``OUT/log.jsonl`` and the
-weights to ``OUT/model.pt`` and ``OUT/model_stepN.pt``. bf16 autocast on a CPU that runs bf16 natively,
-fp32 elsewhere (``--precision``): bf16 crops are limited to ``BF16_MAX_PIXELS`` (192x256) because
-larger bf16 backward steps segfault in torch 2.13.0+cpu.
+weights to ``OUT/model.pt`` and ``OUT/model_stepN.pt``. bf16 autocast on a CPU with AMX, fp32
+elsewhere (``--precision``): bf16 crops are limited to ``BF16_MAX_PIXELS`` (192x256) because
+larger bf16 backward steps segfault in torch 2.13.0+cpu. A step whose gradient norm is not finite
+is skipped (``optimizer_step``), so one overflowing bf16 backward cannot turn the weights into NaN.
 """
 
 from __future__ import annotations
@@ -73,7 +74,6 @@ from supermvs_deploy.errors import OptionsError
 from supermvs_deploy.evaluate import sparsification_ratio
 from supermvs_deploy.formats import read_pfm
 from supermvs_deploy.prepare import network_size, prepare_view, stage_projections
-from supermvs_deploy.runner import cpu_runs_bf16
 from supermvs_deploy.scene import Camera, read_image_u8, read_mask, read_scene
 from supermvs_deploy.synth import SynthOptions, render
 from supermvs_export.checkpoint import (calibrate_batchnorm, load_model, save_checkpoint, saved_config,
@@ -556,6 +556,35 @@ def evaluate(model, sets) -> dict:
     return rec
 
 
+def trains_bf16() -> bool:
+    """Whether ``--precision auto`` trains in bf16 here: only on a CPU with AMX.
+
+    On an AVX512-BF16 CPU without AMX (an AMD EPYC) a bf16 step took 8.7 s against fp32's 4.2 s
+    (192x256), and a 3D convolution's bf16 backward gave weight gradients of 1e35 on the first
+    steps from random weights; with AMX (a Xeon) bf16 took 0.9 s a step.
+    """
+    return bool(getattr(torch.cpu, "_is_amx_tile_supported", lambda: False)())
+
+
+def optimizer_step(model, opt, loss, max_norm: float = 5.0) -> bool:
+    """Back-propagate ``loss`` and step, with the gradient norm clipped to ``max_norm``.
+
+    Skipped (weights and optimizer state untouched) where the loss or the gradient norm is not
+    finite: clipping an infinite norm multiplies the gradient by 0, which makes NaN of any infinite
+    entry. Returns whether the step was taken.
+    """
+    opt.zero_grad(set_to_none=True)
+    if not torch.isfinite(loss):
+        return False
+    loss.backward()
+    norm = torch.nn.utils.clip_grad_norm_(model.parameters(), max_norm)
+    if not torch.isfinite(norm):
+        opt.zero_grad(set_to_none=True)
+        return False
+    opt.step()
+    return True
+
+
 def train_mode(model, frozen_bn: bool):
     """Training mode; with ``frozen_bn`` BatchNorm keeps normalising with its stored statistics.
 
@@ -694,9 +723,8 @@ def main(argv=None):
     ap.add_argument("--eval-every", type=int, default=1000)
     ap.add_argument("--heldout", default="synth,relief,hololens,dtu", help="validation sets to score at each evaluation")
     ap.add_argument("--precision", choices=["auto", "bf16", "fp32"], default="auto",
-                    help="auto: bf16 autocast where the CPU runs bf16 natively (AVX512-BF16 or AMX) and the crop "
-                         "is within BF16_MAX_PIXELS, else fp32 (emulated bf16 took 2.5x fp32's time on an "
-                         "AVX2-only CPU)")
+                    help="auto: bf16 autocast where the CPU has AMX (trains_bf16) and the crop is within "
+                         "BF16_MAX_PIXELS, else fp32")
     ap.add_argument("--threads", type=int, default=None)
     ap.add_argument("--calibration-samples", type=int, default=8,
                     help="whole samples per source averaged for the final BatchNorm statistics (2 at interim evaluations)")
@@ -713,8 +741,8 @@ def main(argv=None):
     if args.threads:
         torch.set_num_threads(args.threads)
     h, w = (int(x) for x in args.size.split("x"))
-    if args.precision == "auto":  # bf16 only where it is native and the crop is one it runs at
-        args.precision = "bf16" if cpu_runs_bf16() and h * w <= BF16_MAX_PIXELS else "fp32"
+    if args.precision == "auto":  # bf16 only where it pays and the crop is one it runs at
+        args.precision = "bf16" if trains_bf16() and h * w <= BF16_MAX_PIXELS else "fp32"
         print(f"precision: {args.precision}", flush=True)
     if args.precision == "bf16" and h * w > BF16_MAX_PIXELS:
         # torch 2.13's CPU backward crashed the process (segmentation fault) in bf16 from 256x256 and
@@ -793,6 +821,7 @@ def main(argv=None):
         return 0
     t_start = t_last = time.time()
     recent: dict = {}  # source -> stage-4 training errors since the last log line
+    skipped = 0  # steps since the last log line whose loss or gradient was not finite
     while step < args.steps:
         rng = np.random.default_rng([args.seed, step])
         name = names[int(rng.choice(len(names), p=weights))]
@@ -805,19 +834,15 @@ def main(argv=None):
         terms = stage_losses(depths, vols, gt, no_surface, inputs[3], inputs[4], args.ce_weight, args.flat_weight,
                              args.l1_beta)
         loss = sum(wt * t[0] for wt, t in zip(STAGE_WEIGHTS, terms))
-        opt.zero_grad(set_to_none=True)
-        if torch.isfinite(loss):
-            loss.backward()
-            torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
-            opt.step()
+        skipped += not optimizer_step(model, opt, loss)
         step += 1
         recent.setdefault(name, []).append(terms[-1][1])
         if step % 20 == 0:
             rec = {"step": step, "source": name, "loss": round(float(loss.detach()), 4), "lr": lr,
                    "train_median_err": [round(t[1], 5) for t in terms],
                    "recent_stage4_median": {k: round(float(np.nanmedian(v)), 5) for k, v in recent.items()},
-                   "s_per_step": round((time.time() - t_last) / 20, 3)}
-            recent = {}
+                   "s_per_step": round((time.time() - t_last) / 20, 3), "skipped_steps": skipped}
+            recent, skipped = {}, 0
             t_last = time.time()
             print(json.dumps(rec), flush=True)
             log.write(json.dumps(rec) + "\n")
