@@ -231,7 +231,16 @@ def export_cmd(checkpoint, out, opset, sampler):
                f"worst parity vs PyTorch {worst:.1e} (normalised)")
 
 
+def _source_scale(given):
+    """--source-scale as given, else the toolkit's default (imported here: numpy is not loaded for --help)."""
+    from supermvs_deploy.view_selection import DEFAULT_SCALE_LIMIT
+
+    return DEFAULT_SCALE_LIMIT if given is None else given
+
+
 VIEWS_HELP = "Views per depth map, the reference included (fewer where a view has fewer sources)."
+SOURCE_SCALE_HELP = ("Sources that image the scene at more than this factor of the view's own scale (either way) "
+                     "go after the others in its pair list; 0 keeps pair.txt's order. Default: 1.25.")
 
 
 @cli.command("infer")
@@ -263,9 +272,7 @@ VIEWS_HELP = "Views per depth map, the reference included (fewer where a view ha
 @click.option("--masks", default=None,
               help="Folder of object masks, NNNNNNNN.png per view at its image's size (object > 0, as DTU's): "
                    "depth and confidence are 0 outside them, so fusion leaves the background out.")
-@click.option("--source-scale", default=1.25, show_default=True,
-              help="Sources that image the scene at more than this factor of the view's own scale (either way) "
-                   "go after the others in its pair list; 0 keeps pair.txt's order.")
+@click.option("--source-scale", type=float, default=None, help=SOURCE_SCALE_HELP)
 @click.option("--cluster", default=None,
               help="Run on a Ray cluster: ray://HOST:PORT (Ray Client), HOST:PORT of its head, or auto (a cluster this "
                    "machine belongs to). The scene, the model, --masks and --out must be paths every node sees.")
@@ -283,7 +290,8 @@ def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite
     from .models import model_folder, open_backend
 
     opts = InferOptions(views=views, max_size=_size(max_size), overwrite=overwrite, depth_line=depth_line,
-                        feature_cache_mb=feature_cache_mb, masks=masks, source_scale=source_scale).validate()
+                        feature_cache_mb=feature_cache_mb, masks=masks, source_scale=_source_scale(source_scale)
+                        ).validate()
     if cluster:
         from supermvs_deploy.cluster import ClusterOptions, infer_on_ray
 
@@ -360,6 +368,7 @@ def sfm_cmd(photos, out, max_image_size, max_features, matcher, video, camera_mo
 @click.option("--views", default=5, show_default=True, help=VIEWS_HELP)
 @click.option("--max-size", default="864x1152", show_default=True,
               help="Largest size HxW the network sees (images are never upscaled; 1152x1600 is DTU's, 3x slower).")
+@click.option("--source-scale", type=float, default=None, help=SOURCE_SCALE_HELP)
 @_sfm_flags
 @click.option("--conf", default=0.5, show_default=True, help="Fusion: keep confidence above this.")
 @click.option("--min-views", default=3, show_default=True, help="Fusion: views that must agree, the reference included.")
@@ -371,8 +380,8 @@ def sfm_cmd(photos, out, max_image_size, max_features, matcher, video, camera_mo
 @click.option("--precision", type=click.Choice(["auto", "fp32", "bf16"]), default="auto", show_default=True)
 @click.option("--device", type=click.Choice(["cpu", "cuda"]), default="cpu", show_default=True)
 @click.option("--threads", type=int, default=None, help="CPU threads (default: all cores).")
-def reconstruct_cmd(input_path, out, model, views, max_size, max_image_size, max_features, matcher, video,
-                    camera_mode, guided_matching, conf, min_views, colmap_dense, masks, engine, precision, device,
+def reconstruct_cmd(input_path, out, model, views, max_size, source_scale, max_image_size, max_features, matcher,
+                    video, camera_mode, guided_matching, conf, min_views, colmap_dense, masks, engine, precision, device,
                     threads):
     """A folder of photos, a COLMAP workspace or an MVSNet scene to WS/fused.ply: runs what is needed
     (sfm, import, infer, fuse), each step skipped when it is already done, and prints a summary."""
@@ -386,7 +395,7 @@ def reconstruct_cmd(input_path, out, model, views, max_size, max_image_size, max
 
     opts = ReconstructOptions(
         sfm=_sfm_options(max_image_size, max_features, matcher, video, camera_mode, guided_matching, threads),
-        infer=InferOptions(views=views, max_size=_size(max_size)),
+        infer=InferOptions(views=views, max_size=_size(max_size), source_scale=_source_scale(source_scale)),
         fuse=FuseOptions(conf=conf, min_views=min_views), colmap_dense=colmap_dense, masks=masks).validate()
 
     def backend():

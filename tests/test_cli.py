@@ -77,3 +77,19 @@ def test_without_pycolmap_sfm_says_which_extra_and_pinhole_import_needs_none(tmp
                        "--out", tmp_path / "scene")
     assert proc.returncode == 0, proc.stderr
     assert len(read_scene(tmp_path / "scene").ids) == len(cams)
+
+
+def test_reconstruct_takes_the_source_ranking_factor(tmp_path, monkeypatch):
+    import supermvs_deploy.reconstruct as rec
+    from supermvs_deploy.view_selection import DEFAULT_SCALE_LIMIT
+
+    seen = []
+    monkeypatch.setattr(rec, "reconstruct", lambda path, out, opts, **kw: seen.append(opts.infer.source_scale))
+    monkeypatch.setattr(rec, "format_summary", lambda summary: "")
+    for flags, factor in (([], DEFAULT_SCALE_LIMIT), (["--source-scale", "0"], 0), (["--source-scale", "1.5"], 1.5)):
+        res = CliRunner().invoke(cli, ["reconstruct", str(tmp_path), "--out", str(tmp_path / "ws")] + flags)
+        assert res.exit_code == 0, res.output
+    assert seen == [DEFAULT_SCALE_LIMIT, 0, 1.5]
+    _one_line_error(CliRunner().invoke(cli, ["reconstruct", str(tmp_path), "--out", str(tmp_path / "ws"),
+                                             "--source-scale", "0.8"]), "source_scale: 0 (the pair list's order)")
+    assert f"Default: {DEFAULT_SCALE_LIMIT}." in " ".join(CliRunner().invoke(cli, ["infer", "--help"]).output.split())
