@@ -64,7 +64,7 @@ class DepthWorker:
         return os.getpid()
 
     def run(self, scene_dir: str, out_dir: str, targets: dict, pairs: dict, opts, refs: list[int]) -> dict:
-        from .infer import DepthMapper, ScenePlan, map_and_write
+        from .infer import DepthMapper, ScenePlan, map_and_write, map_is_finished
         from .scene import read_scene
 
         key = (scene_dir, out_dir)
@@ -73,7 +73,7 @@ class DepthWorker:
             self.mappers[key] = DepthMapper(ScenePlan(scene, targets, pairs, [], [], {}), self.backend, opts)
         mapper = self.mappers[key]
         out = Path(out_dir)
-        todo = [v for v in refs if opts.overwrite or not (out / "depth" / f"{v:08d}.pfm").is_file()]
+        todo = [v for v in refs if opts.overwrite or not map_is_finished(out, v)]
         per_piece: dict = {}
         done = map_and_write(mapper, todo, out, per_piece)
         stats = mapper.features.stats() if mapper.features is not None else None

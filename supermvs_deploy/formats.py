@@ -144,13 +144,8 @@ def write_text_atomic(path, text: str):
 
 # ---------------------------------------------------------------- PFM
 
-def read_pfm(path) -> np.ndarray:
-    """Read a PFM file into float32 ``(H, W)`` (``Pf``) or ``(H, W, 3)`` (``PF``), top row first."""
-    path = Path(path)
-    try:
-        raw = path.read_bytes()
-    except OSError as exc:
-        raise FormatError(path, f"cannot read: {exc.strerror or exc}") from None
+def _pfm_header(path: Path, raw: bytes) -> tuple[int, int, int, float, int]:
+    """``(channels, width, height, scale, data offset)`` of a PFM file's first bytes."""
     # Header: three whitespace-separated tokens lines, then exactly one whitespace byte.
     m = re.match(rb"(P[Ff])\s+(\d+)\s+(\d+)\s+([-+0-9.eE]+)\s", raw)
     if m is None:
@@ -163,14 +158,38 @@ def read_pfm(path) -> np.ndarray:
         raise FormatError(path, "not a PFM file (bad scale)") from None
     if width <= 0 or height <= 0 or scale == 0:
         raise FormatError(path, f"bad PFM header (size {width}x{height}, scale {scale})")
+    return channels, width, height, scale, m.end()
+
+
+def read_pfm(path) -> np.ndarray:
+    """Read a PFM file into float32 ``(H, W)`` (``Pf``) or ``(H, W, 3)`` (``PF``), top row first."""
+    path = Path(path)
+    try:
+        raw = path.read_bytes()
+    except OSError as exc:
+        raise FormatError(path, f"cannot read: {exc.strerror or exc}") from None
+    channels, width, height, scale, offset = _pfm_header(path, raw)
     dtype = "<f4" if scale < 0 else ">f4"
     count = width * height * channels
-    body = raw[m.end():]
+    body = raw[offset:]
     if len(body) < 4 * count:
         raise FormatError(path, f"truncated PFM: {len(body)} data bytes, expected {4 * count}")
     data = np.frombuffer(body, dtype=dtype, count=count).astype(np.float32)
     shape = (height, width, 3) if channels == 3 else (height, width)
     return np.ascontiguousarray(np.flipud(data.reshape(shape)))
+
+
+def pfm_is_whole(path) -> bool:
+    """Whether ``path`` is a PFM file with all the data its header announces, from its header and
+    size alone (the data is not read): a write cut short by a crash leaves less."""
+    path = Path(path)
+    try:
+        with open(path, "rb") as f:
+            head = f.read(128)
+        channels, width, height, _, offset = _pfm_header(path, head)
+        return path.stat().st_size >= offset + 4 * width * height * channels
+    except (OSError, FormatError):
+        return False
 
 
 def write_pfm(path, image: np.ndarray):

@@ -48,7 +48,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import OptionsError, SceneError, SupermvsError
-from .formats import finished_files, folder_lock, remove_stale_temporaries, write_pfm, write_text_atomic
+from .formats import finished_files, folder_lock, pfm_is_whole, remove_stale_temporaries, write_pfm, write_text_atomic
 from .memory import peak_rss_mb
 from .prepare import network_size, prepare_view, prepared_camera, stage_projections
 from .runner import FUSED, FeatureCache, run_cascade, run_chain
@@ -157,6 +157,12 @@ def _write_view(out: Path, name: str, image, cam, depth, conf):
     write_pfm(out / "confidence" / f"{name}.pfm", conf)
     write_image(out / "preview" / f"{name}.png", depth_preview(depth, conf, cam.depth_min, cam.depth_max))
     write_pfm(out / "depth" / f"{name}.pfm", depth)  # last: its presence marks the view finished
+
+
+def map_is_finished(out: Path, vid: int) -> bool:
+    """Whether view ``vid``'s depth map (written last) and confidence map in ``out`` are there and
+    whole: after a crash the disk may hold a renamed file without all its data (nothing is synced)."""
+    return all(pfm_is_whole(out / kind / f"{vid:08d}.pfm") for kind in ("depth", "confidence"))
 
 
 MADE_WITH = "maps.json"
@@ -322,12 +328,15 @@ def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print, model_info: d
     pairs = ranked
     todo, skipped = [], []
     for vid in sorted(sizes):
-        if not opts.overwrite and (out / "depth" / f"{vid:08d}.pfm").is_file():
+        depth = out / "depth" / f"{vid:08d}.pfm"
+        if not opts.overwrite and map_is_finished(out, vid):
             skipped.append(vid)
         elif not pairs[vid]:
             failed[vid] = f"view {vid} has no readable source view in pair.txt"
             warn(f"warning: skipping view {vid}: no readable source view in pair.txt")
         else:
+            if not opts.overwrite and depth.exists():
+                warn(f"warning: {depth} or its confidence map is not whole; computing view {vid} again")
             todo.append(vid)
     if opts.masks is not None:
         with ThreadPoolExecutor(max_workers=2) as pool:

@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from supermvs_deploy.errors import FormatError
-from supermvs_deploy.formats import atomic_path, finished_files, read_pfm, read_ply, write_pfm, write_ply
+from supermvs_deploy.formats import atomic_path, finished_files, pfm_is_whole, read_pfm, read_ply, write_pfm, write_ply
 
 
 @pytest.mark.parametrize("shape", [(7, 5), (4, 6, 3)])
@@ -28,6 +28,14 @@ def test_pfm_malformed(tmp_path, data, fault):
     with pytest.raises(FormatError, match=fault) as err:
         read_pfm(tmp_path / "x.pfm")
     assert "x.pfm" in str(err.value)
+
+
+@pytest.mark.parametrize("data,whole", [(b"Pf\n4 3\n-1.0\n" + b"\0" * 48, True), (b"PF\n4 3\n-1.0\n" + b"\0" * 143, False),
+                                        (b"Pf\n4 3\n-1.0\n" + b"\0" * 47, False), (b"P6\n4 3\n255\n", False), (b"", False)])
+def test_a_pfm_is_whole_when_it_has_the_data_its_header_announces(tmp_path, data, whole):
+    (tmp_path / "x.pfm").write_bytes(data)
+    assert pfm_is_whole(tmp_path / "x.pfm") is whole
+    assert not pfm_is_whole(tmp_path / "missing.pfm")
 
 
 def test_ply_round_trip_with_normals_and_colors(tmp_path):

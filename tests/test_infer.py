@@ -46,6 +46,16 @@ def test_run_folder_layout_and_resume(exported, synth_scene, tmp_path):
     assert os.stat(out / "depth" / "00000000.pfm").st_mtime_ns == stamp
     (out / "depth" / "00000004.pfm").unlink()  # an interrupted view
     assert infer_scene(synth_scene, out, backend, InferOptions(views=3), progress=False).processed == [4]
+    # maps a crash left short (renamed before the disk had their data): computed again, said so
+    for kind, vid in (("depth", 1), ("confidence", 3)):
+        path = out / kind / f"{vid:08d}.pfm"
+        path.write_bytes(path.read_bytes()[:-4])
+    warnings = []
+    rep4 = infer_scene(synth_scene, out, backend, InferOptions(views=3), progress=False, warn=warnings.append)
+    assert rep4.processed == [1, 3] and read_pfm(out / "confidence" / "00000003.pfm").shape == depth.shape
+    assert [w for w in warnings if "not whole" in w] == [
+        f"warning: {out / 'depth' / f'{v:08d}.pfm'} or its confidence map is not whole; computing view {v} again"
+        for v in (1, 3)]
     rep3 = infer_scene(synth_scene, out, backend, InferOptions(views=3, overwrite=True), progress=False)
     assert rep3.processed == list(range(6))
     assert not [p for p in out.rglob(".*")]  # no temporaries
