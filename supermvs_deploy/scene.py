@@ -100,6 +100,8 @@ class Scene:
 
 # ---------------------------------------------------------------- cams
 
+FLOAT32_MAX = float(np.finfo(np.float32).max)
+
 def _numbers(path, line: str, count: int | None, what: str) -> list[float]:
     try:
         values = [float(x) for x in line.split()]
@@ -109,6 +111,8 @@ def _numbers(path, line: str, count: int | None, what: str) -> list[float]:
         raise SceneError(path, f"{what}: expected {count} numbers, found {len(values)} in {line.strip()!r}")
     if not all(math.isfinite(v) for v in values):
         raise SceneError(path, f"{what}: NaN or infinite value in {line.strip()!r}")
+    if not all(abs(v) <= FLOAT32_MAX for v in values):  # the graphs compute in float32
+        raise SceneError(path, f"{what}: a value beyond float32's range in {line.strip()!r}")
     return values
 
 
@@ -156,6 +160,8 @@ def parse_cam(text: str, path="<cam>", depth_line: str = "interval", depth_num: 
         raise SceneError(path, f"depth_min must be positive (in front of the camera), found {dmin:g}")
     if not dmax > dmin:
         raise SceneError(path, f"inverted or empty depth range: depth_min {dmin:g}, depth_max {dmax:g}")
+    if not dmax <= FLOAT32_MAX:
+        raise SceneError(path, f"depth_max {dmax:g} is beyond float32's range")
     return Camera(extrinsic=ext, intrinsic=k, depth_min=float(dmin), depth_max=float(dmax), depth_num=int(num))
 
 
@@ -241,6 +247,8 @@ def read_pair(path, warn=print) -> dict[int, list[tuple[int, float]]]:
             if src == ref:
                 dropped_self += 1
                 continue
+            if any(src == s for s, _ in srcs):  # it would count twice in the map's variance
+                raise SceneError(path, f"source {src} listed twice for view {ref}")
             srcs.append((src, score))
         if any(score > 0 for _, score in srcs):
             dropped_zero += sum(score <= 0 for _, score in srcs)

@@ -45,6 +45,8 @@ def test_cam_depth_lines(line, mode, expect):
     (EXT + INT + "5 0.1 10 2\n", "inverted"),
     (EXT + INT + "5\n", "expected 2 to 4"),
     (EXT + INT.replace("0 90 24", "0 90") + "1 2\n", "expected 3 numbers"),
+    (EXT + INT + "473 2.5 192 1e308\n", "beyond float32's range"),  # float32 graphs: NaN depth maps
+    (EXT + INT + "1 1e37 192\n", "depth_max 1.91e\\+39 is beyond float32's range"),
 ])
 def test_cam_malformed(tmp_path, text, fault):
     p = tmp_path / "00000003_cam.txt"
@@ -73,6 +75,7 @@ def test_pair_round_trip(tmp_path):
     ("2\n0\n1 1 1.0\n", "ends early"),
     ("2\n0\n1 1 abc\n1\n1 0 1\n", "expected a score"),
     ("2\n0\n1 1 1.0\n0\n1 1 1\n", "listed twice"),
+    ("3\n0\n2 1 1.0 1 0.5\n1\n1 0 1\n2\n1 0 1\n", "source 1 listed twice for view 0"),
     ("", "ends early"),
 ])
 def test_pair_malformed(tmp_path, text, fault):
