@@ -255,6 +255,9 @@ def _camera(path, cid, name, w, h, params, cams) -> ColmapCamera:
     if not (0 < w < 2**31 and 0 < h < 2**31):
         raise FormatError(path, f"camera {cid}: bad image size {w}x{h}")
     _finite(path, params, f"camera {cid}")
+    if name in _PINHOLE_LIKE and not all(params[i] > 0 for i in _PINHOLE_LIKE[name][:2]):
+        raise FormatError(path, f"camera {cid}: focal length must be positive, found "
+                                f"{', '.join(f'{params[i]:g}' for i in sorted(set(_PINHOLE_LIKE[name][:2])))}")
     return ColmapCamera(int(cid), name, int(w), int(h), params)
 
 

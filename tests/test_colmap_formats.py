@@ -81,6 +81,16 @@ def test_text_image_without_keypoints(tmp_path):
     np.testing.assert_allclose(model.cameras[1].intrinsic(), [[70, 0, 31.5], [0, 70, 23.5], [0, 0, 1]])
 
 
+@pytest.mark.parametrize("camera,found", [("1 SIMPLE_PINHOLE 64 48 0 32 24", "0"), ("1 PINHOLE 64 48 70 -71 32 24", "70, -71")])
+def test_a_camera_without_a_positive_focal_length_is_refused(tmp_path, camera, found):
+    (tmp_path / "cameras.txt").write_text(f"# c\n{camera}\n")
+    (tmp_path / "images.txt").write_text("# i\n1 1 0 0 0 0 0 1 1 a.png\n\n")
+    (tmp_path / "points3D.txt").write_text("")
+    with pytest.raises(FormatError, match=f"camera 1: focal length must be positive, found {found}$") as err:
+        read_model(tmp_path)
+    assert str(err.value).startswith(str(tmp_path / "cameras.txt"))
+
+
 def test_zero_distortion_is_a_pinhole():
     cam = ColmapCamera(1, "OPENCV", 64, 48, np.array([70, 71, 32, 24, 0, 0, 0, 0.0]))
     np.testing.assert_allclose(cam.intrinsic(), [[70, 0, 31.5], [0, 71, 23.5], [0, 0, 1]])
