@@ -473,18 +473,11 @@ def export_colmap_cmd(run_dir, out, scene_dir, min_confidence, input_type, text)
 @click.option("--max-points", default=300_000, show_default=True, help="Points the viewer gets (random subset).")
 def report_cmd(run_dir, out, scene_dir, cloud, eval_json, max_points):
     """One self-contained HTML page of a run: summary, gallery, error figures, a 3D viewer of the cloud."""
-    import json
     from pathlib import Path
 
-    from supermvs_deploy.errors import SceneError
-    from supermvs_deploy.report import ReportOptions, build_report
+    from supermvs_deploy.report import ReportOptions, build_report, read_cloud_eval
 
-    cloud_eval = None
-    if eval_json:
-        try:
-            cloud_eval = json.loads(Path(eval_json).read_text())
-        except (OSError, json.JSONDecodeError) as exc:
-            raise SceneError(eval_json, f"unreadable: {exc}") from None
+    cloud_eval = read_cloud_eval(eval_json) if eval_json else None
     out = out or str(Path(run_dir) / "report.html")
     info = build_report(run_dir, out, scene_dir=scene_dir, cloud_path=cloud, cloud_eval=cloud_eval,
                         options=ReportOptions(max_points=max_points), progress=True)

@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .errors import OptionsError, SceneError
 from .evaluate import EvalOptions, evaluate_clouds, format_cloud_metrics, sparsification_ratio
 from .formats import finished_files, read_pfm, write_text_atomic
 from .fusion import FuseOptions, fuse
@@ -30,8 +31,13 @@ def _with_ground_truth(run_dir: Path, scene_dir: Path):
     """Per finished view: its stem, predicted depth, ground truth at the prediction's size and the
     run's camera. Ground truth of another size (a scene processed to multiples of 64) is resized
     and cropped as the images were, without mixing depths."""
-    for p in finished_files(run_dir / "depth", "*.pfm"):
+    maps = finished_files(run_dir / "depth", "*.pfm")
+    if not maps:
+        raise SceneError(run_dir / "depth", "no depth maps to score (not a run folder?)")
+    for p in maps:
         pred = read_pfm(p)
+        if not np.isfinite(pred).all():
+            raise SceneError(p, "NaN or infinite depth")
         gt = read_pfm(scene_dir / "depth_gt" / p.name)
         if gt.shape != pred.shape:
             gt, _ = prepare_view(gt, read_cam(scene_dir / "cams" / f"{p.stem}_cam.txt"), pred.shape, nearest=True)
@@ -41,7 +47,11 @@ def _with_ground_truth(run_dir: Path, scene_dir: Path):
 def _range_errors(run_dir: Path, stem: str, pred, gt, cam) -> tuple[np.ndarray, np.ndarray]:
     """One view's absolute depth error where there is ground truth, as shares of its depth range,
     and the confidence there: ``(err (N,), conf (N,))``."""
-    conf = read_pfm(run_dir / "confidence" / f"{stem}.pfm")
+    path = run_dir / "confidence" / f"{stem}.pfm"
+    conf = read_pfm(path)
+    if conf.shape != pred.shape or not np.isfinite(conf).all():
+        raise SceneError(path, f"size {conf.shape} differs from the depth map's {pred.shape}" if conf.shape != pred.shape
+                         else "NaN or infinite confidence")
     valid = gt > 0
     return np.abs(pred - gt)[valid] / (cam.depth_max - cam.depth_min), conf[valid]
 
@@ -108,6 +118,8 @@ def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5) -> dict:
     ``sparsification`` is the mean error of the 50 % most confident pixels over the mean of all;
     ``matching``: medians of :func:`matching_errors` (None where it gives none).
     """
+    if not 0 <= conf_thresh <= 1:  # NaN too
+        raise OptionsError(f"conf: a confidence threshold in [0, 1], got {conf_thresh}")
     run_dir, scene_dir = Path(run_dir), Path(scene_dir)
     pairs = _best_sources(run_dir, scene_dir)
     per_view, matched = [], []

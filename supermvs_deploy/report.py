@@ -205,6 +205,17 @@ def _summary_rows(run: dict) -> list:
     return rows
 
 
+def read_cloud_eval(path) -> dict:
+    """The figures ``supermvs-eval --json`` wrote to ``path``, for :func:`build_report`'s ``cloud_eval``."""
+    try:
+        figures = json.loads(Path(path).read_text())
+    except (OSError, ValueError) as exc:  # JSON and UTF-8 decoding errors are ValueErrors
+        raise SceneError(path, f"unreadable: {exc}") from None
+    if not isinstance(figures, dict):
+        raise SceneError(path, "not a JSON object of figures (as supermvs-eval --json writes)")
+    return figures
+
+
 def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval: dict | None = None,
                  options: ReportOptions | None = None, progress: bool = False) -> ReportInfo:
     """Write the report page of ``run_dir`` to ``out_path`` (atomically) and say what it holds.

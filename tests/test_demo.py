@@ -5,6 +5,7 @@ import pytest
 
 from helpers import HOLOLENS
 from supermvs_deploy.demo import depth_errors, format_depth_errors, format_summary, matching_errors, run_demo
+from supermvs_deploy.errors import OptionsError, SceneError
 from supermvs_deploy.formats import read_pfm, write_pfm
 from supermvs_deploy.runner import OnnxBackend
 from supermvs_deploy.scene import read_cam
@@ -23,6 +24,17 @@ def test_depth_errors_measure_shares_of_the_range(synth_scene, tmp_path):
     e = depth_errors(run, synth_scene)
     assert e["all"]["median"] == pytest.approx(0.002, rel=1e-3) and e["all"]["within_1pct"] == 1.0
     assert 0.3 < e["confident_share"] < 0.7
+    for bad in (float("nan"), 1.5):
+        with pytest.raises(OptionsError, match="conf: a confidence threshold in"):
+            depth_errors(run, synth_scene, conf_thresh=bad)
+    with pytest.raises(SceneError, match="no depth maps to score"):
+        depth_errors(tmp_path / "nothing", synth_scene)
+    for kind, fault in (("confidence", "NaN or infinite confidence"), ("depth", "NaN or infinite depth")):
+        path = run / kind / "00000003.pfm"
+        write_pfm(path, np.where(np.eye(*gt.shape) > 0, np.nan, read_pfm(path)))
+        with pytest.raises(SceneError, match=fault) as err:
+            depth_errors(run, synth_scene)
+        assert str(err.value).startswith(str(path))
 
 
 def test_matching_errors_are_free_of_the_range(synth_scene, tmp_path):

@@ -12,7 +12,7 @@ from supermvs_deploy.errors import OptionsError, SceneError
 from supermvs_deploy.formats import read_pfm, write_pfm
 from supermvs_deploy.fusion import fuse
 from supermvs_deploy.report import (ReportOptions, build_report, camera_frusta, confidence_to_rgb, depth_to_rgb,
-                                    subsample_cloud)
+                                    read_cloud_eval, subsample_cloud)
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 
@@ -86,6 +86,18 @@ def test_missing_run_json_is_one_error(tmp_path):
     with pytest.raises(SceneError, match="run.json: missing file"):
         build_report(tmp_path, tmp_path / "r.html")
     assert not (tmp_path / "r.html").exists()
+
+
+@pytest.mark.parametrize("text,fault", [("[1, 2]", "not a JSON object of figures"), ("{1", "unreadable"),
+                                        (b"\xff{}", "unreadable")])
+def test_cloud_figures_that_are_not_an_object_are_one_error(tmp_path, text, fault):
+    path = tmp_path / "eval.json"
+    path.write_bytes(text if isinstance(text, bytes) else text.encode())
+    with pytest.raises(SceneError, match=fault) as err:
+        read_cloud_eval(path)
+    assert str(err.value).startswith(str(path))
+    path.write_text('{"f_score": 0.8}')
+    assert read_cloud_eval(path) == {"f_score": 0.8}
 
 
 @pytest.fixture(scope="module")
