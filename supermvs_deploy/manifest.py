@@ -148,7 +148,11 @@ def read_manifest(folder) -> dict:
             faults.append(f"{name}: {file.name} refers to external data {external[:3]} "
                           "(the exporter never writes any): refused")
         for kind in ("inputs", "outputs"):
-            declared = [(t.get("name"), t.get("shape")) for t in entry.get(kind, [])]
+            tensors = entry.get(kind, [])
+            if not (isinstance(tensors, list) and all(isinstance(t, dict) for t in tensors)):
+                faults.append(f"{name}: {kind} is not a list of tensors")
+                continue
+            declared = [(t.get("name"), t.get("shape")) for t in tensors]
             if declared != [(n, s) for n, s in expected[name][kind]]:
                 faults.append(f"{name}: {kind} {declared} differ from the contract")
     if faults:

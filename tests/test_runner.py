@@ -50,6 +50,11 @@ def test_manifest_contract_mismatch_is_refused(exported, tmp_path):
     (copy / "manifest.json").write_text(json.dumps(m))
     with pytest.raises(ModelContractError, match="differ from the contract"):
         OnnxBackend(copy)
+    for hostile in (5, "abc", [1, 2]):  # a traceback before
+        m["graphs"]["stage2"]["inputs"] = hostile
+        (copy / "manifest.json").write_text(json.dumps(m))
+        with pytest.raises(ModelContractError, match="stage2: inputs is not a list of tensors"):
+            OnnxBackend(copy)
     (copy / "manifest.json").unlink()
     with pytest.raises(ModelContractError, match="missing manifest"):
         OnnxBackend(copy)
