@@ -94,11 +94,14 @@ def folder_lock(folder, what: str):
     """Hold ``folder/run.lock`` exclusively while a step writes into ``folder``.
 
     An advisory ``flock``: the kernel releases it when the process ends, SIGKILL included, so a
-    killed run never leaves the folder locked. A second writer gets one :class:`SceneError`.
+    killed run never leaves the folder locked. A second writer gets one :class:`SceneError`. A
+    folder the lock created that holds nothing else when it is released (the step stopped before
+    writing anything) is removed again.
     """
     import fcntl
 
     folder = Path(folder)
+    created = not folder.exists()
     folder.mkdir(parents=True, exist_ok=True)
     f = open(folder / "run.lock", "a+")
     try:
@@ -114,6 +117,9 @@ def folder_lock(folder, what: str):
         yield
     finally:
         f.close()
+        if created and [p.name for p in folder.iterdir()] == ["run.lock"]:
+            (folder / "run.lock").unlink()
+            folder.rmdir()
 
 
 def remove_stale_temporaries(folder) -> int:

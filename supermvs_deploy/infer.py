@@ -320,7 +320,12 @@ def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print, model_info: d
                 warn(f"warning: skipping view {vid}: {size}")
             else:
                 sizes[vid] = size
-    targets = {vid: network_size(*sizes[vid], opts.max_size) for vid in sizes}
+    targets = {}
+    for vid in sizes:
+        try:
+            targets[vid] = network_size(*sizes[vid], opts.max_size)
+        except OptionsError as exc:  # too small to process: name the image
+            raise SceneError(scene.views[vid].image_path, str(exc)) from None
     pairs = {vid: [(s, sc) for s, sc in scene.pairs.get(vid, []) if s in sizes] for vid in sizes}
     ranked = rank_by_scale(pairs, lambda v, ref: prepared_camera(scene.views[v].camera, sizes[v], targets[ref]),
                            opts.source_scale)

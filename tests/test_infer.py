@@ -10,7 +10,7 @@ import pytest
 
 from helpers import HOLOLENS, cli_without_torch, write_masks, write_tiny_scene
 from supermvs_deploy.formats import finished_files, read_pfm
-from supermvs_deploy.errors import OptionsError
+from supermvs_deploy.errors import OptionsError, SceneError
 from supermvs_deploy.infer import InferError, InferOptions, infer_scene
 from supermvs_deploy.runner import OnnxBackend
 from supermvs_deploy.scene import read_cam, read_image
@@ -286,8 +286,8 @@ def test_masks_zero_depth_and_confidence_outside_the_object(exported, synth_scen
     write_masks(masks, {"00000004": np.zeros((64, 80), bool)})
     with pytest.raises(SceneError, match="00000004.png: mask is 80x64, its image 160x128"):
         infer_scene(synth_scene, tmp_path / "small", backend, InferOptions(views=3, masks=str(masks)), progress=False)
-    for run in ("missing", "small"):  # stopped while planning: not even pair.txt
-        assert sorted(p.name for p in (tmp_path / run).iterdir()) == ["run.lock"]
+    for run in ("missing", "small"):  # stopped while planning: not even the folder
+        assert not (tmp_path / run).exists()
     with pytest.raises(OptionsError, match="masks: not a folder"):
         InferOptions(masks=str(tmp_path / "nowhere")).validate()
 
@@ -399,6 +399,7 @@ def test_a_second_run_into_the_same_folder_is_refused(exported, synth_scene, tmp
     from supermvs_deploy.formats import folder_lock
 
     out = tmp_path / "run"
+    out.mkdir()  # a folder another run is writing into (one the lock made would go with it)
     with folder_lock(out, "supermvs-infer"):  # another run holds the folder
         with pytest.raises(SceneError, match="run.lock is held"):
             infer_scene(synth_scene, out, OnnxBackend(exported), InferOptions(views=3), progress=False)
@@ -465,7 +466,8 @@ def test_sources_are_ranked_by_scale_and_an_older_folder_keeps_only_maps_with_th
         shutil.rmtree(out)
         write_made_with(out, old, overwriting=False)
         write_pair(out / "pair.txt", listed)  # the older toolkit's run: the listed order
-        write_pfm(out / "depth" / f"{finished:08d}.pfm", np.ones((64, 64), np.float32))
+        for kind in ("confidence", "depth"):
+            write_pfm(out / kind / f"{finished:08d}.pfm", np.ones((64, 64), np.float32))
         if resumes:  # view 3's map used views 0 and 1 either way
             assert plan_scene(scene, out, InferOptions(views=3), warn=lambda m: None).todo
         else:
@@ -509,3 +511,14 @@ def test_scale_ranking_sees_the_images_as_the_network_does(tmp_path):
         plan = plan_scene(scene, tmp_path / f"run{max_size}", InferOptions(views=3, max_size=max_size),
                           warn=lambda m: None)
         assert [s for s, _ in plan.pairs[0]] == [3, 1, 2], max_size
+
+
+def test_an_image_too_small_to_process_is_named_and_leaves_no_folder(tmp_path):
+    scene = write_tiny_scene(tmp_path / "scene", n_views=3, height=48, width=64)  # under 64 rows
+    with pytest.raises(SceneError, match="00000000.png: size: a 48x64 image .* less than 64 pixels on a side"):
+        infer_scene(scene, tmp_path / "out" / "run", None, InferOptions(views=2), progress=False)
+    assert not (tmp_path / "out" / "run").exists()  # the lock's new folder is gone again
+    (tmp_path / "kept").mkdir()
+    with pytest.raises(SceneError):
+        infer_scene(scene, tmp_path / "kept", None, InferOptions(views=2), progress=False)
+    assert (tmp_path / "kept").is_dir()  # a folder that was there stays
