@@ -7,11 +7,16 @@ ends as one line on stderr with exit status 1, never a traceback.
 
 from __future__ import annotations
 
+import os
 import sys
 
 import click
 
 from supermvs_deploy.errors import EXPORT_EXTRA, SupermvsError
+
+# A damaged image is reported in one line by our readers; OpenCV's own log lines (a truncated PNG
+# gives two) would come before it. Read by OpenCV when first used, so before any command runs.
+os.environ.setdefault("OPENCV_LOG_LEVEL", "SILENT")
 
 
 def _size(value: str | None) -> tuple[int, int] | None:

@@ -10,7 +10,7 @@ from __future__ import annotations
 import importlib.util
 from pathlib import Path
 
-from supermvs_deploy.errors import EXPORT_EXTRA, DependencyError, SupermvsError
+from supermvs_deploy.errors import EXPORT_EXTRA, DependencyError, OptionsError, SupermvsError
 from supermvs_deploy.manifest import read_manifest, sha256
 
 
@@ -97,6 +97,8 @@ def open_backend(model, backend: str = "onnx", device: str = "cpu", sampler: str
                  threads: int | None = None, engine: str = "auto", precision: str = "auto", log=print):
     """``(backend object, model info for run.json)`` for ``--model``, ``--backend``, ``--engine``,
     ``--device`` and ``--precision``."""
+    if threads is not None and threads < 1:
+        raise OptionsError(f"threads: at least 1, got {threads}")
     path = Path(model) if model else bundled_model()
     if not path.exists():
         raise SupermvsError(f"{path}: model not found")

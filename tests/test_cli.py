@@ -1,3 +1,4 @@
+import os
 import subprocess
 import sys
 
@@ -93,3 +94,21 @@ def test_reconstruct_takes_the_source_ranking_factor(tmp_path, monkeypatch):
     _one_line_error(CliRunner().invoke(cli, ["reconstruct", str(tmp_path), "--out", str(tmp_path / "ws"),
                                              "--source-scale", "0.8"]), "source_scale: 0 (the pair list's order)")
     assert f"Default: {DEFAULT_SCALE_LIMIT}." in " ".join(CliRunner().invoke(cli, ["infer", "--help"]).output.split())
+
+
+def test_threads_below_one_are_one_line(tmp_path, synth_scene):
+    for threads in ("0", "-1"):
+        _one_line_error(CliRunner().invoke(cli, ["infer", "--scene", str(synth_scene), "--out", str(tmp_path / "run"),
+                                                 "--threads", threads]), f"threads: at least 1, got {threads}")
+    assert not (tmp_path / "run").exists()
+
+
+def test_opencv_adds_no_lines_of_its_own_about_a_damaged_image(tmp_path):
+    """Our readers say what is wrong with a truncated image in one line; OpenCV logged two more before it."""
+    write_image(tmp_path / "a.png", np.random.default_rng(0).random((16, 16, 3)))
+    (tmp_path / "a.png").write_bytes((tmp_path / "a.png").read_bytes()[:30])
+    code = ("import sys, supermvs_cli.main; from supermvs_deploy.scene import read_image\n"
+            "try: read_image(sys.argv[1])\nexcept Exception as exc: print(exc, file=sys.stderr)")
+    proc = subprocess.run([sys.executable, "-c", code, str(tmp_path / "a.png")], capture_output=True, text=True,
+                          env={k: v for k, v in os.environ.items() if k != "OPENCV_LOG_LEVEL"})
+    assert proc.stderr.strip().count("\n") == 0 and "a.png" in proc.stderr, proc.stderr
