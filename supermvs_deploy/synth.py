@@ -36,7 +36,7 @@ import numpy as np
 
 from ._open3d import require_open3d
 from .errors import OptionsError
-from .formats import write_pfm, write_ply, write_text_atomic
+from .formats import atomic_dir, write_pfm, write_ply, write_text_atomic
 from .geometry import depth_to_points, project_points, sample_bilinear
 from .scene import Camera, write_cam, write_image, write_pair
 
@@ -422,15 +422,18 @@ def render(opts: SynthOptions | None = None, progress: bool = False) -> Rendered
 
 def write_scene(out_dir, scene: RenderedScene, gt_points, gt_colors, meta: dict) -> Path:
     """Write a rendered scene in the layout of the module docstring: ``gt.ply`` from ``gt_points``
-    ``(M, 3)`` (scene units) and ``gt_colors`` ``(M, 3)``, ``scene.json`` from ``meta``."""
+    ``(M, 3)`` (scene units) and ``gt_colors`` ``(M, 3)``, ``scene.json`` from ``meta``. Whole or
+    not at all: into a temporary folder that then takes the place of ``out_dir``, which must be
+    empty, missing or an earlier scene (with its ``scene.json``)."""
     out = Path(out_dir)
-    for i, (img, cam, depth) in enumerate(zip(scene.images, scene.cameras, scene.depths)):
-        write_image(out / "images" / f"{i:08d}.png", img)
-        write_cam(out / "cams" / f"{i:08d}_cam.txt", cam)
-        write_pfm(out / "depth_gt" / f"{i:08d}.pfm", depth)
-    write_pair(out / "pair.txt", scene.pairs)
-    write_ply(out / "gt.ply", gt_points, colors=gt_colors)
-    write_text_atomic(out / "scene.json", json.dumps(meta, indent=2) + "\n")
+    with atomic_dir(out, "scene.json") as tmp:
+        for i, (img, cam, depth) in enumerate(zip(scene.images, scene.cameras, scene.depths)):
+            write_image(tmp / "images" / f"{i:08d}.png", img)
+            write_cam(tmp / "cams" / f"{i:08d}_cam.txt", cam)
+            write_pfm(tmp / "depth_gt" / f"{i:08d}.pfm", depth)
+        write_pair(tmp / "pair.txt", scene.pairs)
+        write_ply(tmp / "gt.ply", gt_points, colors=gt_colors)
+        write_text_atomic(tmp / "scene.json", json.dumps(meta, indent=2) + "\n")
     return out
 
 

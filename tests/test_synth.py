@@ -3,7 +3,7 @@ import re
 import numpy as np
 import pytest
 
-from supermvs_deploy.errors import OptionsError
+from supermvs_deploy.errors import OptionsError, SceneError
 from supermvs_deploy.formats import read_pfm, read_ply
 from supermvs_deploy.geometry import depth_to_points, project_points, sample_bilinear
 from supermvs_deploy.scene import read_image, read_scene
@@ -76,6 +76,23 @@ def test_deterministic_per_seed(tmp_path):
     for rel in ["images/00000001.png", "pair.txt", "cams/00000002_cam.txt", "depth_gt/00000000.pfm", "gt.ply"]:
         assert (a / rel).read_bytes() == (b / rel).read_bytes(), rel
     assert (a / "images/00000001.png").read_bytes() != (c / "images/00000001.png").read_bytes()
+
+
+def test_a_scene_replaces_only_an_earlier_scene_and_whole(tmp_path, monkeypatch):
+    import supermvs_deploy.synth as synth
+
+    opts = SynthOptions(views=2, height=32, width=48, seed=4, gt_spacing=4.0)
+    (tmp_path / "run" / "depth").mkdir(parents=True)  # someone's folder, e.g. an infer run
+    with pytest.raises(SceneError, match="exists and was not written by this step"):
+        synthesize(tmp_path / "run", opts)
+    assert [p.name for p in (tmp_path / "run").iterdir()] == ["depth"]
+    first = synthesize(tmp_path / "s", opts)
+    monkeypatch.setattr(synth, "write_ply", lambda *a, **k: (_ for _ in ()).throw(OSError("disk full")))
+    with pytest.raises(OSError):  # killed half-way: the earlier scene stays as it was, no temporaries
+        synthesize(first, SynthOptions(views=3, height=32, width=48, seed=5, gt_spacing=4.0))
+    assert len(read_scene(first).ids) == 2 and sorted(p.name for p in tmp_path.iterdir()) == ["run", "s"]
+    monkeypatch.undo()
+    assert len(read_scene(synthesize(first, SynthOptions(views=3, height=32, width=48, seed=5))).ids) == 3
 
 
 def test_scale_changes_units_only(tmp_path):
