@@ -28,6 +28,7 @@ its own cache; the points are written in view order, so the file does not depend
 
 from __future__ import annotations
 
+import math
 import os
 import time
 from collections import OrderedDict, deque
@@ -70,10 +71,10 @@ class FuseOptions:
             raise OptionsError(f"conf: must be in [0, 1], got {self.conf}")
         if self.min_views < 1:
             raise OptionsError(f"min_views: must be at least 1, got {self.min_views}")
-        if not self.pixel_thresh > 0:
-            raise OptionsError(f"pixel_thresh: must be positive, got {self.pixel_thresh}")
-        if not self.depth_thresh > 0:
-            raise OptionsError(f"depth_thresh: must be positive, got {self.depth_thresh}")
+        if not 0 < self.pixel_thresh < math.inf:
+            raise OptionsError(f"pixel_thresh: must be positive and finite, got {self.pixel_thresh}")
+        if not 0 < self.depth_thresh < math.inf:
+            raise OptionsError(f"depth_thresh: must be positive and finite, got {self.depth_thresh}")
         if self.method not in METHODS:
             raise OptionsError(f"method: expected one of {METHODS}, got {self.method!r}")
         if self.voxel is not None and not self.voxel > 0:
@@ -84,6 +85,9 @@ class FuseOptions:
             raise OptionsError(f"num_sources: must be at least 1, got {self.num_sources}")
         if self.workers is not None and self.workers < 1:
             raise OptionsError(f"workers: must be at least 1, got {self.workers}")
+        if self.min_views > self.num_sources + 1:
+            raise OptionsError(f"min_views: {self.min_views} views cannot agree where {self.num_sources} sources "
+                               "are checked (num_sources)")
         return self
 
 
@@ -292,6 +296,9 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
     post = opts.voxel is not None or opts.outlier_std is not None
     workers = min(opts.workers or len(os.sched_getaffinity(0)), len(pairs)) or 1
     jobs = [(vid, [s for s, _ in pairs[vid][: opts.num_sources]], images[vid]) for vid in sorted(pairs)]
+    if max(1 + len(srcs) for _, srcs, _ in jobs) < opts.min_views:
+        raise OptionsError(f"min_views: {opts.min_views} views cannot agree: no view of {run_dir / 'pair.txt'} "
+                           f"has more than {max(len(srcs) for _, srcs, _ in jobs)} sources")
     with atomic_path(out_ply) as tmp, open(tmp, "wb") as f:
         # The vertex count is unknown until the end: write a fixed-width (zero-padded) count now
         # and patch it afterwards, so points stream straight into the file.

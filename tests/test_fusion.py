@@ -107,6 +107,19 @@ def test_options_validate():
         FuseOptions(method="magic").validate()
     with pytest.raises(OptionsError, match="min_views"):
         FuseOptions(min_views=0).validate()
+    with pytest.raises(OptionsError, match="min_views: 5 views cannot agree where 3 sources are checked"):
+        FuseOptions(min_views=5, num_sources=3).validate()
+    for field in ("pixel_thresh", "depth_thresh"):
+        with pytest.raises(OptionsError, match=f"{field}: must be positive and finite"):
+            FuseOptions(**{field: float("inf")}).validate()
+
+
+def test_more_views_to_agree_than_any_pair_list_has_is_one_error(synth_scene, tmp_path):
+    run = _run_from_gt(synth_scene, tmp_path / "run")  # six views: at most five sources each
+    with pytest.raises(OptionsError, match="min_views: 7 views cannot agree: no view of .*pair.txt has more than 5"):
+        fuse(run, tmp_path / "f.ply", FuseOptions(min_views=7))
+    assert not (tmp_path / "f.ply").exists()
+    assert fuse(run, tmp_path / "f.ply", FuseOptions(min_views=6)).points > 0
 
 
 @pytest.mark.skipif(not HOLOLENS.is_dir(), reason=f"real test scene not present at {HOLOLENS}")
