@@ -333,7 +333,7 @@ def _fused_points(run: _Run, vid: int, sources: list[int], image: Path, has_conf
     conf_path = run.root / "confidence" / f"{vid:08d}.pfm"
     conf = read_pfm(conf_path) if has_conf else None
     if conf is not None and conf.shape != ref.depth.shape:
-        raise SceneError(conf_path, f"size {conf.shape} differs from the depth map's {ref.depth.shape}")
+        raise SceneError(conf_path, f"size {conf.shape} differs from {run.depth_path(vid)}'s {ref.depth.shape}")
     srcs = [run.maps(s) for s in sources]
     tb = time.perf_counter()
     fused = fuse_view(ref, conf, srcs, run.opts, threads)
@@ -343,7 +343,7 @@ def _fused_points(run: _Run, vid: int, sources: list[int], image: Path, has_conf
         write_image(Path(run.opts.mask_dir) / f"{vid:08d}.png", np.repeat(mask[..., None], 3, 2).astype(np.uint8) * 255)
     colors = read_image_u8(image)
     if colors.shape[:2] != ref.depth.shape:
-        raise SceneError(image, f"size {colors.shape[:2]} differs from the depth map's {ref.depth.shape}")
+        raise SceneError(image, f"size {colors.shape[:2]} differs from {run.depth_path(vid)}'s {ref.depth.shape}")
     points = view_points(fused, mask, ref, colors, conf)
     return points, ((tb - ta) + (time.perf_counter() - tc), tc - tb)
 

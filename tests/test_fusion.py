@@ -102,6 +102,15 @@ def test_missing_file_stops_before_writing(synth_scene, tmp_path):
     assert not (tmp_path / "out" / "f.ply").exists()
 
 
+def test_maps_of_another_size_name_both_files(synth_scene, tmp_path):
+    run = _run_from_gt(synth_scene, tmp_path / "run", corrupt={2: lambda d: d[:64, :80]})  # a depth map cut down
+    (run / "confidence").mkdir()
+    for v in range(6):
+        write_pfm(run / "confidence" / f"{v:08d}.pfm", np.ones((128, 160), np.float32))
+    with pytest.raises(SceneError, match=r"00000002.pfm: size \(128, 160\) differs from .*depth/00000002.pfm's \(64, 80\)"):
+        fuse(run, tmp_path / "f.ply")
+
+
 def test_options_validate():
     with pytest.raises(OptionsError, match="method"):
         FuseOptions(method="magic").validate()
