@@ -139,6 +139,10 @@ def parse_cam(text: str, path="<cam>", depth_line: str = "interval", depth_num: 
 
     if abs(np.linalg.det(ext[:3, :3])) < 1e-12:
         raise SceneError(path, "extrinsic rotation is not invertible")
+    # The geometry is rigid: a scaled or sheared 3x3 would put every depth elsewhere. Printed
+    # rotations are off by ~1e-6 (DTU's, HoloLens's); 1e-2 leaves room for coarser printing.
+    if np.abs(ext[:3, :3] @ ext[:3, :3].T - np.eye(3)).max() > 1e-2 or np.linalg.det(ext[:3, :3]) < 0:
+        raise SceneError(path, "extrinsic's 3x3 is not a rotation (its rows must be orthonormal, determinant +1)")
     if not np.allclose(ext[3], [0, 0, 0, 1], atol=1e-6):
         raise SceneError(path, f"extrinsic last row must be 0 0 0 1, found {' '.join(f'{v:g}' for v in ext[3])}")
     if k[0, 0] <= 0 or k[1, 1] <= 0 or abs(np.linalg.det(k)) < 1e-12:

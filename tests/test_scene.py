@@ -45,6 +45,8 @@ def test_cam_depth_lines(line, mode, expect):
     (EXT + INT + "5 0.1 10 2\n", "inverted"),
     (EXT + INT + "5\n", "expected 2 to 4"),
     (EXT + INT.replace("0 90 24", "0 90") + "1 2\n", "expected 3 numbers"),
+    (EXT.replace("0 1 0 0", "0 2 0 0") + INT + "1 2\n", "not a rotation"),
+    (EXT.replace("1 0 0 0", "-1 0 0 0") + INT + "1 2\n", "not a rotation"),  # a mirror
     (EXT + INT + "473 2.5 192 1e308\n", "beyond float32's range"),  # float32 graphs: NaN depth maps
     (EXT + INT + "1 1e37 192\n", "depth_max 1.91e\\+39 is beyond float32's range"),
 ])
