@@ -291,12 +291,14 @@ def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite
               group_size):
     """Depth and confidence maps for every view of a scene."""
     from supermvs_deploy.infer import InferOptions, infer_scene
+    from supermvs_deploy.scene import read_scene
 
     from .models import model_folder, open_backend
 
     opts = InferOptions(views=views, max_size=_size(max_size), overwrite=overwrite, depth_line=depth_line,
                         feature_cache_mb=feature_cache_mb, masks=masks, source_scale=_source_scale(source_scale)
                         ).validate()
+    read_scene(scene_dir, depth_line=depth_line, warn=lambda m: None)  # a bad scene: one line, before the model loads
     if cluster:
         from supermvs_deploy.cluster import ClusterOptions, infer_on_ray
 

@@ -522,3 +522,11 @@ def test_an_image_too_small_to_process_is_named_and_leaves_no_folder(tmp_path):
     with pytest.raises(SceneError):
         infer_scene(scene, tmp_path / "kept", None, InferOptions(views=2), progress=False)
     assert (tmp_path / "kept").is_dir()  # a folder that was there stays
+
+
+def test_a_bad_scene_is_one_line_before_the_model_loads(tmp_path):
+    scene = write_tiny_scene(tmp_path / "scene", n_views=3, height=64, width=64)
+    (scene / "cams" / "00000001_cam.txt").write_text("extrinsic\n")
+    proc = _cli("infer", "--scene", scene, "--out", tmp_path / "run", "--model", tmp_path / "no-such-model")
+    assert proc.returncode == 1 and proc.stderr.strip().count("\n") == 0, proc.stderr
+    assert "00000001_cam.txt: not a cam file" in proc.stderr and not (tmp_path / "run").exists()
