@@ -68,7 +68,7 @@ def depth_to_rgb(depth: np.ndarray, d_min: float, d_max: float) -> np.ndarray:
     """``(H, W)`` depth to ``(H, W, 3)`` uint8 RGB (turbo, near = blue), pixels without depth grey."""
     import cv2
 
-    t = np.clip((depth - d_min) / max(d_max - d_min, 1e-12), 0, 1)
+    t = np.clip(np.nan_to_num((depth - d_min) / max(d_max - d_min, 1e-12)), 0, 1)  # NaN: grey below
     rgb = cv2.applyColorMap(np.round(t * 255).astype(np.uint8), cv2.COLORMAP_TURBO)[..., ::-1].copy()
     rgb[~(depth > 0)] = 64
     return rgb

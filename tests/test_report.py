@@ -2,6 +2,7 @@
 
 import json
 import shutil
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -39,8 +40,10 @@ def run_with_cloud(synth_scene, tmp_path_factory):
 
 
 def test_colour_maps_and_frusta():
-    rgb = depth_to_rgb(np.array([[0.0, 1.0, 2.0]]), 1.0, 2.0)
-    assert rgb.shape == (1, 3, 3) and rgb.dtype == np.uint8 and (rgb[0, 0] == 64).all()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # NaN depth cast to uint8 warned before
+        rgb = depth_to_rgb(np.array([[0.0, 1.0, 2.0, np.nan]]), 1.0, 2.0)
+    assert rgb.shape == (1, 4, 3) and rgb.dtype == np.uint8 and (rgb[0, 0] == 64).all() and (rgb[0, 3] == 64).all()
     assert rgb[0, 1, 2] > rgb[0, 1, 0] and rgb[0, 2, 0] > rgb[0, 2, 2]  # near blue, far red
     conf = confidence_to_rgb(np.array([[0.0, 1.0, np.nan]]))
     assert conf[0, 1].sum() > conf[0, 0].sum() and (conf[0, 2] == conf[0, 0]).all()
