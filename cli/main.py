@@ -324,6 +324,9 @@ def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite
 def _sfm_options(max_image_size, max_features, matcher, video, camera_mode, guided_matching, threads, masks=None):
     from supermvs_deploy.sfm import SfmOptions
 
+    from .models import check_threads
+
+    check_threads(threads)  # before SfM runs (reconstruct's inference would refuse it only after)
     return SfmOptions(max_image_size=max_image_size, max_features=max_features,
                       matcher="sequential" if video else matcher, camera_mode=camera_mode,
                       guided_matching=guided_matching, threads=threads or -1, masks=masks).validate()

@@ -93,12 +93,17 @@ def export_cached(checkpoint: Path, sampler: str, log=print) -> Path:
     return folder
 
 
+def check_threads(threads: int | None) -> None:
+    """``--threads``: a count of at least 1, or None for all cores."""
+    if threads is not None and threads < 1:
+        raise OptionsError(f"threads: at least 1, got {threads}")
+
+
 def open_backend(model, backend: str = "onnx", device: str = "cpu", sampler: str = "native",
                  threads: int | None = None, engine: str = "auto", precision: str = "auto", log=print):
     """``(backend object, model info for run.json)`` for ``--model``, ``--backend``, ``--engine``,
     ``--device`` and ``--precision``."""
-    if threads is not None and threads < 1:
-        raise OptionsError(f"threads: at least 1, got {threads}")
+    check_threads(threads)
     path = Path(model) if model else bundled_model()
     if not path.exists():
         raise SupermvsError(f"{path}: model not found")

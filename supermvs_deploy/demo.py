@@ -36,8 +36,7 @@ def _with_ground_truth(run_dir: Path, scene_dir: Path):
         raise SceneError(run_dir / "depth", "no depth maps to score (not a run folder?)")
     for p in maps:
         pred = read_pfm(p)
-        if not np.isfinite(pred).all():
-            raise SceneError(p, "NaN or infinite depth")
+        pred[~np.isfinite(pred)] = 0  # no depth, as fusion reads it (another tool's maps may mark holes so)
         gt = read_pfm(scene_dir / "depth_gt" / p.name)
         if gt.shape != pred.shape:
             gt, _ = prepare_view(gt, read_cam(scene_dir / "cams" / f"{p.stem}_cam.txt"), pred.shape, nearest=True)
@@ -49,9 +48,9 @@ def _range_errors(run_dir: Path, stem: str, pred, gt, cam) -> tuple[np.ndarray, 
     and the confidence there: ``(err (N,), conf (N,))``."""
     path = run_dir / "confidence" / f"{stem}.pfm"
     conf = read_pfm(path)
-    if conf.shape != pred.shape or not np.isfinite(conf).all():
-        raise SceneError(path, f"size {conf.shape} differs from the depth map's {pred.shape}" if conf.shape != pred.shape
-                         else "NaN or infinite confidence")
+    if conf.shape != pred.shape:
+        raise SceneError(path, f"size {conf.shape} differs from {run_dir / 'depth' / f'{stem}.pfm'}'s {pred.shape}")
+    conf = np.nan_to_num(conf, nan=0.0)
     valid = gt > 0
     return np.abs(pred - gt)[valid] / (cam.depth_max - cam.depth_min), conf[valid]
 

@@ -116,10 +116,14 @@ def folder_lock(folder, what: str):
         f.flush()
         yield
     finally:
-        f.close()
-        if created and [p.name for p in folder.iterdir()] == ["run.lock"]:
-            (folder / "run.lock").unlink()
-            folder.rmdir()
+        try:  # still holding the lock: no other writer can have started in here
+            if created and [p.name for p in folder.iterdir()] == ["run.lock"]:
+                (folder / "run.lock").unlink()
+                folder.rmdir()
+        except OSError:
+            pass
+        finally:
+            f.close()
 
 
 def remove_stale_temporaries(folder) -> int:

@@ -139,10 +139,11 @@ def parse_cam(text: str, path="<cam>", depth_line: str = "interval", depth_num: 
 
     if abs(np.linalg.det(ext[:3, :3])) < 1e-12:
         raise SceneError(path, "extrinsic rotation is not invertible")
-    # The geometry is rigid: a scaled or sheared 3x3 would put every depth elsewhere. Printed
-    # rotations are off by ~1e-6 (DTU's, HoloLens's); 1e-2 leaves room for coarser printing.
-    if np.abs(ext[:3, :3] @ ext[:3, :3].T - np.eye(3)).max() > 1e-2 or np.linalg.det(ext[:3, :3]) < 0:
-        raise SceneError(path, "extrinsic's 3x3 is not a rotation (its rows must be orthonormal, determinant +1)")
+    # The geometry inverts poses by transposing: a scaled or sheared 3x3 would put every depth
+    # elsewhere (a mirrored world, determinant -1, is consistent). Printed rotations are off by
+    # ~1e-6 (DTU's, HoloLens's); 1e-2 leaves room for coarser printing.
+    if np.abs(ext[:3, :3] @ ext[:3, :3].T - np.eye(3)).max() > 1e-2:
+        raise SceneError(path, "extrinsic's 3x3 is not a rotation (its rows must be orthonormal)")
     if not np.allclose(ext[3], [0, 0, 0, 1], atol=1e-6):
         raise SceneError(path, f"extrinsic last row must be 0 0 0 1, found {' '.join(f'{v:g}' for v in ext[3])}")
     if k[0, 0] <= 0 or k[1, 1] <= 0 or abs(np.linalg.det(k)) < 1e-12:
@@ -242,7 +243,7 @@ def read_pair(path, warn=print) -> dict[int, list[tuple[int, float]]]:
         m = take(int, f"the source count of view {ref}")
         if m < 0:
             raise SceneError(path, f"negative source count for view {ref}")
-        srcs = []
+        srcs, seen = [], set()
         for _ in range(m):
             src = take(int, f"a source id of view {ref}")
             score = take(float, f"a score of view {ref}")
@@ -251,8 +252,9 @@ def read_pair(path, warn=print) -> dict[int, list[tuple[int, float]]]:
             if src == ref:
                 dropped_self += 1
                 continue
-            if any(src == s for s, _ in srcs):  # it would count twice in the map's variance
+            if src in seen:  # it would count twice in the map's variance
                 raise SceneError(path, f"source {src} listed twice for view {ref}")
+            seen.add(src)
             srcs.append((src, score))
         if any(score > 0 for _, score in srcs):
             dropped_zero += sum(score <= 0 for _, score in srcs)

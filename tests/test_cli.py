@@ -101,6 +101,12 @@ def test_threads_below_one_are_one_line(tmp_path, synth_scene):
         _one_line_error(CliRunner().invoke(cli, ["infer", "--scene", str(synth_scene), "--out", str(tmp_path / "run"),
                                                  "--threads", threads]), f"threads: at least 1, got {threads}")
     assert not (tmp_path / "run").exists()
+    (tmp_path / "photos").mkdir()
+    for command in (["reconstruct", str(tmp_path / "photos"), "--out", str(tmp_path / "ws")],
+                    ["sfm", str(tmp_path / "photos"), "--out", str(tmp_path / "ws")]):
+        for threads in ("0", "-1"):  # sfm took 0 for all cores; reconstruct refused it only after SfM
+            _one_line_error(CliRunner().invoke(cli, command + ["--threads", threads]), f"threads: at least 1, got {threads}")
+    assert not (tmp_path / "ws").exists()
 
 
 def test_opencv_adds_no_lines_of_its_own_about_a_damaged_image(tmp_path):

@@ -95,6 +95,13 @@ def test_cluster_run_matches_a_single_process_run(cluster, exported, scene, sing
     run = json.loads((tmp_path / "run" / "run.json").read_text())
     assert run["cluster"]["workers"] == 2 and run["cluster"]["groups"] == 3
     assert run["feature_cache"] is None  # OpenVINO workers run the feature net inside their one graph
+    short = tmp_path / "run" / "depth" / "00000005.pfm"  # left short by a crash: the workers redo it
+    short.write_bytes(short.read_bytes()[:-8])
+    again = infer_on_ray(scene, tmp_path / "run", exported, InferOptions(views=4),
+                         ClusterOptions(address=cluster, worker_cpus=1, workers=2, group_size=3), precision="fp32",
+                         progress=False, warn=lambda m: None)
+    assert again.processed == [5]
+    _same_maps(single, tmp_path / "run", 8)
 
 
 def test_cluster_workers_apply_the_masks(cluster, exported, scene, tmp_path, monkeypatch):

@@ -29,12 +29,15 @@ def test_depth_errors_measure_shares_of_the_range(synth_scene, tmp_path):
             depth_errors(run, synth_scene, conf_thresh=bad)
     with pytest.raises(SceneError, match="no depth maps to score"):
         depth_errors(tmp_path / "nothing", synth_scene)
-    for kind, fault in (("confidence", "NaN or infinite confidence"), ("depth", "NaN or infinite depth")):
+    for kind in ("confidence", "depth"):  # NaN: no confidence, no depth (as fusion reads them); figures stay finite
         path = run / kind / "00000003.pfm"
         write_pfm(path, np.where(np.eye(*gt.shape) > 0, np.nan, read_pfm(path)))
-        with pytest.raises(SceneError, match=fault) as err:
-            depth_errors(run, synth_scene)
-        assert str(err.value).startswith(str(path))
+        e = depth_errors(run, synth_scene)
+        assert np.isfinite([e["all"]["mean"], e["sparsification"], e["confident"]["mean"]]).all()
+    assert e["all"]["within_1pct"] < 1.0  # the diagonal has no depth now
+    write_pfm(path, np.ones((4, 4), np.float32))
+    with pytest.raises(SceneError, match=r"confidence/00000003.pfm: size \(128, 160\) differs from .*depth/00000003.pfm's \(4, 4\)"):
+        depth_errors(run, synth_scene)
 
 
 def test_matching_errors_are_free_of_the_range(synth_scene, tmp_path):

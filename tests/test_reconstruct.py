@@ -195,3 +195,17 @@ def test_maps_from_a_toolkit_before_the_source_ranking_are_redone(synth_scene, t
     assert summary.steps["infer"]["status"] == "ran"
     assert json.loads((ws / "run" / "run.json").read_text())["views"]["processed"] == list(range(6))
     assert "source_scale" in read_made_with(ws / "run")["made_with"]
+
+
+def test_a_map_left_short_by_a_crash_is_computed_again(synth_scene, tmp_path):
+    ws = tmp_path / "ws"
+    reconstruct(synth_scene, ws, open_backend=_backend([]), model_name="bundled", progress=False, warn=lambda m: None)
+    path = ws / "run" / "confidence" / "00000004.pfm"
+    path.write_bytes(path.read_bytes()[:100])  # renamed, but the disk had not written its data
+    warnings = []
+    summary = reconstruct(synth_scene, ws, open_backend=_backend([]), model_name="bundled", progress=False,
+                          warn=warnings.append)
+    assert summary.steps["infer"]["status"] == "ran" and summary.depth_maps == 6
+    assert json.loads((ws / "run" / "run.json").read_text())["views"]["processed"] == [4]
+    assert read_pfm(path).shape == read_pfm(ws / "run" / "depth" / "00000004.pfm").shape
+    assert any("00000004.pfm or its confidence map is not whole" in w for w in warnings)

@@ -46,7 +46,7 @@ def test_cam_depth_lines(line, mode, expect):
     (EXT + INT + "5\n", "expected 2 to 4"),
     (EXT + INT.replace("0 90 24", "0 90") + "1 2\n", "expected 3 numbers"),
     (EXT.replace("0 1 0 0", "0 2 0 0") + INT + "1 2\n", "not a rotation"),
-    (EXT.replace("1 0 0 0", "-1 0 0 0") + INT + "1 2\n", "not a rotation"),  # a mirror
+    (EXT.replace("0 0 1 0", "0 0 1 3e39") + INT + "1 2\n", "extrinsic row 3: a value beyond float32's range"),
     (EXT + INT + "473 2.5 192 1e308\n", "beyond float32's range"),  # float32 graphs: NaN depth maps
     (EXT + INT + "1 1e37 192\n", "depth_max 1.91e\\+39 is beyond float32's range"),
 ])
@@ -221,3 +221,9 @@ def test_hololens_real_scene_reads():
     seen = d_src[vi[ok].astype(int), ui[ok].astype(int)]
     agree = np.abs(seen - z[ok]) < 0.05 * z[ok]
     assert ok.mean() > 0.3 and agree[seen > 0].mean() > 0.7
+
+
+def test_a_mirrored_world_is_read(tmp_path):
+    """Poses are inverted by transposing: an orthonormal 3x3 with determinant -1 (a left-handed world) is consistent."""
+    (tmp_path / "c.txt").write_text(EXT.replace("1 0 0 0", "-1 0 0 0") + INT + "1 2\n")
+    assert np.linalg.det(read_cam(tmp_path / "c.txt").extrinsic[:3, :3]) == pytest.approx(-1)
