@@ -842,6 +842,9 @@ def main(argv=None):
                    "train_median_err": [round(t[1], 5) for t in terms],
                    "recent_stage4_median": {k: round(float(np.nanmedian(v)), 5) for k, v in recent.items()},
                    "s_per_step": round((time.time() - t_last) / 20, 3), "skipped_steps": skipped}
+            if skipped == 20:  # nothing is learning: say so where it is seen, not only in the log
+                print("warning: the last 20 steps were all skipped (loss or gradient not finite); "
+                      "try --precision fp32", file=sys.stderr, flush=True)
             recent, skipped = {}, 0
             t_last = time.time()
             print(json.dumps(rec), flush=True)
