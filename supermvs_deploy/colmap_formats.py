@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import FormatError, SceneError
-from .formats import atomic_path, write_bytes_atomic, write_text_atomic
+from .formats import atomic_path, read_file, write_bytes_atomic, write_text_atomic
 
 # model id -> (name, number of parameters), as in COLMAP's sensor/models.h
 CAMERA_MODELS = {
@@ -191,10 +191,7 @@ class _Bytes:
 
     def __init__(self, path: Path):
         self.path = path
-        try:
-            self.data = path.read_bytes()
-        except OSError as exc:
-            raise FormatError(path, f"cannot read: {exc.strerror or exc}") from None
+        self.data = read_file(path)
         self.pos = 0
 
     def take(self, fmt: str, what: str) -> tuple:
@@ -551,10 +548,7 @@ _DENSE_HEADER = re.compile(rb"\s*(\d+)\s*&\s*(\d+)\s*&\s*(\d+)\s*&")
 def read_dense_map(path) -> np.ndarray:
     """Read a COLMAP dense map (``.bin``): float32 ``(H, W)`` for one channel, ``(H, W, C)`` otherwise."""
     path = Path(path)
-    try:
-        raw = path.read_bytes()
-    except OSError as exc:
-        raise FormatError(path, f"cannot read: {exc.strerror or exc}") from None
+    raw = read_file(path)
     m = _DENSE_HEADER.match(raw[:64])
     if m is None:
         raise FormatError(path, "not a COLMAP dense map (expected a 'WIDTH&HEIGHT&CHANNELS&' header)")

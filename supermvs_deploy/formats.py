@@ -154,6 +154,14 @@ def write_text_atomic(path, text: str):
 
 # ---------------------------------------------------------------- PFM
 
+def read_file(path: Path) -> bytes:
+    """``path``'s bytes; an unreadable file is a :class:`FormatError` naming it."""
+    try:
+        return path.read_bytes()
+    except OSError as exc:
+        raise FormatError(path, f"cannot read: {exc.strerror or exc}") from None
+
+
 def _pfm_header(path: Path, raw: bytes) -> tuple[int, int, int, float, int]:
     """``(channels, width, height, scale, data offset)`` of a PFM file's first bytes."""
     # Header: three whitespace-separated tokens lines, then exactly one whitespace byte.
@@ -174,10 +182,7 @@ def _pfm_header(path: Path, raw: bytes) -> tuple[int, int, int, float, int]:
 def read_pfm(path) -> np.ndarray:
     """Read a PFM file into float32 ``(H, W)`` (``Pf``) or ``(H, W, 3)`` (``PF``), top row first."""
     path = Path(path)
-    try:
-        raw = path.read_bytes()
-    except OSError as exc:
-        raise FormatError(path, f"cannot read: {exc.strerror or exc}") from None
+    raw = read_file(path)
     channels, width, height, scale, offset = _pfm_header(path, raw)
     dtype = "<f4" if scale < 0 else ">f4"
     count = width * height * channels
@@ -268,10 +273,7 @@ def read_ply(path) -> dict[str, np.ndarray]:
     when they follow the vertices.
     """
     path = Path(path)
-    try:
-        raw = path.read_bytes()
-    except OSError as exc:
-        raise FormatError(path, f"cannot read: {exc.strerror or exc}") from None
+    raw = read_file(path)
     end = raw.find(b"end_header")
     if not raw.startswith(b"ply") or end < 0:
         raise FormatError(path, "not a PLY file")
