@@ -17,7 +17,8 @@ depth map is computed, background threads read the next map's new images and wri
 Conventions as in :mod:`supermvs_deploy.scene` and :mod:`supermvs_deploy.prepare`. Every
 file is written to a temporary name and renamed, and a view's depth map is written last,
 so a view counts as finished when its depth and confidence maps are whole
-(:func:`map_is_finished`): a resumed run skips finished views unless ``overwrite``, which redoes every map (and removes those of views it cannot redo).
+(:func:`map_is_finished`): a resumed run skips finished views unless ``overwrite``, which
+redoes every map (and removes those of views it cannot redo).
 ``OUT/maps.json`` says what the maps were made with (the scene, the model's checkpoint and
 configuration, and the options that change a map: :func:`made_with`), written just before the
 first map: a resumed run with anything else stops before any work, and so does one after an

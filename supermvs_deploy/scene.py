@@ -102,6 +102,7 @@ class Scene:
 
 FLOAT32_MAX = float(np.finfo(np.float32).max)
 
+
 def _numbers(path, line: str, count: int | None, what: str) -> list[float]:
     try:
         values = [float(x) for x in line.split()]

@@ -11,7 +11,7 @@ import torch
 import train
 from supermvs_deploy.formats import read_pfm, write_pfm
 from supermvs_deploy.geometry import project_points
-from supermvs_deploy.scene import read_mask, read_scene
+from supermvs_deploy.scene import read_mask
 from supermvs_deploy.synth import SynthOptions, synthesize
 
 
