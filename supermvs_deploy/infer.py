@@ -225,15 +225,15 @@ def stale_maps(out: Path, record: dict, reranked: set[int] | None = None) -> str
     finished = finished_files(out / "depth", "*.pfm")
     if not finished:
         return None
+    ids = {int(p.stem) for p in finished if p.stem.isdigit()}
     changed = []
     if before is not None:
         if before["overwriting"]:
             return "an --overwrite run into it was interrupted, so it may hold maps made both ways"
         changed = _differences(before["made_with"], record)
-        if "sources" not in before["made_with"] and _padded(out, before["made_with"].get("views")):
+        if "sources" not in before["made_with"] and _padded(out, before["made_with"].get("views"), ids):
             changed.append("short source lists padded -> unpadded")
     if (before is None or "source_scale" not in before["made_with"]) and record["source_scale"]:
-        ids = {int(p.stem) for p in finished if p.stem.isdigit()}
         n = len(ids if reranked is None else ids & reranked)
         if n:
             changed.append(f"pair.txt's order -> this run ranks them by scale, giving {n} finished maps other "
@@ -241,14 +241,13 @@ def stale_maps(out: Path, record: dict, reranked: set[int] | None = None) -> str
     return f"its finished depth maps were made with other settings ({'; '.join(changed)})" if changed else None
 
 
-def _padded(out: Path, views) -> bool:
-    """Whether a finished map in ``out`` had fewer sources in the run's ``pair.txt`` than ``views - 1``
-    (a toolkit before :func:`map_views` stopped padding made it with a repeated source)."""
+def _padded(out: Path, views, finished: set[int]) -> bool:
+    """Whether a ``finished`` map in ``out`` had fewer sources in the run's ``pair.txt`` than
+    ``views - 1`` (a toolkit before :func:`map_views` stopped padding made it with a repeated source)."""
     try:
         pairs = read_pair(out / "pair.txt", warn=lambda m: None)
     except SceneError:
         return True  # cannot tell: do not keep them silently
-    finished = {int(p.stem) for p in finished_files(out / "depth", "*.pfm") if p.stem.isdigit()}
     return isinstance(views, int) and any(0 < len(pairs.get(v, [])) < views - 1 for v in finished)
 
 
