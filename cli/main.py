@@ -19,22 +19,49 @@ from supermvs_deploy.errors import EXPORT_EXTRA, SupermvsError
 os.environ.setdefault("OPENCV_LOG_LEVEL", "SILENT")
 
 
-def _size(value: str | None) -> tuple[int, int] | None:
-    """Parse ``HxW``."""
+def _size(value: str | None, option: str = "--size") -> tuple[int, int] | None:
+    """Parse ``HxW`` given to ``option``."""
     if value is None:
         return None
     try:
         h, w = (int(x) for x in value.lower().split("x"))
     except ValueError:
-        raise click.BadParameter(f"expected HxW (e.g. 512x640), got {value!r}") from None
+        raise click.BadParameter(f"expected HxW (e.g. 512x640), got {value!r}", param_hint=option) from None
     return h, w
 
 
 EXPORT_MODULES = ("torch", "onnx")  # the `export` extra: export, checkpoints, training, --backend torch
 
 
-class OneLineErrors(click.Command):
-    """A click command whose library errors print as one line, exit 1; so does a missing extra."""
+def one_line_usage(ctx, exc: click.UsageError) -> click.UsageError:
+    """The usage error as one line naming the command (click's own prints the usage, a hint and a blank line
+    before it); exit status 2 as click's."""
+    return click.UsageError(f"{ctx.command_path}: {exc.format_message()} (see {ctx.command_path} --help)")
+
+
+class OneLineUsage:
+    """Usage errors as one line, whether met parsing the arguments or in the command (exit 2)."""
+
+    def make_context(self, info_name, args, parent=None, **extra):
+        try:
+            return super().make_context(info_name, args, parent=parent, **extra)
+        except click.UsageError as exc:
+            # no context exists yet: the command's path is its parent's and its own name
+            path = f"{parent.command_path} {info_name}" if parent else info_name
+            raise one_line_usage(click.Context(self, info_name=path), exc) from None
+
+    def invoke(self, ctx):
+        try:
+            return super().invoke(ctx)
+        except click.UsageError as exc:
+            if exc.ctx is None:  # already one line (a subcommand's)
+                raise
+            raise one_line_usage(ctx, exc) from None
+
+
+class OneLineErrors(OneLineUsage, click.Command):
+    """A click command whose usage and library errors print as one line (exit 2 and 1); so does a missing
+    extra."""
 
     def invoke(self, ctx):
         try:
@@ -51,7 +78,7 @@ class OneLineErrors(click.Command):
             raise click.ClickException(f"{where}{exc.strerror or exc}") from None
 
 
-class Group(click.Group):
+class Group(OneLineUsage, click.Group):
     command_class = OneLineErrors
 
 
@@ -295,9 +322,16 @@ def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite
 
     from .models import model_folder, open_backend
 
-    opts = InferOptions(views=views, max_size=_size(max_size), overwrite=overwrite, depth_line=depth_line,
+    opts = InferOptions(views=views, max_size=_size(max_size, "--max-size"), overwrite=overwrite, depth_line=depth_line,
                         feature_cache_mb=feature_cache_mb, masks=masks, source_scale=_source_scale(source_scale)
                         ).validate()
+    if not cluster:
+        # a cluster option without --cluster would be ignored: the user most likely forgot --cluster
+        ctx = click.get_current_context()
+        given = [f"--{n.replace('_', '-')}" for n in ("cluster_workers", "worker_cpus", "group_size")
+                 if ctx.get_parameter_source(n) is click.core.ParameterSource.COMMANDLINE]
+        if given:
+            raise click.UsageError(f"{', '.join(given)}: only with --cluster")
     read_scene(scene_dir, depth_line=depth_line, warn=lambda m: None)  # a bad scene: one line, before the model loads
     if cluster:
         from supermvs_deploy.cluster import ClusterOptions, infer_on_ray
@@ -405,7 +439,7 @@ def reconstruct_cmd(input_path, out, model, views, max_size, source_scale, max_i
 
     opts = ReconstructOptions(
         sfm=_sfm_options(max_image_size, max_features, matcher, video, camera_mode, guided_matching, threads),
-        infer=InferOptions(views=views, max_size=_size(max_size), source_scale=_source_scale(source_scale)),
+        infer=InferOptions(views=views, max_size=_size(max_size, "--max-size"), source_scale=_source_scale(source_scale)),
         fuse=FuseOptions(conf=conf, min_views=min_views), colmap_dense=colmap_dense, masks=masks).validate()
 
     def backend():

@@ -27,6 +27,22 @@ def test_bad_option_is_one_line(tmp_path):
     assert not (tmp_path / "s").exists()
 
 
+@pytest.mark.parametrize("args, fault", [
+    (["infer", "--nope"], "supermvs infer: No such option '--nope'"),
+    (["nosuch"], "supermvs: No such command 'nosuch'"),
+    (["--nope"], "supermvs: No such option '--nope'"),
+    (["eval-depth"], "supermvs eval-depth: Missing argument"),
+    (["synth", "--out", "unused", "--size", "3"], "Invalid value for --size"),
+])
+def test_usage_errors_are_one_line_naming_the_command(args, fault, tmp_path):
+    # click's own format is the usage line, a hint, a blank line and then the error
+    proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", *args], capture_output=True, text=True,
+                          cwd=tmp_path)
+    assert proc.returncode == 2 and proc.stdout == ""
+    assert proc.stderr.count("\n") == 1 and fault in proc.stderr and "Usage:" not in proc.stderr
+    assert list(tmp_path.iterdir()) == []
+
+
 def test_checkpoints_export_once_into_a_cache_keyed_by_the_exporter(random_checkpoint, tmp_path, monkeypatch):
     import supermvs_cli.models as models
 
@@ -107,6 +123,14 @@ def test_threads_below_one_are_one_line(tmp_path, synth_scene):
         for threads in ("0", "-1"):  # sfm took 0 for all cores; reconstruct refused it only after SfM
             _one_line_error(CliRunner().invoke(cli, command + ["--threads", threads]), f"threads: at least 1, got {threads}")
     assert not (tmp_path / "ws").exists()
+
+
+def test_cluster_options_without_cluster_are_refused(tmp_path, synth_scene):
+    for option in ("--cluster-workers", "--worker-cpus", "--group-size"):
+        res = CliRunner().invoke(cli, ["infer", "--scene", str(synth_scene), "--out", str(tmp_path / "run"),
+                                       option, "2"])
+        assert res.exit_code == 2 and f"{option}: only with --cluster" in res.output
+    assert not (tmp_path / "run").exists()
 
 
 def test_opencv_adds_no_lines_of_its_own_about_a_damaged_image(tmp_path):
