@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import contextlib
 import fnmatch
+import glob
 import os
 import re
 import tempfile
@@ -23,6 +24,7 @@ from .errors import FormatError, SceneError
 _UMASK = os.umask(0)
 os.umask(_UMASK)
 _TEMPORARY = ".*.tmp*"  # the names atomic_path gives its temporaries
+_WRITER_LOCK = ".writer.lock"  # held by an atomic_dir writer inside its temporary folder
 
 
 @contextlib.contextmanager
@@ -66,15 +68,24 @@ def atomic_dir(path, marker: str):
     """Yield a temporary folder next to ``path``; on success it takes ``path``'s place.
 
     ``path`` must pass :func:`check_replaceable`. On any exception the temporary folder is removed
-    and ``path`` is left as it was.
+    and ``path`` is left as it was. A killed writer's folder (``.NAME.*.tmp`` beside ``path``, as large
+    as the output: a COLMAP workspace, a scene with its images) is removed by the next writer of
+    ``path``: the folder holds a ``flock`` on a file of its own while it is written, which the kernel
+    releases when the writer dies, so a folder being written by another process is left alone.
     """
+    import fcntl
     import shutil
 
     path = Path(path)
     check_replaceable(path, marker)
     path.parent.mkdir(parents=True, exist_ok=True)
+    remove_stale_dirs(path)
     tmp = Path(tempfile.mkdtemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent))
+    # locked before it takes its name: a cleaner never sees the lock file unlocked while we live
+    lock = open(tmp / ".writer.new", "w")
     try:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        os.replace(tmp / ".writer.new", tmp / _WRITER_LOCK)
         yield tmp
         os.chmod(tmp, 0o777 & ~_UMASK)
         if path.exists():
@@ -84,9 +95,47 @@ def atomic_dir(path, marker: str):
             shutil.rmtree(old, ignore_errors=True)
         else:
             os.replace(tmp, path)
+        (path / _WRITER_LOCK).unlink()
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
+    finally:
+        lock.close()
+
+
+def remove_stale_dirs(path, min_age_s: float = 60.0) -> int:
+    """Delete the folders killed :func:`atomic_dir` writers of ``path`` left beside it: a ``.tmp`` folder
+    whose writer lock nobody holds (or, without one, older than ``min_age_s``: killed between making it
+    and locking it), and a ``.old`` one (the previous output, killed while swapped out) once ``path``
+    exists again. Returns how many were removed."""
+    import fcntl
+    import shutil
+    import time
+
+    path, count = Path(path), 0
+    # mkdtemp's names: ours is ".NAME.<8 random>.tmp", never another output's (".NAME.v2.<8>.tmp")
+    ours = re.compile(rf"\.{re.escape(path.name)}\.[a-z0-9_]{{8}}\.(tmp|old)")
+    for p in path.parent.glob(f".{glob.escape(path.name)}.*"):
+        if not (ours.fullmatch(p.name) and p.is_dir()):
+            continue
+        if p.suffix == ".old":
+            stale = path.exists()
+        elif (p / _WRITER_LOCK).is_file():
+            try:
+                with open(p / _WRITER_LOCK) as f:
+                    fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)  # released again when closed
+                stale = True
+            except (BlockingIOError, FileNotFoundError):  # being written, or renamed into place just now
+                stale = False
+        else:
+            try:
+                stale = time.time() - p.stat().st_mtime > min_age_s
+            except FileNotFoundError:
+                stale = False
+        if stale:
+            shutil.rmtree(p, ignore_errors=True)
+            count += 1
+    return count
 
 
 @contextlib.contextmanager

@@ -2,7 +2,8 @@ import numpy as np
 import pytest
 
 from supermvs_deploy.errors import FormatError
-from supermvs_deploy.formats import atomic_path, finished_files, pfm_is_whole, read_pfm, read_ply, write_pfm, write_ply
+from supermvs_deploy.formats import (atomic_dir, atomic_path, finished_files, pfm_is_whole, read_pfm, read_ply,
+                                     remove_stale_dirs, write_pfm, write_ply)
 
 
 @pytest.mark.parametrize("shape", [(7, 5), (4, 6, 3)])
@@ -90,3 +91,43 @@ def test_finished_files_leave_out_a_writers_temporary(tmp_path):
         assert finished_files(tmp_path, "*.pfm") == [tmp_path / "00000000.pfm"]
     assert finished_files(tmp_path, "*.pfm") == [tmp_path / "00000000.pfm", tmp_path / "00000001.pfm"]
 
+
+
+def _writer_in_atomic_dir(out):
+    """A process inside ``atomic_dir(out)``, its folder written, waiting to be killed."""
+    import subprocess
+    import sys
+
+    code = ("import sys, time\nfrom supermvs_deploy.formats import atomic_dir\n"
+            f"with atomic_dir({str(out)!r}, 'done.txt') as tmp:\n"
+            "    (tmp / 'big.bin').write_bytes(b'x' * 1000)\n    print('ready', flush=True)\n    time.sleep(60)\n")
+    proc = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
+    assert proc.stdout.readline().strip() == "ready"
+    return proc
+
+
+def test_a_killed_folder_writer_leaves_nothing_the_next_writer_keeps(tmp_path):
+    import os
+    import signal
+    import time
+
+    out = tmp_path / "scene"
+    proc = _writer_in_atomic_dir(out)
+    (left,) = tmp_path.glob(".scene.*.tmp")
+    assert remove_stale_dirs(out) == 0 and left.is_dir()  # its writer lives: left alone
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    proc.stdout.close()
+    with atomic_dir(out, "done.txt") as tmp:  # the next writer of the same output
+        (tmp / "done.txt").write_text("ok")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["scene"] and os.listdir(out) == ["done.txt"]
+    # a temporary folder without a lock (killed before it locked) goes only once it is old
+    bare = tmp_path / ".scene.abcd1234.tmp"
+    bare.mkdir()
+    assert remove_stale_dirs(out) == 0 and bare.is_dir()
+    os.utime(bare, (time.time() - 120,) * 2)
+    assert remove_stale_dirs(out) == 1 and not bare.exists()
+    for other in (".scenery.abcd1234.tmp", ".scene.v2.abcd1234.tmp"):  # other outputs': not ours to remove
+        (tmp_path / other).mkdir()
+        os.utime(tmp_path / other, (time.time() - 120,) * 2)
+    assert remove_stale_dirs(out) == 0
