@@ -52,6 +52,22 @@ def test_zero_depth_gives_no_points(synth_scene, tmp_path):
     assert len(read_ply(tmp_path / "f.ply")["points"]) == 0
 
 
+def test_depths_near_float32s_limit_fail_quietly(synth_scene, tmp_path):
+    """A damaged map's huge depths overflow in the check: those pixels fail, with no NumPy warnings."""
+    import warnings
+
+    def damage(d):
+        d[: d.shape[0] // 4] = 3e38
+        return d
+
+    run = _run_from_gt(synth_scene, tmp_path / "run", corrupt={2: damage})
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        rep = fuse(run, tmp_path / "f.ply", FuseOptions(workers=1))  # in this process, where warnings are seen
+    pts = read_ply(tmp_path / "f.ply")["points"]
+    assert rep.points == len(pts) > 10000 and np.isfinite(pts).all() and np.abs(pts).max() < 1e4
+
+
 def test_tighter_thresholds_never_give_more_points(synth_scene, tmp_path):
     rng = np.random.default_rng(1)
     noisy = {v: (lambda d: np.where(d > 0, d * (1 + rng.normal(0, 0.004, d.shape)), 0).astype(np.float32))
