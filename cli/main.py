@@ -160,7 +160,7 @@ def model_info_cmd(checkpoint, size, views):
 
 @cli.command("fuse")
 @click.option("--input", "run_dir", required=True, type=click.Path(file_okay=False),
-              help="Run folder (depth/, confidence/, cams/, images/, pair.txt).")
+              help="Run folder (network_depth/ or depth/, confidence/, cams/, images/, pair.txt).")
 @click.option("--out", "out", required=True, type=click.Path(dir_okay=False), help="PLY file to write.")
 @click.option("--conf", default=0.5, show_default=True, help="Photometric mask: keep confidence above this.")
 @click.option("--min-views", default=3, show_default=True, help="Views that must agree, the reference included.")
@@ -171,8 +171,9 @@ def model_info_cmd(checkpoint, size, views):
 @click.option("--outlier-std", type=float, default=None,
               help="Statistical outlier removal (std ratio over 20 neighbours), via Open3D.")
 @click.option("--num-sources", default=10, show_default=True, help="Sources per view from pair.txt.")
-@click.option("--depth-dir", default="depth", show_default=True,
-              help="Depth folder inside the run folder (e.g. depth_gt for a synthetic scene's ground truth).")
+@click.option("--depth-dir", default=None,
+              help="Depth folder inside the run folder (default: network_depth, the network's own maps, where the "
+                   "run has it, else depth; depth_gt for a synthetic scene's ground truth).")
 @click.option("--masks", "mask_dir", type=click.Path(file_okay=False), default=None,
               help="Write each view's final mask as PNG here.")
 @click.option("--depth-line", type=click.Choice(["interval", "minmax"]), default="interval", show_default=True,
@@ -271,6 +272,9 @@ def _source_scale(given):
 
 
 VIEWS_HELP = "Views per depth map, the reference included (fewer where a view has fewer sources)."
+CONSENSUS_HELP = ("Each depth map in depth/ is the median of the network's map (kept in network_depth/) and "
+                  "its sources' maps seen from it, where they lie within 10 %% of it: the sources of the map's own "
+                  "depth map by default, the pair list's first N with N, none with 0.")
 SOURCE_SCALE_HELP = ("Sources that image the scene at more than this factor of the view's own scale (either way) "
                      "go after the others in its pair list; 0 keeps pair.txt's order. Default: 1.25.")
 
@@ -305,6 +309,7 @@ SOURCE_SCALE_HELP = ("Sources that image the scene at more than this factor of t
               help="Folder of object masks, NNNNNNNN.png per view at its image's size (object > 0, as DTU's): "
                    "depth and confidence are 0 outside them, so fusion leaves the background out.")
 @click.option("--source-scale", type=float, default=None, help=SOURCE_SCALE_HELP)
+@click.option("--consensus-sources", type=int, default=None, help=CONSENSUS_HELP)
 @click.option("--cluster", default=None,
               help="Run on a Ray cluster: ray://HOST:PORT (Ray Client), HOST:PORT of its head, or auto (a cluster this "
                    "machine belongs to). The scene, the model, --masks and --out must be paths every node sees.")
@@ -314,17 +319,18 @@ SOURCE_SCALE_HELP = ("Sources that image the scene at more than this factor of t
 @click.option("--group-size", default=8, show_default=True,
               help="Consecutive references per Ray task (they share their views' features).")
 def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite, sampler, threads, depth_line,
-              engine, precision, feature_cache_mb, masks, source_scale, cluster, cluster_workers, worker_cpus,
-              group_size):
+              engine, precision, feature_cache_mb, masks, source_scale, consensus_sources, cluster, cluster_workers,
+              worker_cpus, group_size):
     """Depth and confidence maps for every view of a scene."""
+    from supermvs_deploy.consensus import ConsensusOptions
     from supermvs_deploy.infer import InferOptions, infer_scene
     from supermvs_deploy.scene import read_scene
 
     from .models import model_folder, open_backend
 
     opts = InferOptions(views=views, max_size=_size(max_size, "--max-size"), overwrite=overwrite, depth_line=depth_line,
-                        feature_cache_mb=feature_cache_mb, masks=masks, source_scale=_source_scale(source_scale)
-                        ).validate()
+                        feature_cache_mb=feature_cache_mb, masks=masks, source_scale=_source_scale(source_scale),
+                        consensus=ConsensusOptions(sources=consensus_sources)).validate()
     if not cluster:
         # a cluster option without --cluster would be ignored: the user most likely forgot --cluster
         ctx = click.get_current_context()
@@ -413,6 +419,7 @@ def sfm_cmd(photos, out, max_image_size, max_features, matcher, video, camera_mo
 @click.option("--max-size", default="864x1152", show_default=True,
               help="Largest size HxW the network sees (images are never upscaled; 1152x1600 is DTU's, 3x slower).")
 @click.option("--source-scale", type=float, default=None, help=SOURCE_SCALE_HELP)
+@click.option("--consensus-sources", type=int, default=None, help=CONSENSUS_HELP)
 @_sfm_flags
 @click.option("--conf", default=0.5, show_default=True, help="Fusion: keep confidence above this.")
 @click.option("--min-views", default=3, show_default=True, help="Fusion: views that must agree, the reference included.")
@@ -424,13 +431,14 @@ def sfm_cmd(photos, out, max_image_size, max_features, matcher, video, camera_mo
 @click.option("--precision", type=click.Choice(["auto", "fp32", "bf16"]), default="auto", show_default=True)
 @click.option("--device", type=click.Choice(["cpu", "cuda"]), default="cpu", show_default=True)
 @click.option("--threads", type=int, default=None, help="CPU threads (default: all cores).")
-def reconstruct_cmd(input_path, out, model, views, max_size, source_scale, max_image_size, max_features, matcher,
-                    video, camera_mode, guided_matching, conf, min_views, colmap_dense, masks, engine, precision, device,
-                    threads):
+def reconstruct_cmd(input_path, out, model, views, max_size, source_scale, consensus_sources, max_image_size,
+                    max_features, matcher, video, camera_mode, guided_matching, conf, min_views, colmap_dense, masks,
+                    engine, precision, device, threads):
     """A folder of photos, a COLMAP workspace or an MVSNet scene to WS/fused.ply: runs what is needed
     (sfm, import, infer, fuse), each step skipped when it is already done, and prints a summary."""
     from pathlib import Path
 
+    from supermvs_deploy.consensus import ConsensusOptions
     from supermvs_deploy.fusion import FuseOptions
     from supermvs_deploy.infer import InferOptions
     from supermvs_deploy.reconstruct import ReconstructOptions, format_summary, reconstruct
@@ -439,7 +447,8 @@ def reconstruct_cmd(input_path, out, model, views, max_size, source_scale, max_i
 
     opts = ReconstructOptions(
         sfm=_sfm_options(max_image_size, max_features, matcher, video, camera_mode, guided_matching, threads),
-        infer=InferOptions(views=views, max_size=_size(max_size, "--max-size"), source_scale=_source_scale(source_scale)),
+        infer=InferOptions(views=views, max_size=_size(max_size, "--max-size"), source_scale=_source_scale(source_scale),
+                           consensus=ConsensusOptions(sources=consensus_sources)),
         fuse=FuseOptions(conf=conf, min_views=min_views), colmap_dense=colmap_dense, masks=masks).validate()
 
     def backend():

@@ -1,7 +1,8 @@
 """Fusion: depth maps of a run folder to one coloured point cloud.
 
-Reads what ``supermvs-infer`` writes: ``depth/``, ``confidence/`` (optional: without it the
-photometric filter is off), ``cams/``, ``images/`` and ``pair.txt``; writes a binary PLY.
+Reads what ``supermvs-infer`` writes: the network's depth maps (``network_depth/``, or ``depth/`` in a
+run without them: :func:`maps_to_fuse`), ``confidence/`` (optional: without it the photometric filter
+is off), ``cams/``, ``images/`` and ``pair.txt``; writes a binary PLY.
 
 Conventions: world-to-camera extrinsics, integer pixel coordinates at pixel centres,
 depth as camera z, 0 meaning no depth; all lengths in the scene's units.
@@ -33,7 +34,7 @@ import os
 import time
 from collections import OrderedDict, deque
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import cached_property
 from pathlib import Path
 
@@ -44,6 +45,7 @@ from .formats import atomic_path, read_pfm
 from .scene import find_image, read_cam, read_image_u8, read_pair, write_image
 
 METHODS = ("filter", "dynamic")
+NETWORK_DEPTH_DIR = "network_depth"  # supermvs-infer's folder of the network's own depth maps
 PLY_RECORD = np.dtype([("x", "<f4"), ("y", "<f4"), ("z", "<f4"), ("red", "u1"), ("green", "u1"), ("blue", "u1"),
                        ("quality", "<f4")])
 DYNAMIC_LEVELS = tuple(range(2, 11))
@@ -61,7 +63,7 @@ class FuseOptions:
     voxel: float | None = None
     outlier_std: float | None = None   # statistical outlier removal (std ratio, 20 neighbours)
     num_sources: int = 10
-    depth_dir: str = "depth"
+    depth_dir: str | None = None       # None: the network's maps (NETWORK_DEPTH_DIR) where the run has them, else depth
     mask_dir: Path | None = None       # write per-view masks as PNG here
     depth_line: str = "interval"
     workers: int | None = None         # processes checking views in parallel (None: one per core)
@@ -89,6 +91,13 @@ class FuseOptions:
             raise OptionsError(f"min_views: {self.min_views} views cannot agree where {self.num_sources} sources "
                                "are checked (num_sources)")
         return self
+
+
+def maps_to_fuse(run_dir: Path) -> str:
+    """The depth folder fusion reads by default: the network's own maps where the run kept them
+    (``supermvs-infer`` writes them to ``NETWORK_DEPTH_DIR`` and its consensus maps to ``depth``;
+    their errors are alike across views, so fusing them gave clouds of lower F-score), else ``depth``."""
+    return NETWORK_DEPTH_DIR if (Path(run_dir) / NETWORK_DEPTH_DIR).is_dir() else "depth"
 
 
 @dataclass
@@ -249,8 +258,9 @@ def _combine_block(d_ref, checks, opts: FuseOptions):
     return fused
 
 
-class _Run:
-    """Lazy, cached access to a run folder's maps (a bounded number of depth maps in memory)."""
+class RunMaps:
+    """Lazy, cached access to a run folder's maps (a bounded number of depth maps in memory): those in
+    ``opts.depth_dir`` with the cameras in ``cams``."""
 
     def __init__(self, root: Path, opts: FuseOptions, cache_size: int):
         self.root, self.opts = root, opts
@@ -280,13 +290,15 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
     """Fuse the depth maps of ``run_dir`` into ``out_ply`` (binary PLY: float32 xyz, uchar rgb, float32 quality)."""
     opts = (opts or FuseOptions()).validate()
     run_dir = Path(run_dir)
+    if opts.depth_dir is None:
+        opts = replace(opts, depth_dir=maps_to_fuse(run_dir))
     from tqdm import tqdm
 
     t0 = time.perf_counter()
     pairs = read_pair(run_dir / "pair.txt", warn=log or print)
     if not (run_dir / opts.depth_dir).is_dir():
         raise SceneError(run_dir / opts.depth_dir, "missing depth folder")
-    run = _Run(run_dir, opts, cache_size=opts.num_sources + 2)
+    run = RunMaps(run_dir, opts, cache_size=opts.num_sources + 2)
     images = {}
     for vid in pairs:  # fail before any work on a missing file
         for p in (run.depth_path(vid), run_dir / "cams" / f"{vid:08d}_cam.txt"):
@@ -333,7 +345,7 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
     return report
 
 
-def _fused_points(run: _Run, vid: int, sources: list[int], image: Path, has_conf: bool, threads: int):
+def _fused_points(run: RunMaps, vid: int, sources: list[int], image: Path, has_conf: bool, threads: int):
     """One view's fused points as PLY records, and the seconds spent (reading and writing, checking)."""
     ta = time.perf_counter()
     ref = run.maps(vid)
@@ -355,7 +367,7 @@ def _fused_points(run: _Run, vid: int, sources: list[int], image: Path, has_conf
     return points, ((tb - ta) + (time.perf_counter() - tc), tc - tb)
 
 
-_WORKER_RUN: _Run | None = None  # each worker process's own maps cache
+_WORKER_RUN: RunMaps | None = None  # each worker process's own maps cache
 WORKER_GROUP = 3        # consecutive views a worker takes at a time
 WORKER_SPARE_MAPS = 6   # a worker's maps cache: its view's sources and this many more
 
@@ -365,7 +377,7 @@ def _worker_init(root: Path, opts: FuseOptions):
 
     global _WORKER_RUN
     cv2.setNumThreads(1)  # the processes are the parallelism
-    _WORKER_RUN = _Run(root, opts, cache_size=opts.num_sources + WORKER_SPARE_MAPS)
+    _WORKER_RUN = RunMaps(root, opts, cache_size=opts.num_sources + WORKER_SPARE_MAPS)
 
 
 def _worker_views(group, has_conf):
@@ -378,7 +390,7 @@ def _group_size(views: int, workers: int) -> int:
     return max(1, min(WORKER_GROUP, views // (4 * workers)))
 
 
-def _fused_views(run: _Run, jobs: list, has_conf: bool, workers: int):
+def _fused_views(run: RunMaps, jobs: list, has_conf: bool, workers: int):
     """``(vid, points, seconds)`` for each job ``(vid, sources, image)``, in job order.
 
     With several workers, each process takes the next few consecutive views (up to

@@ -1,10 +1,14 @@
 """Inference over a scene: scene folder in, run folder out.
 
-Writes ``OUT/depth/NNNNNNNN.pfm``, ``OUT/confidence/NNNNNNNN.pfm``, ``OUT/cams/NNNNNNNN_cam.txt``
-(the camera of the processed image), ``OUT/images/NNNNNNNN.png`` (the image as the network
-saw it), ``OUT/preview/NNNNNNNN.png`` (colour-mapped depth and confidence side by side),
-``OUT/pair.txt`` and ``OUT/run.json`` (model, provider, median seconds per view of each engine call, peak memory,
-the feature cache's hits and the estimated seconds per view without it).
+Writes ``OUT/network_depth/NNNNNNNN.pfm`` (the network's depth map), ``OUT/confidence/NNNNNNNN.pfm``,
+``OUT/cams/NNNNNNNN_cam.txt`` (the camera of the processed image), ``OUT/images/NNNNNNNN.png`` (the
+image as the network saw it), ``OUT/preview/NNNNNNNN.png`` (colour-mapped network depth and
+confidence side by side), ``OUT/pair.txt`` and ``OUT/run.json`` (model, provider, median seconds per
+view of each engine call, peak memory, the feature cache's hits and the estimated seconds per view
+without it, the consensus pass's seconds). When every map is done, ``OUT/depth/NNNNNNNN.pfm`` gets
+each view's map after the multi-view consensus with its sources' network maps
+(:mod:`~supermvs_deploy.consensus`, :func:`write_consensus`, recorded in ``OUT/consensus.json``):
+the depth maps to use; fusion reads the network's (see :func:`~supermvs_deploy.fusion.maps_to_fuse`).
 
 Each reference's sources are the pair list's, those that image the scene at more than
 ``source_scale`` times (or 1 / ``source_scale``) the reference's scale moved after the others
@@ -18,7 +22,8 @@ Conventions as in :mod:`supermvs_deploy.scene` and :mod:`supermvs_deploy.prepare
 file is written to a temporary name and renamed, and a view's depth map is written last,
 so a view counts as finished when its depth and confidence maps are whole
 (:func:`map_is_finished`): a resumed run skips finished views unless ``overwrite``, which
-redoes every map (and removes those of views it cannot redo).
+redoes every map (and removes those of views it cannot redo). A folder made before the consensus
+(the network's maps in ``depth/``) is resumed after moving them (:func:`move_network_maps`).
 ``OUT/maps.json`` says what the maps were made with (the scene, the model's checkpoint and
 configuration, and the options that change a map: :func:`made_with`), written just before the
 first map: a resumed run with anything else stops before any work, and so does one after an
@@ -48,8 +53,10 @@ from pathlib import Path
 
 import numpy as np
 
+from .consensus import ConsensusOptions, depth_to_consensus
 from .errors import OptionsError, SceneError, SupermvsError
 from .formats import finished_files, folder_lock, pfm_is_whole, remove_stale_temporaries, write_pfm, write_text_atomic
+from .fusion import NETWORK_DEPTH_DIR, FuseOptions, RunMaps
 from .memory import peak_rss_mb
 from .prepare import network_size, prepare_view, prepared_camera, stage_projections
 from .runner import FUSED, FeatureCache, run_cascade, run_chain
@@ -71,6 +78,7 @@ class InferOptions:
     feature_cache_mb: int = 1024         # feature maps kept for reuse (about 110 MB a view at 1152x1600)
     masks: str | None = None             # folder of object masks: depth and confidence 0 outside them
     source_scale: float = DEFAULT_SCALE_LIMIT  # sources beyond this scale change go last (view_selection); 0: as listed
+    consensus: ConsensusOptions = field(default_factory=ConsensusOptions)  # depth/ from the network's maps
 
     def validate(self) -> "InferOptions":
         if self.views < 2:
@@ -85,6 +93,7 @@ class InferOptions:
             raise OptionsError(f"masks: not a folder: {self.masks}")
         if not (self.source_scale == 0 or (math.isfinite(self.source_scale) and self.source_scale > 1)):
             raise OptionsError(f"source_scale: 0 (the pair list's order) or a factor above 1, got {self.source_scale}")
+        self.consensus.validate()
         return self
 
     def mask_file(self, vid: int) -> Path:
@@ -157,13 +166,80 @@ def _write_view(out: Path, name: str, image, cam, depth, conf):
     write_cam(out / "cams" / f"{name}_cam.txt", cam)
     write_pfm(out / "confidence" / f"{name}.pfm", conf)
     write_image(out / "preview" / f"{name}.png", depth_preview(depth, conf, cam.depth_min, cam.depth_max))
-    write_pfm(out / "depth" / f"{name}.pfm", depth)  # last: with it whole the view is finished
+    write_pfm(out / NETWORK_DEPTH_DIR / f"{name}.pfm", depth)  # last: with it whole the view is finished
 
 
 def map_is_finished(out: Path, vid: int) -> bool:
-    """Whether view ``vid``'s depth map (written last) and confidence map in ``out`` are there and
-    whole: after a crash the disk may hold a renamed file without all its data (nothing is synced)."""
-    return all(pfm_is_whole(out / kind / f"{vid:08d}.pfm") for kind in ("depth", "confidence"))
+    """Whether view ``vid``'s network depth map (written last) and confidence map in ``out`` are there
+    and whole: after a crash the disk may hold a renamed file without all its data (nothing is synced)."""
+    return all(pfm_is_whole(out / kind / f"{vid:08d}.pfm") for kind in (NETWORK_DEPTH_DIR, "confidence"))
+
+
+def view_is_finished(out: Path, vid: int) -> bool:
+    """:func:`map_is_finished`, and the consensus map in ``depth/`` is whole too (the last pass of a run)."""
+    return map_is_finished(out, vid) and pfm_is_whole(out / "depth" / f"{vid:08d}.pfm")
+
+
+def move_network_maps(out: Path):
+    """A run folder from before the consensus held the network's maps in ``depth/``: move them to
+    ``NETWORK_DEPTH_DIR`` (one rename), where this toolkit resumes from them. A folder whose
+    ``maps.json`` names the layout is left alone (its ``depth/`` holds consensus maps)."""
+    record = read_made_with(out)
+    if (record is not None and "network_maps" in record["made_with"]) or (out / NETWORK_DEPTH_DIR).exists():
+        return
+    if finished_files(out / "depth", "*.pfm"):
+        (out / "depth").rename(out / NETWORK_DEPTH_DIR)
+
+
+def consensus_sources(vid: int, pairs: dict, opts: InferOptions) -> list[int]:
+    """The views whose network maps correct reference ``vid``'s (:mod:`~supermvs_deploy.consensus`):
+    its own map's sources, or the pair list's first ``opts.consensus.sources``."""
+    n = opts.consensus.sources
+    return map_views(vid, pairs, opts.views)[1:] if n is None else [s for s, _ in pairs.get(vid, [])][:n]
+
+
+CONSENSUS_RECORD = "consensus.json"
+
+
+def write_consensus(out: Path, pairs: dict, opts: InferOptions, progress: bool = False) -> float:
+    """``depth/`` of every view with a finished network map: the consensus of its network map with its
+    sources' (those with finished maps); a copy of the network's maps with ``opts.consensus.sources`` 0.
+    A view's consensus map is kept where it is newer than the network maps it was made from, with the
+    same sources and options (``consensus.json``, written after the pass: a killed pass resumes), so a
+    resumed run redoes only what changed. Returns the seconds it took."""
+    from tqdm import tqdm
+
+    t0 = time.perf_counter()
+    done = [v for v in sorted(pairs) if map_is_finished(out, v)]
+    finished = set(done)
+    sources = {v: [s for s in consensus_sources(v, pairs, opts) if s in finished] for v in done}
+    try:
+        before = json.loads((out / CONSENSUS_RECORD).read_text())
+        if before.get("options") != asdict(opts.consensus):
+            before = {}
+    except (OSError, ValueError):
+        before = {}
+
+    def fresh(v):
+        made = out / "depth" / f"{v:08d}.pfm"
+        if before.get("sources", {}).get(str(v)) != sources[v] or not pfm_is_whole(made):
+            return False
+        return all(made.stat().st_mtime_ns > (out / NETWORK_DEPTH_DIR / f"{s:08d}.pfm").stat().st_mtime_ns
+                   for s in [v, *sources[v]])
+
+    jobs = [v for v in done if not fresh(v)]
+    most = max((len(sources[v]) for v in jobs), default=0)
+    maps = RunMaps(out, FuseOptions(depth_dir=NETWORK_DEPTH_DIR), cache_size=most + 4)  # views in order: few reads
+    for vid in tqdm(jobs, desc="consensus", unit="view", disable=not progress or not jobs):
+        depth = depth_to_consensus(maps.maps(vid), [maps.maps(s) for s in sources[vid]], opts.consensus.max_diff)
+        write_pfm(out / "depth" / f"{vid:08d}.pfm", depth)
+    for p in finished_files(out / "depth", "*.pfm"):  # a view whose network map went (overwrite)
+        if not p.stem.isdigit() or int(p.stem) not in finished:
+            p.unlink()
+    write_text_atomic(out / CONSENSUS_RECORD, json.dumps(
+        {"options": asdict(opts.consensus), "sources": {str(v): s for v, s in sources.items()},
+         "redone": len(jobs)}, indent=1) + "\n")
+    return time.perf_counter() - t0
 
 
 MADE_WITH = "maps.json"
@@ -179,7 +255,8 @@ def made_with(scene_dir, opts: InferOptions, model_info: dict | None) -> dict:
             "views": opts.views, "max_size": list(opts.max_size) if opts.max_size else None,
             "depth_line": opts.depth_line, "masks": opts.masks and str(Path(opts.masks).resolve()),
             "sources": "unpadded",  # see map_views; records without it are from toolkits that padded
-            "source_scale": opts.source_scale}  # records without it: the pair list's order (see stale_maps)
+            "source_scale": opts.source_scale,  # records without it: the pair list's order (see stale_maps)
+            "network_maps": NETWORK_DEPTH_DIR}  # records without it: the network's maps in depth/ (move_network_maps)
 
 
 def _differences(before: dict, now: dict) -> list[str]:
@@ -222,7 +299,7 @@ def stale_maps(out: Path, record: dict, reranked: set[int] | None = None) -> str
     ``reranked``: the references the ranking gives other views (:func:`reranked_views`); None where
     not known, so that every finished map made before the ranking counts."""
     before = read_made_with(out)
-    finished = finished_files(out / "depth", "*.pfm")
+    finished = finished_files(out / NETWORK_DEPTH_DIR, "*.pfm")
     if not finished:
         return None
     ids = {int(p.stem) for p in finished if p.stem.isdigit()}
@@ -262,7 +339,7 @@ def check_made_with(out: Path, record: dict, overwrite: bool, reranked: set[int]
     ``maps.json`` flags the folder until it is done: killed half-way it holds maps of two runs,
     whatever made the caller overwrite (a rerun import leaves every setting here the same)."""
     if overwrite:
-        return bool(finished_files(out / "depth", "*.pfm"))
+        return bool(finished_files(out / NETWORK_DEPTH_DIR, "*.pfm"))
     why = stale_maps(out, record, reranked)
     if why is not None:
         raise OptionsError(f"{out}: {why}; pass --overwrite to redo them, or choose another output folder")
@@ -293,7 +370,7 @@ class ScenePlan:
         run redoes every map or removes it, so views it cannot redo keep no map of the last run."""
         if self.mixing:
             for vid in self.failed:
-                for sub in ("depth", "confidence"):
+                for sub in (NETWORK_DEPTH_DIR, "depth", "confidence"):
                     (out / sub / f"{vid:08d}.pfm").unlink(missing_ok=True)
         write_made_with(out, self.made_with, overwriting=self.mixing and bool(self.todo))
 
@@ -305,6 +382,7 @@ def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print, model_info: d
     out = Path(out_dir)
     record = made_with(scene_dir, opts, model_info)
     scene = read_scene(scene_dir, depth_line=opts.depth_line, warn=warn)  # a bad cam or pair stops here, before any work
+    move_network_maps(out)
     sizes, failed = {}, {}
 
     def size_of(vid):
@@ -333,7 +411,7 @@ def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print, model_info: d
     pairs = ranked
     todo, skipped = [], []
     for vid in sorted(sizes):
-        depth = out / "depth" / f"{vid:08d}.pfm"
+        depth = out / NETWORK_DEPTH_DIR / f"{vid:08d}.pfm"
         if not opts.overwrite and map_is_finished(out, vid):
             skipped.append(vid)
         elif not pairs[vid]:
@@ -514,13 +592,14 @@ def infer_scene(scene_dir, out_dir, backend, opts: InferOptions | None = None, m
         t0 = time.perf_counter()
         with tqdm(total=len(plan.todo), desc="infer", unit="view", disable=not progress) as bar:
             processed = map_and_write(mapper, plan.todo, out, per_piece, on_done=lambda v: bar.update())
+        consensus_s = write_consensus(out, plan.pairs, opts, progress)
         cache_stats = mapper.features.stats() if mapper.features is not None else None
         # OpenVINO's compiles (or loads from its cache) happen in the first map of each number of views.
         compile_info = ({"cache_dir": backend.cache_dir and str(backend.cache_dir), "graphs": backend.compiled}
                         if hasattr(backend, "compiled") else None)
         timings = write_run_json(out, plan, processed, per_piece, cache_stats, opts, model_info,
                                  getattr(backend, "provider", "?"), time.perf_counter() - t0,
-                                 extra={"engine_compile": compile_info})
+                                 extra={"engine_compile": compile_info, "consensus_seconds": round(consensus_s, 3)})
     report = InferReport(processed=processed, skipped_existing=plan.skipped_existing, failed=plan.failed,
                          timings=timings, sizes={v: list(plan.targets[v]) for v in processed})
     if report.failed:

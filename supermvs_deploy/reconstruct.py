@@ -35,7 +35,7 @@ from .colmap_import import ImportOptions, import_colmap, locate_model
 from .errors import OptionsError, SceneError
 from .formats import write_text_atomic
 from .fusion import FuseOptions, fuse
-from .infer import InferOptions, infer_scene, made_with, map_is_finished, read_made_with, stale_maps
+from .infer import InferOptions, infer_scene, made_with, read_made_with, stale_maps, view_is_finished
 from .report import build_report
 from .scene import read_scene
 from .sfm import PHOTO_EXTENSIONS, SfmOptions, advice, list_photos, run_sfm
@@ -197,7 +197,7 @@ def reconstruct(input_path, workspace, opts: ReconstructOptions | None = None, o
         _same_options({**rec.get("options", {}), "overwrite": opts.infer.overwrite}, opts.infer)
     maps = _maps_record(run_dir)
     finished = same and not maps.get("overwriting") and \
-        all(map_is_finished(run_dir, vid) for vid in scene.ids)
+        all(view_is_finished(run_dir, vid) for vid in scene.ids)
 
     def infer():
         backend, info = open_backend()
@@ -211,7 +211,7 @@ def reconstruct(input_path, workspace, opts: ReconstructOptions | None = None, o
                            progress=progress, warn=warn)
 
     step("infer", finished, infer)
-    summary.depth_maps = sum(map_is_finished(run_dir, vid) for vid in scene.ids)
+    summary.depth_maps = sum(view_is_finished(run_dir, vid) for vid in scene.ids)
 
     rec = _record(ws / "fuse.json")
     fused = step("fuse", bool(rec) and summary.fused.is_file() and _same_options(rec.get("options"), opts.fuse),

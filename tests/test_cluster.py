@@ -18,6 +18,7 @@ from helpers import write_masks
 from supermvs_deploy.cluster import ClusterOptions, groups_of
 from supermvs_deploy.errors import OptionsError
 from supermvs_deploy.formats import finished_files, read_pfm
+from supermvs_deploy.fusion import NETWORK_DEPTH_DIR as NET
 from supermvs_deploy.infer import InferOptions, infer_scene
 from supermvs_deploy.synth import SynthOptions, synthesize
 
@@ -78,7 +79,7 @@ def single(exported, scene, tmp_path_factory):
 
 def _same_maps(a, b, n):
     for vid in range(n):
-        for sub in ("depth", "confidence"):
+        for sub in (NET, "depth", "confidence"):
             np.testing.assert_array_equal(read_pfm(a / sub / f"{vid:08d}.pfm"), read_pfm(b / sub / f"{vid:08d}.pfm"))
 
 
@@ -95,7 +96,7 @@ def test_cluster_run_matches_a_single_process_run(cluster, exported, scene, sing
     run = json.loads((tmp_path / "run" / "run.json").read_text())
     assert run["cluster"]["workers"] == 2 and run["cluster"]["groups"] == 3
     assert run["feature_cache"] is None  # OpenVINO workers run the feature net inside their one graph
-    short = tmp_path / "run" / "depth" / "00000005.pfm"  # left short by a crash: the workers redo it
+    short = tmp_path / "run" / NET / "00000005.pfm"  # left short by a crash: the workers redo it
     short.write_bytes(short.read_bytes()[:-8])
     again = infer_on_ray(scene, tmp_path / "run", exported, InferOptions(views=4),
                          ClusterOptions(address=cluster, worker_cpus=1, workers=2, group_size=3), precision="fp32",
@@ -129,7 +130,7 @@ def test_a_worker_killed_mid_run_leaves_a_complete_correct_output(cluster, expor
     killed = None
     deadline = time.time() + 300
     while killed is None and time.time() < deadline and driver.poll() is None:
-        if len(finished_files(out / "depth", "*.pfm")) >= 2:
+        if len(finished_files(out / NET, "*.pfm")) >= 2:
             pids = subprocess.run(["pgrep", "-f", "DepthWorker"], capture_output=True, text=True).stdout.split()
             if pids:
                 killed = int(pids[0])

@@ -11,11 +11,12 @@ import pytest
 from helpers import HOLOLENS, cli_without_torch, write_masks, write_tiny_scene
 from supermvs_deploy.formats import finished_files, read_pfm
 from supermvs_deploy.errors import OptionsError, SceneError
+from supermvs_deploy.fusion import NETWORK_DEPTH_DIR as NET
 from supermvs_deploy.infer import InferError, InferOptions, infer_scene
 from supermvs_deploy.runner import OnnxBackend
 from supermvs_deploy.scene import read_cam, read_image
 
-EXPECTED = {"depth": ".pfm", "confidence": ".pfm", "images": ".png", "preview": ".png"}
+EXPECTED = {"depth": ".pfm", NET: ".pfm", "confidence": ".pfm", "images": ".png", "preview": ".png"}
 
 
 def _cli(*args):
@@ -44,17 +45,24 @@ def test_run_folder_layout_and_resume(exported, synth_scene, tmp_path):
     rep2 = infer_scene(synth_scene, out, backend, InferOptions(views=3), progress=False)
     assert rep2.processed == [] and rep2.skipped_existing == list(range(6))
     assert os.stat(out / "depth" / "00000000.pfm").st_mtime_ns == stamp
-    (out / "depth" / "00000004.pfm").unlink()  # an interrupted view
+    (out / NET / "00000004.pfm").unlink()  # an interrupted view
     assert infer_scene(synth_scene, out, backend, InferOptions(views=3), progress=False).processed == [4]
+    # its consensus map and those of the views whose maps use it are made again, no other
+    consensus = json.loads((out / "consensus.json").read_text())
+    assert consensus["redone"] == 1 + sum(4 in s for s in consensus["sources"].values())
+    assert os.stat(out / "depth" / "00000000.pfm").st_mtime_ns == stamp  # views 0's sources are 1 and 2
+    (out / "depth" / "00000005.pfm").unlink()  # killed in the consensus pass: only that pass is redone
+    assert infer_scene(synth_scene, out, backend, InferOptions(views=3), progress=False).processed == []
+    assert json.loads((out / "consensus.json").read_text())["redone"] == 1 and (out / "depth" / "00000005.pfm").is_file()
     # maps a crash left short (renamed before the disk had their data): computed again, said so
-    for kind, vid in (("depth", 1), ("confidence", 3)):
+    for kind, vid in ((NET, 1), ("confidence", 3)):
         path = out / kind / f"{vid:08d}.pfm"
         path.write_bytes(path.read_bytes()[:-4])
     warnings = []
     rep4 = infer_scene(synth_scene, out, backend, InferOptions(views=3), progress=False, warn=warnings.append)
     assert rep4.processed == [1, 3] and read_pfm(out / "confidence" / "00000003.pfm").shape == depth.shape
     assert [w for w in warnings if "not whole" in w] == [
-        f"warning: {out / 'depth' / f'{v:08d}.pfm'} or its confidence map is not whole; computing view {v} again"
+        f"warning: {out / NET / f'{v:08d}.pfm'} or its confidence map is not whole; computing view {v} again"
         for v in (1, 3)]
     rep3 = infer_scene(synth_scene, out, backend, InferOptions(views=3, overwrite=True), progress=False)
     assert rep3.processed == list(range(6))
@@ -69,7 +77,7 @@ def test_a_resume_with_other_settings_stops_before_any_work(exported, synth_scen
     out = tmp_path / "run"
     model = {"checkpoint_sha256": "a" * 64, "config": {"planes": [48, 16, 8, 8]}}
     infer_scene(synth_scene, out, backend, InferOptions(views=3), model_info=model, progress=False)
-    (out / "depth" / "00000004.pfm").unlink()  # an interrupted run
+    (out / NET / "00000004.pfm").unlink()  # an interrupted run
     masks = write_masks(tmp_path / "masks", {f"{i:08d}": np.ones((128, 160), bool) for i in range(6)})
     def files():  # run.lock aside: every run takes it
         return {p: p.stat().st_mtime_ns for p in out.rglob("*") if p.is_file() and p.name != "run.lock"}
@@ -125,7 +133,8 @@ def test_a_resume_with_other_settings_stops_before_any_work(exported, synth_scen
     (scene / "images" / "00000003.png").write_bytes(b"not a png")
     with pytest.raises(InferError, match="1 view"):
         infer_scene(scene, out, backend, InferOptions(views=4, overwrite=True), model_info=model, progress=False)
-    assert not (out / "depth" / "00000003.pfm").exists() and len(finished_files(out / "depth", "*.pfm")) == 5
+    for sub in (NET, "depth"):
+        assert not (out / sub / "00000003.pfm").exists() and len(finished_files(out / sub, "*.pfm")) == 5
     proc = _cli("infer", "--scene", synth_scene, "--out", out, "--model", exported, "--views", "3")
     assert proc.returncode == 1 and "Traceback" not in proc.stderr
     errors = [ln for ln in proc.stderr.splitlines() if ln.startswith("Error")]
@@ -274,10 +283,11 @@ def test_masks_zero_depth_and_confidence_outside_the_object(exported, synth_scen
     for vid in range(6):
         keep = np.zeros((128, 128), bool)
         keep[10 + vid:, : 100 - vid - 16] = True
-        for sub in ("depth", "confidence"):
+        for sub in (NET, "depth", "confidence"):
             plain, masked = (read_pfm(tmp_path / r / sub / f"{vid:08d}.pfm") for r in ("plain", "masked"))
-            np.testing.assert_array_equal(masked[keep], plain[keep])
-            assert (masked[~keep] == 0).all() and (plain[~keep] > 0).any()
+            if sub != "depth":  # the consensus of masked maps has fewer sources' depths to take
+                np.testing.assert_array_equal(masked[keep], plain[keep])
+            assert (masked[~keep] == 0).all() and (plain[~keep] > 0).any() and (masked[keep] > 0).all()
     assert json.loads((tmp_path / "masked" / "run.json").read_text())["options"]["masks"] == str(masks)
     (masks / "00000004.png").unlink()
     proc = _cli("infer", "--scene", synth_scene, "--out", tmp_path / "missing", "--model", exported, "--masks", masks)
@@ -367,14 +377,14 @@ def test_a_short_source_list_gives_the_map_of_the_views_it_has(exported, synth_s
     infer_scene(scene, tmp_path / "a", backend, InferOptions(views=4), progress=False)
     assert backend.compiled[FUSED]["compiles"] == 2
     infer_scene(scene, tmp_path / "b", OpenVinoBackend(exported), InferOptions(views=3), progress=False)
-    for vid in range(6):
-        a, b = (read_pfm(tmp_path / r / "depth" / f"{vid:08d}.pfm") for r in "ab")
+    for vid in range(6):  # the network's maps (the consensus of the others mixes in those of 1 and 4)
+        a, b = (read_pfm(tmp_path / r / NET / f"{vid:08d}.pfm") for r in "ab")
         assert np.array_equal(a, b) == (vid in (1, 4)), vid
     for run, views, short in (("a", 4, True), ("b", 3, False)):  # maps.json as toolkits that padded wrote it
         rec = json.loads((tmp_path / run / "maps.json").read_text())
         del rec["made_with"]["sources"]
         (tmp_path / run / "maps.json").write_text(json.dumps(rec))
-        (tmp_path / run / "depth" / "00000000.pfm").unlink()
+        (tmp_path / run / NET / "00000000.pfm").unlink()
         if short:  # views 1 and 4 were made with a repeated source: not kept silently
             with pytest.raises(OptionsError, match=r"other settings \(short source lists padded -> unpadded\)"):
                 infer_scene(scene, tmp_path / run, backend, InferOptions(views=views), progress=False)
@@ -461,7 +471,9 @@ def test_sources_are_ranked_by_scale_and_an_older_folder_keeps_only_maps_with_th
     assert [s for s, _ in plan_scene(scene, tmp_path / "as-listed", InferOptions(views=3, source_scale=0),
                                      warn=lambda m: None).pairs[0]] == [3, 1, 2]
 
-    old = {k: v for k, v in made_with(scene, InferOptions(views=3), None).items() if k != "source_scale"}
+    # an older toolkit's record: no source ranking, the network's maps in depth/
+    old = {k: v for k, v in made_with(scene, InferOptions(views=3), None).items() if k not in ("source_scale",
+                                                                                             "network_maps")}
     for finished, resumes in ((3, True), (0, False)):
         shutil.rmtree(out)
         write_made_with(out, old, overwriting=False)
@@ -481,7 +493,7 @@ def test_sources_are_ranked_by_scale_and_an_older_folder_keeps_only_maps_with_th
         plan_scene(scene, out, InferOptions(views=3), warn=lambda m: None)
     shutil.rmtree(out)  # this toolkit's folder, resumed with another factor: other settings
     write_made_with(out, made_with(scene, InferOptions(views=3), None), overwriting=False)
-    write_pfm(out / "depth" / "00000000.pfm", np.ones((64, 64), np.float32))
+    write_pfm(out / NET / "00000000.pfm", np.ones((64, 64), np.float32))
     with pytest.raises(OptionsError, match=r"other settings \(source_scale 1.25 -> 1.5\)"):
         plan_scene(scene, out, InferOptions(views=3, source_scale=1.5), warn=lambda m: None)
     for bad in (1.0, 0.5, -2.0, float("nan"), float("inf")):

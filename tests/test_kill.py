@@ -17,6 +17,7 @@ import numpy as np
 import pytest
 
 from supermvs_deploy.formats import finished_files, read_pfm, read_ply
+from supermvs_deploy.fusion import NETWORK_DEPTH_DIR as NET
 from supermvs_deploy.synth import SynthOptions, synthesize
 
 KILLS = int(os.environ.get("SUPERMVS_KILLS", "3"))
@@ -45,7 +46,7 @@ def _kill_at_random(args, seconds: float, rng: random.Random):
 
 def _whole_files_only(run):
     """Every depth and confidence map under a final name is complete (reads back at full size)."""
-    for sub in ("depth", "confidence"):
+    for sub in (NET, "depth", "confidence"):
         for p in finished_files(run / sub, "*.pfm"):  # a killed writer's temporary may be partial
             assert read_pfm(p).shape == (128, 192), p
 
@@ -68,7 +69,7 @@ def test_infer_and_fuse_survive_sigkill(scene12, tmp_path):
         _whole_files_only(run)
     _run("infer", "--scene", scene12, "--out", run, "--threads", "1")
     for name in sorted(p.name for p in (ref / "depth").iterdir()):
-        for sub in ("depth", "confidence"):
+        for sub in (NET, "depth", "confidence"):
             np.testing.assert_array_equal(read_pfm(run / sub / name), read_pfm(ref / sub / name), err_msg=name)
     assert not list(run.rglob(".*")), "the rerun clears the killed runs' temporaries"
 

@@ -1,0 +1,75 @@
+"""Multi-view depth consensus: each depth map corrected by its sources' depth maps.
+
+The network estimates each reference's depth from its own few views, so its maps of one scene
+disagree where matching was hard (small baselines, little texture), and a source that saw the
+same surface from a wider baseline often got it right. Here every pixel of a reference's network
+map takes the median of its own depth and the depths its sources' network maps give for the same
+point (:func:`~supermvs_deploy.fusion.consistency`: the pixel is projected into the source with its
+own depth, the source's depth is sampled there and that 3D point re-projected into the reference),
+counting a source only where its depth there lies within ``max_diff`` of the reference's (relative):
+beyond that a source mostly sees another surface (an occluder, a point off the reference's edge).
+Pixels without depth stay without; the confidence maps are left as the network made them.
+
+Measured (bundled model, the sources of each map): hololens-000 median error 1.003 -> 0.910 % of the
+range, within 1 % 49.9 -> 52.4 %; two scenes of the held-out HoloLens frames built the same way
+1.238 -> 1.148 % and 1.132 -> 1.002 %; relief scenes 0.300 / 0.289 / 0.269 -> 0.181 / 0.182 / 0.163 %
+(README, `supermvs-infer`). Fusion reads the network's maps: fusing consensus maps, whose errors
+the consensus has made alike across views, gave fused clouds of lower F-score.
+
+Conventions as in :mod:`supermvs_deploy.fusion`: world-to-camera extrinsics, pixel centres at
+integer coordinates, depth as z in scene units, 0 = no depth.
+"""
+
+from __future__ import annotations
+
+import math
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+
+import numpy as np
+
+from .errors import OptionsError
+from .fusion import CHECK_BLOCK, ViewMaps, consistency, mask_to_pixels
+
+
+@dataclass
+class ConsensusOptions:
+    sources: int | None = None   # sources per map (the pair list's first); None: the map's own; 0: no consensus
+    max_diff: float = 0.1        # a source counts where its depth is within this share of the reference's
+
+    def validate(self) -> "ConsensusOptions":
+        if self.sources is not None and self.sources < 0:
+            raise OptionsError(f"consensus sources: 0 (none) or more, got {self.sources}")
+        if not (math.isfinite(self.max_diff) and self.max_diff > 0):
+            raise OptionsError(f"consensus max_diff: a positive share, got {self.max_diff}")
+        return self
+
+
+def median_of_candidates(candidates: np.ndarray) -> np.ndarray:
+    """Per column of ``candidates`` ``(K, M)`` (``inf`` = none; row 0 always finite), the median of
+    its finite values: ``(M,)`` float32 (the mean of the middle two for an even count)."""
+    z = np.sort(candidates, axis=0)
+    k = np.isfinite(z).sum(axis=0)
+    cols = np.arange(z.shape[1])
+    return ((z[(k - 1) // 2, cols] + z[k // 2, cols]) * 0.5).astype(np.float32)
+
+
+def depth_to_consensus(ref: ViewMaps, sources: list[ViewMaps], max_diff: float = 0.1, threads: int = 2) -> np.ndarray:
+    """``ref``'s depth ``(H, W)`` after the consensus with ``sources`` (see the module's docstring):
+    float32, 0 where ``ref`` has no depth."""
+    valid = ref.depth > 0
+    out = np.zeros_like(ref.depth)
+    if not valid.any() or not sources:
+        return ref.depth.copy()
+    pixels = mask_to_pixels(ref, valid)
+    # NumPy and OpenCV release the GIL on large arrays: sources are checked on both cores.
+    with ThreadPoolExecutor(max_workers=threads) as pool:
+        checks = list(pool.map(lambda src: consistency(ref, src, pixels), sources))
+    fused = np.empty(len(pixels.d), np.float32)
+    for a in range(0, len(pixels.d), CHECK_BLOCK):
+        part = slice(a, a + CHECK_BLOCK)
+        d = pixels.d[part]
+        rows = [d] + [np.where(diff[part] < max_diff, z[part], np.inf) for _, diff, z in checks]
+        fused[part] = median_of_candidates(np.stack(rows))
+    out[valid] = fused
+    return out

@@ -1,0 +1,88 @@
+import numpy as np
+import pytest
+
+from helpers import asym_camera
+from supermvs_deploy.consensus import ConsensusOptions, depth_to_consensus, median_of_candidates
+from supermvs_deploy.errors import OptionsError
+from supermvs_deploy.fusion import ViewMaps
+
+H, W = 48, 64
+
+
+def _plane_views(n=4):
+    """``n`` views (asymmetric intrinsics, each posed differently) of one plane, 2 units in front of view 0."""
+    cams = [asym_camera(H, W, axis_angle=(0.1, -0.2 + 0.05 * i, 0.05), t=(0.3 + 0.1 * i, -0.1, 2.0)) for i in range(n)]
+    r0, t0 = cams[0].extrinsic[:3, :3], cams[0].extrinsic[:3, 3]
+    normal = r0.T @ np.array([0.0, 0.0, 1.0])
+    offset = normal @ (r0.T @ (np.array([0.0, 0.0, 2.0]) - t0))
+    views = []
+    v, u = np.mgrid[0:H, 0:W].astype(np.float64)
+    for cam in cams:
+        r, t = cam.extrinsic[:3, :3], cam.extrinsic[:3, 3]
+        rays = np.linalg.inv(cam.intrinsic) @ np.stack([u.ravel(), v.ravel(), np.ones(H * W)])
+        # world point R^T (d ray - t) on the plane: normal . X = offset
+        d = (offset + normal @ (r.T @ t)) / (normal @ (r.T @ rays))
+        views.append(ViewMaps(d.reshape(H, W).astype(np.float32), cam.intrinsic, cam.extrinsic))
+    return views
+
+
+def _with_depth(view, depth):
+    return ViewMaps(depth.astype(np.float32), view.intrinsic, view.extrinsic)
+
+
+def test_consistent_maps_come_back_as_they_were():
+    views = _plane_views()
+    out = depth_to_consensus(views[0], views[1:])
+    np.testing.assert_allclose(out, views[0].depth, rtol=1e-4)
+
+
+def test_a_wrong_patch_is_corrected_by_the_sources_and_a_far_one_is_left():
+    views = _plane_views()
+    truth = views[0].depth
+    patch = (slice(16, 32), slice(20, 40))
+    for factor, corrected in ((1.05, True), (1.3, False)):  # within max_diff (0.1) of the sources, and beyond it
+        wrong = truth.copy()
+        wrong[patch] *= factor
+        out = depth_to_consensus(_with_depth(views[0], wrong), views[1:])
+        if corrected:  # three sources against the reference: the median is theirs
+            np.testing.assert_allclose(out[patch], truth[patch], rtol=1e-3)
+        else:  # the sources see another surface there: not counted
+            np.testing.assert_array_equal(out[patch], wrong[patch])
+        outside = np.ones_like(truth, bool)
+        outside[16:32, 20:40] = False
+        outside[12:36, 16:44] = False  # bilinear samples next to the patch mix it in
+        np.testing.assert_allclose(out[outside], truth[outside], rtol=1e-4)
+
+
+def test_one_wrong_source_does_not_move_the_reference():
+    views = _plane_views()
+    bad = views[2].depth * 1.04
+    out = depth_to_consensus(views[0], [views[1], _with_depth(views[2], bad), views[3]])
+    np.testing.assert_allclose(out, views[0].depth, rtol=1e-3)
+
+
+def test_pixels_without_depth_stay_without_and_sources_without_depth_count_nothing():
+    views = _plane_views()
+    ref = views[0].depth.copy()
+    ref[:10] = 0
+    wrong = ref * 1.05
+    empty = [_with_depth(v, np.zeros_like(v.depth)) for v in views[1:]]
+    out = depth_to_consensus(_with_depth(views[0], wrong), empty)
+    assert (out[:10] == 0).all()
+    np.testing.assert_array_equal(out, wrong.astype(np.float32))  # nothing to take from: the reference's own
+    assert np.array_equal(depth_to_consensus(views[0], []), views[0].depth)
+
+
+def test_median_of_candidates():
+    inf = np.inf
+    cand = np.array([[1.0, 1.0, 5.0], [3.0, inf, 4.0], [2.0, inf, inf]], np.float32)
+    np.testing.assert_array_equal(median_of_candidates(cand), [2.0, 1.0, 4.5])  # odd, one alone, even count
+
+
+def test_options_validate():
+    ConsensusOptions().validate()
+    ConsensusOptions(sources=0).validate()
+    for kwargs, field in (({"sources": -1}, "sources"), ({"max_diff": 0.0}, "max_diff"),
+                          ({"max_diff": float("nan")}, "max_diff"), ({"max_diff": float("inf")}, "max_diff")):
+        with pytest.raises(OptionsError, match=field):
+            ConsensusOptions(**kwargs).validate()
