@@ -68,6 +68,19 @@ def test_depths_near_float32s_limit_fail_quietly(synth_scene, tmp_path):
     assert rep.points == len(pts) > 10000 and np.isfinite(pts).all() and np.abs(pts).max() < 1e4
 
 
+def test_the_networks_maps_are_fused_where_the_run_has_them(synth_scene, tmp_path):
+    """supermvs-infer's run folders: network_depth/ (fused by default) beside depth/ (the consensus maps)."""
+    run = _run_from_gt(synth_scene, tmp_path / "run")
+    shutil.copytree(run / "depth", run / "network_depth")
+    for p in (run / "depth").glob("*.pfm"):
+        write_pfm(p, read_pfm(p) * 1.2)  # far off the ground truth: fused, these would give another cloud
+    default = fuse(run, tmp_path / "a.ply")
+    assert default.points == fuse(run, tmp_path / "b.ply", FuseOptions(depth_dir="network_depth")).points
+    assert (tmp_path / "a.ply").read_bytes() == (tmp_path / "b.ply").read_bytes()
+    fuse(run, tmp_path / "c.ply", FuseOptions(depth_dir="depth"))
+    assert (tmp_path / "c.ply").read_bytes() != (tmp_path / "a.ply").read_bytes()
+
+
 def test_tighter_thresholds_never_give_more_points(synth_scene, tmp_path):
     rng = np.random.default_rng(1)
     noisy = {v: (lambda d: np.where(d > 0, d * (1 + rng.normal(0, 0.004, d.shape)), 0).astype(np.float32))

@@ -69,6 +69,26 @@ def test_run_folder_layout_and_resume(exported, synth_scene, tmp_path):
     assert not [p for p in out.rglob(".*")]  # no temporaries
 
 
+def test_a_folder_from_before_the_consensus_is_resumed_after_a_rename(exported, synth_scene, tmp_path):
+    """Its network maps sat in depth/: they are moved to network_depth/ and kept, and depth/ gets the consensus."""
+    backend = OnnxBackend(exported)
+    new, old = tmp_path / "new", tmp_path / "old"
+    infer_scene(synth_scene, new, backend, InferOptions(views=3), progress=False)
+    shutil.copytree(new, old)
+    shutil.rmtree(old / "depth")
+    (old / NET).rename(old / "depth")
+    (old / "consensus.json").unlink()
+    rec = json.loads((old / "maps.json").read_text())
+    del rec["made_with"]["network_maps"]
+    (old / "maps.json").write_text(json.dumps(rec))
+    rep = infer_scene(synth_scene, old, backend, InferOptions(views=3), progress=False)
+    assert rep.processed == [] and rep.skipped_existing == list(range(6))
+    for vid in range(6):
+        for sub in (NET, "depth"):
+            np.testing.assert_array_equal(read_pfm(old / sub / f"{vid:08d}.pfm"), read_pfm(new / sub / f"{vid:08d}.pfm"))
+        assert not np.array_equal(read_pfm(new / NET / f"{vid:08d}.pfm"), read_pfm(new / "depth" / f"{vid:08d}.pfm"))
+
+
 def test_a_resume_with_other_settings_stops_before_any_work(exported, synth_scene, tmp_path):
     """Finished maps made with another model or options are not mixed with new ones: the run stops in
     one line naming what changed, before writing anything; --overwrite redoes them, and an interrupted
