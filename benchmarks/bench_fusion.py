@@ -1,11 +1,14 @@
-"""Fusion speed at DTU size: 49 views at 1152x1600, 10 sources each.
+"""Fusion speed at DTU size: 49 views at 1152x1600, 10 sources each; and ``supermvs-infer``'s
+multi-view consensus pass on the same maps.
 
     .venv/bin/python benchmarks/bench_fusion.py [--cache /tmp/fusion-bench] [--views 49] [--size 1152x1600]
+    .venv/bin/python benchmarks/bench_fusion.py --consensus-sources 4      # the consensus instead (0: fusion)
 
 Builds (once, cached) a run folder from a synthetic scene: ground-truth depth with 0.2 %
 noise as the depth maps, random confidence, the rendered images, cams and pair.txt; then
-times ``supermvs_deploy.fusion.fuse`` with default options and reports wall time, points
-and the process's peak RSS.
+times ``supermvs_deploy.fusion.fuse`` with default options (or
+``supermvs_deploy.infer.write_consensus`` over every view, the maps as the network's) and reports
+wall time, points and the process's peak RSS.
 """
 
 from __future__ import annotations
@@ -44,15 +47,38 @@ def main():
     ap.add_argument("--views", type=int, default=49)
     ap.add_argument("--size", default="1152x1600")
     ap.add_argument("--json", type=Path, default=None)
+    ap.add_argument("--consensus-sources", type=int, default=0)
     args = ap.parse_args()
     h, w = (int(x) for x in args.size.split("x"))
     root = args.cache / f"{args.views}x{h}x{w}"
     build(root, args.views, h, w)
+    if args.consensus_sources:
+        return consensus(root, args)
     t = time.perf_counter()
     rep = fuse(root, root / "fused.ply", FuseOptions(), progress=True)
     wall = time.perf_counter() - t
     out = {"views": args.views, "size": f"{h}x{w}", "sources": 10, "wall_s": round(wall, 2), "points": rep.points,
            "seconds": rep.seconds, "peak_rss_mb": round(peak_rss_mb())}
+    print(json.dumps(out, indent=2))
+    if args.json:
+        args.json.write_text(json.dumps(out, indent=2) + "\n")
+
+
+def consensus(root: Path, args):
+    import shutil
+
+    from supermvs_deploy.consensus import ConsensusOptions
+    from supermvs_deploy.fusion import NETWORK_DEPTH_DIR
+    from supermvs_deploy.infer import InferOptions, write_consensus
+    from supermvs_deploy.scene import read_pair
+
+    if not (root / NETWORK_DEPTH_DIR).is_dir():
+        shutil.copytree(root / "depth", root / NETWORK_DEPTH_DIR)
+    (root / "consensus.json").unlink(missing_ok=True)  # every view's pass, not a resumed one
+    opts = InferOptions(consensus=ConsensusOptions(sources=args.consensus_sources))
+    wall = write_consensus(root, read_pair(root / "pair.txt"), opts, progress=True)
+    out = {"views": args.views, "size": root.name.split("x", 1)[1], "consensus_sources": args.consensus_sources,
+           "wall_s": round(wall, 2), "s_per_view": round(wall / args.views, 3), "peak_rss_mb": round(peak_rss_mb())}
     print(json.dumps(out, indent=2))
     if args.json:
         args.json.write_text(json.dumps(out, indent=2) + "\n")
