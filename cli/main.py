@@ -273,7 +273,7 @@ def _source_scale(given):
 
 VIEWS_HELP = "Views per depth map, the reference included (fewer where a view has fewer sources)."
 CONSENSUS_HELP = ("Each depth map in depth/ is the median of the network's map (kept in network_depth/) and "
-                  "its sources' maps seen from it, where they lie within 10 %% of it: the sources of the map's own "
+                  "its sources' maps seen from it, where they lie within 10 % of it: the sources of the map's own "
                   "depth map by default, the pair list's first N with N, none with 0.")
 SOURCE_SCALE_HELP = ("Sources that image the scene at more than this factor of the view's own scale (either way) "
                      "go after the others in its pair list; 0 keeps pair.txt's order. Default: 1.25.")
