@@ -9,20 +9,23 @@ from supermvs_deploy.fusion import ViewMaps
 H, W = 48, 64
 
 
-def _plane_views(n=4):
-    """``n`` views (asymmetric intrinsics, each posed differently) of one plane, 2 units in front of view 0."""
-    cams = [asym_camera(H, W, axis_angle=(0.1, -0.2 + 0.05 * i, 0.05), t=(0.3 + 0.1 * i, -0.1, 2.0)) for i in range(n)]
+def _plane_views(n=4, sizes=None):
+    """``n`` views (asymmetric intrinsics, each posed differently; ``sizes`` ``(h, w)`` each, default
+    ``(H, W)``) of one plane, 2 units in front of view 0."""
+    sizes = sizes or [(H, W)] * n
+    cams = [asym_camera(h, w, axis_angle=(0.1, -0.2 + 0.05 * i, 0.05), t=(0.3 + 0.1 * i, -0.1, 2.0))
+            for i, (h, w) in enumerate(sizes)]
     r0, t0 = cams[0].extrinsic[:3, :3], cams[0].extrinsic[:3, 3]
     normal = r0.T @ np.array([0.0, 0.0, 1.0])
     offset = normal @ (r0.T @ (np.array([0.0, 0.0, 2.0]) - t0))
     views = []
-    v, u = np.mgrid[0:H, 0:W].astype(np.float64)
-    for cam in cams:
+    for cam, (h, w) in zip(cams, sizes):
+        v, u = np.mgrid[0:h, 0:w].astype(np.float64)
         r, t = cam.extrinsic[:3, :3], cam.extrinsic[:3, 3]
-        rays = np.linalg.inv(cam.intrinsic) @ np.stack([u.ravel(), v.ravel(), np.ones(H * W)])
+        rays = np.linalg.inv(cam.intrinsic) @ np.stack([u.ravel(), v.ravel(), np.ones(h * w)])
         # world point R^T (d ray - t) on the plane: normal . X = offset
         d = (offset + normal @ (r.T @ t)) / (normal @ (r.T @ rays))
-        views.append(ViewMaps(d.reshape(H, W).astype(np.float32), cam.intrinsic, cam.extrinsic))
+        views.append(ViewMaps(d.reshape(h, w).astype(np.float32), cam.intrinsic, cam.extrinsic))
     return views
 
 
@@ -52,6 +55,14 @@ def test_a_wrong_patch_is_corrected_by_the_sources_and_a_far_one_is_left():
         outside[16:32, 20:40] = False
         outside[12:36, 16:44] = False  # bilinear samples next to the patch mix it in
         np.testing.assert_allclose(out[outside], truth[outside], rtol=1e-4)
+
+
+def test_sources_of_other_sizes_correct_the_reference_too():
+    views = _plane_views(sizes=[(H, W), (36, 50), (64, 80), (40, 64)])  # views may differ in size
+    wrong = views[0].depth.copy()
+    wrong[16:32, 20:40] *= 1.05
+    out = depth_to_consensus(_with_depth(views[0], wrong), views[1:])
+    np.testing.assert_allclose(out[16:32, 20:40], views[0].depth[16:32, 20:40], rtol=1e-3)
 
 
 def test_one_wrong_source_does_not_move_the_reference():
