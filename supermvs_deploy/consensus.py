@@ -23,6 +23,7 @@ integer coordinates, depth as z in scene units, 0 = no depth.
 from __future__ import annotations
 
 import math
+import os
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
@@ -32,10 +33,13 @@ from .errors import OptionsError
 from .fusion import CHECK_BLOCK, ViewMaps, consistency, mask_to_pixels
 
 
+MAX_DIFF = 0.1  # a source counts where its depth is within this share of the reference's
+
+
 @dataclass
 class ConsensusOptions:
     sources: int | None = None   # sources per map (the pair list's first); None: the map's own; 0: no consensus
-    max_diff: float = 0.1        # a source counts where its depth is within this share of the reference's
+    max_diff: float = MAX_DIFF
 
     def validate(self) -> "ConsensusOptions":
         if self.sources is not None and self.sources < 0:
@@ -60,16 +64,17 @@ def median_of_candidates(candidates: np.ndarray) -> np.ndarray:
     return ((z[(k - 1) // 2, cols] + z[k // 2, cols]) * 0.5).astype(np.float32)
 
 
-def depth_to_consensus(ref: ViewMaps, sources: list[ViewMaps], max_diff: float = 0.1, threads: int = 2) -> np.ndarray:
+def depth_to_consensus(ref: ViewMaps, sources: list[ViewMaps], max_diff: float = MAX_DIFF,
+                       threads: int | None = None) -> np.ndarray:
     """``ref``'s depth ``(H, W)`` after the consensus with ``sources`` (see the module's docstring):
-    float32, 0 where ``ref`` has no depth."""
+    float32, 0 where ``ref`` has no depth. ``threads``: sources checked at once (default: one a core)."""
     valid = ref.depth > 0
     out = np.zeros_like(ref.depth)
     if not valid.any() or not sources:
         return ref.depth.copy()
     pixels = mask_to_pixels(ref, valid)
-    # NumPy and OpenCV release the GIL on large arrays: sources are checked on both cores.
-    with ThreadPoolExecutor(max_workers=threads) as pool:
+    # NumPy and OpenCV release the GIL on large arrays: sources are checked on all cores.
+    with ThreadPoolExecutor(max_workers=threads or len(os.sched_getaffinity(0))) as pool:
         checks = list(pool.map(lambda src: consistency(ref, src, pixels), sources))
     fused = np.empty(len(pixels.d), np.float32)
     for a in range(0, len(pixels.d), CHECK_BLOCK):
