@@ -215,14 +215,15 @@ def write_consensus(out: Path, pairs: dict, opts: InferOptions, progress: bool =
     sources = {v: [s for s in consensus_sources(v, pairs, opts) if s in finished] for v in done}
     try:
         before = json.loads((out / CONSENSUS_RECORD).read_text())
-        if before.get("options") != asdict(opts.consensus):
-            before = {}
     except (OSError, ValueError):
-        before = {}
+        before = None
+    # a record of other options, or not ours (damaged): every map is made again
+    made_from = (before["sources"] if isinstance(before, dict) and before.get("options") == asdict(opts.consensus)
+                 and isinstance(before.get("sources"), dict) else {})
 
     def fresh(v):
         made = out / "depth" / f"{v:08d}.pfm"
-        if before.get("sources", {}).get(str(v)) != sources[v] or not pfm_is_whole(made):
+        if made_from.get(str(v)) != sources[v] or not pfm_is_whole(made):
             return False
         return all(made.stat().st_mtime_ns > (out / NETWORK_DEPTH_DIR / f"{s:08d}.pfm").stat().st_mtime_ns
                    for s in [v, *sources[v]])

@@ -54,6 +54,10 @@ def test_run_folder_layout_and_resume(exported, synth_scene, tmp_path):
     (out / "depth" / "00000005.pfm").unlink()  # killed in the consensus pass: only that pass is redone
     assert infer_scene(synth_scene, out, backend, InferOptions(views=3), progress=False).processed == []
     assert json.loads((out / "consensus.json").read_text())["redone"] == 1 and (out / "depth" / "00000005.pfm").is_file()
+    for damaged in ("[1, 2]", '{"options": 3, "sources": []}', "not json"):  # a damaged record: all made again
+        (out / "consensus.json").write_text(damaged)
+        infer_scene(synth_scene, out, backend, InferOptions(views=3), progress=False)
+        assert json.loads((out / "consensus.json").read_text())["redone"] == 6
     # maps a crash left short (renamed before the disk had their data): computed again, said so
     for kind, vid in ((NET, 1), ("confidence", 3)):
         path = out / kind / f"{vid:08d}.pfm"
