@@ -230,14 +230,16 @@ def eval_cmd(pred, gt, tau, max_dist, down_sample, json_path, dtu_root, scan):
 @click.argument("scene_dir", type=click.Path(file_okay=False))
 @click.option("--conf", default=0.5, show_default=True, help="Confidence threshold for the 'confident' row.")
 @click.option("--json", "json_path", type=click.Path(dir_okay=False), default=None)
-def eval_depth_cmd(run_dir, scene_dir, conf, json_path):
+@click.option("--depth-dir", default="depth", show_default=True,
+              help="The run's maps to score: depth (after the consensus) or network_depth (the network's own).")
+def eval_depth_cmd(run_dir, scene_dir, conf, json_path, depth_dir):
     """Depth maps of a run against a scene's depth_gt/ (as shares of each view's depth range)."""
     import json
 
     from supermvs_deploy.demo import depth_errors, format_depth_errors
     from supermvs_deploy.formats import write_text_atomic
 
-    res = depth_errors(run_dir, scene_dir, conf_thresh=conf)
+    res = depth_errors(run_dir, scene_dir, conf_thresh=conf, depth_dir=depth_dir)
     click.echo(format_depth_errors(res, conf))
     if json_path:
         write_text_atomic(json_path, json.dumps(res, indent=2) + "\n")

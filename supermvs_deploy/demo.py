@@ -27,13 +27,13 @@ from .synth import SynthOptions, synthesize
 DEMO_SEED_BASE = 950_000_000  # training uses seeds below 900,000,000, its held-out set 900,000,000 and up
 
 
-def _with_ground_truth(run_dir: Path, scene_dir: Path):
-    """Per finished view: its stem, predicted depth, ground truth at the prediction's size and the
-    run's camera. Ground truth of another size (a scene processed to multiples of 64) is resized
-    and cropped as the images were, without mixing depths."""
-    maps = finished_files(run_dir / "depth", "*.pfm")
+def _with_ground_truth(run_dir: Path, scene_dir: Path, depth_dir: str = "depth"):
+    """Per finished view: its stem, predicted depth (``run_dir/depth_dir``), ground truth at the
+    prediction's size and the run's camera. Ground truth of another size (a scene processed to
+    multiples of 64) is resized and cropped as the images were, without mixing depths."""
+    maps = finished_files(run_dir / depth_dir, "*.pfm")
     if not maps:
-        raise SceneError(run_dir / "depth", "no depth maps to score (not a run folder?)")
+        raise SceneError(run_dir / depth_dir, "no depth maps to score (not a run folder?)")
     for p in maps:
         pred = read_pfm(p)
         pred[~np.isfinite(pred)] = 0  # no depth, as fusion reads it (another tool's maps may mark holes so)
@@ -43,13 +43,13 @@ def _with_ground_truth(run_dir: Path, scene_dir: Path):
         yield p.stem, pred, gt, read_cam(run_dir / "cams" / f"{p.stem}_cam.txt")
 
 
-def _range_errors(run_dir: Path, stem: str, pred, gt, cam) -> tuple[np.ndarray, np.ndarray]:
+def _range_errors(run_dir: Path, stem: str, pred, gt, cam, depth_dir: str = "depth") -> tuple[np.ndarray, np.ndarray]:
     """One view's absolute depth error where there is ground truth, as shares of its depth range,
     and the confidence there: ``(err (N,), conf (N,))``."""
     path = run_dir / "confidence" / f"{stem}.pfm"
     conf = read_pfm(path)
     if conf.shape != pred.shape:
-        raise SceneError(path, f"size {conf.shape} differs from {run_dir / 'depth' / f'{stem}.pfm'}'s {pred.shape}")
+        raise SceneError(path, f"size {conf.shape} differs from {run_dir / depth_dir / f'{stem}.pfm'}'s {pred.shape}")
     conf = np.nan_to_num(conf, nan=0.0)
     valid = gt > 0
     return np.abs(pred - gt)[valid] / (cam.depth_max - cam.depth_min), conf[valid]
@@ -110,8 +110,9 @@ def matching_errors(run_dir, scene_dir) -> dict[str, np.ndarray] | None:
     return _joined([_match_errors(run_dir, pairs, *view) for view in _with_ground_truth(run_dir, scene_dir)])
 
 
-def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5) -> dict:
-    """Absolute depth error against ground truth (:func:`pixel_errors`), as shares of each view's depth range.
+def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5, depth_dir: str = "depth") -> dict:
+    """Absolute depth error against ground truth (:func:`pixel_errors`), as shares of each view's depth range,
+    of the maps in ``run_dir/depth_dir`` (``network_depth``: the network's, before the consensus).
 
     Over all pixels with ground truth, and over those whose confidence exceeds ``conf_thresh``;
     ``sparsification`` is the mean error of the 50 % most confident pixels over the mean of all;
@@ -122,8 +123,8 @@ def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5) -> dict:
     run_dir, scene_dir = Path(run_dir), Path(scene_dir)
     pairs = _best_sources(run_dir, scene_dir)
     per_view, matched = [], []
-    for view in _with_ground_truth(run_dir, scene_dir):  # each view read once for both kinds of figure
-        per_view.append(_range_errors(run_dir, *view))
+    for view in _with_ground_truth(run_dir, scene_dir, depth_dir):  # each view read once for both kinds of figure
+        per_view.append(_range_errors(run_dir, *view, depth_dir=depth_dir))
         if pairs is not None:
             matched.append(_match_errors(run_dir, pairs, *view))
     m = _joined(matched)

@@ -24,6 +24,12 @@ def test_depth_errors_measure_shares_of_the_range(synth_scene, tmp_path):
     e = depth_errors(run, synth_scene)
     assert e["all"]["median"] == pytest.approx(0.002, rel=1e-3) and e["all"]["within_1pct"] == 1.0
     assert 0.3 < e["confident_share"] < 0.7
+    for i in range(6):  # another folder of the run's maps (network_depth/ beside the consensus's depth/)
+        gt = read_pfm(synth_scene / "depth_gt" / f"{i:08d}.pfm")
+        cam = read_cam(synth_scene / "cams" / f"{i:08d}_cam.txt")
+        write_pfm(run / "network_depth" / f"{i:08d}.pfm", gt + 0.02 * (cam.depth_max - cam.depth_min))
+    other = depth_errors(run, synth_scene, depth_dir="network_depth")
+    assert other["all"]["median"] == pytest.approx(0.02, rel=1e-3) and other["all"]["within_1pct"] == 0.0
     for bad in (float("nan"), 1.5):
         with pytest.raises(OptionsError, match="conf: a confidence threshold in"):
             depth_errors(run, synth_scene, conf_thresh=bad)
