@@ -39,12 +39,18 @@ def one_line_usage(ctx, exc: click.UsageError) -> click.UsageError:
     return click.UsageError(f"{ctx.command_path}: {exc.format_message()} (see {ctx.command_path} --help)")
 
 
+# click 8.2+: no arguments where some are needed shows the help, through a UsageError of its own
+_HELP_ERRORS = getattr(click.exceptions, "NoArgsIsHelpError", ())
+
+
 class OneLineUsage:
     """Usage errors as one line, whether met parsing the arguments or in the command (exit 2)."""
 
     def make_context(self, info_name, args, parent=None, **extra):
         try:
             return super().make_context(info_name, args, parent=parent, **extra)
+        except _HELP_ERRORS:
+            raise
         except click.UsageError as exc:
             # no context exists yet: the command's path is its parent's and its own name
             path = f"{parent.command_path} {info_name}" if parent else info_name
@@ -53,6 +59,8 @@ class OneLineUsage:
     def invoke(self, ctx):
         try:
             return super().invoke(ctx)
+        except _HELP_ERRORS:
+            raise
         except click.UsageError as exc:
             if exc.ctx is None:  # already one line (a subcommand's)
                 raise

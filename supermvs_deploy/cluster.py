@@ -126,7 +126,7 @@ def infer_on_ray(scene_dir, out_dir, model_folder, opts, copts: ClusterOptions, 
 def _run_on_ray(scene_dir, out: Path, model_folder, opts, copts, engine, precision, model_info, progress, warn):
     from tqdm import tqdm
 
-    from .infer import InferError, InferReport, plan_scene, write_consensus, write_run_json
+    from .infer import InferError, InferReport, finish_maps, plan_scene, write_run_json
     from .runner import choose_engine, resolve_precision
 
     plan = plan_scene(scene_dir, out, opts, warn, model_info)
@@ -161,7 +161,7 @@ def _run_on_ray(scene_dir, out: Path, model_folder, opts, copts, engine, precisi
             bar.update(len(res["refs"]))
     for a in actors:
         ray.kill(a)
-    consensus_s = write_consensus(out, plan.pairs, opts, progress)  # here: it reads every map, once
+    consensus_s = finish_maps(out, plan, opts, progress)  # here: it reads every map, once
     timings = write_run_json(out, plan, sorted(processed), per_piece, cache_totals(list(last_cache.values())), opts,
                              model_info, f"{count} Ray workers, {engine} CPU ({precision})", time.perf_counter() - t0,
                              extra={"cluster": {"address": copts.address, "workers": count, "groups": len(groups),

@@ -14,6 +14,7 @@ import fnmatch
 import glob
 import os
 import re
+import secrets
 import tempfile
 from pathlib import Path
 
@@ -88,14 +89,17 @@ def atomic_dir(path, marker: str):
         os.replace(tmp / ".writer.new", tmp / _WRITER_LOCK)
         yield tmp
         os.chmod(tmp, 0o777 & ~_UMASK)
+        # Unlinked while still held: the output never carries it, and a cleaner meanwhile sees a
+        # folder just modified (too young to be stale).
+        (tmp / _WRITER_LOCK).unlink()
         if path.exists():
-            old = Path(tempfile.mkdtemp(prefix=f".{path.name}.", suffix=".old", dir=path.parent))
-            os.replace(path, old / path.name)
+            # renamed straight to its .old name: a .old folder exists only holding the previous output
+            old = path.parent / f".{path.name}.{secrets.token_hex(4)}.old"
+            os.replace(path, old)
             os.replace(tmp, path)
             shutil.rmtree(old, ignore_errors=True)
         else:
             os.replace(tmp, path)
-        (path / _WRITER_LOCK).unlink()
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise

@@ -5,7 +5,7 @@ Writes ``OUT/network_depth/NNNNNNNN.pfm`` (the network's depth map), ``OUT/confi
 image as the network saw it), ``OUT/preview/NNNNNNNN.png`` (colour-mapped network depth and
 confidence side by side), ``OUT/pair.txt`` and ``OUT/run.json`` (model, provider, median seconds per
 view of each engine call, peak memory, the feature cache's hits and the estimated seconds per view
-without it, the consensus pass's seconds). When every map is done, ``OUT/depth/NNNNNNNN.pfm`` gets
+without it, the consensus pass's seconds). When every map was tried (:func:`finish_maps`), ``OUT/depth/NNNNNNNN.pfm`` gets
 each view's map after the multi-view consensus with its sources' network maps
 (:mod:`~supermvs_deploy.consensus`, :func:`write_consensus`, recorded in ``OUT/consensus.json``):
 the depth maps to use; fusion reads the network's (see :func:`~supermvs_deploy.fusion.maps_to_fuse`).
@@ -184,7 +184,10 @@ def move_network_maps(out: Path):
     """A run folder from before the consensus held the network's maps in ``depth/``: move them to
     ``NETWORK_DEPTH_DIR`` (one rename), where this toolkit resumes from them. A folder whose
     ``maps.json`` names the layout is left alone (its ``depth/`` holds consensus maps)."""
-    record = read_made_with(out)
+    try:
+        record = read_made_with(out)
+    except SceneError:  # damaged: check_made_with says so, or an --overwrite run redoes every map
+        return
     if (record is not None and "network_maps" in record["made_with"]) or (out / NETWORK_DEPTH_DIR).exists():
         return
     if finished_files(out / "depth", "*.pfm"):
@@ -202,44 +205,51 @@ CONSENSUS_RECORD = "consensus.json"
 
 
 def write_consensus(out: Path, pairs: dict, opts: InferOptions, progress: bool = False) -> float:
-    """``depth/`` of every view with a finished network map: the consensus of its network map with its
-    sources' (those with finished maps); a copy of the network's maps with ``opts.consensus.sources`` 0.
-    A view's consensus map is kept where it is newer than the network maps it was made from, with the
-    same sources and options (``consensus.json``, written after the pass: a killed pass resumes), so a
-    resumed run redoes only what changed. Returns the seconds it took."""
+    """``depth/`` of every view of ``pairs`` with a finished network map: the consensus of its network
+    map with its sources' (those with finished maps); a copy of the network's maps with
+    ``opts.consensus.sources`` 0. A view's consensus map is kept where ``consensus.json`` says it was
+    made with these options from the same sources and the same network maps (their sizes and
+    modification times); the record is rewritten without the views about to be redone before any is,
+    so a killed pass resumes without trusting a map of other settings. A consensus map whose network
+    map is gone (an ``overwrite`` run removed it) goes too; one of a view left out of ``pairs`` this
+    time (its image unreadable) stays. Returns the seconds it took."""
     from tqdm import tqdm
 
     t0 = time.perf_counter()
     done = [v for v in sorted(pairs) if map_is_finished(out, v)]
     finished = set(done)
     sources = {v: [s for s in consensus_sources(v, pairs, opts) if s in finished] for v in done}
+
+    def stamp(v):  # what the consensus map of v is made from
+        files = [out / NETWORK_DEPTH_DIR / f"{s:08d}.pfm" for s in [v, *sources[v]]]
+        return {"sources": sources[v], "maps": [[f.stat().st_size, f.stat().st_mtime_ns] for f in files]}
+
     try:
         before = json.loads((out / CONSENSUS_RECORD).read_text())
     except (OSError, ValueError):
         before = None
     # a record of other options, or not ours (damaged): every map is made again
-    made_from = (before["sources"] if isinstance(before, dict) and before.get("options") == asdict(opts.consensus)
-                 and isinstance(before.get("sources"), dict) else {})
+    made_from = (before["made_from"] if isinstance(before, dict) and before.get("options") == asdict(opts.consensus)
+                 and isinstance(before.get("made_from"), dict) else {})
+    now = {v: stamp(v) for v in done}
+    kept = {str(v): now[v] for v in done
+            if made_from.get(str(v)) == now[v] and pfm_is_whole(out / "depth" / f"{v:08d}.pfm")}
+    jobs = [v for v in done if str(v) not in kept]
 
-    def fresh(v):
-        made = out / "depth" / f"{v:08d}.pfm"
-        if made_from.get(str(v)) != sources[v] or not pfm_is_whole(made):
-            return False
-        return all(made.stat().st_mtime_ns > (out / NETWORK_DEPTH_DIR / f"{s:08d}.pfm").stat().st_mtime_ns
-                   for s in [v, *sources[v]])
+    def record(entries):
+        write_text_atomic(out / CONSENSUS_RECORD, json.dumps(
+            {"options": asdict(opts.consensus), "made_from": entries, "redone": len(jobs)}, indent=1) + "\n")
 
-    jobs = [v for v in done if not fresh(v)]
+    record(kept)
     most = max((len(sources[v]) for v in jobs), default=0)
     maps = RunMaps(out, FuseOptions(depth_dir=NETWORK_DEPTH_DIR), cache_size=most + 4)  # views in order: few reads
     for vid in tqdm(jobs, desc="consensus", unit="view", disable=not progress or not jobs):
         depth = depth_to_consensus(maps.maps(vid), [maps.maps(s) for s in sources[vid]], opts.consensus.max_diff)
         write_pfm(out / "depth" / f"{vid:08d}.pfm", depth)
     for p in finished_files(out / "depth", "*.pfm"):  # a view whose network map went (overwrite)
-        if not p.stem.isdigit() or int(p.stem) not in finished:
+        if not (p.stem.isdigit() and map_is_finished(out, int(p.stem))):
             p.unlink()
-    write_text_atomic(out / CONSENSUS_RECORD, json.dumps(
-        {"options": asdict(opts.consensus), "sources": {str(v): s for v, s in sources.items()},
-         "redone": len(jobs)}, indent=1) + "\n")
+    record({str(v): now[v] for v in done})
     return time.perf_counter() - t0
 
 
@@ -555,8 +565,7 @@ def map_and_write(mapper: DepthMapper, refs, out: Path, per_piece: dict, on_done
 def write_run_json(out: Path, plan: ScenePlan, processed: list, per_piece: dict, cache_stats: dict | None,
                    opts: InferOptions, model_info: dict | None, provider: str, wall: float, extra: dict | None = None):
     """``run.json``: model, provider, options, views done, median seconds per view of each engine call, the
-    feature cache's figures and the estimated seconds per view without it, wall time, peak memory.
-    Called when every reference was tried, so an ``overwrite`` run's ``maps.json`` is settled too."""
+    feature cache's figures and the estimated seconds per view without it, wall time, peak memory."""
     timings = {k: statistics.median(v) for k, v in per_piece.items()}
     views_per_map = statistics.mean([len(map_views(v, plan.pairs, opts.views)) for v in processed] or [opts.views])
     run = {"model": model_info or {}, "provider": provider, "options": asdict(opts),
@@ -572,8 +581,14 @@ def write_run_json(out: Path, plan: ScenePlan, processed: list, per_piece: dict,
                      + views_per_map * cache_stats["seconds_per_view"], 4) if cache_stats else None),
            "wall_seconds": round(wall, 3), "peak_rss_mb": round(peak_rss_mb(), 1), **(extra or {})}
     write_text_atomic(out / "run.json", json.dumps(run, indent=2, default=list) + "\n")
-    write_made_with(out, plan.made_with, overwriting=False)
     return timings
+
+
+def finish_maps(out: Path, plan: ScenePlan, opts: InferOptions, progress: bool = False) -> float:
+    """Once every reference was tried: ``maps.json`` settled (an ``overwrite`` run's maps are all of one
+    kind now, whatever happens to the consensus pass), then :func:`write_consensus`; its seconds."""
+    write_made_with(out, plan.made_with, overwriting=False)
+    return write_consensus(out, plan.pairs, opts, progress)
 
 
 def infer_scene(scene_dir, out_dir, backend, opts: InferOptions | None = None, model_info: dict | None = None,
@@ -593,7 +608,7 @@ def infer_scene(scene_dir, out_dir, backend, opts: InferOptions | None = None, m
         t0 = time.perf_counter()
         with tqdm(total=len(plan.todo), desc="infer", unit="view", disable=not progress) as bar:
             processed = map_and_write(mapper, plan.todo, out, per_piece, on_done=lambda v: bar.update())
-        consensus_s = write_consensus(out, plan.pairs, opts, progress)
+        consensus_s = finish_maps(out, plan, opts, progress)
         cache_stats = mapper.features.stats() if mapper.features is not None else None
         # OpenVINO's compiles (or loads from its cache) happen in the first map of each number of views.
         compile_info = ({"cache_dir": backend.cache_dir and str(backend.cache_dir), "graphs": backend.compiled}

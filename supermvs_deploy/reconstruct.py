@@ -193,11 +193,14 @@ def reconstruct(input_path, workspace, opts: ReconstructOptions | None = None, o
     scene = read_scene(scene_dir, depth_line=opts.infer.depth_line, warn=lambda m: None)  # infer says it
     summary.views = len(scene.ids)
     rec = _record(run_dir / "run.json")
-    same = bool(rec) and rec.get("model", {}).get("id") == model_name and \
-        _same_options({**rec.get("options", {}), "overwrite": opts.infer.overwrite}, opts.infer)
+    rec = rec if isinstance(rec, dict) else None
+    recorded = rec["options"] if rec and isinstance(rec.get("options"), dict) else {}
+    # the consensus options change depth/ only: the step then runs again, the network's maps kept
+    same = bool(rec) and rec.get("model", {}).get("id") == model_name and _same_options(
+        {**recorded, "overwrite": opts.infer.overwrite, "consensus": _plain(opts.infer.consensus)}, opts.infer)
     maps = _maps_record(run_dir)
-    finished = same and not maps.get("overwriting") and \
-        all(view_is_finished(run_dir, vid) for vid in scene.ids)
+    finished = same and _same_options({**recorded, "overwrite": opts.infer.overwrite}, opts.infer) and \
+        not maps.get("overwriting") and all(view_is_finished(run_dir, vid) for vid in scene.ids)
 
     def infer():
         backend, info = open_backend()

@@ -49,7 +49,7 @@ def test_run_folder_layout_and_resume(exported, synth_scene, tmp_path):
     assert infer_scene(synth_scene, out, backend, InferOptions(views=3), progress=False).processed == [4]
     # its consensus map and those of the views whose maps use it are made again, no other
     consensus = json.loads((out / "consensus.json").read_text())
-    assert consensus["redone"] == 1 + sum(4 in s for s in consensus["sources"].values())
+    assert consensus["redone"] == 1 + sum(4 in m["sources"] for m in consensus["made_from"].values())
     assert os.stat(out / "depth" / "00000000.pfm").st_mtime_ns == stamp  # views 0's sources are 1 and 2
     (out / "depth" / "00000005.pfm").unlink()  # killed in the consensus pass: only that pass is redone
     assert infer_scene(synth_scene, out, backend, InferOptions(views=3), progress=False).processed == []
@@ -71,6 +71,66 @@ def test_run_folder_layout_and_resume(exported, synth_scene, tmp_path):
     rep3 = infer_scene(synth_scene, out, backend, InferOptions(views=3, overwrite=True), progress=False)
     assert rep3.processed == list(range(6))
     assert not [p for p in out.rglob(".*")]  # no temporaries
+
+
+def test_a_killed_consensus_pass_keeps_no_map_of_other_settings(exported, synth_scene, tmp_path, monkeypatch):
+    """Killed in the middle of its consensus pass, a run leaves maps of the last pass's settings beside
+    its own: the next run must not take them for its own; killed there, an --overwrite run's network
+    maps are all new, so a plain run resumes."""
+    import supermvs_deploy.infer as infer
+    from supermvs_deploy.consensus import ConsensusOptions
+
+    backend = OnnxBackend(exported)
+    ref, out = tmp_path / "ref", tmp_path / "run"
+    infer_scene(synth_scene, ref, backend, InferOptions(views=3), progress=False)
+    infer_scene(synth_scene, out, backend, InferOptions(views=3, consensus=ConsensusOptions(sources=1)),
+                progress=False)
+    real, calls = infer.depth_to_consensus, []
+
+    def dies(*args, **kwargs):
+        calls.append(1)
+        if len(calls) > 2:
+            raise RuntimeError("killed")
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(infer, "depth_to_consensus", dies)
+    with pytest.raises(RuntimeError, match="killed"):
+        infer_scene(synth_scene, out, backend, InferOptions(views=3), progress=False)
+    monkeypatch.setattr(infer, "depth_to_consensus", real)
+    assert infer_scene(synth_scene, out, backend, InferOptions(views=3), progress=False).processed == []
+    # the record left by the killed pass held none of its maps (all were of other options): all made again
+    assert json.loads((out / "consensus.json").read_text())["redone"] == 6
+    for vid in range(6):
+        np.testing.assert_array_equal(read_pfm(out / "depth" / f"{vid:08d}.pfm"), read_pfm(ref / "depth" / f"{vid:08d}.pfm"))
+    monkeypatch.setattr(infer, "write_consensus", lambda *a, **k: (_ for _ in ()).throw(RuntimeError("killed")))
+    with pytest.raises(RuntimeError, match="killed"):
+        infer_scene(synth_scene, out, backend, InferOptions(views=3, overwrite=True), progress=False)
+    monkeypatch.undo()
+    assert infer_scene(synth_scene, out, backend, InferOptions(views=3), progress=False).processed == []
+
+
+def test_a_view_unreadable_on_a_rerun_keeps_its_maps(exported, synth_scene, tmp_path):
+    backend = OnnxBackend(exported)
+    scene, out = tmp_path / "scene", tmp_path / "run"
+    shutil.copytree(synth_scene, scene)
+    infer_scene(scene, out, backend, InferOptions(views=3), progress=False)
+    before = read_pfm(out / "depth" / "00000002.pfm")
+    (scene / "images" / "00000002.png").write_bytes(b"not a png")
+    with pytest.raises(InferError, match="1 view"):
+        infer_scene(scene, out, backend, InferOptions(views=3), progress=False)
+    np.testing.assert_array_equal(read_pfm(out / "depth" / "00000002.pfm"), before)
+    assert (out / NET / "00000002.pfm").is_file()
+
+
+def test_a_damaged_maps_json_is_redone_by_overwrite(exported, synth_scene, tmp_path):
+    backend = OnnxBackend(exported)
+    out = tmp_path / "run"
+    infer_scene(synth_scene, out, backend, InferOptions(views=3), progress=False)
+    (out / "maps.json").write_text("{not json")
+    with pytest.raises(SceneError, match="maps.json: unreadable"):
+        infer_scene(synth_scene, out, backend, InferOptions(views=3), progress=False)
+    assert infer_scene(synth_scene, out, backend, InferOptions(views=3, overwrite=True),
+                       progress=False).processed == list(range(6))
 
 
 def test_a_folder_from_before_the_consensus_is_resumed_after_a_rename(exported, synth_scene, tmp_path):

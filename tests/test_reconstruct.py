@@ -77,6 +77,14 @@ def test_a_second_run_does_nothing_and_a_changed_step_reruns_alone(reconstructed
     reconstruct(photos, ws, opts, open_backend=_backend(calls), model_name="bundled", progress=False,
                 warn=lambda m: None)
     assert all(p.stat().st_mtime_ns != s for p, s in zip(depth[1:], stamps[1:]))
+    network = sorted((ws / "run" / "network_depth").iterdir())
+    stamps = [p.stat().st_mtime_ns for p in network]
+    from supermvs_deploy.consensus import ConsensusOptions
+    opts = replace(opts, infer=replace(opts.infer, consensus=ConsensusOptions(sources=1)))  # depth/ only
+    other = reconstruct(photos, ws, opts, open_backend=_backend(calls), model_name="bundled", progress=False,
+                        warn=lambda m: None)
+    assert other.steps["infer"]["status"] == "ran" and [p.stat().st_mtime_ns for p in network] == stamps
+    assert json.loads((ws / "run" / "consensus.json").read_text())["redone"] == 10
     dense = reconstruct(photos, ws, replace(opts, colmap_dense=True), open_backend=_backend(calls),
                         model_name="bundled", progress=False, warn=lambda m: None)
     assert [s for s, v in dense.steps.items() if v["status"] == "ran"] == ["export", "report"]
