@@ -52,19 +52,23 @@ def main():
     h, w = (int(x) for x in args.size.split("x"))
     root = args.cache / f"{args.views}x{h}x{w}"
     build(root, args.views, h, w)
+    out = {"views": args.views, "size": f"{h}x{w}"}
     if args.consensus_sources:
-        return consensus(root, args)
-    t = time.perf_counter()
-    rep = fuse(root, root / "fused.ply", FuseOptions(), progress=True)
-    wall = time.perf_counter() - t
-    out = {"views": args.views, "size": f"{h}x{w}", "sources": 10, "wall_s": round(wall, 2), "points": rep.points,
-           "seconds": rep.seconds, "peak_rss_mb": round(peak_rss_mb())}
+        wall = consensus(root, args.consensus_sources)
+        out.update(consensus_sources=args.consensus_sources, wall_s=round(wall, 2),
+                   s_per_view=round(wall / args.views, 3))
+    else:
+        t = time.perf_counter()
+        rep = fuse(root, root / "fused.ply", FuseOptions(), progress=True)
+        out.update(sources=10, wall_s=round(time.perf_counter() - t, 2), points=rep.points, seconds=rep.seconds)
+    out["peak_rss_mb"] = round(peak_rss_mb())
     print(json.dumps(out, indent=2))
     if args.json:
         args.json.write_text(json.dumps(out, indent=2) + "\n")
 
 
-def consensus(root: Path, args):
+def consensus(root: Path, sources: int) -> float:
+    """Seconds of ``write_consensus`` over every view of ``root``, its maps taken as the network's."""
     import shutil
 
     from supermvs_deploy.consensus import ConsensusOptions
@@ -75,13 +79,8 @@ def consensus(root: Path, args):
     if not (root / NETWORK_DEPTH_DIR).is_dir():
         shutil.copytree(root / "depth", root / NETWORK_DEPTH_DIR)
     (root / "consensus.json").unlink(missing_ok=True)  # every view's pass, not a resumed one
-    opts = InferOptions(consensus=ConsensusOptions(sources=args.consensus_sources))
-    wall = write_consensus(root, read_pair(root / "pair.txt"), opts, progress=True)
-    out = {"views": args.views, "size": root.name.split("x", 1)[1], "consensus_sources": args.consensus_sources,
-           "wall_s": round(wall, 2), "s_per_view": round(wall / args.views, 3), "peak_rss_mb": round(peak_rss_mb())}
-    print(json.dumps(out, indent=2))
-    if args.json:
-        args.json.write_text(json.dumps(out, indent=2) + "\n")
+    opts = InferOptions(consensus=ConsensusOptions(sources=sources))
+    return write_consensus(root, read_pair(root / "pair.txt"), opts, progress=True)
 
 
 if __name__ == "__main__":

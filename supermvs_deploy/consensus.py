@@ -49,9 +49,10 @@ class ConsensusOptions:
         return self
 
 
-def median_of_candidates(candidates: np.ndarray) -> np.ndarray:
-    """Per column of ``candidates`` ``(K, M)`` (``inf`` = none; row 0 always finite), the median of
-    its finite values: ``(M,)`` float32 (the mean of the middle two for an even count)."""
+def median_of_candidates(candidates) -> np.ndarray:
+    """Per column of ``candidates`` ``(K, M)`` (an array, or K rows ``(M,)``; ``inf`` = none; row 0
+    always finite), the median of its finite values: ``(M,)`` float32 (the mean of the middle two for
+    an even count)."""
     # Few rows: an odd-even transposition sort of element-wise min / max passes, 3x np.sort's speed
     # along the short axis for 5 rows.
     rows = list(candidates)
@@ -69,7 +70,6 @@ def depth_to_consensus(ref: ViewMaps, sources: list[ViewMaps], max_diff: float =
     """``ref``'s depth ``(H, W)`` after the consensus with ``sources`` (see the module's docstring):
     float32, 0 where ``ref`` has no depth. ``threads``: sources checked at once (default: one a core)."""
     valid = ref.depth > 0
-    out = np.zeros_like(ref.depth)
     if not valid.any() or not sources:
         return ref.depth.copy()
     pixels = mask_to_pixels(ref, valid)
@@ -79,8 +79,8 @@ def depth_to_consensus(ref: ViewMaps, sources: list[ViewMaps], max_diff: float =
     fused = np.empty(len(pixels.d), np.float32)
     for a in range(0, len(pixels.d), CHECK_BLOCK):
         part = slice(a, a + CHECK_BLOCK)
-        d = pixels.d[part]
-        rows = [d] + [np.where(diff[part] < max_diff, z[part], np.inf) for _, diff, z in checks]
-        fused[part] = median_of_candidates(np.stack(rows))
+        rows = [pixels.d[part]] + [np.where(diff[part] < max_diff, z[part], np.inf) for _, diff, z in checks]
+        fused[part] = median_of_candidates(rows)
+    out = np.zeros_like(ref.depth)
     out[valid] = fused
     return out

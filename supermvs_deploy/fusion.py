@@ -166,18 +166,14 @@ def consistency(ref: ViewMaps, src: ViewMaps, pixels: RefPixels):
     return out[0], out[1], out[2]
 
 
+# A depth near float32's limit (a damaged map) overflows to inf or NaN here, which fails every
+# comparison below: the pixel is inconsistent, as it should be, without NumPy's warnings.
+@np.errstate(over="ignore", invalid="ignore", divide="ignore")
 def _check_block(src_depth_and_valid, fwd, back, u, v, d):
     """:func:`consistency` of the pixels ``u``, ``v`` with depths ``d`` ``(m,)``: ``(err, diff, zr)``."""
-    (m, kt), (mb, kb) = fwd, back
-    # a depth near float32's limit (a damaged map) overflows to inf or NaN here, which fails every
-    # comparison below: the pixel is inconsistent, as it should be, without NumPy's warnings
-    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-        return _check_block_values(src_depth_and_valid, m, kt, mb, kb, u, v, d)
-
-
-def _check_block_values(src_depth_and_valid, m, kt, mb, kb, u, v, d):
     import cv2
 
+    (m, kt), (mb, kb) = fwd, back
     zs = d * (m[2][0] * u + m[2][1] * v + m[2][2]) + kt[2]
     front = zs > 0
     zs[~front] = 1.0

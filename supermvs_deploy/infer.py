@@ -20,7 +20,7 @@ depth map is computed, background threads read the next map's new images and wri
 
 Conventions as in :mod:`supermvs_deploy.scene` and :mod:`supermvs_deploy.prepare`. Every
 file is written to a temporary name and renamed, and a view's depth map is written last,
-so a view counts as finished when its depth and confidence maps are whole
+so a view counts as finished when its network depth and confidence maps are whole
 (:func:`map_is_finished`): a resumed run skips finished views unless ``overwrite``, which
 redoes every map (and removes those of views it cannot redo). A folder made before the consensus
 (the network's maps in ``depth/``) is resumed after moving them (:func:`move_network_maps`).
@@ -219,10 +219,10 @@ def write_consensus(out: Path, pairs: dict, opts: InferOptions, progress: bool =
     done = [v for v in sorted(pairs) if map_is_finished(out, v)]
     finished = set(done)
     sources = {v: [s for s in consensus_sources(v, pairs, opts) if s in finished] for v in done}
+    stats = {v: (out / NETWORK_DEPTH_DIR / f"{v:08d}.pfm").stat() for v in done}  # each map once, not per use
 
     def stamp(v):  # what the consensus map of v is made from
-        files = [out / NETWORK_DEPTH_DIR / f"{s:08d}.pfm" for s in [v, *sources[v]]]
-        return {"sources": sources[v], "maps": [[f.stat().st_size, f.stat().st_mtime_ns] for f in files]}
+        return {"sources": sources[v], "maps": [[stats[s].st_size, stats[s].st_mtime_ns] for s in [v, *sources[v]]]}
 
     try:
         before = json.loads((out / CONSENSUS_RECORD).read_text())
@@ -247,7 +247,7 @@ def write_consensus(out: Path, pairs: dict, opts: InferOptions, progress: bool =
         depth = depth_to_consensus(maps.maps(vid), [maps.maps(s) for s in sources[vid]], opts.consensus.max_diff)
         write_pfm(out / "depth" / f"{vid:08d}.pfm", depth)
     for p in finished_files(out / "depth", "*.pfm"):  # a view whose network map went (overwrite)
-        if not (p.stem.isdigit() and map_is_finished(out, int(p.stem))):
+        if not (p.stem.isdigit() and (int(p.stem) in finished or map_is_finished(out, int(p.stem)))):
             p.unlink()
     record({str(v): now[v] for v in done})
     return time.perf_counter() - t0

@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 
 from helpers import write_tiny_scene
-from holo_eval_scenes import LOOSE_RANGE, build, main
+from holo_eval_scenes import build, main
+from train import HOLO_LOOSE_RANGE
 from supermvs_deploy.formats import read_pfm
 from supermvs_deploy.scene import read_cam, read_pair, read_scene
 
@@ -30,7 +31,7 @@ def test_frames_every_stride_with_the_loose_range_metres_and_overlap_ranking(seq
     assert scene.ids == [0, 1, 2]
     for k, i in enumerate((1, 3, 5)):
         cam, orig = read_cam(out / "cams" / f"{k:08d}_cam.txt"), read_cam(sequence / "cams" / f"{i:08d}_cam.txt")
-        assert (cam.depth_min, cam.depth_max, cam.depth_num) == (*LOOSE_RANGE, 192)
+        assert (cam.depth_min, cam.depth_max, cam.depth_num) == (*HOLO_LOOSE_RANGE, 192)
         np.testing.assert_allclose(cam.intrinsic, orig.intrinsic)
         mm = cv2.imread(str(sequence / "depth_gt" / f"{i:08d}.png"), cv2.IMREAD_UNCHANGED)
         np.testing.assert_allclose(read_pfm(out / "depth_gt" / f"{k:08d}.pfm"), mm / 1000.0, rtol=1e-6)

@@ -1,6 +1,6 @@
 """Held-out scenes built as ``hololens-000`` is, from the HoloLens training sequence's validation frames.
 
-    python tools/holo_eval_scenes.py --out holo_val_a --start 280      # ids 280, 283, ..., 313
+    python tools/holo_eval_scenes.py --out holo_val_a                  # ids 280, 283, ..., 313
     python tools/holo_eval_scenes.py --out holo_val_b --start 281      # ids 281, 284, ..., 314
 
 ``../shared/data/hololens-000`` (the evaluation scene of issue 13) is 12 frames of a HoloLens
@@ -13,7 +13,8 @@ as float32 PFM in metres (the training data's 16-bit PNGs are millimetres), and 
 the share of each reference's ground-truth pixels that project inside the other view (score x1000).
 
 Conventions as in :mod:`supermvs_deploy.scene`: world-to-camera extrinsics, pixel centres at integer
-coordinates, depth as camera z. Evaluation data only: never in the training mix.
+coordinates, depth as camera z. Evaluation data only: never in the training mix. Reads the data as
+``tools/train.py`` does (its reader, split and loose range), so it needs the ``export`` extra as that does.
 """
 
 from __future__ import annotations
@@ -30,19 +31,9 @@ from supermvs_deploy.errors import SupermvsError
 from supermvs_deploy.formats import atomic_dir, write_pfm
 from supermvs_deploy.geometry import depth_to_points, project_points
 from supermvs_deploy.scene import read_scene, write_cam, write_pair
+from train import HOLO_LOOSE_RANGE, TRAIN_DATA, holo_split, read_depth_map  # tools/, beside this file
 
-TRAIN = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "train" / "hololens-000-train"
-LOOSE_RANGE = (0.5, 7.0)  # hololens-000's cams
-
-
-def read_png_depth(path: Path) -> np.ndarray:
-    """A 16-bit PNG depth map in millimetres as ``(H, W)`` float32 metres, 0 where unknown."""
-    import cv2
-
-    raw = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
-    if raw is None or raw.dtype != np.uint16 or raw.ndim != 2:
-        raise ValueError(f"{path}: expected a one-channel 16-bit PNG depth map")
-    return raw.astype(np.float32) / 1000.0
+TRAIN = TRAIN_DATA / "hololens-000-train"
 
 
 def seen_share(depth: np.ndarray, ref, src, size: tuple[int, int]) -> float:
@@ -63,8 +54,8 @@ def build(out, start: int, stride: int = 3, views: int = 12, src=TRAIN) -> list[
     ids = [i for i in scene.ids if i >= start and (i - start) % stride == 0][:views]
     if len(ids) < 2:
         raise ValueError(f"{src}: fewer than 2 frames from id {start} every {stride}")
-    depths = [read_png_depth(Path(src) / "depth_gt" / f"{i:08d}.png") for i in ids]
-    cams = [replace(scene.views[i].camera, depth_min=LOOSE_RANGE[0], depth_max=LOOSE_RANGE[1], depth_num=192)
+    depths = [read_depth_map(Path(src) / "depth_gt" / f"{i:08d}.png") for i in ids]
+    cams = [replace(scene.views[i].camera, depth_min=HOLO_LOOSE_RANGE[0], depth_max=HOLO_LOOSE_RANGE[1], depth_num=192)
             for i in ids]
     pairs = {}
     for k, (depth, cam) in enumerate(zip(depths, cams)):
@@ -84,13 +75,15 @@ def build(out, start: int, stride: int = 3, views: int = 12, src=TRAIN) -> list[
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", required=True, type=Path)
-    ap.add_argument("--start", type=int, default=280, help="first training-sequence id (validation: 280-315)")
+    ap.add_argument("--start", type=int, default=None,
+                    help="first training-sequence id (default: the first validation frame, 280)")
     ap.add_argument("--stride", type=int, default=3)
     ap.add_argument("--views", type=int, default=12)
     ap.add_argument("--src", type=Path, default=TRAIN)
     args = ap.parse_args(argv)
     try:
-        ids = build(args.out, args.start, args.stride, args.views, args.src)
+        start = min(holo_split(args.src)[1]) if args.start is None else args.start
+        ids = build(args.out, start, args.stride, args.views, args.src)
     except (SupermvsError, ValueError, OSError) as exc:
         sys.exit(f"error: {exc}")
     print(f"wrote {args.out}: frames {ids}")
