@@ -3,12 +3,14 @@ multi-view consensus pass on the same maps.
 
     .venv/bin/python benchmarks/bench_fusion.py [--cache /tmp/fusion-bench] [--views 49] [--size 1152x1600]
     .venv/bin/python benchmarks/bench_fusion.py --consensus-sources 4      # the consensus instead (0: fusion)
+    .venv/bin/python benchmarks/bench_fusion.py --consensus-sources 4 --ray local --worker-cpus 1   # as Ray tasks
 
 Builds (once, cached) a run folder from a synthetic scene: ground-truth depth with 0.2 %
 noise as the depth maps, random confidence, the rendered images, cams and pair.txt; then
 times ``supermvs_deploy.fusion.fuse`` with default options (or
-``supermvs_deploy.infer.write_consensus`` over every view, the maps as the network's) and reports
-wall time, points and the process's peak RSS.
+``supermvs_deploy.infer.write_consensus`` over every view, the maps as the network's; with ``--ray``
+as ``supermvs-infer --cluster`` makes it, Ray tasks of ``--group-size`` views on the cluster at that
+address, ``local`` for one started here) and reports wall time, points and the process's peak RSS.
 """
 
 from __future__ import annotations
@@ -48,13 +50,23 @@ def main():
     ap.add_argument("--size", default="1152x1600")
     ap.add_argument("--json", type=Path, default=None)
     ap.add_argument("--consensus-sources", type=int, default=0)
+    ap.add_argument("--ray", default=None, help="the consensus as Ray tasks: a cluster's address, or local")
+    ap.add_argument("--worker-cpus", type=int, default=2)
+    ap.add_argument("--group-size", type=int, default=8)
     args = ap.parse_args()
     h, w = (int(x) for x in args.size.split("x"))
     root = args.cache / f"{args.views}x{h}x{w}"
     build(root, args.views, h, w)
     out = {"views": args.views, "size": f"{h}x{w}"}
     if args.consensus_sources:
-        wall = consensus(root, args.consensus_sources)
+        make = None
+        if args.ray:
+            from supermvs_deploy.cluster import ClusterOptions, connect, consensus_on_ray
+
+            copts = ClusterOptions(address=args.ray, worker_cpus=args.worker_cpus, group_size=args.group_size)
+            make = consensus_on_ray(connect(args.ray), root, copts, True, [])
+            out.update(ray=args.ray, worker_cpus=args.worker_cpus, group_size=args.group_size)
+        wall = consensus(root, args.consensus_sources, make)
         out.update(consensus_sources=args.consensus_sources, wall_s=round(wall, 2),
                    s_per_view=round(wall / args.views, 3))
     else:
@@ -67,8 +79,9 @@ def main():
         args.json.write_text(json.dumps(out, indent=2) + "\n")
 
 
-def consensus(root: Path, sources: int) -> float:
-    """Seconds of ``write_consensus`` over every view of ``root``, its maps taken as the network's."""
+def consensus(root: Path, sources: int, make=None) -> float:
+    """Seconds of ``write_consensus`` over every view of ``root``, its maps taken as the network's
+    (``make``: see there)."""
     import shutil
 
     from supermvs_deploy.consensus import ConsensusOptions
@@ -80,7 +93,7 @@ def consensus(root: Path, sources: int) -> float:
         shutil.copytree(root / "depth", root / NETWORK_DEPTH_DIR)
     (root / "consensus.json").unlink(missing_ok=True)  # every view's pass, not a resumed one
     opts = InferOptions(consensus=ConsensusOptions(sources=sources))
-    return write_consensus(root, read_pair(root / "pair.txt"), opts, progress=True)
+    return write_consensus(root, read_pair(root / "pair.txt"), opts, progress=True, make=make)
 
 
 if __name__ == "__main__":

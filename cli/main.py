@@ -325,9 +325,10 @@ SOURCE_SCALE_HELP = ("Sources that image the scene at more than this factor of t
                    "machine belongs to). The scene, the model, --masks and --out must be paths every node sees.")
 @click.option("--cluster-workers", type=int, default=None,
               help="Ray workers (default: as many as the cluster's CPUs allow at --worker-cpus each).")
-@click.option("--worker-cpus", default=2, show_default=True, help="CPUs each Ray worker reserves for its engine.")
+@click.option("--worker-cpus", default=2, show_default=True,
+              help="CPUs each Ray worker reserves for its engine (and each consensus task).")
 @click.option("--group-size", default=8, show_default=True,
-              help="Consecutive references per Ray task (they share their views' features).")
+              help="Consecutive references per Ray task (they share their views' features); views per consensus task.")
 def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite, sampler, threads, depth_line,
               engine, precision, feature_cache_mb, masks, source_scale, consensus_sources, cluster, cluster_workers,
               worker_cpus, group_size):

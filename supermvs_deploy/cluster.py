@@ -9,6 +9,8 @@ writes its depth maps into the output folder, a path every node sees, with the s
 and the same rule as a local run (a view is finished when its depth map exists; a group retried
 after a failure skips what is already there). A worker that dies is restarted by Ray and its
 group retried, on any node; the driver shows one progress bar for the run and writes ``run.json``.
+When every map is done, the views' consensus maps (:mod:`~supermvs_deploy.consensus`) are made by
+Ray tasks too (:func:`consensus_on_ray`).
 
 The model is an export folder that every node can read at the same path (a ``.pt`` checkpoint is
 exported first, on the driver). Nothing else is shipped: each node needs ``supermvs-deploy`` (and
@@ -107,6 +109,30 @@ def connect(address: str):
     return ray
 
 
+def consensus_on_ray(ray, out: Path, copts: ClusterOptions, progress: bool, tasks: list):
+    """A ``make`` for :func:`~supermvs_deploy.infer.write_consensus`: the views' consensus maps as Ray
+    tasks of ``group_size`` consecutive views each, ``worker_cpus`` CPUs a task (the driver would do
+    them one at a time: at 1152x1600 about 0.3 s a view on two cores, against about 4 s a map on a
+    worker, so beyond a dozen workers it would take longer than their maps). A task whose worker dies
+    is retried; a retried task writes the same maps. ``tasks`` gets one entry per task."""
+    from tqdm import tqdm
+
+    from .infer import consensus_maps
+
+    task = ray.remote(num_cpus=copts.worker_cpus, max_retries=-1)(consensus_maps)
+
+    def make(jobs: list[int], sources: dict, max_diff: float):
+        pending = [task.remote(str(out.resolve()), group, {v: sources[v] for v in group}, max_diff,
+                               copts.worker_cpus) for group in groups_of(jobs, copts.group_size)]
+        tasks.extend(pending)
+        with tqdm(total=len(jobs), desc="consensus on Ray", unit="view", disable=not progress) as bar:
+            while pending:
+                ready, pending = ray.wait(pending, num_returns=1)
+                bar.update(len(ray.get(ready[0])))
+
+    return make
+
+
 def infer_on_ray(scene_dir, out_dir, model_folder, opts, copts: ClusterOptions, engine: str = "auto",
                  precision: str = "auto", model_info: dict | None = None, progress: bool = True, warn=print):
     """Depth maps of every view of a scene, computed by Ray actors; returns an
@@ -161,11 +187,13 @@ def _run_on_ray(scene_dir, out: Path, model_folder, opts, copts, engine, precisi
             bar.update(len(res["refs"]))
     for a in actors:
         ray.kill(a)
-    consensus_s = finish_maps(out, plan, opts, progress)  # here: it reads every map, once
+    tasks: list = []
+    consensus_s = finish_maps(out, plan, opts, progress, consensus_on_ray(ray, out, copts, progress, tasks))
     timings = write_run_json(out, plan, sorted(processed), per_piece, cache_totals(list(last_cache.values())), opts,
                              model_info, f"{count} Ray workers, {engine} CPU ({precision})", time.perf_counter() - t0,
                              extra={"cluster": {"address": copts.address, "workers": count, "groups": len(groups),
-                                                "group_size": copts.group_size, "worker_cpus": copts.worker_cpus},
+                                                "group_size": copts.group_size, "worker_cpus": copts.worker_cpus,
+                                                "consensus_tasks": len(tasks)},
                                     "consensus_seconds": round(consensus_s, 3)})
     report = InferReport(processed=sorted(processed), skipped_existing=plan.skipped_existing, failed=plan.failed,
                          timings=timings, sizes={v: list(plan.targets[v]) for v in processed})

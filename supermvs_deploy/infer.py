@@ -49,6 +49,7 @@ import time
 from collections import OrderedDict
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import asdict, dataclass, field
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -204,7 +205,23 @@ def consensus_sources(vid: int, pairs: dict, opts: InferOptions) -> list[int]:
 CONSENSUS_RECORD = "consensus.json"
 
 
-def write_consensus(out: Path, pairs: dict, opts: InferOptions, progress: bool = False) -> float:
+def consensus_maps(out: str | Path, vids: list[int], sources: dict, max_diff: float, threads: int | None = None,
+                   progress: bool = False) -> list[int]:
+    """Writes ``depth/`` of each view of ``vids`` in ``out``: its network map after the consensus with
+    the network maps of ``sources[vid]`` (finished, all of them). Run locally or as a cluster's task
+    (a re-run writes the same maps). Returns ``vids``."""
+    from tqdm import tqdm
+
+    out = Path(out)
+    most = max((len(sources[v]) for v in vids), default=0)
+    maps = RunMaps(out, FuseOptions(depth_dir=NETWORK_DEPTH_DIR), cache_size=most + 4)  # views in order: few reads
+    for vid in tqdm(vids, desc="consensus", unit="view", disable=not progress or not vids):
+        depth = depth_to_consensus(maps.maps(vid), [maps.maps(s) for s in sources[vid]], max_diff, threads)
+        write_pfm(out / "depth" / f"{vid:08d}.pfm", depth)
+    return vids
+
+
+def write_consensus(out: Path, pairs: dict, opts: InferOptions, progress: bool = False, make=None) -> float:
     """``depth/`` of every view of ``pairs`` with a finished network map: the consensus of its network
     map with its sources' (those with finished maps); a copy of the network's maps with
     ``opts.consensus.sources`` 0. A view's consensus map is kept where ``consensus.json`` says it was
@@ -212,9 +229,8 @@ def write_consensus(out: Path, pairs: dict, opts: InferOptions, progress: bool =
     modification times); the record is rewritten without the views about to be redone before any is,
     so a killed pass resumes without trusting a map of other settings. A consensus map whose network
     map is gone (an ``overwrite`` run removed it) goes too; one of a view left out of ``pairs`` this
-    time (its image unreadable) stays. Returns the seconds it took."""
-    from tqdm import tqdm
-
+    time (its image unreadable) stays. ``make(jobs, sources, max_diff)`` writes the maps of the views ``jobs``
+    (default :func:`consensus_maps` here; a cluster's tasks). Returns the seconds it took."""
     t0 = time.perf_counter()
     done = [v for v in sorted(pairs) if map_is_finished(out, v)]
     finished = set(done)
@@ -241,11 +257,9 @@ def write_consensus(out: Path, pairs: dict, opts: InferOptions, progress: bool =
             {"options": asdict(opts.consensus), "made_from": entries, "redone": len(jobs)}, indent=1) + "\n")
 
     record(kept)
-    most = max((len(sources[v]) for v in jobs), default=0)
-    maps = RunMaps(out, FuseOptions(depth_dir=NETWORK_DEPTH_DIR), cache_size=most + 4)  # views in order: few reads
-    for vid in tqdm(jobs, desc="consensus", unit="view", disable=not progress or not jobs):
-        depth = depth_to_consensus(maps.maps(vid), [maps.maps(s) for s in sources[vid]], opts.consensus.max_diff)
-        write_pfm(out / "depth" / f"{vid:08d}.pfm", depth)
+    if jobs:
+        make = make or partial(consensus_maps, out, progress=progress)
+        make(jobs, {v: sources[v] for v in jobs}, opts.consensus.max_diff)
     for p in finished_files(out / "depth", "*.pfm"):  # a view whose network map went (overwrite)
         if not (p.stem.isdigit() and (int(p.stem) in finished or map_is_finished(out, int(p.stem)))):
             p.unlink()
@@ -584,11 +598,12 @@ def write_run_json(out: Path, plan: ScenePlan, processed: list, per_piece: dict,
     return timings
 
 
-def finish_maps(out: Path, plan: ScenePlan, opts: InferOptions, progress: bool = False) -> float:
+def finish_maps(out: Path, plan: ScenePlan, opts: InferOptions, progress: bool = False, make=None) -> float:
     """Once every reference was tried: ``maps.json`` settled (an ``overwrite`` run's maps are all of one
-    kind now, whatever happens to the consensus pass), then :func:`write_consensus`; its seconds."""
+    kind now, whatever happens to the consensus pass), then :func:`write_consensus` (``make``: see
+    there); its seconds."""
     write_made_with(out, plan.made_with, overwriting=False)
-    return write_consensus(out, plan.pairs, opts, progress)
+    return write_consensus(out, plan.pairs, opts, progress, make)
 
 
 def infer_scene(scene_dir, out_dir, backend, opts: InferOptions | None = None, model_info: dict | None = None,

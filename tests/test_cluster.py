@@ -95,6 +95,7 @@ def test_cluster_run_matches_a_single_process_run(cluster, exported, scene, sing
 
     run = json.loads((tmp_path / "run" / "run.json").read_text())
     assert run["cluster"]["workers"] == 2 and run["cluster"]["groups"] == 3
+    assert run["cluster"]["consensus_tasks"] == 3  # the consensus too: groups of 3 views as Ray tasks
     assert run["feature_cache"] is None  # OpenVINO workers run the feature net inside their one graph
     short = tmp_path / "run" / NET / "00000005.pfm"  # left short by a crash: the workers redo it
     short.write_bytes(short.read_bytes()[:-8])
@@ -103,6 +104,10 @@ def test_cluster_run_matches_a_single_process_run(cluster, exported, scene, sing
                          progress=False, warn=lambda m: None)
     assert again.processed == [5]
     _same_maps(single, tmp_path / "run", 8)
+    redone = json.loads((tmp_path / "run" / "consensus.json").read_text())["redone"]
+    assert 1 < redone < 8  # view 5 and the views it is a source of
+    run = json.loads((tmp_path / "run" / "run.json").read_text())
+    assert run["cluster"]["consensus_tasks"] == -(-redone // 3)
 
 
 def test_cluster_workers_apply_the_masks(cluster, exported, scene, tmp_path, monkeypatch):
