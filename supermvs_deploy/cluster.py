@@ -112,8 +112,8 @@ def connect(address: str):
 def consensus_on_ray(ray, out: Path, copts: ClusterOptions, progress: bool, tasks: list):
     """A ``make`` for :func:`~supermvs_deploy.infer.write_consensus`: the views' consensus maps as Ray
     tasks of ``group_size`` consecutive views each, ``worker_cpus`` CPUs a task (the driver would do
-    them one at a time: at 1152x1600 about 0.3 s a view on two cores, against about 4 s a map on a
-    worker, so beyond a dozen workers it would take longer than their maps). A task whose worker dies
+    them on its own cores: at 1152x1600 about 0.3 s a view on two, against about 4 s a map on a
+    two-CPU worker, so a two-core driver's pass would outlast a dozen such workers' maps). A task whose worker dies
     is retried; a retried task writes the same maps. ``tasks`` gets one entry per task."""
     from tqdm import tqdm
 
