@@ -188,17 +188,33 @@ def model_info_cmd(checkpoint, size, views):
               help="How to read the cam files' depth line.")
 @click.option("--workers", type=int, default=None,
               help="Processes checking views in parallel (default: one per core).")
+@click.option("--drop-support-plane", is_flag=True,
+              help="Object captures: cut away the plane the object stands on (a table), and what lies beyond it.")
+@click.option("--plane-distance", type=float, default=None,
+              help="The plane's thickness as a share of the median camera-to-point distance "
+                   "(default 0.005; with --drop-support-plane).")
 def fuse_cmd(run_dir, out, conf, min_views, pixel_thresh, depth_thresh, method, voxel, outlier_std, num_sources,
-             depth_dir, mask_dir, depth_line, workers):
+             depth_dir, mask_dir, depth_line, workers, drop_support_plane, plane_distance):
     """Fuse the depth maps of a run folder into one coloured point cloud (binary PLY)."""
     from supermvs_deploy.fusion import FuseOptions, fuse
+    from supermvs_deploy.support_plane import PlaneOptions
 
+    if plane_distance is not None and not drop_support_plane:
+        raise click.UsageError("--plane-distance needs --drop-support-plane")
+    plane = PlaneOptions() if plane_distance is None else PlaneOptions(distance=plane_distance)
     opts = FuseOptions(conf=conf, min_views=min_views, pixel_thresh=pixel_thresh, depth_thresh=depth_thresh,
                        method=method, voxel=voxel, outlier_std=outlier_std, num_sources=num_sources,
-                       depth_dir=depth_dir, mask_dir=mask_dir, depth_line=depth_line, workers=workers)
+                       depth_dir=depth_dir, mask_dir=mask_dir, depth_line=depth_line, workers=workers,
+                       support_plane=plane if drop_support_plane else None)
     report = fuse(run_dir, out, opts, progress=True, log=lambda m: click.echo(m, err=True))
     times = ", ".join(f"{k} {v:.2f} s" for k, v in report.seconds.items())
     click.echo(f"wrote {out}: {report.points:,} points from {len(report.per_view)} views ({times})")
+    found = report.support_plane
+    if found is not None:
+        click.echo(f"support plane: {found['removed']:,} points on or beyond it removed (thickness "
+                   f"{found['thickness']:.4g} scene units)" if found["found"] else
+                   "support plane: none (no plane with every camera on one side and the rest of the cloud "
+                   "above it); the cloud is whole")
 
 
 @cli.command("eval")
@@ -434,6 +450,8 @@ def sfm_cmd(photos, out, max_image_size, max_features, matcher, video, camera_mo
 @_sfm_flags
 @click.option("--conf", default=0.5, show_default=True, help="Fusion: keep confidence above this.")
 @click.option("--min-views", default=3, show_default=True, help="Fusion: views that must agree, the reference included.")
+@click.option("--drop-support-plane", is_flag=True,
+              help="Fusion, object captures: cut away the plane the object stands on (a table), and what lies beyond.")
 @click.option("--colmap-dense", is_flag=True, help="Also write WS/dense, a COLMAP dense workspace of the depth maps.")
 @click.option("--masks", default=None,
               help="Object masks, so the background gets no points: NAME.png for each photo or COLMAP image NAME "
@@ -443,8 +461,8 @@ def sfm_cmd(photos, out, max_image_size, max_features, matcher, video, camera_mo
 @click.option("--device", type=click.Choice(["cpu", "cuda"]), default="cpu", show_default=True)
 @click.option("--threads", type=int, default=None, help="CPU threads (default: all cores).")
 def reconstruct_cmd(input_path, out, model, views, max_size, source_scale, consensus_sources, max_image_size,
-                    max_features, matcher, video, camera_mode, guided_matching, conf, min_views, colmap_dense, masks,
-                    engine, precision, device, threads):
+                    max_features, matcher, video, camera_mode, guided_matching, conf, min_views, drop_support_plane,
+                    colmap_dense, masks, engine, precision, device, threads):
     """A folder of photos, a COLMAP workspace or an MVSNet scene to WS/fused.ply: runs what is needed
     (sfm, import, infer, fuse), each step skipped when it is already done, and prints a summary."""
     from pathlib import Path
@@ -453,6 +471,7 @@ def reconstruct_cmd(input_path, out, model, views, max_size, source_scale, conse
     from supermvs_deploy.fusion import FuseOptions
     from supermvs_deploy.infer import InferOptions
     from supermvs_deploy.reconstruct import ReconstructOptions, format_summary, reconstruct
+    from supermvs_deploy.support_plane import PlaneOptions
 
     from .models import bundled_model, open_backend
 
@@ -460,7 +479,8 @@ def reconstruct_cmd(input_path, out, model, views, max_size, source_scale, conse
         sfm=_sfm_options(max_image_size, max_features, matcher, video, camera_mode, guided_matching, threads),
         infer=InferOptions(views=views, max_size=_size(max_size, "--max-size"), source_scale=_source_scale(source_scale),
                            consensus=ConsensusOptions(sources=consensus_sources)),
-        fuse=FuseOptions(conf=conf, min_views=min_views), colmap_dense=colmap_dense, masks=masks).validate()
+        fuse=FuseOptions(conf=conf, min_views=min_views, support_plane=PlaneOptions() if drop_support_plane else None),
+        colmap_dense=colmap_dense, masks=masks).validate()
 
     def backend():
         runner, info = open_backend(model, device=device, engine=engine, precision=precision, threads=threads,

@@ -43,6 +43,7 @@ import numpy as np
 from .errors import OptionsError, SceneError
 from .formats import atomic_path, read_pfm
 from .scene import find_image, read_cam, read_image_u8, read_pair, write_image
+from .support_plane import PlaneOptions, cloud_to_support_plane, points_above_plane
 
 METHODS = ("filter", "dynamic")
 NETWORK_DEPTH_DIR = "network_depth"  # supermvs-infer's folder of the network's own depth maps
@@ -67,6 +68,7 @@ class FuseOptions:
     mask_dir: Path | None = None       # write per-view masks as PNG here
     depth_line: str = "interval"
     workers: int | None = None         # processes checking views in parallel (None: one per core)
+    support_plane: PlaneOptions | None = None  # drop the plane the object stands on (support_plane); None: keep
 
     def validate(self) -> "FuseOptions":
         if not 0 <= self.conf <= 1:
@@ -87,6 +89,8 @@ class FuseOptions:
             raise OptionsError(f"num_sources: must be at least 1, got {self.num_sources}")
         if self.workers is not None and self.workers < 1:
             raise OptionsError(f"workers: must be at least 1, got {self.workers}")
+        if self.support_plane is not None:
+            self.support_plane.validate()
         if self.min_views > self.num_sources + 1:
             raise OptionsError(f"min_views: {self.min_views} views cannot agree where {self.num_sources} sources "
                                "are checked (num_sources)")
@@ -105,6 +109,7 @@ class FuseReport:
     points: int = 0
     per_view: dict = field(default_factory=dict)
     seconds: dict = field(default_factory=dict)
+    support_plane: dict | None = None  # with FuseOptions.support_plane: the plane found and the points it took
 
 
 @dataclass
@@ -308,7 +313,7 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
         log(f"{run_dir / 'confidence'}: not found, photometric filter off")
     report = FuseReport()
     t_check = t_io = 0.0
-    post = opts.voxel is not None or opts.outlier_std is not None
+    post = opts.voxel is not None or opts.outlier_std is not None or opts.support_plane is not None
     workers = min(opts.workers or len(os.sched_getaffinity(0)), len(pairs)) or 1
     jobs = [(vid, [s for s, _ in pairs[vid][: opts.num_sources]], images[vid]) for vid in sorted(pairs)]
     if max(1 + len(srcs) for _, srcs, _ in jobs) < opts.min_views:
@@ -335,7 +340,8 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
     report.seconds = {"read_and_write": round(t_io, 3), "consistency": round(t_check, 3)}
     if post:
         t1 = time.perf_counter()
-        report.points = _postprocess(out_ply, opts)
+        centres = [read_cam(run_dir / "cams" / f"{vid:08d}_cam.txt", opts.depth_line).center for vid in sorted(pairs)]
+        report.points, report.support_plane = _postprocess(out_ply, opts, np.array(centres))
         report.seconds["open3d_postprocess"] = round(time.perf_counter() - t1, 3)
     report.seconds["total"] = round(time.perf_counter() - t0, 3)
     return report
@@ -440,13 +446,27 @@ def view_points(fused: np.ndarray, mask: np.ndarray, ref: ViewMaps, colors: np.n
     return rec
 
 
-def _postprocess(ply_path, opts: FuseOptions) -> int:
-    """Voxel down-sampling and statistical outlier removal through Open3D (whole cloud in memory)."""
+def _postprocess(ply_path, opts: FuseOptions, centres: np.ndarray) -> tuple[int, dict | None]:
+    """The support plane cut away (:mod:`~supermvs_deploy.support_plane`, from camera ``centres``
+    ``(V, 3)``), then voxel down-sampling and statistical outlier removal through Open3D (whole cloud in
+    memory; these two drop the quality field). Returns the points left and the plane's record."""
     from ._open3d import require_open3d
     from .formats import read_ply, write_ply
 
     o3d = require_open3d()
     cloud = read_ply(ply_path)
+    plane_record = None
+    if opts.support_plane is not None:
+        plane = cloud_to_support_plane(cloud["points"], centres, opts.support_plane)
+        plane_record = {"found": plane is not None}
+        if plane is not None:
+            keep = points_above_plane(cloud["points"], plane)
+            cloud = {k: v[keep] for k, v in cloud.items()}
+            plane_record.update(normal=[round(float(x), 6) for x in plane[0]], offset=float(plane[1]),
+                                thickness=float(plane[2]), removed=int(len(keep) - keep.sum()))
+    if opts.voxel is None and opts.outlier_std is None:
+        write_ply(ply_path, cloud["points"], colors=cloud.get("colors"), quality=cloud.get("quality"))
+        return len(cloud["points"]), plane_record
     pc = o3d.geometry.PointCloud()
     pc.points = o3d.utility.Vector3dVector(cloud["points"].astype(np.float64))
     pc.colors = o3d.utility.Vector3dVector(cloud["colors"] / 255.0)
@@ -456,4 +476,4 @@ def _postprocess(ply_path, opts: FuseOptions) -> int:
     if opts.outlier_std is not None and len(pc.points) > 20:
         pc, _ = pc.remove_statistical_outlier(nb_neighbors=20, std_ratio=opts.outlier_std)
     write_ply(ply_path, np.asarray(pc.points), colors=np.asarray(pc.colors))
-    return len(pc.points)
+    return len(pc.points), plane_record

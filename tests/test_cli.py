@@ -133,6 +133,25 @@ def test_cluster_options_without_cluster_are_refused(tmp_path, synth_scene):
     assert not (tmp_path / "run").exists()
 
 
+def test_fuse_drops_the_support_plane_only_when_asked(tmp_path, synth_scene):
+    import shutil
+
+    run = tmp_path / "run"
+    shutil.copytree(synth_scene, run, ignore=shutil.ignore_patterns("gt.ply"))
+    (run / "depth_gt").rename(run / "depth")
+    res = CliRunner().invoke(cli, ["fuse", "--input", str(run), "--out", str(tmp_path / "a.ply"),
+                                   "--plane-distance", "0.01"])
+    assert res.exit_code == 2 and "--plane-distance needs --drop-support-plane" in res.output
+    assert not (tmp_path / "a.ply").exists()
+    res = CliRunner().invoke(cli, ["fuse", "--input", str(run), "--out", str(tmp_path / "a.ply"),
+                                   "--drop-support-plane", "--plane-distance", "0.01"])
+    assert res.exit_code == 0, res.output
+    assert "support plane:" in res.output and "points on or beyond it removed (thickness" in res.output
+    res = CliRunner().invoke(cli, ["fuse", "--input", str(run), "--out", str(tmp_path / "b.ply"),
+                                   "--drop-support-plane", "--plane-distance", "2"])
+    assert res.exit_code == 1 and "plane distance" in res.output and not (tmp_path / "b.ply").exists()
+
+
 def test_opencv_adds_no_lines_of_its_own_about_a_damaged_image(tmp_path):
     """Our readers say what is wrong with a truncated image in one line; OpenCV logged two more before it."""
     write_image(tmp_path / "a.png", np.random.default_rng(0).random((16, 16, 3)))

@@ -8,6 +8,7 @@ from supermvs_deploy.errors import OptionsError, SceneError
 from supermvs_deploy.evaluate import cloud_metrics
 from supermvs_deploy.formats import read_pfm, read_ply, write_pfm
 from supermvs_deploy.fusion import FuseOptions, fuse
+from supermvs_deploy.support_plane import PlaneOptions
 
 
 def _run_from_gt(scene_dir, dst, corrupt=None):
@@ -218,3 +219,20 @@ def test_checks_in_blocks_give_the_same_cloud(synth_scene, tmp_path, monkeypatch
     assert len(clouds[0]["points"]) > 10000
     np.testing.assert_array_equal(clouds[0]["points"], clouds[1]["points"])
     np.testing.assert_array_equal(clouds[0]["colors"], clouds[1]["colors"])
+
+
+def test_the_support_plane_goes_and_the_objects_on_it_stay(synth_scene, tmp_path):
+    """The generator's objects stand on a flat ground at z = 0, its cameras above it."""
+    run = _run_from_gt(synth_scene, tmp_path / "run")
+    whole = fuse(run, tmp_path / "whole.ply")
+    rep = fuse(run, tmp_path / "cut.ply", FuseOptions(support_plane=PlaneOptions()))
+    plane = rep.support_plane
+    assert plane["found"] and plane["normal"][2] > 0.999 and abs(plane["offset"]) < 0.5
+    cut, full = read_ply(tmp_path / "cut.ply"), read_ply(tmp_path / "whole.ply")
+    assert rep.points == len(cut["points"]) == whole.points - plane["removed"] and plane["removed"] > 0.3 * whole.points
+    assert cut["points"][:, 2].min() > 0.5 * plane["thickness"]  # nothing of the ground, nothing below it
+    high = 2 * plane["thickness"]  # the objects, clear of the ground: every point of them kept, quality too
+    np.testing.assert_array_equal(cut["points"][cut["points"][:, 2] > high], full["points"][full["points"][:, 2] > high])
+    np.testing.assert_array_equal(cut["quality"][cut["points"][:, 2] > high],
+                                  full["quality"][full["points"][:, 2] > high])
+    assert rep.support_plane is not None and whole.support_plane is None

@@ -12,6 +12,7 @@ from supermvs_deploy.errors import OptionsError, SceneError
 from supermvs_deploy.formats import read_pfm, read_ply
 from supermvs_deploy.fusion import FuseOptions
 from supermvs_deploy.reconstruct import ReconstructOptions, detect_input, format_summary, reconstruct
+from supermvs_deploy.support_plane import PlaneOptions
 
 
 def _backend(calls):
@@ -134,6 +135,10 @@ def test_an_mvsnet_scene_is_read_where_it_is(synth_scene, tmp_path):
     assert summary.kind == "mvsnet" and list(summary.steps) == ["infer", "fuse", "report"] and summary.points > 0
     assert "depth against ground truth" in (tmp_path / "ws" / "report.html").read_text().lower()  # its depth_gt
     assert not (tmp_path / "ws" / "scene").exists()
+    cut = reconstruct(synth_scene, tmp_path / "ws", ReconstructOptions(fuse=FuseOptions(support_plane=PlaneOptions())),
+                      open_backend=_backend(calls), model_name="bundled", progress=False, warn=lambda m: None)
+    assert [cut.steps[s]["status"] for s in ("infer", "fuse")] == ["done before", "ran"]  # the ground cut away
+    assert 0 < cut.points < 0.8 * summary.points
     masks = _column_masks(tmp_path / "masks", [f"{v:08d}" for v in range(6)], (128, 160), 80)
     reconstruct(synth_scene, tmp_path / "ws", ReconstructOptions(masks=str(masks)), open_backend=_backend(calls),
                 model_name="bundled", progress=False, warn=lambda m: None)
