@@ -479,7 +479,8 @@ def reconstruct_cmd(input_path, out, model, views, max_size, source_scale, conse
         sfm=_sfm_options(max_image_size, max_features, matcher, video, camera_mode, guided_matching, threads),
         infer=InferOptions(views=views, max_size=_size(max_size, "--max-size"), source_scale=_source_scale(source_scale),
                            consensus=ConsensusOptions(sources=consensus_sources)),
-        fuse=FuseOptions(conf=conf, min_views=min_views, support_plane=PlaneOptions() if drop_support_plane else None),
+        fuse=FuseOptions(conf=conf, min_views=min_views,
+                         support_plane=PlaneOptions() if drop_support_plane else None),
         colmap_dense=colmap_dense, masks=masks).validate()
 
     def backend():

@@ -287,13 +287,11 @@ _PLY_TYPES = {
 }
 
 
-def write_ply(path, points: np.ndarray, colors: np.ndarray | None = None, normals: np.ndarray | None = None,
-              quality: np.ndarray | None = None):
-    """Write a binary little-endian PLY: float32 x y z, optional float32 nx ny nz, uchar red green
-    blue, float32 quality.
+def write_ply(path, points: np.ndarray, colors: np.ndarray | None = None, normals: np.ndarray | None = None):
+    """Write a binary little-endian PLY: float32 x y z, optional float32 nx ny nz, uchar red green blue.
 
     ``points`` is ``(N, 3)``; ``colors`` ``(N, 3)`` uint8 (floats in [0, 1] are scaled);
-    ``normals`` ``(N, 3)``; ``quality`` ``(N,)``.
+    ``normals`` ``(N, 3)``.
     """
     points = np.asarray(points, dtype=np.float32).reshape(-1, 3)
     n = len(points)
@@ -305,9 +303,6 @@ def write_ply(path, points: np.ndarray, colors: np.ndarray | None = None, normal
     if colors is not None:
         fields += [("red", "u1"), ("green", "u1"), ("blue", "u1")]
         props += ["property uchar red", "property uchar green", "property uchar blue"]
-    if quality is not None:
-        fields.append(("quality", "<f4"))
-        props.append("property float quality")
     rec = np.empty(n, dtype=fields)
     rec["x"], rec["y"], rec["z"] = points.T
     if normals is not None:
@@ -319,8 +314,6 @@ def write_ply(path, points: np.ndarray, colors: np.ndarray | None = None, normal
             colors = np.clip(np.round(colors * 255.0), 0, 255).astype(np.uint8)
         colors = colors.reshape(n, 3)
         rec["red"], rec["green"], rec["blue"] = colors.T
-    if quality is not None:
-        rec["quality"] = np.asarray(quality, dtype=np.float32).reshape(n)
     header = "\n".join(["ply", "format binary_little_endian 1.0", f"element vertex {n}", *props, "end_header"]) + "\n"
     write_bytes_atomic(path, header.encode("ascii") + rec.tobytes())
 

@@ -43,7 +43,7 @@ import numpy as np
 from .errors import OptionsError, SceneError
 from .formats import atomic_path, read_pfm
 from .scene import find_image, read_cam, read_image_u8, read_pair, write_image
-from .support_plane import PlaneOptions, cloud_to_support_plane, points_above_plane
+from .support_plane import FIT_SEED, SAMPLE, PlaneOptions, cloud_to_support_plane, points_above_plane
 
 METHODS = ("filter", "dynamic")
 NETWORK_DEPTH_DIR = "network_depth"  # supermvs-infer's folder of the network's own depth maps
@@ -320,12 +320,7 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
         raise OptionsError(f"min_views: {opts.min_views} views cannot agree: no view of {run_dir / 'pair.txt'} "
                            f"has more than {max(len(srcs) for _, srcs, _ in jobs)} sources")
     with atomic_path(out_ply) as tmp, open(tmp, "wb") as f:
-        # The vertex count is unknown until the end: write a fixed-width (zero-padded) count now
-        # and patch it afterwards, so points stream straight into the file.
-        header_head = "ply\nformat binary_little_endian 1.0\nelement vertex "
-        header_tail = ("\nproperty float x\nproperty float y\nproperty float z\n"
-                       "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty float quality\nend_header\n")
-        f.write((header_head + "0" * 12 + header_tail).encode("ascii"))
+        _start_ply(f)
         bar = tqdm(total=len(jobs), desc="fuse", unit="view", disable=not progress)
         for vid, points, seconds in _fused_views(run, jobs, has_conf, workers):
             f.write(points.tobytes())
@@ -335,13 +330,12 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
             t_check += seconds[1]
             bar.update()
         bar.close()
-        f.seek(len(header_head))
-        f.write(f"{report.points:012d}".encode("ascii"))
+        _finish_ply(f, report.points)
     report.seconds = {"read_and_write": round(t_io, 3), "consistency": round(t_check, 3)}
     if post:
         t1 = time.perf_counter()
         centres = [read_cam(run_dir / "cams" / f"{vid:08d}_cam.txt", opts.depth_line).center for vid in sorted(pairs)]
-        report.points, report.support_plane = _postprocess(out_ply, opts, np.array(centres))
+        report.points, report.support_plane = _postprocess(out_ply, opts, np.array(centres), report.points)
         report.seconds["open3d_postprocess"] = round(time.perf_counter() - t1, 3)
     report.seconds["total"] = round(time.perf_counter() - t0, 3)
     return report
@@ -446,27 +440,75 @@ def view_points(fused: np.ndarray, mask: np.ndarray, ref: ViewMaps, colors: np.n
     return rec
 
 
-def _postprocess(ply_path, opts: FuseOptions, centres: np.ndarray) -> tuple[int, dict | None]:
-    """The support plane cut away (:mod:`~supermvs_deploy.support_plane`, from camera ``centres``
-    ``(V, 3)``), then voxel down-sampling and statistical outlier removal through Open3D (whole cloud in
-    memory; these two drop the quality field). Returns the points left and the plane's record."""
+# The vertex count is unknown until the end: a fixed-width (zero-padded) count is written first and
+# patched afterwards, so points stream straight into the file.
+_PLY_HEAD = "ply\nformat binary_little_endian 1.0\nelement vertex "
+_PLY_TAIL = ("\nproperty float x\nproperty float y\nproperty float z\n"
+             "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty float quality\nend_header\n")
+CUT_CHUNK = 1 << 20  # records filtered at a time by the support plane's cut
+
+
+def _start_ply(f):
+    f.write((_PLY_HEAD + "0" * 12 + _PLY_TAIL).encode("ascii"))
+
+
+def _finish_ply(f, count: int):
+    f.seek(len(_PLY_HEAD))
+    f.write(f"{count:012d}".encode("ascii"))
+
+
+def _fused_records(ply_path) -> np.ndarray:
+    """The records of a PLY :func:`fuse` wrote, mapped from the file ``(N,)`` ``PLY_RECORD``."""
+    size = len(_PLY_HEAD) + 12 + len(_PLY_TAIL)
+    with open(ply_path, "rb") as f:
+        count = int(f.read(size)[len(_PLY_HEAD): len(_PLY_HEAD) + 12])
+    return np.memmap(ply_path, PLY_RECORD, "r", offset=size, shape=(count,)) if count else np.zeros(0, PLY_RECORD)
+
+
+def _xyz(records: np.ndarray) -> np.ndarray:
+    return np.stack([records["x"], records["y"], records["z"]], 1)
+
+
+def _cut_support_plane(ply_path, plane_opts: PlaneOptions, centres: np.ndarray) -> dict:
+    """The cloud of ``ply_path`` without its support plane (:mod:`~supermvs_deploy.support_plane`,
+    from camera ``centres`` ``(V, 3)``), in place: fitted on a sample of the file, which is then
+    filtered ``CUT_CHUNK`` records at a time (memory bounded whatever the cloud's size). Returns the
+    plane's record."""
+    records = _fused_records(ply_path)
+    n = len(records)
+    pick = np.sort(np.random.default_rng(FIT_SEED).choice(n, SAMPLE, replace=False)) if n > SAMPLE else slice(None)
+    plane = cloud_to_support_plane(_xyz(records[pick]), centres, plane_opts)
+    if plane is None:
+        return {"found": False}
+    kept = 0
+    with atomic_path(ply_path) as tmp, open(tmp, "wb") as f:
+        _start_ply(f)
+        for a in range(0, n, CUT_CHUNK):
+            part = records[a: a + CUT_CHUNK]
+            part = part[points_above_plane(_xyz(part), plane)]
+            f.write(part.tobytes())
+            kept += len(part)
+        _finish_ply(f, kept)
+    return {"found": True, "normal": [round(float(x), 6) for x in plane[0]], "offset": float(plane[1]),
+            "thickness": float(plane[2]), "removed": int(n - kept)}
+
+
+def _postprocess(ply_path, opts: FuseOptions, centres: np.ndarray, points: int) -> tuple[int, dict | None]:
+    """The support plane cut away (:func:`_cut_support_plane`, camera ``centres`` ``(V, 3)``), then
+    voxel down-sampling and statistical outlier removal through Open3D (whole cloud in memory; these
+    two drop the quality field). ``points``: the cloud's count. Returns the points left and the plane's
+    record."""
     from ._open3d import require_open3d
     from .formats import read_ply, write_ply
 
-    o3d = require_open3d()
-    cloud = read_ply(ply_path)
     plane_record = None
     if opts.support_plane is not None:
-        plane = cloud_to_support_plane(cloud["points"], centres, opts.support_plane)
-        plane_record = {"found": plane is not None}
-        if plane is not None:
-            keep = points_above_plane(cloud["points"], plane)
-            cloud = {k: v[keep] for k, v in cloud.items()}
-            plane_record.update(normal=[round(float(x), 6) for x in plane[0]], offset=float(plane[1]),
-                                thickness=float(plane[2]), removed=int(len(keep) - keep.sum()))
+        plane_record = _cut_support_plane(ply_path, opts.support_plane, centres)
+        points -= plane_record.get("removed", 0)
     if opts.voxel is None and opts.outlier_std is None:
-        write_ply(ply_path, cloud["points"], colors=cloud.get("colors"), quality=cloud.get("quality"))
-        return len(cloud["points"]), plane_record
+        return points, plane_record
+    o3d = require_open3d()
+    cloud = read_ply(ply_path)
     pc = o3d.geometry.PointCloud()
     pc.points = o3d.utility.Vector3dVector(cloud["points"].astype(np.float64))
     pc.colors = o3d.utility.Vector3dVector(cloud["colors"] / 255.0)

@@ -39,23 +39,18 @@ def test_a_pfm_is_whole_when_it_has_the_data_its_header_announces(tmp_path, data
     assert not pfm_is_whole(tmp_path / "missing.pfm")
 
 
-def test_ply_round_trip_with_normals_colors_and_quality(tmp_path):
+def test_ply_round_trip_with_normals_and_colors(tmp_path):
     rng = np.random.default_rng(1)
     p = rng.normal(size=(50, 3)).astype(np.float32)
     n = rng.normal(size=(50, 3)).astype(np.float32)
     c = rng.integers(0, 256, size=(50, 3)).astype(np.uint8)
-    q = rng.uniform(size=50).astype(np.float32)
-    write_ply(tmp_path / "p.ply", p, colors=c, normals=n, quality=q)
-    head = (tmp_path / "p.ply").read_bytes()[:300]
+    write_ply(tmp_path / "p.ply", p, colors=c, normals=n)
+    head = (tmp_path / "p.ply").read_bytes()[:200]
     assert b"format binary_little_endian 1.0" in head and b"property uchar red" in head
-    assert b"property float quality" in head
     out = read_ply(tmp_path / "p.ply")
     np.testing.assert_array_equal(out["points"], p)
     np.testing.assert_array_equal(out["normals"], n)
     np.testing.assert_array_equal(out["colors"], c)
-    np.testing.assert_array_equal(out["quality"], q)
-    write_ply(tmp_path / "bare.ply", p)
-    assert set(read_ply(tmp_path / "bare.ply")) == {"points"}
 
 
 def test_ply_reads_ascii_and_big_endian(tmp_path):

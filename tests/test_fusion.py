@@ -229,10 +229,25 @@ def test_the_support_plane_goes_and_the_objects_on_it_stay(synth_scene, tmp_path
     plane = rep.support_plane
     assert plane["found"] and plane["normal"][2] > 0.999 and abs(plane["offset"]) < 0.5
     cut, full = read_ply(tmp_path / "cut.ply"), read_ply(tmp_path / "whole.ply")
-    assert rep.points == len(cut["points"]) == whole.points - plane["removed"] and plane["removed"] > 0.3 * whole.points
+    assert rep.points == len(cut["points"]) == whole.points - plane["removed"]
+    assert plane["removed"] > 0.3 * whole.points
     assert cut["points"][:, 2].min() > 0.5 * plane["thickness"]  # nothing of the ground, nothing below it
     high = 2 * plane["thickness"]  # the objects, clear of the ground: every point of them kept, quality too
-    np.testing.assert_array_equal(cut["points"][cut["points"][:, 2] > high], full["points"][full["points"][:, 2] > high])
-    np.testing.assert_array_equal(cut["quality"][cut["points"][:, 2] > high],
-                                  full["quality"][full["points"][:, 2] > high])
+    above, above_full = cut["points"][:, 2] > high, full["points"][:, 2] > high
+    np.testing.assert_array_equal(cut["points"][above], full["points"][above_full])
+    np.testing.assert_array_equal(cut["quality"][above], full["quality"][above_full])
     assert rep.support_plane is not None and whole.support_plane is None
+
+
+def test_the_support_plane_is_cut_in_chunks_and_an_empty_cloud_has_none(synth_scene, tmp_path, monkeypatch):
+    import supermvs_deploy.fusion as fusion
+
+    run = _run_from_gt(synth_scene, tmp_path / "run")
+    fuse(run, tmp_path / "one.ply", FuseOptions(support_plane=PlaneOptions()))
+    monkeypatch.setattr(fusion, "CUT_CHUNK", 777)  # the cloud filtered 777 records at a time: the same file
+    fuse(run, tmp_path / "chunks.ply", FuseOptions(support_plane=PlaneOptions()))
+    assert (tmp_path / "one.ply").read_bytes() == (tmp_path / "chunks.ply").read_bytes()
+    empty = _run_from_gt(synth_scene, tmp_path / "empty", {v: np.zeros_like for v in range(6)})
+    rep = fuse(empty, tmp_path / "empty.ply", FuseOptions(support_plane=PlaneOptions()))
+    assert rep.points == 0 and rep.support_plane == {"found": False}
+    assert read_ply(tmp_path / "empty.ply")["points"].shape == (0, 3)
