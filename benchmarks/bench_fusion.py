@@ -63,7 +63,8 @@ def main():
         if args.ray:
             from supermvs_deploy.cluster import ClusterOptions, connect, consensus_on_ray
 
-            copts = ClusterOptions(address=args.ray, worker_cpus=args.worker_cpus, group_size=args.group_size)
+            copts = ClusterOptions(address=args.ray, worker_cpus=args.worker_cpus,
+                                   group_size=args.group_size).validate()
             make = consensus_on_ray(connect(args.ray), root, copts, True, [])
             out.update(ray=args.ray, worker_cpus=args.worker_cpus, group_size=args.group_size)
         wall = consensus(root, args.consensus_sources, make)

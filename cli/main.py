@@ -197,7 +197,7 @@ def fuse_cmd(run_dir, out, conf, min_views, pixel_thresh, depth_thresh, method, 
              depth_dir, mask_dir, depth_line, workers, drop_support_plane, plane_distance):
     """Fuse the depth maps of a run folder into one coloured point cloud (binary PLY)."""
     from supermvs_deploy.fusion import FuseOptions, fuse
-    from supermvs_deploy.support_plane import PlaneOptions
+    from supermvs_deploy.support_plane import PlaneOptions, plane_text
 
     if plane_distance is not None and not drop_support_plane:
         raise click.UsageError("--plane-distance needs --drop-support-plane")
@@ -209,12 +209,8 @@ def fuse_cmd(run_dir, out, conf, min_views, pixel_thresh, depth_thresh, method, 
     report = fuse(run_dir, out, opts, progress=True, log=lambda m: click.echo(m, err=True))
     times = ", ".join(f"{k} {v:.2f} s" for k, v in report.seconds.items())
     click.echo(f"wrote {out}: {report.points:,} points from {len(report.per_view)} views ({times})")
-    found = report.support_plane
-    if found is not None:
-        click.echo(f"support plane: {found['removed']:,} points on or beyond it removed (thickness "
-                   f"{found['thickness']:.4g} scene units)" if found["found"] else
-                   "support plane: none (no plane with every camera on one side and the rest of the cloud "
-                   "above it); the cloud is whole")
+    if report.support_plane is not None:
+        click.echo(f"support plane: {plane_text(report.support_plane)}")
 
 
 @cli.command("eval")

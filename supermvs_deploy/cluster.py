@@ -24,7 +24,9 @@ import time
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from .errors import DependencyError, OptionsError
+from .errors import DependencyError, OptionsError, SupermvsError
+
+CONSENSUS_RETRIES = 3  # a consensus task whose worker dies is run again this often, then the run stops
 
 
 @dataclass
@@ -111,26 +113,43 @@ def connect(address: str):
 
 def consensus_on_ray(ray, out: Path, copts: ClusterOptions, progress: bool, tasks: list):
     """A ``make`` for :func:`~supermvs_deploy.infer.write_consensus`: the views' consensus maps as Ray
-    tasks of ``group_size`` consecutive views each, ``worker_cpus`` CPUs a task (the driver would do
-    them on its own cores: at 1152x1600 about 0.3 s a view on two, against about 4 s a map on a
-    two-CPU worker, so a two-core driver's pass would outlast a dozen such workers' maps). A task whose worker dies
-    is retried; a retried task writes the same maps. ``tasks`` gets one entry per task."""
+    tasks of ``group_size`` consecutive views each, ``worker_cpus`` CPUs a task (on a two-core driver
+    the pass takes about 0.3 s a view at 1152x1600, as long as a dozen two-CPU workers take per map:
+    it would double such a run). A task whose worker dies is retried (``CONSENSUS_RETRIES`` times);
+    a retried task writes the same maps. A task that fails stops the others and the run, in one line
+    (:func:`task_error`). ``tasks`` gets one entry per task."""
     from tqdm import tqdm
 
     from .infer import consensus_maps
 
-    task = ray.remote(num_cpus=copts.worker_cpus, max_retries=-1)(consensus_maps)
+    task = ray.remote(num_cpus=copts.worker_cpus, max_retries=CONSENSUS_RETRIES)(consensus_maps)
 
     def make(jobs: list[int], sources: dict, max_diff: float):
         pending = [task.remote(str(out.resolve()), group, {v: sources[v] for v in group}, max_diff,
                                copts.worker_cpus) for group in groups_of(jobs, copts.group_size)]
         tasks.extend(pending)
         with tqdm(total=len(jobs), desc="consensus on Ray", unit="view", disable=not progress) as bar:
-            while pending:
-                ready, pending = ray.wait(pending, num_returns=1)
-                bar.update(len(ray.get(ready[0])))
+            try:
+                while pending:
+                    ready, pending = ray.wait(pending, num_returns=1)
+                    bar.update(len(ray.get(ready[0])))
+            except ray.exceptions.RayError as exc:
+                for ref in pending:  # no task writes on after the run has stopped
+                    ray.cancel(ref, force=True)
+                raise task_error(ray, exc, "a consensus task") from None
 
     return make
+
+
+def task_error(ray, exc, what: str) -> SupermvsError:
+    """The one-line error for a failed Ray task: the toolkit's own error the task raised (Ray wraps it
+    with the remote traceback), else what Ray says in its first line."""
+    from .infer import InferError
+
+    if isinstance(exc, ray.exceptions.RayTaskError) and isinstance(exc.cause, SupermvsError):
+        return exc.cause
+    first = next((ln.strip() for ln in str(exc).splitlines() if ln.strip()), type(exc).__name__)
+    return InferError(f"{what} failed on the cluster ({type(exc).__name__}: {first[:200]})")
 
 
 def infer_on_ray(scene_dir, out_dir, model_folder, opts, copts: ClusterOptions, engine: str = "auto",
@@ -177,16 +196,21 @@ def _run_on_ray(scene_dir, out: Path, model_folder, opts, copts, engine, precisi
     per_piece: dict = {}
     processed, last_cache = [], {}
     t0 = time.perf_counter()
-    with tqdm(total=len(plan.todo), desc=f"infer on {count} Ray workers", unit="view", disable=not progress) as bar:
-        for res in pool.map_unordered(lambda a, refs: a.run.remote(*args, refs), groups):
-            for piece, secs in res["per_piece"].items():
-                per_piece.setdefault(piece, []).extend(secs)
-            processed += res["refs"]
-            if res["cache"] is not None:
-                last_cache[res["pid"]] = res["cache"]  # a worker's figures so far: its last report has them all
-            bar.update(len(res["refs"]))
-    for a in actors:
-        ray.kill(a)
+    try:
+        with tqdm(total=len(plan.todo), desc=f"infer on {count} Ray workers", unit="view",
+                  disable=not progress) as bar:
+            for res in pool.map_unordered(lambda a, refs: a.run.remote(*args, refs), groups):
+                for piece, secs in res["per_piece"].items():
+                    per_piece.setdefault(piece, []).extend(secs)
+                processed += res["refs"]
+                if res["cache"] is not None:
+                    last_cache[res["pid"]] = res["cache"]  # a worker's figures so far: its last report has them all
+                bar.update(len(res["refs"]))
+    except ray.exceptions.RayError as exc:
+        raise task_error(ray, exc, "a group of depth maps") from None
+    finally:
+        for a in actors:
+            ray.kill(a)
     tasks: list = []
     consensus_s = finish_maps(out, plan, opts, progress, consensus_on_ray(ray, out, copts, progress, tasks))
     timings = write_run_json(out, plan, sorted(processed), per_piece, cache_totals(list(last_cache.values())), opts,

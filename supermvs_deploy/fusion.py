@@ -319,24 +319,25 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
     if max(1 + len(srcs) for _, srcs, _ in jobs) < opts.min_views:
         raise OptionsError(f"min_views: {opts.min_views} views cannot agree: no view of {run_dir / 'pair.txt'} "
                            f"has more than {max(len(srcs) for _, srcs, _ in jobs)} sources")
-    with atomic_path(out_ply) as tmp, open(tmp, "wb") as f:
-        _start_ply(f)
-        bar = tqdm(total=len(jobs), desc="fuse", unit="view", disable=not progress)
-        for vid, points, seconds in _fused_views(run, jobs, has_conf, workers):
-            f.write(points.tobytes())
-            report.per_view[vid] = len(points)
-            report.points += len(points)
-            t_io += seconds[0]
-            t_check += seconds[1]
-            bar.update()
-        bar.close()
-        _finish_ply(f, report.points)
-    report.seconds = {"read_and_write": round(t_io, 3), "consistency": round(t_check, 3)}
-    if post:
-        t1 = time.perf_counter()
-        centres = [read_cam(run_dir / "cams" / f"{vid:08d}_cam.txt", opts.depth_line).center for vid in sorted(pairs)]
-        report.points, report.support_plane = _postprocess(out_ply, opts, np.array(centres), report.points)
-        report.seconds["open3d_postprocess"] = round(time.perf_counter() - t1, 3)
+    with atomic_path(out_ply) as tmp:  # post-processed before it takes its name: killed, no uncut cloud
+        with open(tmp, "wb") as f:
+            _start_ply(f)
+            bar = tqdm(total=len(jobs), desc="fuse", unit="view", disable=not progress)
+            for vid, points, seconds in _fused_views(run, jobs, has_conf, workers):
+                f.write(points.tobytes())
+                report.per_view[vid] = len(points)
+                report.points += len(points)
+                t_io += seconds[0]
+                t_check += seconds[1]
+                bar.update()
+            bar.close()
+            _finish_ply(f, report.points)
+        report.seconds = {"read_and_write": round(t_io, 3), "consistency": round(t_check, 3)}
+        if post:
+            t1 = time.perf_counter()
+            centres = [read_cam(run_dir / "cams" / f"{v:08d}_cam.txt", opts.depth_line).center for v in sorted(pairs)]
+            report.points, report.support_plane = _postprocess(tmp, opts, np.array(centres), report.points)
+            report.seconds["open3d_postprocess"] = round(time.perf_counter() - t1, 3)
     report.seconds["total"] = round(time.perf_counter() - t0, 3)
     return report
 
@@ -479,7 +480,9 @@ def _cut_support_plane(ply_path, plane_opts: PlaneOptions, centres: np.ndarray) 
     pick = np.sort(np.random.default_rng(FIT_SEED).choice(n, SAMPLE, replace=False)) if n > SAMPLE else slice(None)
     plane = cloud_to_support_plane(_xyz(records[pick]), centres, plane_opts)
     if plane is None:
-        return {"found": False}
+        return {"found": False, "why": f"{n} points, too few to fit a plane" if n < 3 else
+                f"no plane holding {plane_opts.min_share:.0%} of the points with every camera on one side "
+                "and most of the rest of the cloud on theirs"}
     kept = 0
     with atomic_path(ply_path) as tmp, open(tmp, "wb") as f:
         _start_ply(f)

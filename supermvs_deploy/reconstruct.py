@@ -39,6 +39,7 @@ from .infer import InferOptions, infer_scene, made_with, read_made_with, stale_m
 from .report import build_report
 from .scene import read_scene
 from .sfm import PHOTO_EXTENSIONS, SfmOptions, advice, list_photos, run_sfm
+from .support_plane import plane_text
 
 # Photos of any size reach the network at most at 864x1152: 3x faster than DTU's 1152x1600 here
 # (measured on 1600x1200 photos: 6.4 s against 19.4 s a view, this machine shared with a training run).
@@ -82,6 +83,7 @@ class ReconstructSummary:
     views: int = 0
     depth_maps: int = 0
     points: int = 0
+    support_plane: dict | None = None              # fusion's record of it, with FuseOptions.support_plane
     steps: dict = field(default_factory=dict)      # step -> {"status": ran|done before, "seconds": when it ran}
     fused: Path | None = None
     report: Path | None = None
@@ -217,12 +219,19 @@ def reconstruct(input_path, workspace, opts: ReconstructOptions | None = None, o
     summary.depth_maps = sum(view_is_finished(run_dir, vid) for vid in scene.ids)
 
     rec = _record(ws / "fuse.json")
+
+    def fuse_cloud():
+        (ws / "fuse.json").unlink(missing_ok=True)  # killed while fusing: no record of the cloud before
+        return fuse(run_dir, summary.fused, opts.fuse, progress=progress, log=warn)
+
     fused = step("fuse", bool(rec) and summary.fused.is_file() and _same_options(rec.get("options"), opts.fuse),
-                 lambda: fuse(run_dir, summary.fused, opts.fuse, progress=progress, log=warn))
+                 fuse_cloud)
     if fused is not None:
         write_text_atomic(ws / "fuse.json", json.dumps({"options": _plain(opts.fuse), "points": fused.points,
-                                                        "seconds": fused.seconds}, indent=2) + "\n")
-    summary.points = _record(ws / "fuse.json")["points"]
+                                                        "seconds": fused.seconds, "support_plane": fused.support_plane},
+                                                       indent=2) + "\n")
+    rec = _record(ws / "fuse.json")
+    summary.points, summary.support_plane = rec["points"], rec.get("support_plane")
 
     if opts.colmap_dense:
         rec = _record(ws / "dense" / "export.json")
@@ -252,6 +261,8 @@ def format_summary(summary: ReconstructSummary) -> str:
                       f"({summary.registered / max(summary.photos, 1):.0%})")
     counts.append(f"views {summary.views}, depth maps {summary.depth_maps}, points {summary.points:,}")
     rows.append("; ".join(counts))
+    if summary.support_plane is not None:
+        rows.append(f"support plane: {plane_text(summary.support_plane)}")
     if summary.unregistered:
         rows.append("not registered: " + ", ".join(summary.unregistered[:20])
                     + (" ..." if len(summary.unregistered) > 20 else "") + f"; {advice(summary.matcher)}")

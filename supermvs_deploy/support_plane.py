@@ -32,31 +32,37 @@ FIT_SEED = 0              # the same cloud always gives the same plane
 
 @dataclass
 class PlaneOptions:
+    """Options of :func:`cloud_to_support_plane` (``FuseOptions.support_plane``); ``validate()`` names
+    the first bad field."""
+
     distance: float = 0.005   # plane's thickness: this share of the median camera-to-point distance
     min_share: float = 0.05   # the plane must hold at least this share of the points
     above_share: float = 0.5  # and more than this share of the rest must lie on the cameras' side
 
     def validate(self) -> "PlaneOptions":
         if not (math.isfinite(self.distance) and 0 < self.distance < 1):
-            raise OptionsError(f"plane distance: a share of the camera distance in (0, 1), got {self.distance}")
+            raise OptionsError(f"support_plane.distance (--plane-distance): a share of the camera distance in "
+                               f"(0, 1), got {self.distance}")
         if not 0 <= self.min_share < 1:
-            raise OptionsError(f"plane min_share: in [0, 1), got {self.min_share}")
+            raise OptionsError(f"support_plane.min_share: in [0, 1), got {self.min_share}")
         if not 0 <= self.above_share < 1:
-            raise OptionsError(f"plane above_share: in [0, 1), got {self.above_share}")
+            raise OptionsError(f"support_plane.above_share: in [0, 1), got {self.above_share}")
         return self
 
 
 def cloud_to_support_plane(points: np.ndarray, centres: np.ndarray, opts: PlaneOptions | None = None):
     """The support plane of ``points`` ``(N, 3)`` seen from camera ``centres`` ``(V, 3)``:
     ``(normal (3,), offset, thickness)`` with every centre on the normal's side, or None where the
-    dominant plane is no support (see the module's docstring). ``thickness`` is in scene units."""
+    dominant plane is no support (see the module's docstring) or fewer than 3 points are finite.
+    ``thickness`` is in scene units."""
     from ._open3d import require_open3d
 
     o3d = require_open3d()
     opts = (opts or PlaneOptions()).validate()
     points = np.asarray(points).reshape(-1, 3)
+    points = points[np.isfinite(points).all(1)]
     centres = np.asarray(centres, np.float64).reshape(-1, 3)
-    if len(points) < 3 or not len(centres):
+    if len(points) < 3 or not len(centres) or not np.isfinite(centres).all():
         return None
     rng = np.random.default_rng(FIT_SEED)
     sample = points[rng.choice(len(points), SAMPLE, replace=False)] if len(points) > SAMPLE else points
@@ -85,8 +91,17 @@ def cloud_to_support_plane(points: np.ndarray, centres: np.ndarray, opts: PlaneO
 
 def points_above_plane(points: np.ndarray, plane) -> np.ndarray:
     """Whether each of ``points`` ``(N, 3)`` lies on the cameras' side of ``plane`` (as
-    :func:`cloud_to_support_plane` gives it) beyond its thickness: ``(N,)`` bool."""
+    :func:`cloud_to_support_plane` gives it) beyond its thickness: ``(N,)`` bool (False for a point
+    that is not finite)."""
     normal, offset, thickness = plane
     points = np.asarray(points)
     dtype = points.dtype if points.dtype in (np.float32, np.float64) else np.float64
-    return points.astype(dtype, copy=False) @ normal.astype(dtype) + offset > thickness  # no float64 copy of a cloud
+    with np.errstate(invalid="ignore"):  # inf - inf: NaN, not above
+        return points.astype(dtype, copy=False) @ normal.astype(dtype) + offset > thickness  # no float64 copy
+
+
+def plane_text(record: dict) -> str:
+    """A fusion report's ``support_plane`` record in words."""
+    if record["found"]:
+        return f"{record['removed']:,} points on or beyond it removed (thickness {record['thickness']:.4g} scene units)"
+    return f"none ({record['why']}); the cloud is whole"

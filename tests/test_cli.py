@@ -149,7 +149,7 @@ def test_fuse_drops_the_support_plane_only_when_asked(tmp_path, synth_scene):
     assert "support plane:" in res.output and "points on or beyond it removed (thickness" in res.output
     res = CliRunner().invoke(cli, ["fuse", "--input", str(run), "--out", str(tmp_path / "b.ply"),
                                    "--drop-support-plane", "--plane-distance", "2"])
-    assert res.exit_code == 1 and "plane distance" in res.output and not (tmp_path / "b.ply").exists()
+    assert res.exit_code == 1 and "--plane-distance" in res.output and not (tmp_path / "b.ply").exists()
 
 
 def test_opencv_adds_no_lines_of_its_own_about_a_damaged_image(tmp_path):

@@ -110,6 +110,24 @@ def test_cluster_run_matches_a_single_process_run(cluster, exported, scene, sing
     assert run["cluster"]["consensus_tasks"] == -(-redone // 3)
 
 
+def test_a_failing_consensus_task_stops_the_run_in_one_line(cluster, exported, scene, single, tmp_path):
+    import shutil
+
+    from supermvs_deploy.cluster import infer_on_ray
+    from supermvs_deploy.errors import SceneError
+    from supermvs_deploy.formats import write_pfm
+
+    out = tmp_path / "run"
+    shutil.copytree(single, out)
+    bad = out / NET / "00000002.pfm"
+    write_pfm(bad, np.repeat(read_pfm(bad)[..., None], 3, 2))  # whole, but three channels: the task's reader fails
+    with pytest.raises(SceneError) as err:
+        infer_on_ray(scene, out, exported, InferOptions(views=4),
+                     ClusterOptions(address=cluster, worker_cpus=1, workers=2, group_size=3), precision="fp32",
+                     progress=False, warn=lambda m: None)
+    assert str(err.value).startswith(str(bad)) and "\n" not in str(err.value)  # the task's own error, not Ray's
+
+
 def test_cluster_workers_apply_the_masks(cluster, exported, scene, tmp_path, monkeypatch):
     """Masks given relative to the driver's folder: the workers start in the head's."""
     from supermvs_deploy.cluster import infer_on_ray

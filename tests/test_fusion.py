@@ -249,5 +249,22 @@ def test_the_support_plane_is_cut_in_chunks_and_an_empty_cloud_has_none(synth_sc
     assert (tmp_path / "one.ply").read_bytes() == (tmp_path / "chunks.ply").read_bytes()
     empty = _run_from_gt(synth_scene, tmp_path / "empty", {v: np.zeros_like for v in range(6)})
     rep = fuse(empty, tmp_path / "empty.ply", FuseOptions(support_plane=PlaneOptions()))
-    assert rep.points == 0 and rep.support_plane == {"found": False}
+    assert rep.points == 0 and rep.support_plane == {"found": False, "why": "0 points, too few to fit a plane"}
     assert read_ply(tmp_path / "empty.ply")["points"].shape == (0, 3)
+
+
+def test_a_fusion_killed_in_its_post_processing_leaves_the_cloud_before(synth_scene, tmp_path, monkeypatch):
+    import supermvs_deploy.fusion as fusion
+
+    run = _run_from_gt(synth_scene, tmp_path / "run")
+    fuse(run, tmp_path / "f.ply", FuseOptions(support_plane=PlaneOptions()))
+    before = (tmp_path / "f.ply").read_bytes()
+
+    def killed(*args):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(fusion, "cloud_to_support_plane", killed)
+    with pytest.raises(KeyboardInterrupt):
+        fuse(run, tmp_path / "f.ply", FuseOptions(support_plane=PlaneOptions(distance=0.01)))
+    assert (tmp_path / "f.ply").read_bytes() == before  # not the uncut cloud under the final name
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["f.ply", "run"]  # no temporaries left

@@ -138,7 +138,11 @@ def test_an_mvsnet_scene_is_read_where_it_is(synth_scene, tmp_path):
     cut = reconstruct(synth_scene, tmp_path / "ws", ReconstructOptions(fuse=FuseOptions(support_plane=PlaneOptions())),
                       open_backend=_backend(calls), model_name="bundled", progress=False, warn=lambda m: None)
     assert [cut.steps[s]["status"] for s in ("infer", "fuse")] == ["done before", "ran"]  # the ground cut away
-    assert 0 < cut.points < 0.8 * summary.points
+    assert 0 < cut.points < 0.8 * summary.points and cut.support_plane["found"]
+    assert "support plane: " in format_summary(cut) and "support plane" not in format_summary(summary)
+    again = reconstruct(synth_scene, tmp_path / "ws", ReconstructOptions(fuse=FuseOptions(support_plane=PlaneOptions())),
+                        open_backend=_backend(calls), model_name="bundled", progress=False, warn=lambda m: None)
+    assert again.steps["fuse"]["status"] == "done before" and again.support_plane == cut.support_plane
     masks = _column_masks(tmp_path / "masks", [f"{v:08d}" for v in range(6)], (128, 160), 80)
     reconstruct(synth_scene, tmp_path / "ws", ReconstructOptions(masks=str(masks)), open_backend=_backend(calls),
                 model_name="bundled", progress=False, warn=lambda m: None)

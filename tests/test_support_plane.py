@@ -80,11 +80,24 @@ def test_a_cloud_without_a_dominant_plane_is_no_support():
 
 
 def test_options_name_the_bad_field():
-    with pytest.raises(OptionsError, match="distance"):
+    with pytest.raises(OptionsError, match="support_plane.distance"):
         PlaneOptions(distance=0).validate()
-    with pytest.raises(OptionsError, match="distance"):
+    with pytest.raises(OptionsError, match="--plane-distance"):
         PlaneOptions(distance=float("nan")).validate()
     with pytest.raises(OptionsError, match="min_share"):
         PlaneOptions(min_share=1.0).validate()
     with pytest.raises(OptionsError, match="above_share"):
         PlaneOptions(above_share=-0.1).validate()
+
+
+def test_points_that_are_not_finite_are_left_out_and_too_few_points_have_no_plane():
+    points, label, centres = _tabletop(seed=5)
+    plane = cloud_to_support_plane(points, centres)
+    bad = points.copy()
+    bad[::50] = [np.nan, np.inf, -np.inf]
+    with np.errstate(all="raise"):  # no warning either
+        assert cloud_to_support_plane(bad, centres) is not None
+        keep = points_above_plane(bad, plane)
+    assert not keep[::50].any() and keep[label == "object"].mean() > 0.97
+    assert cloud_to_support_plane(points[:2], centres) is None
+    assert cloud_to_support_plane(np.full((100, 3), np.nan), centres) is None
