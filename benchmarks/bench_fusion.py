@@ -61,11 +61,11 @@ def main():
     if args.consensus_sources:
         make = None
         if args.ray:
-            from supermvs_deploy.cluster import ClusterOptions, connect, consensus_on_ray
+            from supermvs_deploy.cluster import ClusterOptions, RayConsensus, connect
 
             copts = ClusterOptions(address=args.ray, worker_cpus=args.worker_cpus,
                                    group_size=args.group_size).validate()
-            make = consensus_on_ray(connect(args.ray), root, copts, True, [])
+            make = RayConsensus(connect(args.ray), root, copts, True)
             out.update(ray=args.ray, worker_cpus=args.worker_cpus, group_size=args.group_size)
         wall = consensus(root, args.consensus_sources, make)
         out.update(consensus_sources=args.consensus_sources, wall_s=round(wall, 2),

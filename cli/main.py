@@ -166,6 +166,9 @@ def model_info_cmd(checkpoint, size, views):
     click.echo(f"  {'total':<12} {'':>10}          {report['gflops']:8.2f} GFLOPs at {h}x{w}, {views} views")
 
 
+SUPPORT_PLANE_HELP = "Object captures: cut away the plane the object stands on (a table), and what lies beyond it."
+
+
 @cli.command("fuse")
 @click.option("--input", "run_dir", required=True, type=click.Path(file_okay=False),
               help="Run folder (network_depth/ or depth/, confidence/, cams/, images/, pair.txt).")
@@ -188,8 +191,7 @@ def model_info_cmd(checkpoint, size, views):
               help="How to read the cam files' depth line.")
 @click.option("--workers", type=int, default=None,
               help="Processes checking views in parallel (default: one per core).")
-@click.option("--drop-support-plane", is_flag=True,
-              help="Object captures: cut away the plane the object stands on (a table), and what lies beyond it.")
+@click.option("--drop-support-plane", is_flag=True, help=SUPPORT_PLANE_HELP)
 @click.option("--plane-distance", type=float, default=None,
               help="The plane's thickness as a share of the median camera-to-point distance "
                    "(default 0.005; with --drop-support-plane).")
@@ -201,11 +203,12 @@ def fuse_cmd(run_dir, out, conf, min_views, pixel_thresh, depth_thresh, method, 
 
     if plane_distance is not None and not drop_support_plane:
         raise click.UsageError("--plane-distance needs --drop-support-plane")
-    plane = PlaneOptions() if plane_distance is None else PlaneOptions(distance=plane_distance)
+    plane = (PlaneOptions() if plane_distance is None else PlaneOptions(distance=plane_distance)) \
+        if drop_support_plane else None
     opts = FuseOptions(conf=conf, min_views=min_views, pixel_thresh=pixel_thresh, depth_thresh=depth_thresh,
                        method=method, voxel=voxel, outlier_std=outlier_std, num_sources=num_sources,
                        depth_dir=depth_dir, mask_dir=mask_dir, depth_line=depth_line, workers=workers,
-                       support_plane=plane if drop_support_plane else None)
+                       support_plane=plane)
     report = fuse(run_dir, out, opts, progress=True, log=lambda m: click.echo(m, err=True))
     times = ", ".join(f"{k} {v:.2f} s" for k, v in report.seconds.items())
     click.echo(f"wrote {out}: {report.points:,} points from {len(report.per_view)} views ({times})")
@@ -446,8 +449,7 @@ def sfm_cmd(photos, out, max_image_size, max_features, matcher, video, camera_mo
 @_sfm_flags
 @click.option("--conf", default=0.5, show_default=True, help="Fusion: keep confidence above this.")
 @click.option("--min-views", default=3, show_default=True, help="Fusion: views that must agree, the reference included.")
-@click.option("--drop-support-plane", is_flag=True,
-              help="Fusion, object captures: cut away the plane the object stands on (a table), and what lies beyond.")
+@click.option("--drop-support-plane", is_flag=True, help=f"Fusion: {SUPPORT_PLANE_HELP}")
 @click.option("--colmap-dense", is_flag=True, help="Also write WS/dense, a COLMAP dense workspace of the depth maps.")
 @click.option("--masks", default=None,
               help="Object masks, so the background gets no points: NAME.png for each photo or COLMAP image NAME "

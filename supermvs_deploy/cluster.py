@@ -10,7 +10,7 @@ and the same rule as a local run (a view is finished when its depth map exists; 
 after a failure skips what is already there). A worker that dies is restarted by Ray and its
 group retried, on any node; the driver shows one progress bar for the run and writes ``run.json``.
 When every map is done, the views' consensus maps (:mod:`~supermvs_deploy.consensus`) are made by
-Ray tasks too (:func:`consensus_on_ray`).
+Ray tasks too (:class:`RayConsensus`).
 
 The model is an export folder that every node can read at the same path (a ``.pt`` checkpoint is
 exported first, on the driver). Nothing else is shipped: each node needs ``supermvs-deploy`` (and
@@ -111,24 +111,29 @@ def connect(address: str):
     return ray
 
 
-def consensus_on_ray(ray, out: Path, copts: ClusterOptions, progress: bool, tasks: list):
+class RayConsensus:
     """A ``make`` for :func:`~supermvs_deploy.infer.write_consensus`: the views' consensus maps as Ray
     tasks of ``group_size`` consecutive views each, ``worker_cpus`` CPUs a task (on a two-core driver
     the pass takes about 0.3 s a view at 1152x1600, as long as a dozen two-CPU workers take per map:
     it would double such a run). A task whose worker dies is retried (``CONSENSUS_RETRIES`` times);
     a retried task writes the same maps. A task that fails stops the others and the run, in one line
-    (:func:`task_error`). ``tasks`` gets one entry per task."""
-    from tqdm import tqdm
+    (:func:`task_error`). ``tasks``: how many it started."""
 
-    from .infer import consensus_maps
+    def __init__(self, ray, out: Path, copts: ClusterOptions, progress: bool):
+        from .infer import consensus_maps
 
-    task = ray.remote(num_cpus=copts.worker_cpus, max_retries=CONSENSUS_RETRIES)(consensus_maps)
+        self.ray, self.out, self.copts, self.progress = ray, out, copts, progress
+        self.task = ray.remote(num_cpus=copts.worker_cpus, max_retries=CONSENSUS_RETRIES)(consensus_maps)
+        self.tasks = 0
 
-    def make(jobs: list[int], sources: dict, max_diff: float):
-        pending = [task.remote(str(out.resolve()), group, {v: sources[v] for v in group}, max_diff,
-                               copts.worker_cpus) for group in groups_of(jobs, copts.group_size)]
-        tasks.extend(pending)
-        with tqdm(total=len(jobs), desc="consensus on Ray", unit="view", disable=not progress) as bar:
+    def __call__(self, jobs: list[int], sources: dict, max_diff: float):
+        from tqdm import tqdm
+
+        ray, copts = self.ray, self.copts
+        pending = [self.task.remote(str(self.out.resolve()), group, {v: sources[v] for v in group}, max_diff,
+                                    copts.worker_cpus) for group in groups_of(jobs, copts.group_size)]
+        self.tasks += len(pending)
+        with tqdm(total=len(jobs), desc="consensus on Ray", unit="view", disable=not self.progress) as bar:
             try:
                 while pending:
                     ready, pending = ray.wait(pending, num_returns=1)
@@ -137,8 +142,6 @@ def consensus_on_ray(ray, out: Path, copts: ClusterOptions, progress: bool, task
                 for ref in pending:  # no task writes on after the run has stopped
                     ray.cancel(ref, force=True)
                 raise task_error(ray, exc, "a consensus task") from None
-
-    return make
 
 
 def task_error(ray, exc, what: str) -> SupermvsError:
@@ -211,13 +214,13 @@ def _run_on_ray(scene_dir, out: Path, model_folder, opts, copts, engine, precisi
     finally:
         for a in actors:
             ray.kill(a)
-    tasks: list = []
-    consensus_s = finish_maps(out, plan, opts, progress, consensus_on_ray(ray, out, copts, progress, tasks))
+    consensus = RayConsensus(ray, out, copts, progress)
+    consensus_s = finish_maps(out, plan, opts, progress, consensus)
     timings = write_run_json(out, plan, sorted(processed), per_piece, cache_totals(list(last_cache.values())), opts,
                              model_info, f"{count} Ray workers, {engine} CPU ({precision})", time.perf_counter() - t0,
                              extra={"cluster": {"address": copts.address, "workers": count, "groups": len(groups),
                                                 "group_size": copts.group_size, "worker_cpus": copts.worker_cpus,
-                                                "consensus_tasks": len(tasks)},
+                                                "consensus_tasks": consensus.tasks},
                                     "consensus_seconds": round(consensus_s, 3)})
     report = InferReport(processed=sorted(processed), skipped_existing=plan.skipped_existing, failed=plan.failed,
                          timings=timings, sizes={v: list(plan.targets[v]) for v in processed})

@@ -24,13 +24,12 @@ from __future__ import annotations
 
 import math
 import os
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
 
 from .errors import OptionsError
-from .fusion import CHECK_BLOCK, ViewMaps, consistency, mask_to_pixels
+from .fusion import CHECK_BLOCK, ViewMaps, mask_to_pixels, source_checks
 
 
 MAX_DIFF = 0.1  # a source counts where its depth is within this share of the reference's
@@ -73,9 +72,7 @@ def depth_to_consensus(ref: ViewMaps, sources: list[ViewMaps], max_diff: float =
     if not valid.any() or not sources:
         return ref.depth.copy()
     pixels = mask_to_pixels(ref, valid)
-    # NumPy and OpenCV release the GIL on large arrays: sources are checked on all cores.
-    with ThreadPoolExecutor(max_workers=threads or len(os.sched_getaffinity(0))) as pool:
-        checks = list(pool.map(lambda src: consistency(ref, src, pixels), sources))
+    checks = source_checks(ref, sources, pixels, threads or len(os.sched_getaffinity(0)))
     fused = np.empty(len(pixels.d), np.float32)
     for a in range(0, len(pixels.d), CHECK_BLOCK):
         part = slice(a, a + CHECK_BLOCK)

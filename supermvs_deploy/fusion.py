@@ -43,7 +43,7 @@ import numpy as np
 from .errors import OptionsError, SceneError
 from .formats import atomic_path, read_pfm
 from .scene import find_image, read_cam, read_image_u8, read_pair, write_image
-from .support_plane import FIT_SEED, SAMPLE, PlaneOptions, cloud_to_support_plane, points_above_plane
+from .support_plane import PlaneOptions, cloud_to_support_plane, fit_sample, points_above_plane
 
 METHODS = ("filter", "dynamic")
 NETWORK_DEPTH_DIR = "network_depth"  # supermvs-infer's folder of the network's own depth maps
@@ -214,17 +214,20 @@ def fuse_view(ref: ViewMaps, conf: np.ndarray | None, sources: list[ViewMaps], o
     if not valid.any():
         return out
     pixels = mask_to_pixels(ref, valid)
-    # NumPy and OpenCV release the GIL on large arrays: two sources at a time use two cores.
+    return _combine(out, valid, pixels.d, source_checks(ref, sources, pixels, threads), opts)
+
+
+def source_checks(ref: ViewMaps, sources: list[ViewMaps], pixels: RefPixels, threads: int) -> list:
+    """:func:`consistency` of ``pixels`` against each of ``sources``, ``threads`` sources at a time
+    (NumPy and OpenCV release the GIL on large arrays, so they use that many cores)."""
     with ThreadPoolExecutor(max_workers=threads) as pool:
-        checks = pool.map(lambda src: consistency(ref, src, pixels), sources)
-        return _combine(out, valid, pixels.d, checks, opts)
+        return list(pool.map(lambda src: consistency(ref, src, pixels), sources))
 
 
 def _combine(out, valid, d_ref, checks, opts: FuseOptions):
     """``out`` ``(H, W)`` with the fused depth of the ``valid`` pixels (0 where they fail), from the
     reference depths ``d_ref`` ``(M,)`` and each source's ``(err, diff, z)``; block by block, as
     :func:`consistency` (every source's figures of a block are combined while they are in cache)."""
-    checks = list(checks)
     fused = np.zeros(len(d_ref), np.float32)
     for a in range(0, len(d_ref), CHECK_BLOCK):
         part = slice(a, a + CHECK_BLOCK)
@@ -477,8 +480,7 @@ def _cut_support_plane(ply_path, plane_opts: PlaneOptions, centres: np.ndarray) 
     plane's record."""
     records = _fused_records(ply_path)
     n = len(records)
-    pick = np.sort(np.random.default_rng(FIT_SEED).choice(n, SAMPLE, replace=False)) if n > SAMPLE else slice(None)
-    plane = cloud_to_support_plane(_xyz(records[pick]), centres, plane_opts)
+    plane = cloud_to_support_plane(_xyz(records[fit_sample(n)]), centres, plane_opts)  # the sample only read
     if plane is None:
         return {"found": False, "why": f"{n} points, too few to fit a plane" if n < 3 else
                 f"no plane holding {plane_opts.min_share:.0%} of the points with every camera on one side "

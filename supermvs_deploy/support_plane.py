@@ -50,23 +50,31 @@ class PlaneOptions:
         return self
 
 
+def fit_sample(n: int):
+    """The points of a cloud of ``n`` that the plane is fitted on: an index of ``SAMPLE`` of them in
+    order (the same for the same ``n``), or every point."""
+    if n <= SAMPLE:
+        return slice(None)
+    return np.sort(np.random.default_rng(FIT_SEED).choice(n, SAMPLE, replace=False))
+
+
 def cloud_to_support_plane(points: np.ndarray, centres: np.ndarray, opts: PlaneOptions | None = None):
-    """The support plane of ``points`` ``(N, 3)`` seen from camera ``centres`` ``(V, 3)``:
-    ``(normal (3,), offset, thickness)`` with every centre on the normal's side, or None where the
-    dominant plane is no support (see the module's docstring) or fewer than 3 points are finite.
+    """The support plane of ``points`` ``(N, 3)`` seen from camera ``centres`` ``(V, 3)``, fitted on
+    their :func:`fit_sample`: ``(normal (3,), offset, thickness)`` with every centre on the normal's
+    side, or None where the dominant plane is no support (see the module's docstring) or fewer than 3
+    sampled points are finite.
     ``thickness`` is in scene units."""
     from ._open3d import require_open3d
 
     o3d = require_open3d()
     opts = (opts or PlaneOptions()).validate()
     points = np.asarray(points).reshape(-1, 3)
-    points = points[np.isfinite(points).all(1)]
+    sample = points[fit_sample(len(points))].astype(np.float64)  # the sample only: a cloud can hold 10^7 points
+    sample = sample[np.isfinite(sample).all(1)]
     centres = np.asarray(centres, np.float64).reshape(-1, 3)
-    if len(points) < 3 or not len(centres) or not np.isfinite(centres).all():
+    if len(sample) < 3 or not len(centres) or not np.isfinite(centres).all():
         return None
     rng = np.random.default_rng(FIT_SEED)
-    sample = points[rng.choice(len(points), SAMPLE, replace=False)] if len(points) > SAMPLE else points
-    sample = sample.astype(np.float64)  # the sample only: a fused cloud is float32 and can hold 10^7 points
     near = sample[rng.choice(len(sample), min(len(sample), 2000), replace=False)]
     thickness = opts.distance * float(np.median(np.linalg.norm(near[:, None] - centres[None], axis=2)))
     o3d.utility.random.seed(FIT_SEED)
