@@ -166,7 +166,20 @@ def model_info_cmd(checkpoint, size, views):
     click.echo(f"  {'total':<12} {'':>10}          {report['gflops']:8.2f} GFLOPs at {h}x{w}, {views} views")
 
 
-SUPPORT_PLANE_HELP = "Object captures: cut away the plane the object stands on (a table), and what lies beyond it."
+SUPPORT_PLANE_HELP = ("The plane an object stands on (a table), and what lies beyond it: cut away where the "
+                      "cameras ring one object (auto), always looked for (drop) or kept (keep).")
+
+
+def _support_plane(mode: str, distance: float | None = None):
+    """``--support-plane`` and ``--plane-distance`` as FuseOptions.support_plane."""
+    from supermvs_deploy.support_plane import PlaneOptions
+
+    if mode == "keep":
+        if distance is not None:
+            raise click.UsageError("--plane-distance: not with --support-plane keep")
+        return None
+    when = "auto" if mode == "auto" else "always"
+    return PlaneOptions(when=when) if distance is None else PlaneOptions(when=when, distance=distance)
 
 
 @cli.command("fuse")
@@ -191,20 +204,17 @@ SUPPORT_PLANE_HELP = "Object captures: cut away the plane the object stands on (
               help="How to read the cam files' depth line.")
 @click.option("--workers", type=int, default=None,
               help="Processes checking views in parallel (default: one per core).")
-@click.option("--drop-support-plane", is_flag=True, help=SUPPORT_PLANE_HELP)
+@click.option("--support-plane", type=click.Choice(["auto", "drop", "keep"]), default="auto", show_default=True,
+              help=SUPPORT_PLANE_HELP)
 @click.option("--plane-distance", type=float, default=None,
-              help="The plane's thickness as a share of the median camera-to-point distance "
-                   "(default 0.005; with --drop-support-plane).")
+              help="The plane's thickness as a share of the median camera-to-point distance (default 0.005).")
 def fuse_cmd(run_dir, out, conf, min_views, pixel_thresh, depth_thresh, method, voxel, outlier_std, num_sources,
-             depth_dir, mask_dir, depth_line, workers, drop_support_plane, plane_distance):
+             depth_dir, mask_dir, depth_line, workers, support_plane, plane_distance):
     """Fuse the depth maps of a run folder into one coloured point cloud (binary PLY)."""
     from supermvs_deploy.fusion import FuseOptions, fuse
-    from supermvs_deploy.support_plane import PlaneOptions, plane_text
+    from supermvs_deploy.support_plane import plane_text
 
-    if plane_distance is not None and not drop_support_plane:
-        raise click.UsageError("--plane-distance needs --drop-support-plane")
-    plane = (PlaneOptions() if plane_distance is None else PlaneOptions(distance=plane_distance)) \
-        if drop_support_plane else None
+    plane = _support_plane(support_plane, plane_distance)
     opts = FuseOptions(conf=conf, min_views=min_views, pixel_thresh=pixel_thresh, depth_thresh=depth_thresh,
                        method=method, voxel=voxel, outlier_std=outlier_std, num_sources=num_sources,
                        depth_dir=depth_dir, mask_dir=mask_dir, depth_line=depth_line, workers=workers,
@@ -298,8 +308,17 @@ def _source_scale(given):
 
 VIEWS_HELP = "Views per depth map, the reference included (fewer where a view has fewer sources)."
 CONSENSUS_HELP = ("Each depth map in depth/ is the median of the network's map (kept in network_depth/) and "
-                  "its sources' maps seen from it, where they lie within 10 % of it: the sources of the map's own "
-                  "depth map by default, the pair list's first N with N, none with 0.")
+                  "its sources' maps seen from it, where they lie within 10 % of it: the pair list's first N "
+                  "(default 10), none with 0.")
+CONSENSUS_ROUNDS_HELP = "Consensus passes, each on the maps of the one before (default 2)."
+
+
+def _consensus(sources: int | None, rounds: int | None):
+    """``--consensus-sources`` and ``--consensus-rounds`` as ConsensusOptions (unset: its defaults)."""
+    from supermvs_deploy.consensus import ConsensusOptions
+
+    given = {k: v for k, v in (("sources", sources), ("rounds", rounds)) if v is not None}
+    return ConsensusOptions(**given)
 SOURCE_SCALE_HELP = ("Sources that image the scene at more than this factor of the view's own scale (either way) "
                      "go after the others in its pair list; 0 keeps pair.txt's order. Default: 1.25.")
 
@@ -335,6 +354,7 @@ SOURCE_SCALE_HELP = ("Sources that image the scene at more than this factor of t
                    "depth and confidence are 0 outside them, so fusion leaves the background out.")
 @click.option("--source-scale", type=float, default=None, help=SOURCE_SCALE_HELP)
 @click.option("--consensus-sources", type=int, default=None, help=CONSENSUS_HELP)
+@click.option("--consensus-rounds", type=int, default=None, help=CONSENSUS_ROUNDS_HELP)
 @click.option("--cluster", default=None,
               help="Run on a Ray cluster: ray://HOST:PORT (Ray Client), HOST:PORT of its head, or auto (a cluster this "
                    "machine belongs to). The scene, the model, --masks and --out must be paths every node sees.")
@@ -345,10 +365,9 @@ SOURCE_SCALE_HELP = ("Sources that image the scene at more than this factor of t
 @click.option("--group-size", default=8, show_default=True,
               help="Consecutive references per Ray task (they share their views' features); views per consensus task.")
 def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite, sampler, threads, depth_line,
-              engine, precision, feature_cache_mb, masks, source_scale, consensus_sources, cluster, cluster_workers,
-              worker_cpus, group_size):
+              engine, precision, feature_cache_mb, masks, source_scale, consensus_sources, consensus_rounds, cluster,
+              cluster_workers, worker_cpus, group_size):
     """Depth and confidence maps for every view of a scene."""
-    from supermvs_deploy.consensus import ConsensusOptions
     from supermvs_deploy.infer import InferOptions, infer_scene
     from supermvs_deploy.scene import read_scene
 
@@ -356,7 +375,7 @@ def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite
 
     opts = InferOptions(views=views, max_size=_size(max_size, "--max-size"), overwrite=overwrite, depth_line=depth_line,
                         feature_cache_mb=feature_cache_mb, masks=masks, source_scale=_source_scale(source_scale),
-                        consensus=ConsensusOptions(sources=consensus_sources)).validate()
+                        consensus=_consensus(consensus_sources, consensus_rounds)).validate()
     if not cluster:
         # a cluster option without --cluster would be ignored: the user most likely forgot --cluster
         ctx = click.get_current_context()
@@ -446,10 +465,12 @@ def sfm_cmd(photos, out, max_image_size, max_features, matcher, video, camera_mo
               help="Largest size HxW the network sees (images are never upscaled; 1152x1600 is DTU's, 3x slower).")
 @click.option("--source-scale", type=float, default=None, help=SOURCE_SCALE_HELP)
 @click.option("--consensus-sources", type=int, default=None, help=CONSENSUS_HELP)
+@click.option("--consensus-rounds", type=int, default=None, help=CONSENSUS_ROUNDS_HELP)
 @_sfm_flags
 @click.option("--conf", default=0.5, show_default=True, help="Fusion: keep confidence above this.")
 @click.option("--min-views", default=3, show_default=True, help="Fusion: views that must agree, the reference included.")
-@click.option("--drop-support-plane", is_flag=True, help=f"Fusion: {SUPPORT_PLANE_HELP}")
+@click.option("--support-plane", type=click.Choice(["auto", "drop", "keep"]), default="auto", show_default=True,
+              help=f"Fusion: {SUPPORT_PLANE_HELP}")
 @click.option("--colmap-dense", is_flag=True, help="Also write WS/dense, a COLMAP dense workspace of the depth maps.")
 @click.option("--masks", default=None,
               help="Object masks, so the background gets no points: NAME.png for each photo or COLMAP image NAME "
@@ -458,27 +479,24 @@ def sfm_cmd(photos, out, max_image_size, max_features, matcher, video, camera_mo
 @click.option("--precision", type=click.Choice(["auto", "fp32", "bf16"]), default="auto", show_default=True)
 @click.option("--device", type=click.Choice(["cpu", "cuda"]), default="cpu", show_default=True)
 @click.option("--threads", type=int, default=None, help="CPU threads (default: all cores).")
-def reconstruct_cmd(input_path, out, model, views, max_size, source_scale, consensus_sources, max_image_size,
-                    max_features, matcher, video, camera_mode, guided_matching, conf, min_views, drop_support_plane,
+def reconstruct_cmd(input_path, out, model, views, max_size, source_scale, consensus_sources, consensus_rounds,
+                    max_image_size, max_features, matcher, video, camera_mode, guided_matching, conf, min_views, support_plane,
                     colmap_dense, masks, engine, precision, device, threads):
     """A folder of photos, a COLMAP workspace or an MVSNet scene to WS/fused.ply: runs what is needed
     (sfm, import, infer, fuse), each step skipped when it is already done, and prints a summary."""
     from pathlib import Path
 
-    from supermvs_deploy.consensus import ConsensusOptions
     from supermvs_deploy.fusion import FuseOptions
     from supermvs_deploy.infer import InferOptions
     from supermvs_deploy.reconstruct import ReconstructOptions, format_summary, reconstruct
-    from supermvs_deploy.support_plane import PlaneOptions
 
     from .models import bundled_model, open_backend
 
     opts = ReconstructOptions(
         sfm=_sfm_options(max_image_size, max_features, matcher, video, camera_mode, guided_matching, threads),
         infer=InferOptions(views=views, max_size=_size(max_size, "--max-size"), source_scale=_source_scale(source_scale),
-                           consensus=ConsensusOptions(sources=consensus_sources)),
-        fuse=FuseOptions(conf=conf, min_views=min_views,
-                         support_plane=PlaneOptions() if drop_support_plane else None),
+                           consensus=_consensus(consensus_sources, consensus_rounds)),
+        fuse=FuseOptions(conf=conf, min_views=min_views, support_plane=_support_plane(support_plane)),
         colmap_dense=colmap_dense, masks=masks).validate()
 
     def backend():

@@ -126,12 +126,13 @@ class RayConsensus:
         self.task = ray.remote(num_cpus=copts.worker_cpus, max_retries=CONSENSUS_RETRIES)(consensus_maps)
         self.tasks = 0
 
-    def __call__(self, jobs: list[int], sources: dict, max_diff: float):
+    def __call__(self, jobs: list[int], sources: dict, max_diff: float, read: str, write: str):
         from tqdm import tqdm
 
         ray, copts = self.ray, self.copts
         pending = [self.task.remote(str(self.out.resolve()), group, {v: sources[v] for v in group}, max_diff,
-                                    copts.worker_cpus) for group in groups_of(jobs, copts.group_size)]
+                                    copts.worker_cpus, read=read, write=write)
+                   for group in groups_of(jobs, copts.group_size)]
         self.tasks += len(pending)
         with tqdm(total=len(jobs), desc="consensus on Ray", unit="view", disable=not self.progress) as bar:
             try:

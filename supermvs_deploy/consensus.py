@@ -8,7 +8,9 @@ point (:func:`~supermvs_deploy.fusion.consistency`: the pixel is projected into 
 own depth, the source's depth is sampled there and that 3D point re-projected into the reference),
 counting a source only where its depth there lies within ``max_diff`` of the reference's (relative):
 beyond that a source mostly sees another surface (an occluder, a point off the reference's edge).
-Pixels without depth stay without; the confidence maps are left as the network made them.
+Pixels without depth stay without; the confidence maps are left as the network made them. The
+pass runs ``rounds`` times, each on the maps the round before made (the first on the network's), so
+a view's map comes to draw on its sources' sources too.
 
 Measured (bundled model, the sources of each map): hololens-000 median error 1.003 -> 0.910 % of the
 range, within 1 % 49.9 -> 52.4 %; two scenes of the held-out HoloLens frames built the same way
@@ -33,16 +35,21 @@ from .fusion import CHECK_BLOCK, ViewMaps, mask_to_pixels, source_checks
 
 
 MAX_DIFF = 0.1  # a source counts where its depth is within this share of the reference's
+SOURCES = 10    # the pair list's first 10 (all DTU's and hololens-000's pair lists hold)
+ROUNDS = 2
 
 
 @dataclass
 class ConsensusOptions:
-    sources: int | None = None   # sources per map (the pair list's first); None: the map's own; 0: no consensus
+    sources: int | None = SOURCES   # sources per map (the pair list's first); None: the map's own; 0: no consensus
     max_diff: float = MAX_DIFF
+    rounds: int = ROUNDS            # passes, each on the maps of the one before
 
     def validate(self) -> "ConsensusOptions":
         if self.sources is not None and self.sources < 0:
             raise OptionsError(f"consensus sources: 0 (none) or more, got {self.sources}")
+        if self.rounds < 1:
+            raise OptionsError(f"consensus rounds (--consensus-rounds): 1 or more, got {self.rounds}")
         if not (math.isfinite(self.max_diff) and self.max_diff > 0):
             raise OptionsError(f"consensus max_diff: a positive share, got {self.max_diff}")
         return self

@@ -43,7 +43,7 @@ import numpy as np
 from .errors import OptionsError, SceneError
 from .formats import atomic_path, read_pfm
 from .scene import find_image, read_cam, read_image_u8, read_pair, write_image
-from .support_plane import PlaneOptions, cloud_to_support_plane, fit_sample, points_above_plane
+from .support_plane import PlaneOptions, cloud_to_support_plane, fit_sample, points_above_plane, ring_refusal
 
 METHODS = ("filter", "dynamic")
 NETWORK_DEPTH_DIR = "network_depth"  # supermvs-infer's folder of the network's own depth maps
@@ -68,7 +68,8 @@ class FuseOptions:
     mask_dir: Path | None = None       # write per-view masks as PNG here
     depth_line: str = "interval"
     workers: int | None = None         # processes checking views in parallel (None: one per core)
-    support_plane: PlaneOptions | None = None  # drop the plane the object stands on (support_plane); None: keep
+    # the plane an object stands on, dropped (support_plane: by default only where the cameras ring an object); None: kept
+    support_plane: PlaneOptions | None = field(default_factory=PlaneOptions)
 
     def validate(self) -> "FuseOptions":
         if not 0 <= self.conf <= 1:
@@ -109,7 +110,7 @@ class FuseReport:
     points: int = 0
     per_view: dict = field(default_factory=dict)
     seconds: dict = field(default_factory=dict)
-    support_plane: dict | None = None  # with FuseOptions.support_plane: the plane found and the points it took
+    support_plane: dict | None = None  # with FuseOptions.support_plane: the plane found and the points it took, or why none
 
 
 @dataclass
@@ -338,8 +339,8 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
         report.seconds = {"read_and_write": round(t_io, 3), "consistency": round(t_check, 3)}
         if post:
             t1 = time.perf_counter()
-            centres = [read_cam(run_dir / "cams" / f"{v:08d}_cam.txt", opts.depth_line).center for v in sorted(pairs)]
-            report.points, report.support_plane = _postprocess(tmp, opts, np.array(centres), report.points)
+            cams = [read_cam(run_dir / "cams" / f"{v:08d}_cam.txt", opts.depth_line) for v in sorted(pairs)]
+            report.points, report.support_plane = _postprocess(tmp, opts, cams, report.points)
             report.seconds["open3d_postprocess"] = round(time.perf_counter() - t1, 3)
     report.seconds["total"] = round(time.perf_counter() - t0, 3)
     return report
@@ -473,11 +474,16 @@ def _xyz(records: np.ndarray) -> np.ndarray:
     return np.stack([records["x"], records["y"], records["z"]], 1)
 
 
-def _cut_support_plane(ply_path, plane_opts: PlaneOptions, centres: np.ndarray) -> dict:
+def _cut_support_plane(ply_path, plane_opts: PlaneOptions, cams: list) -> dict:
     """The cloud of ``ply_path`` without its support plane (:mod:`~supermvs_deploy.support_plane`,
-    from camera ``centres`` ``(V, 3)``), in place: fitted on a sample of the file, which is then
+    seen from the views' ``cams``), in place: fitted on a sample of the file, which is then
     filtered ``CUT_CHUNK`` records at a time (memory bounded whatever the cloud's size). Returns the
     plane's record."""
+    centres = np.array([c.center for c in cams])
+    if plane_opts.when == "auto":
+        why = ring_refusal(centres, np.array([c.axis for c in cams]), plane_opts)
+        if why is not None:
+            return {"found": False, "why": why}
     records = _fused_records(ply_path)
     n = len(records)
     plane = cloud_to_support_plane(_xyz(records[fit_sample(n)]), centres, plane_opts)  # the sample only read
@@ -498,8 +504,8 @@ def _cut_support_plane(ply_path, plane_opts: PlaneOptions, centres: np.ndarray) 
             "thickness": float(plane[2]), "removed": int(n - kept)}
 
 
-def _postprocess(ply_path, opts: FuseOptions, centres: np.ndarray, points: int) -> tuple[int, dict | None]:
-    """The support plane cut away (:func:`_cut_support_plane`, camera ``centres`` ``(V, 3)``), then
+def _postprocess(ply_path, opts: FuseOptions, cams: list, points: int) -> tuple[int, dict | None]:
+    """The support plane cut away (:func:`_cut_support_plane`, the views' ``cams``), then
     voxel down-sampling and statistical outlier removal through Open3D (whole cloud in memory; these
     two drop the quality field). ``points``: the cloud's count. Returns the points left and the plane's
     record."""
@@ -508,7 +514,7 @@ def _postprocess(ply_path, opts: FuseOptions, centres: np.ndarray, points: int) 
 
     plane_record = None
     if opts.support_plane is not None:
-        plane_record = _cut_support_plane(ply_path, opts.support_plane, centres)
+        plane_record = _cut_support_plane(ply_path, opts.support_plane, cams)
         points -= plane_record.get("removed", 0)
     if opts.voxel is None and opts.outlier_std is None:
         return points, plane_record

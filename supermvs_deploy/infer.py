@@ -205,40 +205,60 @@ def consensus_sources(vid: int, pairs: dict, opts: InferOptions) -> list[int]:
 CONSENSUS_RECORD = "consensus.json"
 
 
+CONSENSUS_SCRATCH = "consensus_rounds"  # the maps of the rounds before the last, during the pass
+
+
 def consensus_maps(out: str | Path, vids: list[int], sources: dict, max_diff: float, threads: int | None = None,
-                   progress: bool = False) -> list[int]:
-    """Writes ``depth/`` of each view of ``vids`` in ``out``: its network map after the consensus with
-    the network maps of ``sources[vid]`` (finished, all of them). Run locally or as a cluster's task
-    (a re-run writes the same maps). Returns ``vids``."""
+                   progress: bool = False, read: str = NETWORK_DEPTH_DIR, write: str = "depth") -> list[int]:
+    """Writes ``out/write`` of each view of ``vids``: its map in ``out/read`` after the consensus with
+    the maps there of ``sources[vid]`` (all present). Run locally or as a cluster's task (a re-run
+    writes the same maps). Returns ``vids``."""
     from tqdm import tqdm
 
     out = Path(out)
+    (out / write).mkdir(parents=True, exist_ok=True)
     most = max((len(sources[v]) for v in vids), default=0)
-    maps = RunMaps(out, FuseOptions(depth_dir=NETWORK_DEPTH_DIR), cache_size=most + 4)  # views in order: few reads
+    maps = RunMaps(out, FuseOptions(depth_dir=read), cache_size=most + 4)  # views in order: few reads
     for vid in tqdm(vids, desc="consensus", unit="view", disable=not progress or not vids):
         depth = depth_to_consensus(maps.maps(vid), [maps.maps(s) for s in sources[vid]], max_diff, threads)
-        write_pfm(out / "depth" / f"{vid:08d}.pfm", depth)
+        write_pfm(out / write / f"{vid:08d}.pfm", depth)
     return vids
+
+
+def reach(vids, sources: dict, hops: int) -> set[int]:
+    """``vids`` and the views ``hops`` steps of ``sources`` away from them."""
+    seen = set(vids)
+    for _ in range(hops):
+        seen |= {s for v in seen for s in sources[v]}
+    return seen
 
 
 def write_consensus(out: Path, pairs: dict, opts: InferOptions, progress: bool = False, make=None) -> float:
     """``depth/`` of every view of ``pairs`` with a finished network map: the consensus of its network
-    map with its sources' (those with finished maps); a copy of the network's maps with
-    ``opts.consensus.sources`` 0. A view's consensus map is kept where ``consensus.json`` says it was
-    made with these options from the same sources and the same network maps (their sizes and
-    modification times); the record is rewritten without the views about to be redone before any is,
-    so a killed pass resumes without trusting a map of other settings. A consensus map whose network
-    map is gone (an ``overwrite`` run removed it) goes too; one of a view left out of ``pairs`` this
-    time (its image unreadable) stays. ``make(jobs, sources, max_diff)`` writes the maps of the views ``jobs``
-    (default :func:`consensus_maps` here; a cluster's tasks). Returns the seconds it took."""
+    map with its sources' (those with finished maps), ``opts.consensus.rounds`` times; a copy of the
+    network's maps with ``opts.consensus.sources`` 0. A view's consensus map is kept where
+    ``consensus.json`` says it was made with these options from the same network maps (sizes and
+    modification times) of the views it draws on (itself and those ``rounds`` steps of sources
+    away) and the same sources of those it draws on through; the record is rewritten without the
+    views about to be redone before any is, so a killed pass resumes without trusting a map of other
+    settings. The rounds before the last write to ``CONSENSUS_SCRATCH/roundN/``, only for the views
+    the next round needs, and the folder goes when the pass ends. A consensus map whose network map is
+    gone (an ``overwrite`` run removed it) goes too; one of a view left out of ``pairs`` this time (its
+    image unreadable) stays. ``make(jobs, sources, max_diff, read=, write=)`` writes the maps of the views
+    ``jobs`` from folder ``read`` to ``write`` (default :func:`consensus_maps` here; a cluster's tasks).
+    Returns the seconds it took."""
+    import shutil
+
     t0 = time.perf_counter()
     done = [v for v in sorted(pairs) if map_is_finished(out, v)]
     finished = set(done)
     sources = {v: [s for s in consensus_sources(v, pairs, opts) if s in finished] for v in done}
+    rounds = opts.consensus.rounds if any(sources.values()) else 1  # without sources a round is a copy
     stats = {v: (out / NETWORK_DEPTH_DIR / f"{v:08d}.pfm").stat() for v in done}  # each map once, not per use
 
     def stamp(v):  # what the consensus map of v is made from
-        return {"sources": sources[v], "maps": [[stats[s].st_size, stats[s].st_mtime_ns] for s in [v, *sources[v]]]}
+        return {"sources": {str(u): sources[u] for u in sorted(reach([v], sources, rounds - 1))},
+                "maps": [[u, stats[u].st_size, stats[u].st_mtime_ns] for u in sorted(reach([v], sources, rounds))]}
 
     try:
         before = json.loads((out / CONSENSUS_RECORD).read_text())
@@ -257,9 +277,17 @@ def write_consensus(out: Path, pairs: dict, opts: InferOptions, progress: bool =
             {"options": asdict(opts.consensus), "made_from": entries, "redone": len(jobs)}, indent=1) + "\n")
 
     record(kept)
+    scratch = out / CONSENSUS_SCRATCH
+    shutil.rmtree(scratch, ignore_errors=True)  # a killed pass's: never trusted
     if jobs:
         make = make or partial(consensus_maps, out, progress=progress)
-        make(jobs, {v: sources[v] for v in jobs}, opts.consensus.max_diff)
+        read = NETWORK_DEPTH_DIR
+        for r in range(1, rounds + 1):  # round r: the views the rounds after it need
+            vids = sorted(reach(jobs, sources, rounds - r))
+            write = "depth" if r == rounds else f"{CONSENSUS_SCRATCH}/round{r}"
+            make(vids, {v: sources[v] for v in vids}, opts.consensus.max_diff, read=read, write=write)
+            read = write
+        shutil.rmtree(scratch, ignore_errors=True)
     for p in finished_files(out / "depth", "*.pfm"):  # a view whose network map went (overwrite)
         if not (p.stem.isdigit() and (int(p.stem) in finished or map_is_finished(out, int(p.stem)))):
             p.unlink()

@@ -49,6 +49,12 @@ class Camera:
         r, t = self.extrinsic[:3, :3], self.extrinsic[:3, 3]
         return -r.T @ t
 
+    @property
+    def axis(self) -> np.ndarray:
+        """Unit optical axis (the camera's +z) in world coordinates, (3,)."""
+        z = self.extrinsic[2, :3].astype(np.float64)
+        return z / np.linalg.norm(z)
+
     def scaled(self, sx: float, sy: float) -> "Camera":
         """The camera after resizing its image by ``sx`` horizontally and ``sy`` vertically.
 

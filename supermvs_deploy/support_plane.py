@@ -1,5 +1,5 @@
 """Support plane: the plane an object stands on, found in a fused cloud and cut away
-(``supermvs-fuse --drop-support-plane``).
+(``supermvs-fuse --support-plane auto``, the default, or ``drop``).
 
 An object capture (DTU's scans, a product on a table) sees the table about as much as the object,
 and the table is a real surface, so every network puts points on it: on DTU scan 106, 34.7 % of the
@@ -10,10 +10,16 @@ the points off it are on that side too (an object standing on it, seen from abov
 and those beyond it are dropped. A room or a facade (cameras on both sides of its largest plane,
 or most points behind it) has no support plane, and the cloud is left whole.
 
+A room's floor and a relief's base pass that test too, so by default (``when="auto"``) the plane is
+looked for only where the cameras ring one object (:func:`cameras_to_ring`): they aim at one point
+and stand around it over a wide angle, as a turntable, a DTU rig or a walk around an object do; a
+forward-facing set of views, a walk through a room or along a facade does not.
+
 Conventions: world coordinates in the scene's units; camera centres from world-to-camera
-extrinsics (:attr:`~supermvs_deploy.scene.Camera.center`); the plane as ``(n, c)``, unit normal
-``n`` towards the cameras, signed distance ``n . x + c``. The distance threshold is a share of the
-median camera-to-point distance, so no unit is assumed.
+extrinsics (:attr:`~supermvs_deploy.scene.Camera.center`, optical axes
+:attr:`~supermvs_deploy.scene.Camera.axis`); the plane as ``(n, c)``, unit normal ``n`` towards the
+cameras, signed distance ``n . x + c``. The distance threshold is a share of the median
+camera-to-point distance and the ring test is in angles, so no unit is assumed.
 """
 
 from __future__ import annotations
@@ -28,6 +34,8 @@ from .errors import OptionsError
 SAMPLE = 200_000          # points the plane is fitted on
 ITERATIONS = 1000         # RANSAC draws
 FIT_SEED = 0              # the same cloud always gives the same plane
+WHEN = ("auto", "always")
+RING_SAMPLE = 1000        # cameras the ring's spread is measured on (pairs grow with the square)
 
 
 @dataclass
@@ -35,11 +43,16 @@ class PlaneOptions:
     """Options of :func:`cloud_to_support_plane` (``FuseOptions.support_plane``); ``validate()`` names
     the first bad field."""
 
+    when: str = "auto"        # "auto": only where the cameras ring one object (cameras_to_ring); "always"
     distance: float = 0.005   # plane's thickness: this share of the median camera-to-point distance
     min_share: float = 0.05   # the plane must hold at least this share of the points
     above_share: float = 0.5  # and more than this share of the rest must lie on the cameras' side
+    min_spread: float = 60.0  # auto: two cameras at least this far apart (degrees) seen from their aim
+    max_aim: float = 10.0     # auto: the median camera's axis within this angle (degrees) of the aim
 
     def validate(self) -> "PlaneOptions":
+        if self.when not in WHEN:
+            raise OptionsError(f"support_plane.when (--support-plane): one of {WHEN}, got {self.when!r}")
         if not (math.isfinite(self.distance) and 0 < self.distance < 1):
             raise OptionsError(f"support_plane.distance (--plane-distance): a share of the camera distance in "
                                f"(0, 1), got {self.distance}")
@@ -47,7 +60,54 @@ class PlaneOptions:
             raise OptionsError(f"support_plane.min_share: in [0, 1), got {self.min_share}")
         if not 0 <= self.above_share < 1:
             raise OptionsError(f"support_plane.above_share: in [0, 1), got {self.above_share}")
+        if not 0 < self.min_spread <= 180:
+            raise OptionsError(f"support_plane.min_spread: degrees in (0, 180], got {self.min_spread}")
+        if not 0 < self.max_aim < 90:
+            raise OptionsError(f"support_plane.max_aim: degrees in (0, 90), got {self.max_aim}")
         return self
+
+
+def cameras_to_ring(centres: np.ndarray, axes: np.ndarray):
+    """How cameras at ``centres`` ``(V, 3)`` with unit optical ``axes`` ``(V, 3)`` stand around what they
+    aim at: ``(aim (3,), spread, off)``, the point nearest to every axis (least squares), the largest
+    angle between two cameras seen from it and the median angle between a camera's axis and its
+    direction to it (both in degrees). None with fewer than 2 cameras, for axes (near) parallel (no
+    one point they aim at) and where the point is not in front of every camera."""
+    centres = np.asarray(centres, np.float64).reshape(-1, 3)
+    axes = np.asarray(axes, np.float64).reshape(-1, 3)
+    if len(centres) < 2 or not (np.isfinite(centres).all() and np.isfinite(axes).all()):
+        return None
+    across = np.eye(3) - axes[:, :, None] * axes[:, None, :]  # (V, 3, 3): onto the plane normal to each axis
+    normal_eq = across.sum(0)
+    if np.linalg.cond(normal_eq) > 1e6:
+        return None
+    aim = np.linalg.solve(normal_eq, np.einsum("vij,vj->i", across, centres))
+    to_aim = aim - centres
+    dist = np.linalg.norm(to_aim, axis=1)
+    ahead = (to_aim * axes).sum(1)
+    if not (ahead > 1e-9 * dist.max()).all():
+        return None
+    off = np.degrees(np.arccos(np.clip(ahead / dist, -1, 1)))
+    seen = -to_aim / dist[:, None]  # the cameras' directions from the aim
+    seen = seen[np.linspace(0, len(seen) - 1, min(len(seen), RING_SAMPLE)).round().astype(int)]
+    spread = np.degrees(np.arccos(np.clip(seen @ seen.T, -1, 1))).max()
+    return aim, float(spread), float(np.median(off))
+
+
+def ring_refusal(centres: np.ndarray, axes: np.ndarray, opts: PlaneOptions) -> str | None:
+    """Why cameras at ``centres`` ``(V, 3)`` with ``axes`` ``(V, 3)`` do not ring one object
+    (:func:`cameras_to_ring`, ``opts``' thresholds), in words; None where they do."""
+    ring = cameras_to_ring(centres, axes)
+    if ring is None:
+        return "the cameras aim at no one point in front of them all: not an object capture"
+    _, spread, off = ring
+    if off > opts.max_aim:
+        return (f"the cameras do not aim at one point: their axes pass it {off:.0f} degrees off, "
+                f"over {opts.max_aim:g}; not an object capture")
+    if spread < opts.min_spread:
+        return (f"the cameras span {spread:.0f} degrees around the point they aim at, under "
+                f"{opts.min_spread:g}: not an object capture")
+    return None
 
 
 def fit_sample(n: int):
@@ -111,5 +171,6 @@ def points_above_plane(points: np.ndarray, plane) -> np.ndarray:
 def plane_text(record: dict) -> str:
     """A fusion report's ``support_plane`` record in words."""
     if record["found"]:
-        return f"{record['removed']:,} points on or beyond it removed (thickness {record['thickness']:.4g} scene units)"
+        return (f"{record['removed']:,} points on or beyond it removed (thickness {record['thickness']:.4g} "
+                "scene units; --support-plane keep keeps them)")
     return f"none ({record['why']}); the cloud is whole"

@@ -12,6 +12,7 @@ from supermvs_deploy.scene import Camera, write_cam, write_image, write_pair
 
 SHARED = Path(__file__).resolve().parents[1].parent / "shared"
 HOLOLENS = SHARED / "data" / "hololens-000"
+DTU_SCAN = SHARED / "data" / "train" / "dtu-scan106"   # a real DTU scan: 64 views of an object on a table
 
 
 def rotation(axis_angle) -> np.ndarray:

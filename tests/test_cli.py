@@ -133,22 +133,25 @@ def test_cluster_options_without_cluster_are_refused(tmp_path, synth_scene):
     assert not (tmp_path / "run").exists()
 
 
-def test_fuse_drops_the_support_plane_only_when_asked(tmp_path, synth_scene):
+def test_fuse_drops_the_support_plane_of_an_object_capture_or_when_asked(tmp_path, synth_scene):
     import shutil
 
     run = tmp_path / "run"
     shutil.copytree(synth_scene, run, ignore=shutil.ignore_patterns("gt.ply"))
     (run / "depth_gt").rename(run / "depth")
     res = CliRunner().invoke(cli, ["fuse", "--input", str(run), "--out", str(tmp_path / "a.ply"),
-                                   "--plane-distance", "0.01"])
-    assert res.exit_code == 2 and "--plane-distance needs --drop-support-plane" in res.output
+                                   "--support-plane", "keep", "--plane-distance", "0.01"])
+    assert res.exit_code == 2 and "--plane-distance: not with --support-plane keep" in res.output
     assert not (tmp_path / "a.ply").exists()
+    res = CliRunner().invoke(cli, ["fuse", "--input", str(run), "--out", str(tmp_path / "a.ply")])
+    assert res.exit_code == 0, res.output  # the generator's ring is too narrow: no object capture
+    assert "support plane: none (the cameras span " in res.output and "the cloud is whole" in res.output
     res = CliRunner().invoke(cli, ["fuse", "--input", str(run), "--out", str(tmp_path / "a.ply"),
-                                   "--drop-support-plane", "--plane-distance", "0.01"])
+                                   "--support-plane", "drop", "--plane-distance", "0.01"])
     assert res.exit_code == 0, res.output
     assert "support plane:" in res.output and "points on or beyond it removed (thickness" in res.output
     res = CliRunner().invoke(cli, ["fuse", "--input", str(run), "--out", str(tmp_path / "b.ply"),
-                                   "--drop-support-plane", "--plane-distance", "2"])
+                                   "--support-plane", "drop", "--plane-distance", "2"])
     assert res.exit_code == 1 and "--plane-distance" in res.output and not (tmp_path / "b.ply").exists()
 
 

@@ -222,10 +222,15 @@ def test_checks_in_blocks_give_the_same_cloud(synth_scene, tmp_path, monkeypatch
 
 
 def test_the_support_plane_goes_and_the_objects_on_it_stay(synth_scene, tmp_path):
-    """The generator's objects stand on a flat ground at z = 0, its cameras above it."""
+    """The generator's objects stand on a flat ground at z = 0, its cameras above it (a ring 39 degrees
+    wide at most: not an object capture by default, so whole unless asked or the ring test is looser)."""
     run = _run_from_gt(synth_scene, tmp_path / "run")
     whole = fuse(run, tmp_path / "whole.ply")
-    rep = fuse(run, tmp_path / "cut.ply", FuseOptions(support_plane=PlaneOptions()))
+    assert not whole.support_plane["found"] and "not an object capture" in whole.support_plane["why"]
+    assert whole.points == fuse(run, tmp_path / "kept.ply", FuseOptions(support_plane=None)).points
+    rep = fuse(run, tmp_path / "cut.ply", FuseOptions(support_plane=PlaneOptions(when="always")))
+    loose = fuse(run, tmp_path / "loose.ply", FuseOptions(support_plane=PlaneOptions(min_spread=30)))
+    assert loose.support_plane == rep.support_plane
     plane = rep.support_plane
     assert plane["found"] and plane["normal"][2] > 0.999 and abs(plane["offset"]) < 0.5
     cut, full = read_ply(tmp_path / "cut.ply"), read_ply(tmp_path / "whole.ply")
@@ -236,19 +241,19 @@ def test_the_support_plane_goes_and_the_objects_on_it_stay(synth_scene, tmp_path
     above, above_full = cut["points"][:, 2] > high, full["points"][:, 2] > high
     np.testing.assert_array_equal(cut["points"][above], full["points"][above_full])
     np.testing.assert_array_equal(cut["quality"][above], full["quality"][above_full])
-    assert rep.support_plane is not None and whole.support_plane is None
 
 
 def test_the_support_plane_is_cut_in_chunks_and_an_empty_cloud_has_none(synth_scene, tmp_path, monkeypatch):
     import supermvs_deploy.fusion as fusion
 
     run = _run_from_gt(synth_scene, tmp_path / "run")
-    fuse(run, tmp_path / "one.ply", FuseOptions(support_plane=PlaneOptions()))
+    cut = FuseOptions(support_plane=PlaneOptions(when="always"))
+    fuse(run, tmp_path / "one.ply", cut)
     monkeypatch.setattr(fusion, "CUT_CHUNK", 777)  # the cloud filtered 777 records at a time: the same file
-    fuse(run, tmp_path / "chunks.ply", FuseOptions(support_plane=PlaneOptions()))
+    fuse(run, tmp_path / "chunks.ply", cut)
     assert (tmp_path / "one.ply").read_bytes() == (tmp_path / "chunks.ply").read_bytes()
     empty = _run_from_gt(synth_scene, tmp_path / "empty", {v: np.zeros_like for v in range(6)})
-    rep = fuse(empty, tmp_path / "empty.ply", FuseOptions(support_plane=PlaneOptions()))
+    rep = fuse(empty, tmp_path / "empty.ply", cut)
     assert rep.points == 0 and rep.support_plane == {"found": False, "why": "0 points, too few to fit a plane"}
     assert read_ply(tmp_path / "empty.ply")["points"].shape == (0, 3)
 
@@ -257,7 +262,7 @@ def test_a_fusion_killed_in_its_post_processing_leaves_the_cloud_before(synth_sc
     import supermvs_deploy.fusion as fusion
 
     run = _run_from_gt(synth_scene, tmp_path / "run")
-    fuse(run, tmp_path / "f.ply", FuseOptions(support_plane=PlaneOptions()))
+    fuse(run, tmp_path / "f.ply", FuseOptions(support_plane=PlaneOptions(when="always")))
     before = (tmp_path / "f.ply").read_bytes()
 
     def killed(*args):
@@ -265,6 +270,6 @@ def test_a_fusion_killed_in_its_post_processing_leaves_the_cloud_before(synth_sc
 
     monkeypatch.setattr(fusion, "cloud_to_support_plane", killed)
     with pytest.raises(KeyboardInterrupt):
-        fuse(run, tmp_path / "f.ply", FuseOptions(support_plane=PlaneOptions(distance=0.01)))
+        fuse(run, tmp_path / "f.ply", FuseOptions(support_plane=PlaneOptions(when="always", distance=0.01)))
     assert (tmp_path / "f.ply").read_bytes() == before  # not the uncut cloud under the final name
     assert sorted(p.name for p in tmp_path.iterdir()) == ["f.ply", "run"]  # no temporaries left

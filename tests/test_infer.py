@@ -3,6 +3,7 @@ import os
 import shutil
 import subprocess
 import sys
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -24,9 +25,12 @@ def _cli(*args):
 
 
 def test_run_folder_layout_and_resume(exported, synth_scene, tmp_path):
+    from supermvs_deploy.consensus import ConsensusOptions
+
     backend = OnnxBackend(exported)
     out = tmp_path / "run"
-    rep = infer_scene(synth_scene, out, backend, InferOptions(views=3), progress=False)
+    own = ConsensusOptions(sources=None)  # each map's own 2 sources, 2 rounds: not every view draws on every other
+    rep = infer_scene(synth_scene, out, backend, InferOptions(views=3, consensus=own), progress=False)
     assert rep.processed == list(range(6))
     for sub, ext in EXPECTED.items():
         assert sorted(p.name for p in (out / sub).iterdir()) == [f"{i:08d}{ext}" for i in range(6)]
@@ -41,34 +45,37 @@ def test_run_folder_layout_and_resume(exported, synth_scene, tmp_path):
     assert run["peak_rss_mb"] > 0 and "stage4" in run["median_seconds_per_view"]  # ORT on the CPU: pieces
     assert (out / "pair.txt").read_text() == (synth_scene / "pair.txt").read_text()
     # resume: nothing recomputed; overwrite: everything
-    stamp = os.stat(out / "depth" / "00000000.pfm").st_mtime_ns
-    rep2 = infer_scene(synth_scene, out, backend, InferOptions(views=3), progress=False)
+    stamps = {v: os.stat(out / "depth" / f"{v:08d}.pfm").st_mtime_ns for v in range(6)}
+    rep2 = infer_scene(synth_scene, out, backend, InferOptions(views=3, consensus=own), progress=False)
     assert rep2.processed == [] and rep2.skipped_existing == list(range(6))
-    assert os.stat(out / "depth" / "00000000.pfm").st_mtime_ns == stamp
+    assert os.stat(out / "depth" / "00000000.pfm").st_mtime_ns == stamps[0]
     (out / NET / "00000004.pfm").unlink()  # an interrupted view
-    assert infer_scene(synth_scene, out, backend, InferOptions(views=3), progress=False).processed == [4]
-    # its consensus map and those of the views whose maps use it are made again, no other
+    assert infer_scene(synth_scene, out, backend, InferOptions(views=3, consensus=own), progress=False).processed == [4]
+    # the consensus maps that draw on its map (through their sources and theirs) are made again, no other
     consensus = json.loads((out / "consensus.json").read_text())
-    assert consensus["redone"] == 1 + sum(4 in m["sources"] for m in consensus["made_from"].values())
-    assert os.stat(out / "depth" / "00000000.pfm").st_mtime_ns == stamp  # views 0's sources are 1 and 2
+    drawing = {int(v) for v, m in consensus["made_from"].items() if any(u == 4 for u, *_ in m["maps"])}
+    assert consensus["redone"] == len(drawing) and 4 in drawing and len(drawing) < 6
+    for v in set(range(6)) - drawing:
+        assert os.stat(out / "depth" / f"{v:08d}.pfm").st_mtime_ns == stamps[v]
+    assert not (out / "consensus_rounds").exists()  # the first round's maps are gone
     (out / "depth" / "00000005.pfm").unlink()  # killed in the consensus pass: only that pass is redone
-    assert infer_scene(synth_scene, out, backend, InferOptions(views=3), progress=False).processed == []
+    assert infer_scene(synth_scene, out, backend, InferOptions(views=3, consensus=own), progress=False).processed == []
     assert json.loads((out / "consensus.json").read_text())["redone"] == 1 and (out / "depth" / "00000005.pfm").is_file()
     for damaged in ("[1, 2]", '{"options": 3, "sources": []}', "not json"):  # a damaged record: all made again
         (out / "consensus.json").write_text(damaged)
-        infer_scene(synth_scene, out, backend, InferOptions(views=3), progress=False)
+        infer_scene(synth_scene, out, backend, InferOptions(views=3, consensus=own), progress=False)
         assert json.loads((out / "consensus.json").read_text())["redone"] == 6
     # maps a crash left short (renamed before the disk had their data): computed again, said so
     for kind, vid in ((NET, 1), ("confidence", 3)):
         path = out / kind / f"{vid:08d}.pfm"
         path.write_bytes(path.read_bytes()[:-4])
     warnings = []
-    rep4 = infer_scene(synth_scene, out, backend, InferOptions(views=3), progress=False, warn=warnings.append)
+    rep4 = infer_scene(synth_scene, out, backend, InferOptions(views=3, consensus=own), progress=False, warn=warnings.append)
     assert rep4.processed == [1, 3] and read_pfm(out / "confidence" / "00000003.pfm").shape == depth.shape
     assert [w for w in warnings if "not whole" in w] == [
         f"warning: {out / NET / f'{v:08d}.pfm'} or its confidence map is not whole; computing view {v} again"
         for v in (1, 3)]
-    rep3 = infer_scene(synth_scene, out, backend, InferOptions(views=3, overwrite=True), progress=False)
+    rep3 = infer_scene(synth_scene, out, backend, InferOptions(views=3, overwrite=True, consensus=own), progress=False)
     assert rep3.processed == list(range(6))
     assert not [p for p in out.rglob(".*")]  # no temporaries
 
@@ -107,6 +114,59 @@ def test_a_killed_consensus_pass_keeps_no_map_of_other_settings(exported, synth_
         infer_scene(synth_scene, out, backend, InferOptions(views=3, overwrite=True), progress=False)
     monkeypatch.undo()
     assert infer_scene(synth_scene, out, backend, InferOptions(views=3), progress=False).processed == []
+
+
+def test_each_consensus_round_works_on_the_maps_of_the_round_before(synth_scene, tmp_path):
+    """Two rounds give the consensus of the first round's maps; a pass killed in its last round
+    leaves the first round's scratch maps, which the next pass does not trust."""
+    import supermvs_deploy.infer as infer
+    from supermvs_deploy.consensus import ConsensusOptions, depth_to_consensus
+    from supermvs_deploy.formats import write_pfm
+    from supermvs_deploy.fusion import ViewMaps
+    from supermvs_deploy.scene import read_pair
+
+    out = tmp_path / "run"
+    shutil.copytree(synth_scene, out, ignore=shutil.ignore_patterns("gt.ply"))
+    (out / "depth_gt").rename(out / NET)
+    rng = np.random.default_rng(0)
+    pairs = read_pair(out / "pair.txt")
+    for v in range(6):
+        d = read_pfm(out / NET / f"{v:08d}.pfm")
+        d[d > 0] *= rng.uniform(0.97, 1.03, (d > 0).sum()).astype(np.float32)  # maps that disagree
+        write_pfm(out / NET / f"{v:08d}.pfm", d)
+        write_pfm(out / "confidence" / f"{v:08d}.pfm", np.ones_like(d))
+
+    def maps(folder):
+        return {v: ViewMaps(read_pfm(out / folder / f"{v:08d}.pfm"), read_cam(out / "cams" / f"{v:08d}_cam.txt").intrinsic,
+                            read_cam(out / "cams" / f"{v:08d}_cam.txt").extrinsic) for v in range(6)}
+
+    opts = InferOptions(consensus=ConsensusOptions(sources=3, rounds=2))
+    infer.write_consensus(out, pairs, opts)
+    net = maps(NET)
+    first = {v: ViewMaps(depth_to_consensus(net[v], [net[s] for s, _ in pairs[v][:3]]), net[v].intrinsic,
+                         net[v].extrinsic) for v in range(6)}
+    for v in range(6):
+        expected = depth_to_consensus(first[v], [first[s] for s, _ in pairs[v][:3]])
+        np.testing.assert_array_equal(read_pfm(out / "depth" / f"{v:08d}.pfm"), expected)
+        assert not np.array_equal(expected, first[v].depth)  # the second round moved it
+    assert not (out / infer.CONSENSUS_SCRATCH).exists()
+    done = read_pfm(out / "depth" / "00000002.pfm")
+
+    def dies_in_the_last_round(*args, write="depth", **kwargs):
+        if write == "depth":
+            raise RuntimeError("killed")
+        return infer.consensus_maps(*args, write=write, **kwargs)
+
+    opts3 = InferOptions(consensus=ConsensusOptions(sources=3, rounds=3))
+    with pytest.raises(RuntimeError, match="killed"):
+        infer.write_consensus(out, pairs, opts3, make=partial(dies_in_the_last_round, out))
+    assert (out / infer.CONSENSUS_SCRATCH / "round2").is_dir()
+    assert json.loads((out / "consensus.json").read_text())["made_from"] == {}  # nothing trusted
+    (out / infer.CONSENSUS_SCRATCH / "round2" / "00000001.pfm").write_bytes(b"damaged")
+    infer.write_consensus(out, pairs, opts3)  # the scratch maps made again, then removed
+    assert not (out / infer.CONSENSUS_SCRATCH).exists()
+    infer.write_consensus(out, pairs, opts)
+    np.testing.assert_array_equal(read_pfm(out / "depth" / "00000002.pfm"), done)
 
 
 def test_a_view_unreadable_on_a_rerun_keeps_its_maps(exported, synth_scene, tmp_path):

@@ -135,12 +135,13 @@ def test_an_mvsnet_scene_is_read_where_it_is(synth_scene, tmp_path):
     assert summary.kind == "mvsnet" and list(summary.steps) == ["infer", "fuse", "report"] and summary.points > 0
     assert "depth against ground truth" in (tmp_path / "ws" / "report.html").read_text().lower()  # its depth_gt
     assert not (tmp_path / "ws" / "scene").exists()
-    cut = reconstruct(synth_scene, tmp_path / "ws", ReconstructOptions(fuse=FuseOptions(support_plane=PlaneOptions())),
+    drop = ReconstructOptions(fuse=FuseOptions(support_plane=PlaneOptions(when="always")))
+    cut = reconstruct(synth_scene, tmp_path / "ws", drop,
                       open_backend=_backend(calls), model_name="bundled", progress=False, warn=lambda m: None)
     assert [cut.steps[s]["status"] for s in ("infer", "fuse")] == ["done before", "ran"]  # the ground cut away
     assert 0 < cut.points < 0.8 * summary.points and cut.support_plane["found"]
-    assert "support plane: " in format_summary(cut) and "support plane" not in format_summary(summary)
-    again = reconstruct(synth_scene, tmp_path / "ws", ReconstructOptions(fuse=FuseOptions(support_plane=PlaneOptions())),
+    assert "removed" in format_summary(cut) and "support plane: none (the cameras span" in format_summary(summary)
+    again = reconstruct(synth_scene, tmp_path / "ws", drop,
                         open_backend=_backend(calls), model_name="bundled", progress=False, warn=lambda m: None)
     assert again.steps["fuse"]["status"] == "done before" and again.support_plane == cut.support_plane
     masks = _column_masks(tmp_path / "masks", [f"{v:08d}" for v in range(6)], (128, 160), 80)

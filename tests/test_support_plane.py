@@ -1,12 +1,16 @@
 """The support plane of object captures: found where cameras look down on an object standing on
-it, in any orientation and unit; refused for a facade and where cameras are on both sides."""
+it, in any orientation and unit; refused for a facade and where cameras are on both sides. By
+default looked for only where the cameras ring one object: a real DTU rig does, a real walk through
+a room and forward-facing views do not."""
 
 import numpy as np
 import pytest
 
-from helpers import rotation
+from helpers import DTU_SCAN, HOLOLENS, rotation
 from supermvs_deploy.errors import OptionsError
-from supermvs_deploy.support_plane import PlaneOptions, cloud_to_support_plane, points_above_plane
+from supermvs_deploy.scene import read_scene
+from supermvs_deploy.support_plane import (PlaneOptions, cameras_to_ring, cloud_to_support_plane,
+                                           points_above_plane, ring_refusal)
 
 
 def _tabletop(seed=0):
@@ -27,6 +31,12 @@ def _tabletop(seed=0):
     t = np.linspace(0, 2 * np.pi, 12, endpoint=False)
     centres = np.stack([450 * np.cos(t), 380 * np.sin(t), 400 + 50 * np.sin(3 * t)], 1)
     return points, label, centres
+
+
+def _aimed(centres, target=(0.0, 0.0, 40.0)):
+    """Unit optical axes of cameras at ``centres`` (V, 3) looking at ``target``."""
+    axes = np.asarray(target) - centres
+    return axes / np.linalg.norm(axes, axis=1, keepdims=True)
 
 
 def _moved(points, scale=1.0, axis_angle=(0.7, -0.4, 0.9), shift=(1000.0, -250.0, 40.0)):
@@ -101,3 +111,52 @@ def test_points_that_are_not_finite_are_left_out_and_too_few_points_have_no_plan
     assert not keep[::50].any() and keep[label == "object"].mean() > 0.97
     assert cloud_to_support_plane(points[:2], centres) is None
     assert cloud_to_support_plane(np.full((100, 3), np.nan), centres) is None
+
+
+def test_a_ring_of_cameras_aimed_at_an_object_is_found_in_any_orientation_and_unit():
+    _, _, centres = _tabletop()
+    aim, spread, off = cameras_to_ring(centres, _aimed(centres))
+    np.testing.assert_allclose(aim, [0, 0, 40], atol=1e-6)
+    assert off < 1e-6 and 95 < spread < 110  # opposite cameras 400-450 above a table, 450 out
+    assert ring_refusal(centres, _aimed(centres), PlaneOptions()) is None
+    turn = rotation((0.7, -0.4, 0.9))
+    for scale in (0.001, 1000.0):
+        moved = cameras_to_ring(_moved(centres, scale), _aimed(centres) @ turn.T)
+        np.testing.assert_allclose(moved[0], _moved(np.array([[0.0, 0.0, 40.0]]), scale)[0], rtol=1e-6)
+        assert moved[1] == pytest.approx(spread) and moved[2] < 1e-4
+
+
+def test_forward_facing_parallel_and_diverging_cameras_ring_nothing():
+    """A grid of cameras aimed at a wall (19 degrees corner to corner), parallel axes (no point they aim at),
+    cameras looking outwards (the point behind them) and cameras aimed at points of their own."""
+    x, y = np.meshgrid(np.linspace(-100, 100, 3), np.linspace(-60, 60, 3))
+    grid = np.stack([x.ravel(), y.ravel(), np.full(9, -700.0)], 1)
+    assert "span 19 degrees" in ring_refusal(grid, _aimed(grid, (0, 0, 0)), PlaneOptions())
+    assert cameras_to_ring(grid, np.tile([0.0, 0.0, 1.0], (9, 1))) is None
+    _, _, centres = _tabletop()
+    assert cameras_to_ring(centres, -_aimed(centres)) is None
+    rng = np.random.default_rng(0)
+    scattered = _aimed(centres, (0, 0, 40)) + rng.normal(0, 0.4, centres.shape)
+    scattered /= np.linalg.norm(scattered, axis=1, keepdims=True)
+    assert "do not aim at one point" in ring_refusal(centres, scattered, PlaneOptions())
+    assert cameras_to_ring(centres[:1], _aimed(centres)[:1]) is None
+    assert cameras_to_ring(np.full((3, 3), np.nan), np.ones((3, 3))) is None
+
+
+@pytest.mark.skipif(not (DTU_SCAN.is_dir() and HOLOLENS.is_dir()), reason="real scenes not present")
+def test_a_real_dtu_rig_rings_its_object_and_a_walk_through_a_room_does_not():
+    def rig(root):
+        cams = [v.camera for v in read_scene(root, warn=lambda *a: None).views.values()]
+        return np.array([c.center for c in cams]), np.array([c.axis for c in cams])
+
+    assert ring_refusal(*rig(DTU_SCAN), PlaneOptions()) is None
+    assert "not an object capture" in ring_refusal(*rig(HOLOLENS), PlaneOptions())
+
+
+def test_ring_options_name_the_bad_field():
+    with pytest.raises(OptionsError, match="--support-plane"):
+        PlaneOptions(when="never").validate()
+    with pytest.raises(OptionsError, match="min_spread"):
+        PlaneOptions(min_spread=0).validate()
+    with pytest.raises(OptionsError, match="max_aim"):
+        PlaneOptions(max_aim=90).validate()
