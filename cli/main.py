@@ -309,7 +309,7 @@ def _source_scale(given):
 VIEWS_HELP = "Views per depth map, the reference included (fewer where a view has fewer sources)."
 CONSENSUS_HELP = ("Each depth map in depth/ is the median of the network's map (kept in network_depth/) and "
                   "its sources' maps seen from it, where they lie within 10 % of it: the pair list's first N "
-                  "(default 10), none with 0.")
+                  "(default 6), none with 0.")
 CONSENSUS_ROUNDS_HELP = "Consensus passes, each on the maps of the one before (default 2)."
 
 

@@ -126,7 +126,7 @@ class RayConsensus:
         self.task = ray.remote(num_cpus=copts.worker_cpus, max_retries=CONSENSUS_RETRIES)(consensus_maps)
         self.tasks = 0
 
-    def __call__(self, jobs: list[int], sources: dict, max_diff: float, read: str, write: str):
+    def __call__(self, jobs: list[int], sources: dict, max_diff: float, read: str, write: str, desc: str):
         from tqdm import tqdm
 
         ray, copts = self.ray, self.copts
@@ -134,7 +134,7 @@ class RayConsensus:
                                     copts.worker_cpus, read=read, write=write)
                    for group in groups_of(jobs, copts.group_size)]
         self.tasks += len(pending)
-        with tqdm(total=len(jobs), desc="consensus on Ray", unit="view", disable=not self.progress) as bar:
+        with tqdm(total=len(jobs), desc=f"{desc} on Ray", unit="view", disable=not self.progress) as bar:
             try:
                 while pending:
                     ready, pending = ray.wait(pending, num_returns=1)

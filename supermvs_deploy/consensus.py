@@ -12,10 +12,11 @@ Pixels without depth stay without; the confidence maps are left as the network m
 pass runs ``rounds`` times, each on the maps the round before made (the first on the network's), so
 a view's map comes to draw on its sources' sources too.
 
-Measured (bundled model, the sources of each map): hololens-000 median error 1.003 -> 0.910 % of the
-range, within 1 % 49.9 -> 52.4 %; two scenes of the held-out HoloLens frames built the same way
-1.238 -> 1.148 % and 1.132 -> 1.002 %; relief scenes 0.300 / 0.289 / 0.269 -> 0.181 / 0.182 / 0.163 %
-(README, `supermvs-infer`). Fusion reads the network's maps: fusing consensus maps, whose errors
+Measured (bundled model, 6 sources, 2 rounds): hololens-000 median error 1.003 -> 0.872 % of the
+range, within 1 % 49.9 -> 53.3 %; two scenes of the held-out HoloLens frames built the same way
+1.238 -> 1.108 % and 1.132 -> 0.972 %; relief scenes 0.300 / 0.289 / 0.269 -> 0.172 / 0.174 / 0.154 %
+(one round of each map's own 4 sources: 0.910 %, 52.4 %; 1.148, 1.002 %; 0.181 / 0.182 / 0.163 %;
+README, `supermvs-infer`). Fusion reads the network's maps: fusing consensus maps, whose errors
 the consensus has made alike across views, gave fused clouds of lower F-score.
 
 Conventions as in :mod:`supermvs_deploy.fusion`: world-to-camera extrinsics, pixel centres at
@@ -27,6 +28,7 @@ from __future__ import annotations
 import math
 import os
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -35,7 +37,7 @@ from .fusion import CHECK_BLOCK, ViewMaps, mask_to_pixels, source_checks
 
 
 MAX_DIFF = 0.1  # a source counts where its depth is within this share of the reference's
-SOURCES = 10    # the pair list's first 10 (all DTU's and hololens-000's pair lists hold)
+SOURCES = 6     # the pair list's first 6: as good as 10 on the held-out scenes after 2 rounds, 0.75x the time
 ROUNDS = 2
 
 
@@ -55,16 +57,32 @@ class ConsensusOptions:
         return self
 
 
+@lru_cache
+def sorting_network(n: int) -> tuple:
+    """Batcher's odd-even merge sort for ``n`` items: the ``(i, j)`` pairs, ``i < j``, to compare and
+    swap in order (those of the next power of two, less the ones that reach past ``n``: items there
+    would be +inf and never move). 9 pairs for 5 items, 38 for 11 (a transposition sort: 10, 55)."""
+    pairs, p = [], 1
+    while p < n:
+        k = p
+        while k:
+            for j in range(k % p, n - k, 2 * k):
+                pairs += [(i + j, i + j + k) for i in range(min(k, n - j - k))
+                          if (i + j) // (2 * p) == (i + j + k) // (2 * p)]
+            k //= 2
+        p *= 2
+    return tuple(pairs)
+
+
 def median_of_candidates(candidates) -> np.ndarray:
     """Per column of ``candidates`` ``(K, M)`` (an array, or K rows ``(M,)``; ``inf`` = none; row 0
     always finite), the median of its finite values: ``(M,)`` float32 (the mean of the middle two for
     an even count)."""
-    # Few rows: an odd-even transposition sort of element-wise min / max passes, 3x np.sort's speed
-    # along the short axis for 5 rows.
+    # Few rows: a sorting network of element-wise min / max passes, 3x np.sort's speed along the
+    # short axis for 5 rows.
     rows = list(candidates)
-    for i in range(len(rows)):
-        for j in range(i % 2, len(rows) - 1, 2):
-            rows[j], rows[j + 1] = np.minimum(rows[j], rows[j + 1]), np.maximum(rows[j], rows[j + 1])
+    for i, j in sorting_network(len(rows)):
+        rows[i], rows[j] = np.minimum(rows[i], rows[j]), np.maximum(rows[i], rows[j])
     z = np.stack(rows)
     k = np.isfinite(z).sum(axis=0)
     cols = np.arange(z.shape[1])
@@ -79,7 +97,7 @@ def depth_to_consensus(ref: ViewMaps, sources: list[ViewMaps], max_diff: float =
     if not valid.any() or not sources:
         return ref.depth.copy()
     pixels = mask_to_pixels(ref, valid)
-    checks = source_checks(ref, sources, pixels, threads or len(os.sched_getaffinity(0)))
+    checks = source_checks(ref, sources, pixels, threads or len(os.sched_getaffinity(0)), error=False)
     fused = np.empty(len(pixels.d), np.float32)
     for a in range(0, len(pixels.d), CHECK_BLOCK):
         part = slice(a, a + CHECK_BLOCK)

@@ -148,10 +148,11 @@ CHECK_BLOCK = 1 << 15  # pixels per pass of consistency(): its temporaries stay 
 _REMAP_ROW = 1024      # cv2.remap takes maps of at most 32767 columns: points go in rows of this many
 
 
-def consistency(ref: ViewMaps, src: ViewMaps, pixels: RefPixels):
+def consistency(ref: ViewMaps, src: ViewMaps, pixels: RefPixels, error: bool = True):
     """Re-projection error (px) and relative depth difference of the reference ``pixels`` (see
     :func:`mask_to_pixels`) against one source, plus their re-projected depths: three ``(M,)``
-    float32 arrays (``inf`` where the source has no depth there).
+    float32 arrays (``inf`` where the source has no depth there; without ``error`` the first is
+    None, which saves a third of the arithmetic where only the depths are wanted).
 
     Every pixel is checked on its own, so the pixels go through in blocks of ``CHECK_BLOCK``: a
     dozen element-wise passes over all of them at once went to memory and back each time, and
@@ -165,18 +166,20 @@ def consistency(ref: ViewMaps, src: ViewMaps, pixels: RefPixels):
     fwd = ((src.intrinsic @ r @ np.linalg.inv(ref.intrinsic)).tolist(), (src.intrinsic @ t).tolist())
     back = ((ref.intrinsic @ r.T @ np.linalg.inv(src.intrinsic)).tolist(), (ref.intrinsic @ (-r.T @ t)).tolist())
     n = len(pixels.d)
-    out = np.empty((3, n), np.float32)
+    out = np.empty((3 if error else 2, n), np.float32)
     for a in range(0, n, CHECK_BLOCK):
         b = min(a + CHECK_BLOCK, n)
-        out[:, a:b] = _check_block(src.depth_and_valid, fwd, back, pixels.u[a:b], pixels.v[a:b], pixels.d[a:b])
-    return out[0], out[1], out[2]
+        out[:, a:b] = _check_block(src.depth_and_valid, fwd, back, pixels.u[a:b], pixels.v[a:b], pixels.d[a:b],
+                                   error)
+    return (out[0], out[1], out[2]) if error else (None, out[0], out[1])
 
 
 # A depth near float32's limit (a damaged map) overflows to inf or NaN here, which fails every
 # comparison below: the pixel is inconsistent, as it should be, without NumPy's warnings.
 @np.errstate(over="ignore", invalid="ignore", divide="ignore")
-def _check_block(src_depth_and_valid, fwd, back, u, v, d):
-    """:func:`consistency` of the pixels ``u``, ``v`` with depths ``d`` ``(m,)``: ``(err, diff, zr)``."""
+def _check_block(src_depth_and_valid, fwd, back, u, v, d, error: bool = True):
+    """:func:`consistency` of the pixels ``u``, ``v`` with depths ``d`` ``(m,)``: ``(err, diff, zr)``, or
+    ``(diff, zr)`` without ``error``."""
     import cv2
 
     (m, kt), (mb, kb) = fwd, back
@@ -195,13 +198,15 @@ def _check_block(src_depth_and_valid, fwd, back, u, v, d):
     ds, nz = both[:, 0], both[:, 1]  # bilinear depth, and the share of its weight on pixels with depth
     zr = ds * (mb[2][0] * us + mb[2][1] * vs + mb[2][2]) + kb[2]
     good = (nz > 0.999) & (zr > 0)
+    diff = np.abs(zr - d) / d
+    diff[~good] = np.inf
+    if not error:
+        return diff, zr
     zr[~good] = 1.0
     du = (ds * (mb[0][0] * us + mb[0][1] * vs + mb[0][2]) + kb[0]) / zr - u
     dv = (ds * (mb[1][0] * us + mb[1][1] * vs + mb[1][2]) + kb[1]) / zr - v
     err = np.sqrt(du * du + dv * dv)
-    diff = np.abs(zr - d) / d
     err[~good] = np.inf
-    diff[~good] = np.inf
     return err, diff, zr
 
 
@@ -218,11 +223,11 @@ def fuse_view(ref: ViewMaps, conf: np.ndarray | None, sources: list[ViewMaps], o
     return _combine(out, valid, pixels.d, source_checks(ref, sources, pixels, threads), opts)
 
 
-def source_checks(ref: ViewMaps, sources: list[ViewMaps], pixels: RefPixels, threads: int) -> list:
+def source_checks(ref: ViewMaps, sources: list[ViewMaps], pixels: RefPixels, threads: int, error: bool = True) -> list:
     """:func:`consistency` of ``pixels`` against each of ``sources``, ``threads`` sources at a time
     (NumPy and OpenCV release the GIL on large arrays, so they use that many cores)."""
     with ThreadPoolExecutor(max_workers=threads) as pool:
-        return list(pool.map(lambda src: consistency(ref, src, pixels), sources))
+        return list(pool.map(lambda src: consistency(ref, src, pixels, error), sources))
 
 
 def _combine(out, valid, d_ref, checks, opts: FuseOptions):

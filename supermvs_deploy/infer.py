@@ -6,7 +6,7 @@ image as the network saw it), ``OUT/preview/NNNNNNNN.png`` (colour-mapped networ
 confidence side by side), ``OUT/pair.txt`` and ``OUT/run.json`` (model, provider, median seconds per
 view of each engine call, peak memory, the feature cache's hits and the estimated seconds per view
 without it, the consensus pass's seconds). When every map was tried (:func:`finish_maps`), ``OUT/depth/NNNNNNNN.pfm`` gets
-each view's map after the multi-view consensus with its sources' network maps
+each view's map after the multi-view consensus with its sources' maps, in rounds
 (:mod:`~supermvs_deploy.consensus`, :func:`write_consensus`, recorded in ``OUT/consensus.json``):
 the depth maps to use; fusion reads the network's (see :func:`~supermvs_deploy.fusion.maps_to_fuse`).
 
@@ -209,7 +209,8 @@ CONSENSUS_SCRATCH = "consensus_rounds"  # the maps of the rounds before the last
 
 
 def consensus_maps(out: str | Path, vids: list[int], sources: dict, max_diff: float, threads: int | None = None,
-                   progress: bool = False, read: str = NETWORK_DEPTH_DIR, write: str = "depth") -> list[int]:
+                   progress: bool = False, read: str = NETWORK_DEPTH_DIR, write: str = "depth",
+                   desc: str = "consensus") -> list[int]:
     """Writes ``out/write`` of each view of ``vids``: its map in ``out/read`` after the consensus with
     the maps there of ``sources[vid]`` (all present). Run locally or as a cluster's task (a re-run
     writes the same maps). Returns ``vids``."""
@@ -219,7 +220,7 @@ def consensus_maps(out: str | Path, vids: list[int], sources: dict, max_diff: fl
     (out / write).mkdir(parents=True, exist_ok=True)
     most = max((len(sources[v]) for v in vids), default=0)
     maps = RunMaps(out, FuseOptions(depth_dir=read), cache_size=most + 4)  # views in order: few reads
-    for vid in tqdm(vids, desc="consensus", unit="view", disable=not progress or not vids):
+    for vid in tqdm(vids, desc=desc, unit="view", disable=not progress or not vids):
         depth = depth_to_consensus(maps.maps(vid), [maps.maps(s) for s in sources[vid]], max_diff, threads)
         write_pfm(out / write / f"{vid:08d}.pfm", depth)
     return vids
@@ -244,8 +245,9 @@ def write_consensus(out: Path, pairs: dict, opts: InferOptions, progress: bool =
     settings. The rounds before the last write to ``CONSENSUS_SCRATCH/roundN/``, only for the views
     the next round needs, and the folder goes when the pass ends. A consensus map whose network map is
     gone (an ``overwrite`` run removed it) goes too; one of a view left out of ``pairs`` this time (its
-    image unreadable) stays. ``make(jobs, sources, max_diff, read=, write=)`` writes the maps of the views
-    ``jobs`` from folder ``read`` to ``write`` (default :func:`consensus_maps` here; a cluster's tasks).
+    image unreadable) stays. ``make(jobs, sources, max_diff, read=, write=, desc=)`` writes the maps of the
+    views ``jobs`` from folder ``read`` to ``write``, ``desc`` naming its progress bar (default
+    :func:`consensus_maps` here; a cluster's tasks).
     Returns the seconds it took."""
     import shutil
 
@@ -285,7 +287,8 @@ def write_consensus(out: Path, pairs: dict, opts: InferOptions, progress: bool =
         for r in range(1, rounds + 1):  # round r: the views the rounds after it need
             vids = sorted(reach(jobs, sources, rounds - r))
             write = "depth" if r == rounds else f"{CONSENSUS_SCRATCH}/round{r}"
-            make(vids, {v: sources[v] for v in vids}, opts.consensus.max_diff, read=read, write=write)
+            make(vids, {v: sources[v] for v in vids}, opts.consensus.max_diff, read=read, write=write,
+                 desc=f"consensus {r}/{rounds}")
             read = write
         shutil.rmtree(scratch, ignore_errors=True)
     for p in finished_files(out / "depth", "*.pfm"):  # a view whose network map went (overwrite)

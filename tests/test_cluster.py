@@ -16,6 +16,7 @@ import pytest
 
 from helpers import write_masks
 from supermvs_deploy.cluster import ClusterOptions, groups_of
+from supermvs_deploy.consensus import ConsensusOptions
 from supermvs_deploy.errors import OptionsError
 from supermvs_deploy.formats import finished_files, read_pfm
 from supermvs_deploy.fusion import NETWORK_DEPTH_DIR as NET
@@ -60,6 +61,10 @@ def cluster():
             os.environ["RAY_AUTH_TOKEN"] = saved
 
 
+# each map's own 3 sources in the consensus' 2 rounds: a view's map draws on some views, not all 8
+OPTS = InferOptions(views=4, consensus=ConsensusOptions(sources=None))
+
+
 @pytest.fixture(scope="module")
 def scene(tmp_path_factory):
     return synthesize(tmp_path_factory.mktemp("c") / "scene", SynthOptions(views=8, height=128, width=192, seed=6,
@@ -72,7 +77,7 @@ def single(exported, scene, tmp_path_factory):
     from supermvs_deploy.runner import OpenVinoBackend
 
     out = tmp_path_factory.mktemp("single") / "run"
-    infer_scene(scene, out, OpenVinoBackend(exported, precision="fp32", threads=1), InferOptions(views=4),
+    infer_scene(scene, out, OpenVinoBackend(exported, precision="fp32", threads=1), OPTS,
                 progress=False)
     return out
 
@@ -86,7 +91,7 @@ def _same_maps(a, b, n):
 def test_cluster_run_matches_a_single_process_run(cluster, exported, scene, single, tmp_path):
     from supermvs_deploy.cluster import infer_on_ray
 
-    rep = infer_on_ray(scene, tmp_path / "run", exported, InferOptions(views=4),
+    rep = infer_on_ray(scene, tmp_path / "run", exported, OPTS,
                        ClusterOptions(address=cluster, worker_cpus=1, workers=2, group_size=3), precision="fp32",
                        progress=False)
     assert sorted(rep.processed) == list(range(8))
@@ -95,19 +100,21 @@ def test_cluster_run_matches_a_single_process_run(cluster, exported, scene, sing
 
     run = json.loads((tmp_path / "run" / "run.json").read_text())
     assert run["cluster"]["workers"] == 2 and run["cluster"]["groups"] == 3
-    assert run["cluster"]["consensus_tasks"] == 3  # the consensus too: groups of 3 views as Ray tasks
+    assert run["cluster"]["consensus_tasks"] == 2 * 3  # the consensus too: 2 rounds of 3 views a Ray task
     assert run["feature_cache"] is None  # OpenVINO workers run the feature net inside their one graph
     short = tmp_path / "run" / NET / "00000005.pfm"  # left short by a crash: the workers redo it
     short.write_bytes(short.read_bytes()[:-8])
-    again = infer_on_ray(scene, tmp_path / "run", exported, InferOptions(views=4),
+    again = infer_on_ray(scene, tmp_path / "run", exported, OPTS,
                          ClusterOptions(address=cluster, worker_cpus=1, workers=2, group_size=3), precision="fp32",
                          progress=False, warn=lambda m: None)
     assert again.processed == [5]
     _same_maps(single, tmp_path / "run", 8)
-    redone = json.loads((tmp_path / "run" / "consensus.json").read_text())["redone"]
-    assert 1 < redone < 8  # view 5 and the views it is a source of
+    record = json.loads((tmp_path / "run" / "consensus.json").read_text())
+    redone = {int(v) for v, m in record["made_from"].items() if any(u == 5 for u, *_ in m["maps"])}
+    assert record["redone"] == len(redone) < 8  # view 5 and the views that draw on it
+    first = redone | {s for v in redone for s in record["made_from"][str(v)]["sources"][str(v)]}
     run = json.loads((tmp_path / "run" / "run.json").read_text())
-    assert run["cluster"]["consensus_tasks"] == -(-redone // 3)
+    assert run["cluster"]["consensus_tasks"] == -(-len(first) // 3) + -(-len(redone) // 3)  # round 1, then 2
 
 
 def test_a_failing_consensus_task_stops_the_run_in_one_line(cluster, exported, scene, single, tmp_path):
@@ -122,7 +129,7 @@ def test_a_failing_consensus_task_stops_the_run_in_one_line(cluster, exported, s
     bad = out / NET / "00000002.pfm"
     write_pfm(bad, np.repeat(read_pfm(bad)[..., None], 3, 2))  # whole, but three channels: the task's reader fails
     with pytest.raises(SceneError) as err:
-        infer_on_ray(scene, out, exported, InferOptions(views=4),
+        infer_on_ray(scene, out, exported, OPTS,
                      ClusterOptions(address=cluster, worker_cpus=1, workers=2, group_size=3), precision="fp32",
                      progress=False, warn=lambda m: None)
     assert str(err.value).startswith(str(bad)) and "\n" not in str(err.value)  # the task's own error, not Ray's
@@ -148,7 +155,8 @@ def test_a_worker_killed_mid_run_leaves_a_complete_correct_output(cluster, expor
     out = tmp_path / "run"
     driver = subprocess.Popen([sys.executable, "-m", "supermvs_cli.main", "infer", "--scene", str(scene), "--out",
                                str(out), "--model", str(exported), "--views", "4", "--precision", "fp32",
-                               "--cluster", cluster, "--worker-cpus", "1", "--group-size", "1"],
+                               "--cluster", cluster, "--worker-cpus", "1", "--group-size", "1",
+                               "--consensus-sources", "3"],  # OPTS' consensus: each map's own 3 sources
                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     killed = None
     deadline = time.time() + 300

@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from helpers import asym_camera
-from supermvs_deploy.consensus import ConsensusOptions, depth_to_consensus, median_of_candidates
+from supermvs_deploy.consensus import ConsensusOptions, depth_to_consensus, median_of_candidates, sorting_network
 from supermvs_deploy.errors import OptionsError
 from supermvs_deploy.fusion import ViewMaps
 
@@ -88,12 +88,20 @@ def test_median_of_candidates():
     inf = np.inf
     cand = np.array([[1.0, 1.0, 5.0], [3.0, inf, 4.0], [2.0, inf, inf]], np.float32)
     np.testing.assert_array_equal(median_of_candidates(cand), [2.0, 1.0, 4.5])  # odd, one alone, even count
+    rng = np.random.default_rng(0)
+    for k in range(1, 14):  # the sorting network for every count of candidates, some of them none
+        cand = rng.normal(size=(k, 3000)).astype(np.float32)
+        cand[1:][rng.random((k - 1, 3000)) < 0.4] = inf
+        expected = [np.median(col[np.isfinite(col)]) for col in cand.T]
+        np.testing.assert_allclose(median_of_candidates(cand), expected, rtol=1e-6, atol=1e-7)
+    assert [len(sorting_network(n)) for n in (5, 11)] == [9, 38]  # fewer passes than a transposition sort
 
 
 def test_options_validate():
     ConsensusOptions().validate()
     ConsensusOptions(sources=0).validate()
     for kwargs, field in (({"sources": -1}, "sources"), ({"max_diff": 0.0}, "max_diff"),
-                          ({"max_diff": float("nan")}, "max_diff"), ({"max_diff": float("inf")}, "max_diff")):
+                          ({"max_diff": float("nan")}, "max_diff"), ({"max_diff": float("inf")}, "max_diff"),
+                          ({"rounds": 0}, "--consensus-rounds")):
         with pytest.raises(OptionsError, match=field):
             ConsensusOptions(**kwargs).validate()
