@@ -8,7 +8,8 @@ engine and a feature cache, and take groups as they become free (an ``ActorPool`
 writes its depth maps into the output folder, a path every node sees, with the same atomic writes
 and the same rule as a local run (a view is finished when its depth map exists; a group retried
 after a failure skips what is already there). A worker that dies is restarted by Ray and its
-group retried, on any node; the driver shows one progress bar for the run and writes ``run.json``.
+group retried, on any node (``MAP_RETRIES`` times a group: one that kills every worker it is given,
+say for want of memory, stops the run in one line instead of looping); the driver shows one progress bar for the run and writes ``run.json``.
 When every map is done, the views' consensus maps (:mod:`~supermvs_deploy.consensus`) are made by
 Ray tasks too (:class:`RayConsensus`).
 
@@ -27,6 +28,7 @@ from pathlib import Path
 from .errors import DependencyError, OptionsError, SupermvsError
 
 CONSENSUS_RETRIES = 3  # a consensus task whose worker dies is run again this often, then the run stops
+MAP_RETRIES = 3        # and a group of depth maps
 
 
 @dataclass
@@ -188,8 +190,10 @@ def _run_on_ray(scene_dir, out: Path, model_folder, opts, copts, engine, precisi
     count = max(1, min(count, len(groups)))
     engine = choose_engine(engine, "cpu")
     precision = resolve_precision(precision, engine, "cpu")
-    # Restarted when its process dies, and its task retried: a lost worker costs its group, not the run.
-    worker = ray.remote(num_cpus=copts.worker_cpus, max_restarts=-1, max_task_retries=-1)(DepthWorker)
+    # Restarted when its process dies, and its task retried: a lost worker costs its group, not the run;
+    # bounded, as a worker that dies loading the model (or a group each try) would loop for ever.
+    worker = ray.remote(num_cpus=copts.worker_cpus, max_restarts=MAP_RETRIES * len(groups),
+                        max_task_retries=MAP_RETRIES)(DepthWorker)
     actors = [worker.remote(str(Path(model_folder).resolve()), engine, precision, copts.worker_cpus)
               for _ in range(count)]
     pool = ActorPool(actors)

@@ -174,6 +174,32 @@ def test_a_worker_killed_mid_run_leaves_a_complete_correct_output(cluster, expor
     assert not [p for p in out.rglob(".*") if p.is_file()]  # no temporaries under final names or left over
 
 
+def test_a_group_that_kills_every_worker_stops_the_run_in_one_line(cluster, exported, scene, tmp_path):
+    """Every worker killed as soon as it shows (as the kernel's OOM killer would, a group too large for
+    the node's memory): the group is retried MAP_RETRIES times, then the run stops, one line, exit 1."""
+    from supermvs_deploy.cluster import MAP_RETRIES
+
+    driver = subprocess.Popen([sys.executable, "-m", "supermvs_cli.main", "infer", "--scene", str(scene), "--out",
+                               str(tmp_path / "run"), "--model", str(exported), "--views", "4", "--precision", "fp32",
+                               "--cluster", cluster, "--worker-cpus", "1", "--cluster-workers", "1"],
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    killed, deadline = set(), time.time() + 300
+    while time.time() < deadline and driver.poll() is None:
+        for pid in subprocess.run(["pgrep", "-f", "DepthWorker"], capture_output=True, text=True).stdout.split():
+            if int(pid) not in killed:
+                killed.add(int(pid))
+                os.kill(int(pid), signal.SIGKILL)
+        time.sleep(0.2)
+    if driver.poll() is None:
+        driver.kill()
+    _, err = driver.communicate(timeout=60)
+    assert driver.returncode == 1, err[-2000:]
+    assert len(killed) == MAP_RETRIES + 1  # the first try and each retry: then no more workers
+    lines = [ln for ln in err.splitlines() if ln.strip() and "%|" not in ln and "\r" not in ln]
+    assert lines[-1].startswith("Error: a group of depth maps failed on the cluster"), err[-2000:]
+    assert "Traceback" not in err
+
+
 def test_groups_and_options():
     assert groups_of([5, 1, 2, 9, 4], 2) == [[5, 1], [2, 9], [4]]
     with pytest.raises(OptionsError, match="worker_cpus"):
