@@ -470,7 +470,7 @@ def sfm_cmd(photos, out, max_image_size, max_features, matcher, video, camera_mo
 @click.option("--conf", default=0.5, show_default=True, help="Fusion: keep confidence above this.")
 @click.option("--min-views", default=3, show_default=True, help="Fusion: views that must agree, the reference included.")
 @click.option("--support-plane", type=click.Choice(["auto", "drop", "keep"]), default="auto", show_default=True,
-              help=f"Fusion: {SUPPORT_PLANE_HELP}")
+              help=f"Fusion: {SUPPORT_PLANE_HELP[0].lower()}{SUPPORT_PLANE_HELP[1:]}")
 @click.option("--colmap-dense", is_flag=True, help="Also write WS/dense, a COLMAP dense workspace of the depth maps.")
 @click.option("--masks", default=None,
               help="Object masks, so the background gets no points: NAME.png for each photo or COLMAP image NAME "
@@ -480,8 +480,8 @@ def sfm_cmd(photos, out, max_image_size, max_features, matcher, video, camera_mo
 @click.option("--device", type=click.Choice(["cpu", "cuda"]), default="cpu", show_default=True)
 @click.option("--threads", type=int, default=None, help="CPU threads (default: all cores).")
 def reconstruct_cmd(input_path, out, model, views, max_size, source_scale, consensus_sources, consensus_rounds,
-                    max_image_size, max_features, matcher, video, camera_mode, guided_matching, conf, min_views, support_plane,
-                    colmap_dense, masks, engine, precision, device, threads):
+                    max_image_size, max_features, matcher, video, camera_mode, guided_matching, conf, min_views,
+                    support_plane, colmap_dense, masks, engine, precision, device, threads):
     """A folder of photos, a COLMAP workspace or an MVSNet scene to WS/fused.ply: runs what is needed
     (sfm, import, infer, fuse), each step skipped when it is already done, and prints a summary."""
     from pathlib import Path

@@ -9,7 +9,8 @@ writes its depth maps into the output folder, a path every node sees, with the s
 and the same rule as a local run (a view is finished when its depth map exists; a group retried
 after a failure skips what is already there). A worker that dies is restarted by Ray and its
 group retried, on any node (``MAP_RETRIES`` times a group: one that kills every worker it is given,
-say for want of memory, stops the run in one line instead of looping); the driver shows one progress bar for the run and writes ``run.json``.
+say for want of memory, stops the run in one line instead of looping); the driver shows one
+progress bar for the run and writes ``run.json``.
 When every map is done, the views' consensus maps (:mod:`~supermvs_deploy.consensus`) are made by
 Ray tasks too (:class:`RayConsensus`).
 
@@ -133,7 +134,7 @@ class RayConsensus:
 
         ray, copts = self.ray, self.copts
         pending = [self.task.remote(str(self.out.resolve()), group, {v: sources[v] for v in group}, max_diff,
-                                    copts.worker_cpus, read=read, write=write)
+                                    copts.worker_cpus, read=read, write=write, desc=desc)
                    for group in groups_of(jobs, copts.group_size)]
         self.tasks += len(pending)
         with tqdm(total=len(jobs), desc=f"{desc} on Ray", unit="view", disable=not self.progress) as bar:

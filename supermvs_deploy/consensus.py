@@ -78,8 +78,8 @@ def median_of_candidates(candidates) -> np.ndarray:
     """Per column of ``candidates`` ``(K, M)`` (an array, or K rows ``(M,)``; ``inf`` = none; row 0
     always finite), the median of its finite values: ``(M,)`` float32 (the mean of the middle two for
     an even count)."""
-    # Few rows: a sorting network of element-wise min / max passes, 3x np.sort's speed along the
-    # short axis for 5 rows.
+    # Few rows: a sorting network of element-wise min / max passes (a transposition sort of them was
+    # 3x np.sort's speed along the short axis for 5 rows; the network needs fewer).
     rows = list(candidates)
     for i, j in sorting_network(len(rows)):
         rows[i], rows[j] = np.minimum(rows[i], rows[j]), np.maximum(rows[i], rows[j])

@@ -68,7 +68,7 @@ class FuseOptions:
     mask_dir: Path | None = None       # write per-view masks as PNG here
     depth_line: str = "interval"
     workers: int | None = None         # processes checking views in parallel (None: one per core)
-    # the plane an object stands on, dropped (support_plane: by default only where the cameras ring an object); None: kept
+    # the plane an object stands on, dropped (support_plane: by default where the cameras ring an object); None: kept
     support_plane: PlaneOptions | None = field(default_factory=PlaneOptions)
 
     def validate(self) -> "FuseOptions":
@@ -110,7 +110,7 @@ class FuseReport:
     points: int = 0
     per_view: dict = field(default_factory=dict)
     seconds: dict = field(default_factory=dict)
-    support_plane: dict | None = None  # with FuseOptions.support_plane: the plane found and the points it took, or why none
+    support_plane: dict | None = None  # with FuseOptions.support_plane: the plane and the points it took, or why none
 
 
 @dataclass
@@ -151,8 +151,9 @@ _REMAP_ROW = 1024      # cv2.remap takes maps of at most 32767 columns: points g
 def consistency(ref: ViewMaps, src: ViewMaps, pixels: RefPixels, error: bool = True):
     """Re-projection error (px) and relative depth difference of the reference ``pixels`` (see
     :func:`mask_to_pixels`) against one source, plus their re-projected depths: three ``(M,)``
-    float32 arrays (``inf`` where the source has no depth there; without ``error`` the first is
-    None, which saves a third of the arithmetic where only the depths are wanted).
+    float32 arrays (error and difference ``inf`` where the source has no depth there, the depth then
+    meaningless; without ``error`` the first is None, which takes about 40 % less time where only the
+    depths are wanted).
 
     Every pixel is checked on its own, so the pixels go through in blocks of ``CHECK_BLOCK``: a
     dozen element-wise passes over all of them at once went to memory and back each time, and

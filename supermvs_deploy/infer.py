@@ -42,6 +42,7 @@ before any work. Fusion then gives the background no points.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import math
 import statistics
@@ -196,21 +197,19 @@ def move_network_maps(out: Path):
 
 
 def consensus_sources(vid: int, pairs: dict, opts: InferOptions) -> list[int]:
-    """The views whose network maps correct reference ``vid``'s (:mod:`~supermvs_deploy.consensus`):
-    its own map's sources, or the pair list's first ``opts.consensus.sources``."""
+    """The views whose maps correct reference ``vid``'s in each consensus round
+    (:mod:`~supermvs_deploy.consensus`): its own map's sources, or the pair list's first
+    ``opts.consensus.sources``."""
     n = opts.consensus.sources
     return map_views(vid, pairs, opts.views)[1:] if n is None else [s for s, _ in pairs.get(vid, [])][:n]
 
 
 CONSENSUS_RECORD = "consensus.json"
-
-
 CONSENSUS_SCRATCH = "consensus_rounds"  # the maps of the rounds before the last, during the pass
 
 
 def consensus_maps(out: str | Path, vids: list[int], sources: dict, max_diff: float, threads: int | None = None,
-                   progress: bool = False, read: str = NETWORK_DEPTH_DIR, write: str = "depth",
-                   desc: str = "consensus") -> list[int]:
+                   progress: bool = False, *, read: str, write: str, desc: str) -> list[int]:
     """Writes ``out/write`` of each view of ``vids``: its map in ``out/read`` after the consensus with
     the maps there of ``sources[vid]`` (all present). Run locally or as a cluster's task (a re-run
     writes the same maps). Returns ``vids``."""
@@ -227,11 +226,21 @@ def consensus_maps(out: str | Path, vids: list[int], sources: dict, max_diff: fl
 
 
 def reach(vids, sources: dict, hops: int) -> set[int]:
-    """``vids`` and the views ``hops`` steps of ``sources`` away from them."""
+    """``vids`` and the views up to ``hops`` steps of ``sources`` away from them."""
     seen = set(vids)
     for _ in range(hops):
         seen |= {s for v in seen for s in sources[v]}
     return seen
+
+
+def consensus_is_whole(out: Path, vids, opts: InferOptions) -> bool:
+    """Whether ``out``'s last consensus pass had ``opts``' options and ended with a map of each of
+    ``vids`` (a pass killed part way leaves them out of its record)."""
+    try:
+        record = json.loads((out / CONSENSUS_RECORD).read_text())
+        return record["options"] == asdict(opts.consensus) and all(str(v) in record["made_from"] for v in vids)
+    except (OSError, ValueError, KeyError, TypeError):
+        return False
 
 
 def write_consensus(out: Path, pairs: dict, opts: InferOptions, progress: bool = False, make=None) -> float:
@@ -239,8 +248,8 @@ def write_consensus(out: Path, pairs: dict, opts: InferOptions, progress: bool =
     map with its sources' (those with finished maps), ``opts.consensus.rounds`` times; a copy of the
     network's maps with ``opts.consensus.sources`` 0. A view's consensus map is kept where
     ``consensus.json`` says it was made with these options from the same network maps (sizes and
-    modification times) of the views it draws on (itself and those ``rounds`` steps of sources
-    away) and the same sources of those it draws on through; the record is rewritten without the
+    modification times) of the views it draws on (itself and those up to ``rounds`` steps of sources
+    away) and the same sources of those it draws on through (a SHA-256 of them all); the record is rewritten without the
     views about to be redone before any is, so a killed pass resumes without trusting a map of other
     settings. The rounds before the last write to ``CONSENSUS_SCRATCH/roundN/``, only for the views
     the next round needs, and the folder goes when the pass ends. A consensus map whose network map is
@@ -258,9 +267,11 @@ def write_consensus(out: Path, pairs: dict, opts: InferOptions, progress: bool =
     rounds = opts.consensus.rounds if any(sources.values()) else 1  # without sources a round is a copy
     stats = {v: (out / NETWORK_DEPTH_DIR / f"{v:08d}.pfm").stat() for v in done}  # each map once, not per use
 
-    def stamp(v):  # what the consensus map of v is made from
-        return {"sources": {str(u): sources[u] for u in sorted(reach([v], sources, rounds - 1))},
-                "maps": [[u, stats[u].st_size, stats[u].st_mtime_ns] for u in sorted(reach([v], sources, rounds))]}
+    def stamp(v):  # what the consensus map of v is made from: a digest, as the views grow with the rounds
+        draws_on = sorted(reach([v], sources, rounds))
+        made = json.dumps([{u: sources[u] for u in sorted(reach([v], sources, rounds - 1))},
+                           [[u, stats[u].st_size, stats[u].st_mtime_ns] for u in draws_on]])
+        return {"sources": sources[v], "draws_on": draws_on, "sha256": hashlib.sha256(made.encode()).hexdigest()}
 
     try:
         before = json.loads((out / CONSENSUS_RECORD).read_text())

@@ -35,7 +35,8 @@ from .colmap_import import ImportOptions, import_colmap, locate_model
 from .errors import OptionsError, SceneError
 from .formats import write_text_atomic
 from .fusion import FuseOptions, fuse
-from .infer import InferOptions, infer_scene, made_with, read_made_with, stale_maps, view_is_finished
+from .infer import (InferOptions, consensus_is_whole, infer_scene, made_with, read_made_with, stale_maps,
+                    view_is_finished)
 from .report import build_report
 from .scene import read_scene
 from .sfm import PHOTO_EXTENSIONS, SfmOptions, advice, list_photos, run_sfm
@@ -202,7 +203,8 @@ def reconstruct(input_path, workspace, opts: ReconstructOptions | None = None, o
         {**recorded, "overwrite": opts.infer.overwrite, "consensus": _plain(opts.infer.consensus)}, opts.infer)
     maps = _maps_record(run_dir)
     finished = same and _same_options({**recorded, "overwrite": opts.infer.overwrite}, opts.infer) and \
-        not maps.get("overwriting") and all(view_is_finished(run_dir, vid) for vid in scene.ids)
+        not maps.get("overwriting") and all(view_is_finished(run_dir, vid) for vid in scene.ids) and \
+        consensus_is_whole(run_dir, scene.ids, opts.infer)  # not a pass of other options killed since
 
     def infer():
         backend, info = open_backend()

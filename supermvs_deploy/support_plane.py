@@ -13,7 +13,9 @@ or most points behind it) has no support plane, and the cloud is left whole.
 A room's floor and a relief's base pass that test too, so by default (``when="auto"``) the plane is
 looked for only where the cameras ring one object (:func:`cameras_to_ring`): they aim at one point
 and stand around it over a wide angle, as a turntable, a DTU rig or a walk around an object do; a
-forward-facing set of views, a walk through a room or along a facade does not.
+forward-facing set of views, a walk through a room or along a facade does not. The test sees only
+the poses: any views converging on one point from 60 degrees apart or more count, a relief or a
+room shot from far apart towards its middle too (``--support-plane keep`` for those).
 
 Conventions: world coordinates in the scene's units; camera centres from world-to-camera
 extrinsics (:attr:`~supermvs_deploy.scene.Camera.center`, optical axes
@@ -36,6 +38,7 @@ ITERATIONS = 1000         # RANSAC draws
 FIT_SEED = 0              # the same cloud always gives the same plane
 WHEN = ("auto", "always")
 RING_SAMPLE = 1000        # cameras the ring's spread is measured on (pairs grow with the square)
+FRONT_SHARE = 0.9         # the ring's aim must be in front of this share of the cameras
 
 
 @dataclass
@@ -52,7 +55,8 @@ class PlaneOptions:
 
     def validate(self) -> "PlaneOptions":
         if self.when not in WHEN:
-            raise OptionsError(f"support_plane.when (--support-plane): one of {WHEN}, got {self.when!r}")
+            raise OptionsError(f"support_plane.when: 'auto' or 'always' (--support-plane auto or drop), "
+                               f"got {self.when!r}")
         if not (math.isfinite(self.distance) and 0 < self.distance < 1):
             raise OptionsError(f"support_plane.distance (--plane-distance): a share of the camera distance in "
                                f"(0, 1), got {self.distance}")
@@ -72,7 +76,8 @@ def cameras_to_ring(centres: np.ndarray, axes: np.ndarray):
     aim at: ``(aim (3,), spread, off)``, the point nearest to every axis (least squares), the largest
     angle between two cameras seen from it and the median angle between a camera's axis and its
     direction to it (both in degrees). None with fewer than 2 cameras, for axes (near) parallel (no
-    one point they aim at) and where the point is not in front of every camera."""
+    one point they aim at) and where the point is behind more than ``1 - FRONT_SHARE`` of the cameras
+    (a stray photo of something else is not enough to undo a ring)."""
     centres = np.asarray(centres, np.float64).reshape(-1, 3)
     axes = np.asarray(axes, np.float64).reshape(-1, 3)
     if len(centres) < 2 or not (np.isfinite(centres).all() and np.isfinite(axes).all()):
@@ -85,7 +90,7 @@ def cameras_to_ring(centres: np.ndarray, axes: np.ndarray):
     to_aim = aim - centres
     dist = np.linalg.norm(to_aim, axis=1)
     ahead = (to_aim * axes).sum(1)
-    if not (ahead > 1e-9 * dist.max()).all():
+    if (ahead > 1e-9 * dist.max()).mean() < FRONT_SHARE:
         return None
     off = np.degrees(np.arccos(np.clip(ahead / dist, -1, 1)))
     seen = -to_aim / dist[:, None]  # the cameras' directions from the aim
@@ -99,7 +104,7 @@ def ring_refusal(centres: np.ndarray, axes: np.ndarray, opts: PlaneOptions) -> s
     (:func:`cameras_to_ring`, ``opts``' thresholds), in words; None where they do."""
     ring = cameras_to_ring(centres, axes)
     if ring is None:
-        return "the cameras aim at no one point in front of them all: not an object capture"
+        return "the cameras aim at no one point in front of them: not an object capture"
     _, spread, off = ring
     if off > opts.max_aim:
         return (f"the cameras do not aim at one point: their axes pass it {off:.0f} degrees off, "

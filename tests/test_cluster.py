@@ -110,9 +110,9 @@ def test_cluster_run_matches_a_single_process_run(cluster, exported, scene, sing
     assert again.processed == [5]
     _same_maps(single, tmp_path / "run", 8)
     record = json.loads((tmp_path / "run" / "consensus.json").read_text())
-    redone = {int(v) for v, m in record["made_from"].items() if any(u == 5 for u, *_ in m["maps"])}
+    redone = {int(v) for v, m in record["made_from"].items() if 5 in m["draws_on"]}
     assert record["redone"] == len(redone) < 8  # view 5 and the views that draw on it
-    first = redone | {s for v in redone for s in record["made_from"][str(v)]["sources"][str(v)]}
+    first = redone | {s for v in redone for s in record["made_from"][str(v)]["sources"]}
     run = json.loads((tmp_path / "run" / "run.json").read_text())
     assert run["cluster"]["consensus_tasks"] == -(-len(first) // 3) + -(-len(redone) // 3)  # round 1, then 2
 

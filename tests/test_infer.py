@@ -53,7 +53,7 @@ def test_run_folder_layout_and_resume(exported, synth_scene, tmp_path):
     assert infer_scene(synth_scene, out, backend, InferOptions(views=3, consensus=own), progress=False).processed == [4]
     # the consensus maps that draw on its map (through their sources and theirs) are made again, no other
     consensus = json.loads((out / "consensus.json").read_text())
-    drawing = {int(v) for v, m in consensus["made_from"].items() if any(u == 4 for u, *_ in m["maps"])}
+    drawing = {int(v) for v, m in consensus["made_from"].items() if 4 in m["draws_on"]}
     assert consensus["redone"] == len(drawing) and 4 in drawing and len(drawing) < 6
     for v in set(range(6)) - drawing:
         assert os.stat(out / "depth" / f"{v:08d}.pfm").st_mtime_ns == stamps[v]
@@ -70,7 +70,8 @@ def test_run_folder_layout_and_resume(exported, synth_scene, tmp_path):
         path = out / kind / f"{vid:08d}.pfm"
         path.write_bytes(path.read_bytes()[:-4])
     warnings = []
-    rep4 = infer_scene(synth_scene, out, backend, InferOptions(views=3, consensus=own), progress=False, warn=warnings.append)
+    rep4 = infer_scene(synth_scene, out, backend, InferOptions(views=3, consensus=own), progress=False,
+                       warn=warnings.append)
     assert rep4.processed == [1, 3] and read_pfm(out / "confidence" / "00000003.pfm").shape == depth.shape
     assert [w for w in warnings if "not whole" in w] == [
         f"warning: {out / NET / f'{v:08d}.pfm'} or its confidence map is not whole; computing view {v} again"
@@ -137,8 +138,9 @@ def test_each_consensus_round_works_on_the_maps_of_the_round_before(synth_scene,
         write_pfm(out / "confidence" / f"{v:08d}.pfm", np.ones_like(d))
 
     def maps(folder):
-        return {v: ViewMaps(read_pfm(out / folder / f"{v:08d}.pfm"), read_cam(out / "cams" / f"{v:08d}_cam.txt").intrinsic,
-                            read_cam(out / "cams" / f"{v:08d}_cam.txt").extrinsic) for v in range(6)}
+        cams = {v: read_cam(out / "cams" / f"{v:08d}_cam.txt") for v in range(6)}
+        return {v: ViewMaps(read_pfm(out / folder / f"{v:08d}.pfm"), cams[v].intrinsic, cams[v].extrinsic)
+                for v in range(6)}
 
     opts = InferOptions(consensus=ConsensusOptions(sources=3, rounds=2))
     infer.write_consensus(out, pairs, opts)

@@ -91,6 +91,18 @@ def test_a_second_run_does_nothing_and_a_changed_step_reruns_alone(reconstructed
     assert [s for s, v in dense.steps.items() if v["status"] == "ran"] == ["export", "report"]
     assert len(json.loads((ws / "dense" / "export.json").read_text())["views"]) == 10
     assert pycolmap.Reconstruction(str(ws / "dense" / "sparse")).num_reg_images() == 10
+    from supermvs_deploy.infer import write_consensus
+    from supermvs_deploy.scene import read_pair
+
+    def killed(*args, **kwargs):
+        raise RuntimeError("killed")
+
+    with pytest.raises(RuntimeError):  # a pass of other options (supermvs-infer by hand) killed on the run folder
+        write_consensus(ws / "run", read_pair(ws / "run" / "pair.txt"),
+                        replace(opts.infer, consensus=ConsensusOptions(sources=2)), make=killed)
+    again = reconstruct(photos, ws, opts, open_backend=_backend(calls), model_name="bundled", progress=False,
+                        warn=lambda m: None)
+    assert again.steps["infer"]["status"] == "ran" and [p.stat().st_mtime_ns for p in network] == stamps
 
 
 def _column_masks(folder, names, shape, columns):

@@ -119,6 +119,11 @@ def test_a_ring_of_cameras_aimed_at_an_object_is_found_in_any_orientation_and_un
     np.testing.assert_allclose(aim, [0, 0, 40], atol=1e-6)
     assert off < 1e-6 and 95 < spread < 110  # opposite cameras 400-450 above a table, 450 out
     assert ring_refusal(centres, _aimed(centres), PlaneOptions()) is None
+    stray = _aimed(centres)
+    stray[5] *= -1  # one photo of something else (under a tenth of them): still a ring
+    assert ring_refusal(centres, stray, PlaneOptions()) is None
+    stray[6] *= -1
+    assert "no one point in front of them" in ring_refusal(centres, stray, PlaneOptions())
     turn = rotation((0.7, -0.4, 0.9))
     for scale in (0.001, 1000.0):
         moved = cameras_to_ring(_moved(centres, scale), _aimed(centres) @ turn.T)
