@@ -249,9 +249,9 @@ def write_consensus(out: Path, pairs: dict, opts: InferOptions, progress: bool =
     network's maps with ``opts.consensus.sources`` 0. A view's consensus map is kept where
     ``consensus.json`` says it was made with these options from the same network maps (sizes and
     modification times) of the views it draws on (itself and those up to ``rounds`` steps of sources
-    away) and the same sources of those it draws on through (a SHA-256 of them all); the record is rewritten without the
-    views about to be redone before any is, so a killed pass resumes without trusting a map of other
-    settings. The rounds before the last write to ``CONSENSUS_SCRATCH/roundN/``, only for the views
+    away) and the same sources of those it draws on through (a SHA-256 of them all); the record is
+    rewritten without the views about to be redone before any is, so a killed pass resumes without
+    trusting a map of other settings. The rounds before the last write to ``CONSENSUS_SCRATCH/roundN/``, only for the views
     the next round needs, and the folder goes when the pass ends. A consensus map whose network map is
     gone (an ``overwrite`` run removed it) goes too; one of a view left out of ``pairs`` this time (its
     image unreadable) stays. ``make(jobs, sources, max_diff, read=, write=, desc=)`` writes the maps of the
