@@ -470,7 +470,7 @@ def sfm_cmd(photos, out, max_image_size, max_features, matcher, video, camera_mo
 @click.option("--conf", default=0.5, show_default=True, help="Fusion: keep confidence above this.")
 @click.option("--min-views", default=3, show_default=True, help="Fusion: views that must agree, the reference included.")
 @click.option("--support-plane", type=click.Choice(["auto", "drop", "keep"]), default="auto", show_default=True,
-              help=f"Fusion: {SUPPORT_PLANE_HELP[0].lower()}{SUPPORT_PLANE_HELP[1:]}")
+              help=f"Fusion (as supermvs-fuse's). {SUPPORT_PLANE_HELP}")
 @click.option("--colmap-dense", is_flag=True, help="Also write WS/dense, a COLMAP dense workspace of the depth maps.")
 @click.option("--masks", default=None,
               help="Object masks, so the background gets no points: NAME.png for each photo or COLMAP image NAME "

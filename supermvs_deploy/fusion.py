@@ -178,7 +178,7 @@ def consistency(ref: ViewMaps, src: ViewMaps, pixels: RefPixels, error: bool = T
 # A depth near float32's limit (a damaged map) overflows to inf or NaN here, which fails every
 # comparison below: the pixel is inconsistent, as it should be, without NumPy's warnings.
 @np.errstate(over="ignore", invalid="ignore", divide="ignore")
-def _check_block(src_depth_and_valid, fwd, back, u, v, d, error: bool = True):
+def _check_block(src_depth_and_valid, fwd, back, u, v, d, error: bool):
     """:func:`consistency` of the pixels ``u``, ``v`` with depths ``d`` ``(m,)``: ``(err, diff, zr)``, or
     ``(diff, zr)`` without ``error``."""
     import cv2

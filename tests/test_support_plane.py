@@ -96,8 +96,10 @@ def test_options_name_the_bad_field():
         PlaneOptions(distance=float("nan")).validate()
     with pytest.raises(OptionsError, match="min_share"):
         PlaneOptions(min_share=1.0).validate()
-    with pytest.raises(OptionsError, match="above_share"):
-        PlaneOptions(above_share=-0.1).validate()
+    for kwargs, field in (({"above_share": -0.1}, "above_share"), ({"when": "never"}, "--support-plane"),
+                          ({"min_spread": 0}, "min_spread"), ({"max_aim": 90}, "max_aim")):
+        with pytest.raises(OptionsError, match=field):
+            PlaneOptions(**kwargs).validate()
 
 
 def test_points_that_are_not_finite_are_left_out_and_too_few_points_have_no_plane():
@@ -156,12 +158,3 @@ def test_a_real_dtu_rig_rings_its_object_and_a_walk_through_a_room_does_not():
 
     assert ring_refusal(*rig(DTU_SCAN), PlaneOptions()) is None
     assert "not an object capture" in ring_refusal(*rig(HOLOLENS), PlaneOptions())
-
-
-def test_ring_options_name_the_bad_field():
-    with pytest.raises(OptionsError, match="--support-plane"):
-        PlaneOptions(when="never").validate()
-    with pytest.raises(OptionsError, match="min_spread"):
-        PlaneOptions(min_spread=0).validate()
-    with pytest.raises(OptionsError, match="max_aim"):
-        PlaneOptions(max_aim=90).validate()
