@@ -311,13 +311,16 @@ CONSENSUS_HELP = ("Each depth map in depth/ is the median of the network's map (
                   "its sources' maps seen from it, where they lie within 10 % of it: the pair list's first N "
                   "(default 6), none with 0.")
 CONSENSUS_ROUNDS_HELP = "Consensus passes, each on the maps of the one before (default 2)."
+CONSENSUS_WINDOW_HELP = ("Each consensus pass ends with a median over this many pixels square, where all of them "
+                         "have depth: 1 (none), 3 or 5 (default).")
 
 
-def _consensus(sources: int | None, rounds: int | None):
-    """``--consensus-sources`` and ``--consensus-rounds`` as ConsensusOptions (unset: its defaults)."""
+def _consensus(sources: int | None, rounds: int | None, window: int | None):
+    """``--consensus-sources``, ``--consensus-rounds`` and ``--consensus-window`` as ConsensusOptions
+    (unset: its defaults)."""
     from supermvs_deploy.consensus import ConsensusOptions
 
-    given = {k: v for k, v in (("sources", sources), ("rounds", rounds)) if v is not None}
+    given = {k: v for k, v in (("sources", sources), ("rounds", rounds), ("window", window)) if v is not None}
     return ConsensusOptions(**given)
 SOURCE_SCALE_HELP = ("Sources that image the scene at more than this factor of the view's own scale (either way) "
                      "go after the others in its pair list; 0 keeps pair.txt's order. Default: 1.25.")
@@ -355,6 +358,7 @@ SOURCE_SCALE_HELP = ("Sources that image the scene at more than this factor of t
 @click.option("--source-scale", type=float, default=None, help=SOURCE_SCALE_HELP)
 @click.option("--consensus-sources", type=int, default=None, help=CONSENSUS_HELP)
 @click.option("--consensus-rounds", type=int, default=None, help=CONSENSUS_ROUNDS_HELP)
+@click.option("--consensus-window", type=int, default=None, help=CONSENSUS_WINDOW_HELP)
 @click.option("--cluster", default=None,
               help="Run on a Ray cluster: ray://HOST:PORT (Ray Client), HOST:PORT of its head, or auto (a cluster this "
                    "machine belongs to). The scene, the model, --masks and --out must be paths every node sees.")
@@ -365,8 +369,8 @@ SOURCE_SCALE_HELP = ("Sources that image the scene at more than this factor of t
 @click.option("--group-size", default=8, show_default=True,
               help="Consecutive references per Ray task (they share their views' features); views per consensus task.")
 def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite, sampler, threads, depth_line,
-              engine, precision, feature_cache_mb, masks, source_scale, consensus_sources, consensus_rounds, cluster,
-              cluster_workers, worker_cpus, group_size):
+              engine, precision, feature_cache_mb, masks, source_scale, consensus_sources, consensus_rounds,
+              consensus_window, cluster, cluster_workers, worker_cpus, group_size):
     """Depth and confidence maps for every view of a scene."""
     from supermvs_deploy.infer import InferOptions, infer_scene
     from supermvs_deploy.scene import read_scene
@@ -375,7 +379,7 @@ def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite
 
     opts = InferOptions(views=views, max_size=_size(max_size, "--max-size"), overwrite=overwrite, depth_line=depth_line,
                         feature_cache_mb=feature_cache_mb, masks=masks, source_scale=_source_scale(source_scale),
-                        consensus=_consensus(consensus_sources, consensus_rounds)).validate()
+                        consensus=_consensus(consensus_sources, consensus_rounds, consensus_window)).validate()
     if not cluster:
         # a cluster option without --cluster would be ignored: the user most likely forgot --cluster
         ctx = click.get_current_context()
@@ -466,6 +470,7 @@ def sfm_cmd(photos, out, max_image_size, max_features, matcher, video, camera_mo
 @click.option("--source-scale", type=float, default=None, help=SOURCE_SCALE_HELP)
 @click.option("--consensus-sources", type=int, default=None, help=CONSENSUS_HELP)
 @click.option("--consensus-rounds", type=int, default=None, help=CONSENSUS_ROUNDS_HELP)
+@click.option("--consensus-window", type=int, default=None, help=CONSENSUS_WINDOW_HELP)
 @_sfm_flags
 @click.option("--conf", default=0.5, show_default=True, help="Fusion: keep confidence above this.")
 @click.option("--min-views", default=3, show_default=True, help="Fusion: views that must agree, the reference included.")
@@ -480,8 +485,8 @@ def sfm_cmd(photos, out, max_image_size, max_features, matcher, video, camera_mo
 @click.option("--device", type=click.Choice(["cpu", "cuda"]), default="cpu", show_default=True)
 @click.option("--threads", type=int, default=None, help="CPU threads (default: all cores).")
 def reconstruct_cmd(input_path, out, model, views, max_size, source_scale, consensus_sources, consensus_rounds,
-                    max_image_size, max_features, matcher, video, camera_mode, guided_matching, conf, min_views,
-                    support_plane, colmap_dense, masks, engine, precision, device, threads):
+                    consensus_window, max_image_size, max_features, matcher, video, camera_mode, guided_matching, conf,
+                    min_views, support_plane, colmap_dense, masks, engine, precision, device, threads):
     """A folder of photos, a COLMAP workspace or an MVSNet scene to WS/fused.ply: runs what is needed
     (sfm, import, infer, fuse), each step skipped when it is already done, and prints a summary."""
     from pathlib import Path
@@ -495,7 +500,7 @@ def reconstruct_cmd(input_path, out, model, views, max_size, source_scale, conse
     opts = ReconstructOptions(
         sfm=_sfm_options(max_image_size, max_features, matcher, video, camera_mode, guided_matching, threads),
         infer=InferOptions(views=views, max_size=_size(max_size, "--max-size"), source_scale=_source_scale(source_scale),
-                           consensus=_consensus(consensus_sources, consensus_rounds)),
+                           consensus=_consensus(consensus_sources, consensus_rounds, consensus_window)),
         fuse=FuseOptions(conf=conf, min_views=min_views, support_plane=_support_plane(support_plane)),
         colmap_dense=colmap_dense, masks=masks).validate()
 

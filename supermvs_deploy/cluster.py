@@ -129,11 +129,11 @@ class RayConsensus:
         self.task = ray.remote(num_cpus=copts.worker_cpus, max_retries=CONSENSUS_RETRIES)(consensus_maps)
         self.tasks = 0
 
-    def __call__(self, jobs: list[int], sources: dict, max_diff: float, read: str, write: str, desc: str):
+    def __call__(self, jobs: list[int], sources: dict, consensus, read: str, write: str, desc: str):
         from tqdm import tqdm
 
         ray, copts = self.ray, self.copts
-        pending = [self.task.remote(str(self.out.resolve()), group, {v: sources[v] for v in group}, max_diff,
+        pending = [self.task.remote(str(self.out.resolve()), group, {v: sources[v] for v in group}, consensus,
                                     copts.worker_cpus, read=read, write=write, desc=desc)
                    for group in groups_of(jobs, copts.group_size)]
         self.tasks += len(pending)

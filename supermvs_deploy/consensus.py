@@ -8,15 +8,18 @@ point (:func:`~supermvs_deploy.fusion.consistency`: the pixel is projected into 
 own depth, the source's depth is sampled there and that 3D point re-projected into the reference),
 counting a source only where its depth there lies within ``max_diff`` of the reference's (relative):
 beyond that a source mostly sees another surface (an occluder, a point off the reference's edge).
-Pixels without depth stay without; the confidence maps are left as the network made them. The
-pass runs ``rounds`` times, each on the maps the round before made (the first on the network's), so
-a view's map comes to draw on its sources' sources too.
+Each round's map then takes the median of each pixel's ``window`` x ``window`` neighbourhood
+(:func:`depth_to_window_median`; where all of it has depth): the network's maps carry pixel-sized
+speckle that the views share too little of for the median across them to remove. Pixels without
+depth stay without; the confidence maps are left as the network made them. The pass runs
+``rounds`` times, each on the maps the round before made (the first on the network's), so a view's
+map comes to draw on its sources' sources too.
 
-Measured (bundled model, 6 sources, 2 rounds): hololens-000 median error 1.003 -> 0.872 % of the
-range, within 1 % 49.9 -> 53.3 %; two scenes of the held-out HoloLens frames built the same way
-1.238 -> 1.108 % and 1.132 -> 0.972 %; relief scenes 0.300 / 0.289 / 0.269 -> 0.172 / 0.174 / 0.154 %
-(one round of each map's own 4 sources: 0.910 %, 52.4 %; 1.148, 1.002 %; 0.181 / 0.182 / 0.163 %;
-README, `supermvs-infer`). Fusion reads the network's maps: fusing consensus maps, whose errors
+Measured (bundled model, 6 sources, 2 rounds, window 5): hololens-000 median error 1.003 -> 0.848 % of
+the range, within 1 % 49.9 -> 54.0 %; two scenes of the held-out HoloLens frames built the same way
+1.238 -> 1.065 % and 1.132 -> 0.919 %; relief scenes 0.300 / 0.289 / 0.269 -> 0.143 / 0.148 / 0.123 %
+(without the window: 0.872 %, 53.3 %; 1.108, 0.972 %; 0.172 / 0.174 / 0.154 %; README,
+`supermvs-infer`). Fusion reads the network's maps: fusing consensus maps, whose errors
 the consensus has made alike across views, gave fused clouds of lower F-score.
 
 Conventions as in :mod:`supermvs_deploy.fusion`: world-to-camera extrinsics, pixel centres at
@@ -39,6 +42,11 @@ from .fusion import CHECK_BLOCK, ViewMaps, mask_to_pixels, source_checks
 MAX_DIFF = 0.1  # a source counts where its depth is within this share of the reference's
 SOURCES = 6     # the pair list's first 6: as good as 10 on the held-out scenes after 2 rounds, 0.75x the time
 ROUNDS = 2
+# Wider windows measured better still on the scenes above (7: hololens-000 54.4 % within 1 %, 9: 54.8 %)
+# but erase structures thinner than half the window, which pixel-counted figures hardly see; 5 is
+# also the widest OpenCV's median takes on float maps.
+WINDOWS = (1, 3, 5)
+WINDOW = 5
 
 
 @dataclass
@@ -46,12 +54,16 @@ class ConsensusOptions:
     sources: int | None = SOURCES   # sources per map (the pair list's first); None: the map's own; 0: no consensus
     max_diff: float = MAX_DIFF
     rounds: int = ROUNDS            # passes, each on the maps of the one before
+    window: int = WINDOW            # each round's spatial median, window x window pixels (1: none)
 
     def validate(self) -> "ConsensusOptions":
         if self.sources is not None and self.sources < 0:
             raise OptionsError(f"consensus sources: 0 (none) or more, got {self.sources}")
         if self.rounds < 1:
             raise OptionsError(f"consensus rounds (--consensus-rounds): 1 or more, got {self.rounds}")
+        if self.window not in WINDOWS:
+            raise OptionsError(f"consensus window (--consensus-window): one of {', '.join(map(str, WINDOWS))}, "
+                               f"got {self.window}")
         if not (math.isfinite(self.max_diff) and self.max_diff > 0):
             raise OptionsError(f"consensus max_diff: a positive share, got {self.max_diff}")
         return self
@@ -89,10 +101,25 @@ def median_of_candidates(candidates) -> np.ndarray:
     return ((z[(k - 1) // 2, cols] + z[k // 2, cols]) * 0.5).astype(np.float32)
 
 
+def depth_to_window_median(depth: np.ndarray, window: int = WINDOW) -> np.ndarray:
+    """The median of each pixel's ``window`` x ``window`` neighbourhood of ``depth`` ``(H, W)`` (edges
+    replicated), where all of it has depth; elsewhere the pixel's own (0 stays 0: a neighbour without
+    depth would pull the median towards 0): float32 ``(H, W)``."""
+    import cv2
+
+    depth = np.ascontiguousarray(depth, np.float32)
+    if window == 1:
+        return depth.copy()
+    whole = cv2.erode((depth > 0).astype(np.uint8), np.ones((window, window), np.uint8),
+                      borderType=cv2.BORDER_REPLICATE)
+    return np.where(whole > 0, cv2.medianBlur(depth, window), depth)
+
+
 def depth_to_consensus(ref: ViewMaps, sources: list[ViewMaps], max_diff: float = MAX_DIFF,
-                       threads: int | None = None) -> np.ndarray:
-    """``ref``'s depth ``(H, W)`` after the consensus with ``sources`` (see the module's docstring):
-    float32, 0 where ``ref`` has no depth. ``threads``: sources checked at once (default: one a core)."""
+                       window: int = WINDOW, threads: int | None = None) -> np.ndarray:
+    """``ref``'s depth ``(H, W)`` after the consensus with ``sources`` and the ``window`` median (see the
+    module's docstring): float32, 0 where ``ref`` has no depth; without sources ``ref``'s depth as it
+    is. ``threads``: sources checked at once (default: one a core)."""
     valid = ref.depth > 0
     if not valid.any() or not sources:
         return ref.depth.copy()
@@ -105,4 +132,4 @@ def depth_to_consensus(ref: ViewMaps, sources: list[ViewMaps], max_diff: float =
         fused[part] = median_of_candidates(rows)
     out = np.zeros_like(ref.depth)
     out[valid] = fused
-    return out
+    return depth_to_window_median(out, window)

@@ -208,11 +208,12 @@ CONSENSUS_RECORD = "consensus.json"
 CONSENSUS_SCRATCH = "consensus_rounds"  # the maps of the rounds before the last, during the pass
 
 
-def consensus_maps(out: str | Path, vids: list[int], sources: dict, max_diff: float, threads: int | None = None,
-                   progress: bool = False, *, read: str, write: str, desc: str) -> list[int]:
-    """Writes ``out/write`` of each view of ``vids``: its map in ``out/read`` after the consensus with
-    the maps there of ``sources[vid]`` (all present). Run locally or as a cluster's task (a re-run
-    writes the same maps). Returns ``vids``."""
+def consensus_maps(out: str | Path, vids: list[int], sources: dict, copts: ConsensusOptions,
+                   threads: int | None = None, progress: bool = False, *, read: str, write: str,
+                   desc: str) -> list[int]:
+    """Writes ``out/write`` of each view of ``vids``: its map in ``out/read`` after one round of the
+    consensus of ``copts`` with the maps there of ``sources[vid]`` (all present). Run locally or as a
+    cluster's task (a re-run writes the same maps). Returns ``vids``."""
     from tqdm import tqdm
 
     out = Path(out)
@@ -220,7 +221,8 @@ def consensus_maps(out: str | Path, vids: list[int], sources: dict, max_diff: fl
     most = max((len(sources[v]) for v in vids), default=0)
     maps = RunMaps(out, FuseOptions(depth_dir=read), cache_size=most + 4)  # views in order: few reads
     for vid in tqdm(vids, desc=desc, unit="view", disable=not progress or not vids):
-        depth = depth_to_consensus(maps.maps(vid), [maps.maps(s) for s in sources[vid]], max_diff, threads)
+        depth = depth_to_consensus(maps.maps(vid), [maps.maps(s) for s in sources[vid]], copts.max_diff,
+                                   copts.window, threads)
         write_pfm(out / write / f"{vid:08d}.pfm", depth)
     return vids
 
@@ -254,7 +256,7 @@ def write_consensus(out: Path, pairs: dict, opts: InferOptions, progress: bool =
     trusting a map of other settings. The rounds before the last write to ``CONSENSUS_SCRATCH/roundN/``, only for the views
     the next round needs, and the folder goes when the pass ends. A consensus map whose network map is
     gone (an ``overwrite`` run removed it) goes too; one of a view left out of ``pairs`` this time (its
-    image unreadable) stays. ``make(jobs, sources, max_diff, read=, write=, desc=)`` writes the maps of the
+    image unreadable) stays. ``make(jobs, sources, copts, read=, write=, desc=)`` writes the maps of the
     views ``jobs`` from folder ``read`` to ``write``, ``desc`` naming its progress bar (default
     :func:`consensus_maps` here; a cluster's tasks).
     Returns the seconds it took."""
@@ -298,7 +300,7 @@ def write_consensus(out: Path, pairs: dict, opts: InferOptions, progress: bool =
         for r in range(1, rounds + 1):  # round r: the views the rounds after it need
             vids = sorted(reach(jobs, sources, rounds - r))
             write = "depth" if r == rounds else f"{CONSENSUS_SCRATCH}/round{r}"
-            make(vids, {v: sources[v] for v in vids}, opts.consensus.max_diff, read=read, write=write,
+            make(vids, {v: sources[v] for v in vids}, opts.consensus, read=read, write=write,
                  desc=f"consensus {r}/{rounds}")
             read = write
         shutil.rmtree(scratch, ignore_errors=True)

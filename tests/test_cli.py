@@ -112,6 +112,28 @@ def test_reconstruct_takes_the_source_ranking_factor(tmp_path, monkeypatch):
     assert f"Default: {DEFAULT_SCALE_LIMIT}." in " ".join(CliRunner().invoke(cli, ["infer", "--help"]).output.split())
 
 
+def test_consensus_options_reach_infer_and_reconstruct(tmp_path, synth_scene, monkeypatch):
+    import supermvs_deploy.infer as inf
+    import supermvs_deploy.reconstruct as rec
+    from supermvs_deploy.consensus import ConsensusOptions
+
+    seen = []
+    monkeypatch.setattr(rec, "reconstruct", lambda path, out, opts, **kw: seen.append(opts.infer.consensus))
+    monkeypatch.setattr(rec, "format_summary", lambda summary: "")
+    flags = ["--consensus-sources", "3", "--consensus-rounds", "1", "--consensus-window", "1"]
+    for more in ([], flags):
+        res = CliRunner().invoke(cli, ["reconstruct", str(tmp_path), "--out", str(tmp_path / "ws")] + more)
+        assert res.exit_code == 0, res.output
+    assert seen == [ConsensusOptions(), ConsensusOptions(sources=3, rounds=1, window=1)]
+    monkeypatch.setattr(inf, "infer_scene", lambda scene, out, backend, opts, **kw: seen.append(opts.consensus))
+    res = CliRunner().invoke(cli, ["infer", "--scene", str(synth_scene), "--out", str(tmp_path / "run")] + flags)
+    assert seen[-1] == ConsensusOptions(sources=3, rounds=1, window=1), res.output
+    for command in (["infer", "--scene", str(synth_scene), "--out", str(tmp_path / "run")],
+                    ["reconstruct", str(tmp_path), "--out", str(tmp_path / "ws")]):
+        _one_line_error(CliRunner().invoke(cli, command + ["--consensus-window", "4"]),
+                        "consensus window (--consensus-window): one of 1, 3, 5, got 4")
+
+
 def test_threads_below_one_are_one_line(tmp_path, synth_scene):
     for threads in ("0", "-1"):
         _one_line_error(CliRunner().invoke(cli, ["infer", "--scene", str(synth_scene), "--out", str(tmp_path / "run"),

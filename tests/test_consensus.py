@@ -2,7 +2,8 @@ import numpy as np
 import pytest
 
 from helpers import asym_camera
-from supermvs_deploy.consensus import ConsensusOptions, depth_to_consensus, median_of_candidates, sorting_network
+from supermvs_deploy.consensus import (ConsensusOptions, depth_to_consensus, depth_to_window_median, median_of_candidates,
+                                       sorting_network)
 from supermvs_deploy.errors import OptionsError
 from supermvs_deploy.fusion import ViewMaps
 
@@ -46,7 +47,7 @@ def test_a_wrong_patch_is_corrected_by_the_sources_and_a_far_one_is_left():
     for factor, corrected in ((1.05, True), (1.3, False)):  # within max_diff (0.1) of the sources, and beyond it
         wrong = truth.copy()
         wrong[patch] *= factor
-        out = depth_to_consensus(_with_depth(views[0], wrong), views[1:])
+        out = depth_to_consensus(_with_depth(views[0], wrong), views[1:], window=1)  # across views only
         if corrected:  # three sources against the reference: the median is theirs
             np.testing.assert_allclose(out[patch], truth[patch], rtol=1e-3)
         else:  # the sources see another surface there: not counted
@@ -84,6 +85,34 @@ def test_pixels_without_depth_stay_without_and_sources_without_depth_count_nothi
     assert np.array_equal(depth_to_consensus(views[0], []), views[0].depth)
 
 
+def test_the_window_median_removes_speckle_keeps_edges_and_pixels_without_depth():
+    views = _plane_views()
+    truth = views[0].depth
+    speckled = truth.copy()
+    speckled[10, 10], speckled[30, 41:43] = truth[10, 10] * 1.5, truth[30, 41:43] * 0.7  # 1 and 2 pixels
+    step = speckled.copy()
+    step[:, 40:] *= 1.3  # a depth edge: either side keeps its depth
+    step[40:, :6] = 0  # no depth: stays so, and its neighbours keep their own depth
+    out = depth_to_window_median(step, 5)
+    expected = truth.copy()
+    expected[:, 40:] *= 1.3
+    inside = np.zeros_like(truth, bool)
+    inside[2:-2, 2:-2] = True
+    inside[38:, :8] = False  # the window reaches pixels without depth
+    np.testing.assert_allclose(out[inside], expected[inside], rtol=1e-5)  # speckle gone, the edge where it was
+    assert (out[40:, :6] == 0).all()
+    near = np.zeros_like(truth, bool)
+    near[38:, :8] = True
+    near[40:, :6] = False
+    np.testing.assert_array_equal(out[near], step[near])
+    np.testing.assert_array_equal(depth_to_window_median(speckled, 1), speckled)
+    # in the consensus: a speckle no source corrects (beyond max_diff of them) goes in the window
+    np.testing.assert_allclose(depth_to_consensus(_with_depth(views[0], speckled), views[1:])[10, 10], truth[10, 10],
+                               rtol=1e-4)
+    np.testing.assert_array_equal(depth_to_consensus(_with_depth(views[0], speckled), views[1:], window=1)[10, 10],
+                                  speckled[10, 10])
+
+
 def test_median_of_candidates():
     inf = np.inf
     cand = np.array([[1.0, 1.0, 5.0], [3.0, inf, 4.0], [2.0, inf, inf]], np.float32)
@@ -102,6 +131,7 @@ def test_options_validate():
     ConsensusOptions(sources=0).validate()
     for kwargs, field in (({"sources": -1}, "sources"), ({"max_diff": 0.0}, "max_diff"),
                           ({"max_diff": float("nan")}, "max_diff"), ({"max_diff": float("inf")}, "max_diff"),
-                          ({"rounds": 0}, "--consensus-rounds")):
+                          ({"rounds": 0}, "--consensus-rounds"), ({"window": 7}, "--consensus-window"),
+                          ({"window": 0}, "--consensus-window")):
         with pytest.raises(OptionsError, match=field):
             ConsensusOptions(**kwargs).validate()
