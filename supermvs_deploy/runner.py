@@ -459,10 +459,7 @@ class OpenVinoBackend:
         self.precision = precision
         core = ov.Core()
         # The hint stays f32: bf16 comes from the types _reduce_precision puts in the graph.
-        # Subnormal floats flushed to zero: the same maps bit for bit on a real 1152x1600 map, 0.85-0.94x
-        # its time on an AMD EPYC without AMX (README); without, each one costs the CPU a slow path.
-        props = {"INFERENCE_PRECISION_HINT": "f32", "PERFORMANCE_HINT": "LATENCY",
-                 "CPU_DENORMALS_OPTIMIZATION": True}
+        props = {"INFERENCE_PRECISION_HINT": "f32", "PERFORMANCE_HINT": "LATENCY"}
         if threads:
             props["INFERENCE_NUM_THREADS"] = threads
         self.cache_dir, self.compiled = cache_dir, {}

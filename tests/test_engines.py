@@ -22,14 +22,6 @@ def test_openvino_reads_the_same_graphs_with_fp32_parity(exported):
     assert "OpenVINO" in ov.provider
 
 
-def test_openvino_flushes_subnormals_compiled_or_from_its_cache(exported, tmp_path):
-    for cache in (None, tmp_path, tmp_path):  # compiled, compiled into the cache, imported from it
-        ov = OpenVinoBackend(exported, cache_dir=cache)
-        run_chain(ov, *synthetic_rig(3, 64, 128))
-        assert ov.requests[FUSED][1].get_compiled_model().get_property("CPU_DENORMALS_OPTIMIZATION") is True
-    assert from_cache(ov) == [True]
-
-
 def test_auto_picks_openvino_on_cpu(exported):
     assert isinstance(open_engine(exported), OpenVinoBackend)
     assert isinstance(open_engine(exported, engine="onnxruntime"), OnnxBackend)
