@@ -308,8 +308,9 @@ def _source_scale(given):
 
 VIEWS_HELP = "Views per depth map, the reference included (fewer where a view has fewer sources)."
 CONSENSUS_HELP = ("Each depth map in depth/ is the median of the network's map (kept in network_depth/) and "
-                  "its sources' maps seen from it, where they lie within 10 % of it: the pair list's first N "
-                  "(default 6), none with 0.")
+                  "its sources' maps seen from it, where they lie within 10 % of it, then the "
+                  "--consensus-window median: the pair list's first N (default 6), none with 0 (depth/ "
+                  "is then the network's maps as they are).")
 CONSENSUS_ROUNDS_HELP = "Consensus passes, each on the maps of the one before (default 2)."
 CONSENSUS_WINDOW_HELP = ("Each consensus pass ends with a median over this many pixels square, where all of them "
                          "have depth: 1 (none), 3 or 5 (default).")

@@ -103,14 +103,14 @@ def median_of_candidates(candidates) -> np.ndarray:
 
 def depth_to_window_median(depth: np.ndarray, window: int = WINDOW) -> np.ndarray:
     """The median of each pixel's ``window`` x ``window`` neighbourhood of ``depth`` ``(H, W)`` (edges
-    replicated), where all of it has depth; elsewhere the pixel's own (0 stays 0: a neighbour without
-    depth would pull the median towards 0): float32 ``(H, W)``."""
+    replicated), where all of it has finite depth; elsewhere the pixel's own (0 stays 0: a neighbour
+    without depth would pull the median towards 0): float32 ``(H, W)``."""
     import cv2
 
     depth = np.ascontiguousarray(depth, np.float32)
     if window == 1:
         return depth.copy()
-    whole = cv2.erode((depth > 0).astype(np.uint8), np.ones((window, window), np.uint8),
+    whole = cv2.erode((np.isfinite(depth) & (depth > 0)).astype(np.uint8), np.ones((window, window), np.uint8),
                       borderType=cv2.BORDER_REPLICATE)
     return np.where(whole > 0, cv2.medianBlur(depth, window), depth)
 

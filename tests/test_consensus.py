@@ -106,6 +106,24 @@ def test_the_window_median_removes_speckle_keeps_edges_and_pixels_without_depth(
     near[40:, :6] = False
     np.testing.assert_array_equal(out[near], step[near])
     np.testing.assert_array_equal(depth_to_window_median(speckled, 1), speckled)
+    v, u = np.mgrid[0:H, 0:W].astype(np.float32)
+    sloped = 2 + 0.01 * u + 0.02 * v  # linear: a symmetric window's median is its centre
+    for window in (3, 5):
+        rough = sloped.copy()
+        rough[20, 30], rough[0, 0], rough[H - 1, 17] = 9.0, 9.0, 0.5  # inside, at a corner, at an edge
+        out = depth_to_window_median(rough, window)
+        r = window // 2
+        # inner pixels whose window holds no speckle (those are one rank off: the speckle takes a place)
+        windows = np.lib.stride_tricks.sliding_window_view(rough == sloped, (window, window))
+        clear = np.zeros_like(rough, bool)
+        clear[r:-r, r:-r] = windows.all(axis=(2, 3))
+        np.testing.assert_allclose(out[clear], sloped[clear], rtol=1e-6)
+        for y, x in ((20, 30), (0, 0), (H - 1, 17)):  # each speckle replaced by a value of its slope
+            assert abs(out[y, x] - sloped[y, x]) < 0.05
+    damaged = sloped.copy()
+    damaged[5, 5] = np.inf  # as a hole: it and its window keep their own values
+    out = depth_to_window_median(damaged, 5)
+    assert out[5, 5] == np.inf and np.array_equal(out[3:8, 3:8], damaged[3:8, 3:8])
     # in the consensus: a speckle no source corrects (beyond max_diff of them) goes in the window
     np.testing.assert_allclose(depth_to_consensus(_with_depth(views[0], speckled), views[1:])[10, 10], truth[10, 10],
                                rtol=1e-4)

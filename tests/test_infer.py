@@ -3,6 +3,7 @@ import os
 import shutil
 import subprocess
 import sys
+from dataclasses import replace
 from functools import partial
 from pathlib import Path
 
@@ -61,6 +62,16 @@ def test_run_folder_layout_and_resume(exported, synth_scene, tmp_path):
     (out / "depth" / "00000005.pfm").unlink()  # killed in the consensus pass: only that pass is redone
     assert infer_scene(synth_scene, out, backend, InferOptions(views=3, consensus=own), progress=False).processed == []
     assert json.loads((out / "consensus.json").read_text())["redone"] == 1 and (out / "depth" / "00000005.pfm").is_file()
+    windowless = json.loads((out / "consensus.json").read_text())
+    del windowless["options"]["window"]  # a record from before the window: all made again
+    (out / "consensus.json").write_text(json.dumps(windowless))
+    infer_scene(synth_scene, out, backend, InferOptions(views=3, consensus=own), progress=False)
+    assert json.loads((out / "consensus.json").read_text())["redone"] == 6
+    other = replace(own, window=3)  # another window: all made again, and the maps differ
+    before = read_pfm(out / "depth" / "00000002.pfm")
+    infer_scene(synth_scene, out, backend, InferOptions(views=3, consensus=other), progress=False)
+    assert json.loads((out / "consensus.json").read_text())["redone"] == 6
+    assert not np.array_equal(read_pfm(out / "depth" / "00000002.pfm"), before)
     for damaged in ("[1, 2]", '{"options": 3, "sources": []}', "not json"):  # a damaged record: all made again
         (out / "consensus.json").write_text(damaged)
         infer_scene(synth_scene, out, backend, InferOptions(views=3, consensus=own), progress=False)
@@ -595,8 +606,6 @@ def test_sources_are_ranked_by_scale_and_an_older_folder_keeps_only_maps_with_th
     """View 3 stands far behind the others: the views of the near group take each other first (the
     run's pair.txt holds the order used); a folder from a toolkit that took pair.txt's order is
     resumed only where a finished map's views stay the same, or with --source-scale 0."""
-    from dataclasses import replace
-
     from supermvs_deploy.formats import write_pfm
     from supermvs_deploy.infer import made_with, plan_scene, write_made_with
     from supermvs_deploy.scene import read_pair, write_cam, write_pair
@@ -651,8 +660,6 @@ def test_scale_ranking_sees_the_images_as_the_network_does(tmp_path):
     """Every view of a map is resized to the reference's size: a photo from view 0's camera at twice
     the resolution (focal lengths doubled) images the scene as view 0 does there and keeps its
     place; one at the same resolution with twice the focal length (a zoom) goes last."""
-    from dataclasses import replace
-
     from supermvs_deploy.infer import plan_scene
     from supermvs_deploy.scene import write_cam, write_image, write_pair
 
