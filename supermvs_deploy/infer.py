@@ -235,14 +235,24 @@ def reach(vids, sources: dict, hops: int) -> set[int]:
     return seen
 
 
+def recorded_consensus(out: Path, opts: InferOptions) -> dict | None:
+    """``consensus.json``'s ``made_from`` (view -> what its map was made from) where the last pass had
+    ``opts``' options; None where it had others or the record is missing or not ours (damaged)."""
+    try:
+        record = json.loads((out / CONSENSUS_RECORD).read_text())
+    except (OSError, ValueError):
+        return None
+    if isinstance(record, dict) and record.get("options") == asdict(opts.consensus) \
+            and isinstance(record.get("made_from"), dict):
+        return record["made_from"]
+    return None
+
+
 def consensus_is_whole(out: Path, vids, opts: InferOptions) -> bool:
     """Whether ``out``'s last consensus pass had ``opts``' options and ended with a map of each of
     ``vids`` (a pass killed part way leaves them out of its record)."""
-    try:
-        record = json.loads((out / CONSENSUS_RECORD).read_text())
-        return record["options"] == asdict(opts.consensus) and all(str(v) in record["made_from"] for v in vids)
-    except (OSError, ValueError, KeyError, TypeError):
-        return False
+    made_from = recorded_consensus(out, opts)
+    return made_from is not None and all(str(v) in made_from for v in vids)
 
 
 def write_consensus(out: Path, pairs: dict, opts: InferOptions, progress: bool = False, make=None) -> float:
@@ -275,13 +285,7 @@ def write_consensus(out: Path, pairs: dict, opts: InferOptions, progress: bool =
                            [[u, stats[u].st_size, stats[u].st_mtime_ns] for u in draws_on]])
         return {"sources": sources[v], "draws_on": draws_on, "sha256": hashlib.sha256(made.encode()).hexdigest()}
 
-    try:
-        before = json.loads((out / CONSENSUS_RECORD).read_text())
-    except (OSError, ValueError):
-        before = None
-    # a record of other options, or not ours (damaged): every map is made again
-    made_from = (before["made_from"] if isinstance(before, dict) and before.get("options") == asdict(opts.consensus)
-                 and isinstance(before.get("made_from"), dict) else {})
+    made_from = recorded_consensus(out, opts) or {}  # other options, or no record of ours: every map made again
     now = {v: stamp(v) for v in done}
     kept = {str(v): now[v] for v in done
             if made_from.get(str(v)) == now[v] and pfm_is_whole(out / "depth" / f"{v:08d}.pfm")}
