@@ -161,7 +161,8 @@ def test_a_step_with_an_overflowing_gradient_is_skipped():
 def test_few_training_steps_then_resume_from_the_snapshot(tmp_path):
     out, snap = tmp_path / "run", tmp_path / "snap.pt"
     common = ["--out", str(out), "--mix", "synth=1", "--synth-style", "varied", "--heldout", "synth",
-              "--calibration-samples", "1", "--snapshot", str(snap), "--threads", "2"]
+              "--calibration-samples", "1", "--snapshot", str(snap), "--threads", "2",
+              "--heldout-size", "128x192"]
     assert train.main(common + ["--steps", "6", "--stop-at", "2", "--eval-every", "2",
                                 "--regression-window", "2,0,0,0", "--initial-spacing", "log_depth",
                                 "--later-spacing", "log_depth", "--ranges", "1,0.3,0.12,0.03",
@@ -209,7 +210,8 @@ def test_a_run_from_init_keeps_its_batchnorm_statistics_unless_told(tmp_path):
     for flag, kept in (([], True), (["--calibrate-batchnorm"], False)):
         out = tmp_path / ("kept" if kept else "calibrated")
         assert train.main(["--out", str(out), "--init", str(init), "--mix", "synth=1", "--heldout", "synth",
-                           "--calibration-samples", "1", "--threads", "2", "--steps", "1", "--eval-every", "1"]
+                           "--calibration-samples", "1", "--threads", "2", "--steps", "1", "--eval-every", "1",
+                           "--heldout-size", "128x192"]
                           + flag) == 0
         after = stats(out / "model.pt")  # one step taken: frozen statistics do not follow the crops
         assert torch.allclose(after, before, rtol=1e-3, atol=1e-5) == kept

@@ -485,8 +485,8 @@ def stage_losses(depths, vols, gt, no_surface, dmin, dmax, ce_weight: float, fla
 # ---------------------------------------------------------------- evaluation
 
 
-def heldout_sets(views: int, pseudo_root: Path, names=("synth", "relief", "hololens", "dtu")):
-    """Validation samples: synthetic scenes (classic and varied), scenes of the second generator
+def heldout_sets(views: int, pseudo_root: Path, names=("synth", "relief", "hololens", "dtu"), synth_size=(512, 640)):
+    """Validation samples: synthetic scenes (classic and varied, ``synth_size`` HxW), scenes of the second generator
     (``relief_scenes``, never trained on), held-out HoloLens frames, the held-out DTU scan (against
     its pseudo-labels, with its object mask); those of ``names`` whose data is here."""
     def samples(scene):  # the first two references with sources, whole
@@ -495,7 +495,7 @@ def heldout_sets(views: int, pseudo_root: Path, names=("synth", "relief", "holol
 
     sets = {"synth": []}
     for i, style in enumerate(("classic", "varied") if "synth" in names else ()):
-        sets["synth"] += samples(render(scene_options(HELDOUT_SEED_BASE + i, 512, 640, style=style,
+        sets["synth"] += samples(render(scene_options(HELDOUT_SEED_BASE + i, *synth_size, style=style,
                                                       textures=texture_files() if style == "varied" else ())))
     if "relief" in names:
         sets["relief"] = [x for seed in RELIEF_HELDOUT_SEEDS
@@ -722,6 +722,8 @@ def main(argv=None):
                     help="the smooth L1's quadratic zone, in 1/512 of the range (1 = 0.2 %%: where fine errors live)")
     ap.add_argument("--eval-every", type=int, default=1000)
     ap.add_argument("--heldout", default="synth,relief,hololens,dtu", help="validation sets to score at each evaluation")
+    ap.add_argument("--heldout-size", default="512x640",
+                    help="the held-out synthetic scenes' size HxW (their figures compare only at one size)")
     ap.add_argument("--precision", choices=["auto", "bf16", "fp32"], default="auto",
                     help="auto: bf16 autocast where the CPU has AMX (trains_bf16) and the crop is within "
                          "BF16_MAX_PIXELS, else fp32")
@@ -794,7 +796,8 @@ def main(argv=None):
         # statistics of the data it will see, once, before any step; --init's own were trained with
         calibrate_batchnorm(model, mix_batches(sources, args.calibration_samples, args.views))
     train_mode(model, frozen)
-    sets = heldout_sets(args.views, args.pseudo, args.heldout.split(","))
+    sets = heldout_sets(args.views, args.pseudo, args.heldout.split(","),
+                        tuple(int(x) for x in args.heldout_size.split("x")))
     log = open(args.out / "log.jsonl", "a")
 
     def publish(model, step, samples):
