@@ -24,16 +24,15 @@ it while one or two flips pass.
 from __future__ import annotations
 
 import json
-import os
 import shutil
-import tempfile
 import warnings
 from pathlib import Path
 
 import numpy as np
 import torch
 
-from supermvs_deploy.errors import ModelContractError
+from supermvs_deploy.errors import ModelContractError, OptionsError
+from supermvs_deploy.formats import atomic_dir, check_replaceable
 from supermvs_deploy.manifest import FORMAT, VERSION, contracts, sha256
 from supermvs_deploy.prepare import synthetic_rig
 from supermvs_deploy.runner import run_chain
@@ -43,6 +42,8 @@ from .graphs import REDUCED_PRECISION_SCOPES, graph_modules
 from .torch_backend import TorchBackend
 
 DEFAULT_OPSET = 17
+MIN_OPSET = {"native": 16, "gather": 13}  # ONNX GridSample is opset 16's; gather measured down to 13
+MAX_OPSET = 20                           # the newest torch.onnx's TorchScript exporter writes
 TRACE_SHAPE = (128, 192, 3)                   # H, W, views used for tracing
 CHECK_SHAPES = ((192, 256, 4), (128, 320, 2))  # other shapes the export is checked on
 # Max errors. The probabilities (confidence, sample cost) get 1e-3: their worst pixel amplifies
@@ -138,6 +139,10 @@ def export_model(checkpoint, out_dir, opset: int = DEFAULT_OPSET, sampler: str =
     import onnxruntime as ort
 
     out_dir = Path(out_dir)
+    check_replaceable(out_dir, "manifest.json")  # before the work: a user's unrelated folder is refused, not replaced
+    if not MIN_OPSET[sampler] <= opset <= MAX_OPSET:
+        raise OptionsError(f"opset: {opset} is not supported with the {sampler} sampler "
+                           f"(from {MIN_OPSET[sampler]} to {MAX_OPSET})")
     model, meta = load_model(checkpoint, sampler=sampler)
     cfg = model.cfg
     spec = contracts(cfg)
@@ -146,9 +151,7 @@ def export_model(checkpoint, out_dir, opset: int = DEFAULT_OPSET, sampler: str =
     trace = _Recorder(backend)
     _record_chain(trace, synthetic_rig(TRACE_SHAPE[2], TRACE_SHAPE[0], TRACE_SHAPE[1]))
 
-    out_dir.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.", dir=out_dir.parent))
-    try:
+    with atomic_dir(out_dir, "manifest.json") as tmp:
         graphs = {}
         for name, mod in mods.items():
             ins = [n for n, _ in spec[name]["inputs"]]
@@ -213,13 +216,4 @@ def export_model(checkpoint, out_dir, opset: int = DEFAULT_OPSET, sampler: str =
                     "trace_shape": list(TRACE_SHAPE), "check_shapes": [list(s) for s in CHECK_SHAPES],
                     "graphs": graphs}
         (tmp / "manifest.json").write_text(json.dumps(manifest, indent=2) + "\n")
-        if out_dir.exists():
-            shutil.rmtree(out_dir)
-        umask = os.umask(0)
-        os.umask(umask)
-        tmp.chmod(0o777 & ~umask)  # mkdtemp makes 0700; an export folder should read like any other
-        tmp.rename(out_dir)
-        return manifest
-    finally:
-        if tmp.exists():
-            shutil.rmtree(tmp)
+    return manifest

@@ -164,12 +164,14 @@ def infer_on_ray(scene_dir, out_dir, model_folder, opts, copts: ClusterOptions, 
     """Depth maps of every view of a scene, computed by Ray actors; returns an
     :class:`~supermvs_deploy.infer.InferReport` like :func:`~supermvs_deploy.infer.infer_scene`."""
     from .formats import folder_lock, remove_stale_temporaries
+    from .infer import check_run_folder
     from .scene import read_scene
 
     opts = opts.validate()
     copts = copts.validate()
     out = Path(out_dir)
     read_scene(scene_dir, depth_line=opts.depth_line, warn=lambda m: None)  # a bad cam or pair: nothing written
+    check_run_folder(scene_dir, out)
     with folder_lock(out, "supermvs-infer"):  # the driver holds it for all its workers
         remove_stale_temporaries(out)
         return _run_on_ray(scene_dir, out, model_folder, opts, copts, engine, precision, model_info, progress, warn)

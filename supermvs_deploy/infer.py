@@ -448,6 +448,18 @@ class ScenePlan:
         write_made_with(out, self.made_with, overwriting=self.mixing and bool(self.todo))
 
 
+def check_run_folder(scene_dir, out: Path):
+    """Refuse (:class:`SceneError`) an output folder that is the scene, or another scene: a run writes
+    ``images/``, ``cams/`` and ``pair.txt`` of the processed views, which would replace the scene's own.
+    A scene is a folder with ``images/`` and ``cams/`` and none of a run's maps."""
+    if out.exists() and out.resolve() == Path(scene_dir).resolve():
+        raise SceneError(out, "is the scene itself: a run writes its own images/, cams/ and pair.txt; "
+                              "choose another output")
+    if ((out / "images").is_dir() and (out / "cams").is_dir() and not (out / "maps.json").is_file()
+            and not any((out / d).is_dir() for d in (NETWORK_DEPTH_DIR, "depth"))):
+        raise SceneError(out, "holds a scene (images/, cams/) and no run's maps: choose another output")
+
+
 def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print, model_info: dict | None = None) -> ScenePlan:
     """Read and check the scene (and the masks of the views to do) and the maps already there
     (:func:`check_made_with`), decide sizes and the references left to do (finished ones are
@@ -662,6 +674,7 @@ def infer_scene(scene_dir, out_dir, backend, opts: InferOptions | None = None, m
     opts = (opts or InferOptions()).validate()
     out = Path(out_dir)
     read_scene(scene_dir, depth_line=opts.depth_line, warn=lambda m: None)  # a bad cam or pair: nothing written
+    check_run_folder(scene_dir, out)
     with folder_lock(out, "supermvs-infer"):
         remove_stale_temporaries(out)
         plan = plan_scene(scene_dir, out, opts, warn, model_info)  # what is finished, now that no one else writes here

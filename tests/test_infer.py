@@ -579,6 +579,22 @@ def test_a_second_run_into_the_same_folder_is_refused(exported, synth_scene, tmp
     assert not list(out.rglob(".*"))
 
 
+def test_the_scene_itself_or_another_scene_is_refused_as_the_output(exported, synth_scene, tmp_path):
+    """A run writes images/, cams/ and pair.txt of its own: into a scene, they would replace the scene's."""
+    scene = tmp_path / "scene"
+    shutil.copytree(synth_scene, scene)
+    before = {p: p.read_bytes() for p in scene.rglob("*") if p.is_file()}
+    for out, fault in ((scene, "is the scene itself"), (tmp_path / "link", "is the scene itself"),
+                       (synth_scene, "holds a scene")):
+        if out.name == "link":
+            out.symlink_to(scene)
+        with pytest.raises(SceneError, match=fault):
+            infer_scene(scene, out, OnnxBackend(exported), InferOptions(views=3), progress=False)
+    proc = _cli("infer", "--scene", scene, "--out", scene, "--model", exported)
+    assert proc.returncode == 1 and "is the scene itself" in proc.stderr and "Traceback" not in proc.stderr
+    assert {p: p.read_bytes() for p in scene.rglob("*") if p.is_file()} == before  # not a byte written
+
+
 def test_a_full_disk_is_one_line_naming_the_file(exported, synth_scene, tmp_path):
     """A file-size limit stands in for a full disk: the first write that fails stops the run with its path."""
     import resource

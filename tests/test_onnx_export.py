@@ -47,6 +47,21 @@ def test_gather_sampler_matches_native(random_checkpoint, exported, tmp_path):
     assert np.abs(a - b).max() / 9.0 < 1e-4 and np.abs(ca - cb).max() < 1e-3
 
 
+def test_an_unrelated_folder_or_an_opset_out_of_range_is_refused_before_any_work(random_checkpoint, tmp_path):
+    from supermvs_deploy.errors import OptionsError, SceneError
+
+    folder = tmp_path / "scene"
+    (folder / "images").mkdir(parents=True)
+    (folder / "notes.txt").write_text("keep")
+    with pytest.raises(SceneError, match="exists and was not written by this step"):
+        export_model(random_checkpoint, folder, log=lambda m: None)
+    assert sorted(p.name for p in folder.iterdir()) == ["images", "notes.txt"]
+    for opset, sampler in ((15, "native"), (12, "gather"), (onnx_export.MAX_OPSET + 1, "native")):
+        with pytest.raises(OptionsError, match=f"opset: {opset} is not supported with the {sampler} sampler"):
+            export_model(random_checkpoint, tmp_path / "new", opset=opset, sampler=sampler, log=lambda m: None)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["scene"]
+
+
 def test_failed_check_reports_every_failure_and_writes_nothing(random_checkpoint, tmp_path, monkeypatch):
     monkeypatch.setattr(onnx_export, "TOLERANCE", {k: 0.0 for k in onnx_export.TOLERANCE})
     monkeypatch.setattr(onnx_export, "CHECK_SHAPES", ((128, 128, 2),))
