@@ -332,15 +332,15 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
     with atomic_path(out_ply) as tmp:  # post-processed before it takes its name: killed, no uncut cloud
         with open(tmp, "wb") as f:
             _start_ply(f)
-            bar = tqdm(total=len(jobs), desc="fuse", unit="view", disable=not progress)
-            for vid, points, seconds in _fused_views(run, jobs, has_conf, workers):
-                f.write(points.tobytes())
-                report.per_view[vid] = len(points)
-                report.points += len(points)
-                t_io += seconds[0]
-                t_check += seconds[1]
-                bar.update()
-            bar.close()
+            # closed on a fault too, so that the error's line comes after the bar's, not inside it
+            with tqdm(total=len(jobs), desc="fuse", unit="view", disable=not progress) as bar:
+                for vid, points, seconds in _fused_views(run, jobs, has_conf, workers):
+                    f.write(points.tobytes())
+                    report.per_view[vid] = len(points)
+                    report.points += len(points)
+                    t_io += seconds[0]
+                    t_check += seconds[1]
+                    bar.update()
             _finish_ply(f, report.points)
         report.seconds = {"read_and_write": round(t_io, 3), "consistency": round(t_check, 3)}
         if post:

@@ -177,6 +177,23 @@ def test_fuse_drops_the_support_plane_of_an_object_capture_or_when_asked(tmp_pat
     assert res.exit_code == 1 and "--plane-distance" in res.output and not (tmp_path / "b.ply").exists()
 
 
+def test_a_fusion_fault_is_its_own_line_after_the_progress_bar(tmp_path, synth_scene):
+    """The bar is closed before the error is printed (it was redrawn after it, the error inside its line)."""
+    import shutil
+
+    run = tmp_path / "run"
+    shutil.copytree(synth_scene, run, ignore=shutil.ignore_patterns("gt.ply"))
+    (run / "depth_gt").rename(run / "depth")
+    depth = run / "depth" / "00000001.pfm"
+    depth.write_bytes(b"PX" + depth.read_bytes()[2:])
+    for workers in ("1", "2"):
+        proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", "fuse", "--input", str(run), "--out",
+                               str(tmp_path / "a.ply"), "--workers", workers], capture_output=True, text=True)
+        lines = proc.stderr.replace("\r", "\n").splitlines()
+        assert proc.returncode == 1 and lines[-1] == f"Error: {depth}: not a PFM file (bad header)", proc.stderr
+        assert "Traceback" not in proc.stderr and not (tmp_path / "a.ply").exists()
+
+
 def test_opencv_adds_no_lines_of_its_own_about_a_damaged_image(tmp_path):
     """Our readers say what is wrong with a truncated image in one line; OpenCV logged two more before it."""
     write_image(tmp_path / "a.png", np.random.default_rng(0).random((16, 16, 3)))
