@@ -631,7 +631,7 @@ def demo_cmd(out, model, size, views, seed):
               help="As for infer: auto is what infer runs (bf16 for OpenVINO where native, else fp32).")
 @click.option("--model", "model", default=None,
               help="Checkpoint or export folder (default: a random-init checkpoint, fine for runtime and memory).")
-@click.option("--repeat", default=3, show_default=True, help="Timed runs after one warm-up.")
+@click.option("--repeat", type=click.IntRange(min=1), default=3, show_default=True, help="Timed runs after one warm-up.")
 @click.option("--json", "json_path", type=click.Path(dir_okay=False), default=None)
 @click.option("--markdown", "md_path", type=click.Path(dir_okay=False), default=None)
 @click.option("--plot", "plot_path", type=click.Path(dir_okay=False), default=None,

@@ -115,15 +115,17 @@ def time_backend(backend, height: int, width: int, views: int, repeat: int = 3, 
 
 
 def parse_configs(preset: str | None, size: tuple[int, int] | None, views: int | None) -> list:
-    if preset and (size or views):
+    if preset and (size or views is not None):
         raise OptionsError("preset: give either --preset or --size/--views")
+    if views is not None and views < 2:
+        raise OptionsError(f"views: at least 2 (the reference and a source), got {views}")
     if preset:
         if preset not in PRESETS:
             raise OptionsError(f"preset: expected one of {', '.join(PRESETS)}, got {preset!r}")
         return PRESETS[preset]
     h, w = size or (512, 640)
     check_network_size(h, w)
-    return [(h, w, views or 5)]
+    return [(h, w, 5 if views is None else views)]
 
 
 def run_configs(configs, backends, model: str, device: str, precision: str, repeat: int, progress=print) -> list:

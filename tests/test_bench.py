@@ -16,6 +16,22 @@ def test_presets_and_sizes():
     assert [c[:2] for c in PRESETS["scaling"]][0] == (256, 320)
     with pytest.raises(OptionsError, match="multiple of 64"):
         parse_configs(None, (250, 320), 3)
+    assert parse_configs(None, None, None) == [(512, 640, 5)]
+    for views in (0, 1, -1):  # 0 ran N=5, 1 failed in the engine, -1 was a traceback
+        with pytest.raises(OptionsError, match=f"views: at least 2 .* got {views}"):
+            parse_configs(None, (256, 320), views)
+    with pytest.raises(OptionsError, match="preset: give either"):
+        parse_configs("dtu", None, 0)
+
+
+def test_bench_refuses_option_values_in_one_line_before_any_work(tmp_path):
+    for args, fault in ((["--views", "0"], "Error: views: at least 2"),
+                        (["--repeat", "0"], "Invalid value for '--repeat'")):
+        proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", "bench", "--size", "128x192",
+                               "--backends", "onnx", *args, "--json", str(tmp_path / "b.json")],
+                              capture_output=True, text=True)
+        assert proc.returncode in (1, 2) and fault in proc.stderr and "Traceback" not in proc.stderr, proc.stderr
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_bench_writes_runtime_and_memory_per_backend(exported, tmp_path):
