@@ -244,6 +244,8 @@ def eval_cmd(pred, gt, tau, max_dist, down_sample, json_path, dtu_root, scan):
     from supermvs_deploy.evaluate import EvalOptions, evaluate_clouds, evaluate_dtu, format_cloud_metrics
     from supermvs_deploy.formats import write_text_atomic
 
+    if scan is not None and dtu_root is None:
+        raise click.UsageError("--scan: only with --dtu-root")
     if dtu_root is not None:
         if scan is None:
             raise click.UsageError("--dtu-root needs --scan")

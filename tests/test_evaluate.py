@@ -62,6 +62,9 @@ def test_evaluate_files_and_cli_json(tmp_path):
     assert "F-score" in proc.stdout
     data = json.loads((tmp_path / "m.json").read_text())
     assert {"accuracy", "completeness", "overall", "precision", "recall", "fscore"} <= set(data)
+    proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", "eval", str(tmp_path / "pred.ply"),
+                           str(tmp_path / "gt.ply"), "--scan", "1"], capture_output=True, text=True)
+    assert proc.returncode == 2 and "--scan: only with --dtu-root" in proc.stderr  # not silently the plain protocol
 
 
 def test_bad_cloud_is_one_line(tmp_path):
