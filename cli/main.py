@@ -118,8 +118,8 @@ def doctor_cmd(as_json):
 @click.option("--objects", default=6, show_default=True, help="Objects on the ground slab.")
 @click.option("--gt-spacing", default=0.3, show_default=True,
               help="Spacing of gt.ply's surface samples, in millimetres (before --scale).")
-@click.option("--gt-min-views", default=3, show_default=True,
-              help="gt.ply keeps the surface seen by at least this many cameras.")
+@click.option("--gt-min-views", type=int, default=None,
+              help="gt.ply keeps the surface seen by at least this many cameras (default 3, or all views if fewer).")
 def synth_cmd(out, views, size, seed, scale, objects, gt_spacing, gt_min_views):
     """Render a synthetic MVSNet-layout scene with exact ground-truth depth and surface."""
     from supermvs_deploy.synth import SynthOptions, synthesize

@@ -64,7 +64,8 @@ class SynthOptions:
     scale: float = 1.0
     objects: int = 6
     gt_spacing: float = 0.3  # mm before scaling: spacing of gt.ply's surface samples
-    gt_min_views: int = 3    # gt.ply keeps surface seen by this many cameras (a reference and two sources)
+    gt_min_views: int | None = None  # gt.ply keeps surface seen by this many cameras (None: 3, a reference and
+                                     # two sources, or every view of a smaller scene)
     max_sources: int = 10
     azimuth_step: float = AZIMUTH_STEP_DEG  # degrees between neighbouring cameras of a row
     style: str = "classic"
@@ -83,8 +84,9 @@ class SynthOptions:
             raise OptionsError(f"gt_spacing: must be positive, got {self.gt_spacing}")
         if not 0 < self.azimuth_step <= 60:
             raise OptionsError(f"azimuth_step: must be in (0, 60] degrees, got {self.azimuth_step}")
-        if self.gt_min_views < 1:
-            raise OptionsError(f"gt_min_views: must be >= 1, got {self.gt_min_views}")
+        if self.gt_min_views is not None and not 1 <= self.gt_min_views <= self.views:
+            raise OptionsError(f"gt_min_views: must be from 1 to the {self.views} views, got {self.gt_min_views} "
+                               "(gt.ply would be empty)")
         if self.max_sources < 1:
             raise OptionsError(f"max_sources: must be >= 1, got {self.max_sources}")
         if self.style not in STYLES:
@@ -442,7 +444,8 @@ def synthesize(out_dir, opts: SynthOptions | None = None, progress: bool = False
     opts = (opts or SynthOptions()).validate()
     scene = render(opts, progress=progress)
     meshes, colour, cams_mm, depths_mm, rng = scene._surface
-    pts, cols = surface_samples(meshes, colour, cams_mm, depths_mm, opts.gt_spacing, opts.gt_min_views, rng)
+    pts, cols = surface_samples(meshes, colour, cams_mm, depths_mm, opts.gt_spacing,
+                                 min(3, opts.views) if opts.gt_min_views is None else opts.gt_min_views, rng)
     meta = {"generator": "supermvs_deploy.synth", "options": {**asdict(opts), "textures": [str(t) for t in opts.textures]},
             "units": "mm" if opts.scale == 1.0 else f"mm x {opts.scale:g}", "gt_points": int(len(pts))}
     return write_scene(out_dir, scene, pts * opts.scale, cols, meta)

@@ -103,9 +103,11 @@ def test_scale_changes_units_only(tmp_path):
     cam_m, cam_mm = read_scene(m).views[1].camera, read_scene(mm).views[1].camera
     assert cam_m.depth_max == pytest.approx(cam_mm.depth_max * 0.001)
     assert (m / "images/00000000.png").read_bytes() == (mm / "images/00000000.png").read_bytes()
+    assert len(read_ply(mm / "gt.ply")["points"]) > 0  # two views: the surface both see (3 by default emptied it)
 
 
-@pytest.mark.parametrize("field,kw", [("views", {"views": 1}), ("scale", {"scale": 0.0}), ("size", {"height": 4})])
+@pytest.mark.parametrize("field,kw", [("views", {"views": 1}), ("scale", {"scale": 0.0}), ("size", {"height": 4}),
+                                     ("gt_min_views", {"views": 3, "gt_min_views": 4})])  # an empty gt.ply
 def test_options_validate_names_field(field, kw):
     with pytest.raises(OptionsError, match=field):
         SynthOptions(**kw).validate()
