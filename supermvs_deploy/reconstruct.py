@@ -145,7 +145,18 @@ def reconstruct(input_path, workspace, opts: ReconstructOptions | None = None, o
 
     ``open_backend()`` returns ``(backend, model info)`` for :func:`infer_scene`; it is called only
     when inference runs. ``model_name`` identifies the model, so a changed model reruns inference.
+    A workspace this call made is removed again if a fault leaves it empty.
     """
+    made = not Path(workspace).exists()
+    try:
+        return _run_steps(input_path, workspace, opts, open_backend, model_name, progress, warn)
+    except BaseException:
+        if made and Path(workspace).is_dir() and not any(Path(workspace).iterdir()):
+            Path(workspace).rmdir()
+        raise
+
+
+def _run_steps(input_path, workspace, opts, open_backend, model_name, progress, warn) -> ReconstructSummary:
     opts = (opts or ReconstructOptions()).validate()
     kind, source = detect_input(input_path)
     ws = Path(workspace)

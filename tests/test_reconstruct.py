@@ -178,6 +178,20 @@ def test_what_is_not_an_input_is_one_line(tmp_path):
         detect_input(tmp_path / "empty")
 
 
+def test_photos_that_cannot_be_read_leave_no_workspace(tmp_path):
+    pytest.importorskip("pycolmap")
+    (tmp_path / "photos").mkdir()
+    for name in "abc":
+        (tmp_path / "photos" / f"{name}.jpg").write_text("not a photo")
+    with pytest.raises(SceneError, match="only 0 readable photo"):
+        reconstruct(tmp_path / "photos", tmp_path / "ws", progress=False, warn=lambda m: None)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["photos"]  # the empty workspace went with the fault
+    (tmp_path / "ws").mkdir()  # the user's own, empty: kept
+    with pytest.raises(SceneError, match="only 0 readable photo"):
+        reconstruct(tmp_path / "photos", tmp_path / "ws", progress=False, warn=lambda m: None)
+    assert (tmp_path / "ws").is_dir()
+
+
 def test_an_interrupted_inference_with_other_options_is_redone_not_refused(synth_scene, tmp_path):
     """Killed during inference (no run.json yet), then run with other --views: reconstruct passes
     --overwrite itself (maps.json says how the maps were made); killed during that overwrite, a run
