@@ -100,9 +100,16 @@ def test_hostile_checkpoint_is_refused_without_running_code(tmp_path):
 
 
 def test_garbage_and_missing(tmp_path):
-    (tmp_path / "junk.pt").write_bytes(b"not a checkpoint at all")
-    with pytest.raises(CheckpointError, match="junk.pt"):
+    (tmp_path / "junk.pt").write_bytes(b"not a checkpoint at all")  # read as pickle opcodes, it was "refused"
+    with pytest.raises(CheckpointError, match="junk.pt: not a PyTorch checkpoint"):
         read_checkpoint(tmp_path / "junk.pt")
+    (tmp_path / "empty.pt").write_bytes(b"")
+    with pytest.raises(CheckpointError, match="empty.pt: empty file"):
+        read_checkpoint(tmp_path / "empty.pt")
+    torch.save({"state_dict": {}}, tmp_path / "cut.pt")
+    (tmp_path / "cut.pt").write_bytes((tmp_path / "cut.pt").read_bytes()[:200])
+    with pytest.raises(CheckpointError, match="cut.pt: unreadable checkpoint"):
+        read_checkpoint(tmp_path / "cut.pt")
     with pytest.raises(CheckpointError, match="not found"):
         read_checkpoint(tmp_path / "none.pt")
 
