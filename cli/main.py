@@ -153,11 +153,15 @@ def model_info_cmd(checkpoint, size, views):
     """Print a checkpoint's configuration, parameter count and per-stage FLOPs."""
     import json
 
+    from supermvs_deploy.prepare import check_network_size
     from supermvs_export.checkpoint import load_model
     from supermvs_export.profile import count_flops
 
-    model, meta = load_model(checkpoint)
     h, w = _size(size)
+    check_network_size(h, w)  # before anything is printed: a bad size is the only line
+    if views < 2:
+        raise click.UsageError(f"--views: at least 2 (the reference and a source), got {views}")
+    model, meta = load_model(checkpoint)
     click.echo(json.dumps({"config": model.cfg.to_dict(), "meta": meta}, indent=2))
     report = count_flops(model, h, w, views)
     click.echo(f"parameters: {report['parameters']:,}")

@@ -133,3 +133,12 @@ def test_hostile_checkpoint_cli_one_line(tmp_path):
     assert proc.returncode == 1
     assert proc.stderr.strip().count("\n") == 0 and "evil.pt" in proc.stderr and "Traceback" not in proc.stderr
     assert not marker.exists()
+
+
+def test_model_info_checks_its_options_before_printing(tmp_path):
+    model = tmp_path / "m.pt"
+    save_checkpoint(model, init_model(seed=0), meta={})
+    proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", "model-info", str(model), "--size", "0x0"],
+                          capture_output=True, text=True)
+    assert proc.returncode == 1 and proc.stdout == ""  # the configuration was printed before the error
+    assert proc.stderr.strip() == "Error: size: 0x0 is not a multiple of 64 in both dimensions"
