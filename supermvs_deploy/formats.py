@@ -28,6 +28,16 @@ _TEMPORARY = ".*.tmp*"  # the names atomic_path gives its temporaries
 _WRITER_LOCK = ".writer.lock"  # held by an atomic_dir writer inside its temporary folder
 
 
+def write_fault(path, exc: OSError) -> str:
+    """What an ``OSError`` writing ``path`` means, in a few words: where a folder on the way is a
+    file, that file (the OS says only "File exists" or "Not a directory")."""
+    if isinstance(exc, (FileExistsError, NotADirectoryError)):
+        for folder in reversed(Path(path).parents):
+            if folder.exists() and not folder.is_dir():
+                return f"cannot write: {folder} is a file, not a folder"
+    return f"cannot write: {exc.strerror or exc}"
+
+
 @contextlib.contextmanager
 def atomic_path(path):
     """Yield a temporary path next to ``path``; rename it onto ``path`` on success.
@@ -42,7 +52,7 @@ def atomic_path(path):
         path.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=f".tmp{path.suffix}", dir=path.parent)
     except OSError as exc:
-        raise SceneError(path, f"cannot write: {exc.strerror or exc}") from None
+        raise SceneError(path, write_fault(path, exc)) from None
     os.close(fd)
     try:
         yield Path(tmp)
@@ -52,7 +62,7 @@ def atomic_path(path):
         with contextlib.suppress(FileNotFoundError):
             os.unlink(tmp)
         if isinstance(exc, OSError):
-            raise SceneError(path, f"cannot write: {exc.strerror or exc}") from None
+            raise SceneError(path, write_fault(path, exc)) from None
         raise
 
 

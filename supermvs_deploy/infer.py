@@ -448,16 +448,23 @@ class ScenePlan:
         write_made_with(out, self.made_with, overwriting=self.mixing and bool(self.todo))
 
 
+RUN_FOLDERS = (NETWORK_DEPTH_DIR, "depth", "confidence", "cams", "images", "preview", CONSENSUS_SCRATCH)
+
+
 def check_run_folder(scene_dir, out: Path):
-    """Refuse (:class:`SceneError`) an output folder that is the scene, or another scene: a run writes
-    ``images/``, ``cams/`` and ``pair.txt`` of the processed views, which would replace the scene's own.
-    A scene is a folder with ``images/`` and ``cams/`` and none of a run's maps."""
+    """Refuse (:class:`SceneError`) an output folder that is the scene or another scene (a run writes
+    ``images/``, ``cams/`` and ``pair.txt`` of the processed views, which would replace the scene's own;
+    a scene: ``images/`` and ``cams/`` and none of a run's maps), or one with a file where a run
+    writes a folder (``RUN_FOLDERS``)."""
     if out.exists() and out.resolve() == Path(scene_dir).resolve():
         raise SceneError(out, "is the scene itself: a run writes its own images/, cams/ and pair.txt; "
                               "choose another output")
     if ((out / "images").is_dir() and (out / "cams").is_dir() and not (out / "maps.json").is_file()
             and not any((out / d).is_dir() for d in (NETWORK_DEPTH_DIR, "depth"))):
         raise SceneError(out, "holds a scene (images/, cams/) and no run's maps: choose another output")
+    for d in RUN_FOLDERS:  # found only when the first file is written there, after the network's work
+        if (out / d).exists() and not (out / d).is_dir():
+            raise SceneError(out / d, "is a file where the run writes a folder; choose another output")
 
 
 def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print, model_info: dict | None = None) -> ScenePlan:

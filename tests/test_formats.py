@@ -82,6 +82,16 @@ def test_atomic_write_leaves_nothing_on_failure(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
+def test_a_file_on_the_way_to_an_output_is_named(tmp_path):
+    from supermvs_deploy.errors import SceneError
+
+    (tmp_path / "f").write_text("x")
+    for target in (tmp_path / "f" / "o.ply", tmp_path / "f" / "sub" / "o.ply"):  # the OS said "File exists"
+        with pytest.raises(SceneError, match=f"cannot write: {tmp_path / 'f'} is a file, not a folder"):
+            with atomic_path(target) as tmp:
+                tmp.write_bytes(b"x")
+
+
 def test_finished_files_leave_out_a_writers_temporary(tmp_path):
     """A temporary keeps the target's suffix; one left by a killed run is not an output."""
     write_pfm(tmp_path / "00000000.pfm", np.zeros((2, 3), np.float32))

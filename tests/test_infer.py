@@ -593,6 +593,11 @@ def test_the_scene_itself_or_another_scene_is_refused_as_the_output(exported, sy
     proc = _cli("infer", "--scene", scene, "--out", scene, "--model", exported)
     assert proc.returncode == 1 and "is the scene itself" in proc.stderr and "Traceback" not in proc.stderr
     assert {p: p.read_bytes() for p in scene.rglob("*") if p.is_file()} == before  # not a byte written
+    (tmp_path / "run").mkdir()
+    (tmp_path / "run" / "depth").write_text("a file")  # found after the network's work, before
+    with pytest.raises(SceneError, match="depth: is a file where the run writes a folder"):
+        infer_scene(scene, tmp_path / "run", OnnxBackend(exported), InferOptions(views=3), progress=False)
+    assert [p.name for p in (tmp_path / "run").iterdir()] == ["depth"]
 
 
 def test_a_full_disk_is_one_line_naming_the_file(exported, synth_scene, tmp_path):
