@@ -23,14 +23,15 @@ def require_pycolmap(what: str):
 
 
 @contextlib.contextmanager
-def quiet(pycolmap):
-    """COLMAP logs every step on stderr, which buries the progress bars (and our reports say what matters): errors only."""
-    level = pycolmap.logging.minloglevel
-    pycolmap.logging.minloglevel = 2
+def quiet(pycolmap, level: int = 2):
+    """COLMAP logs every step on stderr, which buries the progress bars (and our reports say what
+    matters): errors only (glog's level 2), or none (3) where we report its errors ourselves."""
+    before = pycolmap.logging.minloglevel
+    pycolmap.logging.minloglevel = level
     try:
         yield
     finally:
-        pycolmap.logging.minloglevel = level
+        pycolmap.logging.minloglevel = before
 
 
 def run_with_progress(fn, poll, total: int, desc: str, unit: str, progress: bool, interval: float = 0.5):

@@ -250,6 +250,8 @@ def _extraction_masks(pycolmap, db: Path, masks: Path, out: Path) -> Path:
 def _run(pycolmap, photos_dir: Path, names: list, tmp: Path, opts: SfmOptions, report: SfmReport, progress, warn):
     from tqdm import tqdm
 
+    from ._pycolmap import quiet
+
     db = tmp / "database.db"
     n = len(names)
     device = pycolmap.Device.cpu
@@ -266,7 +268,8 @@ def _run(pycolmap, photos_dir: Path, names: list, tmp: Path, opts: SfmOptions, r
         with pycolmap.Database.open(db) as d:
             return d.read_all_cameras()
 
-    cams = import_photos("per-image" if opts.camera_mode == "auto" else opts.camera_mode)  # sizes, EXIF focal
+    with quiet(pycolmap, level=3):  # a line for each unreadable photo: ours below names them all at once
+        cams = import_photos("per-image" if opts.camera_mode == "auto" else opts.camera_mode)  # sizes, EXIF focal
     report.camera_mode = opts.camera_mode
     if opts.camera_mode == "auto":
         # Photos of one camera (one size, one EXIF focal length or none) share it: separate focal lengths

@@ -178,7 +178,7 @@ def test_what_is_not_an_input_is_one_line(tmp_path):
         detect_input(tmp_path / "empty")
 
 
-def test_photos_that_cannot_be_read_leave_no_workspace(tmp_path):
+def test_photos_that_cannot_be_read_leave_no_workspace(tmp_path, capfd):
     pytest.importorskip("pycolmap")
     (tmp_path / "photos").mkdir()
     for name in "abc":
@@ -186,6 +186,7 @@ def test_photos_that_cannot_be_read_leave_no_workspace(tmp_path):
     with pytest.raises(SceneError, match="only 0 readable photo"):
         reconstruct(tmp_path / "photos", tmp_path / "ws", progress=False, warn=lambda m: None)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["photos"]  # the empty workspace went with the fault
+    assert "BITMAP_ERROR" not in capfd.readouterr().err  # COLMAP's own line per photo, before our one line
     (tmp_path / "ws").mkdir()  # the user's own, empty: kept
     with pytest.raises(SceneError, match="only 0 readable photo"):
         reconstruct(tmp_path / "photos", tmp_path / "ws", progress=False, warn=lambda m: None)
