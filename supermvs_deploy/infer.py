@@ -507,8 +507,9 @@ def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print, model_info: d
         if not opts.overwrite and map_is_finished(out, vid):
             skipped.append(vid)
         elif not pairs[vid]:
-            failed[vid] = f"view {vid} has no readable source view in pair.txt"
-            warn(f"warning: skipping view {vid}: no readable source view in pair.txt")
+            why = "no readable source view" if scene.pairs.get(vid) else "no source view listed"
+            failed[vid] = f"view {vid} has {why} in pair.txt"
+            warn(f"warning: skipping view {vid}: {why} in pair.txt")
         else:
             if not opts.overwrite and depth.exists():
                 warn(f"warning: {depth} or its confidence map is not whole; computing view {vid} again")

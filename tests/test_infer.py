@@ -327,6 +327,23 @@ def test_unreadable_view_is_skipped_and_the_run_fails(exported, synth_scene, tmp
     assert "3" in json.loads((tmp_path / "run" / "run.json").read_text())["views"]["failed"]
 
 
+def test_a_view_without_sources_is_named_for_what_it_lacks(synth_scene, tmp_path):
+    from supermvs_deploy.infer import plan_scene
+    from supermvs_deploy.scene import read_pair, write_pair
+
+    scene = tmp_path / "scene"
+    shutil.copytree(synth_scene, scene)
+    pairs = read_pair(scene / "pair.txt")
+    pairs[0] = []  # none listed; view 1's only source unreadable
+    pairs[1] = [(3, 1.0)]
+    (scene / "images" / "00000003.png").write_bytes(b"")
+    write_pair(scene / "pair.txt", pairs)
+    warnings = []
+    plan = plan_scene(scene, tmp_path / "run", InferOptions(views=3), warn=warnings.append)
+    assert plan.failed[0] == "view 0 has no source view listed in pair.txt"
+    assert plan.failed[1] == "view 1 has no readable source view in pair.txt"
+
+
 def _nan_intrinsics(root):
     p = root / "cams" / "00000001_cam.txt"
     lines = p.read_text().splitlines()
