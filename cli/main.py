@@ -67,6 +67,20 @@ class OneLineUsage:
             raise one_line_usage(ctx, exc) from None
 
 
+def _as_typed(ctx, exc) -> str:
+    """An options dataclass's fault names its field (``max_size: ...``); where the command has an option
+    of that name, the user reads the flag they typed (``--max-size: ...``)."""
+    from supermvs_deploy.errors import OptionsError
+
+    text = str(exc)
+    field, sep, rest = text.partition(": ")
+    if isinstance(exc, OptionsError) and sep:
+        for param in ctx.command.params:
+            if isinstance(param, click.Option) and param.name == field:
+                return f"{max(param.opts, key=len)}: {rest}"
+    return text
+
+
 class OneLineErrors(OneLineUsage, click.Command):
     """A click command whose usage and library errors print as one line (exit 2 and 1); so does a missing
     extra."""
@@ -75,7 +89,7 @@ class OneLineErrors(OneLineUsage, click.Command):
         try:
             return super().invoke(ctx)
         except SupermvsError as exc:
-            raise click.ClickException(str(exc)) from None
+            raise click.ClickException(_as_typed(ctx, exc)) from None
         except ModuleNotFoundError as exc:
             if (exc.name or "").split(".")[0] not in EXPORT_MODULES:
                 raise

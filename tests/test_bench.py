@@ -25,7 +25,7 @@ def test_presets_and_sizes():
 
 
 def test_bench_refuses_option_values_in_one_line_before_any_work(tmp_path):
-    for args, fault in ((["--views", "0"], "Error: views: at least 2"),
+    for args, fault in ((["--views", "0"], "Error: --views: at least 2"),  # the flag, not the field
                         (["--repeat", "0"], "Invalid value for '--repeat'")):
         proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", "bench", "--size", "128x192",
                                "--backends", "onnx", *args, "--json", str(tmp_path / "b.json")],

@@ -108,7 +108,7 @@ def test_reconstruct_takes_the_source_ranking_factor(tmp_path, monkeypatch):
         assert res.exit_code == 0, res.output
     assert seen == [DEFAULT_SCALE_LIMIT, 0, 1.5]
     _one_line_error(CliRunner().invoke(cli, ["reconstruct", str(tmp_path), "--out", str(tmp_path / "ws"),
-                                             "--source-scale", "0.8"]), "source_scale: 0 (the pair list's order)")
+                                             "--source-scale", "0.8"]), "--source-scale: 0 (the pair list's order)")
     assert f"Default: {DEFAULT_SCALE_LIMIT}." in " ".join(CliRunner().invoke(cli, ["infer", "--help"]).output.split())
 
 
@@ -137,7 +137,7 @@ def test_consensus_options_reach_infer_and_reconstruct(tmp_path, synth_scene, mo
 def test_threads_below_one_are_one_line(tmp_path, synth_scene):
     for threads in ("0", "-1"):
         _one_line_error(CliRunner().invoke(cli, ["infer", "--scene", str(synth_scene), "--out", str(tmp_path / "run"),
-                                                 "--threads", threads]), f"threads: at least 1, got {threads}")
+                                                 "--threads", threads]), f"Error: --threads: at least 1, got {threads}")
     assert not (tmp_path / "run").exists()
     (tmp_path / "photos").mkdir()
     for command in (["reconstruct", str(tmp_path / "photos"), "--out", str(tmp_path / "ws")],
