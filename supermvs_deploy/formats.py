@@ -28,14 +28,24 @@ _TEMPORARY = ".*.tmp*"  # the names atomic_path gives its temporaries
 _WRITER_LOCK = ".writer.lock"  # held by an atomic_dir writer inside its temporary folder
 
 
+def _file_on_the_way(path) -> Path | None:
+    """The first of ``path``'s folders that is a file, if one is."""
+    return next((f for f in reversed(Path(path).parents) if f.exists() and not f.is_dir()), None)
+
+
 def write_fault(path, exc: OSError) -> str:
     """What an ``OSError`` writing ``path`` means, in a few words: where a folder on the way is a
     file, that file (the OS says only "File exists" or "Not a directory")."""
-    if isinstance(exc, (FileExistsError, NotADirectoryError)):
-        for folder in reversed(Path(path).parents):
-            if folder.exists() and not folder.is_dir():
-                return f"cannot write: {folder} is a file, not a folder"
-    return f"cannot write: {exc.strerror or exc}"
+    blocker = _file_on_the_way(path) if isinstance(exc, (FileExistsError, NotADirectoryError)) else None
+    return f"cannot write: {blocker} is a file, not a folder" if blocker else f"cannot write: {exc.strerror or exc}"
+
+
+def check_output_file(path):
+    """Refuse (:class:`SceneError`) an output file whose folder is blocked by a file, before the work
+    that fills it (figures printed, then no file, otherwise)."""
+    blocker = _file_on_the_way(path)
+    if blocker is not None:
+        raise SceneError(path, f"cannot write: {blocker} is a file, not a folder")
 
 
 @contextlib.contextmanager

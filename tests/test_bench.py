@@ -25,13 +25,15 @@ def test_presets_and_sizes():
 
 
 def test_bench_refuses_option_values_in_one_line_before_any_work(tmp_path):
+    (tmp_path / "f").write_text("x")
     for args, fault in ((["--views", "0"], "Error: --views: at least 2"),  # the flag, not the field
-                        (["--repeat", "0"], "Invalid value for '--repeat'")):
+                        (["--repeat", "0"], "Invalid value for '--repeat'"),
+                        (["--markdown", str(tmp_path / "f" / "b.md")], "is a file, not a folder")):
         proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", "bench", "--size", "128x192",
                                "--backends", "onnx", *args, "--json", str(tmp_path / "b.json")],
                               capture_output=True, text=True)
         assert proc.returncode in (1, 2) and fault in proc.stderr and "Traceback" not in proc.stderr, proc.stderr
-    assert list(tmp_path.iterdir()) == []
+    assert [p.name for p in tmp_path.iterdir()] == ["f"]
 
 
 def test_bench_writes_runtime_and_memory_per_backend(exported, tmp_path):

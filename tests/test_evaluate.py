@@ -65,6 +65,12 @@ def test_evaluate_files_and_cli_json(tmp_path):
     proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", "eval", str(tmp_path / "pred.ply"),
                            str(tmp_path / "gt.ply"), "--scan", "1"], capture_output=True, text=True)
     assert proc.returncode == 2 and "--scan: only with --dtu-root" in proc.stderr  # not silently the plain protocol
+    (tmp_path / "f").write_text("x")
+    proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", "eval", str(tmp_path / "pred.ply"),
+                           str(tmp_path / "gt.ply"), "--tau", "0.05", "--json", str(tmp_path / "f" / "m.json")],
+                          capture_output=True, text=True)
+    assert proc.returncode == 1 and proc.stdout == ""  # the figures were printed, then the JSON failed
+    assert proc.stderr.strip() == f"Error: {tmp_path / 'f' / 'm.json'}: cannot write: {tmp_path / 'f'} is a file, not a folder"
 
 
 def test_bad_cloud_is_one_line(tmp_path):
