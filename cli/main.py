@@ -397,7 +397,9 @@ def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite
               engine, precision, feature_cache_mb, masks, source_scale, consensus_sources, consensus_rounds,
               consensus_window, cluster, cluster_workers, worker_cpus, group_size):
     """Depth and confidence maps for every view of a scene."""
-    from supermvs_deploy.infer import InferOptions, infer_scene
+    from pathlib import Path
+
+    from supermvs_deploy.infer import InferOptions, check_run_folder, infer_scene
     from supermvs_deploy.scene import read_scene
 
     from .models import model_folder, open_backend
@@ -413,6 +415,7 @@ def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite
         if given:
             raise click.UsageError(f"{', '.join(given)}: only with --cluster")
     read_scene(scene_dir, depth_line=depth_line, warn=lambda m: None)  # a bad scene: one line, before the model loads
+    check_run_folder(scene_dir, Path(out))  # so is an output that cannot be a run folder
     if cluster:
         from supermvs_deploy.cluster import ClusterOptions, infer_on_ray
 

@@ -60,13 +60,16 @@ def read_checkpoint(path) -> tuple[ModelConfig, dict, dict]:
     path = Path(path)
     if not path.is_file():
         raise CheckpointError(f"{path}: checkpoint not found")
-    with open(path, "rb") as f:
-        head = f.read(2)
-    # torch.save writes a zip archive (a pickle before torch 1.6); anything else only confuses the unpickler
+    try:
+        with open(path, "rb") as f:
+            head = f.read(2)
+    except OSError as exc:
+        raise CheckpointError(f"{path}: unreadable checkpoint ({exc.strerror or exc})") from None
+    # torch.save writes a zip archive (a binary pickle before torch 1.6); anything else only confuses the unpickler
     if not head:
         raise CheckpointError(f"{path}: empty file, not a checkpoint")
     if head != b"PK" and head[:1] != b"\x80":
-        raise CheckpointError(f"{path}: not a PyTorch checkpoint (neither a zip archive nor a pickle)")
+        raise CheckpointError(f"{path}: not a PyTorch checkpoint (neither a zip archive nor a binary pickle)")
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")  # torch's pickle-protocol notes are noise for a user

@@ -415,7 +415,8 @@ def check_made_with(out: Path, record: dict, overwrite: bool, reranked: set[int]
         return bool(finished_files(out / NETWORK_DEPTH_DIR, "*.pfm"))
     why = stale_maps(out, record, reranked)
     if why is not None:
-        raise OptionsError(f"{out}: {why}; pass --overwrite to redo them, or choose another output folder")
+        # "output folder" first: a bare folder name before the colon would read as an option's field
+        raise OptionsError(f"output folder {out}: {why}; pass --overwrite to redo them, or choose another output folder")
     return False
 
 
@@ -449,19 +450,21 @@ class ScenePlan:
 
 
 RUN_FOLDERS = (NETWORK_DEPTH_DIR, "depth", "confidence", "cams", "images", "preview", CONSENSUS_SCRATCH)
+# what a run writes and a scene has not (a run before maps.json wrote images/ and cams/ first, then confidence/)
+RUN_SIGNS = ("maps.json", "run.json", "run.lock", NETWORK_DEPTH_DIR, "depth", "confidence", "preview")
 
 
 def check_run_folder(scene_dir, out: Path):
     """Refuse (:class:`SceneError`) an output folder that is the scene or another scene (a run writes
     ``images/``, ``cams/`` and ``pair.txt`` of the processed views, which would replace the scene's own;
-    a scene: ``images/`` and ``cams/`` and none of a run's maps), or one with a file where a run
+    a scene: ``images/`` and ``cams/`` and none of ``RUN_SIGNS``), or one with a file where a run
     writes a folder (``RUN_FOLDERS``)."""
     if out.exists() and out.resolve() == Path(scene_dir).resolve():
         raise SceneError(out, "is the scene itself: a run writes its own images/, cams/ and pair.txt; "
                               "choose another output")
-    if ((out / "images").is_dir() and (out / "cams").is_dir() and not (out / "maps.json").is_file()
-            and not any((out / d).is_dir() for d in (NETWORK_DEPTH_DIR, "depth"))):
-        raise SceneError(out, "holds a scene (images/, cams/) and no run's maps: choose another output")
+    if ((out / "images").is_dir() and (out / "cams").is_dir()
+            and not any((out / name).exists() for name in RUN_SIGNS)):
+        raise SceneError(out, "holds a scene (images/, cams/) and nothing of a run: choose another output")
     for d in RUN_FOLDERS:  # found only when the first file is written there, after the network's work
         if (out / d).exists() and not (out / d).is_dir():
             raise SceneError(out / d, "is a file where the run writes a folder; choose another output")

@@ -277,7 +277,8 @@ def _run(pycolmap, photos_dir: Path, names: list, tmp: Path, opts: SfmOptions, r
         shared = len({(c.width, c.height, tuple(c.params), c.has_prior_focal_length) for c in cams}) == 1
         report.camera_mode = "single" if shared else "per-image"
         if shared:
-            import_photos("single")
+            with quiet(pycolmap, level=3):
+                import_photos("single")
     with pycolmap.Database.open(db) as d:
         imported = {im.name for im in d.read_all_images()}
     unreadable = [name for name in names if name not in imported]

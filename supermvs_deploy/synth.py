@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import json
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from functools import lru_cache
 from pathlib import Path
 
@@ -85,8 +85,7 @@ class SynthOptions:
         if not 0 < self.azimuth_step <= 60:
             raise OptionsError(f"azimuth_step: must be in (0, 60] degrees, got {self.azimuth_step}")
         if self.gt_min_views is not None and not 1 <= self.gt_min_views <= self.views:
-            raise OptionsError(f"gt_min_views: must be from 1 to the {self.views} views, got {self.gt_min_views} "
-                               "(gt.ply would be empty)")
+            raise OptionsError(f"gt_min_views: must be from 1 to the scene's {self.views} views, got {self.gt_min_views}")
         if self.max_sources < 1:
             raise OptionsError(f"max_sources: must be >= 1, got {self.max_sources}")
         if self.style not in STYLES:
@@ -442,10 +441,11 @@ def write_scene(out_dir, scene: RenderedScene, gt_points, gt_colors, meta: dict)
 def synthesize(out_dir, opts: SynthOptions | None = None, progress: bool = False) -> Path:
     """Render a synthetic scene and write it into ``out_dir`` (see the module docstring)."""
     opts = (opts or SynthOptions()).validate()
+    if opts.gt_min_views is None:  # resolved, so scene.json records what gt.ply was made with
+        opts = replace(opts, gt_min_views=min(3, opts.views))
     scene = render(opts, progress=progress)
     meshes, colour, cams_mm, depths_mm, rng = scene._surface
-    pts, cols = surface_samples(meshes, colour, cams_mm, depths_mm, opts.gt_spacing,
-                                 min(3, opts.views) if opts.gt_min_views is None else opts.gt_min_views, rng)
+    pts, cols = surface_samples(meshes, colour, cams_mm, depths_mm, opts.gt_spacing, opts.gt_min_views, rng)
     meta = {"generator": "supermvs_deploy.synth", "options": {**asdict(opts), "textures": [str(t) for t in opts.textures]},
             "units": "mm" if opts.scale == 1.0 else f"mm x {opts.scale:g}", "gt_points": int(len(pts))}
     return write_scene(out_dir, scene, pts * opts.scale, cols, meta)

@@ -14,7 +14,7 @@ from helpers import HOLOLENS, cli_without_torch, write_masks, write_tiny_scene
 from supermvs_deploy.formats import finished_files, read_pfm
 from supermvs_deploy.errors import OptionsError, SceneError
 from supermvs_deploy.fusion import NETWORK_DEPTH_DIR as NET
-from supermvs_deploy.infer import InferError, InferOptions, infer_scene
+from supermvs_deploy.infer import InferError, InferOptions, check_run_folder, infer_scene
 from supermvs_deploy.runner import OnnxBackend
 from supermvs_deploy.scene import read_cam, read_image
 
@@ -607,14 +607,18 @@ def test_the_scene_itself_or_another_scene_is_refused_as_the_output(exported, sy
             out.symlink_to(scene)
         with pytest.raises(SceneError, match=fault):
             infer_scene(scene, out, OnnxBackend(exported), InferOptions(views=3), progress=False)
-    proc = _cli("infer", "--scene", scene, "--out", scene, "--model", exported)
-    assert proc.returncode == 1 and "is the scene itself" in proc.stderr and "Traceback" not in proc.stderr
+    proc = _cli("infer", "--scene", scene, "--out", scene, "--model", tmp_path / "absent.pt")
+    assert proc.returncode == 1 and "is the scene itself" in proc.stderr and "Traceback" not in proc.stderr  # before the model
     assert {p: p.read_bytes() for p in scene.rglob("*") if p.is_file()} == before  # not a byte written
     (tmp_path / "run").mkdir()
     (tmp_path / "run" / "depth").write_text("a file")  # found after the network's work, before
     with pytest.raises(SceneError, match="depth: is a file where the run writes a folder"):
         infer_scene(scene, tmp_path / "run", OnnxBackend(exported), InferOptions(views=3), progress=False)
     assert [p.name for p in (tmp_path / "run").iterdir()] == ["depth"]
+    old = tmp_path / "old"  # a run from before maps.json, killed in its first view: images/ and cams/ came first
+    for d in ("images", "cams", "confidence"):
+        (old / d).mkdir(parents=True)
+    check_run_folder(scene, old)  # resumable, not a scene
 
 
 def test_a_full_disk_is_one_line_naming_the_file(exported, synth_scene, tmp_path):

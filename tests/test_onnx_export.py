@@ -59,6 +59,10 @@ def test_an_unrelated_folder_or_an_opset_out_of_range_is_refused_before_any_work
     for opset, sampler in ((15, "native"), (12, "gather"), (onnx_export.MAX_OPSET + 1, "native")):
         with pytest.raises(OptionsError, match=f"opset: {opset} is not supported with the {sampler} sampler"):
             export_model(random_checkpoint, tmp_path / "new", opset=opset, sampler=sampler, log=lambda m: None)
+    with pytest.raises(OptionsError, match="sampler: expected one of native, gather, got 'nearest'"):
+        export_model(random_checkpoint, tmp_path / "new", sampler="nearest", log=lambda m: None)
+    with pytest.raises(SceneError, match=f"cannot write: {folder / 'notes.txt'} is a file, not a folder"):
+        export_model(random_checkpoint, folder / "notes.txt" / "out", log=lambda m: None)  # before the export's work
     assert sorted(p.name for p in tmp_path.iterdir()) == ["scene"]
 
 

@@ -41,6 +41,26 @@ def test_sfm_recovers_the_rendered_cameras(sfm_workspace, photo_scene):
     assert set(record["seconds"]) == {"extract", "match", "map"} and (ws / "database.db").is_file()
 
 
+def test_an_unreadable_photo_among_one_cameras_photos_is_our_warning_alone(photos, tmp_path, capfd):
+    """Photos of one camera are imported a second time as a shared camera: COLMAP logged each
+    unreadable photo there too, before our warning, which names them all."""
+    pytest.importorskip("pycolmap")
+    import shutil
+
+    folder = tmp_path / "photos"
+    folder.mkdir()
+    for name in ("00000000.png", "00000001.png", "00000002.png"):
+        shutil.copy(photos / name, folder / name)
+    (folder / "bad.jpg").write_text("not a photo")
+    warnings = []
+    try:
+        report = run_sfm(folder, tmp_path / "ws", progress=False, warn=warnings.append)
+        assert report.camera_mode == "single"  # the second import ran
+    except SceneError:
+        pass  # no model from three photos: the import, which this is about, ran before
+    assert any("bad.jpg" in w for w in warnings) and "BITMAP_ERROR" not in capfd.readouterr().err
+
+
 def test_sfm_bad_input_is_one_line_and_writes_nothing(tmp_path):
     pytest.importorskip("pycolmap")
     (tmp_path / "empty").mkdir()

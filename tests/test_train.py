@@ -170,7 +170,7 @@ def test_few_training_steps_then_resume_from_the_snapshot(tmp_path):
     from supermvs_export.checkpoint import load_model
 
     model, meta = load_model(out / "model.pt")
-    assert meta["step"] == 2 and len(meta["heldout"]["synth_median"]) == 4
+    assert meta["step"] == 2 and len(meta["heldout"]["synth_median"]) == 4 and meta["heldout_size"] == "128x192"
     assert meta["precision"] == ("bf16" if train.trains_bf16() else "fp32")  # --precision auto, as resolved here
     assert all(np.isfinite(meta["heldout"]["synth_median"]))
     assert model.cfg.regression_window == (2, 0, 0, 0)  # the options reach the checkpoint's configuration

@@ -808,7 +808,7 @@ def main(argv=None):
         log.write(json.dumps(rec) + "\n")
         log.flush()
         meta = {"kind": "trained-mixed", "step": step, "seed": args.seed, "mix": args.mix, "heldout": rec,
-                "size": args.size, "views": args.views, "uniform": args.uniform, "synth_style": args.synth_style,
+                "heldout_size": args.heldout_size, "size": args.size, "views": args.views, "uniform": args.uniform, "synth_style": args.synth_style,
                 "precision": args.precision,
                 "init": str(args.init) if args.init else None}
         save_checkpoint(args.out / "model.pt", final, meta=meta)
