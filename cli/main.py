@@ -262,8 +262,7 @@ def eval_cmd(pred, gt, tau, max_dist, down_sample, json_path, dtu_root, scan):
     from supermvs_deploy.evaluate import EvalOptions, evaluate_clouds, evaluate_dtu, format_cloud_metrics
     from supermvs_deploy.formats import check_output_file, write_text_atomic
 
-    if json_path:
-        check_output_file(json_path)
+    check_output_file(json_path)
     if scan is not None and dtu_root is None:
         raise click.UsageError("--scan: only with --dtu-root")
     if dtu_root is not None:
@@ -294,8 +293,7 @@ def eval_depth_cmd(run_dir, scene_dir, conf, json_path, depth_dir):
     from supermvs_deploy.demo import depth_errors, format_depth_errors
     from supermvs_deploy.formats import check_output_file, write_text_atomic
 
-    if json_path:
-        check_output_file(json_path)
+    check_output_file(json_path)
     res = depth_errors(run_dir, scene_dir, conf_thresh=conf, depth_dir=depth_dir)
     click.echo(format_depth_errors(res, conf))
     if json_path:
@@ -676,9 +674,7 @@ def bench_cmd(preset, size, views, backends, device, precision, model, repeat, j
     from .models import cache_root, export_cached
 
     configs = parse_configs(preset, _size(size), views)
-    for path in (json_path, md_path, plot_path):
-        if path:
-            check_output_file(path)
+    check_output_file(json_path, md_path, plot_path)
     has_torch = importlib.util.find_spec("torch") is not None
     if backends is None:
         backends = "onnx,torch" if has_torch else "onnx"

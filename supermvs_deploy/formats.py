@@ -28,24 +28,26 @@ _TEMPORARY = ".*.tmp*"  # the names atomic_path gives its temporaries
 _WRITER_LOCK = ".writer.lock"  # held by an atomic_dir writer inside its temporary folder
 
 
-def _file_on_the_way(path) -> Path | None:
-    """The first of ``path``'s folders that is a file, if one is."""
-    return next((f for f in reversed(Path(path).parents) if f.exists() and not f.is_dir()), None)
+def _blocked(path) -> str | None:
+    """Why ``path`` cannot be written where one of its folders is a file (the first such), else None."""
+    blocker = next((f for f in reversed(Path(path).parents) if f.exists() and not f.is_dir()), None)
+    return None if blocker is None else f"cannot write: {blocker} is a file, not a folder"
 
 
 def write_fault(path, exc: OSError) -> str:
     """What an ``OSError`` writing ``path`` means, in a few words: where a folder on the way is a
     file, that file (the OS says only "File exists" or "Not a directory")."""
-    blocker = _file_on_the_way(path) if isinstance(exc, (FileExistsError, NotADirectoryError)) else None
-    return f"cannot write: {blocker} is a file, not a folder" if blocker else f"cannot write: {exc.strerror or exc}"
+    blocked = _blocked(path) if isinstance(exc, (FileExistsError, NotADirectoryError)) else None
+    return blocked or f"cannot write: {exc.strerror or exc}"
 
 
-def check_output_file(path):
-    """Refuse (:class:`SceneError`) an output file whose folder is blocked by a file, before the work
-    that fills it (figures printed, then no file, otherwise)."""
-    blocker = _file_on_the_way(path)
-    if blocker is not None:
-        raise SceneError(path, f"cannot write: {blocker} is a file, not a folder")
+def check_output_file(*paths):
+    """Refuse (:class:`SceneError`) an output file (None: not asked for) whose folder is blocked by
+    a file, before the work that fills it (figures printed, then no file, otherwise)."""
+    for path in filter(None, paths):
+        blocked = _blocked(path)
+        if blocked:
+            raise SceneError(path, blocked)
 
 
 @contextlib.contextmanager

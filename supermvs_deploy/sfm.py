@@ -268,16 +268,15 @@ def _run(pycolmap, photos_dir: Path, names: list, tmp: Path, opts: SfmOptions, r
         with pycolmap.Database.open(db) as d:
             return d.read_all_cameras()
 
-    with quiet(pycolmap, level=3):  # a line for each unreadable photo: ours below names them all at once
+    with quiet(pycolmap, level=3):  # a line for each unreadable photo, each import: ours below names them all
         cams = import_photos("per-image" if opts.camera_mode == "auto" else opts.camera_mode)  # sizes, EXIF focal
-    report.camera_mode = opts.camera_mode
-    if opts.camera_mode == "auto":
-        # Photos of one camera (one size, one EXIF focal length or none) share it: separate focal lengths
-        # per photo leave depth and focal length trading off (measured: sparse points 6x farther off).
-        shared = len({(c.width, c.height, tuple(c.params), c.has_prior_focal_length) for c in cams}) == 1
-        report.camera_mode = "single" if shared else "per-image"
-        if shared:
-            with quiet(pycolmap, level=3):
+        report.camera_mode = opts.camera_mode
+        if opts.camera_mode == "auto":
+            # Photos of one camera (one size, one EXIF focal length or none) share it: separate focal lengths
+            # per photo leave depth and focal length trading off (measured: sparse points 6x farther off).
+            shared = len({(c.width, c.height, tuple(c.params), c.has_prior_focal_length) for c in cams}) == 1
+            report.camera_mode = "single" if shared else "per-image"
+            if shared:
                 import_photos("single")
     with pycolmap.Database.open(db) as d:
         imported = {im.name for im in d.read_all_images()}

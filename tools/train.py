@@ -623,6 +623,12 @@ def recalibrate(model, sources: dict, per_source: int, views: int):
 # ---------------------------------------------------------------- main
 
 
+def parse_hw(text: str) -> tuple[int, int]:
+    """``"HxW"`` as ``(H, W)``."""
+    h, w = (int(x) for x in text.split("x"))
+    return h, w
+
+
 def parse_mix(text: str) -> dict:
     mix = {}
     for part in text.split(","):
@@ -742,7 +748,7 @@ def main(argv=None):
     args = ap.parse_args(argv)
     if args.threads:
         torch.set_num_threads(args.threads)
-    h, w = (int(x) for x in args.size.split("x"))
+    h, w = parse_hw(args.size)
     if args.precision == "auto":  # bf16 only where it pays and the crop is one it runs at
         args.precision = "bf16" if trains_bf16() and h * w <= BF16_MAX_PIXELS else "fp32"
         print(f"precision: {args.precision}", flush=True)
@@ -796,8 +802,7 @@ def main(argv=None):
         # statistics of the data it will see, once, before any step; --init's own were trained with
         calibrate_batchnorm(model, mix_batches(sources, args.calibration_samples, args.views))
     train_mode(model, frozen)
-    sets = heldout_sets(args.views, args.pseudo, args.heldout.split(","),
-                        tuple(int(x) for x in args.heldout_size.split("x")))
+    sets = heldout_sets(args.views, args.pseudo, args.heldout.split(","), parse_hw(args.heldout_size))
     log = open(args.out / "log.jsonl", "a")
 
     def publish(model, step, samples):
