@@ -334,8 +334,9 @@ CONSENSUS_HELP = ("Each depth map in depth/ is the median of the network's map (
                   "--consensus-window median: the pair list's first N (default 6), none with 0 (depth/ "
                   "is then the network's maps as they are).")
 CONSENSUS_ROUNDS_HELP = "Consensus passes, each on the maps of the one before (default 2)."
-CONSENSUS_WINDOW_HELP = ("Each consensus pass ends with a median over this many pixels square, where all of them "
-                         "have depth: 1 (none), 3 or 5 (default).")
+CONSENSUS_WINDOW_HELP = ("Each consensus pass ends with a spatial median over this many pixels square: odd, 1 (none) "
+                         "to 15, default 11; beyond 5, the median of the 5x5 median and every second pixel of the "
+                         "window within 10 % of it, so that thin structures and depth edges survive.")
 
 
 def _consensus(sources: int | None, rounds: int | None, window: int | None):

@@ -8,18 +8,22 @@ point (:func:`~supermvs_deploy.fusion.consistency`: the pixel is projected into 
 own depth, the source's depth is sampled there and that 3D point re-projected into the reference),
 counting a source only where its depth there lies within ``max_diff`` of the reference's (relative):
 beyond that a source mostly sees another surface (an occluder, a point off the reference's edge).
-Each round's map then takes the median of each pixel's ``window`` x ``window`` neighbourhood
-(:func:`depth_to_window_median`; where all of it has depth): the network's maps carry pixel-sized
-speckle that the views share too little of for the median across them to remove. Pixels without
+Each round's map then goes through a spatial median (:func:`depth_to_window_median`): the network's
+maps carry pixel-sized speckle that the views share too little of for the median across them to
+remove, and noise that a wider neighbourhood averages out. First the plain median of each pixel's
+5 x 5 neighbourhood (where all of it has depth), then the median of that and the depths at every
+second pixel of its ``window`` x ``window`` neighbourhood that lie within ``max_diff`` of it: a
+neighbour on another surface is left out, as a source is, so a wide window does not erase structures
+thinner than itself or round off depth edges, as a plain median that wide does. Pixels without
 depth stay without; the confidence maps are left as the network made them. The pass runs
 ``rounds`` times, each on the maps the round before made (the first on the network's), so a view's
 map comes to draw on its sources' sources too.
 
-Measured (bundled model, 6 sources, 2 rounds, window 5): hololens-000 median error 1.003 -> 0.848 % of
-the range, within 1 % 49.9 -> 54.0 %; two scenes of the held-out HoloLens frames built the same way
-1.238 -> 1.065 % and 1.132 -> 0.919 %; relief scenes 0.300 / 0.289 / 0.269 -> 0.143 / 0.148 / 0.123 %
-(without the window: 0.872 %, 53.3 %; 1.108, 0.972 %; 0.172 / 0.174 / 0.154 %; README,
-`supermvs-infer`). Fusion reads the network's maps: fusing consensus maps, whose errors
+Measured (bundled model, 6 sources, 2 rounds, the 5 x 5 median alone): hololens-000 median error
+1.003 -> 0.848 % of the range, within 1 % 49.9 -> 54.0 %; two scenes of the held-out HoloLens frames
+built the same way 1.238 -> 1.065 % and 1.132 -> 0.919 %; relief scenes 0.300 / 0.289 / 0.269 ->
+0.143 / 0.148 / 0.123 % (without any window: 0.872 %, 53.3 %; 1.108, 0.972 %; 0.172 / 0.174 / 0.154 %).
+The gated window of 11 (the default) on top: README, `supermvs-infer`. Fusion reads the network's maps: fusing consensus maps, whose errors
 the consensus has made alike across views, gave fused clouds of lower F-score.
 
 Conventions as in :mod:`supermvs_deploy.fusion`: world-to-camera extrinsics, pixel centres at
@@ -42,11 +46,10 @@ from .fusion import CHECK_BLOCK, ViewMaps, mask_to_pixels, source_checks
 MAX_DIFF = 0.1  # a source counts where its depth is within this share of the reference's
 SOURCES = 6     # the pair list's first 6: as good as 10 on the held-out scenes after 2 rounds, 0.75x the time
 ROUNDS = 2
-# Wider windows measured better still on the scenes above (7: hololens-000 54.4 % within 1 %, 9: 54.8 %)
-# but erase structures thinner than half the window, which pixel-counted figures hardly see; 5 is
-# also the widest OpenCV's median takes on float maps.
-WINDOWS = (1, 3, 5)
-WINDOW = 5
+WINDOWS = (1, 3, 5, 7, 9, 11, 13, 15)
+WINDOW = 11      # gated (see the module's docstring); wider measured about the same on the held-out scenes
+BASE_WINDOW = 5  # the plain median a wider window is gated around
+WINDOW_BLOCK = 1 << 17  # pixels the gated median sorts at once (about 19 MB of candidates at 11)
 
 
 @dataclass
@@ -54,7 +57,7 @@ class ConsensusOptions:
     sources: int | None = SOURCES   # sources per map (the pair list's first); None: the map's own; 0: no consensus
     max_diff: float = MAX_DIFF
     rounds: int = ROUNDS            # passes, each on the maps of the one before
-    window: int = WINDOW            # each round's spatial median, window x window pixels (1: none)
+    window: int = WINDOW            # each round's spatial median, window x window pixels (1: none; > 5 gated)
 
     def validate(self) -> "ConsensusOptions":
         if self.sources is not None and self.sources < 0:
@@ -101,18 +104,59 @@ def median_of_candidates(candidates) -> np.ndarray:
     return ((z[(k - 1) // 2, cols] + z[k // 2, cols]) * 0.5).astype(np.float32)
 
 
-def depth_to_window_median(depth: np.ndarray, window: int = WINDOW) -> np.ndarray:
-    """The median of each pixel's ``window`` x ``window`` neighbourhood of ``depth`` ``(H, W)`` (edges
-    replicated), where all of it has finite depth; elsewhere the pixel's own (0 stays 0: a neighbour
-    without depth would pull the median towards 0): float32 ``(H, W)``."""
+def depth_to_window_median(depth: np.ndarray, window: int = WINDOW, max_diff: float = MAX_DIFF,
+                           threads: int | None = None) -> np.ndarray:
+    """The spatial median of a consensus round (see the module's docstring) of ``depth`` ``(H, W)``,
+    edges replicated: float32 ``(H, W)``. First each pixel's median over its ``min(window, 5)``-square
+    neighbourhood where all of it has finite depth, elsewhere its own (0 stays 0: a neighbour without
+    depth would pull the median towards 0); for ``window`` > 5, then the median of that value ``m``
+    and the depths at every second pixel of the ``window`` x ``window`` neighbourhood (offsets -r,
+    -r + 2, ..., r) within ``max_diff`` of ``m`` (relative). ``threads``: blocks of rows at once."""
     import cv2
 
     depth = np.ascontiguousarray(depth, np.float32)
     if window == 1:
         return depth.copy()
-    whole = cv2.erode((np.isfinite(depth) & (depth > 0)).astype(np.uint8), np.ones((window, window), np.uint8),
+    base = min(window, BASE_WINDOW)
+    whole = cv2.erode((np.isfinite(depth) & (depth > 0)).astype(np.uint8), np.ones((base, base), np.uint8),
                       borderType=cv2.BORDER_REPLICATE)
-    return np.where(whole > 0, cv2.medianBlur(depth, window), depth)
+    m = np.where(whole > 0, cv2.medianBlur(depth, base), depth)
+    if window <= BASE_WINDOW:
+        return m
+    return _gated_median(depth, m, window, max_diff, threads or len(os.sched_getaffinity(0)))
+
+
+def _gated_median(depth: np.ndarray, m: np.ndarray, window: int, max_diff: float, threads: int) -> np.ndarray:
+    """:func:`depth_to_window_median`'s second step: per pixel with finite ``m`` > 0 the median of
+    ``m`` and the sparse neighbourhood's depths within ``max_diff`` of it; ``m`` as it is elsewhere."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    r = window // 2
+    h, w = depth.shape
+    padded = np.pad(depth, r, mode="edge")
+    offsets = [(i, j) for i in range(0, window, 2) for j in range(0, window, 2)]
+    out = m.copy()
+    rows = max(1, WINDOW_BLOCK // w)
+
+    def block(a):
+        b = min(a + rows, h)
+        mb = m[a:b]
+        lo, hi = mb * (1 - max_diff), mb * (1 + max_diff)
+        cand = np.empty((b - a, w, len(offsets) + 1), np.float32)
+        cand[..., 0] = np.where(mb > 0, mb, np.inf)  # NaN and inf are never within the gate, nor a hole
+        for k, (i, j) in enumerate(offsets, 1):
+            s = padded[a + i:b + i, j:j + w]
+            cand[..., k] = np.where((s >= lo) & (s <= hi) & (s > 0), s, np.inf)
+        cand = cand.reshape(-1, len(offsets) + 1)
+        cand.sort(axis=1)
+        n = np.isfinite(cand).sum(axis=1)
+        px = np.arange(len(cand))
+        med = ((cand[px, np.maximum(n - 1, 0) // 2] + cand[px, n // 2]) * 0.5).reshape(b - a, w)
+        out[a:b] = np.where(n.reshape(b - a, w) > 0, med, mb)
+
+    with ThreadPoolExecutor(max(1, threads)) as pool:
+        list(pool.map(block, range(0, h, rows)))
+    return out
 
 
 def depth_to_consensus(ref: ViewMaps, sources: list[ViewMaps], max_diff: float = MAX_DIFF,
@@ -132,4 +176,4 @@ def depth_to_consensus(ref: ViewMaps, sources: list[ViewMaps], max_diff: float =
         fused[part] = median_of_candidates(rows)
     out = np.zeros_like(ref.depth)
     out[valid] = fused
-    return depth_to_window_median(out, window)
+    return depth_to_window_median(out, window, max_diff, threads)

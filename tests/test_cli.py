@@ -131,7 +131,7 @@ def test_consensus_options_reach_infer_and_reconstruct(tmp_path, synth_scene, mo
     for command in (["infer", "--scene", str(synth_scene), "--out", str(tmp_path / "run")],
                     ["reconstruct", str(tmp_path), "--out", str(tmp_path / "ws")]):
         _one_line_error(CliRunner().invoke(cli, command + ["--consensus-window", "4"]),
-                        "consensus window (--consensus-window): one of 1, 3, 5, got 4")
+                        "consensus window (--consensus-window): one of 1, 3, 5, 7, 9, 11, 13, 15, got 4")
 
 
 def test_threads_below_one_are_one_line(tmp_path, synth_scene):

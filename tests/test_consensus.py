@@ -4,6 +4,7 @@ import pytest
 from helpers import asym_camera
 from supermvs_deploy.consensus import (ConsensusOptions, depth_to_consensus, depth_to_window_median, median_of_candidates,
                                        sorting_network)
+from supermvs_deploy import consensus
 from supermvs_deploy.errors import OptionsError
 from supermvs_deploy.fusion import ViewMaps
 
@@ -131,6 +132,51 @@ def test_the_window_median_removes_speckle_keeps_edges_and_pixels_without_depth(
                                   speckled[10, 10])
 
 
+def _gated_reference(depth, window, max_diff):
+    """depth_to_window_median's wide window written out pixel by pixel."""
+    m = depth_to_window_median(depth, 5)
+    r, out = window // 2, m.copy()
+    padded = np.pad(depth, r, mode="edge")
+    for y in range(depth.shape[0]):
+        for x in range(depth.shape[1]):
+            if not (np.isfinite(m[y, x]) and m[y, x] > 0):
+                continue
+            near = padded[y:y + window:2, x:x + window:2].ravel()
+            near = near[(near > 0) & (np.abs(near - m[y, x]) <= max_diff * m[y, x])]
+            out[y, x] = np.median(np.concatenate([[m[y, x]], near]))
+    return out
+
+
+def test_the_wide_window_is_gated_keeps_thin_structures_and_smooths_noise(monkeypatch):
+    rng = np.random.default_rng(3)
+    v, u = np.mgrid[0:H, 0:W].astype(np.float32)
+    sloped = 2 + 0.01 * u + 0.02 * v
+    np.testing.assert_allclose(depth_to_window_median(sloped, 11)[5:-5, 5:-5], sloped[5:-5, 5:-5], rtol=1e-6)
+    scene = sloped.copy()
+    scene[:, 30:34] *= 0.6  # a pole 4 pixels wide in front: a plain 11 x 11 median erases it
+    noisy = scene * (1 + 0.01 * rng.standard_normal(scene.shape)).astype(np.float32)
+    noisy[10, 10] *= 1.5  # speckle
+    noisy[40:, :6] = 0  # no depth
+    out = depth_to_window_median(noisy, 11)
+    plain = np.median(np.lib.stride_tricks.sliding_window_view(np.pad(noisy, 5, mode="edge"), (11, 11)), axis=(2, 3))
+    pole = np.s_[5:-5, 31:33]
+    assert np.abs(plain[pole] / scene[pole] - 1).min() > 0.2  # what the gate is for
+    np.testing.assert_allclose(out[pole], scene[pole], rtol=0.02)
+    assert abs(out[10, 10] / scene[10, 10] - 1) < 0.02
+    assert (out[40:, :6] == 0).all()
+    inner = np.zeros_like(scene, bool)
+    inner[5:-5, 5:-5] = True
+    inner[:, 27:37] = False  # the gate leaves the pole's edges to the 5 x 5 median
+    inner[35:, :11] = False
+    assert np.abs(out / scene - 1)[inner].std() < 0.5 * np.abs(noisy / scene - 1)[inner].std()
+    # the vectorised blocks against the definition, holes, NaN and inf included, in small blocks
+    noisy[3, 50], noisy[20, 0] = np.nan, np.inf
+    monkeypatch.setattr(consensus, "WINDOW_BLOCK", 5 * W)  # 5 rows a block
+    for window, threads in ((7, 1), (11, 2)):
+        np.testing.assert_allclose(depth_to_window_median(noisy, window, threads=threads),
+                                   _gated_reference(noisy, window, 0.1), rtol=1e-6)
+
+
 def test_median_of_candidates():
     inf = np.inf
     cand = np.array([[1.0, 1.0, 5.0], [3.0, inf, 4.0], [2.0, inf, inf]], np.float32)
@@ -149,7 +195,7 @@ def test_options_validate():
     ConsensusOptions(sources=0).validate()
     for kwargs, field in (({"sources": -1}, "sources"), ({"max_diff": 0.0}, "max_diff"),
                           ({"max_diff": float("nan")}, "max_diff"), ({"max_diff": float("inf")}, "max_diff"),
-                          ({"rounds": 0}, "--consensus-rounds"), ({"window": 7}, "--consensus-window"),
-                          ({"window": 0}, "--consensus-window")):
+                          ({"rounds": 0}, "--consensus-rounds"), ({"window": 2}, "--consensus-window"),
+                          ({"window": 0}, "--consensus-window"), ({"window": 17}, "--consensus-window")):
         with pytest.raises(OptionsError, match=field):
             ConsensusOptions(**kwargs).validate()
