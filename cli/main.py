@@ -335,8 +335,9 @@ CONSENSUS_HELP = ("Each depth map in depth/ is the median of the network's map (
                   "is then the network's maps as they are).")
 CONSENSUS_ROUNDS_HELP = "Consensus passes, each on the maps of the one before (default 2)."
 CONSENSUS_WINDOW_HELP = ("Each consensus pass ends with a spatial median over this many pixels square: odd, 1 (none) "
-                         "to 15, default 11; beyond 5, the median of the 5x5 median and every second pixel of the "
-                         "window within 10 % of it, so that thin structures and depth edges survive.")
+                         "to 15, default 11. 3 and 5: the plain median where all of the window has depth; wider: "
+                         "then the median of the 5x5 median and the window's pixels at offsets -r, -r+2, ..., r "
+                         "within 10 % of it, so that thin structures and depth edges survive.")
 
 
 def _consensus(sources: int | None, rounds: int | None, window: int | None):

@@ -11,8 +11,9 @@ beyond that a source mostly sees another surface (an occluder, a point off the r
 Each round's map then goes through a spatial median (:func:`depth_to_window_median`): the network's
 maps carry pixel-sized speckle that the views share too little of for the median across them to
 remove, and noise that a wider neighbourhood averages out. First the plain median of each pixel's
-5 x 5 neighbourhood (where all of it has depth), then the median of that and the depths at every
-second pixel of its ``window`` x ``window`` neighbourhood that lie within ``max_diff`` of it: a
+5 x 5 neighbourhood (where all of it has depth), then the median of that and the depths of its
+``window`` x ``window`` neighbourhood at offsets -r, -r + 2, ..., r in each direction (r = window // 2:
+for 11, +-1, +-3 and +-5) that lie within ``max_diff`` of it: a
 neighbour on another surface is left out, as a source is, so a wide window does not erase structures
 thinner than itself or round off depth edges, as a plain median that wide does. Pixels without
 depth stay without; the confidence maps are left as the network made them. The pass runs
@@ -49,7 +50,7 @@ ROUNDS = 2
 WINDOWS = (1, 3, 5, 7, 9, 11, 13, 15)
 WINDOW = 11      # gated (see the module's docstring); wider measured about the same on the held-out scenes
 BASE_WINDOW = 5  # the plain median a wider window is gated around
-WINDOW_BLOCK = 1 << 17  # pixels the gated median sorts at once (about 19 MB of candidates at 11)
+WINDOW_BLOCK = 1 << 22  # candidates a block of the gated median sorts at once (16 MB, a thread each)
 
 
 @dataclass
@@ -136,7 +137,7 @@ def _gated_median(depth: np.ndarray, m: np.ndarray, window: int, max_diff: float
     padded = np.pad(depth, r, mode="edge")
     offsets = [(i, j) for i in range(0, window, 2) for j in range(0, window, 2)]
     out = m.copy()
-    rows = max(1, WINDOW_BLOCK // w)
+    rows = max(1, WINDOW_BLOCK // (w * (len(offsets) + 1)))
 
     def block(a):
         b = min(a + rows, h)
@@ -146,7 +147,7 @@ def _gated_median(depth: np.ndarray, m: np.ndarray, window: int, max_diff: float
         cand[..., 0] = np.where(mb > 0, mb, np.inf)  # NaN and inf are never within the gate, nor a hole
         for k, (i, j) in enumerate(offsets, 1):
             s = padded[a + i:b + i, j:j + w]
-            cand[..., k] = np.where((s >= lo) & (s <= hi) & (s > 0), s, np.inf)
+            cand[..., k] = np.where((s > lo) & (s < hi) & (s > 0), s, np.inf)  # strict, as a source's gate
         cand = cand.reshape(-1, len(offsets) + 1)
         cand.sort(axis=1)
         n = np.isfinite(cand).sum(axis=1)
@@ -163,7 +164,7 @@ def depth_to_consensus(ref: ViewMaps, sources: list[ViewMaps], max_diff: float =
                        window: int = WINDOW, threads: int | None = None) -> np.ndarray:
     """``ref``'s depth ``(H, W)`` after the consensus with ``sources`` and the ``window`` median (see the
     module's docstring): float32, 0 where ``ref`` has no depth; without sources ``ref``'s depth as it
-    is. ``threads``: sources checked at once (default: one a core)."""
+    is. ``threads``: sources checked at once, and blocks of the window's rows (default: one a core)."""
     valid = ref.depth > 0
     if not valid.any() or not sources:
         return ref.depth.copy()

@@ -142,7 +142,7 @@ def _gated_reference(depth, window, max_diff):
             if not (np.isfinite(m[y, x]) and m[y, x] > 0):
                 continue
             near = padded[y:y + window:2, x:x + window:2].ravel()
-            near = near[(near > 0) & (np.abs(near - m[y, x]) <= max_diff * m[y, x])]
+            near = near[(near > 0) & (np.abs(near - m[y, x]) < max_diff * m[y, x])]
             out[y, x] = np.median(np.concatenate([[m[y, x]], near]))
     return out
 
@@ -169,6 +169,15 @@ def test_the_wide_window_is_gated_keeps_thin_structures_and_smooths_noise(monkey
     inner[:, 27:37] = False  # the gate leaves the pole's edges to the 5 x 5 median
     inner[35:, :11] = False
     assert np.abs(out / scene - 1)[inner].std() < 0.5 * np.abs(noisy / scene - 1)[inner].std()
+    flat = np.full((H, W), 3.0, np.float32) * (1 + 0.01 * rng.standard_normal((H, W))).astype(np.float32)
+    err = {k: np.abs(depth_to_window_median(flat, k)[5:-5, 5:-5] / 3 - 1).mean() for k in (5, 11)}
+    assert err[11] < 0.9 * err[5]  # a median of 37 values, not 25: about sqrt(25 / 37) = 0.82 of the noise
+    # depth_to_consensus gates its window with its own max_diff (sources all 10x too far: none counts)
+    views = _plane_views()
+    far = [_with_depth(v, v.depth * 10) for v in views[1:]]
+    tight = depth_to_consensus(_with_depth(views[0], noisy), far, max_diff=0.001)
+    np.testing.assert_array_equal(tight, depth_to_window_median(noisy, 11, max_diff=0.001))
+    assert not np.array_equal(tight, out)
     # the vectorised blocks against the definition, holes, NaN and inf included, in small blocks
     noisy[3, 50], noisy[20, 0] = np.nan, np.inf
     monkeypatch.setattr(consensus, "WINDOW_BLOCK", 5 * W)  # 5 rows a block
