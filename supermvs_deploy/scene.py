@@ -289,12 +289,20 @@ def write_pair(path, pairs):
 
 # ---------------------------------------------------------------- images
 
-def find_image(images_dir, view_id: int) -> Path | None:
+def find_images(images_dir, view_id: int) -> list[Path]:
+    """The image files of view ``view_id`` in ``images_dir``, in ``IMAGE_EXTENSIONS`` order, each file
+    once (a case-insensitive file system finds ``.jpg`` and ``.JPG`` as one)."""
+    found = []
     for ext in IMAGE_EXTENSIONS:
         p = Path(images_dir) / f"{view_id:08d}{ext}"
-        if p.is_file():
-            return p
-    return None
+        if p.is_file() and not any(p.samefile(q) for q in found):
+            found.append(p)
+    return found
+
+
+def find_image(images_dir, view_id: int) -> Path | None:
+    found = find_images(images_dir, view_id)
+    return found[0] if found else None
 
 
 def read_image(path) -> np.ndarray:
@@ -412,8 +420,10 @@ def read_scene(root, depth_line: str = "interval", depth_num: int = DEFAULT_DEPT
     views = {}
     for vid in sorted(pairs):
         cam = read_cam(inside(root / "cams" / f"{vid:08d}_cam.txt"), depth_line=depth_line, depth_num=depth_num)
-        img = find_image(root / "images", vid)
-        if img is None:
+        imgs = find_images(root / "images", vid)
+        if not imgs:
             raise SceneError(root / "images" / f"{vid:08d}.jpg", "missing image (looked for .jpg and .png)")
-        views[vid] = View(id=vid, image_path=inside(img), camera=cam)
+        if len(imgs) > 1:  # which one the user meant is not ours to guess
+            raise SceneError(imgs[0], f"view {vid} has more than one image ({', '.join(p.name for p in imgs)}): keep one")
+        views[vid] = View(id=vid, image_path=inside(imgs[0]), camera=cam)
     return Scene(root=root, views=views, pairs=pairs)

@@ -174,6 +174,8 @@ def test_views_of_different_sizes(tmp_path):
     (lambda r: (r / "images" / "00000002.png").unlink(), "00000002.jpg: missing image"),
     (lambda r: (r / "pair.txt").unlink(), "pair.txt: missing"),
     (lambda r: (r / "cams" / "00000000_cam.txt").write_text("garbage"), "00000000_cam.txt: not a cam file"),
+    (lambda r: write_image(r / "images" / "00000001.jpg", np.zeros((48, 64, 3))),
+     r"00000001.jpg: view 1 has more than one image \(00000001.jpg, 00000001.png\): keep one"),
 ])
 def test_read_scene_faults(tmp_path, damage, fault):
     root = write_tiny_scene(tmp_path / "s", n_views=3)
