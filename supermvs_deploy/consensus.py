@@ -155,7 +155,7 @@ def _gated_median(depth: np.ndarray, m: np.ndarray, window: int, max_diff: float
         med = ((cand[px, np.maximum(n - 1, 0) // 2] + cand[px, n // 2]) * 0.5).reshape(b - a, w)
         out[a:b] = np.where(n.reshape(b - a, w) > 0, med, mb)
 
-    with ThreadPoolExecutor(max(1, threads)) as pool:
+    with ThreadPoolExecutor(threads) as pool:
         list(pool.map(block, range(0, h, rows)))
     return out
 
@@ -168,8 +168,9 @@ def depth_to_consensus(ref: ViewMaps, sources: list[ViewMaps], max_diff: float =
     valid = ref.depth > 0
     if not valid.any() or not sources:
         return ref.depth.copy()
+    threads = threads or len(os.sched_getaffinity(0))  # for the checks and the window alike
     pixels = mask_to_pixels(ref, valid)
-    checks = source_checks(ref, sources, pixels, threads or len(os.sched_getaffinity(0)), error=False)
+    checks = source_checks(ref, sources, pixels, threads, error=False)
     fused = np.empty(len(pixels.d), np.float32)
     for a in range(0, len(pixels.d), CHECK_BLOCK):
         part = slice(a, a + CHECK_BLOCK)
