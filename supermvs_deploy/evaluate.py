@@ -54,20 +54,23 @@ def voxel_thin(points: np.ndarray, size: float) -> np.ndarray:
     return points[np.sort(first)]
 
 
-def nearest_distances(source: np.ndarray, target: np.ndarray) -> np.ndarray:
-    """Distance from each of ``source`` ``(N, 3)`` to its nearest point of ``target`` ``(M, 3)``."""
+def nearest_distances(source: np.ndarray, target: np.ndarray, bound: float = np.inf) -> np.ndarray:
+    """Distance from each of ``source`` ``(N, 3)`` to its nearest point of ``target`` ``(M, 3)``; inf
+    where none lies within ``bound``."""
     from scipy.spatial import cKDTree
 
     if len(target) == 0:
         return np.full(len(source), np.inf)
-    return cKDTree(target).query(source, k=1, workers=-1)[0]
+    # The bound prunes the search: a point far from the other cloud otherwise visits much of the
+    # tree (the demo's 2.5 M ground-truth points took 25 s unbounded, 5 s bounded).
+    return cKDTree(target).query(source, k=1, workers=-1, distance_upper_bound=bound)[0]
 
 
 def cloud_metrics(pred: np.ndarray, gt: np.ndarray, tau: float, max_dist: float,
                   pred_mask: np.ndarray | None = None, gt_mask: np.ndarray | None = None) -> dict:
     """Accuracy, completeness, overall, precision, recall, F-score and counts (see the module docstring)."""
-    d_pred = nearest_distances(pred, gt)
-    d_gt = nearest_distances(gt, pred)
+    d_pred = nearest_distances(pred, gt, max_dist)  # beyond max_dist a distance only counts as an outlier
+    d_gt = nearest_distances(gt, pred, max_dist)
     if pred_mask is not None:
         d_pred = d_pred[pred_mask]
     if gt_mask is not None:

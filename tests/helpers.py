@@ -13,6 +13,9 @@ from supermvs_deploy.scene import Camera, write_cam, write_image, write_pair
 SHARED = Path(__file__).resolve().parents[1].parent / "shared"
 HOLOLENS = SHARED / "data" / "hololens-000"
 DTU_SCAN = SHARED / "data" / "train" / "dtu-scan106"   # a real DTU scan: 64 views of an object on a table
+# For an export whose own parity checks are not what a test is about: one small shape, not the
+# exporter's two (9 s less an export here; `onnx_export.CHECK_SHAPES`).
+ONE_CHECK_SHAPE = ((128, 128, 2),)
 
 
 def rotation(axis_angle) -> np.ndarray:

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from helpers import cli_without, pycolmap_model, surface_points
+from helpers import ONE_CHECK_SHAPE, cli_without, pycolmap_model, surface_points
 from supermvs_cli.main import cli
 from supermvs_deploy.errors import COLMAP_EXTRA
 from supermvs_deploy.scene import read_scene, write_image
@@ -45,8 +45,10 @@ def test_usage_errors_are_one_line_naming_the_command(args, fault, tmp_path):
 
 def test_checkpoints_export_once_into_a_cache_keyed_by_the_exporter(random_checkpoint, tmp_path, monkeypatch):
     import supermvs_cli.models as models
+    from supermvs_export import onnx_export
 
     monkeypatch.setenv("SUPERMVS_CACHE", str(tmp_path))
+    monkeypatch.setattr(onnx_export, "CHECK_SHAPES", ONE_CHECK_SHAPE)
     logs = []
     first = models.export_cached(random_checkpoint, "native", log=logs.append)
     assert (first / "manifest.json").is_file()

@@ -43,6 +43,26 @@ def test_partial_prediction_and_outliers():
     assert m["fscore"] == pytest.approx(2 * p * r / (p + r))
 
 
+def test_metrics_equal_brute_force_nearest_distances():
+    """The KD-tree's search stops at max_dist: every figure must still equal the brute-force one,
+    with points on both sides of that distance."""
+    rng = np.random.default_rng(4)
+    gt = rng.random((400, 3)) * [4.0, 3.0, 0.2]
+    near = gt[gt[:, 0] < 1.5]  # the prediction covers a third of the ground truth, plus far points
+    pred = np.concatenate([near + rng.normal(0, 0.03, near.shape), rng.random((60, 3)) * 3 + [0, 0, 0.6]])
+    d = np.linalg.norm(pred[:, None] - gt[None], axis=2)
+    d_pred, d_gt = d.min(1), d.min(0)
+    max_dist, tau = 1.0, 0.04
+    for dist in (d_pred, d_gt):  # distances below, just below and beyond the bound
+        assert (dist < tau).any() and ((dist > max_dist / 2) & (dist < max_dist)).any() and (dist > max_dist).any()
+    m = cloud_metrics(pred, gt, tau=tau, max_dist=max_dist)
+    assert m["pred_outliers"] == (d_pred >= max_dist).sum()
+    assert m["gt_outliers"] == (d_gt >= max_dist).sum()
+    assert m["accuracy"] == pytest.approx(d_pred[d_pred < max_dist].mean())
+    assert m["completeness"] == pytest.approx(d_gt[d_gt < max_dist].mean())
+    assert m["precision"] == pytest.approx((d_pred < tau).mean()) and m["recall"] == pytest.approx((d_gt < tau).mean())
+
+
 def test_voxel_thin():
     pts = np.array([[0.01, 0.01, 0.01], [0.02, 0.02, 0.02], [0.5, 0.5, 0.5], [1.2, 0, 0]])
     assert len(voxel_thin(pts, 0.1)) == 3

@@ -25,10 +25,12 @@ def runtime_env(tmp_path_factory):
     subprocess.run([sys.executable, "-m", "pip", "wheel", str(ROOT), "--no-deps", "--no-build-isolation", "-q",
                     "-w", str(tmp / "dist")], check=True, capture_output=True)
     wheel = next((tmp / "dist").glob("supermvs_deploy-*.whl"))
-    venv.create(tmp / "venv", with_pip=True)
+    venv.create(tmp / "venv")
     bin_dir = tmp / "venv" / "bin"
-    proc = subprocess.run([str(bin_dir / "python"), "-m", "pip", "install", "-q", str(wheel)],
-                          capture_output=True, text=True)
+    # This suite's pip installs into the bare environment (no ensurepip), and without byte-compiling
+    # its 2 GB: the commands below compile what they import. Together 25 s less of a 70 s setup.
+    proc = subprocess.run([sys.executable, "-m", "pip", "--python", str(bin_dir / "python"), "install", "-q",
+                           "--no-compile", str(wheel)], capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr[-2000:]
     env = {**os.environ, "SUPERMVS_CACHE": str(tmp / "cache")}
     env.pop("PYTHONPATH", None)

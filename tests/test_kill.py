@@ -53,7 +53,8 @@ def _whole_files_only(run):
 
 @pytest.fixture(scope="module")
 def scene12(tmp_path_factory):
-    return synthesize(tmp_path_factory.mktemp("kill") / "scene", SynthOptions(views=12, height=128, width=192, seed=5),
+    return synthesize(tmp_path_factory.mktemp("kill") / "scene", SynthOptions(views=12, height=128, width=192, seed=5,
+                                                                                 gt_spacing=4.0),  # gt.ply unused
                       progress=False)
 
 

@@ -4,6 +4,7 @@ import numpy as np
 import onnx
 import pytest
 
+from helpers import ONE_CHECK_SHAPE
 from supermvs_deploy.errors import ModelContractError
 from supermvs_deploy.manifest import contracts, graph_names, read_manifest, sha256
 from supermvs_deploy.runner import OnnxBackend, run_chain
@@ -38,7 +39,8 @@ def test_one_export_serves_sizes_and_view_counts(exported):
         assert np.isfinite(depth).all() and (depth >= 1.0 - 1e-4).all() and (depth <= 10.0 + 1e-4).all()
 
 
-def test_gather_sampler_matches_native(random_checkpoint, exported, tmp_path):
+def test_gather_sampler_matches_native(random_checkpoint, exported, tmp_path, monkeypatch):
+    monkeypatch.setattr(onnx_export, "CHECK_SHAPES", ONE_CHECK_SHAPE)  # compared with the native below
     gather = export_model(random_checkpoint, tmp_path / "gather", sampler="gather", log=lambda m: None)
     assert gather["sampler"] == "gather"
     inputs = synthetic_rig(4, 128, 256, seed=5)
@@ -68,7 +70,7 @@ def test_an_unrelated_folder_or_an_opset_out_of_range_is_refused_before_any_work
 
 def test_failed_check_reports_every_failure_and_writes_nothing(random_checkpoint, tmp_path, monkeypatch):
     monkeypatch.setattr(onnx_export, "TOLERANCE", {k: 0.0 for k in onnx_export.TOLERANCE})
-    monkeypatch.setattr(onnx_export, "CHECK_SHAPES", ((128, 128, 2),))
+    monkeypatch.setattr(onnx_export, "CHECK_SHAPES", ONE_CHECK_SHAPE)
     with pytest.raises(ModelContractError) as err:
         export_model(random_checkpoint, tmp_path / "out", log=lambda m: None)
     msg = str(err.value)
@@ -104,11 +106,12 @@ def test_contracts_cover_every_piece():
     assert c["samplenet2"]["outputs"] == [("hypotheses", [1, 16, "H4", "W4"])]
 
 
-def test_all_uniform_model_exports_with_the_same_signatures(tmp_path):
+def test_all_uniform_model_exports_with_the_same_signatures(tmp_path, monkeypatch):
     """The US ablation's hypothesis pieces never read the sample cost or the image; the exporter
     drops such inputs, and the export must put them back so the contract (and the runner) hold."""
     from supermvs_export.checkpoint import init_model, save_checkpoint
 
+    monkeypatch.setattr(onnx_export, "CHECK_SHAPES", ONE_CHECK_SHAPE)
     ckpt = tmp_path / "us.pt"
     save_checkpoint(ckpt, init_model(seed=2, uniform=True), meta={"kind": "random-init"})
     export_model(ckpt, tmp_path / "us", log=lambda m: None)
