@@ -269,11 +269,11 @@ def eval_cmd(pred, gt, tau, max_dist, down_sample, json_path, dtu_root, scan):
         if scan is None:
             raise click.UsageError("--dtu-root needs --scan")
         res = evaluate_dtu(pred, dtu_root, scan, down_sample=down_sample or 0.2, max_dist=max_dist or 20.0,
-                           tau=tau or 1.0)
+                           tau=tau or 1.0, progress=True)
     else:
         if gt is None:
             raise click.UsageError("give the ground-truth PLY (or --dtu-root and --scan)")
-        res = evaluate_clouds(pred, gt, EvalOptions(tau=tau, max_dist=max_dist, down_sample=down_sample))
+        res = evaluate_clouds(pred, gt, EvalOptions(tau=tau, max_dist=max_dist, down_sample=down_sample), progress=True)
     click.echo(format_cloud_metrics(res))
     if json_path:
         write_text_atomic(json_path, json.dumps(res, indent=2) + "\n")

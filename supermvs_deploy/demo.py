@@ -173,7 +173,8 @@ def run_demo(out_dir, backend=None, model_info: dict | None = None, size=(512, 6
     rep = fuse(source, ply, fuse_opts, progress=progress, log=log)
     summary["fusion"] = {"points": rep.points, "seconds": rep.seconds, "ply": str(ply)}
     # A weak model can leave nothing that passes fusion's filters: say so instead of failing the demo.
-    summary["cloud"] = evaluate_clouds(ply, scene / "gt.ply", EvalOptions(tau=1.0, max_dist=20.0)) if rep.points else None
+    summary["cloud"] = (evaluate_clouds(ply, scene / "gt.ply", EvalOptions(tau=1.0, max_dist=20.0), progress=progress)
+                        if rep.points else None)
     summary["previews"] = str(source / "preview") if backend is not None else None
     summary["report"] = None
     if backend is not None:  # the report is of a run: without a model there is none

@@ -54,23 +54,39 @@ def voxel_thin(points: np.ndarray, size: float) -> np.ndarray:
     return points[np.sort(first)]
 
 
-def nearest_distances(source: np.ndarray, target: np.ndarray, bound: float = np.inf) -> np.ndarray:
+QUERY_BLOCK = 1 << 20  # points a KD-tree query takes at once (the progress bar's step)
+
+
+def nearest_distances(source: np.ndarray, target: np.ndarray, bound: float = np.inf, bar=None) -> np.ndarray:
     """Distance from each of ``source`` ``(N, 3)`` to its nearest point of ``target`` ``(M, 3)``; inf
-    where none lies within ``bound``."""
+    where none lies within ``bound``. ``bar``: a tqdm bar advanced by the points done."""
     from scipy.spatial import cKDTree
 
     if len(target) == 0:
+        if bar is not None:
+            bar.update(len(source))
         return np.full(len(source), np.inf)
-    # The bound prunes the search: a point far from the other cloud otherwise visits much of the
-    # tree (the demo's 2.5 M ground-truth points took 25 s unbounded, 5 s bounded).
-    return cKDTree(target).query(source, k=1, workers=-1, distance_upper_bound=bound)[0]
+    tree = cKDTree(target)
+    out = np.empty(len(source))
+    for a in range(0, len(source), QUERY_BLOCK):
+        block = source[a:a + QUERY_BLOCK]
+        # The bound prunes the search: a point far from the other cloud otherwise visits much of the
+        # tree (the demo's 1.5 M predicted points took 36 s unbounded, 8 s bounded).
+        out[a:a + len(block)] = tree.query(block, k=1, workers=-1, distance_upper_bound=bound)[0]
+        if bar is not None:
+            bar.update(len(block))
+    return out
 
 
 def cloud_metrics(pred: np.ndarray, gt: np.ndarray, tau: float, max_dist: float,
-                  pred_mask: np.ndarray | None = None, gt_mask: np.ndarray | None = None) -> dict:
+                  pred_mask: np.ndarray | None = None, gt_mask: np.ndarray | None = None,
+                  progress: bool = False) -> dict:
     """Accuracy, completeness, overall, precision, recall, F-score and counts (see the module docstring)."""
-    d_pred = nearest_distances(pred, gt, max_dist)  # beyond max_dist a distance only counts as an outlier
-    d_gt = nearest_distances(gt, pred, max_dist)
+    from tqdm import tqdm
+
+    with tqdm(total=len(pred) + len(gt), desc="evaluate", unit="pt", unit_scale=True, disable=not progress) as bar:
+        d_pred = nearest_distances(pred, gt, max_dist, bar)  # beyond max_dist a distance only counts as an outlier
+        d_gt = nearest_distances(gt, pred, max_dist, bar)
     if pred_mask is not None:
         d_pred = d_pred[pred_mask]
     if gt_mask is not None:
@@ -99,14 +115,14 @@ def _points(path) -> np.ndarray:
     return pts
 
 
-def evaluate_clouds(pred_path, gt_path, opts: EvalOptions | None = None) -> dict:
+def evaluate_clouds(pred_path, gt_path, opts: EvalOptions | None = None, progress: bool = False) -> dict:
     """Evaluate the PLY ``pred_path`` against ``gt_path``."""
     opts = (opts or EvalOptions()).validate()
     pred, gt = _points(pred_path), _points(gt_path)
     tau = opts.tau or 1e-3 * float(np.linalg.norm(gt.max(0) - gt.min(0)))
     if opts.down_sample:
         pred, gt = voxel_thin(pred, opts.down_sample), voxel_thin(gt, opts.down_sample)
-    return cloud_metrics(pred, gt, tau, opts.max_dist or 20 * tau)
+    return cloud_metrics(pred, gt, tau, opts.max_dist or 20 * tau, progress=progress)
 
 
 def dtu_masks(dtu_root, scan: int):
@@ -133,7 +149,7 @@ def dtu_masks(dtu_root, scan: int):
 
 
 def evaluate_dtu(pred_path, dtu_root, scan: int, down_sample: float = 0.2, max_dist: float = 20.0,
-                 tau: float = 1.0) -> dict:
+                 tau: float = 1.0, progress: bool = False) -> dict:
     """DTU's protocol for ``scan`` (millimetres): ground truth ``Points/stl/stl{scan:03d}_total.ply``."""
     root = Path(dtu_root)
     pred = voxel_thin(_points(pred_path), down_sample)
@@ -144,7 +160,7 @@ def evaluate_dtu(pred_path, dtu_root, scan: int, down_sample: float = 0.2, max_d
     pred_mask = np.zeros(len(pred), bool)
     pred_mask[inside] = mask[idx[inside, 0], idx[inside, 1], idx[inside, 2]]
     gt_mask = np.concatenate([gt, np.ones((len(gt), 1))], 1) @ plane > 0
-    out = cloud_metrics(pred, gt, tau, max_dist, pred_mask=pred_mask, gt_mask=gt_mask)
+    out = cloud_metrics(pred, gt, tau, max_dist, pred_mask=pred_mask, gt_mask=gt_mask, progress=progress)
     out["protocol"] = f"DTU scan {scan}"
     return out
 

@@ -43,9 +43,11 @@ def test_partial_prediction_and_outliers():
     assert m["fscore"] == pytest.approx(2 * p * r / (p + r))
 
 
-def test_metrics_equal_brute_force_nearest_distances():
+def test_metrics_equal_brute_force_nearest_distances(monkeypatch, capsys):
     """The KD-tree's search stops at max_dist: every figure must still equal the brute-force one,
-    with points on both sides of that distance."""
+    with points on both sides of that distance; queried in blocks, with the bar, the same."""
+    from supermvs_deploy import evaluate
+
     rng = np.random.default_rng(4)
     gt = rng.random((400, 3)) * [4.0, 3.0, 0.2]
     near = gt[gt[:, 0] < 1.5]  # the prediction covers a third of the ground truth, plus far points
@@ -61,6 +63,10 @@ def test_metrics_equal_brute_force_nearest_distances():
     assert m["accuracy"] == pytest.approx(d_pred[d_pred < max_dist].mean())
     assert m["completeness"] == pytest.approx(d_gt[d_gt < max_dist].mean())
     assert m["precision"] == pytest.approx((d_pred < tau).mean()) and m["recall"] == pytest.approx((d_gt < tau).mean())
+    monkeypatch.setattr(evaluate, "QUERY_BLOCK", 7)
+    assert cloud_metrics(pred, gt, tau=tau, max_dist=max_dist, progress=True) == m
+    bar = capsys.readouterr().err.replace("\r", "\n").strip().splitlines()[-1]
+    assert bar.startswith("evaluate: 100%") and f"{len(pred) + len(gt)}/{len(pred) + len(gt)}" in bar, bar
 
 
 def test_voxel_thin():
