@@ -84,9 +84,10 @@ def cloud_metrics(pred: np.ndarray, gt: np.ndarray, tau: float, max_dist: float,
     """Accuracy, completeness, overall, precision, recall, F-score and counts (see the module docstring)."""
     from tqdm import tqdm
 
+    bound = max(max_dist, tau)  # beyond both a distance only counts as an outlier and as not within tau
     with tqdm(total=len(pred) + len(gt), desc="evaluate", unit="pt", unit_scale=True, disable=not progress) as bar:
-        d_pred = nearest_distances(pred, gt, max_dist, bar)  # beyond max_dist a distance only counts as an outlier
-        d_gt = nearest_distances(gt, pred, max_dist, bar)
+        d_pred = nearest_distances(pred, gt, bound, bar)
+        d_gt = nearest_distances(gt, pred, bound, bar)
     if pred_mask is not None:
         d_pred = d_pred[pred_mask]
     if gt_mask is not None:

@@ -63,6 +63,8 @@ def test_metrics_equal_brute_force_nearest_distances(monkeypatch, capsys):
     assert m["accuracy"] == pytest.approx(d_pred[d_pred < max_dist].mean())
     assert m["completeness"] == pytest.approx(d_gt[d_gt < max_dist].mean())
     assert m["precision"] == pytest.approx((d_pred < tau).mean()) and m["recall"] == pytest.approx((d_gt < tau).mean())
+    wide = cloud_metrics(pred, gt, tau=max_dist, max_dist=tau)  # a tau beyond max_dist (the CLI allows it)
+    assert wide["precision"] == pytest.approx((d_pred < max_dist).mean()) and wide["pred_outliers"] == (d_pred >= tau).sum()
     monkeypatch.setattr(evaluate, "QUERY_BLOCK", 7)
     assert cloud_metrics(pred, gt, tau=tau, max_dist=max_dist, progress=True) == m
     bar = capsys.readouterr().err.replace("\r", "\n").strip().splitlines()[-1]
