@@ -63,6 +63,8 @@ def test_metrics_equal_brute_force_nearest_distances(monkeypatch, capsys):
     assert m["accuracy"] == pytest.approx(d_pred[d_pred < max_dist].mean())
     assert m["completeness"] == pytest.approx(d_gt[d_gt < max_dist].mean())
     assert m["precision"] == pytest.approx((d_pred < tau).mean()) and m["recall"] == pytest.approx((d_gt < tau).mean())
+    at = cloud_metrics(np.array([[1.0, 0, 0], [0.25, 0, 0]]), np.zeros((1, 3)), tau=1.0, max_dist=1.0)
+    assert at["pred_outliers"] == 1 and at["accuracy"] == 0.25 and at["precision"] == 0.5  # exactly max_dist: out
     wide = cloud_metrics(pred, gt, tau=max_dist, max_dist=tau)  # a tau beyond max_dist (the CLI allows it)
     assert wide["precision"] == pytest.approx((d_pred < max_dist).mean()) and wide["pred_outliers"] == (d_pred >= tau).sum()
     monkeypatch.setattr(evaluate, "QUERY_BLOCK", 7)

@@ -5,6 +5,7 @@ This is the guard against a stray ``import torch`` in the runtime: it builds the
 with pip (from the machine's package index or wheel cache), and runs the installed commands.
 """
 
+import importlib.metadata
 import os
 import shutil
 import subprocess
@@ -25,12 +26,16 @@ def runtime_env(tmp_path_factory):
     subprocess.run([sys.executable, "-m", "pip", "wheel", str(ROOT), "--no-deps", "--no-build-isolation", "-q",
                     "-w", str(tmp / "dist")], check=True, capture_output=True)
     wheel = next((tmp / "dist").glob("supermvs_deploy-*.whl"))
-    venv.create(tmp / "venv")
     bin_dir = tmp / "venv" / "bin"
-    # This suite's pip installs into the bare environment (no ensurepip), and without byte-compiling
-    # its 2 GB: the commands below compile what they import. Together 25 s less of a 70 s setup.
-    proc = subprocess.run([sys.executable, "-m", "pip", "--python", str(bin_dir / "python"), "install", "-q",
-                           "--no-compile", str(wheel)], capture_output=True, text=True)
+    # From pip 22.3 this suite's pip installs into a bare environment (no ensurepip); either way
+    # without byte-compiling its 2 GB (the commands compile what they import): 70 -> 44 s here.
+    if tuple(int(x) for x in importlib.metadata.version("pip").split(".")[:2]) >= (22, 3):
+        venv.create(tmp / "venv")
+        pip = [sys.executable, "-m", "pip", "--python", str(bin_dir / "python")]
+    else:
+        venv.create(tmp / "venv", with_pip=True)
+        pip = [str(bin_dir / "python"), "-m", "pip"]
+    proc = subprocess.run([*pip, "install", "-q", "--no-compile", str(wheel)], capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr[-2000:]
     env = {**os.environ, "SUPERMVS_CACHE": str(tmp / "cache")}
     env.pop("PYTHONPATH", None)

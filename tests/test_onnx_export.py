@@ -39,8 +39,7 @@ def test_one_export_serves_sizes_and_view_counts(exported):
         assert np.isfinite(depth).all() and (depth >= 1.0 - 1e-4).all() and (depth <= 10.0 + 1e-4).all()
 
 
-def test_gather_sampler_matches_native(random_checkpoint, exported, tmp_path, monkeypatch):
-    monkeypatch.setattr(onnx_export, "CHECK_SHAPES", ONE_CHECK_SHAPE)  # compared with the native below
+def test_gather_sampler_matches_native(random_checkpoint, exported, tmp_path):
     gather = export_model(random_checkpoint, tmp_path / "gather", sampler="gather", log=lambda m: None)
     assert gather["sampler"] == "gather"
     inputs = synthetic_rig(4, 128, 256, seed=5)
