@@ -7,7 +7,8 @@ protocol does); overall is their mean. Precision and recall are the shares of pr
 ground-truth points within ``tau`` of the other cloud, F-score their harmonic mean (Tanks
 and Temples' definitions, without its alignment and cropping). Distances are in the
 clouds' own units; when ``tau`` is not given it is 0.1 % of the ground truth's bounding-box
-diagonal and ``max_dist`` defaults to 20 tau. Nearest neighbours come from SciPy's KD-tree.
+diagonal and ``max_dist`` defaults to 20 tau. Nearest neighbours come from SciPy's KD-tree,
+searched no farther than the larger of ``max_dist`` and ``tau`` (nothing beyond counts).
 
 The DTU protocol (``dtu_masks``): the prediction is thinned to 0.2 mm, accuracy counts only
 predicted points inside the observability mask (``ObsMask/ObsMask{scan}_10.mat``),
