@@ -147,7 +147,9 @@ def _gated_median(depth: np.ndarray, m: np.ndarray, window: int, max_diff: float
         cand[..., 0] = np.where(mb > 0, mb, np.inf)  # NaN and inf are never within the gate, nor a hole
         for k, (i, j) in enumerate(offsets, 1):
             s = padded[a + i:b + i, j:j + w]
-            cand[..., k] = np.where((s > lo) & (s < hi) & (s > 0), s, np.inf)  # strict, as a source's gate
+            # strict, as a source's gate; no test of s > 0 needed: lo > 0 wherever m > 0, and elsewhere
+            # (m 0, negative or NaN) the gate is empty and the pixel keeps m
+            cand[..., k] = np.where((s > lo) & (s < hi), s, np.inf)
         cand = cand.reshape(-1, len(offsets) + 1)
         cand.sort(axis=1)
         n = np.isfinite(cand).sum(axis=1)
