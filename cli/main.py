@@ -216,6 +216,9 @@ def _support_plane(mode: str, distance: float | None = None):
 @click.option("--depth-dir", default=None,
               help="Depth folder inside the run folder (default: network_depth, the network's own maps, where the "
                    "run has it, else depth; depth_gt for a synthetic scene's ground truth).")
+@click.option("--consensus-refine", type=float, default=None,
+              help="Fusing the network's maps, each pixel takes its consensus map's depth (depth/) where that lies "
+                   "within this share of the network's (default 0.0025; 0: the network's maps alone).")
 @click.option("--masks", "mask_dir", type=click.Path(file_okay=False), default=None,
               help="Write each view's final mask as PNG here.")
 @click.option("--depth-line", type=click.Choice(["interval", "minmax"]), default="interval", show_default=True,
@@ -227,16 +230,17 @@ def _support_plane(mode: str, distance: float | None = None):
 @click.option("--plane-distance", type=float, default=None,
               help="The plane's thickness as a share of the median camera-to-point distance (default 0.005).")
 def fuse_cmd(run_dir, out, conf, min_views, pixel_thresh, depth_thresh, method, voxel, outlier_std, num_sources,
-             depth_dir, mask_dir, depth_line, workers, support_plane, plane_distance):
+             depth_dir, consensus_refine, mask_dir, depth_line, workers, support_plane, plane_distance):
     """Fuse the depth maps of a run folder into one coloured point cloud (binary PLY)."""
-    from supermvs_deploy.fusion import FuseOptions, fuse
+    from supermvs_deploy.fusion import CONSENSUS_REFINE, FuseOptions, fuse
     from supermvs_deploy.support_plane import plane_text
 
     plane = _support_plane(support_plane, plane_distance)
     opts = FuseOptions(conf=conf, min_views=min_views, pixel_thresh=pixel_thresh, depth_thresh=depth_thresh,
                        method=method, voxel=voxel, outlier_std=outlier_std, num_sources=num_sources,
                        depth_dir=depth_dir, mask_dir=mask_dir, depth_line=depth_line, workers=workers,
-                       support_plane=plane)
+                       support_plane=plane,
+                       consensus_refine=CONSENSUS_REFINE if consensus_refine is None else consensus_refine)
     report = fuse(run_dir, out, opts, progress=True, log=lambda m: click.echo(m, err=True))
     times = ", ".join(f"{k} {v:.2f} s" for k, v in report.seconds.items())
     click.echo(f"wrote {out}: {report.points:,} points from {len(report.per_view)} views ({times})")
@@ -609,9 +613,10 @@ def report_cmd(run_dir, out, scene_dir, cloud, eval_json, max_points):
     """One self-contained HTML page of a run: summary, gallery, error figures, a 3D viewer of the cloud."""
     from pathlib import Path
 
-    from supermvs_deploy.report import ReportOptions, build_report, read_cloud_eval
+    from supermvs_deploy.formats import read_json_object
+    from supermvs_deploy.report import ReportOptions, build_report
 
-    cloud_eval = read_cloud_eval(eval_json) if eval_json else None
+    cloud_eval = read_json_object(eval_json) if eval_json else None
     out = out or str(Path(run_dir) / "report.html")
     info = build_report(run_dir, out, scene_dir=scene_dir, cloud_path=cloud, cloud_eval=cloud_eval,
                         options=ReportOptions(max_points=max_points), progress=True)

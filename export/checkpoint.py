@@ -98,6 +98,11 @@ def read_checkpoint(path) -> tuple[ModelConfig, dict, dict]:
     if not isinstance(state, dict) or not state or not all(isinstance(v, torch.Tensor) for v in state.values()):
         raise CheckpointError(f"{path}: no state_dict of tensors found")
     state = {k[len("module."):] if k.startswith("module.") else k: v for k, v in state.items()}
+    # NaN or inf weights run, and fail deep inside the network (an index from a NaN depth) or give NaN maps
+    bad = [k for k, v in state.items() if v.is_floating_point() and not bool(torch.isfinite(v).all())]
+    if bad:
+        raise CheckpointError(f"{path}: non-finite weights in {len(bad)} tensor(s): "
+                              f"{', '.join(bad[:3])}{' ...' if len(bad) > 3 else ''}")
     return cfg, state, meta
 
 

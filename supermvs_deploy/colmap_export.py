@@ -34,13 +34,13 @@ from pathlib import Path, PurePosixPath
 
 import numpy as np
 
-from .colmap_formats import ColmapImage, ColmapModel, ColmapPoints, pinhole_camera, rotation_to_quaternion
+from .colmap_formats import ColmapImage, ColmapModel, ColmapPoints, check_image_name, pinhole_camera, rotation_to_quaternion
 from .colmap_formats import write_dense_map, write_model
 from .colmap_import import MARKER as IMPORT_MARKER
 from .errors import OptionsError, SceneError
-from .formats import atomic_dir, read_pfm, write_bytes_atomic, write_text_atomic
+from .formats import atomic_dir, read_depth_pfm, read_json_object, read_pfm_like, write_bytes_atomic, write_text_atomic
 from .geometry import camera_to_world, depth_to_normals, project_points
-from .scene import find_image, read_cam, read_pair
+from .scene import find_image, read_cam, read_image_u8, read_pair
 
 MARKER = "export.json"
 INPUT_TYPES = ("geometric", "photometric")
@@ -83,10 +83,12 @@ def scene_names(scene_dir) -> dict[int, str]:
     if not path.is_file():
         return {}
     try:
-        views = json.loads(path.read_text())["views"]
-        return {int(k): str(v["name"]) for k, v in views.items()}
-    except (ValueError, KeyError, TypeError) as exc:
-        raise SceneError(path, f"not an import record: {exc}") from None
+        names = {int(k): str(v["name"]) for k, v in read_json_object(path)["views"].items()}
+    except (ValueError, KeyError, TypeError, AttributeError) as exc:
+        raise SceneError(path, f"not an import record: {exc!r}") from None
+    for vid, name in names.items():  # the exporter writes files by these names
+        check_image_name(path, name, f"view {vid}")
+    return names
 
 
 def _export_name(vid: int, names: dict[int, str]) -> str:
@@ -170,20 +172,17 @@ def export_colmap(run_dir, out_dir, opts: ExportOptions | None = None, names: di
         views[vid] = (depth, image, read_cam(run / "cams" / f"{vid:08d}_cam.txt"), _export_name(vid, names))
     if len({v[3] for v in views.values()}) != len(views):
         raise SceneError(run, "two views would get the same COLMAP image name")
+    has_conf = (run / "confidence").is_dir()
     report = ExportReport(out=out)
     with atomic_dir(out, MARKER) as tmp:
         maps = {}
         for vid, (depth_path, image_path, cam, name) in tqdm(views.items(), desc="export", unit="view",
                                                               disable=not progress):
-            depth = read_pfm(depth_path)
-            if depth.ndim != 2:
-                raise SceneError(depth_path, "depth map must have one channel")
-            depth = np.where(np.isfinite(depth) & (depth > 0), depth, 0).astype(np.float32)
-            conf_path = run / "confidence" / f"{vid:08d}.pfm"
-            if opts.min_confidence > 0 and conf_path.is_file():
-                conf = read_pfm(conf_path)
-                if conf.shape != depth.shape:
-                    raise SceneError(conf_path, f"size {conf.shape} differs from the depth map's {depth.shape}")
+            depth = read_depth_pfm(depth_path)
+            if read_image_u8(image_path).shape[:2] != depth.shape:  # decoded: the workspace gets images COLMAP can read
+                raise SceneError(image_path, f"size differs from {depth_path}'s {depth.shape}")
+            if opts.min_confidence > 0 and has_conf:  # as fusion: a run with confidence has it for every view
+                conf = read_pfm_like(run / "confidence" / f"{vid:08d}.pfm", depth.shape, depth_path)
                 depth[conf < opts.min_confidence] = 0
             normals = depth_to_normals(depth, cam.intrinsic).astype(np.float32)
             depth[~normals.any(axis=2)] = 0  # COLMAP's fusion needs a normal at every depth it fuses

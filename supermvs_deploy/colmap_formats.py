@@ -291,6 +291,7 @@ def _image(path, iid, q, t, cid, name, xys, pids, images) -> ColmapImage:
     _finite(path, xys, f"image {iid} ({name}) keypoints")
     if not 0.5 < np.linalg.norm(q) < 2.0:  # a unit quaternion, give or take rounding in text files
         raise FormatError(path, f"image {iid} ({name}): rotation quaternion of norm {np.linalg.norm(q):g}")
+    check_image_name(path, name, f"image {iid}")
     return ColmapImage(int(iid), q, t, int(cid), name, xys.astype(np.float64), pids.astype(np.int64))
 
 
@@ -419,6 +420,16 @@ def _read_points_txt(path: Path) -> ColmapPoints:
 
 # ---------------------------------------------------------------- the model
 
+def check_image_name(path, name: str, what: str):
+    """Refuse (:class:`FormatError` naming ``path``) an image name that is not a relative path inside
+    the images folder: empty, absolute or with a ``..`` part. Readers join it to that folder and
+    writers (the importer's masks, the exporter's workspace) to theirs, so such a name would read or
+    overwrite files elsewhere. Subfolders (``cam1/0001.jpg``) are COLMAP's own and allowed."""
+    parts = name.replace("\\", "/").split("/")
+    if not name or name.startswith("/") or ".." in parts or "" in parts or "\0" in name:
+        raise FormatError(path, f"{what}: name {name!r} is not a relative path inside the images folder")
+
+
 def read_model(folder) -> ColmapModel:
     """Read a sparse model folder (binary or text) and check that its three files agree."""
     folder = Path(folder)
@@ -432,6 +443,10 @@ def read_model(folder) -> ColmapModel:
     _finite(paths["points3D"], points.xyz, "point coordinates")
     if not images:
         raise SceneError(paths["images"], "the model has no registered images")
+    names = sorted(im.name for im in images.values())
+    twice = next((a for a, b in zip(names, names[1:]) if a == b), None)
+    if twice is not None:
+        raise FormatError(paths["images"], f"image name {twice!r} listed twice")
     for im in images.values():
         if im.camera_id not in cams:
             raise SceneError(paths["images"], f"image {im.id} ({im.name}) refers to camera {im.camera_id}, "

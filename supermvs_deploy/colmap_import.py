@@ -33,7 +33,7 @@ import numpy as np
 
 from .colmap_formats import ColmapModel, model_files, read_model
 from .errors import OptionsError, SceneError
-from .formats import atomic_dir, check_replaceable, write_bytes_atomic, write_text_atomic
+from .formats import atomic_dir, check_replaceable, read_json_object, write_bytes_atomic, write_text_atomic
 from .geometry import project_points
 from .scene import Camera, read_image_u8, read_mask, read_mask_sized, write_cam, write_image, write_pair
 
@@ -188,7 +188,10 @@ def locate_model(path, images=None) -> tuple[Path, Path]:
         if (root / "images").is_dir():
             return model, root / "images"
         if (root / "sfm.json").is_file():
-            return model, Path(json.loads((root / "sfm.json").read_text())["photos"])
+            photos = read_json_object(root / "sfm.json").get("photos")
+            if not isinstance(photos, str):
+                raise SceneError(root / "sfm.json", "names no photos folder (not written by supermvs sfm?)")
+            return model, Path(photos)
     raise SceneError(model, "found the model but no images/ folder beside it; pass the images folder")
 
 

@@ -16,7 +16,7 @@ import numpy as np
 
 from .errors import OptionsError, SceneError
 from .evaluate import EvalOptions, evaluate_clouds, format_cloud_metrics, sparsification_ratio
-from .formats import finished_files, read_pfm, write_text_atomic
+from .formats import finished_files, read_depth_pfm, read_pfm_like, write_text_atomic
 from .fusion import FuseOptions, fuse
 from .geometry import depth_to_points, project_points
 from .infer import InferOptions, infer_scene
@@ -35,22 +35,25 @@ def _with_ground_truth(run_dir: Path, scene_dir: Path, depth_dir: str = "depth")
     if not maps:
         raise SceneError(run_dir / depth_dir, "no depth maps to score (not a run folder?)")
     for p in maps:
-        pred = read_pfm(p)
-        pred[~np.isfinite(pred)] = 0  # no depth, as fusion reads it (another tool's maps may mark holes so)
-        gt = read_pfm(scene_dir / "depth_gt" / p.name)
+        pred = read_depth_pfm(p)
+        gt_path = scene_dir / "depth_gt" / p.name
+        gt = read_depth_pfm(gt_path)
+        cam = read_cam(run_dir / "cams" / f"{p.stem}_cam.txt")
         if gt.shape != pred.shape:
-            gt, _ = prepare_view(gt, read_cam(scene_dir / "cams" / f"{p.stem}_cam.txt"), pred.shape, nearest=True)
-        yield p.stem, pred, gt, read_cam(run_dir / "cams" / f"{p.stem}_cam.txt")
+            size = gt.shape
+            gt, gt_cam = prepare_view(gt, read_cam(scene_dir / "cams" / f"{p.stem}_cam.txt"), pred.shape, nearest=True)
+            # the run's camera follows from the scene's only if the map is its image's size
+            if not np.allclose(gt_cam.intrinsic, cam.intrinsic, rtol=1e-3, atol=1e-3):
+                raise SceneError(gt_path, f"size {size} and {p}'s {pred.shape} do not give the run's camera: "
+                                          f"one of them is not its image's size")
+        yield p.stem, pred, gt, cam
 
 
 def _range_errors(run_dir: Path, stem: str, pred, gt, cam, depth_dir: str = "depth") -> tuple[np.ndarray, np.ndarray]:
     """One view's absolute depth error where there is ground truth, as shares of its depth range,
     and the confidence there: ``(err (N,), conf (N,))``."""
     path = run_dir / "confidence" / f"{stem}.pfm"
-    conf = read_pfm(path)
-    if conf.shape != pred.shape:
-        raise SceneError(path, f"size {conf.shape} differs from {run_dir / depth_dir / f'{stem}.pfm'}'s {pred.shape}")
-    conf = np.nan_to_num(conf, nan=0.0)
+    conf = np.nan_to_num(read_pfm_like(path, pred.shape, run_dir / depth_dir / f"{stem}.pfm"), nan=0.0)
     valid = gt > 0
     return np.abs(pred - gt)[valid] / (cam.depth_max - cam.depth_min), conf[valid]
 
@@ -131,7 +134,9 @@ def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5, depth_dir: str = 
     errs = [e for e, _ in per_view]
     errs_conf = [e[c > conf_thresh] for e, c in per_view]
     e = np.concatenate(errs) if errs else np.zeros(0)
-    ec = np.concatenate(errs_conf) if errs_conf else np.zeros(0)
+    if not len(e):
+        raise SceneError(scene_dir / "depth_gt", "no pixel of the run's maps has ground-truth depth")
+    ec = np.concatenate(errs_conf)
 
     def stats(x):
         if not len(x):
@@ -139,9 +144,9 @@ def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5, depth_dir: str = 
         return {"pixels": int(len(x)), "median": float(np.median(x)), "mean": float(x.mean()),
                 "p90": float(np.percentile(x, 90)), "within_1pct": float((x < 0.01).mean())}
 
-    c = np.concatenate([c for _, c in per_view]) if errs else np.zeros(0)
-    return {"all": stats(e), "confident": stats(ec), "confident_share": float(len(ec) / max(len(e), 1)),
-            "sparsification": sparsification_ratio(e, c) if len(e) else None,
+    c = np.concatenate([c for _, c in per_view])
+    return {"all": stats(e), "confident": stats(ec), "confident_share": float(len(ec) / len(e)),
+            "sparsification": sparsification_ratio(e, c),
             "matching": None if m is None else {"pixels": int(len(m["source_px"])),
                                                 "median_source_px": float(np.median(m["source_px"])),
                                                 "median_relative": float(np.median(m["relative"]))}}

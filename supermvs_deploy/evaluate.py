@@ -122,6 +122,8 @@ def evaluate_clouds(pred_path, gt_path, opts: EvalOptions | None = None, progres
     opts = (opts or EvalOptions()).validate()
     pred, gt = _points(pred_path), _points(gt_path)
     tau = opts.tau or 1e-3 * float(np.linalg.norm(gt.max(0) - gt.min(0)))
+    if not tau > 0:
+        raise SceneError(gt_path, "all its points coincide, so it gives no default tau: pass --tau")
     if opts.down_sample:
         pred, gt = voxel_thin(pred, opts.down_sample), voxel_thin(gt, opts.down_sample)
     return cloud_metrics(pred, gt, tau, opts.max_dist or 20 * tau, progress=progress)

@@ -12,6 +12,7 @@ from __future__ import annotations
 import contextlib
 import fnmatch
 import glob
+import json
 import os
 import re
 import secrets
@@ -101,7 +102,10 @@ def atomic_dir(path, marker: str):
 
     path = Path(path)
     check_replaceable(path, marker)
-    path.parent.mkdir(parents=True, exist_ok=True)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise SceneError(path, write_fault(path, exc)) from None
     remove_stale_dirs(path)
     tmp = Path(tempfile.mkdtemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent))
     # locked before it takes its name: a cleaner never sees the lock file unlocked while we live
@@ -177,8 +181,11 @@ def folder_lock(folder, what: str):
 
     folder = Path(folder)
     created = not folder.exists()
-    folder.mkdir(parents=True, exist_ok=True)
-    f = open(folder / "run.lock", "a+")
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        f = open(folder / "run.lock", "a+")
+    except OSError as exc:
+        raise SceneError(folder, write_fault(folder / "run.lock", exc)) from None
     try:
         fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
     except BlockingIOError:
@@ -227,6 +234,22 @@ def write_text_atomic(path, text: str):
     write_bytes_atomic(path, text.encode("utf-8"))
 
 
+def read_json_object(path) -> dict:
+    """The JSON object in ``path``; a missing or unreadable file, or JSON that is not an object, is a
+    :class:`SceneError` naming it (records are read by key, so a list or a number must stop here)."""
+    import json
+
+    try:
+        data = json.loads(Path(path).read_text())
+    except FileNotFoundError:
+        raise SceneError(path, "missing file") from None
+    except (OSError, ValueError) as exc:  # JSON and UTF-8 decoding errors are ValueErrors
+        raise SceneError(path, f"unreadable: {exc}") from None
+    if not isinstance(data, dict):
+        raise SceneError(path, f"not a JSON object (a {type(data).__name__})")
+    return data
+
+
 # ---------------------------------------------------------------- PFM
 
 def read_file(path: Path) -> bytes:
@@ -267,6 +290,23 @@ def read_pfm(path) -> np.ndarray:
     data = np.frombuffer(body, dtype=dtype, count=count).astype(np.float32)
     shape = (height, width, 3) if channels == 3 else (height, width)
     return np.ascontiguousarray(np.flipud(data.reshape(shape)))
+
+
+def read_depth_pfm(path) -> np.ndarray:
+    """A depth map ``(H, W)`` float32 from a one-channel PFM; NaN, inf and depths <= 0 read as 0 (no
+    depth), as fusion and the evaluations treat them (another tool's maps may mark holes so)."""
+    depth = read_pfm(path)
+    if depth.ndim != 2:
+        raise FormatError(path, "depth map must have one channel")
+    return np.where(np.isfinite(depth) & (depth > 0), depth, 0).astype(np.float32)
+
+
+def read_pfm_like(path, shape: tuple, like) -> np.ndarray:
+    """A PFM map (confidence, ground truth) that must be ``shape``, the size of the map in ``like``."""
+    data = read_pfm(path)
+    if data.shape != tuple(shape):
+        raise FormatError(path, f"size {data.shape} differs from {like}'s {tuple(shape)}")
+    return data
 
 
 def pfm_is_whole(path) -> bool:

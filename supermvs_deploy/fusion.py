@@ -1,8 +1,9 @@
 """Fusion: depth maps of a run folder to one coloured point cloud.
 
 Reads what ``supermvs-infer`` writes: the network's depth maps (``network_depth/``, or ``depth/`` in a
-run without them: :func:`maps_to_fuse`), ``confidence/`` (optional: without it the photometric filter
-is off), ``cams/``, ``images/`` and ``pair.txt``; writes a binary PLY.
+run without them: :func:`maps_to_fuse`), each pixel refined by its consensus map in ``depth/`` where
+that moved it by at most ``consensus_refine`` of its depth, ``confidence/`` (optional: without it the
+photometric filter is off), ``cams/``, ``images/`` and ``pair.txt``; writes a binary PLY.
 
 Conventions: world-to-camera extrinsics, integer pixel coordinates at pixel centres,
 depth as camera z, 0 meaning no depth; all lengths in the scene's units.
@@ -41,12 +42,15 @@ from pathlib import Path
 import numpy as np
 
 from .errors import OptionsError, SceneError
-from .formats import atomic_path, read_pfm
+from .formats import atomic_path, read_depth_pfm, read_pfm_like
 from .scene import find_image, read_cam, read_image_u8, read_pair, write_image
 from .support_plane import PlaneOptions, cloud_to_support_plane, fit_sample, points_above_plane, ring_refusal
 
 METHODS = ("filter", "dynamic")
 NETWORK_DEPTH_DIR = "network_depth"  # supermvs-infer's folder of the network's own depth maps
+# Fusing the network's maps, a pixel takes its consensus map's depth where the consensus moved it by at most
+# this share: small moves are the views' noise averaged out, large ones a surface swapped (README, supermvs-fuse)
+CONSENSUS_REFINE = 0.0025
 PLY_RECORD = np.dtype([("x", "<f4"), ("y", "<f4"), ("z", "<f4"), ("red", "u1"), ("green", "u1"), ("blue", "u1"),
                        ("quality", "<f4")])
 DYNAMIC_LEVELS = tuple(range(2, 11))
@@ -65,6 +69,9 @@ class FuseOptions:
     outlier_std: float | None = None   # statistical outlier removal (std ratio, 20 neighbours)
     num_sources: int = 10
     depth_dir: str | None = None       # None: the network's maps (NETWORK_DEPTH_DIR) where the run has them, else depth
+    # fusing the network's maps: a pixel takes its consensus map's depth (depth/) where that lies within
+    # this share of the network's (0: the network's maps alone; see maps_to_fuse)
+    consensus_refine: float = CONSENSUS_REFINE
     mask_dir: Path | None = None       # write per-view masks as PNG here
     depth_line: str = "interval"
     workers: int | None = None         # processes checking views in parallel (None: one per core)
@@ -86,6 +93,8 @@ class FuseOptions:
             raise OptionsError(f"voxel: must be positive, got {self.voxel}")
         if self.outlier_std is not None and not self.outlier_std > 0:
             raise OptionsError(f"outlier_std: must be positive, got {self.outlier_std}")
+        if not 0 <= self.consensus_refine < 1:  # NaN too
+            raise OptionsError(f"consensus_refine: a share in [0, 1), got {self.consensus_refine}")
         if self.num_sources < 1:
             raise OptionsError(f"num_sources: must be at least 1, got {self.num_sources}")
         if self.workers is not None and self.workers < 1:
@@ -100,8 +109,9 @@ class FuseOptions:
 
 def maps_to_fuse(run_dir: Path) -> str:
     """The depth folder fusion reads by default: the network's own maps where the run kept them
-    (``supermvs-infer`` writes them to ``NETWORK_DEPTH_DIR`` and its consensus maps to ``depth``;
-    their errors are alike across views, so fusing them gave clouds of lower F-score), else ``depth``."""
+    (``supermvs-infer`` writes them to ``NETWORK_DEPTH_DIR`` and its consensus maps to ``depth``, whose
+    errors it has made alike across views: fused whole, they gave clouds of lower F-score on scenes with
+    occlusions and more points off DTU's objects; ``consensus_refine`` takes only their small moves), else ``depth``."""
     return NETWORK_DEPTH_DIR if (Path(run_dir) / NETWORK_DEPTH_DIR).is_dir() else "depth"
 
 
@@ -285,10 +295,11 @@ class RunMaps:
         if vid in self.cache:
             self.cache.move_to_end(vid)
             return self.cache[vid]
-        depth = read_pfm(self.depth_path(vid))
-        if depth.ndim != 2:
-            raise SceneError(self.depth_path(vid), "depth map must have one channel")
-        depth = np.where(np.isfinite(depth) & (depth > 0), depth, 0).astype(np.float32)
+        depth = read_depth_pfm(self.depth_path(vid))
+        refined = self.root / "depth" / f"{vid:08d}.pfm"
+        if self.opts.consensus_refine > 0 and self.opts.depth_dir == NETWORK_DEPTH_DIR and refined.is_file():
+            cons = read_pfm_like(refined, depth.shape, self.depth_path(vid))
+            depth = np.where(np.abs(cons - depth) <= self.opts.consensus_refine * depth, cons, depth)
         cam = read_cam(self.root / "cams" / f"{vid:08d}_cam.txt", depth_line=self.opts.depth_line)
         maps = ViewMaps(depth=depth, intrinsic=cam.intrinsic, extrinsic=cam.extrinsic)
         self.cache[vid] = maps
@@ -318,6 +329,7 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
         images[vid] = find_image(run_dir / "images", vid)
         if images[vid] is None:
             raise SceneError(run_dir / "images" / f"{vid:08d}.png", "missing image")
+    _check_outputs(run_dir, opts, out_ply)
     has_conf = (run_dir / "confidence").is_dir()
     if not has_conf and log:
         log(f"{run_dir / 'confidence'}: not found, photometric filter off")
@@ -352,14 +364,25 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
     return report
 
 
+def _check_outputs(run_dir: Path, opts: FuseOptions, out_ply):
+    """Refuse (:class:`SceneError`) a cloud or masks folder among the files fusion reads (a cloud
+    written over a cam file, masks over the run's images), before any work."""
+    read = [(run_dir / d).resolve() for d in ("cams", "images", "confidence", NETWORK_DEPTH_DIR, "depth",
+                                               opts.depth_dir)]
+    for target in filter(None, (out_ply, opts.mask_dir)):
+        where = Path(target).resolve()
+        folder = next((f for f in read if where == f or f in where.parents), None)
+        if folder is not None or where == (run_dir / "pair.txt").resolve():
+            raise SceneError(target, f"is among what fusion reads ({folder or run_dir / 'pair.txt'}): "
+                                     f"choose another output")
+
+
 def _fused_points(run: RunMaps, vid: int, sources: list[int], image: Path, has_conf: bool, threads: int):
     """One view's fused points as PLY records, and the seconds spent (reading and writing, checking)."""
     ta = time.perf_counter()
     ref = run.maps(vid)
     conf_path = run.root / "confidence" / f"{vid:08d}.pfm"
-    conf = read_pfm(conf_path) if has_conf else None
-    if conf is not None and conf.shape != ref.depth.shape:
-        raise SceneError(conf_path, f"size {conf.shape} differs from {run.depth_path(vid)}'s {ref.depth.shape}")
+    conf = read_pfm_like(conf_path, ref.depth.shape, run.depth_path(vid)) if has_conf else None
     srcs = [run.maps(s) for s in sources]
     tb = time.perf_counter()
     fused = fuse_view(ref, conf, srcs, run.opts, threads)

@@ -219,7 +219,8 @@ def consensus_maps(out: str | Path, vids: list[int], sources: dict, copts: Conse
     out = Path(out)
     (out / write).mkdir(parents=True, exist_ok=True)
     most = max((len(sources[v]) for v in vids), default=0)
-    maps = RunMaps(out, FuseOptions(depth_dir=read), cache_size=most + 4)  # views in order: few reads
+    # the maps of ``read`` as they are (not refined by a consensus of before), views in order: few reads
+    maps = RunMaps(out, FuseOptions(depth_dir=read, consensus_refine=0), cache_size=most + 4)
     for vid in tqdm(vids, desc=desc, unit="view", disable=not progress or not vids):
         depth = depth_to_consensus(maps.maps(vid), [maps.maps(s) for s in sources[vid]], copts.max_diff,
                                    copts.window, threads)

@@ -33,7 +33,7 @@ from .colmap_export import ExportOptions, export_colmap, scene_names
 from .colmap_formats import MODEL_FILES
 from .colmap_import import ImportOptions, import_colmap, locate_model
 from .errors import OptionsError, SceneError
-from .formats import write_text_atomic
+from .formats import read_json_object, write_text_atomic
 from .fusion import FuseOptions, fuse
 from .infer import (InferOptions, consensus_is_whole, infer_scene, made_with, read_made_with, stale_maps,
                     view_is_finished)
@@ -133,9 +133,10 @@ def _maps_record(run_dir: Path) -> dict:
 
 
 def _record(path: Path) -> dict | None:
+    """A step's record, None where it is missing, unreadable or not a JSON object (the step runs again)."""
     try:
-        return json.loads(path.read_text())
-    except (OSError, ValueError):
+        return read_json_object(path)
+    except SceneError:
         return None
 
 
@@ -162,12 +163,15 @@ def _run_steps(input_path, workspace, opts, open_backend, model_name, progress, 
     ws = Path(workspace)
     summary = ReconstructSummary(workspace=ws, input=Path(input_path), kind=kind, fused=ws / "fused.ply")
     ran = False  # once a step runs, every later step runs too
-    before = (_record(ws / "summary.json") or {}).get("steps", {})
+    before = (_record(ws / "summary.json") or {}).get("steps")
+    before = before if isinstance(before, dict) else {}
 
     def step(name, done: bool, work):
         nonlocal ran
         if done and not ran:
-            summary.steps[name] = {"status": "done before", "seconds": before.get(name, {}).get("seconds")}
+            last = before.get(name)
+            summary.steps[name] = {"status": "done before",
+                                   "seconds": last.get("seconds") if isinstance(last, dict) else None}
             return None
         t0 = time.perf_counter()
         out = work()

@@ -29,7 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import OptionsError, SceneError
-from .formats import finished_files, read_pfm, read_ply, write_text_atomic
+from .formats import finished_files, read_depth_pfm, read_json_object, read_pfm_like, read_ply, write_text_atomic
 from .scene import find_image, read_cam, read_image_u8
 
 ASSETS = Path(__file__).parent / "report_assets"
@@ -173,8 +173,8 @@ def _units(scene_dir: Path | None) -> str:
     meta = scene_dir / "scene.json" if scene_dir else None
     if meta is not None and meta.is_file():
         try:
-            return str(json.loads(meta.read_text()).get("units", "scene units"))
-        except (OSError, json.JSONDecodeError):
+            return str(read_json_object(meta).get("units", "scene units"))
+        except SceneError:
             pass
     return "scene units"
 
@@ -184,36 +184,36 @@ def _table(rows) -> str:
                                for k, v in rows) + "</table>"
 
 
+def _fixed(value) -> str:
+    return f"{value:.3f}" if isinstance(value, (int, float)) else str(value)
+
+
 def _summary_rows(run: dict) -> list:
-    model = run.get("model", {})
+    """The summary table from ``run.json``; a field of another type than ours shows as it is."""
+    def obj(value) -> dict:
+        return value if isinstance(value, dict) else {}
+
+    def count(value):
+        return len(value) if isinstance(value, (list, dict)) else "?"
+
+    model = obj(run.get("model"))
     rows = [("model", model.get("name", "?")), ("checkpoint sha256", model.get("checkpoint_sha256", "?")),
             ("manifest sha256", model.get("manifest_sha256", "?")), ("engine", run.get("provider", "?")),
             ("precision", model.get("precision", "?"))]
     if "median_total_seconds_per_view" in run:
-        rows.append(("seconds per depth map (median)", f"{run['median_total_seconds_per_view']:.3f}"))
-    for piece, sec in (run.get("median_seconds_per_view") or {}).items():
-        rows.append((f"  seconds per map: {piece}", f"{sec:.3f}"))
+        rows.append(("seconds per depth map (median)", _fixed(run["median_total_seconds_per_view"])))
+    for piece, sec in obj(run.get("median_seconds_per_view")).items():
+        rows.append((f"  seconds per map: {piece}", _fixed(sec)))
     for key, label in (("wall_seconds", "wall seconds"), ("peak_rss_mb", "peak memory, MB")):
         if key in run:
             rows.append((label, run[key]))
-    fc = run.get("feature_cache")
+    fc = obj(run.get("feature_cache"))
     if fc:
         rows.append(("feature cache", ", ".join(f"{k} {v}" for k, v in fc.items())))
-    views = run.get("views", {})
-    rows.append(("views processed / skipped / failed", f"{len(views.get('processed', []))} / "
-                 f"{len(views.get('skipped_existing', []))} / {len(views.get('failed', {}))}"))
+    views = obj(run.get("views"))
+    rows.append(("views processed / skipped / failed", f"{count(views.get('processed', []))} / "
+                 f"{count(views.get('skipped_existing', []))} / {count(views.get('failed', {}))}"))
     return rows
-
-
-def read_cloud_eval(path) -> dict:
-    """The figures ``supermvs-eval --json`` wrote to ``path``, for :func:`build_report`'s ``cloud_eval``."""
-    try:
-        figures = json.loads(Path(path).read_text())
-    except (OSError, ValueError) as exc:  # JSON and UTF-8 decoding errors are ValueErrors
-        raise SceneError(path, f"unreadable: {exc}") from None
-    if not isinstance(figures, dict):
-        raise SceneError(path, "not a JSON object of figures (as supermvs-eval --json writes)")
-    return figures
 
 
 def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval: dict | None = None,
@@ -230,12 +230,9 @@ def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval:
     run_dir = Path(run_dir)
     scene_dir = Path(scene_dir) if scene_dir is not None else None
     run_json = run_dir / "run.json"
-    try:
-        run = json.loads(run_json.read_text())
-    except FileNotFoundError:
-        raise SceneError(run_json, "missing file (not a supermvs-infer run folder?)") from None
-    except (OSError, json.JSONDecodeError) as exc:
-        raise SceneError(run_json, f"unreadable: {exc}") from None
+    if not run_json.is_file():
+        raise SceneError(run_json, "missing file (not a supermvs-infer run folder?)")
+    run = read_json_object(run_json)
     stems = [p.stem for p in finished_files(run_dir / "depth", "*.pfm")]
     if not stems:
         raise SceneError(run_dir / "depth", "no depth maps")
@@ -243,10 +240,11 @@ def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval:
 
     cams, sizes, cards = [], [], []
     for stem in tqdm(stems, desc="report", unit="view", disable=not progress):
-        depth = read_pfm(run_dir / "depth" / f"{stem}.pfm")
+        depth_path = run_dir / "depth" / f"{stem}.pfm"
+        depth = read_depth_pfm(depth_path)
         cam = read_cam(run_dir / "cams" / f"{stem}_cam.txt")
         conf_path = run_dir / "confidence" / f"{stem}.pfm"
-        conf = read_pfm(conf_path) if conf_path.is_file() else None
+        conf = read_pfm_like(conf_path, depth.shape, depth_path) if conf_path.is_file() else None
         image = find_image(run_dir / "images", int(stem)) if stem.isdigit() else None
         cams.append(cam)
         sizes.append(depth.shape)

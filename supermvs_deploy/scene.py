@@ -174,6 +174,8 @@ def parse_cam(text: str, path="<cam>", depth_line: str = "interval", depth_num: 
         raise SceneError(path, f"inverted or empty depth range: depth_min {dmin:g}, depth_max {dmax:g}")
     if not dmax <= FLOAT32_MAX:
         raise SceneError(path, f"depth_max {dmax:g} is beyond float32's range")
+    if not np.float32(dmax) > np.float32(dmin):  # the network and the maps work in float32
+        raise SceneError(path, f"depth range {dmin!r}-{dmax!r} is empty in float32")
     return Camera(extrinsic=ext, intrinsic=k, depth_min=float(dmin), depth_max=float(dmax), depth_num=int(num))
 
 

@@ -88,6 +88,21 @@ def test_mismatched_keys_are_named(ckpt, tmp_path):
     assert "stages.0.reg.prob.bias" in msg and "extra.weight" in msg and "features.heads.0.weight" in msg
 
 
+@pytest.mark.parametrize("bad", [float("nan"), float("inf")])
+def test_non_finite_weights_are_named(ckpt, tmp_path, bad):
+    # they load and run, and fail deep inside the network (an index from a NaN depth) or give NaN maps
+    _, state, _ = read_checkpoint(ckpt)
+    state = dict(state)
+    state["features.heads.0.weight"] = state["features.heads.0.weight"].clone()
+    state["features.heads.0.weight"].view(-1)[5] = bad
+    torch.save(state, tmp_path / "nan.pt")
+    with pytest.raises(CheckpointError, match=r"nan.pt: non-finite weights in 1 tensor\(s\): features.heads.0.weight$"):
+        load_model(tmp_path / "nan.pt")
+    proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", "model-info", str(tmp_path / "nan.pt")],
+                          capture_output=True, text=True)
+    assert proc.returncode == 1 and proc.stderr.strip().count("\n") == 0 and "non-finite" in proc.stderr
+
+
 def test_hostile_checkpoint_is_refused_without_running_code(tmp_path):
     marker = tmp_path / "pwned"
     torch.save({"state_dict": _Hostile(marker)}, tmp_path / "evil.pt")

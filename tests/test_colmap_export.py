@@ -89,6 +89,30 @@ def test_export_bad_input_is_one_line_and_writes_nothing(gt_run, tmp_path):
         ExportOptions(input_type="fused").validate()
 
 
+def test_export_checks_every_view_before_writing(gt_run, tmp_path):
+    run = tmp_path / "run"
+    shutil.copytree(gt_run, run)
+    (run / "confidence" / "00000002.pfm").unlink()  # the others are filtered: so must this one be, not skipped
+    with pytest.raises(SceneError, match="confidence/00000002.pfm: cannot read"):
+        export_colmap(run, tmp_path / "ws", progress=False)
+    shutil.copy(gt_run / "confidence" / "00000002.pfm", run / "confidence")
+    (run / "images" / "00000004.png").write_bytes(b"")  # copied as it was, it reached COLMAP undecodable
+    with pytest.raises(SceneError, match="images/00000004.png"):
+        export_colmap(run, tmp_path / "ws", progress=False)
+    assert not (tmp_path / "ws").exists() and not list(tmp_path.glob(".ws.*"))
+
+
+@pytest.mark.parametrize("record,fault", [('{"views": {"0": {"name": "../../escaped.jpg"}}}', "not a relative path"),
+                                          ("[1]", "not a JSON object"), ('{"views": 3}', "not an import record")])
+def test_an_import_record_cannot_name_files_elsewhere(tmp_path, record, fault):
+    from supermvs_deploy.colmap_export import scene_names
+
+    (tmp_path / "import.json").write_text(record)
+    with pytest.raises(SceneError, match=fault) as err:
+        scene_names(tmp_path)
+    assert str(err.value).startswith(str(tmp_path / "import.json"))
+
+
 def test_export_keeps_colmap_names(gt_run, synth_scene, tmp_path):
     names = {vid: f"photos/IMG_{vid:03d}.JPG" for vid in read_scene(synth_scene).ids}
     export_colmap(gt_run, tmp_path / "ws", ExportOptions(binary=False, min_confidence=0), names=names,

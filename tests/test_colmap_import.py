@@ -170,6 +170,14 @@ def test_bad_input_is_one_line_and_writes_nothing(tmp_path, synth_scene):
     assert (tmp_path / "mine" / "notes.txt").read_text() == "keep me"
     with pytest.raises(SceneError, match="no COLMAP model here"):
         locate_model(ws / "images")
+    shutil.move(ws / "images", tmp_path / "photos")  # an sfm workspace: sfm.json names the photos
+    for record, fault in (("[1]", "not a JSON object"), ("{1", "unreadable"), ('{"photos": 3}', "names no photos")):
+        (ws / "sfm.json").write_text(record)
+        with pytest.raises(SceneError, match=fault) as err:
+            locate_model(ws)
+        assert str(err.value).startswith(str(ws / "sfm.json"))
+    (ws / "sfm.json").write_text(json.dumps({"photos": str(tmp_path / "photos")}))
+    assert locate_model(ws) == (ws / "sparse" / "0", tmp_path / "photos")
     with pytest.raises(OptionsError, match="depth_percentiles"):
         ImportOptions(depth_percentiles=(50, 10)).validate()
 

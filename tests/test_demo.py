@@ -41,9 +41,32 @@ def test_depth_errors_measure_shares_of_the_range(synth_scene, tmp_path):
         e = depth_errors(run, synth_scene)
         assert np.isfinite([e["all"]["mean"], e["sparsification"], e["confident"]["mean"]]).all()
     assert e["all"]["within_1pct"] < 1.0  # the diagonal has no depth now
-    write_pfm(path, np.ones((4, 4), np.float32))
-    with pytest.raises(SceneError, match=r"confidence/00000003.pfm: size \(128, 160\) differs from .*depth/00000003.pfm's \(4, 4\)"):
+    write_pfm(run / "confidence" / "00000003.pfm", np.ones((4, 4), np.float32))
+    with pytest.raises(SceneError, match=r"confidence/00000003.pfm: size \(4, 4\) differs from .*depth/00000003.pfm's \(128, 160\)"):
         depth_errors(run, synth_scene)
+
+
+def test_ground_truth_holes_and_sizes(synth_scene, tmp_path):
+    scene, run = tmp_path / "scene", tmp_path / "run"
+    shutil.copytree(synth_scene / "cams", scene / "cams")
+    shutil.copytree(synth_scene / "depth_gt", scene / "depth_gt")
+    for sub in ("cams", "depth_gt"):
+        shutil.copytree(synth_scene / sub, run / ("depth" if sub == "depth_gt" else sub))
+    for i in range(6):
+        write_pfm(run / "confidence" / f"{i:08d}.pfm", np.ones((128, 160), np.float32))
+    gt_path = scene / "depth_gt" / "00000002.pfm"
+    gt = read_pfm(gt_path)
+    write_pfm(gt_path, np.where(np.eye(*gt.shape) > 0, np.inf, gt))  # +inf: no ground truth, as NaN
+    e = depth_errors(run, scene)
+    assert e["all"]["median"] == 0.0 and np.isfinite([e["all"]["mean"], e["sparsification"]]).all()
+    write_pfm(gt_path, gt[::2, ::3].copy())  # of no size the run's camera follows from: not stretched to fit
+    with pytest.raises(SceneError, match=r"depth_gt/00000002.pfm: size \(64, 54\) and .*depth/00000002.pfm's \(128, "
+                                         r"160\) do not give the run's camera: one of them is not its image's size"):
+        depth_errors(run, scene)
+    for i in range(6):
+        write_pfm(scene / "depth_gt" / f"{i:08d}.pfm", np.zeros((128, 160), np.float32))
+    with pytest.raises(SceneError, match="depth_gt: no pixel of the run's maps has ground-truth depth"):
+        depth_errors(run, scene)
 
 
 def test_matching_errors_are_free_of_the_range(synth_scene, tmp_path):

@@ -113,6 +113,14 @@ def test_bad_cloud_is_one_line(tmp_path):
     assert proc.returncode == 1 and proc.stderr.count("\n") == 1 and "Traceback" not in proc.stderr
 
 
+def test_ground_truth_without_extent_needs_a_tau(tmp_path):
+    write_ply(tmp_path / "gt.ply", np.ones((5, 3), np.float32))  # one point, five times: a default tau of 0
+    write_ply(tmp_path / "pred.ply", _plane())
+    with pytest.raises(SceneError, match="gt.ply: all its points coincide, so it gives no default tau: pass --tau"):
+        evaluate_clouds(tmp_path / "pred.ply", tmp_path / "gt.ply")
+    assert evaluate_clouds(tmp_path / "pred.ply", tmp_path / "gt.ply", EvalOptions(tau=1.5))["recall"] == 1.0
+
+
 def test_dtu_protocol_on_a_tiny_fixture(tmp_path):
     """DTU's layout: Points/stl/stlNNN_total.ply, ObsMask/ObsMaskN_10.mat (ObsMask, BB, Res), ObsMask/PlaneN.mat (P)."""
     scan = 7

@@ -1,9 +1,10 @@
 import numpy as np
 import pytest
 
-from supermvs_deploy.errors import FormatError
-from supermvs_deploy.formats import (atomic_dir, atomic_path, finished_files, pfm_is_whole, read_pfm, read_ply,
-                                     remove_stale_dirs, write_pfm, write_ply)
+from supermvs_deploy.errors import FormatError, SceneError
+from supermvs_deploy.formats import (atomic_dir, atomic_path, finished_files, pfm_is_whole, read_depth_pfm,
+                                     read_json_object, read_pfm, read_pfm_like, read_ply, remove_stale_dirs,
+                                     write_pfm, write_ply)
 
 
 @pytest.mark.parametrize("shape", [(7, 5), (4, 6, 3)])
@@ -83,13 +84,44 @@ def test_atomic_write_leaves_nothing_on_failure(tmp_path):
 
 
 def test_a_file_on_the_way_to_an_output_is_named(tmp_path):
-    from supermvs_deploy.errors import SceneError
-
     (tmp_path / "f").write_text("x")
     for target in (tmp_path / "f" / "o.ply", tmp_path / "f" / "sub" / "o.ply"):  # the OS said "File exists"
         with pytest.raises(SceneError, match=f"cannot write: {tmp_path / 'f'} is a file, not a folder"):
             with atomic_path(target) as tmp:
                 tmp.write_bytes(b"x")
+        with pytest.raises(SceneError, match=f"cannot write: {tmp_path / 'f'} is a file, not a folder"):
+            with atomic_dir(target.parent / "out", "marker.json"):
+                pass
+
+
+def test_depth_maps_read_one_channel_with_holes_as_zero(tmp_path):
+    write_pfm(tmp_path / "d.pfm", np.array([[1.5, np.nan, np.inf], [-2, 0, 3]], np.float32))
+    np.testing.assert_array_equal(read_depth_pfm(tmp_path / "d.pfm"), [[1.5, 0, 0], [0, 0, 3]])
+    write_pfm(tmp_path / "c.pfm", np.ones((2, 3, 3), np.float32))
+    with pytest.raises(FormatError, match="depth map must have one channel") as err:
+        read_depth_pfm(tmp_path / "c.pfm")
+    assert str(err.value).startswith(str(tmp_path / "c.pfm"))
+    # a confidence map of another size (or with three channels) than its depth map
+    for shape in ((2, 4), (2, 3, 3)):
+        write_pfm(tmp_path / "k.pfm", np.ones(shape, np.float32))
+        with pytest.raises(FormatError, match=rf"k.pfm: size \({shape[0]}, {shape[1]}.* differs from .*d.pfm's \(2, 3\)"):
+            read_pfm_like(tmp_path / "k.pfm", (2, 3), tmp_path / "d.pfm")
+    write_pfm(tmp_path / "k.pfm", np.ones((2, 3), np.float32))
+    assert read_pfm_like(tmp_path / "k.pfm", (2, 3), tmp_path / "d.pfm").shape == (2, 3)
+
+
+@pytest.mark.parametrize("data,fault", [(b"[1, 2]", "not a JSON object \\(a list\\)"), (b"3", "not a JSON object"),
+                                        (b"{1", "unreadable"), (b"\xff{}", "unreadable")])
+def test_a_record_that_is_not_a_json_object_is_one_error(tmp_path, data, fault):
+    path = tmp_path / "rec.json"
+    path.write_bytes(data)
+    with pytest.raises(SceneError, match=fault) as err:
+        read_json_object(path)
+    assert str(err.value).startswith(str(path)) and "\n" not in str(err.value)
+    path.write_text('{"f_score": 0.8}')
+    assert read_json_object(path) == {"f_score": 0.8}
+    with pytest.raises(SceneError, match="missing file"):
+        read_json_object(tmp_path / "none.json")
 
 
 def test_finished_files_leave_out_a_writers_temporary(tmp_path):

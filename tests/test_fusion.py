@@ -82,6 +82,38 @@ def test_the_networks_maps_are_fused_where_the_run_has_them(synth_scene, tmp_pat
     assert (tmp_path / "c.ply").read_bytes() != (tmp_path / "a.ply").read_bytes()
 
 
+def test_the_consensus_refines_the_networks_maps_only_where_it_moved_them_little(synth_scene, tmp_path):
+    from supermvs_deploy.fusion import RunMaps
+
+    run = _run_from_gt(synth_scene, tmp_path / "run")  # depth/: the "consensus", here the exact depth
+    rng = np.random.default_rng(0)
+    (run / "network_depth").mkdir()
+    for p in sorted((run / "depth").glob("*.pfm")):  # the network's: 0.1 % noise, view 0 on another surface
+        gt = read_pfm(p)
+        noisy = gt * (1 + 0.001 * rng.standard_normal(gt.shape)) * (1.05 if p.stem == "00000000" else 1)
+        write_pfm(run / "network_depth" / p.name, noisy.astype(np.float32))
+    net, cons = read_pfm(run / "network_depth" / "00000001.pfm"), read_pfm(run / "depth" / "00000001.pfm")
+    maps = RunMaps(run, FuseOptions(depth_dir="network_depth"), 8)
+    moved = np.abs(cons - net) <= 0.0025 * net
+    assert 0.9 < moved[net > 0].mean() < 1  # noise beyond 2.5 sigma stays the network's
+    np.testing.assert_array_equal(maps.maps(1).depth, np.where(moved, cons, net))
+    np.testing.assert_array_equal(maps.maps(0).depth, read_pfm(run / "network_depth" / "00000000.pfm"))  # not swapped
+    for opts in (FuseOptions(depth_dir="network_depth", consensus_refine=0), FuseOptions(depth_dir="depth_gt")):
+        (run / "depth_gt").mkdir(exist_ok=True)
+        shutil.copy(run / "network_depth" / "00000001.pfm", run / "depth_gt")
+        np.testing.assert_array_equal(RunMaps(run, opts, 8).maps(1).depth, net)  # other folders as they are
+    from supermvs_deploy.evaluate import nearest_distances
+
+    exact = fuse(run, tmp_path / "e.ply", FuseOptions(support_plane=None, depth_dir="depth"))  # every pixel's point
+    refined = fuse(run, tmp_path / "r.ply", FuseOptions(support_plane=None))
+    plain = fuse(run, tmp_path / "p.ply", FuseOptions(support_plane=None, consensus_refine=0))
+    off = [np.median(nearest_distances(read_ply(tmp_path / f)["points"], read_ply(tmp_path / "e.ply")["points"]))
+           for f in ("r.ply", "p.ply")]
+    assert off[0] < 0.5 * off[1] and plain.points <= refined.points <= exact.points
+    with pytest.raises(OptionsError, match="consensus_refine"):
+        FuseOptions(consensus_refine=1.0).validate()
+
+
 def test_tighter_thresholds_never_give_more_points(synth_scene, tmp_path):
     rng = np.random.default_rng(1)
     noisy = {v: (lambda d: np.where(d > 0, d * (1 + rng.normal(0, 0.004, d.shape)), 0).astype(np.float32))
@@ -130,6 +162,19 @@ def test_missing_file_stops_before_writing(synth_scene, tmp_path):
     with pytest.raises(SceneError, match="00000003.pfm: missing"):
         fuse(run, tmp_path / "out" / "f.ply")
     assert not (tmp_path / "out" / "f.ply").exists()
+
+
+def test_outputs_among_the_inputs_are_refused_before_writing(synth_scene, tmp_path):
+    run = _run_from_gt(synth_scene, tmp_path / "run")
+    cam = (run / "cams" / "00000001_cam.txt").read_text()
+    for out, masks in ((run / "cams" / "00000001_cam.txt", None), (run / "depth" / "x.ply", None),
+                       (run / "pair.txt", None), (tmp_path / "f.ply", run / "images"),
+                       (tmp_path / "f.ply", run / "images" / "sub")):
+        with pytest.raises(SceneError, match="is among what fusion reads") as err:
+            fuse(run, out, FuseOptions(mask_dir=masks))
+        assert str(err.value).startswith(str(masks or out))
+    assert (run / "cams" / "00000001_cam.txt").read_text() == cam and not (tmp_path / "f.ply").exists()
+    assert sorted(p.name for p in (run / "images").iterdir()) == sorted(p.name for p in (synth_scene / "images").iterdir())
 
 
 def test_maps_of_another_size_name_both_files(synth_scene, tmp_path):

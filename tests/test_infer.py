@@ -641,7 +641,8 @@ def test_a_full_disk_is_one_line_naming_the_file(exported, synth_scene, tmp_path
     out = tmp_path / "file" / "run"  # an output folder that cannot be made
     proc = _cli("infer", "--scene", synth_scene, "--out", out, "--model", exported)
     assert proc.returncode == 1 and "Traceback" not in proc.stderr and str(out) in proc.stderr, proc.stderr
-    assert [ln for ln in proc.stderr.splitlines() if ln.startswith("Error")] == [f"Error: {out}: Not a directory"]
+    assert [ln for ln in proc.stderr.splitlines() if ln.startswith("Error")] == \
+        [f"Error: {out}: cannot write: {tmp_path / 'file'} is a file, not a folder"]
 
 
 def test_sources_are_ranked_by_scale_and_an_older_folder_keeps_only_maps_with_the_same_sources(tmp_path):

@@ -103,6 +103,11 @@ def test_a_second_run_does_nothing_and_a_changed_step_reruns_alone(reconstructed
     again = reconstruct(photos, ws, opts, open_backend=_backend(calls), model_name="bundled", progress=False,
                         warn=lambda m: None)
     assert again.steps["infer"]["status"] == "ran" and [p.stat().st_mtime_ns for p in network] == stamps
+    for record in ('{"steps": {"sfm": 5}}', "[1]"):  # a summary of other types: what it held is not needed
+        (ws / "summary.json").write_text(record)
+        again = reconstruct(photos, ws, opts, open_backend=_backend(calls), model_name="bundled", progress=False,
+                            warn=lambda m: None)
+        assert {s["status"] for s in again.steps.values()} == {"done before"} and again.steps["sfm"]["seconds"] is None
 
 
 def _column_masks(folder, names, shape, columns):

@@ -13,7 +13,7 @@ from supermvs_deploy.errors import OptionsError, SceneError
 from supermvs_deploy.formats import read_pfm, write_pfm
 from supermvs_deploy.fusion import fuse
 from supermvs_deploy.report import (ReportOptions, build_report, camera_frusta, confidence_to_rgb, depth_to_rgb,
-                                    read_cloud_eval, subsample_cloud)
+                                    subsample_cloud)
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 
@@ -88,19 +88,28 @@ def test_missing_run_json_is_one_error(tmp_path):
     (tmp_path / "depth").mkdir()
     with pytest.raises(SceneError, match="run.json: missing file"):
         build_report(tmp_path, tmp_path / "r.html")
+    (tmp_path / "run.json").write_text("[]")
+    with pytest.raises(SceneError, match=r"run.json: not a JSON object \(a list\)"):
+        build_report(tmp_path, tmp_path / "r.html")
     assert not (tmp_path / "r.html").exists()
 
 
-@pytest.mark.parametrize("text,fault", [("[1, 2]", "not a JSON object of figures"), ("{1", "unreadable"),
-                                        (b"\xff{}", "unreadable")])
-def test_cloud_figures_that_are_not_an_object_are_one_error(tmp_path, text, fault):
-    path = tmp_path / "eval.json"
-    path.write_bytes(text if isinstance(text, bytes) else text.encode())
-    with pytest.raises(SceneError, match=fault) as err:
-        read_cloud_eval(path)
-    assert str(err.value).startswith(str(path))
-    path.write_text('{"f_score": 0.8}')
-    assert read_cloud_eval(path) == {"f_score": 0.8}
+def test_a_run_record_of_other_types_and_a_bad_map(run_with_cloud, tmp_path):
+    run = tmp_path / "run"
+    shutil.copytree(run_with_cloud[0], run)
+    (run / "run.json").write_text(json.dumps({"model": "demo", "median_total_seconds_per_view": "fast",
+                                              "median_seconds_per_view": [1], "views": {"processed": 3}}))
+    build_report(run, tmp_path / "r.html")  # shown as they are, not a traceback
+    page = (tmp_path / "r.html").read_text()
+    assert "<td>fast</td>" in page and "<td>? / 0 / 0</td>" in page
+    write_pfm(run / "depth" / "00000001.pfm", np.ones((4, 5, 3), np.float32))
+    with pytest.raises(SceneError, match="depth/00000001.pfm: depth map must have one channel"):
+        build_report(run, tmp_path / "r2.html")
+    write_pfm(run / "depth" / "00000001.pfm", read_pfm(run_with_cloud[0] / "depth" / "00000001.pfm"))
+    write_pfm(run / "confidence" / "00000001.pfm", np.ones((4, 5), np.float32))
+    with pytest.raises(SceneError, match=r"confidence/00000001.pfm: size \(4, 5\) differs"):
+        build_report(run, tmp_path / "r2.html")
+    assert not (tmp_path / "r2.html").exists()
 
 
 @pytest.fixture(scope="module")

@@ -49,6 +49,8 @@ def test_cam_depth_lines(line, mode, expect):
     (EXT.replace("0 0 1 0", "0 0 1 3e39") + INT + "1 2\n", "extrinsic row 3: a value beyond float32's range"),
     (EXT + INT + "473 2.5 192 1e308\n", "beyond float32's range"),  # float32 graphs: NaN depth maps
     (EXT + INT + "1 1e37 192\n", "depth_max 1.91e\\+39 is beyond float32's range"),
+    # distinct in float64, one number in float32: the run failed after the network, in its copy of the cam
+    (EXT + INT + "434.6 1e-13 192 434.60000000001\n", "depth range 434.6-434.60000000001 is empty in float32"),
 ])
 def test_cam_malformed(tmp_path, text, fault):
     p = tmp_path / "00000003_cam.txt"
