@@ -24,8 +24,10 @@ Measured (bundled model, 6 sources, 2 rounds, the 5 x 5 median alone): hololens-
 1.003 -> 0.848 % of the range, within 1 % 49.9 -> 54.0 %; two scenes of the held-out HoloLens frames
 built the same way 1.238 -> 1.065 % and 1.132 -> 0.919 %; relief scenes 0.300 / 0.289 / 0.269 ->
 0.143 / 0.148 / 0.123 % (without any window: 0.872 %, 53.3 %; 1.108, 0.972 %; 0.172 / 0.174 / 0.154 %).
-The gated window of 11 (the default) on top: README, `supermvs-infer`. Fusion reads the network's maps: fusing consensus maps, whose errors
-the consensus has made alike across views, gave fused clouds of lower F-score.
+The gated window of 11 (the default) on top: README, `supermvs-infer`. Fusion reads the network's maps,
+refined by these only where they moved little (:data:`~supermvs_deploy.fusion.CONSENSUS_REFINE`): the
+consensus makes the views' errors alike, and fused whole its maps gave clouds of lower F-score on
+scenes with occlusions.
 
 Conventions as in :mod:`supermvs_deploy.fusion`: world-to-camera extrinsics, pixel centres at
 integer coordinates, depth as z in scene units, 0 = no depth.
