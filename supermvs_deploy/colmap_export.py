@@ -83,10 +83,12 @@ def scene_names(scene_dir) -> dict[int, str]:
     if not path.is_file():
         return {}
     try:
-        names = {int(k): str(v["name"]) for k, v in read_json_object(path)["views"].items()}
+        names = {int(k): v["name"] for k, v in read_json_object(path)["views"].items()}
     except (ValueError, KeyError, TypeError, AttributeError) as exc:
         raise SceneError(path, f"not an import record: {exc!r}") from None
     for vid, name in names.items():  # the exporter writes files by these names
+        if not isinstance(name, str):
+            raise SceneError(path, f"view {vid}: name {name!r} is not a string")
         check_image_name(path, name, f"view {vid}")
     return names
 

@@ -422,11 +422,11 @@ def _read_points_txt(path: Path) -> ColmapPoints:
 
 def check_image_name(path, name: str, what: str):
     """Refuse (:class:`FormatError` naming ``path``) an image name that is not a relative path inside
-    the images folder: empty, absolute or with a ``..`` part. Readers join it to that folder and
+    the images folder: empty, absolute (``/`` or ``\\`` first) or with a ``..`` part. Readers join it to that folder and
     writers (the importer's masks, the exporter's workspace) to theirs, so such a name would read or
     overwrite files elsewhere. Subfolders (``cam1/0001.jpg``) are COLMAP's own and allowed."""
     parts = name.replace("\\", "/").split("/")
-    if not name or name.startswith("/") or ".." in parts or "" in parts or "\0" in name:
+    if not name or parts[0] == "" or ".." in parts or "\0" in name:
         raise FormatError(path, f"{what}: name {name!r} is not a relative path inside the images folder")
 
 

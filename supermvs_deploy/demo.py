@@ -16,12 +16,12 @@ import numpy as np
 
 from .errors import OptionsError, SceneError
 from .evaluate import EvalOptions, evaluate_clouds, format_cloud_metrics, sparsification_ratio
-from .formats import finished_files, read_depth_pfm, read_pfm_like, write_text_atomic
+from .formats import finished_files, read_depth_pfm, read_json_object, read_pfm_like, write_text_atomic
 from .fusion import FuseOptions, fuse
 from .geometry import depth_to_points, project_points
 from .infer import InferOptions, infer_scene
 from .prepare import prepare_view
-from .scene import read_cam, read_pair
+from .scene import find_image, read_cam, read_image_u8, read_pair
 from .synth import SynthOptions, synthesize
 
 DEMO_SEED_BASE = 950_000_000  # training uses seeds below 900,000,000, its held-out set 900,000,000 and up
@@ -38,15 +38,15 @@ def _with_ground_truth(run_dir: Path, scene_dir: Path, depth_dir: str = "depth")
         pred = read_depth_pfm(p)
         gt_path = scene_dir / "depth_gt" / p.name
         gt = read_depth_pfm(gt_path)
-        cam = read_cam(run_dir / "cams" / f"{p.stem}_cam.txt")
         if gt.shape != pred.shape:
-            size = gt.shape
-            gt, gt_cam = prepare_view(gt, read_cam(scene_dir / "cams" / f"{p.stem}_cam.txt"), pred.shape, nearest=True)
-            # the run's camera follows from the scene's only if the map is its image's size
-            if not np.allclose(gt_cam.intrinsic, cam.intrinsic, rtol=1e-3, atol=1e-3):
-                raise SceneError(gt_path, f"size {size} and {p}'s {pred.shape} do not give the run's camera: "
-                                          f"one of them is not its image's size")
-        yield p.stem, pred, gt, cam
+            image = find_image(scene_dir / "images", int(p.stem)) if p.stem.isdigit() else None
+            if image is not None:  # resized as the image was, it must have the image's proportions
+                (ih, iw), (gh, gw) = read_image_u8(image).shape[:2], gt.shape
+                if abs(gh * iw - gw * ih) > max(ih, iw):  # more than one ground-truth pixel off
+                    raise SceneError(gt_path, f"size {gt.shape} is not in the proportions of its image "
+                                              f"{image} ({ih}, {iw}): not stretched to fit")
+            gt, _ = prepare_view(gt, read_cam(scene_dir / "cams" / f"{p.stem}_cam.txt"), pred.shape, nearest=True)
+        yield p.stem, pred, gt, read_cam(run_dir / "cams" / f"{p.stem}_cam.txt")
 
 
 def _range_errors(run_dir: Path, stem: str, pred, gt, cam, depth_dir: str = "depth") -> tuple[np.ndarray, np.ndarray]:
@@ -169,7 +169,7 @@ def run_demo(out_dir, backend=None, model_info: dict | None = None, size=(512, 6
                     progress=progress, warn=log)
         summary["depth_error"] = depth_errors(run, scene)
         summary["model"] = model_info or {}
-        summary["run_json"] = json.loads((run / "run.json").read_text())
+        summary["run_json"] = read_json_object(run / "run.json")
         source, fuse_opts = run, FuseOptions()
     else:
         log("no model: fusing the scene's ground-truth depth (fusion and evaluation only)")

@@ -237,8 +237,6 @@ def write_text_atomic(path, text: str):
 def read_json_object(path) -> dict:
     """The JSON object in ``path``; a missing or unreadable file, or JSON that is not an object, is a
     :class:`SceneError` naming it (records are read by key, so a list or a number must stop here)."""
-    import json
-
     try:
         data = json.loads(Path(path).read_text())
     except FileNotFoundError:

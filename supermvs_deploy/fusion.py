@@ -281,10 +281,11 @@ def _combine_block(d_ref, checks, opts: FuseOptions):
 
 class RunMaps:
     """Lazy, cached access to a run folder's maps (a bounded number of depth maps in memory): those in
-    ``opts.depth_dir`` with the cameras in ``cams``."""
+    ``opts.depth_dir`` with the cameras in ``cams``, those of the views ``refined`` refined by their
+    consensus maps (``opts.consensus_refine``)."""
 
-    def __init__(self, root: Path, opts: FuseOptions, cache_size: int):
-        self.root, self.opts = root, opts
+    def __init__(self, root: Path, opts: FuseOptions, cache_size: int, refined: frozenset = frozenset()):
+        self.root, self.opts, self.refined = root, opts, refined
         self.cache: OrderedDict[int, ViewMaps] = OrderedDict()
         self.cache_size = cache_size
 
@@ -296,9 +297,8 @@ class RunMaps:
             self.cache.move_to_end(vid)
             return self.cache[vid]
         depth = read_depth_pfm(self.depth_path(vid))
-        refined = self.root / "depth" / f"{vid:08d}.pfm"
-        if self.opts.consensus_refine > 0 and self.opts.depth_dir == NETWORK_DEPTH_DIR and refined.is_file():
-            cons = read_pfm_like(refined, depth.shape, self.depth_path(vid))
+        if vid in self.refined:
+            cons = read_pfm_like(self.root / "depth" / f"{vid:08d}.pfm", depth.shape, self.depth_path(vid))
             depth = np.where(np.abs(cons - depth) <= self.opts.consensus_refine * depth, cons, depth)
         cam = read_cam(self.root / "cams" / f"{vid:08d}_cam.txt", depth_line=self.opts.depth_line)
         maps = ViewMaps(depth=depth, intrinsic=cam.intrinsic, extrinsic=cam.extrinsic)
@@ -320,7 +320,15 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
     pairs = read_pair(run_dir / "pair.txt", warn=log or print)
     if not (run_dir / opts.depth_dir).is_dir():
         raise SceneError(run_dir / opts.depth_dir, "missing depth folder")
-    run = RunMaps(run_dir, opts, cache_size=opts.num_sources + 2)
+    refined = frozenset()
+    if opts.consensus_refine > 0 and Path(opts.depth_dir) == Path(NETWORK_DEPTH_DIR):
+        from .infer import current_consensus
+
+        refined = frozenset(current_consensus(run_dir)) & set(pairs)
+        if len(refined) < len(pairs) and log:
+            log(f"{run_dir / 'depth'}: {len(pairs) - len(refined)} of {len(pairs)} views have no consensus map "
+                "made from the present network maps; those are fused unrefined (supermvs-infer makes them)")
+    run = RunMaps(run_dir, opts, cache_size=opts.num_sources + 2, refined=refined)
     images = {}
     for vid in pairs:  # fail before any work on a missing file
         for p in (run.depth_path(vid), run_dir / "cams" / f"{vid:08d}_cam.txt"):
@@ -402,12 +410,12 @@ WORKER_GROUP = 3        # consecutive views a worker takes at a time
 WORKER_SPARE_MAPS = 6   # a worker's maps cache: its view's sources and this many more
 
 
-def _worker_init(root: Path, opts: FuseOptions):
+def _worker_init(root: Path, opts: FuseOptions, refined: frozenset):
     import cv2
 
     global _WORKER_RUN
     cv2.setNumThreads(1)  # the processes are the parallelism
-    _WORKER_RUN = RunMaps(root, opts, cache_size=opts.num_sources + WORKER_SPARE_MAPS)
+    _WORKER_RUN = RunMaps(root, opts, cache_size=opts.num_sources + WORKER_SPARE_MAPS, refined=refined)
 
 
 def _worker_views(group, has_conf):
@@ -439,7 +447,7 @@ def _fused_views(run: RunMaps, jobs: list, has_conf: bool, workers: int):
     # (OpenVINO, OpenCV: reconstruct runs inference first) a fork would copy mid-state.
     ctx = multiprocessing.get_context("forkserver")
     with ProcessPoolExecutor(workers, mp_context=ctx, initializer=_worker_init,
-                             initargs=(run.root, run.opts)) as pool:
+                             initargs=(run.root, run.opts, run.refined)) as pool:
         size = _group_size(len(jobs), workers)
         pending = deque()
         for i in range(0, len(jobs), size):

@@ -57,7 +57,8 @@ import numpy as np
 
 from .consensus import ConsensusOptions, depth_to_consensus
 from .errors import OptionsError, SceneError, SupermvsError
-from .formats import finished_files, folder_lock, pfm_is_whole, remove_stale_temporaries, write_pfm, write_text_atomic
+from .formats import (finished_files, folder_lock, pfm_is_whole, read_json_object, remove_stale_temporaries, write_pfm,
+                      write_text_atomic)
 from .fusion import NETWORK_DEPTH_DIR, FuseOptions, RunMaps
 from .memory import peak_rss_mb
 from .prepare import network_size, prepare_view, prepared_camera, stage_projections
@@ -240,13 +241,32 @@ def recorded_consensus(out: Path, opts: InferOptions) -> dict | None:
     """``consensus.json``'s ``made_from`` (view -> what its map was made from) where the last pass had
     ``opts``' options; None where it had others or the record is missing or not ours (damaged)."""
     try:
-        record = json.loads((out / CONSENSUS_RECORD).read_text())
-    except (OSError, ValueError):
+        record = read_json_object(out / CONSENSUS_RECORD)
+    except SceneError:
         return None
-    if isinstance(record, dict) and record.get("options") == asdict(opts.consensus) \
-            and isinstance(record.get("made_from"), dict):
+    if record.get("options") == asdict(opts.consensus) and isinstance(record.get("made_from"), dict):
         return record["made_from"]
     return None
+
+
+def current_consensus(out: Path) -> set[int]:
+    """The views whose consensus map in ``out/depth`` is of the network maps there now, whatever the
+    pass's options: listed in ``consensus.json`` and written after the network map of every view it
+    draws on (a run of other settings killed before its pass leaves older ones, listed)."""
+    try:
+        made_from = read_json_object(out / CONSENSUS_RECORD).get("made_from")
+    except SceneError:
+        return set()
+    current = set()
+    for key, entry in made_from.items() if isinstance(made_from, dict) else ():
+        try:
+            made = (out / "depth" / f"{int(key):08d}.pfm").stat().st_mtime_ns
+            if all((out / NETWORK_DEPTH_DIR / f"{int(u):08d}.pfm").stat().st_mtime_ns <= made
+                   for u in entry["draws_on"]):
+                current.add(int(key))
+        except (OSError, ValueError, TypeError, KeyError):  # gone, or not a record of ours
+            continue
+    return current
 
 
 def consensus_is_whole(out: Path, vids, opts: InferOptions) -> bool:

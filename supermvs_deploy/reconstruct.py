@@ -116,11 +116,17 @@ def _plain(obj) -> dict:
     return json.loads(json.dumps(asdict(obj), default=str))
 
 
+# Fields whose records predate them were made as with these values, not their defaults
+PREDATED = {"consensus_refine": 0.0}  # fusion refined nothing before it had the option
+
+
 def _same_options(recorded, obj) -> bool:
-    """Whether a record's options are ``obj``'s; a field the record predates counts as its default."""
+    """Whether a record's options are ``obj``'s; a field the record predates counts as its default
+    (or as its ``PREDATED`` value)."""
     if not isinstance(recorded, dict):
         return False
-    return {**_plain(type(obj)()), **recorded} == _plain(obj)
+    plain = _plain(type(obj)())
+    return {**plain, **{k: v for k, v in PREDATED.items() if k in plain}, **recorded} == _plain(obj)
 
 
 def _maps_record(run_dir: Path) -> dict:
@@ -211,10 +217,10 @@ def _run_steps(input_path, workspace, opts, open_backend, model_name, progress, 
     scene = read_scene(scene_dir, depth_line=opts.infer.depth_line, warn=lambda m: None)  # infer says it
     summary.views = len(scene.ids)
     rec = _record(run_dir / "run.json")
-    rec = rec if isinstance(rec, dict) else None
     recorded = rec["options"] if rec and isinstance(rec.get("options"), dict) else {}
+    model = rec.get("model") if rec else None
     # the consensus options change depth/ only: the step then runs again, the network's maps kept
-    same = bool(rec) and rec.get("model", {}).get("id") == model_name and _same_options(
+    same = isinstance(model, dict) and model.get("id") == model_name and _same_options(
         {**recorded, "overwrite": opts.infer.overwrite, "consensus": _plain(opts.infer.consensus)}, opts.infer)
     maps = _maps_record(run_dir)
     finished = same and _same_options({**recorded, "overwrite": opts.infer.overwrite}, opts.infer) and \

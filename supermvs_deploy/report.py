@@ -185,7 +185,7 @@ def _table(rows) -> str:
 
 
 def _fixed(value) -> str:
-    return f"{value:.3f}" if isinstance(value, (int, float)) else str(value)
+    return f"{value:.3f}" if isinstance(value, (int, float)) and not isinstance(value, bool) else str(value)
 
 
 def _summary_rows(run: dict) -> list:

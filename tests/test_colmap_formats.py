@@ -91,7 +91,7 @@ def test_a_camera_without_a_positive_focal_length_is_refused(tmp_path, camera, f
     assert str(err.value).startswith(str(tmp_path / "cameras.txt"))
 
 
-@pytest.mark.parametrize("name", ["../up.png", "a/../../up.png", "/abs/a.png", "a//b.png", "..\\up.png"])
+@pytest.mark.parametrize("name", ["../up.png", "a/../../up.png", "/abs/a.png", "\\abs\\a.png", "..\\up.png"])
 def test_an_image_name_leaving_the_images_folder_is_refused(tmp_path, name):
     # the importer reads images by these names and the exporter writes files by them
     (tmp_path / "cameras.txt").write_text("# c\n1 SIMPLE_PINHOLE 64 48 70 32 24\n")
@@ -100,6 +100,8 @@ def test_an_image_name_leaving_the_images_folder_is_refused(tmp_path, name):
     with pytest.raises(FormatError, match="not a relative path inside the images folder") as err:
         read_model(tmp_path)
     assert str(err.value).startswith(str(tmp_path / "images.txt"))
+    (tmp_path / "images.txt").write_text("# i\n1 1 0 0 0 0 0 1 1 cam1//..a.png\n\n")  # inside, oddly written
+    assert [im.name for im in read_model(tmp_path).images.values()] == ["cam1//..a.png"]
     (tmp_path / "images.txt").write_text("# i\n1 1 0 0 0 0 0 1 1 cam1/..a.png\n\n2 1 0 0 0 0.1 0 1 1 cam1/..a.png\n\n")
     with pytest.raises(FormatError, match="image name 'cam1/..a.png' listed twice"):
         read_model(tmp_path)

@@ -59,9 +59,12 @@ def test_ground_truth_holes_and_sizes(synth_scene, tmp_path):
     write_pfm(gt_path, np.where(np.eye(*gt.shape) > 0, np.inf, gt))  # +inf: no ground truth, as NaN
     e = depth_errors(run, scene)
     assert e["all"]["median"] == 0.0 and np.isfinite([e["all"]["mean"], e["sparsification"]]).all()
-    write_pfm(gt_path, gt[::2, ::3].copy())  # of no size the run's camera follows from: not stretched to fit
-    with pytest.raises(SceneError, match=r"depth_gt/00000002.pfm: size \(64, 54\) and .*depth/00000002.pfm's \(128, "
-                                         r"160\) do not give the run's camera: one of them is not its image's size"):
+    shutil.copytree(synth_scene / "images", scene / "images")
+    write_pfm(gt_path, gt[::2, ::2].copy())  # a sensor's lower resolution: resampled as before
+    assert depth_errors(run, scene)["all"]["within_1pct"] > 0.95
+    write_pfm(gt_path, gt[::2, ::3].copy())  # not the image's proportions: not stretched to fit
+    with pytest.raises(SceneError, match=r"depth_gt/00000002.pfm: size \(64, 54\) is not in the proportions of "
+                                         r"its image .*00000002.png \(128, 160\)"):
         depth_errors(run, scene)
     for i in range(6):
         write_pfm(scene / "depth_gt" / f"{i:08d}.pfm", np.zeros((128, 160), np.float32))

@@ -83,7 +83,12 @@ def test_the_networks_maps_are_fused_where_the_run_has_them(synth_scene, tmp_pat
 
 
 def test_the_consensus_refines_the_networks_maps_only_where_it_moved_them_little(synth_scene, tmp_path):
-    from supermvs_deploy.fusion import RunMaps
+    import json
+    import os
+
+    from supermvs_deploy.evaluate import nearest_distances
+    from supermvs_deploy.fusion import CONSENSUS_REFINE, RunMaps
+    from supermvs_deploy.infer import current_consensus
 
     run = _run_from_gt(synth_scene, tmp_path / "run")  # depth/: the "consensus", here the exact depth
     rng = np.random.default_rng(0)
@@ -92,24 +97,38 @@ def test_the_consensus_refines_the_networks_maps_only_where_it_moved_them_little
         gt = read_pfm(p)
         noisy = gt * (1 + 0.001 * rng.standard_normal(gt.shape)) * (1.05 if p.stem == "00000000" else 1)
         write_pfm(run / "network_depth" / p.name, noisy.astype(np.float32))
+        os.utime(p, ns=(p.stat().st_atime_ns, (run / "network_depth" / p.name).stat().st_mtime_ns + 10**9))
+    assert current_consensus(run) == set()  # no record of a pass: nothing refined
+    (run / "consensus.json").write_text(json.dumps({"made_from": {str(v): {"draws_on": [v, (v + 1) % 6]}
+                                                                  for v in range(6)}}))
+    assert current_consensus(run) == set(range(6))
     net, cons = read_pfm(run / "network_depth" / "00000001.pfm"), read_pfm(run / "depth" / "00000001.pfm")
-    maps = RunMaps(run, FuseOptions(depth_dir="network_depth"), 8)
-    moved = np.abs(cons - net) <= 0.0025 * net
+    maps = RunMaps(run, FuseOptions(depth_dir="network_depth"), 8, refined=frozenset(range(6)))
+    moved = np.abs(cons - net) <= CONSENSUS_REFINE * net
     assert 0.9 < moved[net > 0].mean() < 1  # noise beyond 2.5 sigma stays the network's
     np.testing.assert_array_equal(maps.maps(1).depth, np.where(moved, cons, net))
     np.testing.assert_array_equal(maps.maps(0).depth, read_pfm(run / "network_depth" / "00000000.pfm"))  # not swapped
-    for opts in (FuseOptions(depth_dir="network_depth", consensus_refine=0), FuseOptions(depth_dir="depth_gt")):
-        (run / "depth_gt").mkdir(exist_ok=True)
-        shutil.copy(run / "network_depth" / "00000001.pfm", run / "depth_gt")
-        np.testing.assert_array_equal(RunMaps(run, opts, 8).maps(1).depth, net)  # other folders as they are
-    from supermvs_deploy.evaluate import nearest_distances
-
+    np.testing.assert_array_equal(RunMaps(run, FuseOptions(depth_dir="network_depth"), 8).maps(1).depth, net)
     exact = fuse(run, tmp_path / "e.ply", FuseOptions(support_plane=None, depth_dir="depth"))  # every pixel's point
-    refined = fuse(run, tmp_path / "r.ply", FuseOptions(support_plane=None))
+    refined = fuse(run, tmp_path / "r.ply", FuseOptions(support_plane=None, workers=1))
     plain = fuse(run, tmp_path / "p.ply", FuseOptions(support_plane=None, consensus_refine=0))
     off = [np.median(nearest_distances(read_ply(tmp_path / f)["points"], read_ply(tmp_path / "e.ply")["points"]))
            for f in ("r.ply", "p.ply")]
     assert off[0] < 0.5 * off[1] and plain.points <= refined.points <= exact.points
+    fuse(run, tmp_path / "r2.ply", FuseOptions(support_plane=None, workers=2))  # the workers refine alike
+    assert (tmp_path / "r2.ply").read_bytes() == (tmp_path / "r.ply").read_bytes()
+    from click.testing import CliRunner
+
+    from supermvs_cli.main import cli
+    for flags, same in (([], "r.ply"), (["--consensus-refine", "0"], "p.ply")):  # the command's default is the option's
+        res = CliRunner().invoke(cli, ["fuse", "--input", str(run), "--out", str(tmp_path / "c.ply"),
+                                       "--support-plane", "keep", *flags])
+        assert res.exit_code == 0 and (tmp_path / "c.ply").read_bytes() == (tmp_path / same).read_bytes()
+    os.utime(run / "network_depth" / "00000003.pfm")  # a network map newer than the consensus maps drawing on it
+    assert current_consensus(run) == {0, 1, 4, 5}
+    said = []
+    fuse(run, tmp_path / "s.ply", FuseOptions(support_plane=None), log=said.append)
+    assert any("2 of 6 views have no consensus map made from the present network maps" in m for m in said)
     with pytest.raises(OptionsError, match="consensus_refine"):
         FuseOptions(consensus_refine=1.0).validate()
 

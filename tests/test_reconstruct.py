@@ -108,6 +108,12 @@ def test_a_second_run_does_nothing_and_a_changed_step_reruns_alone(reconstructed
         again = reconstruct(photos, ws, opts, open_backend=_backend(calls), model_name="bundled", progress=False,
                             warn=lambda m: None)
         assert {s["status"] for s in again.steps.values()} == {"done before"} and again.steps["sfm"]["seconds"] is None
+    record = json.loads((ws / "fuse.json").read_text())
+    del record["options"]["consensus_refine"]  # a cloud fused before fusion had the refinement: fused anew
+    (ws / "fuse.json").write_text(json.dumps(record))
+    again = reconstruct(photos, ws, opts, open_backend=_backend(calls), model_name="bundled", progress=False,
+                        warn=lambda m: None)
+    assert [s for s, v in again.steps.items() if v["status"] == "ran"] == ["fuse", "report"]
 
 
 def _column_masks(folder, names, shape, columns):

@@ -72,7 +72,7 @@ import torch.nn.functional as F
 from supermvs_deploy.config import SPACINGS, STAGE_SCALES, WEIGHTLESS, ModelConfig
 from supermvs_deploy.errors import OptionsError
 from supermvs_deploy.evaluate import sparsification_ratio
-from supermvs_deploy.formats import read_pfm
+from supermvs_deploy.formats import read_depth_pfm
 from supermvs_deploy.prepare import network_size, prepare_view, stage_projections
 from supermvs_deploy.scene import Camera, read_image_u8, read_mask, read_scene
 from supermvs_deploy.synth import SynthOptions, render
@@ -125,13 +125,11 @@ def read_depth_map(path, png_scale: float = 0.001) -> np.ndarray:
 
     path = Path(path)
     if path.suffix == ".pfm":
-        d = read_pfm(path)
-    else:
-        raw = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
-        if raw is None or raw.dtype != np.uint16 or raw.ndim != 2:
-            raise ValueError(f"{path}: expected a one-channel 16-bit PNG depth map")
-        d = raw.astype(np.float32) * png_scale
-    return np.where(np.isfinite(d) & (d > 0), d, 0).astype(np.float32)
+        return read_depth_pfm(path)
+    raw = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
+    if raw is None or raw.dtype != np.uint16 or raw.ndim != 2:
+        raise ValueError(f"{path}: expected a one-channel 16-bit PNG depth map")
+    return np.where(raw > 0, raw.astype(np.float32) * png_scale, 0).astype(np.float32)
 
 
 def pick_views(pairs: dict, ref: int, views: int, allowed=None) -> list[int]:
