@@ -34,8 +34,8 @@ from pathlib import Path, PurePosixPath
 
 import numpy as np
 
-from .colmap_formats import ColmapImage, ColmapModel, ColmapPoints, check_image_name, pinhole_camera, rotation_to_quaternion
-from .colmap_formats import write_dense_map, write_model
+from .colmap_formats import ColmapImage, ColmapModel, ColmapPoints, pinhole_camera, rotation_to_quaternion
+from .colmap_formats import check_image_name, write_dense_map, write_model
 from .colmap_import import MARKER as IMPORT_MARKER
 from .errors import OptionsError, SceneError
 from .formats import atomic_dir, read_depth_pfm, read_json_object, read_pfm_like, write_bytes_atomic, write_text_atomic
@@ -181,8 +181,9 @@ def export_colmap(run_dir, out_dir, opts: ExportOptions | None = None, names: di
         for vid, (depth_path, image_path, cam, name) in tqdm(views.items(), desc="export", unit="view",
                                                               disable=not progress):
             depth = read_depth_pfm(depth_path)
-            if read_image_u8(image_path).shape[:2] != depth.shape:  # decoded: the workspace gets images COLMAP can read
-                raise SceneError(image_path, f"size differs from {depth_path}'s {depth.shape}")
+            size = read_image_u8(image_path).shape[:2]  # decoded: the workspace gets images COLMAP can read
+            if size != depth.shape:
+                raise SceneError(image_path, f"size {size} differs from {depth_path}'s {depth.shape}")
             if opts.min_confidence > 0 and has_conf:  # as fusion: a run with confidence has it for every view
                 conf = read_pfm_like(run / "confidence" / f"{vid:08d}.pfm", depth.shape, depth_path)
                 depth[conf < opts.min_confidence] = 0

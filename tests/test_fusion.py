@@ -193,7 +193,8 @@ def test_outputs_among_the_inputs_are_refused_before_writing(synth_scene, tmp_pa
             fuse(run, out, FuseOptions(mask_dir=masks))
         assert str(err.value).startswith(str(masks or out))
     assert (run / "cams" / "00000001_cam.txt").read_text() == cam and not (tmp_path / "f.ply").exists()
-    assert sorted(p.name for p in (run / "images").iterdir()) == sorted(p.name for p in (synth_scene / "images").iterdir())
+    names = [sorted(p.name for p in (folder / "images").iterdir()) for folder in (run, synth_scene)]
+    assert names[0] == names[1]
 
 
 def test_maps_of_another_size_name_both_files(synth_scene, tmp_path):
