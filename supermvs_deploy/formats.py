@@ -425,13 +425,14 @@ def read_ply(path) -> dict[str, np.ndarray]:
     if not {"x", "y", "z"} <= set(names):
         raise FormatError(path, "PLY vertices lack x, y, z")
     if fmt == "ascii":
-        rows = raw[body_start:].decode("ascii", errors="replace").split("\n")[:count]
-        try:
-            table = np.array([r.split()[: len(fields)] for r in rows], dtype=np.float64)
+        lines = raw[body_start:].decode("ascii", errors="replace").split("\n")
+        rows = [r.split()[: len(fields)] for r in lines if r.strip()][:count]
+        if len(rows) < count:
+            raise FormatError(path, f"truncated ASCII PLY body: {len(rows)} of {count} vertices")
+        try:  # a row short of fields makes the array ragged, or the reshape fail
+            table = np.array(rows, dtype=np.float64).reshape(count, len(fields))
         except ValueError:
             raise FormatError(path, "malformed ASCII PLY body") from None
-        if table.shape != (count, len(fields)):
-            raise FormatError(path, "truncated ASCII PLY body")
         rec = {name: table[:, i] for i, name in enumerate(names)}
     elif fmt in ("binary_little_endian", "binary_big_endian"):
         order = "<" if fmt == "binary_little_endian" else ">"

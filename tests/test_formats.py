@@ -62,6 +62,15 @@ def test_ply_reads_ascii_and_big_endian(tmp_path):
     (tmp_path / "b.ply").write_bytes(b"ply\nformat binary_big_endian 1.0\nelement vertex 1\nproperty float x\n"
                                      b"property float y\nproperty float z\nend_header\n" + body)
     np.testing.assert_array_equal(read_ply(tmp_path / "b.ply")["points"], [[1, 2, 3]])
+    head = "ply\nformat ascii 1.0\nelement vertex {}\nproperty float x\nproperty float y\nproperty float z\nend_header\n"
+    (tmp_path / "e.ply").write_text(head.format(0))  # an empty cloud is a cloud (it read as "truncated")
+    assert read_ply(tmp_path / "e.ply")["points"].shape == (0, 3)
+    (tmp_path / "t.ply").write_text(head.format(5) + "1 2 3\n4 5 6\n")  # it read as "malformed"
+    with pytest.raises(FormatError, match="t.ply: truncated ASCII PLY body: 2 of 5 vertices"):
+        read_ply(tmp_path / "t.ply")
+    (tmp_path / "m.ply").write_text(head.format(2) + "1 2 3\n4 5\n")
+    with pytest.raises(FormatError, match="m.ply: malformed ASCII PLY body"):
+        read_ply(tmp_path / "m.ply")
 
 
 def test_ply_readable_by_open3d(tmp_path):
