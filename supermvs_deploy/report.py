@@ -293,7 +293,7 @@ def _viewer_data(cloud_path, cams, sizes, opts: ReportOptions) -> dict:
     q = np.round((pts - lo) / span * 65535).astype(np.uint16) if len(pts) else np.zeros((0, 3), np.uint16)
     colors = cloud.get("colors", np.full((len(pts), 3), 200, np.uint8))
     quality = cloud.get("quality")
-    conf = np.round(np.clip(quality, 0, 1) * 255).astype(np.uint8) if quality is not None else None
+    conf = np.round(np.clip(np.nan_to_num(quality), 0, 1) * 255).astype(np.uint8) if quality is not None else None
     extent = float(np.linalg.norm(np.ptp(np.concatenate([bounds, centres]), axis=0)))
     frusta = camera_frusta(cams, sizes, opts.frustum * extent)
     target = np.median(pts, axis=0) if len(pts) else centres.mean(axis=0)

@@ -11,7 +11,7 @@ import pytest
 from helpers import asym_camera
 from supermvs_deploy.errors import OptionsError, SceneError
 from supermvs_deploy.formats import read_pfm, write_pfm
-from supermvs_deploy.fusion import fuse
+from supermvs_deploy.fusion import PLY_RECORD, fuse
 from supermvs_deploy.report import (ReportOptions, build_report, camera_frusta, confidence_to_rgb, depth_to_rgb,
                                     subsample_cloud)
 
@@ -99,7 +99,14 @@ def test_a_run_record_of_other_types_and_a_bad_map(run_with_cloud, tmp_path):
     shutil.copytree(run_with_cloud[0], run)
     (run / "run.json").write_text(json.dumps({"model": "demo", "median_total_seconds_per_view": "fast",
                                               "median_seconds_per_view": [1], "views": {"processed": 3}}))
-    build_report(run, tmp_path / "r.html")  # shown as they are, not a traceback
+    raw = (run / "fused.ply").read_bytes()  # and a cloud whose confidence is NaN: shown as 0, without a warning
+    body = raw.index(b"end_header\n") + len(b"end_header\n")
+    rec = np.frombuffer(raw[body:], PLY_RECORD).copy()
+    rec["quality"][::2] = np.nan
+    (run / "fused.ply").write_bytes(raw[:body] + rec.tobytes())
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        build_report(run, tmp_path / "r.html")  # shown as they are, not a traceback
     page = (tmp_path / "r.html").read_text()
     assert "<td>fast</td>" in page and "<td>? / 0 / 0</td>" in page
     write_pfm(run / "depth" / "00000001.pfm", np.ones((4, 5, 3), np.float32))
