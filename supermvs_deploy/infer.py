@@ -220,8 +220,7 @@ def consensus_maps(out: str | Path, vids: list[int], sources: dict, copts: Conse
     out = Path(out)
     (out / write).mkdir(parents=True, exist_ok=True)
     most = max((len(sources[v]) for v in vids), default=0)
-    # the maps of ``read`` as they are (not refined by a consensus of before), views in order: few reads
-    maps = RunMaps(out, FuseOptions(depth_dir=read, consensus_refine=0), cache_size=most + 4)
+    maps = RunMaps(out, FuseOptions(depth_dir=read), cache_size=most + 4)  # views in order: few reads
     for vid in tqdm(vids, desc=desc, unit="view", disable=not progress or not vids):
         depth = depth_to_consensus(maps.maps(vid), [maps.maps(s) for s in sources[vid]], copts.max_diff,
                                    copts.window, threads)
@@ -257,12 +256,18 @@ def current_consensus(out: Path) -> set[int]:
         made_from = read_json_object(out / CONSENSUS_RECORD).get("made_from")
     except SceneError:
         return set()
+    network = {}  # each network map stat'ed once: a view's map draws on tens of them
+
+    def written(u) -> int:
+        if u not in network:
+            network[u] = (out / NETWORK_DEPTH_DIR / f"{u:08d}.pfm").stat().st_mtime_ns
+        return network[u]
+
     current = set()
     for key, entry in made_from.items() if isinstance(made_from, dict) else ():
         try:
             made = (out / "depth" / f"{int(key):08d}.pfm").stat().st_mtime_ns
-            if all((out / NETWORK_DEPTH_DIR / f"{int(u):08d}.pfm").stat().st_mtime_ns <= made
-                   for u in entry["draws_on"]):
+            if all(written(int(u)) <= made for u in entry["draws_on"]):
                 current.add(int(key))
         except (OSError, ValueError, TypeError, KeyError):  # gone, or not a record of ours
             continue
