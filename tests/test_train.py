@@ -97,6 +97,9 @@ def test_masked_scenes_mark_the_backdrop_away_from_the_object(real_like_scene):
         assert not (no_surface & (gt > 0)).any()
     v = source.views(source.entries[0], 1, 4, size=(128, 192))
     assert v.no_surface.shape == v.gt.shape == (128, 192) and not (v.no_surface & (v.gt > 0)).any()
+    narrow = train.RealSource([(root, root / "depth_gt", ".png", root / "masks")], margin=0.005)
+    w = narrow.views(narrow.entries[0], 1, 4, size=(128, 192))
+    assert (w.no_surface >= v.no_surface).all() and w.no_surface.sum() > v.no_surface.sum()  # nearer the object
 
 
 def test_crops_keep_the_geometry():

@@ -302,6 +302,7 @@ class RealSource:
     object are ``no_surface``, so a blank backdrop is trained to read "no idea" (the flat term);
     the margin keeps object edges, where masks are loose, out of it. ``views_allowed``: which of each scene's
     view ids may be references (None: all). Views are resized by a random factor in ``scales`` first.
+    ``margin``: that share (None: ``BACKDROP_MARGIN``).
     ``strides``: for video sequences (views in capture order), the frame strides sources are drawn
     at (:func:`sequence_views`), one picked at random per sample; None: the scene's pair ranking.
     16-bit PNG depth is read as integers times ``png_scale`` (millimetres to metres by default). Views
@@ -309,8 +310,9 @@ class RealSource:
     """
 
     def __init__(self, scenes, views_allowed=None, scales=(0.5, 1.0), png_scale: float = 0.001,
-                 min_labelled: float = 0.02, strides: tuple[int, ...] | None = None):
+                 min_labelled: float = 0.02, strides: tuple[int, ...] | None = None, margin: float | None = None):
         self.png_scale = png_scale
+        self.margin = margin
         self.strides = strides
         self.entries = []
         for i, (root, depth_dir, suffix, *mask_dir) in enumerate(scenes):
@@ -340,7 +342,7 @@ class RealSource:
         # Along the sequence, sources come from the same split as the reference (training or validation).
         ids = pick_views(scene.pairs, ref, views) if stride is None else sequence_views(refs, ref, views, stride)
         gt = read_depth_map(depth_dir / f"{ref:08d}{suffix}", self.png_scale)
-        backdrop = None if mask_dir is None else mask_to_backdrop(read_mask(mask_dir / f"{ref:08d}.png"))
+        backdrop = None if mask_dir is None else mask_to_backdrop(read_mask(mask_dir / f"{ref:08d}.png"), self.margin)
         imgs, cams = [], []
         for i in ids:
             img = self._image(scene, i).astype(np.float32) / 255.0
@@ -399,8 +401,8 @@ def holo_split(root=TRAIN_DATA / "hololens-000-train"):
     return set(ids[:-HOLO_VAL_FRAMES]), set(ids[-HOLO_VAL_FRAMES:])
 
 
-def build_sources(mix: dict, seed: int, style: str, pseudo_root: Path):
-    """The data sources named in ``mix`` (``synth``, ``hololens``, ``dtu``)."""
+def build_sources(mix: dict, seed: int, style: str, pseudo_root: Path, backdrop_margin: float | None = None):
+    """The data sources named in ``mix`` (``synth``, ``hololens``, ``dtu``); ``backdrop_margin``: see :class:`RealSource`."""
     sources = {}
     holo = TRAIN_DATA / "hololens-000-train"
     dtu = [p for p in sorted(TRAIN_DATA.glob("dtu-scan*")) if p.name != DTU_VAL_SCAN]
@@ -417,7 +419,7 @@ def build_sources(mix: dict, seed: int, style: str, pseudo_root: Path):
             sys.exit(f"{pseudo_root}: no pseudo-labels for {', '.join(missing)} (run tools/pseudo_labels.py)")
         # Small scales: a crop then holds much of the object, as the whole frames deployment sees do.
         sources["dtu"] = RealSource([(p, pseudo_root / p.name / "depth", ".pfm", p / "masks") for p in dtu],
-                                    scales=(0.25, 0.8))
+                                    scales=(0.25, 0.8), margin=backdrop_margin)
     return sources
 
 
@@ -722,6 +724,9 @@ def main(argv=None):
     ap.add_argument("--lr", type=float, default=1e-3)
     ap.add_argument("--ce-weight", type=float, default=0.5)
     ap.add_argument("--flat-weight", type=float, default=0.1)
+    ap.add_argument("--backdrop-margin", type=float, default=BACKDROP_MARGIN,
+                    help="DTU pixels farther than this share of the width from the object mask are backdrop "
+                         "(the flat term); nearer ones, outside the mask, are left unsupervised")
     ap.add_argument("--l1-beta", type=float, default=1.0,
                     help="the smooth L1's quadratic zone, in 1/512 of the range (1 = 0.2 %%: where fine errors live)")
     ap.add_argument("--eval-every", type=int, default=1000)
@@ -791,7 +796,7 @@ def main(argv=None):
         step = int(state["step"])
         print(f"resumed from {resume} at step {step} (fresh optimizer)", flush=True)
 
-    sources = build_sources(args.mix, args.seed, args.synth_style, args.pseudo)
+    sources = build_sources(args.mix, args.seed, args.synth_style, args.pseudo, args.backdrop_margin)
     names = sorted(sources)
     weights = np.array([args.mix[n] for n in names])
     weights = weights / weights.sum()
@@ -812,7 +817,7 @@ def main(argv=None):
         log.flush()
         meta = {"kind": "trained-mixed", "step": step, "seed": args.seed, "mix": args.mix, "heldout": rec,
                 "heldout_size": args.heldout_size, "size": args.size, "views": args.views, "uniform": args.uniform, "synth_style": args.synth_style,
-                "precision": args.precision,
+                "precision": args.precision, "flat_weight": args.flat_weight, "backdrop_margin": args.backdrop_margin,
                 "init": str(args.init) if args.init else None}
         save_checkpoint(args.out / "model.pt", final, meta=meta)
         shutil.copyfile(args.out / "model.pt", args.out / f"model_step{step}.pt")
