@@ -114,12 +114,11 @@ def cli():
 @click.option("--json", "as_json", is_flag=True, help="Print the report as JSON.")
 def doctor_cmd(as_json):
     """What this installation has (engines, CPU features, CUDA) and what supermvs-infer would run here."""
-    import json
-
     from supermvs_deploy.doctor import format_report, report
+    from supermvs_deploy.formats import json_text
 
     rep = report()
-    click.echo(json.dumps(rep, indent=2) if as_json else format_report(rep))
+    click.echo(json_text(rep).rstrip() if as_json else format_report(rep))
 
 
 @cli.command("synth")
@@ -220,7 +219,7 @@ def _support_plane(mode: str, distance: float | None = None):
               help="Fusing the network's maps, each pixel takes its consensus map's depth (depth/) where that lies "
                    "within this share of the network's (default 0.0025; 0: the network's maps alone).")
 @click.option("--masks", "mask_dir", type=click.Path(file_okay=False), default=None,
-              help="Write each view's final mask as PNG here.")
+              help="Write each view's final mask as PNG here (the folder is replaced whole once the cloud is written).")
 @click.option("--depth-line", type=click.Choice(["interval", "minmax"]), default="interval", show_default=True,
               help="How to read the cam files' depth line.")
 @click.option("--workers", type=int, default=None,
@@ -261,10 +260,8 @@ def fuse_cmd(run_dir, out, conf, min_views, pixel_thresh, depth_thresh, method, 
 @click.option("--scan", type=int, default=None, help="DTU scan number (with --dtu-root).")
 def eval_cmd(pred, gt, tau, max_dist, down_sample, json_path, dtu_root, scan):
     """Evaluate a point cloud: accuracy, completeness, overall, precision, recall, F-score."""
-    import json
-
     from supermvs_deploy.evaluate import EvalOptions, evaluate_clouds, evaluate_dtu, format_cloud_metrics
-    from supermvs_deploy.formats import check_output_file, write_text_atomic
+    from supermvs_deploy.formats import check_output_file, write_json_atomic
 
     check_output_file(json_path)
     if scan is not None and dtu_root is None:
@@ -280,7 +277,7 @@ def eval_cmd(pred, gt, tau, max_dist, down_sample, json_path, dtu_root, scan):
         res = evaluate_clouds(pred, gt, EvalOptions(tau=tau, max_dist=max_dist, down_sample=down_sample), progress=True)
     click.echo(format_cloud_metrics(res))
     if json_path:
-        write_text_atomic(json_path, json.dumps(res, indent=2) + "\n")
+        write_json_atomic(json_path, res)
 
 
 @cli.command("eval-depth")
@@ -292,16 +289,14 @@ def eval_cmd(pred, gt, tau, max_dist, down_sample, json_path, dtu_root, scan):
               help="The run's maps to score: depth (after the consensus) or network_depth (the network's own).")
 def eval_depth_cmd(run_dir, scene_dir, conf, json_path, depth_dir):
     """Depth maps of a run against a scene's depth_gt/ (as shares of each view's depth range)."""
-    import json
-
     from supermvs_deploy.demo import depth_errors, format_depth_errors
-    from supermvs_deploy.formats import check_output_file, write_text_atomic
+    from supermvs_deploy.formats import check_output_file, write_json_atomic
 
     check_output_file(json_path)
     res = depth_errors(run_dir, scene_dir, conf_thresh=conf, depth_dir=depth_dir)
     click.echo(format_depth_errors(res, conf))
     if json_path:
-        write_text_atomic(json_path, json.dumps(res, indent=2) + "\n")
+        write_json_atomic(json_path, res)
 
 
 @cli.command("export")
@@ -671,12 +666,11 @@ def demo_cmd(out, model, size, views, seed):
 def bench_cmd(preset, size, views, backends, device, precision, model, repeat, json_path, md_path, plot_path):
     """Runtime per piece and peak memory, each configuration in its own process."""
     import importlib.util
-    import json
     import os
     from pathlib import Path
 
     from supermvs_deploy.bench import cpu_name, matmul_gflops, parse_configs, plot, run_configs, to_markdown
-    from supermvs_deploy.formats import check_output_file, write_text_atomic
+    from supermvs_deploy.formats import check_output_file, write_json_atomic, write_text_atomic
 
     from .models import cache_root, export_cached
 
@@ -722,8 +716,8 @@ def bench_cmd(preset, size, views, backends, device, precision, model, repeat, j
     md = to_markdown(results, machine, throughput, flops)
     click.echo(md)
     if json_path:
-        write_text_atomic(json_path, json.dumps({"machine": machine, "matmul_gflops": throughput,
-                                                 "conv_gflops": flops, "results": results}, indent=2) + "\n")
+        write_json_atomic(json_path, {"machine": machine, "matmul_gflops": throughput,
+                                       "conv_gflops": flops, "results": results})
     if md_path:
         write_text_atomic(md_path, md)
     if plot_path:

@@ -26,7 +26,6 @@ the surface, as our own fusion's 0.48; with the half-pixel shift 1.17 mm). Units
 
 from __future__ import annotations
 
-import json
 import math
 import time
 from dataclasses import asdict, dataclass
@@ -38,7 +37,8 @@ from .colmap_formats import ColmapImage, ColmapModel, ColmapPoints, pinhole_came
 from .colmap_formats import check_image_name, write_dense_map, write_model
 from .colmap_import import MARKER as IMPORT_MARKER
 from .errors import OptionsError, SceneError
-from .formats import atomic_dir, read_depth_pfm, read_json_object, read_pfm_like, write_bytes_atomic, write_text_atomic
+from .formats import (atomic_dir, read_depth_pfm, read_json_object, read_pfm_like, write_bytes_atomic,
+                      write_json_atomic, write_text_atomic)
 from .geometry import camera_to_world, depth_to_normals, project_points
 from .scene import find_image, read_cam, read_image_u8, read_pair
 
@@ -212,5 +212,5 @@ def export_colmap(run_dir, out_dir, opts: ExportOptions | None = None, names: di
         report.seconds = round(time.perf_counter() - t0, 3)
         record = {"run": str(run), "options": asdict(opts), "views": {f"{vid:08d}": views[vid][3] for vid in views},
                   "pixels": report.pixels, "points": report.points}
-        write_text_atomic(tmp / MARKER, json.dumps(record, indent=2) + "\n")
+        write_json_atomic(tmp / MARKER, record)
     return report

@@ -22,7 +22,6 @@ COLMAP's scale is arbitrary: the depth ranges follow the points, nothing assumes
 
 from __future__ import annotations
 
-import json
 import shutil
 import tempfile
 import time
@@ -33,7 +32,7 @@ import numpy as np
 
 from .colmap_formats import ColmapModel, model_files, read_model
 from .errors import OptionsError, SceneError
-from .formats import atomic_dir, check_replaceable, read_json_object, write_bytes_atomic, write_text_atomic
+from .formats import atomic_dir, check_replaceable, read_json_object, write_bytes_atomic, write_json_atomic
 from .geometry import project_points
 from .scene import Camera, read_image_u8, read_mask, read_mask_sized, write_cam, write_image, write_pair
 
@@ -328,4 +327,4 @@ def _write_scene(model: ColmapModel, images_dir: Path, out: Path, opts: ImportOp
     record.update({"undistorted": report.undistorted, "points": report.points,
               "median_reprojection_px": report.median_reprojection_px, "min_share_in_range": report.min_share_in_range,
               "views": {f"{vid:08d}": row for vid, row in enumerate(rows)}, "skipped": report.skipped})
-    write_text_atomic(out / MARKER, json.dumps(record, indent=2) + "\n")  # last: marks the scene complete
+    write_json_atomic(out / MARKER, record)  # last: marks the scene complete

@@ -9,14 +9,13 @@ so the fusion and evaluation half of the pipeline still runs, and says so.
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import numpy as np
 
 from .errors import OptionsError, SceneError
 from .evaluate import EvalOptions, evaluate_clouds, format_cloud_metrics, sparsification_ratio
-from .formats import finished_files, read_depth_pfm, read_json_object, read_pfm_like, write_text_atomic
+from .formats import finished_files, read_depth_pfm, read_json_object, read_pfm_like, write_json_atomic
 from .fusion import FuseOptions, fuse
 from .geometry import depth_to_points, project_points
 from .infer import InferOptions, infer_scene
@@ -187,7 +186,7 @@ def run_demo(out_dir, backend=None, model_info: dict | None = None, size=(512, 6
 
         summary["report"] = str(build_report(source, out / "report.html", scene_dir=scene, cloud_path=ply,
                                              cloud_eval=summary["cloud"]).path)
-    write_text_atomic(out / "summary.json", json.dumps(summary, indent=2) + "\n")
+    write_json_atomic(out / "summary.json", summary)
     return summary
 
 

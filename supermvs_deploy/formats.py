@@ -234,6 +234,29 @@ def write_text_atomic(path, text: str):
     write_bytes_atomic(path, text.encode("utf-8"))
 
 
+def _finite(obj):
+    """``obj`` with every non-finite float (NaN, inf; numpy's too) replaced by None."""
+    if isinstance(obj, dict):
+        return {k: _finite(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_finite(v) for v in obj]
+    if isinstance(obj, (float, np.floating)):
+        return float(obj) if np.isfinite(obj) else None
+    return obj
+
+
+def json_text(obj, indent: int | None = 2, default=None) -> str:
+    """``obj`` as strict JSON text (a newline after it when indented): NaN and infinities, which
+    Python's ``json`` writes as tokens no other JSON reader takes, become ``null``."""
+    text = json.dumps(_finite(obj), indent=indent, default=default, allow_nan=False)
+    return text + "\n" if indent is not None else text
+
+
+def write_json_atomic(path, obj, indent: int | None = 2, default=None):
+    """``obj`` written to ``path`` as :func:`json_text`, atomically."""
+    write_text_atomic(path, json_text(obj, indent, default))
+
+
 def read_json_object(path) -> dict:
     """The JSON object in ``path``; a missing or unreadable file, or JSON that is not an object, is a
     :class:`SceneError` naming it (records are read by key, so a list or a number must stop here)."""

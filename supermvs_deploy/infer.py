@@ -57,8 +57,8 @@ import numpy as np
 
 from .consensus import ConsensusOptions, depth_to_consensus
 from .errors import OptionsError, SceneError, SupermvsError
-from .formats import (finished_files, folder_lock, pfm_is_whole, read_json_object, remove_stale_temporaries, write_pfm,
-                      write_text_atomic)
+from .formats import (finished_files, folder_lock, pfm_is_whole, read_json_object, remove_stale_temporaries, write_json_atomic,
+                      write_pfm)
 from .fusion import NETWORK_DEPTH_DIR, FuseOptions, RunMaps
 from .memory import peak_rss_mb
 from .prepare import network_size, prepare_view, prepared_camera, stage_projections
@@ -318,8 +318,8 @@ def write_consensus(out: Path, pairs: dict, opts: InferOptions, progress: bool =
     jobs = [v for v in done if str(v) not in kept]
 
     def record(entries):
-        write_text_atomic(out / CONSENSUS_RECORD, json.dumps(
-            {"options": asdict(opts.consensus), "made_from": entries, "redone": len(jobs)}, indent=1) + "\n")
+        write_json_atomic(out / CONSENSUS_RECORD,
+                          {"options": asdict(opts.consensus), "made_from": entries, "redone": len(jobs)}, indent=1)
 
     record(kept)
     scratch = out / CONSENSUS_SCRATCH
@@ -448,7 +448,7 @@ def check_made_with(out: Path, record: dict, overwrite: bool, reranked: set[int]
 
 def write_made_with(out: Path, record: dict, overwriting: bool):
     """``maps.json``; ``overwriting`` while an ``overwrite`` run replaces maps made otherwise."""
-    write_text_atomic(out / MADE_WITH, json.dumps({"made_with": record, "overwriting": overwriting}, indent=2) + "\n")
+    write_json_atomic(out / MADE_WITH, {"made_with": record, "overwriting": overwriting})
 
 
 @dataclass
@@ -691,7 +691,7 @@ def write_run_json(out: Path, plan: ScenePlan, processed: list, per_piece: dict,
                round(sum(timings.values()) - timings.get("features", 0.0)
                      + views_per_map * cache_stats["seconds_per_view"], 4) if cache_stats else None),
            "wall_seconds": round(wall, 3), "peak_rss_mb": round(peak_rss_mb(), 1), **(extra or {})}
-    write_text_atomic(out / "run.json", json.dumps(run, indent=2, default=list) + "\n")
+    write_json_atomic(out / "run.json", run, default=list)
     return timings
 
 

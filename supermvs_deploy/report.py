@@ -22,14 +22,14 @@ from __future__ import annotations
 import base64
 import html
 import io
-import json
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from .errors import OptionsError, SceneError
-from .formats import finished_files, read_depth_pfm, read_json_object, read_pfm_like, read_ply, write_text_atomic
+from .formats import (finished_files, json_text, read_depth_pfm, read_json_object, read_pfm_like, read_ply,
+                      write_text_atomic)
 from .scene import find_image, read_cam, read_image_u8
 
 ASSETS = Path(__file__).parent / "report_assets"
@@ -317,7 +317,8 @@ def _page(run, run_dir, units, cards, errors, cloud_eval, viewer, cloud_path) ->
             f'<div class="figs"><img alt="error histogram" src="{errors["histogram"]}">'
             f'<img alt="sparsification curve" src="{errors["sparsification"]}"></div>']
     if cloud_eval:
-        rows = [(k, f"{v:.4g}" if isinstance(v, float) else v) for k, v in cloud_eval.items()]
+        rows = [(k, f"{v:.4g}" if isinstance(v, float) else "-" if v is None else v)  # None: no figure (JSON null)
+                for k, v in cloud_eval.items()]
         parts += [f"<h2>Cloud against ground truth ({esc(units)})</h2>", _table(rows)]
     n_shown, n_total = viewer["shown"], viewer["total"]
     parts += [f"<h2>Fused cloud</h2><p>{esc(str(cloud_path)) if cloud_path else 'no fused cloud found'}: "
@@ -350,7 +351,7 @@ def _page(run, run_dir, units, cards, errors, cloud_eval, viewer, cloud_path) ->
     css = (ASSETS / "report.css").read_text()
     lib = (ASSETS / "viewer.js").read_text()
     app = (ASSETS / "report.js").read_text()
-    data = json.dumps(viewer).replace("</", "<\\/")
+    data = json_text(viewer, indent=None).replace("</", "<\\/")
     return ("<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'><title>SuperMVS report</title>"
             f"<style>{css}</style></head><body>{''.join(parts)}"
             f"<script id='cloud-data' type='application/json'>{data}</script>"

@@ -26,7 +26,6 @@ similarity alignment, the check to run where a calibration is known.
 
 from __future__ import annotations
 
-import json
 import math
 import os
 import shutil
@@ -37,7 +36,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import OptionsError, SceneError
-from .formats import atomic_dir, write_text_atomic
+from .formats import atomic_dir, write_json_atomic
 
 MARKER = "sfm.json"
 PHOTO_EXTENSIONS = (".jpg", ".jpeg", ".png", ".tif", ".tiff", ".bmp")
@@ -345,4 +344,4 @@ def _run(pycolmap, photos_dir: Path, names: list, tmp: Path, opts: SfmOptions, r
               "models": len(models), "registered": report.registered, "unregistered": report.unregistered,
               "points": report.points, "mean_reprojection_px": report.mean_reprojection_px,
               "seconds": report.seconds}
-    write_text_atomic(tmp / MARKER, json.dumps(record, indent=2) + "\n")  # last: marks the workspace complete
+    write_json_atomic(tmp / MARKER, record)  # last: marks the workspace complete

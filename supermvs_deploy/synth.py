@@ -26,7 +26,6 @@ least three cameras: the part a multi-view method is asked to reconstruct) and `
 
 from __future__ import annotations
 
-import json
 import math
 from dataclasses import asdict, dataclass, replace
 from functools import lru_cache
@@ -36,7 +35,7 @@ import numpy as np
 
 from ._open3d import require_open3d
 from .errors import OptionsError
-from .formats import atomic_dir, write_pfm, write_ply, write_text_atomic
+from .formats import atomic_dir, write_json_atomic, write_pfm, write_ply
 from .geometry import depth_to_points, project_points, sample_bilinear
 from .scene import Camera, write_cam, write_image, write_pair
 
@@ -434,7 +433,7 @@ def write_scene(out_dir, scene: RenderedScene, gt_points, gt_colors, meta: dict)
             write_pfm(tmp / "depth_gt" / f"{i:08d}.pfm", depth)
         write_pair(tmp / "pair.txt", scene.pairs)
         write_ply(tmp / "gt.ply", gt_points, colors=gt_colors)
-        write_text_atomic(tmp / "scene.json", json.dumps(meta, indent=2) + "\n")
+        write_json_atomic(tmp / "scene.json", meta)
     return out
 
 

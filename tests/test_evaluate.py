@@ -103,6 +103,18 @@ def test_evaluate_files_and_cli_json(tmp_path):
     assert proc.stderr.strip() == f"Error: {tmp_path / 'f' / 'm.json'}: cannot write: {tmp_path / 'f'} is a file, not a folder"
 
 
+def test_cli_json_is_strict_where_a_figure_is_undefined(tmp_path):
+    write_ply(tmp_path / "gt.ply", _plane())
+    write_ply(tmp_path / "pred.ply", _plane() + [0, 0, 5.0])  # every point beyond --max-dist: no accuracy
+    proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", "eval", str(tmp_path / "pred.ply"),
+                           str(tmp_path / "gt.ply"), "--tau", "0.05", "--json", str(tmp_path / "m.json")],
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    assert "accuracy" in proc.stdout and "nan" in proc.stdout  # the table says it as it is
+    data = json.loads((tmp_path / "m.json").read_text(), parse_constant=lambda c: pytest.fail(f"not JSON: {c}"))
+    assert data["accuracy"] is None and data["completeness"] is None and data["fscore"] == 0.0
+
+
 def test_bad_cloud_is_one_line(tmp_path):
     (tmp_path / "bad.ply").write_text("not a ply")
     write_ply(tmp_path / "gt.ply", _plane())

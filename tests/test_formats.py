@@ -1,8 +1,10 @@
+import json
+
 import numpy as np
 import pytest
 
 from supermvs_deploy.errors import FormatError, SceneError
-from supermvs_deploy.formats import (atomic_dir, atomic_path, finished_files, pfm_is_whole, read_depth_pfm,
+from supermvs_deploy.formats import (atomic_dir, atomic_path, finished_files, json_text, pfm_is_whole, read_depth_pfm,
                                      read_json_object, read_pfm, read_pfm_like, read_ply, remove_stale_dirs,
                                      write_pfm, write_ply)
 
@@ -131,6 +133,16 @@ def test_a_record_that_is_not_a_json_object_is_one_error(tmp_path, data, fault):
     assert read_json_object(path) == {"f_score": 0.8}
     with pytest.raises(SceneError, match="missing file"):
         read_json_object(tmp_path / "none.json")
+
+
+def test_json_text_is_strict_json_with_nan_as_null():
+    obj = {"a": float("nan"), "b": [1.5, float("inf"), np.float32("-inf")], "c": (np.float64(2.0), None, "x"),
+           "d": {"e": True, "f": 3}}
+    text = json_text(obj)
+    assert text.endswith("}\n") and "NaN" not in text and "Infinity" not in text
+    back = json.loads(text, parse_constant=lambda c: pytest.fail(f"not JSON: {c}"))
+    assert back == {"a": None, "b": [1.5, None, None], "c": [2.0, None, "x"], "d": {"e": True, "f": 3}}
+    assert json_text([float("nan")], indent=None) == "[null]"
 
 
 def test_finished_files_leave_out_a_writers_temporary(tmp_path):
