@@ -30,6 +30,7 @@ its own cache; the points are written in view order, so the file does not depend
 
 from __future__ import annotations
 
+import contextlib
 import math
 import os
 import time
@@ -42,7 +43,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import OptionsError, SceneError
-from .formats import atomic_path, read_depth_pfm, read_pfm_like
+from .formats import atomic_dir, atomic_path, check_replaceable, read_depth_pfm, read_pfm_like, write_json_atomic
 from .scene import find_image, read_cam, read_image_u8, read_pair, write_image
 from .support_plane import PlaneOptions, cloud_to_support_plane, fit_sample, points_above_plane, ring_refusal
 
@@ -51,6 +52,7 @@ NETWORK_DEPTH_DIR = "network_depth"  # supermvs-infer's folder of the network's 
 # Fusing the network's maps, a pixel takes its consensus map's depth where the consensus moved it by at most
 # this share: small moves are the views' noise averaged out, large ones a surface swapped (README, supermvs-fuse)
 CONSENSUS_REFINE = 0.0025
+MASKS_MARKER = "fuse_masks.json"  # written last into a --masks folder: which run and cloud its masks are of
 PLY_RECORD = np.dtype([("x", "<f4"), ("y", "<f4"), ("z", "<f4"), ("red", "u1"), ("green", "u1"), ("blue", "u1"),
                        ("quality", "<f4")])
 DYNAMIC_LEVELS = tuple(range(2, 11))
@@ -349,12 +351,15 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
     if max(1 + len(srcs) for _, srcs, _ in jobs) < opts.min_views:
         raise OptionsError(f"min_views: {opts.min_views} views cannot agree: no view of {run_dir / 'pair.txt'} "
                            f"has more than {max(len(srcs) for _, srcs, _ in jobs)} sources")
-    with atomic_path(out_ply) as tmp:  # post-processed before it takes its name: killed, no uncut cloud
+    # The masks folder takes its name after the cloud does, and neither is left by a fault or a kill.
+    with contextlib.ExitStack() as outputs:
+        masks = None if opts.mask_dir is None else outputs.enter_context(atomic_dir(opts.mask_dir, MASKS_MARKER))
+        tmp = outputs.enter_context(atomic_path(out_ply))  # post-processed before it takes its name: no uncut cloud
         with open(tmp, "wb") as f:
             _start_ply(f)
             # closed on a fault too, so that the error's line comes after the bar's, not inside it
             with tqdm(total=len(jobs), desc="fuse", unit="view", disable=not progress) as bar:
-                for vid, points, seconds in _fused_views(run, jobs, has_conf, workers):
+                for vid, points, seconds in _fused_views(run, jobs, has_conf, workers, masks):
                     f.write(points.tobytes())
                     report.per_view[vid] = len(points)
                     report.points += len(points)
@@ -368,6 +373,9 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
             cams = [read_cam(run_dir / "cams" / f"{v:08d}_cam.txt", opts.depth_line) for v in sorted(pairs)]
             report.points, report.support_plane = _postprocess(tmp, opts, cams, report.points)
             report.seconds["open3d_postprocess"] = round(time.perf_counter() - t1, 3)
+        if masks is not None:
+            write_json_atomic(masks / MASKS_MARKER, {"run": str(run_dir.resolve()), "cloud": str(Path(out_ply).resolve()),
+                                                     "views": len(jobs)})
     report.seconds["total"] = round(time.perf_counter() - t0, 3)
     return report
 
@@ -383,10 +391,14 @@ def _check_outputs(run_dir: Path, opts: FuseOptions, out_ply):
         if folder is not None or where == (run_dir / "pair.txt").resolve():
             raise SceneError(target, f"is among what fusion reads ({folder or run_dir / 'pair.txt'}): "
                                      f"choose another output")
+    if opts.mask_dir is not None:
+        check_replaceable(opts.mask_dir, MASKS_MARKER)  # a folder of the user's is never replaced
 
 
-def _fused_points(run: RunMaps, vid: int, sources: list[int], image: Path, has_conf: bool, threads: int):
-    """One view's fused points as PLY records, and the seconds spent (reading and writing, checking)."""
+def _fused_points(run: RunMaps, vid: int, sources: list[int], image: Path, has_conf: bool, threads: int,
+                  mask_dir: Path | None):
+    """One view's fused points as PLY records, and the seconds spent (reading and writing, checking);
+    its mask written as a PNG into ``mask_dir`` where given."""
     ta = time.perf_counter()
     ref = run.maps(vid)
     conf_path = run.root / "confidence" / f"{vid:08d}.pfm"
@@ -396,8 +408,8 @@ def _fused_points(run: RunMaps, vid: int, sources: list[int], image: Path, has_c
     fused = fuse_view(ref, conf, srcs, run.opts, threads)
     tc = time.perf_counter()
     mask = fused > 0
-    if run.opts.mask_dir is not None:
-        write_image(Path(run.opts.mask_dir) / f"{vid:08d}.png", np.repeat(mask[..., None], 3, 2).astype(np.uint8) * 255)
+    if mask_dir is not None:
+        write_image(mask_dir / f"{vid:08d}.png", np.repeat(mask[..., None], 3, 2).astype(np.uint8) * 255)
     colors = read_image_u8(image)
     if colors.shape[:2] != ref.depth.shape:
         raise SceneError(image, f"size {colors.shape[:2]} differs from {run.depth_path(vid)}'s {ref.depth.shape}")
@@ -418,8 +430,8 @@ def _worker_init(root: Path, opts: FuseOptions, refined: frozenset):
     _WORKER_RUN = RunMaps(root, opts, cache_size=opts.num_sources + WORKER_SPARE_MAPS, refined=refined)
 
 
-def _worker_views(group, has_conf):
-    return [(vid, *_fused_points(_WORKER_RUN, vid, sources, image, has_conf, threads=1))
+def _worker_views(group, has_conf, mask_dir):
+    return [(vid, *_fused_points(_WORKER_RUN, vid, sources, image, has_conf, threads=1, mask_dir=mask_dir))
             for vid, sources, image in group]
 
 
@@ -428,8 +440,8 @@ def _group_size(views: int, workers: int) -> int:
     return max(1, min(WORKER_GROUP, views // (4 * workers)))
 
 
-def _fused_views(run: RunMaps, jobs: list, has_conf: bool, workers: int):
-    """``(vid, points, seconds)`` for each job ``(vid, sources, image)``, in job order.
+def _fused_views(run: RunMaps, jobs: list, has_conf: bool, workers: int, mask_dir: Path | None):
+    """``(vid, points, seconds)`` for each job ``(vid, sources, image)``, in job order (masks into ``mask_dir``).
 
     With several workers, each process takes the next few consecutive views (up to
     ``WORKER_GROUP``) as it becomes free, so its maps cache serves the sources they share (49 DTU
@@ -438,7 +450,7 @@ def _fused_views(run: RunMaps, jobs: list, has_conf: bool, workers: int):
     """
     if workers == 1:
         for vid, sources, image in jobs:
-            yield (vid, *_fused_points(run, vid, sources, image, has_conf, threads=2))
+            yield (vid, *_fused_points(run, vid, sources, image, has_conf, threads=2, mask_dir=mask_dir))
         return
     import multiprocessing
     from concurrent.futures import ProcessPoolExecutor
@@ -451,7 +463,7 @@ def _fused_views(run: RunMaps, jobs: list, has_conf: bool, workers: int):
         size = _group_size(len(jobs), workers)
         pending = deque()
         for i in range(0, len(jobs), size):
-            pending.append(pool.submit(_worker_views, jobs[i: i + size], has_conf))
+            pending.append(pool.submit(_worker_views, jobs[i: i + size], has_conf, mask_dir))
             if len(pending) >= 2 * workers:
                 yield from pending.popleft().result()
         while pending:

@@ -33,7 +33,7 @@ from .colmap_export import ExportOptions, export_colmap, scene_names
 from .colmap_formats import MODEL_FILES
 from .colmap_import import ImportOptions, import_colmap, locate_model
 from .errors import OptionsError, SceneError
-from .formats import read_json_object, write_text_atomic
+from .formats import read_json_object, write_json_atomic
 from .fusion import FuseOptions, fuse
 from .infer import (InferOptions, consensus_is_whole, infer_scene, made_with, read_made_with, stale_maps,
                     view_is_finished)
@@ -146,6 +146,17 @@ def _record(path: Path) -> dict | None:
         return None
 
 
+def _sfm_summary(rec: dict | None):
+    """``(registered count, unregistered names, matcher)`` from an ``sfm.json`` record, None where
+    a field is missing or of another type (the step runs again)."""
+    if not rec:
+        return None
+    reg, unreg, matcher = rec.get("registered"), rec.get("unregistered"), rec.get("matcher")
+    if not (isinstance(reg, list) and isinstance(unreg, list) and isinstance(matcher, str)):
+        return None
+    return len(reg), unreg, matcher
+
+
 def reconstruct(input_path, workspace, opts: ReconstructOptions | None = None, open_backend=None,
                 model_name: str = "", progress: bool = True, warn=print) -> ReconstructSummary:
     """Run the steps ``input_path`` needs into ``workspace``; see the module docstring.
@@ -190,13 +201,11 @@ def _run_steps(input_path, workspace, opts, open_backend, model_name, progress, 
         if opts.masks is not None:  # no features, so no matches, on the background
             opts = replace(opts, sfm=replace(opts.sfm, masks=opts.masks))
         rec = _record(sfm_dir / "sfm.json")
-        step("sfm", bool(rec) and rec.get("photos") == str(source.resolve()) and _same_options(rec.get("options"), opts.sfm),
+        step("sfm", bool(rec) and rec.get("photos") == str(source.resolve()) and _same_options(rec.get("options"), opts.sfm)
+             and _sfm_summary(rec) is not None,
              lambda: run_sfm(source, sfm_dir, opts.sfm, progress=progress, warn=warn))
-        rec = _record(sfm_dir / "sfm.json")
         summary.photos = len(list_photos(source))
-        summary.registered = len(rec["registered"])
-        summary.unregistered = rec["unregistered"]
-        summary.matcher = rec["matcher"]
+        summary.registered, summary.unregistered, summary.matcher = _sfm_summary(_record(sfm_dir / "sfm.json"))
         source = sfm_dir
     if kind in ("photos", "colmap"):
         model_dir, images_dir = locate_model(source)
@@ -250,9 +259,8 @@ def _run_steps(input_path, workspace, opts, open_backend, model_name, progress, 
     fused = step("fuse", bool(rec) and summary.fused.is_file() and _same_options(rec.get("options"), opts.fuse),
                  fuse_cloud)
     if fused is not None:
-        write_text_atomic(ws / "fuse.json", json.dumps({"options": _plain(opts.fuse), "points": fused.points,
-                                                        "seconds": fused.seconds, "support_plane": fused.support_plane},
-                                                       indent=2) + "\n")
+        write_json_atomic(ws / "fuse.json", {"options": _plain(opts.fuse), "points": fused.points,
+                                               "seconds": fused.seconds, "support_plane": fused.support_plane})
     rec = _record(ws / "fuse.json")
     summary.points, summary.support_plane = rec["points"], rec.get("support_plane")
 
@@ -263,7 +271,7 @@ def _run_steps(input_path, workspace, opts, open_backend, model_name, progress, 
     summary.report = ws / "report.html"
     step("report", summary.report.is_file(),
          lambda: build_report(run_dir, summary.report, scene_dir=scene_dir, cloud_path=summary.fused))
-    write_text_atomic(ws / "summary.json", json.dumps(summary.to_dict(), indent=2) + "\n")
+    write_json_atomic(ws / "summary.json", summary.to_dict())
     return summary
 
 

@@ -1,4 +1,5 @@
 import shutil
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -8,6 +9,7 @@ from supermvs_deploy.errors import OptionsError, SceneError
 from supermvs_deploy.evaluate import cloud_metrics
 from supermvs_deploy.formats import read_pfm, read_ply, write_pfm
 from supermvs_deploy.fusion import FuseOptions, fuse
+from supermvs_deploy.scene import write_image
 from supermvs_deploy.support_plane import PlaneOptions
 
 
@@ -166,6 +168,30 @@ def test_dynamic_method_and_masks(synth_scene, tmp_path):
     rep = fuse(run, tmp_path / "d.ply", FuseOptions(method="dynamic", mask_dir=tmp_path / "masks"))
     assert rep.points > 10000
     assert len(list((tmp_path / "masks").glob("*.png"))) == 6
+
+
+def test_masks_folder_is_whole_or_as_it_was(synth_scene, tmp_path):
+    run = _run_from_gt(synth_scene, tmp_path / "run")
+    masks = tmp_path / "masks"
+    fuse(run, tmp_path / "a.ply", FuseOptions(mask_dir=masks, workers=2))
+    first = {p.name: p.read_bytes() for p in masks.iterdir()}
+    assert len([n for n in first if n.endswith(".png")]) == 6 and "fuse_masks.json" in first
+    looser = FuseOptions(mask_dir=tmp_path / "other", min_views=2, workers=1)  # other masks
+    fuse(run, tmp_path / "o.ply", looser)
+    assert (tmp_path / "other" / "00000000.png").read_bytes() != first["00000000.png"]
+    # a fault at the fifth view, after four masks were made: the folder keeps the last whole fusion's
+    image = next((run / "images").glob("00000004.*"))
+    write_image(image, np.zeros((10, 10, 3), np.uint8))
+    with pytest.raises(SceneError, match="00000004"):
+        fuse(run, tmp_path / "b.ply", replace(looser, mask_dir=masks))
+    assert {p.name: p.read_bytes() for p in masks.iterdir()} == first
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a.ply", "masks", "o.ply", "other", "run"]  # no temporaries
+    mine = tmp_path / "mine"
+    mine.mkdir()
+    (mine / "notes.txt").write_text("x")
+    with pytest.raises(SceneError, match="mine: exists and was not written by this step"):
+        fuse(run, tmp_path / "c.ply", FuseOptions(mask_dir=mine))
+    assert [p.name for p in mine.iterdir()] == ["notes.txt"] and not (tmp_path / "c.ply").exists()
 
 
 def test_voxel_downsampling_reduces_points(synth_scene, tmp_path):
