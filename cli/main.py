@@ -125,7 +125,8 @@ def doctor_cmd(as_json):
 @click.option("--out", "out", required=True, type=click.Path(file_okay=False), help="Scene folder to write.")
 @click.option("--views", default=10, show_default=True, help="Number of cameras on the ring.")
 @click.option("--size", default="512x640", show_default=True, help="Image size HxW.")
-@click.option("--seed", default=0, show_default=True, help="Random seed (the scene is deterministic per seed).")
+@click.option("--seed", default=0, type=click.IntRange(min=0), show_default=True,
+              help="Random seed (the scene is deterministic per seed).")
 @click.option("--scale", default=1.0, show_default=True,
               help="Scene units per millimetre: 1 gives millimetres (DTU-like), 0.001 metres.")
 @click.option("--objects", default=6, show_default=True, help="Objects on the ground slab.")
@@ -146,7 +147,8 @@ def synth_cmd(out, views, size, seed, scale, objects, gt_spacing, gt_min_views):
 
 @cli.command("init-checkpoint")
 @click.option("--out", "out", required=True, type=click.Path(dir_okay=False), help="Checkpoint file to write.")
-@click.option("--seed", default=0, show_default=True, help="Random seed of the initialisation.")
+@click.option("--seed", default=0, type=click.IntRange(min=0), show_default=True,
+              help="Random seed of the initialisation.")
 @click.option("--uniform", is_flag=True, help="The all-uniform ablation (no SampleNet).")
 def init_checkpoint_cmd(out, seed, uniform):
     """Write a randomly initialised checkpoint (BatchNorm statistics calibrated)."""
@@ -208,7 +210,8 @@ def _support_plane(mode: str, distance: float | None = None):
 @click.option("--pixel-thresh", default=1.0, show_default=True, help="Re-projection error limit (pixels).")
 @click.option("--depth-thresh", default=0.01, show_default=True, help="Relative depth difference limit.")
 @click.option("--method", type=click.Choice(["filter", "dynamic"]), default="filter", show_default=True)
-@click.option("--voxel", type=float, default=None, help="Voxel down-sampling size (scene units), via Open3D.")
+@click.option("--voxel", type=float, default=None,
+              help="Voxel size (scene units): one point a voxel, the mean of its points (position, colour, quality).")
 @click.option("--outlier-std", type=float, default=None,
               help="Statistical outlier removal (std ratio over 20 neighbours), via Open3D.")
 @click.option("--num-sources", default=10, show_default=True, help="Sources per view from pair.txt.")
@@ -624,7 +627,7 @@ def report_cmd(run_dir, out, scene_dir, cloud, eval_json, max_points):
 @click.option("--model", "model", default=None, help="Model to run (default: the bundled demo model).")
 @click.option("--size", default="512x640", show_default=True, help="Scene size HxW (multiples of 64).")
 @click.option("--views", default=5, show_default=True, help=VIEWS_HELP)
-@click.option("--seed", default=0, show_default=True, help="Which held-out scene.")
+@click.option("--seed", default=0, type=click.IntRange(min=0), show_default=True, help="Which held-out scene.")
 def demo_cmd(out, model, size, views, seed):
     """Reconstruct a held-out synthetic scene end to end and print how well it went."""
     from supermvs_deploy.demo import format_summary, run_demo
@@ -669,7 +672,9 @@ def bench_cmd(preset, size, views, backends, device, precision, model, repeat, j
     import os
     from pathlib import Path
 
-    from supermvs_deploy.bench import cpu_name, matmul_gflops, parse_configs, plot, run_configs, to_markdown
+    from supermvs_deploy.bench import (check_backends, cpu_name, matmul_gflops, parse_configs, plot, run_configs,
+                                       to_markdown)
+    from supermvs_deploy.errors import SceneError
     from supermvs_deploy.formats import check_output_file, write_json_atomic, write_text_atomic
 
     from .models import cache_root, export_cached
@@ -682,7 +687,9 @@ def bench_cmd(preset, size, views, backends, device, precision, model, repeat, j
         if not has_torch:
             click.echo(f"PyTorch is not installed: benchmarking the ONNX engines only ({EXPORT_EXTRA} adds it)",
                        err=True)
-    names = [b.strip() for b in backends.split(",") if b.strip()]
+    names = check_backends([b.strip() for b in backends.split(",") if b.strip()])  # before any export
+    if model is not None and not Path(model).exists():
+        raise SceneError(model, "no such checkpoint or export folder")
     if "torch" in names and not has_torch:
         raise click.ClickException(f"--backends torch: needs PyTorch, which is in the 'export' extra: {EXPORT_EXTRA}")
     if model is None and not has_torch and "torch" not in names:
@@ -729,7 +736,7 @@ def _standalone(name):
     """An entry point running one subcommand as its own program (supermvs-fuse, ...)."""
     def run():
         cmd = cli.commands[name]
-        cmd(prog_name=f"supermvs-{name}")
+        cmd(prog_name=f"supermvs-{name}", help_option_names=["-h", "--help"])  # as under supermvs
     return run
 
 

@@ -128,13 +128,19 @@ def parse_configs(preset: str | None, size: tuple[int, int] | None, views: int |
     return [(h, w, 5 if views is None else views)]
 
 
-def run_configs(configs, backends, model: str, device: str, precision: str, repeat: int, progress=print) -> list:
-    """Each configuration and mode in a child process (``python -m supermvs_cli.bench_child``)."""
+def check_backends(backends) -> list:
+    """``backends`` as given, refused (:class:`OptionsError`) where empty or naming one that is not ours."""
     if not backends:
         raise OptionsError("backends: name at least one of " + ", ".join(BACKENDS))
     for b in backends:
         if b not in BACKENDS:
             raise OptionsError(f"backends: expected some of {', '.join(BACKENDS)}, got {b!r}")
+    return list(backends)
+
+
+def run_configs(configs, backends, model: str, device: str, precision: str, repeat: int, progress=print) -> list:
+    """Each configuration and mode in a child process (``python -m supermvs_cli.bench_child``)."""
+    check_backends(backends)
     results = []
     for h, w, views in configs:
         for b, mode in [(b, m) for b in backends for m in (("pieces",) if b == "torch" else ("chain", "pieces"))]:

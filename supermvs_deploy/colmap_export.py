@@ -79,6 +79,8 @@ class ExportReport:
 
 def scene_names(scene_dir) -> dict[int, str]:
     """View id -> COLMAP image name, from an imported scene's ``import.json`` ({} for other scenes)."""
+    if not Path(scene_dir).is_dir():  # a mistyped --scene must not lose the names silently
+        raise SceneError(scene_dir, "no such folder")
     path = Path(scene_dir) / IMPORT_MARKER
     if not path.is_file():
         return {}

@@ -30,6 +30,8 @@ def _with_ground_truth(run_dir: Path, scene_dir: Path, depth_dir: str = "depth")
     """Per finished view: its stem, predicted depth (``run_dir/depth_dir``), ground truth at the
     prediction's size and the run's camera. Ground truth of another size (a scene processed to
     multiples of 64) is resized and cropped as the images were, without mixing depths."""
+    if not run_dir.is_dir():
+        raise SceneError(run_dir, "no such folder")
     maps = finished_files(run_dir / depth_dir, "*.pfm")
     if not maps:
         raise SceneError(run_dir / depth_dir, "no depth maps to score (not a run folder?)")
@@ -37,6 +39,14 @@ def _with_ground_truth(run_dir: Path, scene_dir: Path, depth_dir: str = "depth")
         pred = read_depth_pfm(p)
         gt_path = scene_dir / "depth_gt" / p.name
         gt = read_depth_pfm(gt_path)
+        cam = read_cam(run_dir / "cams" / f"{p.stem}_cam.txt")
+        scene_cam = read_cam(scene_dir / "cams" / f"{p.stem}_cam.txt")
+        # inference scales and crops the intrinsics, never the pose: another pose is another scene's view
+        t0 = scene_cam.extrinsic[:3, 3]
+        if not (np.allclose(cam.extrinsic[:3, :3], scene_cam.extrinsic[:3, :3], rtol=0, atol=1e-4)
+                and np.allclose(cam.extrinsic[:3, 3], t0, rtol=0, atol=1e-4 * (1 + np.abs(t0).max()))):
+            raise SceneError(run_dir / "cams" / f"{p.stem}_cam.txt", f"the camera's pose is not that of "
+                             f"{scene_dir / 'cams' / f'{p.stem}_cam.txt'}: the run was made from another scene")
         if gt.shape != pred.shape:
             image = find_image(scene_dir / "images", int(p.stem)) if p.stem.isdigit() else None
             if image is not None:  # resized as the image was, it must have the image's proportions
@@ -44,8 +54,8 @@ def _with_ground_truth(run_dir: Path, scene_dir: Path, depth_dir: str = "depth")
                 if abs(gh * iw - gw * ih) > max(ih, iw):  # more than one ground-truth pixel off
                     raise SceneError(gt_path, f"size {gt.shape} is not in the proportions of its image "
                                               f"{image} ({ih}, {iw}): not stretched to fit")
-            gt, _ = prepare_view(gt, read_cam(scene_dir / "cams" / f"{p.stem}_cam.txt"), pred.shape, nearest=True)
-        yield p.stem, pred, gt, read_cam(run_dir / "cams" / f"{p.stem}_cam.txt")
+            gt, _ = prepare_view(gt, scene_cam, pred.shape, nearest=True)
+        yield p.stem, pred, gt, cam
 
 
 def _range_errors(run_dir: Path, stem: str, pred, gt, cam, depth_dir: str = "depth") -> tuple[np.ndarray, np.ndarray]:
@@ -151,20 +161,35 @@ def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5, depth_dir: str = 
                                                 "median_relative": float(np.median(m["relative"]))}}
 
 
+def _same_scene(scene: Path, opts: SynthOptions) -> bool:
+    """Whether ``scene`` is a whole scene :func:`synthesize` made with ``opts``' views, size, seed and
+    ground-truth spacing (an earlier demo's of other settings is made anew)."""
+    if not (scene / "gt.ply").is_file():
+        return False
+    try:
+        made = read_json_object(scene / "scene.json").get("options")
+    except SceneError:
+        return False
+    return isinstance(made, dict) and all(made.get(k) == getattr(opts, k)
+                                          for k in ("views", "height", "width", "seed", "gt_spacing"))
+
+
 def run_demo(out_dir, backend=None, model_info: dict | None = None, size=(512, 640), scene_views: int = 7,
              views: int = 5, seed: int = 0, gt_spacing: float = SynthOptions.gt_spacing, progress: bool = True,
              log=print) -> dict:
     """Run the demo into ``out_dir``; returns (and writes as ``summary.json``) its figures."""
     out = Path(out_dir)
     scene = out / "scene"
-    if not (scene / "gt.ply").is_file():
-        log(f"synthesizing a held-out scene (seed {DEMO_SEED_BASE + seed}) in {scene}")
-        synthesize(scene, SynthOptions(views=scene_views, height=size[0], width=size[1], seed=DEMO_SEED_BASE + seed,
-                                       gt_spacing=gt_spacing), progress=progress)
+    infer_opts = InferOptions(views=views, overwrite=True).validate()  # before minutes of rendering
+    synth_opts = SynthOptions(views=scene_views, height=size[0], width=size[1], seed=DEMO_SEED_BASE + seed,
+                              gt_spacing=gt_spacing).validate()
+    if not _same_scene(scene, synth_opts):
+        log(f"synthesizing a held-out scene (seed {synth_opts.seed}) in {scene}")
+        synthesize(scene, synth_opts, progress=progress)
     summary = {"scene": str(scene), "size": list(size), "views": views, "units": "mm"}
     if backend is not None:
         run = out / "run"
-        infer_scene(scene, run, backend, InferOptions(views=views, overwrite=True), model_info=model_info,
+        infer_scene(scene, run, backend, infer_opts, model_info=model_info,
                     progress=progress, warn=log)
         summary["depth_error"] = depth_errors(run, scene)
         summary["model"] = model_info or {}

@@ -553,29 +553,50 @@ def _cut_support_plane(ply_path, plane_opts: PlaneOptions, cams: list) -> dict:
             "thickness": float(plane[2]), "removed": int(n - kept)}
 
 
-def _postprocess(ply_path, opts: FuseOptions, cams: list, points: int) -> tuple[int, dict | None]:
-    """The support plane cut away (:func:`_cut_support_plane`, the views' ``cams``), then
-    voxel down-sampling and statistical outlier removal through Open3D (whole cloud in memory; these
-    two drop the quality field). ``points``: the cloud's count. Returns the points left and the plane's
-    record."""
-    from ._open3d import require_open3d
-    from .formats import read_ply, write_ply
+def records_to_voxel_means(records: np.ndarray, size: float) -> np.ndarray:
+    """One record per cubic voxel of side ``size`` (from the cloud's minimum corner): the mean of its
+    points' positions, colours and quality. ``(N,) -> (M,)`` ``PLY_RECORD``, voxels in key order."""
+    if len(records) == 0:
+        return records[:0].copy()
+    xyz = _xyz(records).astype(np.float64)
+    keys = np.floor((xyz - xyz.min(0)) / size).astype(np.int64)
+    try:  # one integer a voxel sorts far faster than rows of three
+        keys = np.ravel_multi_index(keys.T, keys.max(0) + 1)
+    except ValueError:  # more voxels than an int64 counts: rows
+        pass
+    _, inv, count = np.unique(keys, axis=0, return_inverse=True, return_counts=True)
+    inv = inv.ravel()
+    out = np.empty(len(count), PLY_RECORD)
+    for name in PLY_RECORD.names:
+        mean = np.bincount(inv, weights=records[name].astype(np.float64), minlength=len(count)) / count
+        out[name] = np.round(mean) if PLY_RECORD[name].kind == "u" else mean
+    return out
 
+
+def _postprocess(ply_path, opts: FuseOptions, cams: list, points: int) -> tuple[int, dict | None]:
+    """The support plane cut away (:func:`_cut_support_plane`, the views' ``cams``), then voxel
+    means (:func:`records_to_voxel_means`) and Open3D's statistical outlier removal (whole cloud in
+    memory), every field kept. ``points``: the cloud's count. Returns the points left and the plane's
+    record."""
     plane_record = None
     if opts.support_plane is not None:
         plane_record = _cut_support_plane(ply_path, opts.support_plane, cams)
         points -= plane_record.get("removed", 0)
     if opts.voxel is None and opts.outlier_std is None:
         return points, plane_record
-    o3d = require_open3d()
-    cloud = read_ply(ply_path)
-    pc = o3d.geometry.PointCloud()
-    pc.points = o3d.utility.Vector3dVector(cloud["points"].astype(np.float64))
-    pc.colors = o3d.utility.Vector3dVector(cloud["colors"] / 255.0)
-    del cloud
+    records = np.array(_fused_records(ply_path))  # in memory: the file is written anew below
     if opts.voxel is not None:
-        pc = pc.voxel_down_sample(opts.voxel)
-    if opts.outlier_std is not None and len(pc.points) > 20:
-        pc, _ = pc.remove_statistical_outlier(nb_neighbors=20, std_ratio=opts.outlier_std)
-    write_ply(ply_path, np.asarray(pc.points), colors=np.asarray(pc.colors))
-    return len(pc.points), plane_record
+        records = records_to_voxel_means(records, opts.voxel)
+    if opts.outlier_std is not None and len(records) > 20:
+        from ._open3d import require_open3d
+
+        o3d = require_open3d()
+        pc = o3d.geometry.PointCloud()
+        pc.points = o3d.utility.Vector3dVector(_xyz(records).astype(np.float64))
+        _, kept = pc.remove_statistical_outlier(nb_neighbors=20, std_ratio=opts.outlier_std)
+        records = records[np.sort(np.asarray(kept, dtype=np.int64))]
+    with atomic_path(ply_path) as tmp, open(tmp, "wb") as f:
+        _start_ply(f)
+        f.write(records.tobytes())
+        _finish_ply(f, len(records))
+    return len(records), plane_record

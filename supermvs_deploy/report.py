@@ -45,7 +45,7 @@ class ReportOptions:
 
     def validate(self) -> "ReportOptions":
         if self.max_points < 1:
-            raise OptionsError(f"max_points must be >= 1, got {self.max_points}")
+            raise OptionsError(f"max_points: must be >= 1, got {self.max_points}")
         if not 16 <= self.thumb_width <= 4096:
             raise OptionsError(f"thumb_width must be in [16, 4096], got {self.thumb_width}")
         if not 0 < self.frustum <= 1:

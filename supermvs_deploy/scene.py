@@ -219,6 +219,8 @@ def read_pair(path, warn=print) -> dict[int, list[tuple[int, float]]]:
     try:
         tokens = path.read_text(encoding="utf-8").split()
     except FileNotFoundError:
+        if not path.parent.is_dir():  # the folder itself mistyped: say that, not what it lacks
+            raise SceneError(path.parent, "no such folder") from None
         raise SceneError(path, "missing pair.txt") from None
     except (OSError, UnicodeDecodeError) as exc:
         raise SceneError(path, f"cannot read: {exc}") from None

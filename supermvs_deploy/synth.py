@@ -73,6 +73,8 @@ class SynthOptions:
     def validate(self):
         if self.views < 2:
             raise OptionsError(f"views: need at least 2, got {self.views}")
+        if self.seed < 0:  # numpy's generators take none
+            raise OptionsError(f"seed: must be >= 0, got {self.seed}")
         if self.height < 16 or self.width < 16:
             raise OptionsError(f"size: at least 16x16, got {self.height}x{self.width}")
         if not (self.scale > 0 and math.isfinite(self.scale)):

@@ -27,12 +27,22 @@ def test_bad_option_is_one_line(tmp_path):
     assert not (tmp_path / "s").exists()
 
 
+@pytest.mark.parametrize("entry", ["export", "infer", "fuse", "eval", "bench"])
+def test_each_program_takes_h_for_help(entry):
+    proc = subprocess.run([sys.executable, "-c", f"from supermvs_cli.main import {entry}_main; {entry}_main()", "-h"],
+                          capture_output=True, text=True)
+    assert proc.returncode == 0 and proc.stdout.startswith(f"Usage: supermvs-{entry} ") and proc.stderr == ""
+
+
 @pytest.mark.parametrize("args, fault", [
     (["infer", "--nope"], "supermvs infer: No such option '--nope'"),
     (["nosuch"], "supermvs: No such command 'nosuch'"),
     (["--nope"], "supermvs: No such option '--nope'"),
     (["eval-depth"], "supermvs eval-depth: Missing argument"),
     (["synth", "--out", "unused", "--size", "3"], "Invalid value for --size"),
+    (["synth", "--out", "unused", "--seed", "-1"], "Invalid value for '--seed': -1 is not in the range x>=0"),
+    (["init-checkpoint", "--out", "m.pt", "--seed", "-1"], "Invalid value for '--seed'"),
+    (["demo", "--out", "d", "--seed", "-2"], "Invalid value for '--seed'"),
 ])
 def test_usage_errors_are_one_line_naming_the_command(args, fault, tmp_path):
     # click's own format is the usage line, a hint, a blank line and then the error
@@ -74,6 +84,9 @@ def test_colmap_commands_fail_in_one_line(tmp_path):
                     "no COLMAP model here")
     _one_line_error(CliRunner().invoke(cli, ["export-colmap", str(tmp_path / "empty"), "--out", str(tmp_path / "d")]),
                     "missing pair.txt")
+    for args in (["export-colmap", str(tmp_path / "nope"), "--out", str(tmp_path / "d")],
+                 ["fuse", "--input", str(tmp_path / "nope"), "--out", str(tmp_path / "f.ply")]):
+        _one_line_error(CliRunner().invoke(cli, args), f"{tmp_path / 'nope'}: no such folder")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["empty"]  # nothing half-written
 
 

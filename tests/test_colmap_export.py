@@ -113,6 +113,14 @@ def test_an_import_record_cannot_name_files_elsewhere(tmp_path, record, fault):
     assert str(err.value).startswith(str(tmp_path / "import.json"))
 
 
+def test_a_scene_folder_that_is_not_there_is_one_error(tmp_path):
+    from supermvs_deploy.colmap_export import scene_names
+
+    assert scene_names(tmp_path) == {}  # a scene not imported from COLMAP: names by view id
+    with pytest.raises(SceneError, match="nope: no such folder"):
+        scene_names(tmp_path / "nope")
+
+
 def test_export_keeps_colmap_names(gt_run, synth_scene, tmp_path):
     names = {vid: f"photos/IMG_{vid:03d}.JPG" for vid in read_scene(synth_scene).ids}
     export_colmap(gt_run, tmp_path / "ws", ExportOptions(binary=False, min_confidence=0), names=names,

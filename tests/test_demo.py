@@ -1,3 +1,4 @@
+import json
 import shutil
 
 import numpy as np
@@ -9,6 +10,7 @@ from supermvs_deploy.errors import OptionsError, SceneError
 from supermvs_deploy.formats import read_pfm, write_pfm
 from supermvs_deploy.runner import OnnxBackend
 from supermvs_deploy.scene import read_cam
+from supermvs_deploy.synth import SynthOptions, synthesize
 
 
 def test_depth_errors_measure_shares_of_the_range(synth_scene, tmp_path):
@@ -33,6 +35,9 @@ def test_depth_errors_measure_shares_of_the_range(synth_scene, tmp_path):
     for bad in (float("nan"), 1.5):
         with pytest.raises(OptionsError, match="conf: a confidence threshold in"):
             depth_errors(run, synth_scene, conf_thresh=bad)
+    with pytest.raises(SceneError, match="nothing: no such folder"):
+        depth_errors(tmp_path / "nothing", synth_scene)
+    (tmp_path / "nothing").mkdir()
     with pytest.raises(SceneError, match="no depth maps to score"):
         depth_errors(tmp_path / "nothing", synth_scene)
     for kind in ("confidence", "depth"):  # NaN: no confidence, no depth (as fusion reads them); figures stay finite
@@ -44,6 +49,11 @@ def test_depth_errors_measure_shares_of_the_range(synth_scene, tmp_path):
     write_pfm(run / "confidence" / "00000003.pfm", np.ones((4, 4), np.float32))
     with pytest.raises(SceneError, match=r"confidence/00000003.pfm: size \(4, 4\) differs from .*depth/00000003.pfm's \(128, 160\)"):
         depth_errors(run, synth_scene)
+    other = tmp_path / "other"  # another scene with the same view ids and sizes: its poses differ
+    synthesize(other, SynthOptions(views=6, height=128, width=160, seed=99, gt_spacing=4.0))
+    with pytest.raises(SceneError, match=r"run/cams/00000000_cam.txt: the camera's pose is not that of .*other/cams/"
+                                         r"00000000_cam.txt: the run was made from another scene"):
+        depth_errors(run, other)
 
 
 def test_ground_truth_holes_and_sizes(synth_scene, tmp_path):
@@ -102,6 +112,18 @@ def test_demo_without_model_fuses_ground_truth(tmp_path):
     s = run_demo(tmp_path / "d", None, size=(128, 192), scene_views=5, gt_spacing=2.0, progress=False, log=lambda m: None)
     assert s["cloud"]["fscore"] > 0.5 and "depth_error" not in s
     assert (tmp_path / "d" / "summary.json").is_file() and "F-score" in format_summary(s)
+    made = (tmp_path / "d" / "scene" / "scene.json").stat().st_mtime_ns
+    logged = []
+    run_demo(tmp_path / "d", None, size=(128, 192), scene_views=5, gt_spacing=2.0, progress=False, log=logged.append)
+    assert (tmp_path / "d" / "scene" / "scene.json").stat().st_mtime_ns == made  # the same settings: kept
+    assert not any("synthesizing" in m for m in logged)
+    other = run_demo(tmp_path / "d", None, size=(128, 160), scene_views=5, gt_spacing=2.0, progress=False,
+                     log=lambda m: None)  # another size: a new scene, not the old one's figures
+    assert json.loads((tmp_path / "d" / "scene" / "scene.json").read_text())["options"]["width"] == 160
+    assert other["cloud"]["gt_points"] != s["cloud"]["gt_points"]
+    with pytest.raises(OptionsError, match="views"):
+        run_demo(tmp_path / "e", None, size=(128, 192), views=1, progress=False, log=lambda m: None)
+    assert not (tmp_path / "e").exists()  # refused before any work
 
 
 def test_demo_with_a_model_runs_the_onnx_path(exported, tmp_path):

@@ -8,7 +8,7 @@ from helpers import HOLOLENS
 from supermvs_deploy.errors import OptionsError, SceneError
 from supermvs_deploy.evaluate import cloud_metrics
 from supermvs_deploy.formats import read_pfm, read_ply, write_pfm
-from supermvs_deploy.fusion import FuseOptions, fuse
+from supermvs_deploy.fusion import PLY_RECORD, FuseOptions, fuse, records_to_voxel_means
 from supermvs_deploy.scene import write_image
 from supermvs_deploy.support_plane import PlaneOptions
 
@@ -194,11 +194,34 @@ def test_masks_folder_is_whole_or_as_it_was(synth_scene, tmp_path):
     assert [p.name for p in mine.iterdir()] == ["notes.txt"] and not (tmp_path / "c.ply").exists()
 
 
-def test_voxel_downsampling_reduces_points(synth_scene, tmp_path):
+def test_voxel_downsampling_reduces_points_and_keeps_quality(synth_scene, tmp_path):
     run = _run_from_gt(synth_scene, tmp_path / "run")
+    (run / "confidence").mkdir()
+    for v in range(6):  # a confidence that varies, so that the means are seen
+        write_pfm(run / "confidence" / f"{v:08d}.pfm",
+                  np.linspace(0.6, 1, 128 * 160, dtype=np.float32).reshape(128, 160))
     full = fuse(run, tmp_path / "a.ply").points
     thin = fuse(run, tmp_path / "b.ply", FuseOptions(voxel=5.0, outlier_std=2.0)).points
-    assert 0 < thin < full and len(read_ply(tmp_path / "b.ply")["points"]) == thin
+    cloud = read_ply(tmp_path / "b.ply")
+    assert 0 < thin < full and len(cloud["points"]) == thin
+    assert cloud["quality"] is not None and 0.6 <= cloud["quality"].min() and cloud["quality"].max() <= 1.0
+    assert len(np.unique(cloud["quality"])) > thin // 10  # means of different points, not one value
+    kept = fuse(run, tmp_path / "c.ply", FuseOptions(outlier_std=2.0))  # no voxels: a subset of the points
+    a, c = read_ply(tmp_path / "a.ply"), read_ply(tmp_path / "c.ply")
+    assert 0 < kept.points < full and set(map(tuple, c["points"])) <= set(map(tuple, a["points"]))
+    assert np.isin(c["quality"], a["quality"]).all()
+
+
+def test_voxel_means_average_every_field():
+    rec = np.zeros(5, PLY_RECORD)
+    rec["x"] = [0.1, 0.2, 0.9, 1.1, 1.3]  # voxels of 1 from x = 0.1: [0.1, 1.1) and [1.1, 2.1)
+    rec["red"] = [10, 20, 30, 100, 201]
+    rec["quality"] = [0.2, 0.4, 0.6, 0.5, 1.0]
+    out = records_to_voxel_means(rec, 1.0)
+    assert len(out) == 2 and out.dtype == PLY_RECORD
+    assert np.allclose(out["x"], [0.4, 1.2]) and list(out["red"]) == [20, 150]
+    assert np.allclose(out["quality"], [0.4, 0.75])
+    assert len(records_to_voxel_means(rec[:0], 1.0)) == 0
 
 
 def test_missing_file_stops_before_writing(synth_scene, tmp_path):

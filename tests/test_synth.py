@@ -107,7 +107,8 @@ def test_scale_changes_units_only(tmp_path):
 
 
 @pytest.mark.parametrize("field,kw", [("views", {"views": 1}), ("scale", {"scale": 0.0}), ("size", {"height": 4}),
-                                     ("gt_min_views", {"views": 3, "gt_min_views": 4})])  # an empty gt.ply
+                                     ("gt_min_views", {"views": 3, "gt_min_views": 4}),  # an empty gt.ply
+                                     ("seed", {"seed": -1})])
 def test_options_validate_names_field(field, kw):
     with pytest.raises(OptionsError, match=field):
         SynthOptions(**kw).validate()
