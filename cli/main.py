@@ -166,8 +166,7 @@ def init_checkpoint_cmd(out, seed, uniform):
 @click.option("--views", default=5, show_default=True, help="Views, the reference included.")
 def model_info_cmd(checkpoint, size, views):
     """Print a checkpoint's configuration, parameter count and per-stage FLOPs."""
-    import json
-
+    from supermvs_deploy.formats import json_text
     from supermvs_deploy.prepare import check_network_size
     from supermvs_export.checkpoint import load_model
     from supermvs_export.profile import count_flops
@@ -177,7 +176,7 @@ def model_info_cmd(checkpoint, size, views):
     if views < 2:
         raise click.UsageError(f"--views: at least 2 (the reference and a source), got {views}")
     model, meta = load_model(checkpoint)
-    click.echo(json.dumps({"config": model.cfg.to_dict(), "meta": meta}, indent=2))
+    click.echo(json_text({"config": model.cfg.to_dict(), "meta": meta}).rstrip())
     report = count_flops(model, h, w, views)
     click.echo(f"parameters: {report['parameters']:,}")
     for name, row in report["pieces"].items():

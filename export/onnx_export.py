@@ -23,7 +23,6 @@ it while one or two flips pass.
 
 from __future__ import annotations
 
-import json
 import shutil
 import warnings
 from pathlib import Path
@@ -32,7 +31,7 @@ import numpy as np
 import torch
 
 from supermvs_deploy.errors import ModelContractError, OptionsError
-from supermvs_deploy.formats import atomic_dir, check_output_file, check_replaceable
+from supermvs_deploy.formats import atomic_dir, check_output_file, check_replaceable, json_text
 from supermvs_deploy.manifest import FORMAT, VERSION, contracts, sha256
 from supermvs_deploy.prepare import synthetic_rig
 from supermvs_deploy.runner import run_chain
@@ -218,5 +217,5 @@ def export_model(checkpoint, out_dir, opset: int = DEFAULT_OPSET, sampler: str =
                     "reduced_precision_scopes": REDUCED_PRECISION_SCOPES,
                     "trace_shape": list(TRACE_SHAPE), "check_shapes": [list(s) for s in CHECK_SHAPES],
                     "graphs": graphs}
-        (tmp / "manifest.json").write_text(json.dumps(manifest, indent=2) + "\n")
+        (tmp / "manifest.json").write_text(json_text(manifest))  # strict: the meta may hold NaN figures
     return manifest

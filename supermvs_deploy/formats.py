@@ -107,7 +107,10 @@ def atomic_dir(path, marker: str):
     except OSError as exc:
         raise SceneError(path, write_fault(path, exc)) from None
     remove_stale_dirs(path)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent))
+    try:
+        tmp = Path(tempfile.mkdtemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent))
+    except OSError as exc:  # a read-only or full disk: one line naming the output
+        raise SceneError(path, write_fault(path, exc)) from None
     # locked before it takes its name: a cleaner never sees the lock file unlocked while we live
     lock = open(tmp / ".writer.new", "w")
     try:

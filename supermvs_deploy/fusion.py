@@ -91,8 +91,8 @@ class FuseOptions:
             raise OptionsError(f"depth_thresh: must be positive and finite, got {self.depth_thresh}")
         if self.method not in METHODS:
             raise OptionsError(f"method: expected one of {METHODS}, got {self.method!r}")
-        if self.voxel is not None and not self.voxel > 0:
-            raise OptionsError(f"voxel: must be positive, got {self.voxel}")
+        if self.voxel is not None and not 0 < self.voxel < math.inf:
+            raise OptionsError(f"voxel: must be positive and finite, got {self.voxel}")
         if self.outlier_std is not None and not self.outlier_std > 0:
             raise OptionsError(f"outlier_std: must be positive, got {self.outlier_std}")
         if not 0 <= self.consensus_refine < 1:  # NaN too
@@ -393,6 +393,10 @@ def _check_outputs(run_dir: Path, opts: FuseOptions, out_ply):
                                      f"choose another output")
     if opts.mask_dir is not None:
         check_replaceable(opts.mask_dir, MASKS_MARKER)  # a folder of the user's is never replaced
+        masks, cloud = Path(opts.mask_dir).resolve(), Path(out_ply).resolve()
+        if cloud == masks or masks in cloud.parents:  # the folder is replaced whole after the cloud is written
+            raise SceneError(out_ply, f"lies in the --masks folder {opts.mask_dir}, which fusion replaces whole: "
+                                      "choose another output")
 
 
 def _fused_points(run: RunMaps, vid: int, sources: list[int], image: Path, has_conf: bool, threads: int,
@@ -559,7 +563,10 @@ def records_to_voxel_means(records: np.ndarray, size: float) -> np.ndarray:
     if len(records) == 0:
         return records[:0].copy()
     xyz = _xyz(records).astype(np.float64)
-    keys = np.floor((xyz - xyz.min(0)) / size).astype(np.int64)
+    cells = np.floor((xyz - xyz.min(0)) / size)
+    if not cells.max() < 2.0 ** 62:  # int64 keys; NaN coordinates fail here too
+        raise OptionsError(f"voxel: {size} is too small for a cloud {np.ptp(xyz, 0).max():.4g} across")
+    keys = cells.astype(np.int64)
     try:  # one integer a voxel sorts far faster than rows of three
         keys = np.ravel_multi_index(keys.T, keys.max(0) + 1)
     except ValueError:  # more voxels than an int64 counts: rows

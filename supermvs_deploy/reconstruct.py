@@ -256,8 +256,8 @@ def _run_steps(input_path, workspace, opts, open_backend, model_name, progress, 
         (ws / "fuse.json").unlink(missing_ok=True)  # killed while fusing: no record of the cloud before
         return fuse(run_dir, summary.fused, opts.fuse, progress=progress, log=warn)
 
-    fused = step("fuse", bool(rec) and summary.fused.is_file() and _same_options(rec.get("options"), opts.fuse),
-                 fuse_cloud)
+    fused = step("fuse", bool(rec) and summary.fused.is_file() and _same_options(rec.get("options"), opts.fuse)
+                 and isinstance(rec.get("points"), int), fuse_cloud)  # a record short of its count: fused anew
     if fused is not None:
         write_json_atomic(ws / "fuse.json", {"options": _plain(opts.fuse), "points": fused.points,
                                                "seconds": fused.seconds, "support_plane": fused.support_plane})

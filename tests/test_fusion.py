@@ -192,6 +192,10 @@ def test_masks_folder_is_whole_or_as_it_was(synth_scene, tmp_path):
     with pytest.raises(SceneError, match="mine: exists and was not written by this step"):
         fuse(run, tmp_path / "c.ply", FuseOptions(mask_dir=mine))
     assert [p.name for p in mine.iterdir()] == ["notes.txt"] and not (tmp_path / "c.ply").exists()
+    for out in (masks / "cloud.ply", masks / "sub" / "cloud.ply", masks):  # replaced with the folder: refused
+        with pytest.raises(SceneError, match="lies in the --masks folder"):
+            fuse(run, out, FuseOptions(mask_dir=masks))
+    assert {p.name: p.read_bytes() for p in masks.iterdir()} == first
 
 
 def test_voxel_downsampling_reduces_points_and_keeps_quality(synth_scene, tmp_path):
@@ -222,6 +226,11 @@ def test_voxel_means_average_every_field():
     assert np.allclose(out["x"], [0.4, 1.2]) and list(out["red"]) == [20, 150]
     assert np.allclose(out["quality"], [0.4, 0.75])
     assert len(records_to_voxel_means(rec[:0], 1.0)) == 0
+    rec["x"] = [0, 1e30, 2e30, 3e30, 4e30]  # more voxels than int64 keys count: refused, not merged
+    with pytest.raises(OptionsError, match=r"voxel: 1.0 is too small for a cloud 4e\+30 across"):
+        records_to_voxel_means(rec, 1.0)
+    with pytest.raises(OptionsError, match="voxel: must be positive and finite"):
+        FuseOptions(voxel=float("inf")).validate()
 
 
 def test_missing_file_stops_before_writing(synth_scene, tmp_path):

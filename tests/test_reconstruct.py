@@ -114,6 +114,12 @@ def test_a_second_run_does_nothing_and_a_changed_step_reruns_alone(reconstructed
     again = reconstruct(photos, ws, opts, open_backend=_backend(calls), model_name="bundled", progress=False,
                         warn=lambda m: None)
     assert [s for s, v in again.steps.items() if v["status"] == "ran"] == ["fuse", "report"]
+    record = json.loads((ws / "fuse.json").read_text())
+    del record["points"]  # the cloud's count is read from it: fused anew, not a KeyError
+    (ws / "fuse.json").write_text(json.dumps(record))
+    again = reconstruct(photos, ws, opts, open_backend=_backend(calls), model_name="bundled", progress=False,
+                        warn=lambda m: None)
+    assert [s for s, v in again.steps.items() if v["status"] == "ran"] == ["fuse", "report"] and again.points > 0
     record = json.loads((ws / "sfm" / "sfm.json").read_text())
     del record["registered"]  # a record short of a field the summary reads: the model is made again
     (ws / "sfm" / "sfm.json").write_text(json.dumps(record))

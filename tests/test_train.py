@@ -175,6 +175,7 @@ def test_few_training_steps_then_resume_from_the_snapshot(tmp_path):
     model, meta = load_model(out / "model.pt")
     assert meta["step"] == 2 and len(meta["heldout"]["synth_median"]) == 4 and meta["heldout_size"] == "128x192"
     assert meta["precision"] == ("bf16" if train.trains_bf16() else "fp32")  # --precision auto, as resolved here
+    assert meta["backdrop_margin"] == train.BACKDROP_MARGIN and meta["flat_weight"] == 0.1
     assert all(np.isfinite(meta["heldout"]["synth_median"]))
     assert model.cfg.regression_window == (2, 0, 0, 0)  # the options reach the checkpoint's configuration
     assert model.cfg.initial_spacing == model.cfg.later_spacing == "log_depth"
@@ -192,6 +193,9 @@ def test_few_training_steps_then_resume_from_the_snapshot(tmp_path):
         train.main(common + ["--steps", "6", "--stop-at", "3", "--ranges", "1,0.38,0.16,0.04"])
     with pytest.raises(SystemExit):  # argparse: "--ranges 1,0.3,0.12,2: ranges: stage 4 has 2.0; must be in (0, 1]"
         train.main(common + ["--ranges", "1,0.3,0.12,2"])
+    for margin in ("0", "nan", "1.5"):
+        with pytest.raises(SystemExit):  # argparse: invalid parse_share value
+            train.main(common + ["--backdrop-margin", margin])
     assert train.main(common + ["--steps", "6", "--stop-at", "3", "--eval-every", "100"]) == 0
     log = [json.loads(line) for line in (out / "log.jsonl").read_text().splitlines()]
     assert log[-1]["step"] == 3 and torch.load(out / "last.pt", weights_only=True)["step"] == 3

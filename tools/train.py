@@ -57,7 +57,6 @@ from __future__ import annotations
 
 import argparse
 import copy
-import json
 import math
 import shutil
 import sys
@@ -72,7 +71,7 @@ import torch.nn.functional as F
 from supermvs_deploy.config import SPACINGS, STAGE_SCALES, WEIGHTLESS, ModelConfig
 from supermvs_deploy.errors import OptionsError
 from supermvs_deploy.evaluate import sparsification_ratio
-from supermvs_deploy.formats import read_depth_pfm
+from supermvs_deploy.formats import json_text, read_depth_pfm
 from supermvs_deploy.prepare import network_size, prepare_view, stage_projections
 from supermvs_deploy.scene import Camera, read_image_u8, read_mask, read_scene
 from supermvs_deploy.synth import SynthOptions, render
@@ -629,6 +628,14 @@ def parse_hw(text: str) -> tuple[int, int]:
     return h, w
 
 
+def parse_share(text: str) -> float:
+    """A share in (0, 1), for argparse (which turns the ValueError into a usage line)."""
+    value = float(text)
+    if not 0 < value < 1:  # NaN too
+        raise ValueError(f"{text}: a share in (0, 1)")
+    return value
+
+
 def parse_mix(text: str) -> dict:
     mix = {}
     for part in text.split(","):
@@ -724,7 +731,7 @@ def main(argv=None):
     ap.add_argument("--lr", type=float, default=1e-3)
     ap.add_argument("--ce-weight", type=float, default=0.5)
     ap.add_argument("--flat-weight", type=float, default=0.1)
-    ap.add_argument("--backdrop-margin", type=float, default=BACKDROP_MARGIN,
+    ap.add_argument("--backdrop-margin", type=parse_share, default=BACKDROP_MARGIN,
                     help="DTU pixels farther than this share of the width from the object mask are backdrop "
                          "(the flat term); nearer ones, outside the mask, are left unsupervised")
     ap.add_argument("--l1-beta", type=float, default=1.0,
@@ -812,8 +819,8 @@ def main(argv=None):
         """Log held-out errors (recalibrating BatchNorm first unless frozen), save model.pt and model_stepN.pt."""
         final = copy.deepcopy(model).eval() if frozen else recalibrate(model, sources, samples, args.views)
         rec = {"step": step, "calibration_samples": 0 if frozen else samples, **evaluate(final, sets)}
-        print(json.dumps(rec), flush=True)
-        log.write(json.dumps(rec) + "\n")
+        print(json_text(rec, indent=None), flush=True)
+        log.write(json_text(rec, indent=None) + "\n")
         log.flush()
         meta = {"kind": "trained-mixed", "step": step, "seed": args.seed, "mix": args.mix, "heldout": rec,
                 "heldout_size": args.heldout_size, "size": args.size, "views": args.views, "uniform": args.uniform, "synth_style": args.synth_style,
@@ -858,8 +865,8 @@ def main(argv=None):
                       "try --precision fp32", file=sys.stderr, flush=True)
             recent, skipped = {}, 0
             t_last = time.time()
-            print(json.dumps(rec), flush=True)
-            log.write(json.dumps(rec) + "\n")
+            print(json_text(rec, indent=None), flush=True)
+            log.write(json_text(rec, indent=None) + "\n")
             log.flush()
         done = (step >= args.steps or (args.stop_at is not None and step >= args.stop_at)
                 or (args.minutes and time.time() - t_start > 60 * args.minutes))
