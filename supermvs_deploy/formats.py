@@ -470,7 +470,10 @@ def read_ply(path) -> dict[str, np.ndarray]:
         raise FormatError(path, f"unknown PLY format {fmt!r}")
     out = {"points": np.stack([rec["x"], rec["y"], rec["z"]], axis=1).astype(np.float32)}
     if {"red", "green", "blue"} <= set(names):
-        out["colors"] = np.stack([rec["red"], rec["green"], rec["blue"]], axis=1).astype(np.uint8)
+        colors = np.stack([rec["red"], rec["green"], rec["blue"]], axis=1)
+        if colors.dtype.kind == "f" and not ((colors >= 0) & (colors <= 255)).all():  # ASCII rows are read as floats
+            raise FormatError(path, "colour values outside 0-255 (or not numbers)")
+        out["colors"] = colors.astype(np.uint8)
     if {"nx", "ny", "nz"} <= set(names):
         out["normals"] = np.stack([rec["nx"], rec["ny"], rec["nz"]], axis=1).astype(np.float32)
     if "quality" in names:

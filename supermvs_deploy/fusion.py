@@ -374,8 +374,8 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
             report.points, report.support_plane = _postprocess(tmp, opts, cams, report.points)
             report.seconds["open3d_postprocess"] = round(time.perf_counter() - t1, 3)
         if masks is not None:
-            write_json_atomic(masks / MASKS_MARKER, {"run": str(run_dir.resolve()), "cloud": str(Path(out_ply).resolve()),
-                                                     "views": len(jobs)})
+            write_json_atomic(masks / MASKS_MARKER, {"run": str(run_dir.resolve()),
+                                                     "cloud": str(Path(out_ply).resolve()), "views": len(jobs)})
     report.seconds["total"] = round(time.perf_counter() - t0, 3)
     return report
 

@@ -57,8 +57,8 @@ import numpy as np
 
 from .consensus import ConsensusOptions, depth_to_consensus
 from .errors import OptionsError, SceneError, SupermvsError
-from .formats import (finished_files, folder_lock, pfm_is_whole, read_json_object, remove_stale_temporaries, write_json_atomic,
-                      write_pfm)
+from .formats import (finished_files, folder_lock, pfm_is_whole, read_json_object, remove_stale_temporaries,
+                      write_json_atomic, write_pfm)
 from .fusion import NETWORK_DEPTH_DIR, FuseOptions, RunMaps
 from .memory import peak_rss_mb
 from .prepare import network_size, prepare_view, prepared_camera, stage_projections

@@ -201,8 +201,8 @@ def _run_steps(input_path, workspace, opts, open_backend, model_name, progress, 
         if opts.masks is not None:  # no features, so no matches, on the background
             opts = replace(opts, sfm=replace(opts.sfm, masks=opts.masks))
         rec = _record(sfm_dir / "sfm.json")
-        step("sfm", bool(rec) and rec.get("photos") == str(source.resolve()) and _same_options(rec.get("options"), opts.sfm)
-             and _sfm_summary(rec) is not None,
+        step("sfm", bool(rec) and rec.get("photos") == str(source.resolve())
+             and _same_options(rec.get("options"), opts.sfm) and _sfm_summary(rec) is not None,
              lambda: run_sfm(source, sfm_dir, opts.sfm, progress=progress, warn=warn))
         summary.photos = len(list_photos(source))
         summary.registered, summary.unregistered, summary.matcher = _sfm_summary(_record(sfm_dir / "sfm.json"))

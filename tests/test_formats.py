@@ -73,6 +73,14 @@ def test_ply_reads_ascii_and_big_endian(tmp_path):
     (tmp_path / "m.ply").write_text(head.format(2) + "1 2 3\n4 5\n")
     with pytest.raises(FormatError, match="m.ply: malformed ASCII PLY body"):
         read_ply(tmp_path / "m.ply")
+    rgb = ("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+           "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n1 2 3 {}\n")
+    (tmp_path / "c.ply").write_text(rgb.format("0 128 255"))
+    assert read_ply(tmp_path / "c.ply")["colors"].tolist() == [[0, 128, 255]]
+    for colour in ("0 nan 255", "0 300 1", "-1 0 0"):  # cast to uint8 they were other colours, with a warning
+        (tmp_path / "c.ply").write_text(rgb.format(colour))
+        with pytest.raises(FormatError, match="c.ply: colour values outside 0-255"):
+            read_ply(tmp_path / "c.ply")
 
 
 def test_ply_readable_by_open3d(tmp_path):

@@ -401,7 +401,8 @@ def holo_split(root=TRAIN_DATA / "hololens-000-train"):
 
 
 def build_sources(mix: dict, seed: int, style: str, pseudo_root: Path, backdrop_margin: float | None = None):
-    """The data sources named in ``mix`` (``synth``, ``hololens``, ``dtu``); ``backdrop_margin``: see :class:`RealSource`."""
+    """The data sources named in ``mix`` (``synth``, ``hololens``, ``dtu``); ``backdrop_margin``: DTU's
+    ``margin`` (see :class:`RealSource`)."""
     sources = {}
     holo = TRAIN_DATA / "hololens-000-train"
     dtu = [p for p in sorted(TRAIN_DATA.glob("dtu-scan*")) if p.name != DTU_VAL_SCAN]
