@@ -30,6 +30,7 @@ import numpy as np
 
 from .errors import OptionsError, SceneError
 from .formats import read_ply
+from .geometry import points_to_voxel_ids
 
 
 @dataclass
@@ -50,8 +51,7 @@ def voxel_thin(points: np.ndarray, size: float) -> np.ndarray:
     """Keep one point per cubic voxel of side ``size`` (the first met): ``(N, 3) -> (M, 3)``."""
     if len(points) == 0:
         return points
-    keys = np.floor((points - points.min(0)) / size).astype(np.int64)
-    _, first = np.unique(keys, axis=0, return_index=True)
+    _, first = np.unique(points_to_voxel_ids(points, size, "down_sample"), return_index=True)
     return points[np.sort(first)]
 
 

@@ -44,6 +44,7 @@ import numpy as np
 
 from .errors import OptionsError, SceneError
 from .formats import atomic_dir, atomic_path, check_replaceable, read_depth_pfm, read_pfm_like, write_json_atomic
+from .geometry import points_to_voxel_ids
 from .scene import find_image, read_cam, read_image_u8, read_pair, write_image
 from .support_plane import PlaneOptions, cloud_to_support_plane, fit_sample, points_above_plane, ring_refusal
 
@@ -523,6 +524,19 @@ def _fused_records(ply_path) -> np.ndarray:
     return np.memmap(ply_path, PLY_RECORD, "r", offset=size, shape=(count,)) if count else np.zeros(0, PLY_RECORD)
 
 
+def _rewrite_records(ply_path, parts) -> int:
+    """``ply_path`` written anew, atomically, from the record arrays ``parts`` (an iterable, so that
+    they can stream from the file being replaced); returns their count."""
+    count = 0
+    with atomic_path(ply_path) as tmp, open(tmp, "wb") as f:
+        _start_ply(f)
+        for part in parts:
+            f.write(part.tobytes())
+            count += len(part)
+        _finish_ply(f, count)
+    return count
+
+
 def _xyz(records: np.ndarray) -> np.ndarray:
     return np.stack([records["x"], records["y"], records["z"]], 1)
 
@@ -544,15 +558,8 @@ def _cut_support_plane(ply_path, plane_opts: PlaneOptions, cams: list) -> dict:
         return {"found": False, "why": f"{n} points, too few to fit a plane" if n < 3 else
                 f"no plane holding {plane_opts.min_share:.0%} of the points with every camera on one side "
                 "and most of the rest of the cloud on theirs"}
-    kept = 0
-    with atomic_path(ply_path) as tmp, open(tmp, "wb") as f:
-        _start_ply(f)
-        for a in range(0, n, CUT_CHUNK):
-            part = records[a: a + CUT_CHUNK]
-            part = part[points_above_plane(_xyz(part), plane)]
-            f.write(part.tobytes())
-            kept += len(part)
-        _finish_ply(f, kept)
+    chunks = (records[a: a + CUT_CHUNK] for a in range(0, n, CUT_CHUNK))
+    kept = _rewrite_records(ply_path, (c[points_above_plane(_xyz(c), plane)] for c in chunks))
     return {"found": True, "normal": [round(float(x), 6) for x in plane[0]], "offset": float(plane[1]),
             "thickness": float(plane[2]), "removed": int(n - kept)}
 
@@ -562,17 +569,8 @@ def records_to_voxel_means(records: np.ndarray, size: float) -> np.ndarray:
     points' positions, colours and quality. ``(N,) -> (M,)`` ``PLY_RECORD``, voxels in key order."""
     if len(records) == 0:
         return records[:0].copy()
-    xyz = _xyz(records).astype(np.float64)
-    cells = np.floor((xyz - xyz.min(0)) / size)
-    if not cells.max() < 2.0 ** 62:  # int64 keys; NaN coordinates fail here too
-        raise OptionsError(f"voxel: {size} is too small for a cloud {np.ptp(xyz, 0).max():.4g} across")
-    keys = cells.astype(np.int64)
-    try:  # one integer a voxel sorts far faster than rows of three
-        keys = np.ravel_multi_index(keys.T, keys.max(0) + 1)
-    except ValueError:  # more voxels than an int64 counts: rows
-        pass
-    _, inv, count = np.unique(keys, axis=0, return_inverse=True, return_counts=True)
-    inv = inv.ravel()
+    ids = points_to_voxel_ids(_xyz(records).astype(np.float64), size)
+    _, inv, count = np.unique(ids, return_inverse=True, return_counts=True)
     out = np.empty(len(count), PLY_RECORD)
     for name in PLY_RECORD.names:
         mean = np.bincount(inv, weights=records[name].astype(np.float64), minlength=len(count)) / count
@@ -602,8 +600,4 @@ def _postprocess(ply_path, opts: FuseOptions, cams: list, points: int) -> tuple[
         pc.points = o3d.utility.Vector3dVector(_xyz(records).astype(np.float64))
         _, kept = pc.remove_statistical_outlier(nb_neighbors=20, std_ratio=opts.outlier_std)
         records = records[np.sort(np.asarray(kept, dtype=np.int64))]
-    with atomic_path(ply_path) as tmp, open(tmp, "wb") as f:
-        _start_ply(f)
-        f.write(records.tobytes())
-        _finish_ply(f, len(records))
-    return len(records), plane_record
+    return _rewrite_records(ply_path, [records]), plane_record

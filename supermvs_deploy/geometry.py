@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .errors import OptionsError
+
 
 def pixel_grid(height: int, width: int) -> tuple[np.ndarray, np.ndarray]:
     """Integer pixel coordinates ``(u, v)``, each ``(H, W)`` float64: u the column, v the row."""
@@ -116,3 +118,19 @@ def depth_to_normals(depth: np.ndarray, intrinsic: np.ndarray) -> np.ndarray:
     n[flip] *= -1
     normals[1:-1, 1:-1] = n
     return normals
+
+
+def points_to_voxel_ids(points: np.ndarray, size: float, what: str = "voxel") -> np.ndarray:
+    """The cubic voxel of side ``size`` (from the points' minimum corner) of each point, as one
+    integer ``(N, 3) -> (N,)`` int64, ordered as the voxels' (x, y, z) cells. A size too fine for
+    int64 cells (or NaN coordinates) is an :class:`OptionsError` naming ``what``."""
+    if len(points) == 0:
+        return np.zeros(0, np.int64)
+    cells = np.floor((points - points.min(0)) / size)
+    if not cells.max() < 2.0 ** 62:  # distinct cells would merge in the cast
+        raise OptionsError(f"{what}: {size} is too small for a cloud {np.ptp(points, 0).max():.4g} across")
+    cells = cells.astype(np.int64)
+    try:  # one integer a voxel sorts far faster than rows of three
+        return np.ravel_multi_index(cells.T, cells.max(0) + 1)
+    except ValueError:  # more voxels than an int64 counts: number the occupied ones, in the same order
+        return np.unique(cells, axis=0, return_inverse=True)[1].ravel()

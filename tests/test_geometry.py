@@ -1,8 +1,10 @@
 import numpy as np
+import pytest
 
 from helpers import asym_camera
-from supermvs_deploy.geometry import (depth_to_normals, depth_to_points, project_points, relative_projection,
-                                      sample_bilinear)
+from supermvs_deploy.errors import OptionsError
+from supermvs_deploy.geometry import (depth_to_normals, depth_to_points, points_to_voxel_ids, project_points,
+                                      relative_projection, sample_bilinear)
 
 
 def test_unproject_then_project_round_trip():
@@ -54,3 +56,16 @@ def test_normals_of_a_tilted_plane_face_the_camera():
     inner[9:12, 20] = inner[10, 19:22] = False  # the hole and its four neighbours have no normal
     np.testing.assert_allclose(normals[inner], np.broadcast_to(n_true, (inner.sum(), 3)), atol=1e-9)
     assert not normals[~inner].any()
+
+
+def test_points_to_voxel_ids_group_by_cell_in_cell_order():
+    pts = np.array([[0.1, 0, 0], [0.9, 0.2, 0.5], [1.2, 0, 0], [0.15, 2.5, 0]])  # cells from the corner (0.1, 0, 0)
+    ids = points_to_voxel_ids(pts, 1.0)
+    assert ids[0] == ids[1] and len(set(ids)) == 3 and ids[0] < ids[3] < ids[2]  # cells (0,0,0) (0,2,0) (1,0,0)
+    corners = np.array([[x, y, z] for x in (0, 1e15) for y in (0, 1e15) for z in (0, 1)])  # lexicographic order
+    shuffled = np.random.default_rng(0).permutation(8)  # more cells than one int64 numbers: the occupied ones
+    ids = points_to_voxel_ids(np.concatenate([corners[shuffled], corners[shuffled]]), 1.0)
+    assert list(ids[:8]) == list(ids[8:]) == list(shuffled)  # each corner's rank in (x, y, z) order
+    assert len(points_to_voxel_ids(pts[:0], 1.0)) == 0
+    with pytest.raises(OptionsError, match="down_sample: 1e-20 is too small for a cloud 2.5 across"):
+        points_to_voxel_ids(pts, 1e-20, "down_sample")
