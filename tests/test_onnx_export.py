@@ -39,7 +39,8 @@ def test_one_export_serves_sizes_and_view_counts(exported):
         assert np.isfinite(depth).all() and (depth >= 1.0 - 1e-4).all() and (depth <= 10.0 + 1e-4).all()
 
 
-def test_gather_sampler_matches_native(random_checkpoint, exported, tmp_path):
+def test_gather_sampler_matches_native(random_checkpoint, exported, tmp_path, monkeypatch):
+    monkeypatch.setattr(onnx_export, "CHECK_SHAPES", ONE_CHECK_SHAPE)  # compared below at another size
     gather = export_model(random_checkpoint, tmp_path / "gather", sampler="gather", log=lambda m: None)
     assert gather["sampler"] == "gather"
     inputs = synthetic_rig(4, 128, 256, seed=5)
@@ -121,7 +122,7 @@ def test_all_uniform_model_exports_with_the_same_signatures(tmp_path, monkeypatc
     assert depth.shape == (128, 192) and np.isfinite(depth).all()
 
 
-def test_weightless_options_export_and_are_recorded(tmp_path):
+def test_weightless_options_export_and_are_recorded(tmp_path, monkeypatch):
     """A stage-1 regression window (ArgMax), log-depth stage-1 planes, log-depth later spans, other
     span shares and the variance over the sources that see each sample are graph changes given to trained weights at bundling: the
     export's own parity checks pass against PyTorch, and the manifest carries them for the runner
@@ -130,6 +131,7 @@ def test_weightless_options_export_and_are_recorded(tmp_path):
 
     from supermvs_export.checkpoint import init_model, save_checkpoint
 
+    monkeypatch.setattr(onnx_export, "CHECK_SHAPES", ONE_CHECK_SHAPE)  # the trace shape and one more
     ckpt = tmp_path / "plain.pt"
     save_checkpoint(ckpt, init_model(seed=3), meta={"kind": "random-init", "heldout": {"hololens": 0.02}})
     assert bundle_demo.main([str(ckpt), "--regression-window", "2,0,0,0", "--initial-spacing", "log_depth",

@@ -162,8 +162,12 @@ def test_a_step_with_an_overflowing_gradient_is_skipped():
 
 
 def test_few_training_steps_then_resume_from_the_snapshot(tmp_path):
-    out, snap = tmp_path / "run", tmp_path / "snap.pt"
-    common = ["--out", str(out), "--mix", "synth=1", "--synth-style", "varied", "--heldout", "synth",
+    from supermvs_export.checkpoint import init_model, save_checkpoint
+
+    out, snap, init = tmp_path / "run", tmp_path / "snap.pt", tmp_path / "init.pt"
+    # from --init: a fresh start's BatchNorm calibration (a whole scene, half this test's time) has a test below
+    save_checkpoint(init, init_model(seed=3, calibrate=False), meta={"kind": "random"})
+    common = ["--out", str(out), "--init", str(init), "--mix", "synth=1", "--synth-style", "varied", "--heldout", "synth",
               "--calibration-samples", "1", "--snapshot", str(snap), "--threads", "2",
               "--heldout-size", "128x192"]
     assert train.main(common + ["--steps", "6", "--stop-at", "2", "--eval-every", "2",
