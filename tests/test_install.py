@@ -60,7 +60,7 @@ def test_the_runtime_install_has_no_torch(runtime_env):
 
 def test_demo_and_infer_run_without_torch(runtime_env):
     bin_dir, env, tmp = runtime_env
-    proc = run(bin_dir, env, "supermvs", "demo", "--out", tmp / "demo", "--size", "256x320", cwd=tmp)
+    proc = run(bin_dir, env, "supermvs", "demo", "--out", tmp / "demo", "--size", "192x256", cwd=tmp)
     assert proc.returncode == 0, proc.stderr[-2000:]
     assert "F-score" in proc.stdout and (tmp / "demo" / "fused.ply").is_file()
     if not HOLOLENS.is_dir():
