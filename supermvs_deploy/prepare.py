@@ -49,16 +49,33 @@ def stage_projections(ref: Camera, sources: list[Camera], scales=STAGE_SCALES) -
 
 
 def network_size(height: int, width: int, max_size: tuple[int, int] | None = None) -> tuple[int, int]:
-    """The processed size of an image: never upscaled, within ``max_size``, multiples of 64."""
-    s = 1.0
-    if max_size is not None:
-        s = min(1.0, max_size[0] / height, max_size[1] / width)
-    th = int(height * s + 1e-6) // MULTIPLE * MULTIPLE
-    tw = int(width * s + 1e-6) // MULTIPLE * MULTIPLE
-    if th == 0 or tw == 0:
+    """The processed size of an image: multiples of 64, never upscaled, within ``max_size``, covered by
+    one uniform scale that crops under 64 of its pixels from either side's length.
+
+    The largest such size: flooring each side of the image scaled to ``max_size`` could lose a whole
+    64-pixel band (COLMAP's undistorted 238x318 photos at most 192x256 gave 128x256), where a
+    slightly larger scale covers 192x256 and crops half a pixel.
+    """
+    lim_h, lim_w = (height, width) if max_size is None else (min(height, max_size[0]), min(width, max_size[1]))
+    s = min(lim_h / height, lim_w / width)
+    base_h = int(height * s + 1e-6) // MULTIPLE * MULTIPLE
+    base_w = int(width * s + 1e-6) // MULTIPLE * MULTIPLE
+    best, best_key = None, None
+    for th in (base_h, base_h + MULTIPLE):
+        for tw in (base_w, base_w + MULTIPLE):
+            if not (0 < th <= lim_h and 0 < tw <= lim_w):
+                continue
+            cover = max(th / height, tw / width)
+            crop_h, crop_w = height * cover - th, width * cover - tw
+            if crop_h >= MULTIPLE - 1e-6 or crop_w >= MULTIPLE - 1e-6:
+                continue
+            key = (th * tw, -(crop_h + crop_w))
+            if best_key is None or key > best_key:
+                best, best_key = (th, tw), key
+    if best is None:
         raise OptionsError(f"size: a {height}x{width} image (max size {max_size}) leaves less than "
                            f"{MULTIPLE} pixels on a side")
-    return th, tw
+    return best
 
 
 def prepare_view(image: np.ndarray, cam: Camera, size: tuple[int, int], nearest: bool = False):

@@ -9,9 +9,30 @@ from supermvs_deploy.prepare import check_network_size, network_size, prepare_vi
 
 @pytest.mark.parametrize("hw,max_size,expect", [((360, 540), None, (320, 512)), ((1200, 1600), None, (1152, 1600)),
                                                 ((1200, 1600), (600, 800), (576, 768)), ((1080, 1920), None, (1024, 1920)),
-                                                ((100, 100), None, (64, 64))])
+                                                ((100, 100), None, (64, 64)),
+                                                ((238, 318), (192, 256), (192, 256)),  # was 128x256
+                                                ((1600, 1200), (864, 1152), (832, 640))])
 def test_network_size(hw, max_size, expect):
     assert network_size(*hw, max_size) == expect
+
+
+def test_network_size_is_the_largest_one_scale_and_a_small_crop_give():
+    """Within the limits, never upscaled, cropping under 64 scaled pixels a side, and never smaller
+    than flooring each side of the image scaled to the limits (the rule before)."""
+    rng = np.random.default_rng(0)
+    for _ in range(3000):
+        h, w = (int(x) for x in rng.integers(64, 2000, 2))
+        limit = None if rng.random() < 0.2 else tuple(int(x) for x in rng.integers(64, 1600, 2))
+        s = 1.0 if limit is None else min(1.0, limit[0] / h, limit[1] / w)
+        floor = (int(h * s + 1e-6) // 64 * 64, int(w * s + 1e-6) // 64 * 64)
+        if 0 in floor:
+            continue
+        th, tw = network_size(h, w, limit)
+        cover = max(th / h, tw / w)
+        assert th % 64 == tw % 64 == 0 and th <= h and tw <= w and cover <= 1
+        assert limit is None or (th <= limit[0] and tw <= limit[1])
+        assert h * cover - th < 64 and w * cover - tw < 64
+        assert th * tw >= floor[0] * floor[1]
 
 
 def test_network_size_too_small():
