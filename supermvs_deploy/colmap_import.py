@@ -236,7 +236,16 @@ def import_colmap(model_dir, images_dir, out_dir, opts: ImportOptions | None = N
     work = Path(tempfile.mkdtemp(prefix=f".{out.name}.", suffix=".undistort", dir=out.parent))
     try:
         if any(c.intrinsic() is None for c in model.cameras.values()):
+            # COLMAP's undistorter crashes on an image of another size than its camera and fills a
+            # truncated one with grey: check the originals, as the pinhole path checks its images
+            for im in sorted(model.images.values(), key=lambda im: im.name):
+                _read_sized(images_dir / im.name, model.cameras[im.camera_id])
             model, images_dir = _undistort(model_dir, images_dir, len(model.images), work, progress)
+            left = sorted((c for c in model.cameras.values() if c.intrinsic() is None), key=lambda c: c.id)
+            if left:  # COLMAP leaves fisheye cameras without distortion terms as they are
+                raise SceneError(model_files(model_dir)["cameras"],
+                                 f"camera {left[0].id} ({left[0].model}) is not a pinhole camera even undistorted; "
+                                 "give it as PINHOLE (or with distortion terms COLMAP can undo)")
             report.undistorted = True
         with atomic_dir(out, MARKER) as tmp:
             _write_scene(model, images_dir, tmp, opts, report, record, progress, warn,
@@ -245,6 +254,15 @@ def import_colmap(model_dir, images_dir, out_dir, opts: ImportOptions | None = N
         shutil.rmtree(work, ignore_errors=True)
     report.seconds = round(time.perf_counter() - t0, 3)
     return report
+
+
+def _read_sized(path: Path, cam) -> np.ndarray:
+    """The image ``path`` (uint8 RGB), refused in one line where unreadable or not of its camera's size."""
+    image = read_image_u8(path)
+    if image.shape[:2] != (cam.height, cam.width):
+        raise SceneError(path, f"is {image.shape[1]}x{image.shape[0]} but its camera {cam.id} says "
+                               f"{cam.width}x{cam.height}")
+    return image
 
 
 def _write_scene(model: ColmapModel, images_dir: Path, out: Path, opts: ImportOptions, report: ImportReport,
@@ -302,11 +320,7 @@ def _write_scene(model: ColmapModel, images_dir: Path, out: Path, opts: ImportOp
     for vid, (im, cam) in enumerate(tqdm(kept, desc="import", unit="view", disable=not progress)):
         src = images_dir / im.name
         copy_as = _COPY_AS.get(src.suffix.lower())
-        image = read_image_u8(src)  # every image is decoded: a truncated one stops the import here
-        cam_size = (model.cameras[im.camera_id].height, model.cameras[im.camera_id].width)
-        if image.shape[:2] != cam_size:
-            raise SceneError(src, f"is {image.shape[1]}x{image.shape[0]} but its camera {im.camera_id} says "
-                                  f"{cam_size[1]}x{cam_size[0]}")
+        image = _read_sized(src, model.cameras[im.camera_id])  # a truncated image stops the import here
         if copy_as:
             write_bytes_atomic(out / "images" / f"{vid:08d}{copy_as}", src.read_bytes())
         else:

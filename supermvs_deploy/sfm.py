@@ -246,6 +246,26 @@ def _extraction_masks(pycolmap, db: Path, masks: Path, out: Path) -> Path:
     return out
 
 
+def _decodable(photos_dir: Path, names: list, progress: bool) -> list:
+    """The ``names`` whose photos decode whole (:func:`~supermvs_deploy.scene.read_image_u8`)."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    from tqdm import tqdm
+
+    from .scene import read_image_u8
+
+    def ok(name):
+        try:
+            read_image_u8(photos_dir / name)
+            return True
+        except SceneError:
+            return False
+
+    with ThreadPoolExecutor(max_workers=min(4, os.cpu_count() or 1)) as pool:  # decoding releases the GIL
+        flags = list(tqdm(pool.map(ok, names), total=len(names), desc="read", unit="photo", disable=not progress))
+    return [name for name, good in zip(names, flags) if good]
+
+
 def _run(pycolmap, photos_dir: Path, names: list, tmp: Path, opts: SfmOptions, report: SfmReport, progress, warn):
     from tqdm import tqdm
 
@@ -260,10 +280,15 @@ def _run(pycolmap, photos_dir: Path, names: list, tmp: Path, opts: SfmOptions, r
     reader.camera_model = opts.camera_model
     modes = {"single": pycolmap.CameraMode.SINGLE, "per-image": pycolmap.CameraMode.PER_IMAGE}
 
+    # COLMAP reads a truncated photo as far as it goes (the rest grey, then matched and imported
+    # into the scene): every photo is decoded as the rest of the toolkit decodes it, and left out where it cannot be
+    readable = set(_decodable(photos_dir, names, progress))
+    names_in = [name for name in names if name in readable]
+
     def import_photos(mode):
         db.unlink(missing_ok=True)
         pycolmap.Database.open(db).close()
-        pycolmap.import_images(db, photos_dir, camera_mode=modes[mode], image_names=names, options=reader)
+        pycolmap.import_images(db, photos_dir, camera_mode=modes[mode], image_names=names_in, options=reader)
         with pycolmap.Database.open(db) as d:
             return d.read_all_cameras()
 
@@ -336,9 +361,10 @@ def _run(pycolmap, photos_dir: Path, names: list, tmp: Path, opts: SfmOptions, r
     report.points = best.num_points3D()
     report.mean_reprojection_px = round(float(best.compute_mean_reprojection_error()), 4)
     report.seconds = {"extract": round(t1 - t0, 2), "match": round(t2 - t1, 2), "map": round(t3 - t2, 2)}
-    if report.unregistered:
-        warn(f"warning: {len(report.unregistered)} of {n} photos are not in the model: "
-             f"{', '.join(report.unregistered[:20])}{' ...' if len(report.unregistered) > 20 else ''}; {advice(report.matcher)}")
+    unmatched = [name for name in report.unregistered if name not in unreadable]  # those were named above
+    if unmatched:
+        warn(f"warning: {len(unmatched)} of {n} photos are not in the model: "
+             f"{', '.join(unmatched[:20])}{' ...' if len(unmatched) > 20 else ''}; {advice(report.matcher)}")
     record = {"photos": str(photos_dir), "options": asdict(opts), "matcher": report.matcher,
               "camera_mode": report.camera_mode,
               "models": len(models), "registered": report.registered, "unregistered": report.unregistered,

@@ -69,6 +69,36 @@ def test_distorted_model_is_undistorted_first(tmp_path, synth_scene):
         assert view.camera.intrinsic[0, 0] == pytest.approx(k0[0, 0])  # COLMAP keeps the focal length
 
 
+def test_distorted_model_checks_its_images_before_the_undistorter(tmp_path, synth_scene):
+    """COLMAP's undistorter aborted the process on an image of another size and filled a truncated one
+    with grey: the originals are checked first, each fault one line naming the original."""
+    import cv2
+
+    _, ws = _workspace(tmp_path, synth_scene, model="SIMPLE_RADIAL", extra=[0.05])
+    out = tmp_path / "out"
+    image = sorted((ws / "images").iterdir())[2]
+    good = image.read_bytes()
+    cv2.imwrite(str(image), np.zeros((60, 80, 3), np.uint8))
+    with pytest.raises(SceneError, match=f"{image}: is 80x60 but its camera [0-9]+ says 160x128"):
+        import_colmap(ws / "sparse" / "0", ws / "images", out, progress=False)
+    image.write_bytes(good[: len(good) * 4 // 5])
+    with pytest.raises(SceneError, match=f"{image}: unreadable image"):
+        import_colmap(ws / "sparse" / "0", ws / "images", out, progress=False)
+    assert not out.exists() and not list(tmp_path.glob(".out.*"))
+
+
+def test_a_camera_the_undistorter_leaves_as_it_is_is_one_line(tmp_path, synth_scene):
+    _, ws = _workspace(tmp_path, synth_scene, binary=False)
+    cams = ws / "sparse" / "0" / "cameras.txt"
+    lines = cams.read_text().splitlines()
+    lines = [" ".join(f.split()[:1] + ["OPENCV_FISHEYE"] + f.split()[2:] + ["0", "0", "0", "0"])
+             if f and not f.startswith("#") else f for f in lines]
+    cams.write_text("\n".join(lines) + "\n")
+    with pytest.raises(SceneError, match=r"cameras.txt: camera 1 \(OPENCV_FISHEYE\) is not a pinhole camera"):
+        import_colmap(ws / "sparse" / "0", ws / "images", tmp_path / "out", progress=False)
+    assert not (tmp_path / "out").exists() and not list(tmp_path.glob(".out.*"))
+
+
 def _disc_masks(ws, names, centres, radius):
     """COLMAP-layout masks (NAME.png): a disc of ``radius`` px around each image's centre (u, v)."""
     v, u = np.mgrid[0:128, 0:160]

@@ -52,13 +52,19 @@ def test_an_unreadable_photo_among_one_cameras_photos_is_our_warning_alone(photo
     for name in ("00000000.png", "00000001.png", "00000002.png"):
         shutil.copy(photos / name, folder / name)
     (folder / "bad.jpg").write_text("not a photo")
+    whole = (photos / "00000003.png").read_bytes()  # COLMAP read a truncated photo, grey below the cut
+    (folder / "cut.png").write_bytes(whole[: len(whole) * 4 // 5])
     warnings = []
     try:
         report = run_sfm(folder, tmp_path / "ws", progress=False, warn=warnings.append)
         assert report.camera_mode == "single"  # the second import ran
+        assert "cut.png" not in report.registered
     except SceneError:
         pass  # no model from three photos: the import, which this is about, ran before
-    assert any("bad.jpg" in w for w in warnings) and "BITMAP_ERROR" not in capfd.readouterr().err
+    unread = [w for w in warnings if "could not be read" in w]
+    assert len(unread) == 1 and "bad.jpg" in unread[0] and "cut.png" in unread[0], warnings
+    assert not any("bad.jpg" in w or "cut.png" in w for w in warnings if "not in the model" in w)
+    assert "BITMAP_ERROR" not in capfd.readouterr().err
 
 
 def test_sfm_bad_input_is_one_line_and_writes_nothing(tmp_path):
