@@ -524,7 +524,9 @@ def reconstruct_cmd(input_path, out, model, views, max_size, source_scale, conse
     from supermvs_deploy.infer import InferOptions
     from supermvs_deploy.reconstruct import ReconstructOptions, format_summary, reconstruct
 
-    from .models import bundled_model, open_backend
+    from supermvs_deploy.runner import check_engine
+
+    from .models import model_path, open_backend
 
     opts = ReconstructOptions(
         sfm=_sfm_options(max_image_size, max_features, matcher, video, camera_mode, guided_matching, threads),
@@ -539,8 +541,10 @@ def reconstruct_cmd(input_path, out, model, views, max_size, source_scale, conse
         click.echo(f"model {info['name']} on {runner.provider}", err=True)
         return runner, info
 
-    summary = reconstruct(input_path, out, opts, open_backend=backend,
-                          model_name=str(Path(model) if model else bundled_model()),
+    # the model is opened when inference starts: what would refuse it then is checked before SfM runs
+    model_name = str(model_path(model))
+    check_engine(engine, device, precision)
+    summary = reconstruct(input_path, out, opts, open_backend=backend, model_name=model_name,
                           warn=lambda m: click.echo(m, err=True))
     click.echo(format_summary(summary))
 

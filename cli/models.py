@@ -99,14 +99,20 @@ def check_threads(threads: int | None) -> None:
         raise OptionsError(f"threads: at least 1, got {threads}")
 
 
+def model_path(model) -> Path:
+    """``--model``'s path (the bundled model without it), refused in one line where it is not there."""
+    path = Path(model) if model else bundled_model()
+    if not path.exists():
+        raise SupermvsError(f"{path}: model not found")
+    return path
+
+
 def open_backend(model, backend: str = "onnx", device: str = "cpu", sampler: str = "native",
                  threads: int | None = None, engine: str = "auto", precision: str = "auto", log=print):
     """``(backend object, model info for run.json)`` for ``--model``, ``--backend``, ``--engine``,
     ``--device`` and ``--precision``."""
     check_threads(threads)
-    path = Path(model) if model else bundled_model()
-    if not path.exists():
-        raise SupermvsError(f"{path}: model not found")
+    path = model_path(model)
     is_ckpt = path.is_file()
     if backend == "torch":
         try:
@@ -139,9 +145,7 @@ def open_backend(model, backend: str = "onnx", device: str = "cpu", sampler: str
 def model_folder(model, sampler: str = "native", log=print) -> tuple[Path, dict]:
     """The export folder for ``--model`` (the bundled model, a folder, or a ``.pt`` exported into
     the cache) and its model info for run.json, without opening an engine (a cluster's workers do)."""
-    path = Path(model) if model else bundled_model()
-    if not path.exists():
-        raise SupermvsError(f"{path}: model not found")
+    path = model_path(model)
     folder = export_cached(path, sampler, log) if path.is_file() else path
     return folder, folder_info(path, folder)
 

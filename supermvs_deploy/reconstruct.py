@@ -157,6 +157,29 @@ def _sfm_summary(rec: dict | None):
     return len(reg), unreg, matcher
 
 
+WORKSPACE_ENTRIES = {"sfm", "scene", "run", "dense", "fused.ply", "fuse.json", "report.html", "summary.json"}
+
+
+def check_workspace(workspace) -> None:
+    """Refuse (one line) a ``workspace`` that holds anything a workspace does not (the photos' own
+    folder, a folder of other files): its steps would write among them. Temporaries (``.NAME...``)
+    are a killed run's."""
+    ws = Path(workspace)
+    if ws.exists() and not ws.is_dir():
+        raise SceneError(ws, "is a file, not a folder")
+    other = sorted(p.name for p in ws.iterdir() if p.name not in WORKSPACE_ENTRIES and not p.name.startswith(".")) \
+        if ws.is_dir() else []
+    if other:
+        raise SceneError(ws, f"holds {other[0]!r}{f' and {len(other) - 1} more' if len(other) > 1 else ''}, "
+                             "which no step writes: not a reconstruct workspace; give another --out")
+
+
+def _same_photos(rec: dict, photos: Path) -> bool:
+    """Whether ``sfm.json``'s record names the photos the folder holds now (none added or removed)."""
+    seen = [*rec.get("registered", []), *rec.get("unregistered", [])]
+    return sorted(seen) == list_photos(photos)
+
+
 def reconstruct(input_path, workspace, opts: ReconstructOptions | None = None, open_backend=None,
                 model_name: str = "", progress: bool = True, warn=print) -> ReconstructSummary:
     """Run the steps ``input_path`` needs into ``workspace``; see the module docstring.
@@ -165,6 +188,7 @@ def reconstruct(input_path, workspace, opts: ReconstructOptions | None = None, o
     when inference runs. ``model_name`` identifies the model, so a changed model reruns inference.
     A workspace this call made is removed again if a fault leaves it empty.
     """
+    check_workspace(workspace)
     made = not Path(workspace).exists()
     try:
         return _run_steps(input_path, workspace, opts, open_backend, model_name, progress, warn)
@@ -202,7 +226,8 @@ def _run_steps(input_path, workspace, opts, open_backend, model_name, progress, 
             opts = replace(opts, sfm=replace(opts.sfm, masks=opts.masks))
         rec = _record(sfm_dir / "sfm.json")
         step("sfm", bool(rec) and rec.get("photos") == str(source.resolve())
-             and _same_options(rec.get("options"), opts.sfm) and _sfm_summary(rec) is not None,
+             and _same_options(rec.get("options"), opts.sfm) and _sfm_summary(rec) is not None
+             and _same_photos(rec, source),
              lambda: run_sfm(source, sfm_dir, opts.sfm, progress=progress, warn=warn))
         summary.photos = len(list_photos(source))
         summary.registered, summary.unregistered, summary.matcher = _sfm_summary(_record(sfm_dir / "sfm.json"))

@@ -186,17 +186,31 @@ def open_engine(folder, engine: str = "auto", device: str = "cpu", precision: st
     """The backend for an export folder. ``auto``: OpenVINO on the CPU when it is installed (the
     fastest here, same graphs, fp32 parity ~1e-6; compiled graphs kept in :func:`engine_cache_dir`),
     else ONNX Runtime; ONNX Runtime for CUDA. Precision as :func:`resolve_precision`."""
+    engine, precision = check_engine(engine, device, precision)
+    if engine == "openvino":
+        return OpenVinoBackend(folder, device=device, precision=precision, threads=threads,
+                               cache_dir=engine_cache_dir())
+    return OnnxBackend(folder, device=device, threads=threads)
+
+
+def check_engine(engine: str = "auto", device: str = "cpu", precision: str = "auto") -> tuple[str, str]:
+    """``(engine, precision)`` as :func:`open_engine` resolves them, refused in one line
+    (:class:`DependencyError`) where this machine cannot run them, without opening a model."""
     if precision not in PRECISIONS:
         raise DependencyError(f"precision: expected one of {PRECISIONS}, got {precision!r}")
     engine = choose_engine(engine, device)
     precision = resolve_precision(precision, engine, device)
-    if engine == "openvino":
-        return OpenVinoBackend(folder, device=device, precision=precision, threads=threads,
-                               cache_dir=engine_cache_dir())
-    if precision != "fp32":
-        raise DependencyError(f"--precision {precision}: ONNX Runtime runs these graphs in fp32 only here "
-                              "(use --engine openvino for bf16 on the CPU)")
-    return OnnxBackend(folder, device=device, threads=threads)
+    if engine == "onnxruntime":
+        if precision != "fp32":
+            raise DependencyError(f"--precision {precision}: ONNX Runtime runs these graphs in fp32 only here "
+                                  "(use --engine openvino for bf16 on the CPU)")
+        if device == "cuda":
+            import onnxruntime as ort
+
+            if "CUDAExecutionProvider" not in ort.get_available_providers():
+                raise DependencyError("--device cuda: this onnxruntime has no CUDAExecutionProvider "
+                                      "(install onnxruntime-gpu and a CUDA runtime); not falling back to CPU")
+    return engine, precision
 
 
 def _unroll_source_sums(model, max_sources: int = 16) -> int:
@@ -558,9 +572,7 @@ class OnnxBackend:
         # One arena per session would keep every graph's peak at once; without it buffers go back.
         so.enable_cpu_mem_arena = False
         if device == "cuda":
-            if "CUDAExecutionProvider" not in ort.get_available_providers():
-                raise DependencyError("--device cuda: this onnxruntime has no CUDAExecutionProvider "
-                                      "(install onnxruntime-gpu and a CUDA runtime); not falling back to CPU")
+            check_engine("onnxruntime", device, "fp32")
             # Refuse graphs that CUDA does not cover whole rather than run parts on the CPU silently.
             so.add_session_config_entry("session.disable_cpu_ep_fallback", "1")
             providers = ["CUDAExecutionProvider"]

@@ -90,6 +90,20 @@ def test_colmap_commands_fail_in_one_line(tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["empty"]  # nothing half-written
 
 
+def test_reconstruct_refuses_its_model_settings_before_sfm(tmp_path, photos):
+    """The model opens only when inference starts: what would refuse it there stops the run before
+    minutes of SfM and import, leaving no workspace."""
+    for args, fault in ((["--model", str(tmp_path / "nope")], "nope: model not found"),
+                        (["--engine", "onnxruntime", "--precision", "bf16"], "ONNX Runtime runs these graphs in fp32"),
+                        (["--precision", "fp8"], "Invalid value for '--precision'")):
+        res = CliRunner().invoke(cli, ["reconstruct", str(photos), "--out", str(tmp_path / "ws"), *args])
+        if fault.startswith("Invalid"):
+            assert res.exit_code == 2 and fault in res.output
+        else:
+            _one_line_error(res, fault)
+    assert not (tmp_path / "ws").exists()
+
+
 def test_without_pycolmap_sfm_says_which_extra_and_pinhole_import_needs_none(tmp_path, synth_scene):
     pytest.importorskip("pycolmap")
     rng = np.random.default_rng(0)

@@ -277,3 +277,35 @@ def test_a_map_left_short_by_a_crash_is_computed_again(synth_scene, tmp_path):
     assert json.loads((ws / "run" / "run.json").read_text())["views"]["processed"] == [4]
     assert read_pfm(path).shape == read_pfm(ws / "run" / "depth" / "00000004.pfm").shape
     assert any("00000004.pfm or its confidence map is not whole" in w for w in warnings)
+
+
+def test_a_folder_of_other_files_is_refused_as_the_workspace(tmp_path, photos):
+    """The photos' own folder, or one holding a user's files, would get sfm/, scene/ and run/ among them."""
+    mine = tmp_path / "mine"
+    mine.mkdir()
+    (mine / "thesis.txt").write_text("keep")
+    for ws, shown in ((photos, "00000000.png"), (mine, "thesis.txt")):
+        with pytest.raises(SceneError, match=f"holds '{shown}'.*not a reconstruct workspace"):
+            reconstruct(photos, ws, progress=False, warn=lambda m: None)
+    assert sorted(p.name for p in mine.iterdir()) == ["thesis.txt"]
+    (tmp_path / "file").write_text("x")
+    with pytest.raises(SceneError, match="is a file, not a folder"):
+        reconstruct(photos, tmp_path / "file", progress=False, warn=lambda m: None)
+
+
+def test_photos_added_or_removed_run_sfm_again(tmp_path, sfm_workspace, photos):
+    """sfm.json names the photos SfM saw (registered or not): another set is not "done before"."""
+    from supermvs_deploy.reconstruct import _same_photos
+
+    ws, _, _ = sfm_workspace
+    rec = json.loads((ws / "sfm.json").read_text())
+    assert _same_photos(rec, photos)
+    folder = tmp_path / "photos"
+    folder.mkdir()
+    for p in sorted(photos.iterdir())[1:]:  # one removed
+        (folder / p.name).symlink_to(p)
+    assert not _same_photos(rec, folder)
+    (folder / sorted(photos.iterdir())[0].name).symlink_to(sorted(photos.iterdir())[0])
+    assert _same_photos(rec, folder)
+    (folder / "new.jpg").symlink_to(sorted(photos.iterdir())[0])  # one added
+    assert not _same_photos(rec, folder)
