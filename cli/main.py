@@ -388,11 +388,11 @@ SOURCE_SCALE_HELP = ("Sources that image the scene at more than this factor of t
 @click.option("--cluster", default=None,
               help="Run on a Ray cluster: ray://HOST:PORT (Ray Client), HOST:PORT of its head, or auto (a cluster this "
                    "machine belongs to). The scene, the model, --masks and --out must be paths every node sees.")
-@click.option("--cluster-workers", type=int, default=None,
+@click.option("--cluster-workers", type=click.IntRange(min=1), default=None,
               help="Ray workers (default: as many as the cluster's CPUs allow at --worker-cpus each).")
-@click.option("--worker-cpus", default=2, show_default=True,
+@click.option("--worker-cpus", type=click.IntRange(min=1), default=2, show_default=True,
               help="CPUs each Ray worker reserves for its engine (and each consensus task).")
-@click.option("--group-size", default=8, show_default=True,
+@click.option("--group-size", type=click.IntRange(min=1), default=8, show_default=True,
               help="Consecutive references per Ray task (they share their views' features); views per consensus task.")
 def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite, sampler, threads, depth_line,
               engine, precision, feature_cache_mb, masks, source_scale, consensus_sources, consensus_rounds,
@@ -594,7 +594,7 @@ def export_colmap_cmd(run_dir, out, scene_dir, min_confidence, input_type, text)
     from supermvs_deploy.colmap_export import ExportOptions, export_colmap, scene_names
 
     opts = ExportOptions(min_confidence=min_confidence, input_type=input_type, binary=not text).validate()
-    report = export_colmap(run_dir, out, opts, names=scene_names(scene_dir) if scene_dir else None)
+    report = export_colmap(run_dir, out, opts, names=scene_names(scene_dir, run_dir) if scene_dir else None)
     click.echo(f"wrote {out}: {report.views} depth and normal maps ({report.pixels:,} depths), "
                f"{report.points:,} sparse points ({report.seconds:.1f} s)")
 

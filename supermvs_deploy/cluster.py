@@ -100,6 +100,9 @@ def cache_totals(stats: list[dict]) -> dict | None:
 
 def connect(address: str):
     """``ray`` connected to the cluster at ``address`` (``ray://`` through Ray Client)."""
+    # Ray tries a head that does not answer 20 times, about 40 s each (13 min for a mistyped port
+    # when a token is set); 3 tries unless the user sets it. Read when ray is first imported.
+    os.environ.setdefault("RAY_NUM_REDIS_GET_RETRIES", "3")
     try:
         import ray
     except ImportError:
@@ -109,8 +112,8 @@ def connect(address: str):
         try:
             ray.init(address=address, logging_level="ERROR", log_to_driver=False)
         except (ConnectionError, RuntimeError, ValueError) as exc:
-            raise DependencyError(f"--cluster {address}: cannot connect to a Ray cluster "
-                                  f"({str(exc).strip().splitlines()[0][:160]})") from None
+            lines = str(exc).strip().splitlines() or [type(exc).__name__]
+            raise DependencyError(f"--cluster {address}: cannot connect to a Ray cluster ({lines[0]})") from None
     return ray
 
 
@@ -172,19 +175,20 @@ def infer_on_ray(scene_dir, out_dir, model_folder, opts, copts: ClusterOptions, 
     out = Path(out_dir)
     read_scene(scene_dir, depth_line=opts.depth_line, warn=lambda m: None)  # a bad cam or pair: nothing written
     check_run_folder(scene_dir, out)
+    ray = connect(copts.address)  # before the run folder is made: a cluster not reached writes nothing
     with folder_lock(out, "supermvs-infer"):  # the driver holds it for all its workers
         remove_stale_temporaries(out)
-        return _run_on_ray(scene_dir, out, model_folder, opts, copts, engine, precision, model_info, progress, warn)
+        return _run_on_ray(ray, scene_dir, out, model_folder, opts, copts, engine, precision, model_info, progress,
+                           warn)
 
 
-def _run_on_ray(scene_dir, out: Path, model_folder, opts, copts, engine, precision, model_info, progress, warn):
+def _run_on_ray(ray, scene_dir, out: Path, model_folder, opts, copts, engine, precision, model_info, progress, warn):
     from tqdm import tqdm
 
     from .infer import InferError, InferReport, finish_maps, plan_scene, write_run_json
     from .runner import choose_engine, resolve_precision
 
     plan = plan_scene(scene_dir, out, opts, warn, model_info)
-    ray = connect(copts.address)
     from ray.util import ActorPool
 
     cpus = int(ray.cluster_resources().get("CPU", 0))
@@ -208,7 +212,7 @@ def _run_on_ray(scene_dir, out: Path, model_folder, opts, copts, engine, precisi
     processed, last_cache = [], {}
     t0 = time.perf_counter()
     try:
-        with tqdm(total=len(plan.todo), desc=f"infer on {count} Ray workers", unit="view",
+        with tqdm(total=len(plan.todo), desc=f"infer on {count} Ray worker{'s' if count > 1 else ''}", unit="view",
                   disable=not progress) as bar:
             for res in pool.map_unordered(lambda a, refs: a.run.remote(*args, refs), groups):
                 for piece, secs in res["per_piece"].items():

@@ -35,14 +35,14 @@ import numpy as np
 
 from .colmap_formats import ColmapImage, ColmapModel, ColmapPoints, pinhole_camera, rotation_to_quaternion
 from .colmap_formats import check_image_name, write_dense_map, write_model
+from .colmap_import import EXPORT_MARKER as MARKER
 from .colmap_import import MARKER as IMPORT_MARKER
 from .errors import OptionsError, SceneError
 from .formats import (atomic_dir, read_depth_pfm, read_json_object, read_pfm_like, write_bytes_atomic,
                       write_json_atomic, write_text_atomic)
 from .geometry import camera_to_world, depth_to_normals, project_points
-from .scene import find_image, read_cam, read_image_u8, read_pair
+from .scene import check_same_pose, find_image, read_cam, read_image_u8, read_pair
 
-MARKER = "export.json"
 INPUT_TYPES = ("geometric", "photometric")
 DECIMATE = 4      # the sparse points look depths up in every 4th pixel of each map
 REL_DEPTH = 0.01  # relative depth agreement for a source to observe a sparse point
@@ -77,10 +77,18 @@ class ExportReport:
     seconds: float = 0.0
 
 
-def scene_names(scene_dir) -> dict[int, str]:
-    """View id -> COLMAP image name, from an imported scene's ``import.json`` ({} for other scenes)."""
+def scene_names(scene_dir, run_dir=None) -> dict[int, str]:
+    """View id -> COLMAP image name, from an imported scene's ``import.json`` ({} for other scenes).
+    With ``run_dir``, a run whose cameras are not the scene's poses is refused (another scene's
+    views would get these names)."""
     if not Path(scene_dir).is_dir():  # a mistyped --scene must not lose the names silently
         raise SceneError(scene_dir, "no such folder")
+    if run_dir is not None:
+        for cam in sorted((Path(run_dir) / "cams").glob("*_cam.txt")):
+            theirs = Path(scene_dir) / "cams" / cam.name
+            if not theirs.is_file():
+                raise SceneError(theirs, "missing camera of a view the run has: the run was made from another scene")
+            check_same_pose(cam, theirs)
     path = Path(scene_dir) / IMPORT_MARKER
     if not path.is_file():
         return {}
@@ -174,8 +182,12 @@ def export_colmap(run_dir, out_dir, opts: ExportOptions | None = None, names: di
         if image is None:
             raise SceneError(run / "images" / f"{vid:08d}.png", "missing image")
         views[vid] = (depth, image, read_cam(run / "cams" / f"{vid:08d}_cam.txt"), _export_name(vid, names))
-    if len({v[3] for v in views.values()}) != len(views):
-        raise SceneError(run, "two views would get the same COLMAP image name")
+    seen = {}
+    for vid, view in sorted(views.items()):
+        if view[3] in seen:
+            raise SceneError(run, f"views {seen[view[3]]} and {vid} would both be {view[3]} in COLMAP (their names "
+                                  f"{names.get(seen[view[3]])!r} and {names.get(vid)!r} differ only in the suffix)")
+        seen[view[3]] = vid
     has_conf = (run / "confidence").is_dir()
     report = ExportReport(out=out)
     with atomic_dir(out, MARKER) as tmp:

@@ -57,8 +57,10 @@ class ColmapCamera:
     height: int
     params: np.ndarray
 
-    def intrinsic(self) -> np.ndarray | None:
-        """Our 3x3 intrinsic (top-left pixel centre at (0, 0)), or None where the camera has lens distortion."""
+    def intrinsic(self, offset: float = 0.5) -> np.ndarray | None:
+        """Our 3x3 intrinsic (top-left pixel centre at (0, 0)), or None where the camera has lens distortion.
+        ``offset``: where the model puts our pixel centres (0.5 for SfM's models, 0 for the dense
+        workspaces COLMAP's MVS reads, as :mod:`~supermvs_deploy.colmap_export` writes them)."""
         idx = _PINHOLE_LIKE.get(self.model)
         if idx is None:
             return None
@@ -66,7 +68,7 @@ class ColmapCamera:
         if any(self.params[i] != 0 for i in range(len(self.params)) if i not in used):
             return None
         fx, fy, cx, cy = (float(self.params[i]) for i in idx)
-        return np.array([[fx, 0.0, cx - 0.5], [0.0, fy, cy - 0.5], [0.0, 0.0, 1.0]])
+        return np.array([[fx, 0.0, cx - offset], [0.0, fy, cy - offset], [0.0, 0.0, 1.0]])
 
 
 def pinhole_camera(camera_id: int, intrinsic: np.ndarray, width: int, height: int, offset: float = 0.5) -> ColmapCamera:

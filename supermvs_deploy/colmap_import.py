@@ -37,6 +37,7 @@ from .geometry import project_points
 from .scene import Camera, read_image_u8, read_mask, read_mask_sized, write_cam, write_image, write_pair
 
 MARKER = "import.json"
+EXPORT_MARKER = "export.json"  # colmap_export's marker (that module imports this one)
 # MVSNet's view-selection score (colmap2mvsnet.py): preferred baseline angle and spreads, in degrees.
 THETA0, SIGMA1, SIGMA2 = 5.0, 1.0, 10.0
 _COPY_AS = {".jpg": ".jpg", ".jpeg": ".jpg", ".png": ".png"}  # image types read_scene takes as they are
@@ -231,7 +232,9 @@ def import_colmap(model_dir, images_dir, out_dir, opts: ImportOptions | None = N
     # each image's camera before any undistortion: where its mask is resampled from
     distorted = {im.name: model.cameras[im.camera_id] for im in model.images.values()} if opts.masks else None
     report = ImportReport(out=out)
-    record = {"model": str(model_dir), "images": str(images_dir), "options": asdict(opts)}
+    # a dense workspace of our export carries our pixel centres (as COLMAP's MVS reads them), not SfM's
+    offset = 0.0 if (model_dir.parent / EXPORT_MARKER).is_file() else 0.5
+    record = {"model": str(model_dir), "images": str(images_dir), "options": asdict(opts), "pixel_offset": offset}
     out.parent.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix=f".{out.name}.", suffix=".undistort", dir=out.parent))
     try:
@@ -276,7 +279,7 @@ def _write_scene(model: ColmapModel, images_dir: Path, out: Path, opts: ImportOp
     kept, rows = [], []
     for im in images:
         cam = model.cameras[im.camera_id]
-        k, e = cam.intrinsic(), im.extrinsic
+        k, e = cam.intrinsic(record["pixel_offset"]), im.extrinsic
         sel = pts.track_image == im.id
         xyz = pts.xyz[track_point[sel]]
         uv, z = project_points(xyz, k, e)
@@ -285,7 +288,7 @@ def _write_scene(model: ColmapModel, images_dir: Path, out: Path, opts: ImportOp
             report.skipped[im.name] = f"observes {int(front.sum())} 3D points in front of it (needs {opts.min_points})"
             continue
         dmin, dmax = depths_to_range(z[front], opts.depth_percentiles, opts.depth_margin)
-        observed = im.xys[pts.track_point2d[sel]] - 0.5  # COLMAP's pixel centres sit at +0.5
+        observed = im.xys[pts.track_point2d[sel]] - record["pixel_offset"]  # SfM's pixel centres sit at +0.5
         err = np.linalg.norm(uv[front] - observed[front], axis=1)
         inside = float(np.mean((z[front] >= dmin) & (z[front] <= dmax)))
         kept.append((im, Camera(extrinsic=e, intrinsic=k, depth_min=dmin, depth_max=dmax, depth_num=opts.depth_num)))

@@ -20,7 +20,7 @@ from .fusion import FuseOptions, fuse
 from .geometry import depth_to_points, project_points
 from .infer import InferOptions, infer_scene
 from .prepare import prepare_view
-from .scene import find_image, read_cam, read_image_u8, read_pair
+from .scene import check_same_pose, find_image, read_cam, read_image_u8, read_pair
 from .synth import SynthOptions, synthesize
 
 DEMO_SEED_BASE = 950_000_000  # training uses seeds below 900,000,000, its held-out set 900,000,000 and up
@@ -39,14 +39,9 @@ def _with_ground_truth(run_dir: Path, scene_dir: Path, depth_dir: str = "depth")
         pred = read_depth_pfm(p)
         gt_path = scene_dir / "depth_gt" / p.name
         gt = read_depth_pfm(gt_path)
-        cam = read_cam(run_dir / "cams" / f"{p.stem}_cam.txt")
-        scene_cam = read_cam(scene_dir / "cams" / f"{p.stem}_cam.txt")
-        # inference scales and crops the intrinsics, never the pose: another pose is another scene's view
-        t0 = scene_cam.extrinsic[:3, 3]
-        if not (np.allclose(cam.extrinsic[:3, :3], scene_cam.extrinsic[:3, :3], rtol=0, atol=1e-4)
-                and np.allclose(cam.extrinsic[:3, 3], t0, rtol=0, atol=1e-4 * (1 + np.abs(t0).max()))):
-            raise SceneError(run_dir / "cams" / f"{p.stem}_cam.txt", f"the camera's pose is not that of "
-                             f"{scene_dir / 'cams' / f'{p.stem}_cam.txt'}: the run was made from another scene")
+        scene_cam_path = scene_dir / "cams" / f"{p.stem}_cam.txt"
+        cam = check_same_pose(run_dir / "cams" / f"{p.stem}_cam.txt", scene_cam_path)
+        scene_cam = read_cam(scene_cam_path)
         if gt.shape != pred.shape:
             image = find_image(scene_dir / "images", int(p.stem)) if p.stem.isdigit() else None
             if image is not None:  # resized as the image was, it must have the image's proportions

@@ -90,6 +90,10 @@ def report() -> dict:
         "onnx": package_version("onnx"),
         "open3d": package_version("open3d"), "opencv": package_version("opencv-python-headless"),
         "numpy": package_version("numpy"),
+        # the extras: sfm and reconstruct from photos, undistortion; supermvs-infer --cluster
+        "pycolmap": package_version("pycolmap") or "not installed (sfm, reconstruct from photos and undistorting "
+                                                   "need it: pip install 'supermvs-deploy[colmap]')",
+        "ray": package_version("ray") or "not installed (--cluster needs it: pip install 'supermvs-deploy[ray]')",
         "infer_default": {"engine": engine, "precision": precision, "why": why},
     }
 
@@ -107,7 +111,7 @@ def format_report(rep: dict) -> str:
     cuda = rep["cuda"]
     lines.append(f"cuda: onnxruntime provider {'yes' if cuda['onnxruntime_cuda_provider'] else 'no'}, "
                  f"nvidia-smi {cuda['nvidia_smi'] or 'not found'}, CUDA_VISIBLE_DEVICES={cuda['CUDA_VISIBLE_DEVICES']}")
-    for name in ("torch", "onnx", "open3d", "opencv", "numpy"):
+    for name in ("torch", "onnx", "open3d", "opencv", "numpy", "pycolmap", "ray"):
         lines.append(f"{name}: {rep[name] or 'not installed'}")
     d = rep["infer_default"]
     lines.append(f"supermvs-infer would run: engine {d['engine']}, precision {d['precision']} ({d['why']})")

@@ -221,6 +221,14 @@ def _run_steps(input_path, workspace, opts, open_backend, model_name, progress, 
         return out
 
     if kind == "photos":
+        if opts.colmap_dense:  # the export names images NAME.png: found now, not after SfM, inference and fusion
+            stems = {}
+            for name in list_photos(source):
+                png = str(Path(name).with_suffix(".png"))
+                if png in stems:
+                    raise SceneError(source / name, f"and {stems[png]} would both be {png} in the --colmap-dense "
+                                                    "workspace: rename one")
+                stems[png] = name
         sfm_dir = ws / "sfm"
         if opts.masks is not None:  # no features, so no matches, on the background
             opts = replace(opts, sfm=replace(opts.sfm, masks=opts.masks))
@@ -308,7 +316,7 @@ def format_summary(summary: ReconstructSummary) -> str:
         if name in summary.steps:
             status, seconds = summary.steps[name]["status"], summary.steps[name]["seconds"]
             total += seconds if status == "ran" else 0.0
-            shown = "" if seconds is None else f"{seconds:.1f}" if status == "ran" else f"({seconds:.1f})"
+            shown = "-" if seconds is None else f"{seconds:.1f}" if status == "ran" else f"({seconds:.1f})"
             rows.append(f"{name:<8} {status:<12} {shown:>8}")
     rows.append(f"{'total':<8} {'this run':<12} {total:>8.1f}")
     counts = []

@@ -191,6 +191,20 @@ def read_cam(path, depth_line: str = "interval", depth_num: int = DEFAULT_DEPTH_
     return parse_cam(text, path, depth_line=depth_line, depth_num=depth_num)
 
 
+def check_same_pose(run_cam_path, scene_cam_path) -> Camera:
+    """A run's camera (read from ``run_cam_path``), refused (:class:`SceneError`) where its pose is
+    not that of the scene's camera at ``scene_cam_path``: inference scales and crops the intrinsics,
+    never the pose, so another pose is another scene's view. Tolerances allow for the cam files' 10
+    significant digits."""
+    cam, scene_cam = read_cam(run_cam_path), read_cam(scene_cam_path)
+    t0 = scene_cam.extrinsic[:3, 3]
+    if not (np.allclose(cam.extrinsic[:3, :3], scene_cam.extrinsic[:3, :3], rtol=0, atol=1e-4)
+            and np.allclose(cam.extrinsic[:3, 3], t0, rtol=0, atol=1e-4 * (1 + np.abs(t0).max()))):
+        raise SceneError(run_cam_path, f"the camera's pose is not that of {scene_cam_path}: the run was made "
+                                       "from another scene")
+    return cam
+
+
 def format_cam(cam: Camera) -> str:
     """The MVSNet text of a cam, with all four numbers on the depth line."""
     rows = ["extrinsic"]

@@ -200,6 +200,22 @@ def test_a_group_that_kills_every_worker_stops_the_run_in_one_line(cluster, expo
     assert "Traceback" not in err
 
 
+def test_a_cluster_not_reached_is_one_line_and_writes_nothing(synth_scene, tmp_path):
+    """Connected before the run folder is made (the lock and pair.txt were left behind), Ray's first line whole."""
+    out = tmp_path / "run"
+    # without the test cluster's token Ray refuses at once (with one it waits out its retries)
+    env = {k: v for k, v in os.environ.items() if not k.startswith("RAY_")}
+    proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", "infer", "--scene", str(synth_scene),
+                           "--out", str(out), "--cluster", f"127.0.0.1:{_free_port()}"],
+                          capture_output=True, text=True, env=env)
+    lines = proc.stderr.strip().splitlines()
+    assert proc.returncode == 1 and len(lines) == 1 and "cannot connect to a Ray cluster" in lines[0], proc.stderr
+    assert lines[0].endswith(")") and not out.exists()
+    proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", "infer", "--scene", str(synth_scene),
+                           "--out", str(out), "--cluster", "auto", "--cluster-workers", "0"], capture_output=True, text=True)
+    assert proc.returncode == 2 and "--cluster-workers" in proc.stderr and not out.exists()
+
+
 def test_groups_and_options():
     assert groups_of([5, 1, 2, 9, 4], 2) == [[5, 1], [2, 9], [4]]
     with pytest.raises(OptionsError, match="worker_cpus"):

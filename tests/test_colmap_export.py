@@ -130,3 +130,45 @@ def test_export_keeps_colmap_names(gt_run, synth_scene, tmp_path):
     assert (tmp_path / "ws" / "sparse" / "images.txt").is_file()
     lines = (tmp_path / "ws" / "stereo" / "fusion.cfg").read_text().split()
     assert lines == [f"photos/IMG_{vid:03d}.png" for vid in sorted(names)]
+
+
+def test_an_exported_workspace_imports_back_with_its_own_cameras(exported, gt_run, tmp_path):
+    """The export carries our pixel centres (COLMAP's MVS convention), not SfM's: read back as an
+    SfM model, every principal point moved half a pixel."""
+    from supermvs_deploy.colmap_import import import_colmap
+    from supermvs_deploy.scene import read_cam
+
+    out, _ = exported
+    import_colmap(out / "sparse", out / "images", tmp_path / "back", progress=False, warn=lambda m: None)
+    record = json.loads((tmp_path / "back" / "import.json").read_text())
+    assert record["pixel_offset"] == 0.0
+    names = json.loads((out / "export.json").read_text())["views"]
+    by_name = {v["name"]: int(vid) for vid, v in record["views"].items()}
+    for vid, name in names.items():
+        ours = read_cam(gt_run / "cams" / f"{vid}_cam.txt")
+        back = read_cam(tmp_path / "back" / "cams" / f"{by_name[name]:08d}_cam.txt")
+        np.testing.assert_allclose(back.intrinsic, ours.intrinsic, atol=1e-6)
+        np.testing.assert_allclose(back.extrinsic, ours.extrinsic, atol=1e-6)
+
+
+def test_scene_names_refuse_a_run_of_another_scene(gt_run, synth_scene, tmp_path):
+    from supermvs_deploy.colmap_export import scene_names
+
+    assert scene_names(synth_scene, gt_run) == {}  # the run's own scene
+    other = tmp_path / "other"
+    shutil.copytree(synth_scene / "cams", other / "cams")
+    cam = sorted((other / "cams").iterdir())[1]
+    lines = cam.read_text().splitlines()
+    lines[1] = " ".join(str(float(x) + (0.5 if i == 3 else 0)) for i, x in enumerate(lines[1].split()))
+    cam.write_text("\n".join(lines) + "\n")
+    with pytest.raises(SceneError, match=f"{cam.name}: the camera's pose is not that of .*another scene"):
+        scene_names(other, gt_run)
+
+
+def test_names_that_differ_only_in_the_suffix_are_named(gt_run, synth_scene, tmp_path):
+    ids = sorted(read_scene(synth_scene).ids)
+    names = {vid: f"v{vid}.jpg" for vid in ids}
+    names[ids[1]] = f"v{ids[0]}.png"
+    with pytest.raises(SceneError, match=f"views {ids[0]} and {ids[1]} would both be v{ids[0]}.png"):
+        export_colmap(gt_run, tmp_path / "ws", names=names, progress=False)
+    assert not (tmp_path / "ws").exists()

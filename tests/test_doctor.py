@@ -28,6 +28,13 @@ def test_report_states_the_default_engine_and_precision():
     assert f"supermvs-deploy {rep['supermvs-deploy']}" in text
     assert f"supermvs-infer would run: engine {d['engine']}, precision {d['precision']}" in text
     assert rep["onnxruntime"]["installed"] and "CPUExecutionProvider" in rep["onnxruntime"]["providers"]
+    from importlib.metadata import PackageNotFoundError, version
+
+    for extra, package in (("colmap", "pycolmap"), ("ray", "ray")):  # the extras' versions, or how to get them
+        try:
+            assert f"{package}: {version(package)}" in text
+        except PackageNotFoundError:
+            assert f"supermvs-deploy[{extra}]" in rep[package]
 
 
 def test_doctor_command_does_not_import_torch():

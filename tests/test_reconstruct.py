@@ -309,3 +309,13 @@ def test_photos_added_or_removed_run_sfm_again(tmp_path, sfm_workspace, photos):
     assert _same_photos(rec, folder)
     (folder / "new.jpg").symlink_to(sorted(photos.iterdir())[0])  # one added
     assert not _same_photos(rec, folder)
+
+
+def test_photo_names_a_dense_export_would_merge_stop_it_before_sfm(tmp_path):
+    (tmp_path / "photos").mkdir()
+    for name in ("v0.jpg", "v0.png", "v1.jpg"):
+        (tmp_path / "photos" / name).write_bytes(b"x")
+    with pytest.raises(SceneError, match=r"v0.png: and v0.jpg would both be v0.png in the --colmap-dense"):
+        reconstruct(tmp_path / "photos", tmp_path / "ws", ReconstructOptions(colmap_dense=True), progress=False,
+                    warn=lambda m: None)
+    assert not (tmp_path / "ws").exists()
