@@ -49,6 +49,7 @@ from .fusion import CHECK_BLOCK, ViewMaps, mask_to_pixels, source_checks
 MAX_DIFF = 0.1  # a source counts where its depth is within this share of the reference's
 SOURCES = 6     # the pair list's first 6: as good as 10 on the held-out scenes after 2 rounds, 0.75x the time
 ROUNDS = 2
+MAX_ROUNDS = 10  # rounds beyond 2 add little (docs/EXPERIMENTS.md), each costs as much as the first
 WINDOWS = (1, 3, 5, 7, 9, 11, 13, 15)
 WINDOW = 11      # gated (see the module's docstring); wider measured about the same on the held-out scenes
 BASE_WINDOW = 5  # the plain median a wider window is gated around
@@ -65,8 +66,8 @@ class ConsensusOptions:
     def validate(self) -> "ConsensusOptions":
         if self.sources is not None and self.sources < 0:
             raise OptionsError(f"consensus sources: 0 (none) or more, got {self.sources}")
-        if self.rounds < 1:
-            raise OptionsError(f"consensus rounds (--consensus-rounds): 1 or more, got {self.rounds}")
+        if not 1 <= self.rounds <= MAX_ROUNDS:  # a typo's million rounds would run for days
+            raise OptionsError(f"consensus rounds (--consensus-rounds): 1 to {MAX_ROUNDS}, got {self.rounds}")
         if self.window not in WINDOWS:
             raise OptionsError(f"consensus window (--consensus-window): one of {', '.join(map(str, WINDOWS))}, "
                                f"got {self.window}")

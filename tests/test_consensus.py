@@ -204,7 +204,8 @@ def test_options_validate():
     ConsensusOptions(sources=0).validate()
     for kwargs, field in (({"sources": -1}, "sources"), ({"max_diff": 0.0}, "max_diff"),
                           ({"max_diff": float("nan")}, "max_diff"), ({"max_diff": float("inf")}, "max_diff"),
-                          ({"rounds": 0}, "--consensus-rounds"), ({"window": 2}, "--consensus-window"),
+                          ({"rounds": 0}, "--consensus-rounds"), ({"rounds": 11}, "1 to 10, got 11"),
+                          ({"window": 2}, "--consensus-window"),
                           ({"window": 0}, "--consensus-window"), ({"window": 17}, "--consensus-window")):
         with pytest.raises(OptionsError, match=field):
             ConsensusOptions(**kwargs).validate()
