@@ -265,7 +265,7 @@ def eval_cmd(pred, gt, tau, max_dist, down_sample, json_path, dtu_root, scan):
     from supermvs_deploy.evaluate import EvalOptions, evaluate_clouds, evaluate_dtu, format_cloud_metrics
     from supermvs_deploy.formats import check_output_file, write_json_atomic
 
-    check_output_file(json_path)
+    check_output_file(json_path, reads=(pred, gt, dtu_root), reader="supermvs-eval")
     if scan is not None and dtu_root is None:
         raise click.UsageError("--scan: only with --dtu-root")
     if dtu_root is not None:
@@ -291,10 +291,13 @@ def eval_cmd(pred, gt, tau, max_dist, down_sample, json_path, dtu_root, scan):
               help="The run's maps to score: depth (after the consensus) or network_depth (the network's own).")
 def eval_depth_cmd(run_dir, scene_dir, conf, json_path, depth_dir):
     """Depth maps of a run against a scene's depth_gt/ (as shares of each view's depth range)."""
+    from pathlib import Path
+
     from supermvs_deploy.demo import depth_errors, format_depth_errors
     from supermvs_deploy.formats import check_output_file, write_json_atomic
 
-    check_output_file(json_path)
+    check_output_file(json_path, reader="eval-depth", reads=[Path(run_dir) / d for d in (depth_dir, "confidence", "cams")]
+                      + [Path(scene_dir) / d for d in ("depth_gt", "cams", "images")])
     res = depth_errors(run_dir, scene_dir, conf_thresh=conf, depth_dir=depth_dir)
     click.echo(format_depth_errors(res, conf))
     if json_path:
@@ -614,11 +617,12 @@ def report_cmd(run_dir, out, scene_dir, cloud, eval_json, max_points):
     """One self-contained HTML page of a run: summary, gallery, error figures, a 3D viewer of the cloud."""
     from pathlib import Path
 
-    from supermvs_deploy.formats import read_json_object
+    from supermvs_deploy.formats import check_output_file, read_json_object
     from supermvs_deploy.report import ReportOptions, build_report
 
-    cloud_eval = read_json_object(eval_json) if eval_json else None
     out = out or str(Path(run_dir) / "report.html")
+    check_output_file(out, reads=(eval_json,), reader="the report")  # the run's own inputs: build_report
+    cloud_eval = read_json_object(eval_json) if eval_json else None
     info = build_report(run_dir, out, scene_dir=scene_dir, cloud_path=cloud, cloud_eval=cloud_eval,
                         options=ReportOptions(max_points=max_points), progress=True)
     click.echo(f"wrote {info.path}: {info.views} views, {info.points_shown:,} of {info.points_total:,} points, "

@@ -77,7 +77,10 @@ def read_checkpoint(path) -> tuple[ModelConfig, dict, dict]:
     except pickle.UnpicklingError as exc:
         raise _refusal(path, exc) from None
     except (RuntimeError, EOFError, zipfile.BadZipFile, ValueError, OSError, AttributeError, KeyError) as exc:
-        raise CheckpointError(f"{path}: unreadable checkpoint ({type(exc).__name__}: "
+        # a zip archive cut short has no central directory: torch reports an OSError or a RuntimeError
+        whole = head != b"PK" or zipfile.is_zipfile(path)
+        raise CheckpointError(f"{path}: unreadable checkpoint ({'' if whole else 'truncated or damaged: '}"
+                              f"{type(exc).__name__}: "
                               f"{str(exc).strip().splitlines()[0][:160] if str(exc).strip() else 'no detail'})") from None
     if not isinstance(obj, dict):
         raise CheckpointError(f"{path}: expected a dict, found {type(obj).__name__}")

@@ -114,6 +114,9 @@ class ModelConfig:
         unknown = sorted(set(data) - known)
         if unknown:
             raise OptionsError(f"model configuration: unknown field(s) {', '.join(unknown)}")
+        for f in fields(cls):  # a string would pass as a sequence of its characters
+            if isinstance(f.default, tuple) and f.name in data and not isinstance(data[f.name], list):
+                raise OptionsError(f"model configuration: {f.name}: expected a list, got {data[f.name]!r}")
         kw = {k: tuple(v) if isinstance(v, list) else v for k, v in data.items()}
         try:
             return cls(**kw).validate()

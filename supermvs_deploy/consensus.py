@@ -65,7 +65,7 @@ class ConsensusOptions:
 
     def validate(self) -> "ConsensusOptions":
         if self.sources is not None and self.sources < 0:
-            raise OptionsError(f"consensus sources: 0 (none) or more, got {self.sources}")
+            raise OptionsError(f"consensus sources (--consensus-sources): 0 (none) or more, got {self.sources}")
         if not 1 <= self.rounds <= MAX_ROUNDS:  # a typo's million rounds would run for days
             raise OptionsError(f"consensus rounds (--consensus-rounds): 1 to {MAX_ROUNDS}, got {self.rounds}")
         if self.window not in WINDOWS:

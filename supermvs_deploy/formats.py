@@ -42,13 +42,46 @@ def write_fault(path, exc: OSError) -> str:
     return blocked or f"cannot write: {exc.strerror or exc}"
 
 
-def check_output_file(*paths):
-    """Refuse (:class:`SceneError`) an output file (None: not asked for) whose folder is blocked by
-    a file, before the work that fills it (figures printed, then no file, otherwise)."""
+def check_not_an_input(path, reads, reader: str = "this command"):
+    """Refuse (:class:`SceneError`) an output ``path`` that is, or lies in, one of the files and
+    folders ``reads`` (None entries skipped)."""
+    where = Path(path).resolve()
+    among = next((r for r in (Path(r).resolve() for r in reads if r) if where == r or r in where.parents), None)
+    if among is not None:
+        raise SceneError(path, f"is among what {reader} reads ({among}): choose another output")
+
+
+def check_output_file(*paths, reads=(), reader: str = "this command"):
+    """Refuse (:class:`SceneError`) an output file (None: not asked for) before the work that fills
+    it (figures printed, then no file, otherwise): one whose folder is blocked by a file, is not
+    writable (probed with a temporary file in the nearest existing folder), or is, or lies in, one
+    of the files and folders the command ``reads`` (a figure written over a depth map or the cloud)."""
     for path in filter(None, paths):
         blocked = _blocked(path)
         if blocked:
             raise SceneError(path, blocked)
+        where = Path(path).resolve()
+        if where.is_dir():
+            raise SceneError(path, "is a folder, not a file")
+        check_not_an_input(path, reads, reader)
+        check_writable(path)
+
+
+def check_writable(path):
+    """Refuse (:class:`SceneError`) an output ``path`` (file or folder) where nothing can be written:
+    a folder on its way is a file, or a temporary file cannot be made (it is removed again) in
+    ``path`` itself where it is a folder, else the nearest folder on its way."""
+    blocked = _blocked(path)
+    if blocked:
+        raise SceneError(path, blocked)
+    where = Path(path).resolve()
+    folder = next(f for f in (where, *where.parents) if f.is_dir())
+    try:
+        fd, probe = tempfile.mkstemp(prefix=".probe.", dir=folder)
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as exc:
+        raise SceneError(path, write_fault(path, exc)) from None
 
 
 @contextlib.contextmanager

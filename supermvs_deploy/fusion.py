@@ -43,7 +43,8 @@ from pathlib import Path
 import numpy as np
 
 from .errors import OptionsError, SceneError
-from .formats import atomic_dir, atomic_path, check_replaceable, read_depth_pfm, read_pfm_like, write_json_atomic
+from .formats import (atomic_dir, atomic_path, check_not_an_input, check_output_file, check_replaceable, read_depth_pfm,
+                      read_pfm_like, write_json_atomic)
 from .geometry import points_to_voxel_ids
 from .scene import find_image, read_cam, read_image_u8, read_pair, write_image
 from .support_plane import PlaneOptions, cloud_to_support_plane, fit_sample, points_above_plane, ring_refusal
@@ -94,8 +95,8 @@ class FuseOptions:
             raise OptionsError(f"method: expected one of {METHODS}, got {self.method!r}")
         if self.voxel is not None and not 0 < self.voxel < math.inf:
             raise OptionsError(f"voxel: must be positive and finite, got {self.voxel}")
-        if self.outlier_std is not None and not self.outlier_std > 0:
-            raise OptionsError(f"outlier_std: must be positive, got {self.outlier_std}")
+        if self.outlier_std is not None and not 0 < self.outlier_std < math.inf:  # inf would keep every point, slowly
+            raise OptionsError(f"outlier_std: must be positive and finite, got {self.outlier_std}")
         if not 0 <= self.consensus_refine < 1:  # NaN too
             raise OptionsError(f"consensus_refine: a share in [0, 1), got {self.consensus_refine}")
         if self.num_sources < 1:
@@ -106,7 +107,7 @@ class FuseOptions:
             self.support_plane.validate()
         if self.min_views > self.num_sources + 1:
             raise OptionsError(f"min_views: {self.min_views} views cannot agree where {self.num_sources} sources "
-                               "are checked (num_sources)")
+                               "are checked (--num-sources)")
         return self
 
 
@@ -384,15 +385,11 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
 def _check_outputs(run_dir: Path, opts: FuseOptions, out_ply):
     """Refuse (:class:`SceneError`) a cloud or masks folder among the files fusion reads (a cloud
     written over a cam file, masks over the run's images), before any work."""
-    read = [(run_dir / d).resolve() for d in ("cams", "images", "confidence", NETWORK_DEPTH_DIR, "depth",
-                                               opts.depth_dir)]
-    for target in filter(None, (out_ply, opts.mask_dir)):
-        where = Path(target).resolve()
-        folder = next((f for f in read if where == f or f in where.parents), None)
-        if folder is not None or where == (run_dir / "pair.txt").resolve():
-            raise SceneError(target, f"is among what fusion reads ({folder or run_dir / 'pair.txt'}): "
-                                     f"choose another output")
+    reads = [run_dir / "pair.txt", *(run_dir / d for d in ("cams", "images", "confidence", NETWORK_DEPTH_DIR,
+                                                          "depth", opts.depth_dir))]
+    check_output_file(out_ply, reads=reads, reader="fusion")
     if opts.mask_dir is not None:
+        check_not_an_input(opts.mask_dir, reads, "fusion")
         check_replaceable(opts.mask_dir, MASKS_MARKER)  # a folder of the user's is never replaced
         masks, cloud = Path(opts.mask_dir).resolve(), Path(out_ply).resolve()
         if cloud == masks or masks in cloud.parents:  # the folder is replaced whole after the cloud is written

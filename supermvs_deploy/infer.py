@@ -57,8 +57,8 @@ import numpy as np
 
 from .consensus import ConsensusOptions, depth_to_consensus
 from .errors import OptionsError, SceneError, SupermvsError
-from .formats import (finished_files, folder_lock, pfm_is_whole, read_json_object, remove_stale_temporaries,
-                      write_json_atomic, write_pfm)
+from .formats import (check_not_an_input, check_writable, finished_files, folder_lock, pfm_is_whole, read_json_object,
+                      remove_stale_temporaries, write_json_atomic, write_pfm)
 from .fusion import NETWORK_DEPTH_DIR, FuseOptions, RunMaps
 from .memory import peak_rss_mb
 from .prepare import network_size, prepare_view, prepared_camera, stage_projections
@@ -488,12 +488,19 @@ def check_run_folder(scene_dir, out: Path):
     if out.exists() and out.resolve() == Path(scene_dir).resolve():
         raise SceneError(out, "is the scene itself: a run writes its own images/, cams/ and pair.txt; "
                               "choose another output")
+    scene = Path(scene_dir)
+    check_not_an_input(out, [scene / d for d in ("images", "cams", "pair.txt", "depth_gt", "masks")], "inference")
     if ((out / "images").is_dir() and (out / "cams").is_dir()
             and not any((out / name).exists() for name in RUN_SIGNS)):
         raise SceneError(out, "holds a scene (images/, cams/) and nothing of a run: choose another output")
+    if out.is_dir() and not any((out / name).exists() for name in RUN_SIGNS) and any(out.iterdir()):
+        shown = sorted(p.name for p in out.iterdir())
+        raise SceneError(out, f"holds {shown[0]!r}{f' and {len(shown) - 1} more' if len(shown) > 1 else ''} and "
+                              "nothing of a run: choose another output (or an empty or new folder)")
     for d in RUN_FOLDERS:  # found only when the first file is written there, after the network's work
         if (out / d).exists() and not (out / d).is_dir():
             raise SceneError(out / d, "is a file where the run writes a folder; choose another output")
+    check_writable(out)  # before the model loads (a folder under /proc, or read-only)
 
 
 def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print, model_info: dict | None = None) -> ScenePlan:

@@ -28,8 +28,8 @@ from pathlib import Path
 import numpy as np
 
 from .errors import OptionsError, SceneError
-from .formats import (finished_files, json_text, read_depth_pfm, read_json_object, read_pfm_like, read_ply,
-                      write_text_atomic)
+from .formats import (check_output_file, finished_files, json_text, read_depth_pfm, read_json_object, read_pfm_like,
+                      read_ply, write_text_atomic)
 from .scene import find_image, read_cam, read_image_u8
 
 ASSETS = Path(__file__).parent / "report_assets"
@@ -232,6 +232,12 @@ def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval:
     run_json = run_dir / "run.json"
     if not run_json.is_file():
         raise SceneError(run_json, "missing file (not a supermvs-infer run folder?)")
+    if cloud_path is None:
+        cloud_path = next((c for c in (run_dir / "fused.ply", run_dir.parent / "fused.ply") if c.is_file()), None)
+    scene_reads = [scene_dir / d for d in ("cams", "images", "depth_gt", "gt.ply")] if scene_dir is not None else []
+    check_output_file(out_path, reader="the report", reads=[
+        run_json, run_dir / "pair.txt", cloud_path, *scene_reads,
+        *(run_dir / d for d in ("cams", "images", "confidence", "depth", "network_depth", "preview"))])
     run = read_json_object(run_json)
     stems = [p.stem for p in finished_files(run_dir / "depth", "*.pfm")]
     if not stems:
@@ -262,11 +268,6 @@ def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval:
 
         errors = error_figures(pixel_errors(run_dir, scene_dir))
 
-    if cloud_path is None:
-        for cand in (run_dir / "fused.ply", run_dir.parent / "fused.ply"):
-            if cand.is_file():
-                cloud_path = cand
-                break
     viewer = _viewer_data(cloud_path, cams, sizes, opts)
 
     page = _page(run, run_dir, units, cards, errors, cloud_eval, viewer, cloud_path)

@@ -269,18 +269,21 @@ def read_pair(path, warn=print) -> dict[int, list[tuple[int, float]]]:
         if m < 0:
             raise SceneError(path, f"negative source count for view {ref}")
         srcs, seen = [], set()
-        for _ in range(m):
-            src = take(int, f"a source id of view {ref}")
-            score = take(float, f"a score of view {ref}")
-            if not 0 <= src < n:
-                raise SceneError(path, f"source id {src} of view {ref} out of range 0..{n - 1}")
-            if src == ref:
-                dropped_self += 1
-                continue
-            if src in seen:  # it would count twice in the map's variance
-                raise SceneError(path, f"source {src} listed twice for view {ref}")
-            seen.add(src)
-            srcs.append((src, score))
+        try:
+            for _ in range(m):
+                src = take(int, f"a source id of view {ref}")
+                score = take(float, f"a score of view {ref}")
+                if not 0 <= src < n:
+                    raise SceneError(path, f"source id {src} of view {ref} out of range 0..{n - 1}")
+                if src == ref:
+                    dropped_self += 1
+                    continue
+                if src in seen:  # it would count twice in the map's variance
+                    raise SceneError(path, f"source {src} listed twice for view {ref}")
+                seen.add(src)
+                srcs.append((src, score))
+        except SceneError as exc:  # a count larger than the pairs listed reads on into the next view's line
+            raise SceneError(path, f"{exc.fault} (view {ref} gives {m} sources: are {m} id-score pairs listed?)") from None
         if any(score > 0 for _, score in srcs):
             dropped_zero += sum(score <= 0 for _, score in srcs)
             srcs = [(s, score) for s, score in srcs if score > 0]

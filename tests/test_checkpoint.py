@@ -123,7 +123,7 @@ def test_garbage_and_missing(tmp_path):
         read_checkpoint(tmp_path / "empty.pt")
     torch.save({"state_dict": {}}, tmp_path / "cut.pt")
     (tmp_path / "cut.pt").write_bytes((tmp_path / "cut.pt").read_bytes()[:200])
-    with pytest.raises(CheckpointError, match="cut.pt: unreadable checkpoint"):
+    with pytest.raises(CheckpointError, match="cut.pt: unreadable checkpoint \\(truncated or damaged: "):
         read_checkpoint(tmp_path / "cut.pt")
     with pytest.raises(CheckpointError, match="not found"):
         read_checkpoint(tmp_path / "none.pt")

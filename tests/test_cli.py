@@ -232,3 +232,20 @@ def test_opencv_adds_no_lines_of_its_own_about_a_damaged_image(tmp_path):
     proc = subprocess.run([sys.executable, "-c", code, str(tmp_path / "a.png")], capture_output=True, text=True,
                           env={k: v for k, v in os.environ.items() if k != "OPENCV_LOG_LEVEL"})
     assert proc.stderr.strip().count("\n") == 0 and "a.png" in proc.stderr, proc.stderr
+
+
+def test_a_figure_file_over_an_input_is_refused_before_the_work(tmp_path):
+    """report --out the run's cloud, eval --json the cloud it scores, eval-depth --json a depth map:
+    each wrote over its input (the cloud became HTML)."""
+    run, scene = tmp_path / "run", tmp_path / "scene"
+    (run / "depth").mkdir(parents=True)
+    (scene / "depth_gt").mkdir(parents=True)
+    (run / "run.json").write_text("{}")
+    for name in ("fused.ply", "depth/00000000.pfm"):
+        (run / name).write_text("keep")
+    (scene / "gt.ply").write_text("keep")
+    for args in (["report", str(run), "--out", str(run / "fused.ply")],
+                 ["eval", str(run / "fused.ply"), str(scene / "gt.ply"), "--json", str(run / "fused.ply")],
+                 ["eval-depth", str(run), str(scene), "--json", str(run / "depth" / "00000000.pfm")]):
+        _one_line_error(CliRunner().invoke(cli, args), "is among what")
+    assert (run / "fused.ply").read_text() == (run / "depth" / "00000000.pfm").read_text() == "keep"

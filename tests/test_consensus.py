@@ -202,7 +202,7 @@ def test_median_of_candidates():
 def test_options_validate():
     ConsensusOptions().validate()
     ConsensusOptions(sources=0).validate()
-    for kwargs, field in (({"sources": -1}, "sources"), ({"max_diff": 0.0}, "max_diff"),
+    for kwargs, field in (({"sources": -1}, "--consensus-sources"), ({"max_diff": 0.0}, "max_diff"),
                           ({"max_diff": float("nan")}, "max_diff"), ({"max_diff": float("inf")}, "max_diff"),
                           ({"rounds": 0}, "--consensus-rounds"), ({"rounds": 11}, "1 to 10, got 11"),
                           ({"window": 2}, "--consensus-window"),

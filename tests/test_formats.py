@@ -1,4 +1,6 @@
 import json
+import os
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -202,3 +204,32 @@ def test_a_killed_folder_writer_leaves_nothing_the_next_writer_keeps(tmp_path):
         (tmp_path / other).mkdir()
         os.utime(tmp_path / other, (time.time() - 120,) * 2)
     assert remove_stale_dirs(out) == 0
+
+
+def test_an_output_file_is_checked_before_the_work(tmp_path):
+    """A figure file over an input (the cloud it scores, a depth map), in an input folder, on a folder
+    that cannot be written, or that is a folder: refused before the work, nothing written."""
+    from supermvs_deploy.formats import check_output_file
+
+    (tmp_path / "run" / "depth").mkdir(parents=True)
+    cloud = tmp_path / "run" / "fused.ply"
+    cloud.write_text("ply")
+    reads = (cloud, tmp_path / "run" / "depth", None)
+    for out, fault in ((cloud, "is among what eval reads"), (tmp_path / "run" / "depth" / "0.pfm", "is among what"),
+                       (tmp_path / "run", "is a folder, not a file"), (cloud / "x.json", "is a file, not a folder")):
+        with pytest.raises(SceneError, match=fault):
+            check_output_file(out, reads=reads, reader="eval")
+    check_output_file(tmp_path / "run" / "metrics.json", tmp_path / "new" / "deeper" / "m.json", None, reads=reads)
+    ro = tmp_path / "ro"
+    ro.mkdir()
+    ro.chmod(0o500)
+    try:
+        if not os.access(ro, os.W_OK):  # root writes anywhere: /proc stands in below
+            with pytest.raises(SceneError, match="cannot write"):
+                check_output_file(ro / "m.json")
+    finally:
+        ro.chmod(0o700)
+    if Path("/proc/self").is_dir():
+        with pytest.raises(SceneError, match="cannot write"):
+            check_output_file(Path("/proc/m.json"))
+    assert cloud.read_text() == "ply" and sorted(p.name for p in tmp_path.iterdir()) == ["ro", "run"]

@@ -192,8 +192,9 @@ def test_masks_folder_is_whole_or_as_it_was(synth_scene, tmp_path):
     with pytest.raises(SceneError, match="mine: exists and was not written by this step"):
         fuse(run, tmp_path / "c.ply", FuseOptions(mask_dir=mine))
     assert [p.name for p in mine.iterdir()] == ["notes.txt"] and not (tmp_path / "c.ply").exists()
-    for out in (masks / "cloud.ply", masks / "sub" / "cloud.ply", masks):  # replaced with the folder: refused
-        with pytest.raises(SceneError, match="lies in the --masks folder"):
+    for out, fault in ((masks / "cloud.ply", "lies in the --masks folder"), (masks / "sub" / "cloud.ply", "lies in the"),
+                       (masks, "is a folder, not a file")):  # replaced with the folder: refused
+        with pytest.raises(SceneError, match=fault):
             fuse(run, out, FuseOptions(mask_dir=masks))
     assert {p.name: p.read_bytes() for p in masks.iterdir()} == first
 
@@ -271,9 +272,11 @@ def test_options_validate():
         FuseOptions(min_views=0).validate()
     with pytest.raises(OptionsError, match="min_views: 5 views cannot agree where 3 sources are checked"):
         FuseOptions(min_views=5, num_sources=3).validate()
-    for field in ("pixel_thresh", "depth_thresh"):
+    for field in ("pixel_thresh", "depth_thresh", "outlier_std"):
         with pytest.raises(OptionsError, match=f"{field}: must be positive and finite"):
             FuseOptions(**{field: float("inf")}).validate()
+    with pytest.raises(OptionsError, match=r"sources are checked \(--num-sources\)"):
+        FuseOptions(min_views=5, num_sources=3).validate()
 
 
 def test_more_views_to_agree_than_any_pair_list_has_is_one_error(synth_scene, tmp_path):

@@ -619,6 +619,19 @@ def test_the_scene_itself_or_another_scene_is_refused_as_the_output(exported, sy
     for d in ("images", "cams", "confidence"):
         (old / d).mkdir(parents=True)
     check_run_folder(scene, old)  # resumable, not a scene
+    for out, fault in ((scene / "images", "is among what inference reads"),
+                       (scene / "cams" / "run", "is among what inference reads")):  # a run among the scene's files
+        with pytest.raises(SceneError, match=fault):
+            check_run_folder(scene, out)
+    check_run_folder(scene, scene / "run")  # a folder of its own inside the scene: nothing of the scene's is written
+    mine = tmp_path / "mine"
+    mine.mkdir()
+    (mine / "notes.txt").write_text("keep")
+    with pytest.raises(SceneError, match="holds 'notes.txt' and nothing of a run"):
+        check_run_folder(scene, mine)
+    check_run_folder(scene, tmp_path / "empty")  # new, or empty: a run starts there
+    (tmp_path / "empty").mkdir()
+    check_run_folder(scene, tmp_path / "empty")
 
 
 def test_a_full_disk_is_one_line_naming_the_file(exported, synth_scene, tmp_path):

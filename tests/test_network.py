@@ -43,6 +43,8 @@ def test_default_config_is_the_papers():
     changed = ModelConfig(regression_window=(2, 0, 0, 0), initial_spacing="log_depth", later_spacing="log_depth",
                           min_seen_sources=(1, 1, 0, 0))
     assert ModelConfig.from_dict(changed.to_dict()) == changed
+    with pytest.raises(OptionsError, match="feature_channels: expected a list, got 'abc'"):  # not 3 characters
+        ModelConfig.from_dict({**cfg.to_dict(), "feature_channels": "abc"})
 
 
 def test_uniform_ablation_has_no_samplenet():

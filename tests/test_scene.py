@@ -80,6 +80,8 @@ def test_pair_round_trip(tmp_path):
     ("2\n0\n1 1 abc\n1\n1 0 1\n", "expected a score"),
     ("2\n0\n1 1 1.0\n0\n1 1 1\n", "listed twice"),
     ("3\n0\n2 1 1.0 1 0.5\n1\n1 0 1\n2\n1 0 1\n", "source 1 listed twice for view 0"),
+    # a count above the pairs listed reads on into the next view's line: the count is the suspect
+    ("3\n0\n4 1 9.0 2 5.0\n1\n1 0 9.0\n2\n1 0 5.0\n", r"view 0 gives 4 sources: are 4 id-score pairs listed\?"),
     ("", "ends early"),
 ])
 def test_pair_malformed(tmp_path, text, fault):
