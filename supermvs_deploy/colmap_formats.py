@@ -291,8 +291,10 @@ def _image(path, iid, q, t, cid, name, xys, pids, images) -> ColmapImage:
     q, t = np.asarray(q, np.float64), np.asarray(t, np.float64)
     _finite(path, np.concatenate([q, t]), f"image {iid} ({name}) pose")
     _finite(path, xys, f"image {iid} ({name}) keypoints")
-    if not 0.5 < np.linalg.norm(q) < 2.0:  # a unit quaternion, give or take rounding in text files
-        raise FormatError(path, f"image {iid} ({name}): rotation quaternion of norm {np.linalg.norm(q):g}")
+    with np.errstate(over="ignore"):  # a finite 1e200 overflows to a norm of inf: refused all the same
+        norm = float(np.linalg.norm(q))
+    if not 0.5 < norm < 2.0:  # a unit quaternion, give or take rounding in text files
+        raise FormatError(path, f"image {iid} ({name}): rotation quaternion of norm {norm:g}")
     check_image_name(path, name, f"image {iid}")
     return ColmapImage(int(iid), q, t, int(cid), name, xys.astype(np.float64), pids.astype(np.int64))
 
