@@ -31,7 +31,7 @@ import numpy as np
 import torch
 
 from supermvs_deploy.errors import ModelContractError, OptionsError
-from supermvs_deploy.formats import atomic_dir, check_output_file, check_replaceable, json_text
+from supermvs_deploy.formats import atomic_dir, check_replaceable, check_writable, json_text
 from supermvs_deploy.manifest import FORMAT, VERSION, contracts, sha256
 from supermvs_deploy.prepare import synthetic_rig
 from supermvs_deploy.runner import run_chain
@@ -138,7 +138,7 @@ def export_model(checkpoint, out_dir, opset: int = DEFAULT_OPSET, sampler: str =
     import onnxruntime as ort
 
     out_dir = Path(out_dir)
-    check_output_file(out_dir)  # before the work: a file where a folder of the path should be
+    check_writable(out_dir)  # before the work: a file where a folder of the path should be, or no write access
     check_replaceable(out_dir, "manifest.json")  # and a user's unrelated folder, refused, not replaced
     if sampler not in MIN_OPSET:
         raise OptionsError(f"sampler: expected one of {', '.join(MIN_OPSET)}, got {sampler!r}")
