@@ -138,7 +138,7 @@ def export_model(checkpoint, out_dir, opset: int = DEFAULT_OPSET, sampler: str =
     import onnxruntime as ort
 
     out_dir = Path(out_dir)
-    check_writable(out_dir)  # before the work: a file where a folder of the path should be, or no write access
+    check_writable(out_dir, whole=True)  # before the work: a file where a folder of the path should be, or no write access
     check_replaceable(out_dir, "manifest.json")  # and a user's unrelated folder, refused, not replaced
     if sampler not in MIN_OPSET:
         raise OptionsError(f"sampler: expected one of {', '.join(MIN_OPSET)}, got {sampler!r}")

@@ -108,6 +108,19 @@ def _export_name(vid: int, names: dict[int, str]) -> str:
     return str(PurePosixPath(name).with_suffix(".png")) if name else f"{vid:08d}.png"
 
 
+def check_export_names(where, vids, names: dict[int, str]) -> None:
+    """Refuse (:class:`SceneError` naming ``where``) two of the views ``vids`` whose export names
+    (:func:`_export_name`) would be one: COLMAP names that differ only in the suffix."""
+    seen = {}
+    for vid in sorted(vids):
+        name = _export_name(vid, names)
+        if name in seen:
+            first = seen[name]
+            raise SceneError(where, f"views {first} and {vid} would both be {name} in COLMAP (their names "
+                                    f"{names.get(first, name)!r} and {names.get(vid, name)!r} differ only in the suffix)")
+        seen[name] = vid
+
+
 def depth_maps_to_points(maps: dict, pairs: dict, per_view: int) -> tuple[ColmapPoints, dict]:
     """Sparse 3D points sampled from depth maps, for a COLMAP model.
 
@@ -182,12 +195,7 @@ def export_colmap(run_dir, out_dir, opts: ExportOptions | None = None, names: di
         if image is None:
             raise SceneError(run / "images" / f"{vid:08d}.png", "missing image")
         views[vid] = (depth, image, read_cam(run / "cams" / f"{vid:08d}_cam.txt"), _export_name(vid, names))
-    seen = {}
-    for vid, view in sorted(views.items()):
-        if view[3] in seen:
-            raise SceneError(run, f"views {seen[view[3]]} and {vid} would both be {view[3]} in COLMAP (their names "
-                                  f"{names.get(seen[view[3]])!r} and {names.get(vid)!r} differ only in the suffix)")
-        seen[view[3]] = vid
+    check_export_names(run, views, names)
     has_conf = (run / "confidence").is_dir()
     report = ExportReport(out=out)
     with atomic_dir(out, MARKER) as tmp:

@@ -233,7 +233,7 @@ def import_colmap(model_dir, images_dir, out_dir, opts: ImportOptions | None = N
     distorted = {im.name: model.cameras[im.camera_id] for im in model.images.values()} if opts.masks else None
     report = ImportReport(out=out)
     # a dense workspace of our export carries our pixel centres (as COLMAP's MVS reads them), not SfM's
-    offset = 0.0 if (model_dir.parent / EXPORT_MARKER).is_file() else 0.5
+    offset = 0.0 if (model_dir.resolve().parent / EXPORT_MARKER).is_file() else 0.5  # resolved: "." has no parent
     record = {"model": str(model_dir), "images": str(images_dir), "options": asdict(opts), "pixel_offset": offset}
     out.parent.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix=f".{out.name}.", suffix=".undistort", dir=out.parent))

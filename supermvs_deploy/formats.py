@@ -42,13 +42,31 @@ def write_fault(path, exc: OSError) -> str:
     return blocked or f"cannot write: {exc.strerror or exc}"
 
 
+def _output_path(path) -> Path:
+    """``path`` absolute, its folders resolved but not a link at its end: an atomic write replaces
+    such a link in its own folder, never writing through it."""
+    return Path(path).parent.resolve() / Path(path).name
+
+
 def check_not_an_input(path, reads, reader: str = "this command"):
     """Refuse (:class:`SceneError`) an output ``path`` that is, or lies in, one of the files and
     folders ``reads`` (None entries skipped)."""
-    where = Path(path).resolve()
+    where = _output_path(path)
     among = next((r for r in (Path(r).resolve() for r in reads if r) if where == r or r in where.parents), None)
     if among is not None:
         raise SceneError(path, f"is among what {reader} reads ({among}): choose another output")
+
+
+def check_made_here(folder, marks, what: str):
+    """Refuse (:class:`SceneError`) an existing ``folder`` that holds something (hidden entries
+    aside) but none of ``marks``, the names a ``what`` has: the user's files, not an earlier output."""
+    folder = Path(folder)
+    if not folder.is_dir() or any((folder / m).exists() for m in marks):
+        return
+    shown = sorted(p.name for p in folder.iterdir() if not p.name.startswith("."))
+    if shown:
+        raise SceneError(folder, f"holds {shown[0]!r}{f' and {len(shown) - 1} more' if len(shown) > 1 else ''} "
+                                 f"and nothing of {what}: choose another output (or an empty or new folder)")
 
 
 def check_output_file(*paths, reads=(), reader: str = "this command"):
@@ -60,22 +78,22 @@ def check_output_file(*paths, reads=(), reader: str = "this command"):
         blocked = _blocked(path)
         if blocked:
             raise SceneError(path, blocked)
-        where = Path(path).resolve()
-        if where.is_dir():
+        if _output_path(path).is_dir():
             raise SceneError(path, "is a folder, not a file")
         check_not_an_input(path, reads, reader)
         check_writable(path)
 
 
-def check_writable(path):
+def check_writable(path, whole: bool = False):
     """Refuse (:class:`SceneError`) an output ``path`` (file or folder) where nothing can be written:
     a folder on its way is a file, or a temporary file cannot be made (it is removed again) in
-    ``path`` itself where it is a folder, else the nearest folder on its way."""
+    ``path`` itself where it is a folder written into, else the nearest folder on its way (``whole``:
+    a folder replaced whole, written beside it and renamed, as :func:`atomic_dir` does)."""
     blocked = _blocked(path)
     if blocked:
         raise SceneError(path, blocked)
-    where = Path(path).resolve()
-    folder = next(f for f in (where, *where.parents) if f.is_dir())
+    where = _output_path(path)
+    folder = next(f for f in ((() if whole else (where,)) + tuple(where.parents)) if f.is_dir() and not f.is_symlink())
     try:
         fd, probe = tempfile.mkstemp(prefix=".probe.", dir=folder)
         os.close(fd)

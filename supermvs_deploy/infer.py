@@ -57,8 +57,8 @@ import numpy as np
 
 from .consensus import ConsensusOptions, depth_to_consensus
 from .errors import OptionsError, SceneError, SupermvsError
-from .formats import (check_not_an_input, check_writable, finished_files, folder_lock, pfm_is_whole, read_json_object,
-                      remove_stale_temporaries, write_json_atomic, write_pfm)
+from .formats import (check_made_here, check_not_an_input, check_writable, finished_files, folder_lock, pfm_is_whole,
+                      read_json_object, remove_stale_temporaries, write_json_atomic, write_pfm)
 from .fusion import NETWORK_DEPTH_DIR, FuseOptions, RunMaps
 from .memory import peak_rss_mb
 from .prepare import network_size, prepare_view, prepared_camera, stage_projections
@@ -483,8 +483,9 @@ RUN_SIGNS = ("maps.json", "run.json", "run.lock", NETWORK_DEPTH_DIR, "depth", "c
 def check_run_folder(scene_dir, out: Path):
     """Refuse (:class:`SceneError`) an output folder that is the scene or another scene (a run writes
     ``images/``, ``cams/`` and ``pair.txt`` of the processed views, which would replace the scene's own;
-    a scene: ``images/`` and ``cams/`` and none of ``RUN_SIGNS``), or one with a file where a run
-    writes a folder (``RUN_FOLDERS``)."""
+    a scene: ``images/`` and ``cams/`` and none of ``RUN_SIGNS``), lies among the scene's own files,
+    holds other files and nothing of a run, has a file where a run writes a folder (``RUN_FOLDERS``),
+    or cannot be written."""
     if out.exists() and out.resolve() == Path(scene_dir).resolve():
         raise SceneError(out, "is the scene itself: a run writes its own images/, cams/ and pair.txt; "
                               "choose another output")
@@ -493,10 +494,7 @@ def check_run_folder(scene_dir, out: Path):
     if ((out / "images").is_dir() and (out / "cams").is_dir()
             and not any((out / name).exists() for name in RUN_SIGNS)):
         raise SceneError(out, "holds a scene (images/, cams/) and nothing of a run: choose another output")
-    if out.is_dir() and not any((out / name).exists() for name in RUN_SIGNS) and any(out.iterdir()):
-        shown = sorted(p.name for p in out.iterdir())
-        raise SceneError(out, f"holds {shown[0]!r}{f' and {len(shown) - 1} more' if len(shown) > 1 else ''} and "
-                              "nothing of a run: choose another output (or an empty or new folder)")
+    check_made_here(out, (*RUN_SIGNS, "pair.txt"), "a run")  # pair.txt: a run killed before its first map
     for d in RUN_FOLDERS:  # found only when the first file is written there, after the network's work
         if (out / d).exists() and not (out / d).is_dir():
             raise SceneError(out / d, "is a file where the run writes a folder; choose another output")

@@ -52,9 +52,10 @@ def network_size(height: int, width: int, max_size: tuple[int, int] | None = Non
     """The processed size of an image: multiples of 64, never upscaled, within ``max_size``, covered by
     one uniform scale that crops under 64 of its pixels from either side's length.
 
-    The largest such size: flooring each side of the image scaled to ``max_size`` could lose a whole
-    64-pixel band (COLMAP's undistorted 238x318 photos at most 192x256 gave 128x256), where a
-    slightly larger scale covers 192x256 and crops half a pixel.
+    Of each side's floor (the image scaled to ``max_size``, floored to 64) and the multiple above
+    it, the largest pair that holds: the floors alone could lose a whole 64-pixel band (COLMAP's
+    undistorted 238x318 photos at most 192x256 gave 128x256), where a slightly larger scale
+    covers 192x256 and crops half a pixel.
     """
     lim_h, lim_w = (height, width) if max_size is None else (min(height, max_size[0]), min(width, max_size[1]))
     s = min(lim_h / height, lim_w / width)

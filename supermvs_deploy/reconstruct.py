@@ -29,11 +29,11 @@ import time
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
-from .colmap_export import ExportOptions, export_colmap, scene_names
+from .colmap_export import ExportOptions, check_export_names, export_colmap, scene_names
 from .colmap_formats import MODEL_FILES
 from .colmap_import import ImportOptions, import_colmap, locate_model
 from .errors import OptionsError, SceneError
-from .formats import read_json_object, write_json_atomic
+from .formats import check_made_here, read_json_object, write_json_atomic
 from .fusion import FuseOptions, fuse
 from .infer import (InferOptions, consensus_is_whole, infer_scene, made_with, read_made_with, stale_maps,
                     view_is_finished)
@@ -161,17 +161,13 @@ WORKSPACE_ENTRIES = {"sfm", "scene", "run", "dense", "fused.ply", "fuse.json", "
 
 
 def check_workspace(workspace) -> None:
-    """Refuse (one line) a ``workspace`` that holds anything a workspace does not (the photos' own
-    folder, a folder of other files): its steps would write among them. Temporaries (``.NAME...``)
-    are a killed run's."""
+    """Refuse (one line) a ``workspace`` that holds files and nothing of a workspace (the photos' own
+    folder, a folder of the user's): its steps would write among them. A workspace keeps what the
+    user adds to it (an evaluation's JSON, another report)."""
     ws = Path(workspace)
     if ws.exists() and not ws.is_dir():
         raise SceneError(ws, "is a file, not a folder")
-    other = sorted(p.name for p in ws.iterdir() if p.name not in WORKSPACE_ENTRIES and not p.name.startswith(".")) \
-        if ws.is_dir() else []
-    if other:
-        raise SceneError(ws, f"holds {other[0]!r}{f' and {len(other) - 1} more' if len(other) > 1 else ''}, "
-                             "which no step writes: not a reconstruct workspace; give another --out")
+    check_made_here(ws, WORKSPACE_ENTRIES, "a reconstruct workspace")
 
 
 def _same_photos(rec: dict, photos: Path) -> bool:
@@ -221,14 +217,9 @@ def _run_steps(input_path, workspace, opts, open_backend, model_name, progress, 
         return out
 
     if kind == "photos":
-        if opts.colmap_dense:  # the export names images NAME.png: found now, not after SfM, inference and fusion
-            stems = {}
-            for name in list_photos(source):
-                png = str(Path(name).with_suffix(".png"))
-                if png in stems:
-                    raise SceneError(source / name, f"and {stems[png]} would both be {png} in the --colmap-dense "
-                                                    "workspace: rename one")
-                stems[png] = name
+        if opts.colmap_dense:  # found now, not after SfM, inference and fusion
+            photos = dict(enumerate(list_photos(source)))
+            check_export_names(source, photos, photos)
         sfm_dir = ws / "sfm"
         if opts.masks is not None:  # no features, so no matches, on the background
             opts = replace(opts, sfm=replace(opts.sfm, masks=opts.masks))
@@ -250,6 +241,9 @@ def _run_steps(input_path, workspace, opts, open_backend, model_name, progress, 
         step("import", bool(rec) and rec.get("model") == str(model_dir)
              and _same_options(rec.get("options"), opts.colmap_import),
              lambda: import_colmap(model_dir, images_dir, scene_dir, opts.colmap_import, progress=progress, warn=warn))
+        if opts.colmap_dense:  # a COLMAP workspace's names: before inference
+            names = scene_names(scene_dir)
+            check_export_names(scene_dir / "import.json", names, names)
     else:
         scene_dir = source
         if opts.masks is not None:

@@ -30,6 +30,7 @@ import numpy as np
 from .errors import OptionsError, SceneError
 from .formats import (check_output_file, finished_files, json_text, read_depth_pfm, read_json_object, read_pfm_like,
                       read_ply, write_text_atomic)
+from .fusion import NETWORK_DEPTH_DIR
 from .scene import find_image, read_cam, read_image_u8
 
 ASSETS = Path(__file__).parent / "report_assets"
@@ -237,7 +238,7 @@ def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval:
     scene_reads = [scene_dir / d for d in ("cams", "images", "depth_gt", "gt.ply")] if scene_dir is not None else []
     check_output_file(out_path, reader="the report", reads=[
         run_json, run_dir / "pair.txt", cloud_path, *scene_reads,
-        *(run_dir / d for d in ("cams", "images", "confidence", "depth", "network_depth", "preview"))])
+        *(run_dir / d for d in ("cams", "images", "confidence", "depth", NETWORK_DEPTH_DIR, "preview"))])
     run = read_json_object(run_json)
     stems = [p.stem for p in finished_files(run_dir / "depth", "*.pfm")]
     if not stems:

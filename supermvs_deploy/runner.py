@@ -200,6 +200,11 @@ def check_engine(engine: str = "auto", device: str = "cpu", precision: str = "au
         raise DependencyError(f"precision: expected one of {PRECISIONS}, got {precision!r}")
     engine = choose_engine(engine, device)
     precision = resolve_precision(precision, engine, device)
+    if engine == "openvino":
+        if importlib.util.find_spec("openvino") is None:
+            raise DependencyError("--engine openvino: OpenVINO is not installed")
+        if device != "cpu":
+            raise DependencyError(f"--engine openvino runs on the CPU here, not {device}")
     if engine == "onnxruntime":
         if precision != "fp32":
             raise DependencyError(f"--precision {precision}: ONNX Runtime runs these graphs in fp32 only here "

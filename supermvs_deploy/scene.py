@@ -231,13 +231,15 @@ def read_pair(path, warn=print) -> dict[int, list[tuple[int, float]]]:
     """
     path = Path(path)
     try:
-        tokens = path.read_text(encoding="utf-8").split()
+        lines = path.read_text(encoding="utf-8").splitlines()
     except FileNotFoundError:
         if not path.parent.is_dir():  # the folder itself mistyped: say that, not what it lacks
             raise SceneError(path.parent, "no such folder") from None
         raise SceneError(path, "missing pair.txt") from None
     except (OSError, UnicodeDecodeError) as exc:
         raise SceneError(path, f"cannot read: {exc}") from None
+    tokens = [tok for line in lines for tok in line.split()]
+    line_of = [i for i, line in enumerate(lines) for _ in line.split()]  # each token's line
     pos = 0
 
     def take(kind, what):
@@ -266,6 +268,7 @@ def read_pair(path, warn=print) -> dict[int, list[tuple[int, float]]]:
         if ref in pairs:
             raise SceneError(path, f"view id {ref} listed twice")
         m = take(int, f"the source count of view {ref}")
+        count_line = line_of[pos - 1]
         if m < 0:
             raise SceneError(path, f"negative source count for view {ref}")
         srcs, seen = [], set()
@@ -282,7 +285,10 @@ def read_pair(path, warn=print) -> dict[int, list[tuple[int, float]]]:
                     raise SceneError(path, f"source {src} listed twice for view {ref}")
                 seen.add(src)
                 srcs.append((src, score))
-        except SceneError as exc:  # a count larger than the pairs listed reads on into the next view's line
+        except SceneError as exc:
+            if line_of[min(pos, len(tokens)) - 1] == count_line:
+                raise
+            # the count is larger than the pairs on its line: reading went on into the next view's
             raise SceneError(path, f"{exc.fault} (view {ref} gives {m} sources: are {m} id-score pairs listed?)") from None
         if any(score > 0 for _, score in srcs):
             dropped_zero += sum(score <= 0 for _, score in srcs)

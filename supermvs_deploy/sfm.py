@@ -258,7 +258,7 @@ def _decodable(photos_dir: Path, names: list, progress: bool) -> list:
         try:
             read_image_u8(photos_dir / name)
             return True
-        except SceneError:
+        except (SceneError, OSError):  # OSError: a photo without read permission
             return False
 
     with ThreadPoolExecutor(max_workers=min(4, os.cpu_count() or 1)) as pool:  # decoding releases the GIL

@@ -631,6 +631,9 @@ def test_the_scene_itself_or_another_scene_is_refused_as_the_output(exported, sy
         check_run_folder(scene, mine)
     check_run_folder(scene, tmp_path / "empty")  # new, or empty: a run starts there
     (tmp_path / "empty").mkdir()
+    (tmp_path / "empty" / ".DS_Store").write_text("x")  # hidden entries count as empty
+    check_run_folder(scene, tmp_path / "empty")
+    (tmp_path / "empty" / "pair.txt").write_text("1\n0\n0\n")  # a run killed before its first map
     check_run_folder(scene, tmp_path / "empty")
 
 

@@ -285,9 +285,16 @@ def test_a_folder_of_other_files_is_refused_as_the_workspace(tmp_path, photos):
     mine.mkdir()
     (mine / "thesis.txt").write_text("keep")
     for ws, shown in ((photos, "00000000.png"), (mine, "thesis.txt")):
-        with pytest.raises(SceneError, match=f"holds '{shown}'.*not a reconstruct workspace"):
+        with pytest.raises(SceneError, match=f"holds {shown!r}.*nothing of a reconstruct workspace"):
             reconstruct(photos, ws, progress=False, warn=lambda m: None)
     assert sorted(p.name for p in mine.iterdir()) == ["thesis.txt"]
+    from supermvs_deploy.reconstruct import check_workspace
+
+    kept = tmp_path / "kept"  # a workspace keeps what the user adds to it
+    kept.mkdir()
+    for name in ("summary.json", "eval.json", ".DS_Store"):
+        (kept / name).write_text("{}")
+    check_workspace(kept)
     (tmp_path / "file").write_text("x")
     with pytest.raises(SceneError, match="is a file, not a folder"):
         reconstruct(photos, tmp_path / "file", progress=False, warn=lambda m: None)
@@ -315,7 +322,7 @@ def test_photo_names_a_dense_export_would_merge_stop_it_before_sfm(tmp_path):
     (tmp_path / "photos").mkdir()
     for name in ("v0.jpg", "v0.png", "v1.jpg"):
         (tmp_path / "photos" / name).write_bytes(b"x")
-    with pytest.raises(SceneError, match=r"v0.png: and v0.jpg would both be v0.png in the --colmap-dense"):
+    with pytest.raises(SceneError, match=r"photos: views 0 and 1 would both be v0.png in COLMAP \(their names 'v0.jpg' and 'v0.png'"):
         reconstruct(tmp_path / "photos", tmp_path / "ws", ReconstructOptions(colmap_dense=True), progress=False,
                     warn=lambda m: None)
     assert not (tmp_path / "ws").exists()
