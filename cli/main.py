@@ -617,11 +617,11 @@ def report_cmd(run_dir, out, scene_dir, cloud, eval_json, max_points):
     """One self-contained HTML page of a run: summary, gallery, error figures, a 3D viewer of the cloud."""
     from pathlib import Path
 
-    from supermvs_deploy.formats import check_output_file, read_json_object
+    from supermvs_deploy.formats import check_not_an_input, read_json_object
     from supermvs_deploy.report import ReportOptions, build_report
 
     out = out or str(Path(run_dir) / "report.html")
-    check_output_file(out, reads=(eval_json,), reader="the report")  # the run's own inputs: build_report
+    check_not_an_input(out, (eval_json,), "the report")  # the run's own inputs and the probe: build_report
     cloud_eval = read_json_object(eval_json) if eval_json else None
     info = build_report(run_dir, out, scene_dir=scene_dir, cloud_path=cloud, cloud_eval=cloud_eval,
                         options=ReportOptions(max_points=max_points), progress=True)

@@ -39,9 +39,8 @@ def _with_ground_truth(run_dir: Path, scene_dir: Path, depth_dir: str = "depth")
         pred = read_depth_pfm(p)
         gt_path = scene_dir / "depth_gt" / p.name
         gt = read_depth_pfm(gt_path)
-        scene_cam_path = scene_dir / "cams" / f"{p.stem}_cam.txt"
-        cam = check_same_pose(run_dir / "cams" / f"{p.stem}_cam.txt", scene_cam_path)
-        scene_cam = read_cam(scene_cam_path)
+        cam, scene_cam = check_same_pose(run_dir / "cams" / f"{p.stem}_cam.txt",
+                                         scene_dir / "cams" / f"{p.stem}_cam.txt")
         if gt.shape != pred.shape:
             image = find_image(scene_dir / "images", int(p.stem)) if p.stem.isdigit() else None
             if image is not None:  # resized as the image was, it must have the image's proportions

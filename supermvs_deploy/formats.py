@@ -75,13 +75,10 @@ def check_output_file(*paths, reads=(), reader: str = "this command"):
     writable (probed with a temporary file in the nearest existing folder), or is, or lies in, one
     of the files and folders the command ``reads`` (a figure written over a depth map or the cloud)."""
     for path in filter(None, paths):
-        blocked = _blocked(path)
-        if blocked:
-            raise SceneError(path, blocked)
+        check_writable(path)  # first: a file on the way is the fault to name
         if _output_path(path).is_dir():
             raise SceneError(path, "is a folder, not a file")
         check_not_an_input(path, reads, reader)
-        check_writable(path)
 
 
 def check_writable(path, whole: bool = False):

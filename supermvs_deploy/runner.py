@@ -464,12 +464,9 @@ class OpenVinoBackend:
 
     def __init__(self, folder, device: str = "cpu", precision: str = "fp32", threads: int | None = None,
                  cache_dir: Path | None = None):
-        try:
-            import openvino as ov
-        except ImportError as exc:
-            raise DependencyError(f"--engine openvino: OpenVINO is not installed ({exc})") from None
-        if device != "cpu":
-            raise DependencyError(f"--engine openvino runs on the CPU here, not {device}")
+        check_engine("openvino", device, "fp32")  # installed, and on the CPU
+        import openvino as ov
+
         if precision not in ("fp32", "bf16"):
             raise DependencyError(f"--engine openvino: precision {precision} is not offered (fp32, bf16)")
         self.folder = Path(folder)

@@ -191,8 +191,8 @@ def read_cam(path, depth_line: str = "interval", depth_num: int = DEFAULT_DEPTH_
     return parse_cam(text, path, depth_line=depth_line, depth_num=depth_num)
 
 
-def check_same_pose(run_cam_path, scene_cam_path) -> Camera:
-    """A run's camera (read from ``run_cam_path``), refused (:class:`SceneError`) where its pose is
+def check_same_pose(run_cam_path, scene_cam_path) -> tuple[Camera, Camera]:
+    """A run's camera and the scene's (read from ``run_cam_path`` and ``scene_cam_path``), refused (:class:`SceneError`) where its pose is
     not that of the scene's camera at ``scene_cam_path``: inference scales and crops the intrinsics,
     never the pose, so another pose is another scene's view. Tolerances allow for the cam files' 10
     significant digits."""
@@ -202,7 +202,7 @@ def check_same_pose(run_cam_path, scene_cam_path) -> Camera:
             and np.allclose(cam.extrinsic[:3, 3], t0, rtol=0, atol=1e-4 * (1 + np.abs(t0).max()))):
         raise SceneError(run_cam_path, f"the camera's pose is not that of {scene_cam_path}: the run was made "
                                        "from another scene")
-    return cam
+    return cam, scene_cam
 
 
 def format_cam(cam: Camera) -> str:
@@ -238,8 +238,11 @@ def read_pair(path, warn=print) -> dict[int, list[tuple[int, float]]]:
         raise SceneError(path, "missing pair.txt") from None
     except (OSError, UnicodeDecodeError) as exc:
         raise SceneError(path, f"cannot read: {exc}") from None
-    tokens = [tok for line in lines for tok in line.split()]
-    line_of = [i for i, line in enumerate(lines) for _ in line.split()]  # each token's line
+    tokens, line_of = [], []  # each token and its line
+    for i, line in enumerate(lines):
+        words = line.split()
+        tokens += words
+        line_of += [i] * len(words)
     pos = 0
 
     def take(kind, what):
