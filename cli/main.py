@@ -160,6 +160,9 @@ def init_checkpoint_cmd(out, seed, uniform):
                f"{sum(p.numel() for p in model.parameters()):,} parameters)")
 
 
+MAX_INFO_VIEWS = 64  # model-info's count runs one 128x128 pass over this many views at most
+
+
 @cli.command("model-info")
 @click.argument("checkpoint", type=click.Path(dir_okay=False))
 @click.option("--size", default="512x640", show_default=True, help="Input size HxW for the FLOP count.")
@@ -169,15 +172,15 @@ def model_info_cmd(checkpoint, size, views):
     from supermvs_deploy.formats import json_text
     from supermvs_deploy.prepare import check_network_size
     from supermvs_export.checkpoint import load_model
-    from supermvs_export.profile import count_flops
+    from supermvs_export.profile import scaled_flops
 
     h, w = _size(size)
     check_network_size(h, w)  # before anything is printed: a bad size is the only line
-    if views < 2:
-        raise click.UsageError(f"--views: at least 2 (the reference and a source), got {views}")
+    if not 2 <= views <= MAX_INFO_VIEWS:
+        raise click.UsageError(f"--views: from 2 (the reference and a source) to {MAX_INFO_VIEWS}, got {views}")
     model, meta = load_model(checkpoint)
     click.echo(json_text({"config": model.cfg.to_dict(), "meta": meta}).rstrip())
-    report = count_flops(model, h, w, views)
+    report = scaled_flops(model, h, w, views)  # a forward pass at 128x128, whatever the size asked
     click.echo(f"parameters: {report['parameters']:,}")
     for name, row in report["pieces"].items():
         click.echo(f"  {name:<12} {row['parameters']:>10,} params  {row['gflops']:8.2f} GFLOPs")

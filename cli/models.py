@@ -10,7 +10,7 @@ from __future__ import annotations
 import importlib.util
 from pathlib import Path
 
-from supermvs_deploy.errors import EXPORT_EXTRA, DependencyError, OptionsError, SupermvsError
+from supermvs_deploy.errors import EXPORT_EXTRA, DependencyError, ModelContractError, OptionsError, SupermvsError
 from supermvs_deploy.manifest import read_manifest, sha256
 
 
@@ -124,6 +124,12 @@ def open_backend(model, backend: str = "onnx", device: str = "cpu", sampler: str
             raise DependencyError(f"--backend torch needs PyTorch ({exc}), which is in the 'export' extra: "
                                   f"{EXPORT_EXTRA}") from None
         ckpt = path if is_ckpt else path / "model.pt"
+        if not is_ckpt:  # the folder's graphs were exported from one checkpoint: run that one, not another
+            made_from = read_manifest(path).get("checkpoint_sha256")
+            found = sha256(ckpt) if ckpt.is_file() and made_from else made_from
+            if found != made_from:
+                raise ModelContractError(f"{ckpt}: not the checkpoint {path}'s graphs were exported from "
+                                         f"(sha256 {found[:12]}, the manifest's {str(made_from)[:12]})")
         if device == "cuda" and not torch.cuda.is_available():
             raise DependencyError("--device cuda: PyTorch sees no CUDA device; not falling back to CPU")
         if threads:

@@ -40,8 +40,9 @@ def save_checkpoint(path, model, meta: dict | None = None):
 def _refusal(path, exc) -> CheckpointError:
     text = str(exc)
     # torch's message goes on to suggest allow-listing the global: not advice to pass on for untrusted files.
-    found = re.search(r"Unsupported global: GLOBAL [\w.]+|Unsupported operand \d+", text)
-    detail = found.group(0) if found else (text.strip().splitlines() or [type(exc).__name__])[0][:160]
+    # (torch before 2.7: "Unsupported global: GLOBAL x.y"; since: "Trying to load unsupported GLOBAL x.y whose ...")
+    found = re.search(r"GLOBAL [\w.]+|operand \d+", text, re.IGNORECASE)
+    detail = f"unsupported {found.group(0)}" if found else type(exc).__name__
     return CheckpointError(f"{path}: refused: it holds Python objects beyond tensors and plain containers "
                            f"({detail}); read with torch.load(weights_only=True), none of its code was run")
 
@@ -79,9 +80,12 @@ def read_checkpoint(path) -> tuple[ModelConfig, dict, dict]:
     except (RuntimeError, EOFError, zipfile.BadZipFile, ValueError, OSError, AttributeError, KeyError) as exc:
         # a zip archive cut short has no central directory: torch reports an OSError or a RuntimeError
         whole = head != b"PK" or zipfile.is_zipfile(path)
+        reason = (str(exc).strip().splitlines() or ["no detail"])[0]
+        # torch's reasons carry a source location and run on past their point
+        # ("[enforce fail at inline_container.cc:180] . file ...", "... This is an internal miniz error. If ...")
+        reason = re.sub(r"^\[enforce fail at [^\]]*\]\s*\.?\s*", "", reason).split(". ")[0].rstrip(".")[:160]
         raise CheckpointError(f"{path}: unreadable checkpoint ({'' if whole else 'truncated or damaged: '}"
-                              f"{type(exc).__name__}: "
-                              f"{str(exc).strip().splitlines()[0][:160] if str(exc).strip() else 'no detail'})") from None
+                              f"{type(exc).__name__}: {reason})") from None
     if not isinstance(obj, dict):
         raise CheckpointError(f"{path}: expected a dict, found {type(obj).__name__}")
     meta = {}
@@ -101,10 +105,19 @@ def read_checkpoint(path) -> tuple[ModelConfig, dict, dict]:
     if not isinstance(state, dict) or not state or not all(isinstance(v, torch.Tensor) for v in state.values()):
         raise CheckpointError(f"{path}: no state_dict of tensors found")
     state = {k[len("module."):] if k.startswith("module.") else k: v for k, v in state.items()}
-    # NaN or inf weights run, and fail deep inside the network (an index from a NaN depth) or give NaN maps
+    # BatchNorm's batch counter is the one integer tensor; integer or complex weights would be cast
+    # into garbage without a word
+    odd = [f"{k} ({v.dtype})" for k, v in state.items()
+           if not v.is_floating_point() and not k.endswith("num_batches_tracked")]
+    if odd:
+        raise CheckpointError(f"{path}: weights that are not floating point in {len(odd)} tensor(s): "
+                              f"{', '.join(odd[:3])}{' ...' if len(odd) > 3 else ''}")
+    # NaN or inf weights run, and fail deep inside the network (an index from a NaN depth) or give NaN maps;
+    # so does a negative BatchNorm variance (the square root of it)
     bad = [k for k, v in state.items() if v.is_floating_point() and not bool(torch.isfinite(v).all())]
+    bad += [k for k, v in state.items() if k.endswith("running_var") and bool((v < 0).any())]
     if bad:
-        raise CheckpointError(f"{path}: non-finite weights in {len(bad)} tensor(s): "
+        raise CheckpointError(f"{path}: non-finite weights or negative BatchNorm variances in {len(bad)} tensor(s): "
                               f"{', '.join(bad[:3])}{' ...' if len(bad) > 3 else ''}")
     return cfg, state, meta
 

@@ -23,14 +23,21 @@ def piece_of(name: str) -> str:
 
 
 def conv_gflops(model, height: int, width: int, views: int) -> dict:
-    """Convolution GFLOPs per piece at ``height x width`` with ``views`` views.
+    """Convolution GFLOPs per piece at ``height x width`` with ``views`` views (:func:`scaled_flops`)."""
+    return {p: v["gflops"] for p, v in scaled_flops(model, height, width, views)["pieces"].items()}
 
-    Counted at 128x128 and scaled by the pixel ratio: every convolution's output grows exactly
-    with ``H x W`` (sizes are multiples of 64), so this is exact without running the full size.
-    """
+
+def scaled_flops(model, height: int, width: int, views: int) -> dict:
+    """:func:`count_flops`'s report at ``height x width``, counted at 128x128 and scaled by the
+    pixel ratio: every convolution's output grows exactly with ``H x W`` (sizes are multiples of
+    64), so this is exact without running (and allocating) the full size."""
+    from supermvs_deploy.prepare import check_network_size
+
+    check_network_size(height, width)
     small = count_flops(model, 128, 128, views)
     ratio = height * width / (128 * 128)
-    return {p: v["gflops"] * ratio for p, v in small["pieces"].items()}
+    return {"parameters": small["parameters"], "gflops": small["gflops"] * ratio,
+            "pieces": {p: dict(v, gflops=v["gflops"] * ratio) for p, v in small["pieces"].items()}}
 
 
 def count_flops(model, height: int, width: int, views: int) -> dict:

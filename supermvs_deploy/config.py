@@ -28,6 +28,16 @@ SPACINGS = ("depth", "log_depth")
 OPTIONAL = ("regression_window", "initial_spacing", "later_spacing", "min_seen_sources")
 WEIGHTLESS = ("ranges",) + OPTIONAL
 STAGE_SCALES = (8, 4, 2, 1)  # each stage's resolution is H / scale
+# Bounds far above any trained network's (the paper's widest is 64 channels, 48 planes): a
+# configuration read from a file beyond them would only allocate without end.
+MAX_WIDTH = 1024
+MAX_PLANES = 512
+
+
+def _check_whole(name: str, value, low: int, high: int, where: str = "") -> None:
+    """Refuse ``value`` unless it is a whole number (not a bool or a float) in ``[low, high]``."""
+    if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= high:
+        raise OptionsError(f"{name}: {where or 'got '}{value!r}; must be a whole number from {low} to {high}")
 
 
 @dataclass(frozen=True)
@@ -69,11 +79,14 @@ class ModelConfig:
             if len(getattr(self, name)) != n:
                 raise OptionsError(f"{name}: needs one value per stage ({n}), got {len(getattr(self, name))}")
         for k, d in enumerate(self.planes):
-            if d < 8 or d % 8:
+            _check_whole("planes", d, 8, MAX_PLANES, f"stage {k + 1} has ")
+            if d % 8:
                 raise OptionsError(f"planes: stage {k + 1} has {d}; the 3D U-Net needs a multiple of 8")
+        for k, c in enumerate(self.feature_channels):
+            _check_whole("feature_channels", c, 1, MAX_WIDTH, f"stage {k + 1} has ")
         for k, r in enumerate(self.ranges):
-            if not 0 < r <= 1:
-                raise OptionsError(f"ranges: stage {k + 1} has {r}; must be in (0, 1]")
+            if isinstance(r, bool) or not isinstance(r, (int, float)) or not 0 < r <= 1:
+                raise OptionsError(f"ranges: stage {k + 1} has {r!r}; must be in (0, 1]")
         for k, s in enumerate(self.sampling):
             if s not in SAMPLINGS:
                 raise OptionsError(f"sampling: stage {k + 1} is {s!r}; expected one of {SAMPLINGS}")
@@ -84,11 +97,9 @@ class ModelConfig:
             raise OptionsError("sampling: stage 1 has no previous depth and must be 'uniform'")
         for name in ("regression_window", "min_seen_sources"):
             for k, r in enumerate(getattr(self, name)):
-                if isinstance(r, bool) or not isinstance(r, int) or r < 0:
-                    raise OptionsError(f"{name}: stage {k + 1} has {r!r}; must be a whole number >= 0")
+                _check_whole(name, r, 0, MAX_PLANES, f"stage {k + 1} has ")
         for name in ("feature_base", "reg_base", "patch_size", "sample_channels", "confidence_planes"):
-            if getattr(self, name) < 1:
-                raise OptionsError(f"{name}: must be positive, got {getattr(self, name)}")
+            _check_whole(name, getattr(self, name), 1, MAX_WIDTH)
         if self.confidence_planes > min(self.planes):
             raise OptionsError(f"confidence_planes: {self.confidence_planes} exceeds the smallest plane count")
         return self

@@ -110,7 +110,9 @@ def format_report(rep: dict) -> str:
         f"{d} [{', '.join(c)}]" for d, c in ov["devices"].items()) + ")" if ov["installed"] else "not installed"))
     cuda = rep["cuda"]
     lines.append(f"cuda: onnxruntime provider {'yes' if cuda['onnxruntime_cuda_provider'] else 'no'}, "
-                 f"nvidia-smi {cuda['nvidia_smi'] or 'not found'}, CUDA_VISIBLE_DEVICES={cuda['CUDA_VISIBLE_DEVICES']}")
+                 f"nvidia-smi {cuda['nvidia_smi'] or 'not found'}, "
+                 + (f"CUDA_VISIBLE_DEVICES={cuda['CUDA_VISIBLE_DEVICES']}" if cuda["CUDA_VISIBLE_DEVICES"] is not None
+                    else "CUDA_VISIBLE_DEVICES unset"))
     for name in ("torch", "onnx", "open3d", "opencv", "numpy", "pycolmap", "ray"):
         lines.append(f"{name}: {rep[name] or 'not installed'}")
     d = rep["infer_default"]

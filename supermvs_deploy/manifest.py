@@ -129,8 +129,8 @@ def read_manifest(folder) -> dict:
         raise ModelContractError(f"{path}: graphs must be exactly {', '.join(expected)}")
     faults = []
     for name, entry in graphs.items():
-        fname = str(entry.get("file", "")) if isinstance(entry, dict) else ""
-        if not fname or Path(fname).name != fname or fname in (".", ".."):
+        fname = entry.get("file") if isinstance(entry, dict) else None
+        if not isinstance(fname, str) or not fname or Path(fname).name != fname or fname in (".", ".."):
             faults.append(f"{name}: file {fname!r} is not a plain file name inside the model folder")
             continue
         file = folder / fname
@@ -138,7 +138,7 @@ def read_manifest(folder) -> dict:
             faults.append(f"{name}: {fname} is a symbolic link out of the model folder")
             continue
         if not file.is_file():
-            faults.append(f"{name}: missing file {file.name}")
+            faults.append(f"{name}: {'missing file' if not file.exists() else 'not a regular file:'} {file.name}")
             continue
         raw = file.read_bytes()  # read once: hashed and scanned from the same bytes
         external = external_data_locations(raw)

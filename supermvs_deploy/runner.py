@@ -21,6 +21,7 @@ import hashlib
 import importlib.util
 import json
 import os
+import re
 import time
 from collections import OrderedDict
 from pathlib import Path
@@ -444,13 +445,37 @@ def _prune_engine_cache(cache_dir: Path, keep: Path):
             total -= size
 
 
-def cpu_runs_bf16() -> bool:
-    """Whether OpenVINO's CPU plugin runs bf16 natively here (AVX512-BF16 or AMX)."""
+def engine_reason(exc) -> str:
+    """An engine's exception as one line: OpenVINO's messages open with source locations
+    ("Exception from src/...:84:", "Check '...' failed at ...") and end with the reason."""
+    lines = [line.strip() for line in str(exc).splitlines() if line.strip()]
+    said = [line for line in lines if not re.match(r"(Exception from |Check '.*' failed at )", line)]
+    return (said[-1] if said else lines[0] if lines else type(exc).__name__)[:200]
+
+
+def _openvino_core():
+    """An OpenVINO ``Core`` where OpenVINO is installed (the base install has it), else ``None``."""
     try:
         import openvino as ov
     except ImportError:
-        return False
-    return "BF16" in ov.Core().get_property("CPU", "OPTIMIZATION_CAPABILITIES")
+        return None
+    return ov.Core()
+
+
+def check_finite_constants(model, path) -> None:
+    """Refuse a graph (an OpenVINO model read from ``path``) whose float constants, its weights,
+    hold NaN or inf: such a graph runs, and gives wrong depth without a word or fails deep inside an
+    engine. None of ours has any (masks are comparisons, not infinities)."""
+    for op in model.get_ops():
+        if op.get_type_name() == "Constant" and op.get_output_element_type(0).is_real():
+            if not np.isfinite(op.get_data()).all():
+                raise ModelContractError(f"{path}: non-finite weights in {op.get_friendly_name()}")
+
+
+def cpu_runs_bf16() -> bool:
+    """Whether OpenVINO's CPU plugin runs bf16 natively here (AVX512-BF16 or AMX)."""
+    core = _openvino_core()
+    return core is not None and "BF16" in core.get_property("CPU", "OPTIMIZATION_CAPABILITIES")
 
 
 class OpenVinoBackend:
@@ -486,13 +511,14 @@ class OpenVinoBackend:
             try:
                 model = core.read_model(str(path))
             except Exception as exc:  # OpenVINO raises RuntimeError subclasses of its own
-                raise ModelContractError(f"{path}: OpenVINO cannot read it: {str(exc).strip().splitlines()[0][:200]}") from None
+                raise ModelContractError(f"{path}: OpenVINO cannot read it: {engine_reason(exc)}") from None
 
             def describe(ports):
                 return [(p.get_any_name(), "float" if p.get_element_type() == ov.Type.f32 else str(p.get_element_type()),
                          [d.get_length() if d.is_static else None for d in p.get_partial_shape()]) for p in ports]
 
             check_contract(name, describe(model.inputs), describe(model.outputs), specs[name], path)
+            check_finite_constants(model, path)
             self.models[name] = model
             self.outputs[name] = [p.get_any_name() for p in model.outputs]
         self.models[FUSED] = _fused_chain(self.models["features"], self.models["chain"])
@@ -526,7 +552,7 @@ class OpenVinoBackend:
             compiled, from_cache = _compile_cached(self._core, model, self._props, self.cache_dir)
         except Exception as exc:
             raise ModelContractError(f"{path}: OpenVINO cannot compile it for inputs {shapes}: "
-                                     f"{str(exc).strip().splitlines()[0][:200]}") from None
+                                     f"{engine_reason(exc)}") from None
         # Summed over the run's compiles (one per number of views a map has, see infer.reference_order).
         held = self.compiled.get(name, {"seconds": 0.0, "from_cache": True, "compiles": 0})
         self.compiled[name] = {"seconds": round(held["seconds"] + time.perf_counter() - start, 3),
@@ -582,13 +608,21 @@ class OnnxBackend:
             providers = ["CPUExecutionProvider"]
         specs = contracts(self.config)
         self.sessions = {}
+        reader = _openvino_core()
         for name, entry in self.manifest["graphs"].items():
             path = self.folder / entry["file"]
+            if reader is not None:  # ONNX Runtime does not show a session's weights; OpenVINO reads them in 0.2 s
+                try:
+                    weights = reader.read_model(str(path))
+                except Exception:  # a graph OpenVINO cannot read is ONNX Runtime's to judge, just below
+                    weights = None
+                if weights is not None:
+                    check_finite_constants(weights, path)
             try:
                 sess = ort.InferenceSession(str(path), so, providers=providers)
             except Exception as exc:  # ORT raises its own exception types; report one line naming the graph
                 raise ModelContractError(f"{path}: ONNX Runtime cannot load it on {device}: "
-                                         f"{str(exc).strip().splitlines()[0][:200]}") from None
+                                         f"{engine_reason(exc)}") from None
             if sess.get_providers()[0] != providers[0]:
                 raise DependencyError(f"{path}: ran on {sess.get_providers()[0]}, not {providers[0]}")
             check_contract(name, *[[(a.name, a.type.replace("tensor(", "").rstrip(")"), list(a.shape)) for a in seq]

@@ -52,6 +52,12 @@ STYLES = ("classic", "varied")
 TEXTURE_MAX_SIDE = 512  # photographic textures are downscaled to this (memory, and texel sizes stay sane)
 
 
+MAX_VIEWS = 500
+MAX_SIDE = 4096
+MAX_OBJECTS = 100
+MIN_GT_SPACING = 0.05  # gt.ply's samples grow with 1 / spacing^2: 36x the default's at this bound
+
+
 @dataclass
 class SynthOptions:
     """Options of :func:`synthesize`; ``validate()`` names the first bad field."""
@@ -71,18 +77,20 @@ class SynthOptions:
     textures: tuple = ()     # image files for style="varied" photographic textures
 
     def validate(self):
-        if self.views < 2:
-            raise OptionsError(f"views: need at least 2, got {self.views}")
+        # The upper bounds keep a typing slip from rendering for hours or filling memory
+        # (20000x20000 took 6 GB before failing).
+        if not 2 <= self.views <= MAX_VIEWS:
+            raise OptionsError(f"views: from 2 to {MAX_VIEWS}, got {self.views}")
         if self.seed < 0:  # numpy's generators take none
             raise OptionsError(f"seed: must be >= 0, got {self.seed}")
-        if self.height < 16 or self.width < 16:
-            raise OptionsError(f"size: at least 16x16, got {self.height}x{self.width}")
+        if not (16 <= self.height <= MAX_SIDE and 16 <= self.width <= MAX_SIDE):
+            raise OptionsError(f"size: from 16x16 to {MAX_SIDE}x{MAX_SIDE}, got {self.height}x{self.width}")
         if not (self.scale > 0 and math.isfinite(self.scale)):
             raise OptionsError(f"scale: must be positive, got {self.scale}")
-        if self.objects < 0:
-            raise OptionsError(f"objects: must be >= 0, got {self.objects}")
-        if not self.gt_spacing > 0:
-            raise OptionsError(f"gt_spacing: must be positive, got {self.gt_spacing}")
+        if not 0 <= self.objects <= MAX_OBJECTS:
+            raise OptionsError(f"objects: from 0 to {MAX_OBJECTS}, got {self.objects}")
+        if not self.gt_spacing >= MIN_GT_SPACING:
+            raise OptionsError(f"gt_spacing: at least {MIN_GT_SPACING} (mm before scaling), got {self.gt_spacing}")
         if not 0 < self.azimuth_step <= 60:
             raise OptionsError(f"azimuth_step: must be in (0, 60] degrees, got {self.azimuth_step}")
         if self.gt_min_views is not None and not 1 <= self.gt_min_views <= self.views:

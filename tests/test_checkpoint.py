@@ -96,11 +96,26 @@ def test_non_finite_weights_are_named(ckpt, tmp_path, bad):
     state["features.heads.0.weight"] = state["features.heads.0.weight"].clone()
     state["features.heads.0.weight"].view(-1)[5] = bad
     torch.save(state, tmp_path / "nan.pt")
-    with pytest.raises(CheckpointError, match=r"nan.pt: non-finite weights in 1 tensor\(s\): features.heads.0.weight$"):
+    with pytest.raises(CheckpointError, match=r"nan.pt: non-finite weights or negative BatchNorm variances "
+                                              r"in 1 tensor\(s\): features.heads.0.weight$"):
         load_model(tmp_path / "nan.pt")
     proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", "model-info", str(tmp_path / "nan.pt")],
                           capture_output=True, text=True)
     assert proc.returncode == 1 and proc.stderr.strip().count("\n") == 0 and "non-finite" in proc.stderr
+
+
+def test_a_negative_variance_and_integer_weights_are_named(ckpt, tmp_path):
+    # both are finite, load, and give garbage: the square root of a negative variance, weights cast to float
+    _, state, _ = read_checkpoint(ckpt)
+    var = next(k for k in state if k.endswith("running_var"))
+    torch.save(dict(state, **{var: -state[var]}), tmp_path / "var.pt")
+    with pytest.raises(CheckpointError, match=rf"var.pt: non-finite weights or negative BatchNorm variances in 1 tensor\(s\): {var}$"):
+        read_checkpoint(tmp_path / "var.pt")
+    torch.save(dict(state, **{"features.heads.0.weight": state["features.heads.0.weight"].to(torch.int32)}),
+               tmp_path / "int.pt")
+    with pytest.raises(CheckpointError, match=r"int.pt: weights that are not floating point in 1 tensor\(s\): "
+                                              r"features.heads.0.weight \(torch.int32\)$"):
+        read_checkpoint(tmp_path / "int.pt")
 
 
 def test_hostile_checkpoint_is_refused_without_running_code(tmp_path):
@@ -147,6 +162,7 @@ def test_hostile_checkpoint_cli_one_line(tmp_path):
                           capture_output=True, text=True)
     assert proc.returncode == 1
     assert proc.stderr.strip().count("\n") == 0 and "evil.pt" in proc.stderr and "Traceback" not in proc.stderr
+    assert "(unsupported GLOBAL " in proc.stderr and "Re-running" not in proc.stderr  # names it, not torch's advice
     assert not marker.exists()
 
 
@@ -157,3 +173,6 @@ def test_model_info_checks_its_options_before_printing(tmp_path):
                           capture_output=True, text=True)
     assert proc.returncode == 1 and proc.stdout == ""  # the configuration was printed before the error
     assert proc.stderr.strip() == "Error: --size: 0x0 is not a multiple of 64 in both dimensions"
+    proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", "model-info", str(model), "--views", "100000"],
+                          capture_output=True, text=True)  # was an out-of-memory kill
+    assert proc.returncode == 2 and proc.stdout == "" and "--views: from 2" in proc.stderr

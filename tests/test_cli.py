@@ -250,3 +250,21 @@ def test_a_figure_file_over_an_input_is_refused_before_the_work(tmp_path):
                  ["eval-depth", str(run), str(scene), "--json", str(run / "depth" / "00000000.pfm")]):
         _one_line_error(CliRunner().invoke(cli, args), "is among what")
     assert (run / "fused.ply").read_text() == (run / "depth" / "00000000.pfm").read_text() == "keep"
+
+
+def test_backend_torch_runs_only_the_checkpoint_the_folders_graphs_came_from(exported, tmp_path):
+    """A folder's model.pt replaced by another checkpoint ran that one under --backend torch while the
+    ONNX engines ran the graphs: two models behind one name."""
+    import shutil
+
+    from supermvs_cli.models import open_backend
+    from supermvs_deploy.errors import ModelContractError
+    from supermvs_export.checkpoint import init_model, save_checkpoint
+
+    copy = tmp_path / "m"
+    shutil.copytree(exported, copy)
+    runner, info = open_backend(str(copy), backend="torch")
+    assert info["backend"] == "torch"
+    save_checkpoint(copy / "model.pt", init_model(seed=5, calibrate=False), meta={})
+    with pytest.raises(ModelContractError, match=r"m/model.pt: not the checkpoint .*m's graphs were exported from"):
+        open_backend(str(copy), backend="torch")

@@ -7,7 +7,7 @@ from supermvs_deploy.config import ModelConfig
 from supermvs_deploy.errors import OptionsError
 from supermvs_export.checkpoint import calibration_inputs, init_model
 from supermvs_export.network import SuperMVS
-from supermvs_export.profile import count_flops
+from supermvs_export.profile import count_flops, scaled_flops
 
 
 @pytest.fixture(scope="module")
@@ -61,7 +61,16 @@ def test_uniform_ablation_has_no_samplenet():
                                       ({"later_spacing": "inverse"}, "later_spacing"),
                                       ({"min_seen_sources": (1, 1, 0)}, "min_seen_sources"),
                                       ({"min_seen_sources": (-1, 0, 0, 0)}, "min_seen_sources"),
-                                      ({"min_seen_sources": (1.5, 0, 0, 0)}, "min_seen_sources")])
+                                      ({"min_seen_sources": (1.5, 0, 0, 0)}, "min_seen_sources"),
+                                      # a file's values: a float or a bool for a count, a width that
+                                      # would only allocate without end, a negative channel count
+                                      ({"feature_base": 8.5}, "feature_base"), ({"reg_base": True}, "reg_base"),
+                                      ({"patch_size": 10**6}, "patch_size"), ({"planes": (48.0, 16, 8, 8)}, "planes"),
+                                      ({"planes": (48 * 2**20, 16, 8, 8)}, "planes"),
+                                      ({"feature_channels": (64, 32, 16, -8)}, "feature_channels"),
+                                      ({"feature_channels": ("64", 32, 16, 8)}, "feature_channels"),
+                                      ({"ranges": ("1", 0.38, 0.16, 0.04)}, "ranges"),
+                                      ({"confidence_planes": 2.5}, "confidence_planes")])
 def test_config_validate_names_field(kw, field):
     with pytest.raises(OptionsError, match=field):
         ModelConfig(**kw).validate()
@@ -75,6 +84,10 @@ def test_flop_count_per_piece(model):
     assert all(row["gflops"] > 0 for row in report["pieces"].values())
     bigger = count_flops(model, 256, 384, 3)
     assert bigger["gflops"] == pytest.approx(4 * report["gflops"], rel=0.02)  # convs scale with pixels
+    # model-info's count: one pass at 128x128 scaled, exact, so a huge size allocates nothing
+    scaled = scaled_flops(model, 256, 384, 3)
+    assert scaled["parameters"] == bigger["parameters"] and scaled["gflops"] == pytest.approx(bigger["gflops"], rel=1e-9)
+    assert all(scaled["pieces"][p]["gflops"] == pytest.approx(v["gflops"], rel=1e-9) for p, v in bigger["pieces"].items())
 
 
 @pytest.mark.parametrize("unit", [1.0, 1000.0])

@@ -74,6 +74,38 @@ def test_swapped_graph_breaks_the_session_contract(exported, tmp_path):
         OnnxBackend(copy)
 
 
+def test_a_graph_with_nan_weights_or_unparsable_is_refused_by_both_engines(exported, tmp_path):
+    """Checksums updated, as a hostile folder would: NaN weights ran, and gave wrong maps (OpenVINO)
+    or an index error deep inside ONNX Runtime; an unparsable graph's line named no fault."""
+    import onnx
+    from onnx import numpy_helper
+
+    from supermvs_deploy.manifest import sha256
+    from supermvs_deploy.runner import OpenVinoBackend
+
+    copy = tmp_path / "m"
+    shutil.copytree(exported, copy)
+    graph = onnx.load(copy / "stage1.onnx")
+    init = next(i for i in graph.graph.initializer if numpy_helper.to_array(i).dtype == np.float32
+                and numpy_helper.to_array(i).size > 100)
+    weights = numpy_helper.to_array(init).copy()
+    weights.flat[7] = np.nan
+    init.CopyFrom(numpy_helper.from_array(weights, init.name))
+    onnx.save(graph, copy / "stage1.onnx")
+    m = json.loads((copy / "manifest.json").read_text())
+    m["graphs"]["stage1"]["sha256"] = sha256(copy / "stage1.onnx")
+    (copy / "manifest.json").write_text(json.dumps(m))
+    for backend in (OnnxBackend, OpenVinoBackend):
+        with pytest.raises(ModelContractError, match=r"stage1.onnx: non-finite weights in "):
+            backend(copy)
+    (copy / "stage1.onnx").write_bytes((exported / "stage1.onnx").read_bytes()[:5000])
+    m["graphs"]["stage1"]["sha256"] = sha256(copy / "stage1.onnx")
+    (copy / "manifest.json").write_text(json.dumps(m))
+    with pytest.raises(ModelContractError, match=r"stage1.onnx: OpenVINO cannot read it: [^\n]*[a-z]{4}[^:]*$") as err:
+        OpenVinoBackend(copy)
+    assert "Exception from" not in str(err.value)
+
+
 def test_graph_paths_out_of_the_folder_are_refused(exported, tmp_path):
     from supermvs_deploy.manifest import sha256
 
@@ -90,6 +122,14 @@ def test_graph_paths_out_of_the_folder_are_refused(exported, tmp_path):
     (copy / "stage2.onnx").unlink()
     (copy / "stage2.onnx").symlink_to(tmp_path / "elsewhere.onnx")
     with pytest.raises(ModelContractError, match="symbolic link out of the model folder"):
+        OnnxBackend(copy)
+    (copy / "stage2.onnx").unlink()
+    (copy / "stage2.onnx").mkdir()  # was "missing file"
+    with pytest.raises(ModelContractError, match="stage2: not a regular file: stage2.onnx"):
+        OnnxBackend(copy)
+    m["graphs"]["stage2"]["file"] = 3  # was "missing file 3"
+    (copy / "manifest.json").write_text(json.dumps(m))
+    with pytest.raises(ModelContractError, match="stage2: file 3 is not a plain file name"):
         OnnxBackend(copy)
 
 

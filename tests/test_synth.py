@@ -108,7 +108,10 @@ def test_scale_changes_units_only(tmp_path):
 
 @pytest.mark.parametrize("field,kw", [("views", {"views": 1}), ("scale", {"scale": 0.0}), ("size", {"height": 4}),
                                      ("gt_min_views", {"views": 3, "gt_min_views": 4}),  # an empty gt.ply
-                                     ("seed", {"seed": -1})])
+                                     ("seed", {"seed": -1}),
+                                     # bounds above: each of these filled memory or ran for minutes
+                                     ("size", {"height": 20000, "width": 20000}), ("views", {"views": 100000}),
+                                     ("objects", {"objects": 100000}), ("gt_spacing", {"gt_spacing": 1e-6})])
 def test_options_validate_names_field(field, kw):
     with pytest.raises(OptionsError, match=field):
         SynthOptions(**kw).validate()
