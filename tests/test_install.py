@@ -15,7 +15,6 @@ from pathlib import Path
 
 import pytest
 
-from helpers import HOLOLENS
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -59,16 +58,12 @@ def test_the_runtime_install_has_no_torch(runtime_env):
 
 
 def test_demo_and_infer_run_without_torch(runtime_env):
+    # the demo runs synth, infer, fuse and eval; a real scene without torch: test_infer's
+    # test_real_scene_without_torch
     bin_dir, env, tmp = runtime_env
     proc = run(bin_dir, env, "supermvs", "demo", "--out", tmp / "demo", "--size", "192x256", cwd=tmp)
     assert proc.returncode == 0, proc.stderr[-2000:]
     assert "F-score" in proc.stdout and (tmp / "demo" / "fused.ply").is_file()
-    if not HOLOLENS.is_dir():
-        pytest.skip(f"{HOLOLENS} not found: the real-scene half of this test needs ../shared")
-    proc = run(bin_dir, env, "supermvs-infer", "--scene", HOLOLENS, "--out", tmp / "holo", "--max-size", "192x288",
-               cwd=tmp)
-    assert proc.returncode == 0, proc.stderr[-2000:]
-    assert len(list((tmp / "holo" / "depth").glob("*.pfm"))) == 12
 
 
 @pytest.mark.parametrize("args", [
