@@ -539,7 +539,10 @@ class OpenVinoBackend:
         held = self.requests.get(name)
         if held is not None and held[0] == shapes:
             return held[1]
-        self.requests.pop(name, None)  # free the old buffers before planning new ones
+        # free the old buffers before planning new ones (a name left holding the old request kept
+        # them through the compile: 130 MB more peak at 576x768, 0.4 GB at 1152x1600)
+        held = self.requests.pop(name, None)
+        del held
         graph = "chain" if name == FUSED else name
         path = self.folder / self.manifest["graphs"][graph]["file"]
         try:
