@@ -29,7 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import OptionsError, SceneError
-from .formats import read_ply
+from .formats import check_finite_points, read_ply
 from .geometry import points_to_voxel_ids
 
 
@@ -112,8 +112,7 @@ def _points(path) -> np.ndarray:
     pts = read_ply(path)["points"].astype(np.float64)
     if len(pts) == 0:
         raise SceneError(path, "point cloud is empty")
-    if not np.isfinite(pts).all():
-        raise SceneError(path, "point cloud holds NaN or infinite coordinates")
+    check_finite_points(path, pts)
     return pts
 
 

@@ -308,11 +308,22 @@ def write_json_atomic(path, obj, indent: int | None = 2, default=None):
     write_text_atomic(path, json_text(obj, indent, default))
 
 
+def check_finite_points(path, points: np.ndarray) -> None:
+    """Refuse a cloud's points ``(N, 3)`` holding NaN or inf (:class:`SceneError` naming ``path``)."""
+    if not np.isfinite(points).all():
+        raise SceneError(path, "point cloud holds NaN or infinite coordinates")
+
+
+def _not_json(word: str):
+    """Python's reader takes NaN and Infinity, which JSON has not (and our writers never write)."""
+    raise ValueError(f"{word} is not JSON (a figure without a value is null)")
+
+
 def read_json_object(path) -> dict:
     """The JSON object in ``path``; a missing or unreadable file, or JSON that is not an object, is a
     :class:`SceneError` naming it (records are read by key, so a list or a number must stop here)."""
     try:
-        data = json.loads(Path(path).read_text())
+        data = json.loads(Path(path).read_text(), parse_constant=_not_json)
     except FileNotFoundError:
         raise SceneError(path, "missing file") from None
     except (OSError, ValueError) as exc:  # JSON and UTF-8 decoding errors are ValueErrors

@@ -83,8 +83,8 @@ class FuseOptions:
     support_plane: PlaneOptions | None = field(default_factory=PlaneOptions)
 
     def validate(self) -> "FuseOptions":
-        if not 0 <= self.conf <= 1:
-            raise OptionsError(f"conf: must be in [0, 1], got {self.conf}")
+        if not 0 <= self.conf < 1:  # confidence is at most 1, and the mask keeps what lies above conf
+            raise OptionsError(f"conf: must be in [0, 1) (1 keeps nothing), got {self.conf}")
         if self.min_views < 1:
             raise OptionsError(f"min_views: must be at least 1, got {self.min_views}")
         if not 0 < self.pixel_thresh < math.inf:

@@ -9,9 +9,11 @@ or by confidence (the PLY's ``quality``) and the cameras drawn as frusta. Everyt
 images as JPEG data URIs, the cloud as base64 typed arrays, the viewer's script, so the page
 fetches nothing and works from ``file://``.
 
-The cloud is subsampled to ``max_points`` (a fixed-seed random subset) and its coordinates are
-quantised to 16 bits per axis of its bounding box (1/65535 of the extent, far below a point's
-on-screen size) to keep the page small.
+The cloud must be the run's (most of its points on some view's depth map, within 2 %) and
+finite. Points far outside the rest (beyond the 0.5-99.5 percentile box by that box's size) are
+left out of the viewer; the rest is subsampled to ``max_points`` (a fixed-seed random subset) and
+its coordinates are quantised to 16 bits per axis of its bounding box (1/65535 of the extent, far
+below a point's on-screen size) to keep the page small.
 
 Conventions: world-to-camera extrinsics, integer pixel coordinates at pixel centres, depth as
 camera z; lengths in the scene's units (``scene.json``'s ``units`` when the scene records them).
@@ -28,8 +30,9 @@ from pathlib import Path
 import numpy as np
 
 from .errors import OptionsError, SceneError
-from .formats import (check_output_file, finished_files, json_text, read_depth_pfm, read_json_object, read_pfm_like,
-                      read_ply, write_text_atomic)
+from .formats import (check_finite_points, check_output_file, finished_files, json_text, read_depth_pfm,
+                      read_json_object, read_pfm_like, read_ply, write_text_atomic)
+from .geometry import project_points
 from .fusion import NETWORK_DEPTH_DIR
 from .scene import find_image, read_cam, read_image_u8
 
@@ -245,6 +248,12 @@ def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval:
         raise SceneError(run_dir / "depth", "no depth maps")
     units = _units(scene_dir)
 
+    cloud = read_ply(cloud_path) if cloud_path is not None else {"points": np.zeros((0, 3), np.float32)}
+    check_finite_points(cloud_path, cloud["points"])
+    rng = np.random.default_rng(0)
+    sample = cloud["points"][rng.choice(len(cloud["points"]), min(len(cloud["points"]), 20000),
+                                        replace=False)].astype(np.float64)
+    agree = np.zeros(len(sample), bool)
     cams, sizes, cards = [], [], []
     for stem in tqdm(stems, desc="report", unit="view", disable=not progress):
         depth_path = run_dir / "depth" / f"{stem}.pfm"
@@ -255,6 +264,7 @@ def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval:
         image = find_image(run_dir / "images", int(stem)) if stem.isdigit() else None
         cams.append(cam)
         sizes.append(depth.shape)
+        agree |= _on_the_map(sample, depth, cam)
         cards.append({"stem": stem, "range": (cam.depth_min, cam.depth_max),
                       "image": _jpeg(read_image_u8(image), opts.thumb_width, opts.jpeg_quality) if image else None,
                       "depth": _jpeg(depth_to_rgb(depth, cam.depth_min, cam.depth_max), opts.thumb_width,
@@ -269,24 +279,43 @@ def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval:
 
         errors = error_figures(pixel_errors(run_dir, scene_dir))
 
-    viewer = _viewer_data(cloud_path, cams, sizes, opts)
+    if len(sample) and agree.mean() < AGREE_SHARE:
+        raise SceneError(cloud_path, f"{100 * (1 - agree.mean()):.0f} % of its points lie on no depth map of the run "
+                                     "(within 2 %): not this run's cloud (another run's, or in other units); pass the "
+                                     "run's own with --cloud")
+    viewer = _viewer_data(cloud, cams, sizes, opts)
 
     page = _page(run, run_dir, units, cards, errors, cloud_eval, viewer, cloud_path)
     write_text_atomic(out_path, page)
     return ReportInfo(Path(out_path), len(stems), viewer["total"], viewer["shown"], len(page.encode("utf-8")))
 
 
-def _viewer_data(cloud_path, cams, sizes, opts: ReportOptions) -> dict:
+AGREE_SHARE = 0.5  # a cloud fewer of whose points lie on some depth map of the run is not the run's
+
+
+def _on_the_map(points: np.ndarray, depth: np.ndarray, cam) -> np.ndarray:
+    """Which world points ``(N, 3)`` lie on ``depth`` ``(H, W)`` (the nearest pixel's depth within 2 %)
+    as ``cam`` sees them; a fused point is a view's depth seen again, within fusion's 1 %."""
+    uv, z = project_points(points, cam.intrinsic, cam.extrinsic)
+    with np.errstate(invalid="ignore"):  # NaN: behind the camera
+        u, v = np.round(uv[:, 0]), np.round(uv[:, 1])
+        inside = (u >= 0) & (u < depth.shape[1]) & (v >= 0) & (v < depth.shape[0])
+    d = np.zeros(len(points))
+    d[inside] = depth[v[inside].astype(np.int64), u[inside].astype(np.int64)]
+    return inside & (d > 0) & (np.abs(z - d) <= 0.02 * d)
+
+
+def _viewer_data(cloud: dict, cams, sizes, opts: ReportOptions) -> dict:
     """The viewer's payload: quantised points, colours, confidence, frusta, initial pose."""
     centres = np.array([c.center for c in cams])
-    if cloud_path is not None:
-        cloud = read_ply(cloud_path)
-        pts = cloud["points"]
-        finite = np.isfinite(pts).all(axis=1)
-        cloud = {k: v[finite] for k, v in cloud.items()}
-    else:
-        cloud = {"points": np.zeros((0, 3), np.float32)}
     total = len(cloud["points"])
+    if total > 100:
+        # a few far points (a cloud brought with --cloud) would stretch the quantisation box and the
+        # framing until the cloud collapsed into a few positions: the viewer leaves out those farther
+        # than the 0.5-99.5 percentile box's own size beyond it
+        q_lo, q_hi = np.percentile(cloud["points"], [0.5, 99.5], axis=0)
+        near = np.all((cloud["points"] >= 2 * q_lo - q_hi) & (cloud["points"] <= 2 * q_hi - q_lo), axis=1)
+        cloud = {k: v[near] for k, v in cloud.items()}
     cloud = subsample_cloud(cloud, opts.max_points)
     pts = cloud["points"].astype(np.float64)
     bounds = pts if len(pts) else centres

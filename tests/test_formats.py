@@ -132,7 +132,10 @@ def test_depth_maps_read_one_channel_with_holes_as_zero(tmp_path):
 
 
 @pytest.mark.parametrize("data,fault", [(b"[1, 2]", "not a JSON object \\(a list\\)"), (b"3", "not a JSON object"),
-                                        (b"{1", "unreadable"), (b"\xff{}", "unreadable")])
+                                        (b"{1", "unreadable"), (b"\xff{}", "unreadable"),
+                                        # Python's reader took these, and the report showed nan and inf
+                                        (b'{"accuracy": NaN}', "unreadable: NaN is not JSON"),
+                                        (b'{"fscore": -Infinity}', "unreadable: -Infinity is not JSON")])
 def test_a_record_that_is_not_a_json_object_is_one_error(tmp_path, data, fault):
     path = tmp_path / "rec.json"
     path.write_bytes(data)

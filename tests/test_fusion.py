@@ -266,6 +266,8 @@ def test_maps_of_another_size_name_both_files(synth_scene, tmp_path):
 
 
 def test_options_validate():
+    with pytest.raises(OptionsError, match=r"conf: must be in \[0, 1\) \(1 keeps nothing\)"):  # an empty cloud, exit 0
+        FuseOptions(conf=1.0).validate()
     with pytest.raises(OptionsError, match="method"):
         FuseOptions(method="magic").validate()
     with pytest.raises(OptionsError, match="min_views"):

@@ -119,6 +119,44 @@ def test_a_run_record_of_other_types_and_a_bad_map(run_with_cloud, tmp_path):
     assert not (tmp_path / "r2.html").exists()
 
 
+def _with_points(src, dst, change):
+    """``src``'s PLY written to ``dst`` with its points passed through ``change`` (a function of the
+    ``(N, 3)`` array that returns the new one)."""
+    raw = src.read_bytes()
+    body = raw.index(b"end_header\n") + len(b"end_header\n")
+    rec = np.frombuffer(raw[body:], PLY_RECORD).copy()
+    xyz = change(np.stack([rec["x"], rec["y"], rec["z"]], 1).astype(np.float64))
+    rec["x"], rec["y"], rec["z"] = xyz.T
+    dst.write_bytes(raw[:body] + rec.tobytes())
+    return dst
+
+
+def test_clouds_that_are_not_the_runs_or_have_outliers(run_with_cloud, tmp_path):
+    run = run_with_cloud[0]
+
+    def nan_rows(xyz):
+        xyz[::10] = np.nan
+        return xyz
+    # NaN points were left out without a word (the page counted only the rest)
+    with pytest.raises(SceneError, match="nan.ply: point cloud holds NaN or infinite coordinates"):
+        build_report(run, tmp_path / "r.html", cloud_path=_with_points(run / "fused.ply", tmp_path / "nan.ply", nan_rows))
+    # another scene's cloud (here this one moved far off): reconstruct's layout finds fused.ply beside the run
+    with pytest.raises(SceneError, match=r"other.ply: 100 % of its points lie on no depth map of the run"):
+        build_report(run, tmp_path / "r.html", cloud_path=_with_points(
+            run / "fused.ply", tmp_path / "other.ply", lambda xyz: xyz + 20 * np.ptp(xyz, axis=0)))
+    assert not (tmp_path / "r.html").exists()
+
+    def one_far(xyz):
+        xyz[0] = 1e7
+        return xyz
+    # one far point stretched the quantisation box until the cloud collapsed into a few positions
+    far = build_report(run, tmp_path / "far.html", cloud_path=_with_points(run / "fused.ply", tmp_path / "far.ply", one_far))
+    own = build_report(run, tmp_path / "own.html")
+    assert far.points_total == own.points_total and far.points_shown < own.points_shown
+    span = lambda page: json.loads(page.split('"span": ')[1].split("]")[0] + "]")  # noqa: E731
+    assert max(span((tmp_path / "far.html").read_text())) < 2 * max(span((tmp_path / "own.html").read_text()))
+
+
 @pytest.fixture(scope="module")
 def browser():
     if CHROMIUM is None:
