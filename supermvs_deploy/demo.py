@@ -148,7 +148,11 @@ def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5, depth_dir: str = 
                 "p90": float(np.percentile(x, 90)), "within_1pct": float((x < 0.01).mean())}
 
     c = np.concatenate([c for _, c in per_view])
-    return {"all": stats(e), "confident": stats(ec), "confident_share": float(len(ec) / len(e)),
+    # views with ground truth the run has no finished map of (a run cut short) count in no figure: say so
+    scored = {p.stem for p in finished_files(run_dir / depth_dir, "*.pfm")}
+    unscored = sorted({p.stem for p in finished_files(scene_dir / "depth_gt", "*.pfm")} - scored)
+    return {"views": len(per_view), "views_without_map": unscored,
+            "all": stats(e), "confident": stats(ec), "confident_share": float(len(ec) / len(e)),
             "sparsification": sparsification_ratio(e, c),
             "matching": None if m is None else {"pixels": int(len(m["source_px"])),
                                                 "median_source_px": float(np.median(m["source_px"])),
@@ -219,6 +223,10 @@ def format_depth_errors(res: dict, conf_thresh: float = 0.5) -> str:
                          f"  p90 {100 * d['p90']:.3f} %  within 1 %: {100 * d['within_1pct']:.1f} %"
                          f"  ({d['pixels']:,} pixels)")
     lines.append(f"confident pixels: {100 * res['confident_share']:.1f} %  (errors are shares of the depth range)")
+    missing = res.get("views_without_map") or []
+    if missing:
+        lines.append(f"views scored: {res['views']}; not scored, with ground truth but no map in the run: "
+                     f"{len(missing)} ({', '.join(missing[:5])}{' ...' if len(missing) > 5 else ''})")
     if res.get("sparsification") is not None:
         lines.append(f"sparsification: the 50 % most confident pixels' mean error is {res['sparsification']:.2f}x "
                      "the mean over all (lower: confidence ranks error)")

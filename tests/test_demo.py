@@ -26,6 +26,12 @@ def test_depth_errors_measure_shares_of_the_range(synth_scene, tmp_path):
     e = depth_errors(run, synth_scene)
     assert e["all"]["median"] == pytest.approx(0.002, rel=1e-3) and e["all"]["within_1pct"] == 1.0
     assert 0.3 < e["confident_share"] < 0.7
+    assert e["views"] == 6 and e["views_without_map"] == [] and "views scored" not in format_depth_errors(e)
+    shutil.move(run / "depth" / "00000002.pfm", tmp_path / "kept.pfm")  # a run cut short: scored without a word before
+    short = depth_errors(run, synth_scene)
+    assert short["views"] == 5 and short["views_without_map"] == ["00000002"]
+    assert "views scored: 5; not scored, with ground truth but no map in the run: 1 (00000002)" in format_depth_errors(short)
+    shutil.move(tmp_path / "kept.pfm", run / "depth" / "00000002.pfm")
     for i in range(6):  # another folder of the run's maps (network_depth/ beside the consensus's depth/)
         gt = read_pfm(synth_scene / "depth_gt" / f"{i:08d}.pfm")
         cam = read_cam(synth_scene / "cams" / f"{i:08d}_cam.txt")
