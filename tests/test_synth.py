@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from supermvs_deploy.errors import OptionsError, SceneError
-from supermvs_deploy.formats import read_pfm, read_ply
+from supermvs_deploy.formats import read_json_object, read_pfm, read_ply
 from supermvs_deploy.geometry import depth_to_points, project_points, sample_bilinear
 from supermvs_deploy.scene import read_image, read_scene
 from supermvs_deploy.synth import SynthOptions, synthesize
@@ -104,6 +104,8 @@ def test_scale_changes_units_only(tmp_path):
     assert cam_m.depth_max == pytest.approx(cam_mm.depth_max * 0.001)
     assert (m / "images/00000000.png").read_bytes() == (mm / "images/00000000.png").read_bytes()
     assert len(read_ply(mm / "gt.ply")["points"]) > 0  # two views: the surface both see (3 by default emptied it)
+    # the report labels depths with these ("mm x 0.001" before)
+    assert [read_json_object(s / "scene.json")["units"] for s in (m, mm)] == ["m", "mm"]
 
 
 @pytest.mark.parametrize("field,kw", [("views", {"views": 1}), ("scale", {"scale": 0.0}), ("size", {"height": 4}),
