@@ -44,7 +44,8 @@ SHARES = tuple(np.round(np.linspace(1.0, 0.05, 20), 4))
 class ReportOptions:
     max_points: int = 300_000  # points the viewer gets (a random subset beyond that)
     thumb_width: int = 320  # gallery thumbnails' width in pixels
-    frustum: float = 0.06  # frustum depth as a share of the cloud's (or cameras') extent
+    frustum: float = 0.06  # frustum depth as a share of the cloud's (or cameras') extent, at most
+                           # the median distance between neighbouring cameras
     jpeg_quality: int = 85
 
     def validate(self) -> "ReportOptions":
@@ -326,7 +327,12 @@ def _viewer_data(cloud: dict, cams, sizes, opts: ReportOptions) -> dict:
     quality = cloud.get("quality")
     conf = np.round(np.clip(np.nan_to_num(quality), 0, 1) * 255).astype(np.uint8) if quality is not None else None
     extent = float(np.linalg.norm(np.ptp(np.concatenate([bounds, centres]), axis=0)))
-    frusta = camera_frusta(cams, sizes, opts.frustum * extent)
+    length = opts.frustum * extent
+    if len(centres) > 1:  # no deeper than neighbouring cameras are apart (a walk through a room crowded them)
+        gaps = np.linalg.norm(centres[:, None] - centres[None], axis=2) + np.diag(np.full(len(centres), np.inf))
+        spacing = float(np.median(gaps.min(axis=1)))
+        length = min(length, spacing) if spacing > 0 else length
+    frusta = camera_frusta(cams, sizes, length)
     target = np.median(pts, axis=0) if len(pts) else centres.mean(axis=0)
     first = cams[0]
     up = -first.extrinsic[:3, :3].T @ np.array([0.0, 1.0, 0.0])  # image rows grow downwards
