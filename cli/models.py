@@ -11,6 +11,7 @@ import importlib.util
 from pathlib import Path
 
 from supermvs_deploy.errors import EXPORT_EXTRA, DependencyError, ModelContractError, OptionsError, SupermvsError
+from supermvs_deploy.formats import read_json_object
 from supermvs_deploy.manifest import read_manifest, sha256
 
 
@@ -124,8 +125,10 @@ def open_backend(model, backend: str = "onnx", device: str = "cpu", sampler: str
             raise DependencyError(f"--backend torch needs PyTorch ({exc}), which is in the 'export' extra: "
                                   f"{EXPORT_EXTRA}") from None
         ckpt = path if is_ckpt else path / "model.pt"
-        if not is_ckpt:  # the folder's graphs were exported from one checkpoint: run that one, not another
-            made_from = read_manifest(path).get("checkpoint_sha256")
+        if not is_ckpt and (path / "manifest.json").is_file():
+            # an export folder's graphs came from one checkpoint: run that one, not another (a folder
+            # holding only model.pt, as training writes, has nothing to agree with)
+            made_from = read_json_object(path / "manifest.json").get("checkpoint_sha256")
             found = sha256(ckpt) if ckpt.is_file() and made_from else made_from
             if found != made_from:
                 raise ModelContractError(f"{ckpt}: not the checkpoint {path}'s graphs were exported from "

@@ -42,7 +42,7 @@ def _refusal(path, exc) -> CheckpointError:
     # torch's message goes on to suggest allow-listing the global: not advice to pass on for untrusted files.
     # (torch before 2.7: "Unsupported global: GLOBAL x.y"; since: "Trying to load unsupported GLOBAL x.y whose ...")
     found = re.search(r"GLOBAL [\w.]+|operand \d+", text, re.IGNORECASE)
-    detail = f"unsupported {found.group(0)}" if found else type(exc).__name__
+    detail = f"unsupported {found.group(0)}" if found else (text.strip().split(". ")[0][:160] or type(exc).__name__)
     return CheckpointError(f"{path}: refused: it holds Python objects beyond tensors and plain containers "
                            f"({detail}); read with torch.load(weights_only=True), none of its code was run")
 

@@ -36,8 +36,9 @@ MAX_PLANES = 512
 
 def _check_whole(name: str, value, low: int, high: int, where: str = "") -> None:
     """Refuse ``value`` unless it is a whole number (not a bool or a float) in ``[low, high]``."""
-    if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= high:
-        raise OptionsError(f"{name}: {where or 'got '}{value!r}; must be a whole number from {low} to {high}")
+    kind = "" if type(value) is int else f" ({type(value).__name__}, not int)"
+    if kind or not low <= value <= high:
+        raise OptionsError(f"{name}: {where or 'got '}{value!r}{kind}; must be a whole number from {low} to {high}")
 
 
 @dataclass(frozen=True)
@@ -85,8 +86,9 @@ class ModelConfig:
         for k, c in enumerate(self.feature_channels):
             _check_whole("feature_channels", c, 1, MAX_WIDTH, f"stage {k + 1} has ")
         for k, r in enumerate(self.ranges):
-            if isinstance(r, bool) or not isinstance(r, (int, float)) or not 0 < r <= 1:
-                raise OptionsError(f"ranges: stage {k + 1} has {r!r}; must be in (0, 1]")
+            if type(r) not in (int, float) or not 0 < r <= 1:
+                kind = "" if type(r) in (int, float) else f" ({type(r).__name__}, not float)"
+                raise OptionsError(f"ranges: stage {k + 1} has {r!r}{kind}; must be in (0, 1]")
         for k, s in enumerate(self.sampling):
             if s not in SAMPLINGS:
                 raise OptionsError(f"sampling: stage {k + 1} is {s!r}; expected one of {SAMPLINGS}")

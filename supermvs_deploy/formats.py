@@ -314,16 +314,17 @@ def check_finite_points(path, points: np.ndarray) -> None:
         raise SceneError(path, "point cloud holds NaN or infinite coordinates")
 
 
-def _not_json(word: str):
-    """Python's reader takes NaN and Infinity, which JSON has not (and our writers never write)."""
-    raise ValueError(f"{word} is not JSON (a figure without a value is null)")
+def _no_figure(word: str) -> None:
+    """NaN and Infinity, which JSON has not but Python's reader takes (and `supermvs-eval --json`
+    wrote before 2026-12-23), read as null: a figure without a value."""
+    return None
 
 
 def read_json_object(path) -> dict:
     """The JSON object in ``path``; a missing or unreadable file, or JSON that is not an object, is a
     :class:`SceneError` naming it (records are read by key, so a list or a number must stop here)."""
     try:
-        data = json.loads(Path(path).read_text(), parse_constant=_not_json)
+        data = json.loads(Path(path).read_text(), parse_constant=_no_figure)
     except FileNotFoundError:
         raise SceneError(path, "missing file") from None
     except (OSError, ValueError) as exc:  # JSON and UTF-8 decoding errors are ValueErrors

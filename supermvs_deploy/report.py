@@ -222,11 +222,12 @@ def _summary_rows(run: dict) -> list:
 
 
 def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval: dict | None = None,
-                 options: ReportOptions | None = None, progress: bool = False) -> ReportInfo:
+                 options: ReportOptions | None = None, progress: bool = False, warn=print) -> ReportInfo:
     """Write the report page of ``run_dir`` to ``out_path`` (atomically) and say what it holds.
 
     ``scene_dir`` adds ground-truth depth figures (when it has ``depth_gt/``) and the scene's
-    units; ``cloud_path`` is the fused PLY (default: ``fused.ply`` in the run folder or beside it);
+    units; ``cloud_path`` is the fused PLY (default: ``fused.ply`` in the run folder or beside it,
+    left out with a ``warn`` line where it is not the run's; a given one is refused then);
     ``cloud_eval`` is :func:`~supermvs_deploy.evaluate.cloud_metrics`' output.
     """
     from tqdm import tqdm
@@ -237,7 +238,8 @@ def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval:
     run_json = run_dir / "run.json"
     if not run_json.is_file():
         raise SceneError(run_json, "missing file (not a supermvs-infer run folder?)")
-    if cloud_path is None:
+    found = cloud_path is None  # a cloud found, not given: one that is not the run's is left out, not refused
+    if found:
         cloud_path = next((c for c in (run_dir / "fused.ply", run_dir.parent / "fused.ply") if c.is_file()), None)
     scene_reads = [scene_dir / d for d in ("cams", "images", "depth_gt", "gt.ply")] if scene_dir is not None else []
     check_output_file(out_path, reader="the report", reads=[
@@ -266,6 +268,9 @@ def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval:
         cams.append(cam)
         sizes.append(depth.shape)
         agree |= _on_the_map(sample, depth, cam)
+        network = run_dir / NETWORK_DEPTH_DIR / f"{stem}.pfm"  # fusion's default input: the network's maps
+        if network.is_file() and len(sample):
+            agree |= _on_the_map(sample, read_depth_pfm(network), cam)
         cards.append({"stem": stem, "range": (cam.depth_min, cam.depth_max),
                       "image": _jpeg(read_image_u8(image), opts.thumb_width, opts.jpeg_quality) if image else None,
                       "depth": _jpeg(depth_to_rgb(depth, cam.depth_min, cam.depth_max), opts.thumb_width,
@@ -280,23 +285,31 @@ def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval:
 
         errors = error_figures(pixel_errors(run_dir, scene_dir))
 
+    left_out = None
     if len(sample) and agree.mean() < AGREE_SHARE:
-        raise SceneError(cloud_path, f"{100 * (1 - agree.mean()):.0f} % of its points lie on no depth map of the run "
-                                     "(within 2 %): not this run's cloud (another run's, or in other units); pass the "
-                                     "run's own with --cloud")
+        fault = (f"{100 * (1 - agree.mean()):.0f} % of its points lie on no depth map of the run (within 2 %): "
+                 "not this run's cloud (another run's, or in other units)")
+        if not found:
+            raise SceneError(cloud_path, fault + "; pass the run's own with --cloud")
+        left_out, cloud = f"{cloud_path}: {fault}; not shown", {"points": np.zeros((0, 3), np.float32)}
+        warn(left_out)
+        cloud_path = None
     viewer = _viewer_data(cloud, cams, sizes, opts)
 
-    page = _page(run, run_dir, units, cards, errors, cloud_eval, viewer, cloud_path)
+    page = _page(run, run_dir, units, cards, errors, cloud_eval, viewer, cloud_path or left_out)
     write_text_atomic(out_path, page)
     return ReportInfo(Path(out_path), len(stems), viewer["total"], viewer["shown"], len(page.encode("utf-8")))
 
 
-AGREE_SHARE = 0.5  # a cloud fewer of whose points lie on some depth map of the run is not the run's
+# A cloud fewer of whose points lie on some depth map of the run is not the run's: another scene's
+# agrees on a few % at most; the run's own, fused from a weak model with --min-views 1 --conf 0, on 58 %
+# of the consensus maps alone (all of the network's, which are checked too).
+AGREE_SHARE = 0.2
 
 
 def _on_the_map(points: np.ndarray, depth: np.ndarray, cam) -> np.ndarray:
     """Which world points ``(N, 3)`` lie on ``depth`` ``(H, W)`` (the nearest pixel's depth within 2 %)
-    as ``cam`` sees them; a fused point is a view's depth seen again, within fusion's 1 %."""
+    as ``cam`` sees them."""
     uv, z = project_points(points, cam.intrinsic, cam.extrinsic)
     with np.errstate(invalid="ignore"):  # NaN: behind the camera
         u, v = np.round(uv[:, 0]), np.round(uv[:, 1])
@@ -317,6 +330,7 @@ def _viewer_data(cloud: dict, cams, sizes, opts: ReportOptions) -> dict:
         q_lo, q_hi = np.percentile(cloud["points"], [0.5, 99.5], axis=0)
         near = np.all((cloud["points"] >= 2 * q_lo - q_hi) & (cloud["points"] <= 2 * q_hi - q_lo), axis=1)
         cloud = {k: v[near] for k, v in cloud.items()}
+    far = total - len(cloud["points"])
     cloud = subsample_cloud(cloud, opts.max_points)
     pts = cloud["points"].astype(np.float64)
     bounds = pts if len(pts) else centres
@@ -336,7 +350,7 @@ def _viewer_data(cloud: dict, cams, sizes, opts: ReportOptions) -> dict:
     target = np.median(pts, axis=0) if len(pts) else centres.mean(axis=0)
     first = cams[0]
     up = -first.extrinsic[:3, :3].T @ np.array([0.0, 1.0, 0.0])  # image rows grow downwards
-    return {"total": total, "shown": len(pts), "lo": lo.tolist(), "span": span.tolist(), "points": _b64(q),
+    return {"total": total, "shown": len(pts), "far": far, "lo": lo.tolist(), "span": span.tolist(), "points": _b64(q),
             "colors": _b64(colors.astype(np.uint8)), "confidence": _b64(conf) if conf is not None else None,
             "frusta": _b64(frusta), "target": target.tolist(), "eye": first.center.tolist(), "up": up.tolist(),
             "extent": extent}
@@ -359,7 +373,9 @@ def _page(run, run_dir, units, cards, errors, cloud_eval, viewer, cloud_path) ->
         parts += [f"<h2>Cloud against ground truth ({esc(units)})</h2>", _table(rows)]
     n_shown, n_total = viewer["shown"], viewer["total"]
     parts += [f"<h2>Fused cloud</h2><p>{esc(str(cloud_path)) if cloud_path else 'no fused cloud found'}: "
-              f"{n_total:,} points, {n_shown:,} shown; cameras as frusta. Drag to orbit, scroll to zoom, "
+              f"{n_total:,} points, {n_shown:,} shown"
+              + (f" ({viewer['far']:,} far from the rest left out)" if viewer["far"] else "")
+              + "; cameras as frusta. Drag to orbit, scroll to zoom, "
               "right-drag to pan.</p>",
               '<div class="controls"><label>point size <input id="size" type="range" min="0.5" max="8" step="0.5" '
               'value="2"></label> <label>colour <select id="mode"><option value="rgb">RGB</option>'

@@ -465,9 +465,13 @@ def _openvino_core():
 def check_finite_constants(model, path) -> None:
     """Refuse a graph (an OpenVINO model read from ``path``) whose float constants, its weights,
     hold NaN or inf: such a graph runs, and gives wrong depth without a word or fails deep inside an
-    engine. None of ours has any (masks are comparisons, not infinities)."""
+    engine. None of ours has any (masks are comparisons, not infinities). Only the types numpy
+    holds as they are (our exporter writes f32): OpenVINO hands bf16 out as f16 bit patterns."""
+    import openvino as ov
+
+    exact = (ov.Type.f32, ov.Type.f64, ov.Type.f16)
     for op in model.get_ops():
-        if op.get_type_name() == "Constant" and op.get_output_element_type(0).is_real():
+        if op.get_type_name() == "Constant" and op.get_output_element_type(0) in exact:
             if not np.isfinite(op.get_data()).all():
                 raise ModelContractError(f"{path}: non-finite weights in {op.get_friendly_name()}")
 

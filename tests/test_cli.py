@@ -268,3 +268,7 @@ def test_backend_torch_runs_only_the_checkpoint_the_folders_graphs_came_from(exp
     save_checkpoint(copy / "model.pt", init_model(seed=5, calibrate=False), meta={})
     with pytest.raises(ModelContractError, match=r"m/model.pt: not the checkpoint .*m's graphs were exported from"):
         open_backend(str(copy), backend="torch")
+    bare = tmp_path / "trained"  # training's layout: model.pt alone, nothing to agree with
+    bare.mkdir()
+    shutil.copyfile(copy / "model.pt", bare / "model.pt")
+    assert open_backend(str(bare), backend="torch")[1]["backend"] == "torch"

@@ -132,10 +132,7 @@ def test_depth_maps_read_one_channel_with_holes_as_zero(tmp_path):
 
 
 @pytest.mark.parametrize("data,fault", [(b"[1, 2]", "not a JSON object \\(a list\\)"), (b"3", "not a JSON object"),
-                                        (b"{1", "unreadable"), (b"\xff{}", "unreadable"),
-                                        # Python's reader took these, and the report showed nan and inf
-                                        (b'{"accuracy": NaN}', "unreadable: NaN is not JSON"),
-                                        (b'{"fscore": -Infinity}', "unreadable: -Infinity is not JSON")])
+                                        (b"{1", "unreadable"), (b"\xff{}", "unreadable")])
 def test_a_record_that_is_not_a_json_object_is_one_error(tmp_path, data, fault):
     path = tmp_path / "rec.json"
     path.write_bytes(data)
@@ -144,6 +141,9 @@ def test_a_record_that_is_not_a_json_object_is_one_error(tmp_path, data, fault):
     assert str(err.value).startswith(str(path)) and "\n" not in str(err.value)
     path.write_text('{"f_score": 0.8}')
     assert read_json_object(path) == {"f_score": 0.8}
+    # not JSON, but older records hold them: no figure (the report showed nan and inf)
+    path.write_text('{"accuracy": NaN, "fscore": -Infinity, "tau": Infinity}')
+    assert read_json_object(path) == {"accuracy": None, "fscore": None, "tau": None}
     with pytest.raises(SceneError, match="missing file"):
         read_json_object(tmp_path / "none.json")
 

@@ -145,6 +145,13 @@ def test_clouds_that_are_not_the_runs_or_have_outliers(run_with_cloud, tmp_path)
         build_report(run, tmp_path / "r.html", cloud_path=_with_points(
             run / "fused.ply", tmp_path / "other.ply", lambda xyz: xyz + 20 * np.ptp(xyz, axis=0)))
     assert not (tmp_path / "r.html").exists()
+    ws = tmp_path / "ws"  # the same found beside the run (reconstruct's layout): left out with a line, not fatal
+    shutil.copytree(run, ws / "run", ignore=shutil.ignore_patterns("fused.ply"))
+    shutil.copyfile(tmp_path / "other.ply", ws / "fused.ply")
+    said = []
+    info = build_report(ws / "run", tmp_path / "ws.html", warn=said.append)
+    assert info.points_total == 0 and len(said) == 1 and "fused.ply: 100 % of its points" in said[0]
+    assert "not shown" in (tmp_path / "ws.html").read_text()
 
     def one_far(xyz):
         xyz[0] = 1e7
@@ -153,6 +160,7 @@ def test_clouds_that_are_not_the_runs_or_have_outliers(run_with_cloud, tmp_path)
     far = build_report(run, tmp_path / "far.html", cloud_path=_with_points(run / "fused.ply", tmp_path / "far.ply", one_far))
     own = build_report(run, tmp_path / "own.html")
     assert far.points_total == own.points_total and far.points_shown < own.points_shown
+    assert "far from the rest left out" in (tmp_path / "far.html").read_text()
     span = lambda page: json.loads(page.split('"span": ')[1].split("]")[0] + "]")  # noqa: E731
     assert max(span((tmp_path / "far.html").read_text())) < 2 * max(span((tmp_path / "own.html").read_text()))
 
