@@ -125,14 +125,15 @@ def open_backend(model, backend: str = "onnx", device: str = "cpu", sampler: str
             raise DependencyError(f"--backend torch needs PyTorch ({exc}), which is in the 'export' extra: "
                                   f"{EXPORT_EXTRA}") from None
         ckpt = path if is_ckpt else path / "model.pt"
-        if not is_ckpt and (path / "manifest.json").is_file():
+        digest = None
+        if not is_ckpt and (path / "manifest.json").is_file() and ckpt.is_file():
             # an export folder's graphs came from one checkpoint: run that one, not another (a folder
             # holding only model.pt, as training writes, has nothing to agree with)
             made_from = read_json_object(path / "manifest.json").get("checkpoint_sha256")
-            found = sha256(ckpt) if ckpt.is_file() and made_from else made_from
-            if found != made_from:
+            digest = sha256(ckpt)
+            if made_from and digest != made_from:
                 raise ModelContractError(f"{ckpt}: not the checkpoint {path}'s graphs were exported from "
-                                         f"(sha256 {found[:12]}, the manifest's {str(made_from)[:12]})")
+                                         f"(sha256 {digest[:12]}, the manifest's {str(made_from)[:12]})")
         if device == "cuda" and not torch.cuda.is_available():
             raise DependencyError("--device cuda: PyTorch sees no CUDA device; not falling back to CPU")
         if threads:
@@ -142,7 +143,7 @@ def open_backend(model, backend: str = "onnx", device: str = "cpu", sampler: str
         net, meta = load_model(ckpt)
         runner = TorchBackend(net, device=device, precision=resolve_precision(precision, "torch", device))
         return runner, {"name": str(path), "backend": "torch", "precision": runner.precision,
-                                                   "checkpoint_sha256": sha256(ckpt), "checkpoint_meta": meta,
+                                                   "checkpoint_sha256": digest or sha256(ckpt), "checkpoint_meta": meta,
                                                    "config": net.cfg.to_dict()}
     folder = export_cached(path, sampler, log) if is_ckpt else path
     from supermvs_deploy.runner import open_engine

@@ -37,12 +37,20 @@ def save_checkpoint(path, model, meta: dict | None = None):
     write_bytes_atomic(path, buf.getvalue())
 
 
+def _torch_reason(exc) -> str:
+    """The point of a torch loading error, in one line: its first line's first sentence, without the
+    source location torch puts first ("[enforce fail at inline_container.cc:180] . file ...") or
+    what it goes on to say ("... This is an internal miniz error. If you are seeing ...")."""
+    first = (str(exc).strip().splitlines() or [""])[0]
+    return re.sub(r"^\[enforce fail at [^\]]*\]\s*\.?\s*", "", first).split(". ")[0].rstrip(".")[:160]
+
+
 def _refusal(path, exc) -> CheckpointError:
     text = str(exc)
     # torch's message goes on to suggest allow-listing the global: not advice to pass on for untrusted files.
     # (torch before 2.7: "Unsupported global: GLOBAL x.y"; since: "Trying to load unsupported GLOBAL x.y whose ...")
     found = re.search(r"GLOBAL [\w.]+|operand \d+", text, re.IGNORECASE)
-    detail = f"unsupported {found.group(0)}" if found else (text.strip().split(". ")[0][:160] or type(exc).__name__)
+    detail = f"unsupported {found.group(0)}" if found else _torch_reason(exc) or type(exc).__name__
     return CheckpointError(f"{path}: refused: it holds Python objects beyond tensors and plain containers "
                            f"({detail}); read with torch.load(weights_only=True), none of its code was run")
 
@@ -80,12 +88,8 @@ def read_checkpoint(path) -> tuple[ModelConfig, dict, dict]:
     except (RuntimeError, EOFError, zipfile.BadZipFile, ValueError, OSError, AttributeError, KeyError) as exc:
         # a zip archive cut short has no central directory: torch reports an OSError or a RuntimeError
         whole = head != b"PK" or zipfile.is_zipfile(path)
-        reason = (str(exc).strip().splitlines() or ["no detail"])[0]
-        # torch's reasons carry a source location and run on past their point
-        # ("[enforce fail at inline_container.cc:180] . file ...", "... This is an internal miniz error. If ...")
-        reason = re.sub(r"^\[enforce fail at [^\]]*\]\s*\.?\s*", "", reason).split(". ")[0].rstrip(".")[:160]
         raise CheckpointError(f"{path}: unreadable checkpoint ({'' if whole else 'truncated or damaged: '}"
-                              f"{type(exc).__name__}: {reason})") from None
+                              f"{type(exc).__name__}: {_torch_reason(exc) or 'no detail'})") from None
     if not isinstance(obj, dict):
         raise CheckpointError(f"{path}: expected a dict, found {type(obj).__name__}")
     meta = {}

@@ -128,8 +128,9 @@ def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5, depth_dir: str = 
         raise OptionsError(f"conf: a confidence threshold in [0, 1], got {conf_thresh}")
     run_dir, scene_dir = Path(run_dir), Path(scene_dir)
     pairs = _best_sources(run_dir, scene_dir)
-    per_view, matched = [], []
+    per_view, matched, scored = [], [], set()
     for view in _with_ground_truth(run_dir, scene_dir, depth_dir):  # each view read once for both kinds of figure
+        scored.add(view[0])
         per_view.append(_range_errors(run_dir, *view, depth_dir=depth_dir))
         if pairs is not None:
             matched.append(_match_errors(run_dir, pairs, *view))
@@ -149,7 +150,6 @@ def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5, depth_dir: str = 
 
     c = np.concatenate([c for _, c in per_view])
     # views with ground truth the run has no finished map of (a run cut short) count in no figure: say so
-    scored = {p.stem for p in finished_files(run_dir / depth_dir, "*.pfm")}
     unscored = sorted({p.stem for p in finished_files(scene_dir / "depth_gt", "*.pfm")} - scored)
     return {"views": len(per_view), "views_without_map": unscored,
             "all": stats(e), "confident": stats(ec), "confident_share": float(len(ec) / len(e)),

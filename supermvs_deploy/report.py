@@ -267,10 +267,11 @@ def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval:
         image = find_image(run_dir / "images", int(stem)) if stem.isdigit() else None
         cams.append(cam)
         sizes.append(depth.shape)
-        agree |= _on_the_map(sample, depth, cam)
-        network = run_dir / NETWORK_DEPTH_DIR / f"{stem}.pfm"  # fusion's default input: the network's maps
-        if network.is_file() and len(sample):
-            agree |= _on_the_map(sample, read_depth_pfm(network), cam)
+        if len(sample) and agree.mean() < AGREE_SHARE:  # once enough agree, no more maps to look at
+            agree |= _on_the_map(sample, depth, cam)
+            network = run_dir / NETWORK_DEPTH_DIR / f"{stem}.pfm"  # fusion's default input: the network's maps
+            if network.is_file():
+                agree |= _on_the_map(sample, read_depth_pfm(network), cam)
         cards.append({"stem": stem, "range": (cam.depth_min, cam.depth_max),
                       "image": _jpeg(read_image_u8(image), opts.thumb_width, opts.jpeg_quality) if image else None,
                       "depth": _jpeg(depth_to_rgb(depth, cam.depth_min, cam.depth_max), opts.thumb_width,
@@ -343,8 +344,9 @@ def _viewer_data(cloud: dict, cams, sizes, opts: ReportOptions) -> dict:
     extent = float(np.linalg.norm(np.ptp(np.concatenate([bounds, centres]), axis=0)))
     length = opts.frustum * extent
     if len(centres) > 1:  # no deeper than neighbouring cameras are apart (a walk through a room crowded them)
-        gaps = np.linalg.norm(centres[:, None] - centres[None], axis=2) + np.diag(np.full(len(centres), np.inf))
-        spacing = float(np.median(gaps.min(axis=1)))
+        from scipy.spatial import cKDTree
+
+        spacing = float(np.median(cKDTree(centres).query(centres, k=2)[0][:, 1]))  # a tree: thousands of cameras
         length = min(length, spacing) if spacing > 0 else length
     frusta = camera_frusta(cams, sizes, length)
     target = np.median(pts, axis=0) if len(pts) else centres.mean(axis=0)
