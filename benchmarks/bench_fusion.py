@@ -2,6 +2,7 @@
 multi-view consensus pass on the same maps.
 
     .venv/bin/python benchmarks/bench_fusion.py [--cache /tmp/fusion-bench] [--views 49] [--size 1152x1600]
+    .venv/bin/python benchmarks/bench_fusion.py --normals                  # fusion with a normal per point
     .venv/bin/python benchmarks/bench_fusion.py --consensus-sources 4      # the consensus instead (0: fusion)
     .venv/bin/python benchmarks/bench_fusion.py --consensus-sources 4 --ray local --worker-cpus 1   # as Ray tasks
 
@@ -53,6 +54,7 @@ def main():
     ap.add_argument("--ray", default=None, help="the consensus as Ray tasks: a cluster's address, or local")
     ap.add_argument("--worker-cpus", type=int, default=2)
     ap.add_argument("--group-size", type=int, default=8)
+    ap.add_argument("--normals", action="store_true", help="fusion with a normal per point (supermvs-fuse --normals)")
     args = ap.parse_args()
     h, w = (int(x) for x in args.size.split("x"))
     root = args.cache / f"{args.views}x{h}x{w}"
@@ -72,8 +74,8 @@ def main():
                    s_per_view=round(wall / args.views, 3))
     else:
         t = time.perf_counter()
-        rep = fuse(root, root / "fused.ply", FuseOptions(), progress=True)
-        out.update(sources=10, wall_s=round(time.perf_counter() - t, 2), points=rep.points, seconds=rep.seconds)
+        rep = fuse(root, root / "fused.ply", FuseOptions(normals=args.normals), progress=True)
+        out.update(sources=10, normals=args.normals, wall_s=round(time.perf_counter() - t, 2), points=rep.points, seconds=rep.seconds)
     out["peak_rss_mb"] = round(peak_rss_mb())
     print(json.dumps(out, indent=2))
     if args.json:

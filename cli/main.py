@@ -233,8 +233,10 @@ def _support_plane(mode: str, distance: float | None = None):
               help=SUPPORT_PLANE_HELP)
 @click.option("--plane-distance", type=float, default=None,
               help="The plane's thickness as a share of the median camera-to-point distance (default 0.005).")
+@click.option("--normals", is_flag=True,
+              help="A normal per point, facing its camera (Poisson meshing needs them; the file 60 % larger).")
 def fuse_cmd(run_dir, out, conf, min_views, pixel_thresh, depth_thresh, method, voxel, outlier_std, num_sources,
-             depth_dir, consensus_refine, mask_dir, depth_line, workers, support_plane, plane_distance):
+             depth_dir, consensus_refine, mask_dir, depth_line, workers, support_plane, plane_distance, normals):
     """Fuse the depth maps of a run folder into one coloured point cloud (binary PLY)."""
     from supermvs_deploy.fusion import CONSENSUS_REFINE, FuseOptions, fuse
     from supermvs_deploy.support_plane import plane_text
@@ -243,7 +245,7 @@ def fuse_cmd(run_dir, out, conf, min_views, pixel_thresh, depth_thresh, method, 
     opts = FuseOptions(conf=conf, min_views=min_views, pixel_thresh=pixel_thresh, depth_thresh=depth_thresh,
                        method=method, voxel=voxel, outlier_std=outlier_std, num_sources=num_sources,
                        depth_dir=depth_dir, mask_dir=mask_dir, depth_line=depth_line, workers=workers,
-                       support_plane=plane,
+                       support_plane=plane, normals=normals,
                        consensus_refine=CONSENSUS_REFINE if consensus_refine is None else consensus_refine)
     report = fuse(run_dir, out, opts, progress=True, log=lambda m: click.echo(m, err=True))
     times = ", ".join(f"{k} {v:.2f} s" for k, v in report.seconds.items())
@@ -511,6 +513,7 @@ def sfm_cmd(photos, out, max_image_size, max_features, matcher, video, camera_mo
 @click.option("--min-views", default=3, show_default=True, help="Fusion: views that must agree, the reference included.")
 @click.option("--support-plane", type=click.Choice(["auto", "drop", "keep"]), default="auto", show_default=True,
               help=f"Fusion (as supermvs-fuse's). {SUPPORT_PLANE_HELP}")
+@click.option("--normals", is_flag=True, help="Fusion: a normal per point, facing its camera (for Poisson meshing).")
 @click.option("--colmap-dense", is_flag=True, help="Also write WS/dense, a COLMAP dense workspace of the depth maps.")
 @click.option("--masks", default=None,
               help="Object masks, so the background gets no points: NAME.png for each photo or COLMAP image NAME "
@@ -521,7 +524,7 @@ def sfm_cmd(photos, out, max_image_size, max_features, matcher, video, camera_mo
 @click.option("--threads", type=int, default=None, help="CPU threads (default: all cores).")
 def reconstruct_cmd(input_path, out, model, views, max_size, source_scale, consensus_sources, consensus_rounds,
                     consensus_window, max_image_size, max_features, matcher, video, camera_mode, guided_matching, conf,
-                    min_views, support_plane, colmap_dense, masks, engine, precision, device, threads):
+                    min_views, support_plane, normals, colmap_dense, masks, engine, precision, device, threads):
     """A folder of photos, a COLMAP workspace or an MVSNet scene to WS/fused.ply: runs what is needed
     (sfm, import, infer, fuse), each step skipped when it is already done, and prints a summary."""
     from pathlib import Path
@@ -538,7 +541,7 @@ def reconstruct_cmd(input_path, out, model, views, max_size, source_scale, conse
         sfm=_sfm_options(max_image_size, max_features, matcher, video, camera_mode, guided_matching, threads),
         infer=InferOptions(views=views, max_size=_size(max_size, "--max-size"), source_scale=_source_scale(source_scale),
                            consensus=_consensus(consensus_sources, consensus_rounds, consensus_window)),
-        fuse=FuseOptions(conf=conf, min_views=min_views, support_plane=_support_plane(support_plane)),
+        fuse=FuseOptions(conf=conf, min_views=min_views, support_plane=_support_plane(support_plane), normals=normals),
         colmap_dense=colmap_dense, masks=masks).validate()
 
     def backend():

@@ -18,9 +18,10 @@ the reference included (``min_views=3`` is MVSNet's "at least 2 consistent sourc
 error is below i/4 px and the difference below i/1300; a pixel passes when at least i sources
 are consistent at some level i. The fused depth is the mean of the reference depth and the
 consistent sources' re-projected depths (the loosest level's, for ``dynamic``), placed on the
-reference pixel's ray; every view emits its own points, coloured from its image, with the
+reference pixel's ray; every view emits its own points, coloured from its image, with a normal
+from the view's fused depth turned to face its camera where asked (what Poisson meshing needs) and the
 reference pixel's confidence as the PLY's per-vertex ``quality`` (MeshLab's scalar field; 1 when
-the run has no confidence maps; Open3D's post-processing drops it).
+the run has no confidence maps).
 
 Each reference view needs only its own maps and its sources' depth maps (kept in a small
 cache), and points stream to disk view by view, so memory stays bounded by a few views per
@@ -45,7 +46,7 @@ import numpy as np
 from .errors import OptionsError, SceneError
 from .formats import (atomic_dir, atomic_path, check_not_an_input, check_output_file, check_replaceable, read_depth_pfm,
                       read_pfm_like, write_json_atomic)
-from .geometry import points_to_voxel_ids
+from .geometry import depth_to_half_size, depth_to_normals, points_to_voxel_ids
 from .scene import find_image, read_cam, read_image_u8, read_pair, write_image
 from .support_plane import PlaneOptions, cloud_to_support_plane, fit_sample, points_above_plane, ring_refusal
 
@@ -57,6 +58,17 @@ CONSENSUS_REFINE = 0.0025
 MASKS_MARKER = "fuse_masks.json"  # written last into a --masks folder: which run and cloud its masks are of
 PLY_RECORD = np.dtype([("x", "<f4"), ("y", "<f4"), ("z", "<f4"), ("red", "u1"), ("green", "u1"), ("blue", "u1"),
                        ("quality", "<f4")])
+NORMAL_FIELDS = ("nx", "ny", "nz")
+PLY_RECORD_NORMALS = np.dtype(PLY_RECORD.descr[:3] + [(n, "<f4") for n in NORMAL_FIELDS] + PLY_RECORD.descr[3:])
+
+
+def point_record(normals: bool) -> np.dtype:
+    """The PLY record of a fused point, with or without its normal."""
+    return PLY_RECORD_NORMALS if normals else PLY_RECORD
+# Normals from the fused depth at half size, its differences summed over this many pixels square
+# (14 of the full map's): per-pixel ones are mostly the depth's noise (README, supermvs-fuse), and
+# half size costs a quarter
+NORMAL_WINDOW = 7
 DYNAMIC_LEVELS = tuple(range(2, 11))
 
 
@@ -77,6 +89,8 @@ class FuseOptions:
     # this share of the network's (0: the network's maps alone; see maps_to_fuse)
     consensus_refine: float = CONSENSUS_REFINE
     mask_dir: Path | None = None       # write per-view masks as PNG here
+    # a normal per point (Poisson meshing needs them): 12 bytes more a point, fusion about 20 % slower
+    normals: bool = False
     depth_line: str = "interval"
     workers: int | None = None         # processes checking views in parallel (None: one per core)
     # the plane an object stands on, dropped (support_plane: by default where the cameras ring an object); None: kept
@@ -313,7 +327,8 @@ class RunMaps:
 
 
 def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = False, log=None) -> FuseReport:
-    """Fuse the depth maps of ``run_dir`` into ``out_ply`` (binary PLY: float32 xyz, uchar rgb, float32 quality)."""
+    """Fuse the depth maps of ``run_dir`` into ``out_ply`` (binary PLY: float32 xyz, with
+    ``opts.normals`` float32 nx ny nz, uchar rgb, float32 quality)."""
     opts = (opts or FuseOptions()).validate()
     run_dir = Path(run_dir)
     if opts.depth_dir is None:
@@ -358,7 +373,7 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
         masks = None if opts.mask_dir is None else outputs.enter_context(atomic_dir(opts.mask_dir, MASKS_MARKER))
         tmp = outputs.enter_context(atomic_path(out_ply))  # post-processed before it takes its name: no uncut cloud
         with open(tmp, "wb") as f:
-            _start_ply(f)
+            _start_ply(f, point_record(opts.normals))
             # closed on a fault too, so that the error's line comes after the bar's, not inside it
             with tqdm(total=len(jobs), desc="fuse", unit="view", disable=not progress) as bar:
                 for vid, points, seconds in _fused_views(run, jobs, has_conf, workers, masks):
@@ -415,7 +430,7 @@ def _fused_points(run: RunMaps, vid: int, sources: list[int], image: Path, has_c
     colors = read_image_u8(image)
     if colors.shape[:2] != ref.depth.shape:
         raise SceneError(image, f"size {colors.shape[:2]} differs from {run.depth_path(vid)}'s {ref.depth.shape}")
-    points = view_points(fused, mask, ref, colors, conf)
+    points = view_points(fused, mask, ref, colors, conf, normals=run.opts.normals)
     return points, ((tb - ta) + (time.perf_counter() - tc), tc - tb)
 
 
@@ -473,13 +488,16 @@ def _fused_views(run: RunMaps, jobs: list, has_conf: bool, workers: int, mask_di
 
 
 def view_points(fused: np.ndarray, mask: np.ndarray, ref: ViewMaps, colors: np.ndarray,
-                conf: np.ndarray | None = None) -> np.ndarray:
-    """The world points of the masked pixels of one view, as PLY records (float32 xyz, uchar rgb, quality).
+                conf: np.ndarray | None = None, normals: bool = False) -> np.ndarray:
+    """The world points of the masked pixels of one view, as PLY records (float32 xyz; with
+    ``normals``, a unit normal facing the camera, from ``fused`` at half size over ``NORMAL_WINDOW``
+    pixels there, 0 where it has none; uchar rgb; quality): ``PLY_RECORD`` or ``PLY_RECORD_NORMALS``.
 
     ``fused`` and ``mask`` are ``(H, W)``, ``colors`` ``(H, W, 3)`` uint8, ``conf`` ``(H, W)`` or None (quality 1).
     """
     vv, uu = np.nonzero(mask)
-    d = fused[vv, uu]
+    flat = vv * mask.shape[1] + uu  # np.take on flat indices: a third of the time of [vv, uu]
+    d = np.take(fused, flat)
     kinv = np.linalg.inv(ref.intrinsic)
     # camera -> world: x_w = R^T (x_c - t); fold K^-1 and R^T into one affine map of (u d, v d, d).
     r, t = ref.extrinsic[:3, :3], ref.extrinsic[:3, 3]
@@ -487,25 +505,36 @@ def view_points(fused: np.ndarray, mask: np.ndarray, ref: ViewMaps, colors: np.n
     b = (-r.T @ t).astype(np.float32)
     ud = uu.astype(np.float32) * d
     vd = vv.astype(np.float32) * d
-    rec = np.empty(len(d), PLY_RECORD)
+    rec = np.empty(len(d), point_record(normals))
     for i, axis in enumerate("xyz"):
         rec[axis] = a[i, 0] * ud + a[i, 1] * vd + a[i, 2] * d + b[i]
-    rgb = colors[vv, uu]
+    if normals:
+        half, k_half = depth_to_half_size(fused, ref.intrinsic)
+        n = depth_to_normals(half, k_half, NORMAL_WINDOW) @ r.astype(np.float32)  # rows: (R^T n)^T = n^T R
+        n = np.take(n.reshape(-1, 3), (vv // 2) * half.shape[1] + uu // 2, axis=0)
+        for i, axis in enumerate(NORMAL_FIELDS):
+            rec[axis] = n[:, i]
+    rgb = np.take(colors.reshape(-1, 3), flat, axis=0)
     rec["red"], rec["green"], rec["blue"] = rgb[:, 0], rgb[:, 1], rgb[:, 2]
-    rec["quality"] = conf[vv, uu] if conf is not None else 1.0
+    rec["quality"] = np.take(conf, flat) if conf is not None else 1.0
     return rec
 
 
 # The vertex count is unknown until the end: a fixed-width (zero-padded) count is written first and
 # patched afterwards, so points stream straight into the file.
 _PLY_HEAD = "ply\nformat binary_little_endian 1.0\nelement vertex "
-_PLY_TAIL = ("\nproperty float x\nproperty float y\nproperty float z\n"
-             "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty float quality\nend_header\n")
+_PLY_TYPES = {"<f4": "float", "|u1": "uchar"}
 CUT_CHUNK = 1 << 20  # records filtered at a time by the support plane's cut
 
 
-def _start_ply(f):
-    f.write((_PLY_HEAD + "0" * 12 + _PLY_TAIL).encode("ascii"))
+def _ply_header(record: np.dtype, count: int | None = None) -> bytes:
+    """The header of a cloud of ``record``s, its count ``count`` (None: zeros, patched later)."""
+    props = "".join(f"property {_PLY_TYPES[record[n].str]} {n}\n" for n in record.names)
+    return (_PLY_HEAD + ("0" * 12 if count is None else f"{count:012d}") + "\n" + props + "end_header\n").encode("ascii")
+
+
+def _start_ply(f, record: np.dtype):
+    f.write(_ply_header(record))
 
 
 def _finish_ply(f, count: int):
@@ -513,20 +542,20 @@ def _finish_ply(f, count: int):
     f.write(f"{count:012d}".encode("ascii"))
 
 
-def _fused_records(ply_path) -> np.ndarray:
-    """The records of a PLY :func:`fuse` wrote, mapped from the file ``(N,)`` ``PLY_RECORD``."""
-    size = len(_PLY_HEAD) + 12 + len(_PLY_TAIL)
+def _fused_records(ply_path, record: np.dtype) -> np.ndarray:
+    """The ``record``s of a PLY :func:`fuse` wrote, mapped from the file ``(N,)``."""
+    size = len(_ply_header(record))
     with open(ply_path, "rb") as f:
         count = int(f.read(size)[len(_PLY_HEAD): len(_PLY_HEAD) + 12])
-    return np.memmap(ply_path, PLY_RECORD, "r", offset=size, shape=(count,)) if count else np.zeros(0, PLY_RECORD)
+    return np.memmap(ply_path, record, "r", offset=size, shape=(count,)) if count else np.zeros(0, record)
 
 
-def _rewrite_records(ply_path, parts) -> int:
-    """``ply_path`` written anew, atomically, from the record arrays ``parts`` (an iterable, so that
-    they can stream from the file being replaced); returns their count."""
+def _rewrite_records(ply_path, parts, record: np.dtype) -> int:
+    """``ply_path`` written anew, atomically, from the ``record`` arrays ``parts`` (an iterable, so
+    that they can stream from the file being replaced); returns their count."""
     count = 0
     with atomic_path(ply_path) as tmp, open(tmp, "wb") as f:
-        _start_ply(f)
+        _start_ply(f, record)
         for part in parts:
             f.write(part.tobytes())
             count += len(part)
@@ -538,9 +567,9 @@ def _xyz(records: np.ndarray) -> np.ndarray:
     return np.stack([records["x"], records["y"], records["z"]], 1)
 
 
-def _cut_support_plane(ply_path, plane_opts: PlaneOptions, cams: list) -> dict:
+def _cut_support_plane(ply_path, record: np.dtype, plane_opts: PlaneOptions, cams: list) -> dict:
     """The cloud of ``ply_path`` without its support plane (:mod:`~supermvs_deploy.support_plane`,
-    seen from the views' ``cams``), in place: fitted on a sample of the file, which is then
+    seen from the views' ``cams``; its points ``record``s), in place: fitted on a sample of the file, which is then
     filtered ``CUT_CHUNK`` records at a time (memory bounded whatever the cloud's size). Returns the
     plane's record."""
     centres = np.array([c.center for c in cams])
@@ -548,7 +577,7 @@ def _cut_support_plane(ply_path, plane_opts: PlaneOptions, cams: list) -> dict:
         why = ring_refusal(centres, np.array([c.axis for c in cams]), plane_opts)
         if why is not None:
             return {"found": False, "why": why}
-    records = _fused_records(ply_path)
+    records = _fused_records(ply_path, record)
     n = len(records)
     plane = cloud_to_support_plane(_xyz(records[fit_sample(n)]), centres, plane_opts)  # the sample only read
     if plane is None:
@@ -556,22 +585,30 @@ def _cut_support_plane(ply_path, plane_opts: PlaneOptions, cams: list) -> dict:
                 f"no plane holding {plane_opts.min_share:.0%} of the points with every camera on one side "
                 "and most of the rest of the cloud on theirs"}
     chunks = (records[a: a + CUT_CHUNK] for a in range(0, n, CUT_CHUNK))
-    kept = _rewrite_records(ply_path, (c[points_above_plane(_xyz(c), plane)] for c in chunks))
+    kept = _rewrite_records(ply_path, (c[points_above_plane(_xyz(c), plane)] for c in chunks), record)
     return {"found": True, "normal": [round(float(x), 6) for x in plane[0]], "offset": float(plane[1]),
             "thickness": float(plane[2]), "removed": int(n - kept)}
 
 
 def records_to_voxel_means(records: np.ndarray, size: float) -> np.ndarray:
     """One record per cubic voxel of side ``size`` (from the cloud's minimum corner): the mean of its
-    points' positions, colours and quality. ``(N,) -> (M,)`` ``PLY_RECORD``, voxels in key order."""
+    points' positions, colours and quality, and their normals' mean direction where they have
+    normals. ``(N,) -> (M,)`` records of the same dtype, voxels in key order."""
     if len(records) == 0:
         return records[:0].copy()
     ids = points_to_voxel_ids(_xyz(records).astype(np.float64), size)
     _, inv, count = np.unique(ids, return_inverse=True, return_counts=True)
-    out = np.empty(len(count), PLY_RECORD)
-    for name in PLY_RECORD.names:
+    out = np.empty(len(count), records.dtype)
+    for name in records.dtype.names:
         mean = np.bincount(inv, weights=records[name].astype(np.float64), minlength=len(count)) / count
-        out[name] = np.round(mean) if PLY_RECORD[name].kind == "u" else mean
+        out[name] = np.round(mean) if records.dtype[name].kind == "u" else mean
+    if NORMAL_FIELDS[0] not in records.dtype.names:
+        return out
+    normals = np.stack([out[n] for n in NORMAL_FIELDS], 1)
+    length = np.linalg.norm(normals, axis=1)
+    normals = np.divide(normals, length[:, None], out=np.zeros_like(normals), where=length[:, None] > 0)
+    for i, name in enumerate(NORMAL_FIELDS):
+        out[name] = normals[:, i]
     return out
 
 
@@ -580,13 +617,14 @@ def _postprocess(ply_path, opts: FuseOptions, cams: list, points: int) -> tuple[
     means (:func:`records_to_voxel_means`) and Open3D's statistical outlier removal (whole cloud in
     memory), every field kept. ``points``: the cloud's count. Returns the points left and the plane's
     record."""
+    record = point_record(opts.normals)
     plane_record = None
     if opts.support_plane is not None:
-        plane_record = _cut_support_plane(ply_path, opts.support_plane, cams)
+        plane_record = _cut_support_plane(ply_path, record, opts.support_plane, cams)
         points -= plane_record.get("removed", 0)
     if opts.voxel is None and opts.outlier_std is None:
         return points, plane_record
-    records = np.array(_fused_records(ply_path))  # in memory: the file is written anew below
+    records = np.array(_fused_records(ply_path, record))  # in memory: the file is written anew below
     if opts.voxel is not None:
         records = records_to_voxel_means(records, opts.voxel)
     if opts.outlier_std is not None and len(records) > 20:
@@ -597,4 +635,4 @@ def _postprocess(ply_path, opts: FuseOptions, cams: list, points: int) -> tuple[
         pc.points = o3d.utility.Vector3dVector(_xyz(records).astype(np.float64))
         _, kept = pc.remove_statistical_outlier(nb_neighbors=20, std_ratio=opts.outlier_std)
         records = records[np.sort(np.asarray(kept, dtype=np.int64))]
-    return _rewrite_records(ply_path, [records]), plane_record
+    return _rewrite_records(ply_path, [records], record), plane_record

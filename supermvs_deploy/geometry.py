@@ -97,27 +97,62 @@ def sample_bilinear(image: np.ndarray, u: np.ndarray, v: np.ndarray, fill: float
     return np.where(inside, out, fill).astype(np.float32)
 
 
-def depth_to_normals(depth: np.ndarray, intrinsic: np.ndarray) -> np.ndarray:
+def depth_to_normals(depth: np.ndarray, intrinsic: np.ndarray, window: int = 1) -> np.ndarray:
     """Unit surface normals ``(H, W, 3)`` in camera coordinates from a depth map ``(H, W)``.
 
-    From the cross product of the central differences of the back-projected points, turned to
-    face the camera (``n . x < 0``). Zero where a pixel or one of its four neighbours has no depth
-    (on the border too): there the surface is not known on both sides.
+    From the cross product of the back-projected points' central differences along the row and the
+    column, each summed over the ``window`` x ``window`` pixels around (only differences whose two
+    pixels have depth), turned to face the camera (``n . x < 0``). Zero where the pixel has no depth
+    or its window holds no difference along one of the two (``window`` 1: where one of its four
+    neighbours has none, on the border too: there the surface is not known on both sides). Summing
+    over a window averages out the depth's noise: per-pixel differences of a network's depth map
+    are mostly noise (README, ``supermvs-fuse``).
     """
-    pts = depth_to_camera_points(depth, intrinsic)
-    valid = depth > 0
-    normals = np.zeros_like(pts)
-    inner = valid[1:-1, 1:-1] & valid[1:-1, 2:] & valid[1:-1, :-2] & valid[2:, 1:-1] & valid[:-2, 1:-1]
-    du = pts[1:-1, 2:] - pts[1:-1, :-2]
-    dv = pts[2:, 1:-1] - pts[:-2, 1:-1]
-    n = np.cross(du, dv)
-    length = np.linalg.norm(n, axis=-1, keepdims=True)
-    inner &= length[..., 0] > 0
-    n = np.where(inner[..., None], n / np.where(length > 0, length, 1.0), 0.0)
-    flip = np.sum(n * pts[1:-1, 1:-1], axis=-1) > 0
-    n[flip] *= -1
-    normals[1:-1, 1:-1] = n
-    return normals
+    import cv2
+
+    dt = np.result_type(depth.dtype, np.float32)
+    d = np.asarray(depth, dt)
+    k = np.asarray(intrinsic, np.float64)
+    # Differences of q = ((u - cx) d, (v - cy) d, d) = K0 x, K0 the intrinsic without its principal
+    # point, turned into camera space once, on their cross product c:
+    # (K0^-1 a) x (K0^-1 b) = det(K0^-1) K0^T (a x b), and n . x = c . q decides which way it faces.
+    q = (d * (np.arange(d.shape[1], dtype=dt) - dt.type(k[0, 2])),
+         d * (np.arange(d.shape[0], dtype=dt) - dt.type(k[1, 2]))[:, None], d)
+    valid = d > 0
+    pair_u = valid[:, 2:] & valid[:, :-2]
+    pair_v = valid[2:] & valid[:-2]
+    a, b = [], []
+    for x in q:
+        du, dv = np.zeros_like(d), np.zeros_like(d)
+        np.subtract(x[:, 2:], x[:, :-2], out=du[:, 1:-1], where=pair_u)
+        np.subtract(x[2:], x[:-2], out=dv[1:-1], where=pair_v)
+        if window > 1:
+            du, dv = (cv2.boxFilter(y, -1, (window, window), normalize=False, borderType=cv2.BORDER_CONSTANT)
+                      for y in (du, dv))
+        a.append(du)
+        b.append(dv)
+    c = (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+    sign = np.where(c[0] * q[0] + c[1] * q[1] + c[2] * q[2] > 0, -1, 1).astype(dt)
+    n = np.stack([k[0, 0] * c[0], k[0, 1] * c[0] + k[1, 1] * c[1], c[2]], axis=-1).astype(dt)  # K0^T c
+    length = np.sqrt(np.einsum("hwc,hwc->hw", n, n))
+    scale = np.divide(sign, length, out=np.zeros_like(length), where=valid & (length > 0))
+    return n * scale[..., None]
+
+
+def depth_to_half_size(depth: np.ndarray, intrinsic: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """A depth map ``(H, W)`` at half size, ``(ceil(H/2), ceil(W/2))``: each pixel the mean of the
+    depths set among its 2x2 block (0 where none is), with the intrinsic ``(3, 3)`` of that grid
+    (pixel centres: ``u' = (u + 0.5) / 2 - 0.5``)."""
+    h, w = depth.shape
+    d = np.pad(depth, ((0, h % 2), (0, w % 2)))
+    corners = (d[0::2, 0::2], d[0::2, 1::2], d[1::2, 0::2], d[1::2, 1::2])
+    total = corners[0] + corners[1] + corners[2] + corners[3]
+    count = sum((c > 0).view(np.uint8) for c in corners)
+    half = np.divide(total, count, out=np.zeros_like(total), where=count > 0)
+    k = np.asarray(intrinsic, np.float64).copy()
+    k[:2] *= 0.5
+    k[:2, 2] -= 0.25
+    return half, k
 
 
 def points_to_voxel_ids(points: np.ndarray, size: float, what: str = "voxel") -> np.ndarray:

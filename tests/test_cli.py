@@ -207,6 +207,23 @@ def test_fuse_drops_the_support_plane_of_an_object_capture_or_when_asked(tmp_pat
     assert res.exit_code == 1 and "--plane-distance" in res.output and not (tmp_path / "b.ply").exists()
 
 
+def test_fuse_normals_are_read_by_open3d(tmp_path, synth_scene):
+    import shutil
+
+    import open3d as o3d
+
+    run = tmp_path / "run"
+    shutil.copytree(synth_scene, run, ignore=shutil.ignore_patterns("gt.ply"))
+    (run / "depth_gt").rename(run / "depth")
+    for flags, has in (([], False), (["--normals"], True)):
+        res = CliRunner().invoke(cli, ["fuse", "--input", str(run), "--out", str(tmp_path / "a.ply"), *flags])
+        assert res.exit_code == 0, res.output
+        cloud = o3d.io.read_point_cloud(str(tmp_path / "a.ply"))
+        assert len(cloud.points) > 10000 and cloud.has_colors() and cloud.has_normals() == has
+    normals = np.asarray(cloud.normals)
+    assert np.median(np.linalg.norm(normals, axis=1)) == pytest.approx(1, abs=1e-5)
+
+
 def test_a_fusion_fault_is_its_own_line_after_the_progress_bar(tmp_path, synth_scene):
     """The bar is closed before the error is printed (it was redrawn after it, the error inside its line)."""
     import shutil

@@ -8,8 +8,9 @@ from helpers import HOLOLENS
 from supermvs_deploy.errors import OptionsError, SceneError
 from supermvs_deploy.evaluate import cloud_metrics
 from supermvs_deploy.formats import read_pfm, read_ply, write_pfm
-from supermvs_deploy.fusion import PLY_RECORD, FuseOptions, fuse, records_to_voxel_means
-from supermvs_deploy.scene import write_image
+from supermvs_deploy.fusion import PLY_RECORD, PLY_RECORD_NORMALS, FuseOptions, fuse, records_to_voxel_means
+from supermvs_deploy.geometry import depth_to_normals, project_points
+from supermvs_deploy.scene import read_cam, write_image
 from supermvs_deploy.support_plane import PlaneOptions
 
 
@@ -217,6 +218,53 @@ def test_voxel_downsampling_reduces_points_and_keeps_quality(synth_scene, tmp_pa
     assert np.isin(c["quality"], a["quality"]).all()
 
 
+def test_normals_are_the_surfaces_and_face_the_camera(synth_scene, tmp_path):
+    """Fused with normals, the same points; each one's normal (points stream view by view, so the
+    view is known) is the ground truth's surface normal at its pixel, turned to world axes."""
+    run = _run_from_gt(synth_scene, tmp_path / "run")
+    plain = fuse(run, tmp_path / "a.ply", FuseOptions(workers=1))
+    rep = fuse(run, tmp_path / "n.ply", FuseOptions(normals=True))
+    a, n = read_ply(tmp_path / "a.ply"), read_ply(tmp_path / "n.ply")
+    assert "normals" not in a and rep.points == plain.points
+    for key in ("points", "colors", "quality"):
+        np.testing.assert_array_equal(a[key], n[key])
+    normals, start, angles = n["normals"], 0, []
+    assert np.mean(np.abs(np.linalg.norm(normals, axis=1) - 1) < 1e-5) > 0.99  # unit, where not 0
+    for vid in sorted(rep.per_view):
+        part = slice(start, start + rep.per_view[vid])
+        start += rep.per_view[vid]
+        cam = read_cam(run / "cams" / f"{vid:08d}_cam.txt")
+        pts, nrm = n["points"][part].astype(np.float64), normals[part]
+        assert np.all(np.sum(nrm * (cam.center - pts), axis=1) >= 0)  # towards the camera that saw it
+        uv, _ = project_points(pts, cam.intrinsic, cam.extrinsic)
+        col, row = np.round(uv).astype(int).T
+        gt = depth_to_normals(read_pfm(run / "depth" / f"{vid:08d}.pfm"), cam.intrinsic) @ cam.extrinsic[:3, :3]
+        truth = gt[row, col]
+        has = np.any(truth != 0, axis=1) & np.any(nrm != 0, axis=1)
+        angles.append(np.degrees(np.arccos(np.clip(np.sum(truth[has] * nrm[has], 1), -1, 1))))
+    angles = np.concatenate(angles)
+    # the window (14 pixels of 160) spans many of this small scene's edges: a third of the points lie near one
+    assert np.median(angles) < 1.0 and np.mean(angles < 10) > 0.6, (np.median(angles), np.mean(angles < 10))
+    fuse(run, tmp_path / "v.ply", FuseOptions(normals=True, voxel=4.0))
+    thin = read_ply(tmp_path / "v.ply")
+    length = np.linalg.norm(thin["normals"], axis=1)
+    assert np.mean(np.abs(length - 1) < 1e-5) > 0.99 and np.all((np.abs(length - 1) < 1e-5) | (length == 0))
+
+
+def test_poisson_meshes_a_cloud_with_normals(synth_scene, tmp_path):
+    """COLMAP's own mesher takes the cloud with its normals, and its surface is the scene's."""
+    pycolmap = pytest.importorskip("pycolmap")
+    run = _run_from_gt(synth_scene, tmp_path / "run")
+    fuse(run, tmp_path / "n.ply", FuseOptions(normals=True, voxel=2.0))
+    opts = pycolmap.PoissonMeshingOptions()
+    opts.depth, opts.trim = 8, 5  # a small cloud: COLMAP's default trim (10) leaves no face of it
+    pycolmap.poisson_meshing(str(tmp_path / "n.ply"), str(tmp_path / "mesh.ply"), opts)
+    mesh = read_ply(tmp_path / "mesh.ply")["points"]
+    gt = read_ply(synth_scene / "gt.ply")["points"]
+    m = cloud_metrics(mesh, gt, tau=2.0, max_dist=20.0)
+    assert len(mesh) > 1000 and m["precision"] > 0.7 and m["recall"] > 0.9, m  # normals flipped at random: 0.43
+
+
 def test_voxel_means_average_every_field():
     rec = np.zeros(5, PLY_RECORD)
     rec["x"] = [0.1, 0.2, 0.9, 1.1, 1.3]  # voxels of 1 from x = 0.1: [0.1, 1.1) and [1.1, 2.1)
@@ -227,6 +275,13 @@ def test_voxel_means_average_every_field():
     assert np.allclose(out["x"], [0.4, 1.2]) and list(out["red"]) == [20, 150]
     assert np.allclose(out["quality"], [0.4, 0.75])
     assert len(records_to_voxel_means(rec[:0], 1.0)) == 0
+    with_normals = np.zeros(5, PLY_RECORD_NORMALS)
+    with_normals["x"], with_normals["nz"] = rec["x"], 1
+    with_normals["nx"][:2] = 1  # two of the first voxel's three tilted 45 degrees: its mean direction
+    out = records_to_voxel_means(with_normals, 1.0)
+    assert out.dtype == PLY_RECORD_NORMALS
+    np.testing.assert_allclose(np.stack([out["nx"], out["ny"], out["nz"]], 1),
+                               [[2 / np.sqrt(13), 0, 3 / np.sqrt(13)], [0, 0, 1]], atol=1e-6)
     rec["x"] = [0, 1e30, 2e30, 3e30, 4e30]  # more voxels than int64 keys count: refused, not merged
     with pytest.raises(OptionsError, match=r"voxel: 1.0 is too small for a cloud 4e\+30 across"):
         records_to_voxel_means(rec, 1.0)

@@ -3,8 +3,8 @@ import pytest
 
 from helpers import asym_camera
 from supermvs_deploy.errors import OptionsError
-from supermvs_deploy.geometry import (depth_to_normals, depth_to_points, points_to_voxel_ids, project_points,
-                                      relative_projection, sample_bilinear)
+from supermvs_deploy.geometry import (depth_to_half_size, depth_to_normals, depth_to_points, points_to_voxel_ids,
+                                      project_points, relative_projection, sample_bilinear)
 
 
 def test_unproject_then_project_round_trip():
@@ -43,19 +43,67 @@ def test_sample_bilinear_is_exact_on_a_ramp():
     assert (out[4:] == -1).all()
 
 
+def _tilted_plane(cam, n_true, height=30, width=40):
+    """Depth ``(H, W)`` of the plane ``n_true . x = -2`` in ``cam``'s frame (2 units in front of it)."""
+    v, u = np.mgrid[0:height, 0:width].astype(np.float64)
+    rays = np.stack([u, v, np.ones_like(u)], -1) @ np.linalg.inv(cam.intrinsic).T
+    return -2.0 / (rays @ n_true)
+
+
+N_TILTED = np.array([0.3, -0.2, -1.0]) / np.linalg.norm([0.3, -0.2, -1.0])  # camera frame, towards the camera
+
+
 def test_normals_of_a_tilted_plane_face_the_camera():
     cam = asym_camera(30, 40)
-    n_true = np.array([0.3, -0.2, -1.0]) / np.linalg.norm([0.3, -0.2, -1.0])  # camera frame, towards the camera
-    v, u = np.mgrid[0:30, 0:40].astype(np.float64)
-    rays = np.stack([u, v, np.ones_like(u)], -1) @ np.linalg.inv(cam.intrinsic).T
-    depth = -2.0 / (rays @ n_true)  # the plane n . x = -2 (2 units in front of the camera)
+    cam.intrinsic[0, 1] = 3.0  # skewed too
+    depth = _tilted_plane(cam, N_TILTED)
     depth[10, 20] = 0  # a hole
     normals = depth_to_normals(depth, cam.intrinsic)
     inner = np.zeros((30, 40), bool)
     inner[1:-1, 1:-1] = True
     inner[9:12, 20] = inner[10, 19:22] = False  # the hole and its four neighbours have no normal
-    np.testing.assert_allclose(normals[inner], np.broadcast_to(n_true, (inner.sum(), 3)), atol=1e-9)
+    np.testing.assert_allclose(normals[inner], np.broadcast_to(N_TILTED, (inner.sum(), 3)), atol=1e-9)
     assert not normals[~inner].any()
+    wide = depth_to_normals(depth, cam.intrinsic, window=5)  # differences summed over 5x5: still the plane's,
+    has = depth > 0                                          # and beside the hole and on the border too
+    np.testing.assert_allclose(wide[has], np.broadcast_to(N_TILTED, (has.sum(), 3)), atol=1e-9)
+    assert not wide[~has].any()
+
+
+def test_a_window_averages_out_depth_noise():
+    cam = asym_camera(120, 160)
+    depth = _tilted_plane(cam, N_TILTED, 120, 160)
+    noisy = (depth * (1 + 0.002 * np.random.default_rng(0).standard_normal(depth.shape))).astype(np.float32)
+    inner = (slice(8, -8), slice(8, -8))
+
+    def median_angle(window):
+        n = depth_to_normals(noisy, cam.intrinsic, window)[inner]
+        assert n.dtype == np.float32
+        return np.degrees(np.median(np.arccos(np.clip(n @ N_TILTED, -1, 1))))
+
+    one, thirteen = median_angle(1), median_angle(13)
+    assert one > 10 and thirteen < one / 5, (one, thirteen)
+
+
+def test_half_size_keeps_depth_and_camera_together():
+    cam = asym_camera(31, 41)  # odd sizes: the last row and column are blocks of their own
+    depth = _tilted_plane(cam, N_TILTED, 31, 41)
+    depth[:2, :2] = [[0, 0], [0, 0]]   # a block without depth: none at half size
+    depth[2, 2] = 0                    # a block with some: the mean of the rest
+    half, k = depth_to_half_size(depth.astype(np.float32), cam.intrinsic)
+    assert half.shape == (16, 21) and half.dtype == np.float32 and half[0, 0] == 0
+    assert half[1, 1] == pytest.approx(np.mean([depth[2, 3], depth[3, 2], depth[3, 3]]), rel=1e-6)
+    assert half[-1, -1] == pytest.approx(depth[-1, -1], rel=1e-6)
+    # a block's mean depth lies on the plane along the ray through the block's centre (to second order),
+    # and the half-size map's normals are the plane's: its intrinsic is that grid's
+    from supermvs_deploy.scene import Camera
+
+    small = Camera(extrinsic=cam.extrinsic, intrinsic=k, depth_min=0.5, depth_max=5.0, depth_num=64)
+    whole = np.ones(half.shape, bool)
+    whole[:2, :2] = whole[-1] = whole[:, -1] = False  # the blocks above, and the last row's and column's
+    np.testing.assert_allclose(half[whole], _tilted_plane(small, N_TILTED, 16, 21)[whole], rtol=1e-4)
+    n = depth_to_normals(half, k, window=3)
+    np.testing.assert_allclose(n[2:-2, 2:-2].reshape(-1, 3) @ N_TILTED, 1, atol=1e-4)
 
 
 def test_points_to_voxel_ids_group_by_cell_in_cell_order():
