@@ -52,18 +52,22 @@ def _with_ground_truth(run_dir: Path, scene_dir: Path, depth_dir: str = "depth")
         yield p.stem, pred, gt, cam
 
 
-def _range_errors(run_dir: Path, stem: str, pred, gt, cam, depth_dir: str = "depth") -> tuple[np.ndarray, np.ndarray]:
+def _range_errors(run_dir: Path, stem: str, pred, gt, cam, depth_dir: str = "depth") -> tuple[np.ndarray, np.ndarray | None]:
     """One view's absolute depth error where there is ground truth, as shares of its depth range,
-    and the confidence there: ``(err (N,), conf (N,))``."""
+    and the confidence there: ``(err (N,), conf (N,))``; conf None in a run without ``confidence/``
+    (as for fusion: depth maps from elsewhere; a run that has the folder has every view's)."""
+    valid = gt > 0
+    err = np.abs(pred - gt)[valid] / (cam.depth_max - cam.depth_min)
+    if not (run_dir / "confidence").is_dir():
+        return err, None
     path = run_dir / "confidence" / f"{stem}.pfm"
     conf = np.nan_to_num(read_pfm_like(path, pred.shape, run_dir / depth_dir / f"{stem}.pfm"), nan=0.0)
-    valid = gt > 0
-    return np.abs(pred - gt)[valid] / (cam.depth_max - cam.depth_min), conf[valid]
+    return err, conf[valid]
 
 
 def pixel_errors(run_dir, scene_dir) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     """Per view, the absolute depth error of the pixels with ground truth, as shares of the view's
-    depth range, and their confidence: ``{stem: (err (N,), conf (N,))}``."""
+    depth range, and their confidence: ``{stem: (err (N,), conf (N,) or None)}`` (:func:`_range_errors`)."""
     run_dir, scene_dir = Path(run_dir), Path(scene_dir)
     return {stem: _range_errors(run_dir, stem, pred, gt, cam)
             for stem, pred, gt, cam in _with_ground_truth(run_dir, scene_dir)}
@@ -122,7 +126,8 @@ def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5, depth_dir: str = 
 
     Over all pixels with ground truth, and over those whose confidence exceeds ``conf_thresh``;
     ``sparsification`` is the mean error of the 50 % most confident pixels over the mean of all;
-    ``matching``: medians of :func:`matching_errors` (None where it gives none).
+    ``matching``: medians of :func:`matching_errors` (None where it gives none). A run without
+    confidence maps has no confident row, share or sparsification (None).
     """
     if not 0 <= conf_thresh <= 1:  # NaN too
         raise OptionsError(f"conf: a confidence threshold in [0, 1], got {conf_thresh}")
@@ -135,12 +140,10 @@ def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5, depth_dir: str = 
         if pairs is not None:
             matched.append(_match_errors(run_dir, pairs, *view))
     m = _joined(matched)
-    errs = [e for e, _ in per_view]
-    errs_conf = [e[c > conf_thresh] for e, c in per_view]
-    e = np.concatenate(errs) if errs else np.zeros(0)
+    e = np.concatenate([e for e, _ in per_view]) if per_view else np.zeros(0)
     if not len(e):
         raise SceneError(scene_dir / "depth_gt", "no pixel of the run's maps has ground-truth depth")
-    ec = np.concatenate(errs_conf)
+    has_conf = per_view[0][1] is not None
 
     def stats(x):
         if not len(x):
@@ -148,12 +151,14 @@ def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5, depth_dir: str = 
         return {"pixels": int(len(x)), "median": float(np.median(x)), "mean": float(x.mean()),
                 "p90": float(np.percentile(x, 90)), "within_1pct": float((x < 0.01).mean())}
 
-    c = np.concatenate([c for _, c in per_view])
+    c = np.concatenate([c for _, c in per_view]) if has_conf else None
+    ec = e[c > conf_thresh] if has_conf else None
     # views with ground truth the run has no finished map of (a run cut short) count in no figure: say so
     unscored = sorted({p.stem for p in finished_files(scene_dir / "depth_gt", "*.pfm")} - scored)
     return {"views": len(per_view), "views_without_map": unscored,
-            "all": stats(e), "confident": stats(ec), "confident_share": float(len(ec) / len(e)),
-            "sparsification": sparsification_ratio(e, c),
+            "all": stats(e), "confident": stats(ec) if has_conf else None,
+            "confident_share": float(len(ec) / len(e)) if has_conf else None,
+            "sparsification": sparsification_ratio(e, c) if has_conf else None,
             "matching": None if m is None else {"pixels": int(len(m["source_px"])),
                                                 "median_source_px": float(np.median(m["source_px"])),
                                                 "median_relative": float(np.median(m["relative"]))}}
@@ -218,11 +223,13 @@ def format_depth_errors(res: dict, conf_thresh: float = 0.5) -> str:
     lines = []
     for key, label in (("all", "all pixels with ground truth"), ("confident", f"confidence > {conf_thresh:g}")):
         d = res[key]
-        if d.get("pixels"):
+        if d and d.get("pixels"):
             lines.append(f"depth error, {label:<30} median {100 * d['median']:.3f} %  mean {100 * d['mean']:.3f} %"
                          f"  p90 {100 * d['p90']:.3f} %  within 1 %: {100 * d['within_1pct']:.1f} %"
                          f"  ({d['pixels']:,} pixels)")
-    lines.append(f"confident pixels: {100 * res['confident_share']:.1f} %  (errors are shares of the depth range)")
+    lines.append(f"confident pixels: {100 * res['confident_share']:.1f} %  (errors are shares of the depth range)"
+                 if res["confident_share"] is not None else
+                 "no confidence maps in the run: no confident row, no sparsification (errors are shares of the depth range)")
     missing = res.get("views_without_map") or []
     if missing:
         lines.append(f"views scored: {res['views']}; not scored, with ground truth but no map in the run: "

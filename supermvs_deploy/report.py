@@ -150,10 +150,11 @@ def error_figures(per_view: dict) -> dict:
     from .evaluate import sparsification, sparsification_ratio
 
     err = np.concatenate([e for e, _ in per_view.values()])
-    conf = np.concatenate([c for _, c in per_view.values()])
+    has_conf = all(c is not None for _, c in per_view.values())  # a run without confidence maps ranks nothing
+    conf = np.concatenate([c for _, c in per_view.values()]) if has_conf else None
     stats = {"pixels": int(len(err)), "median": float(np.median(err)), "mean": float(err.mean()),
              "within_1pct": float((err < 0.01).mean()),
-             "sparsification": sparsification_ratio(err, conf)}
+             "sparsification": sparsification_ratio(err, conf) if has_conf else None}
     fig, ax = plt.subplots(figsize=(5, 3))
     ax.hist(np.clip(100 * err, 0, 5), bins=100, color="#4477aa")
     ax.set_xlabel("depth error, % of the depth range (clipped at 5 %)")
@@ -161,7 +162,8 @@ def error_figures(per_view: dict) -> dict:
     hist = _png_figure(fig)
     plt.close(fig)
     fig, ax = plt.subplots(figsize=(5, 3))
-    ax.plot(100 * np.array(SHARES), 100 * np.array(sparsification(err, conf, SHARES)), label="by confidence")
+    if has_conf:
+        ax.plot(100 * np.array(SHARES), 100 * np.array(sparsification(err, conf, SHARES)), label="by confidence")
     ax.plot(100 * np.array(SHARES), 100 * np.array(sparsification(err, -err, SHARES)), "--", label="oracle (by error)")
     ax.axhline(100 * err.mean(), color="grey", lw=0.8, label="all pixels")
     ax.invert_xaxis()
@@ -366,7 +368,8 @@ def _page(run, run_dir, units, cards, errors, cloud_eval, viewer, cloud_path) ->
         parts += ["<h2>Depth against ground truth</h2>", _table([
             ("pixels with ground truth", f"{s['pixels']:,}"), ("median error, % of range", f"{100 * s['median']:.3f}"),
             ("mean error, % of range", f"{100 * s['mean']:.3f}"), ("within 1 % of range", f"{100 * s['within_1pct']:.1f} %"),
-            ("sparsification (mean of the 50 % most confident / mean of all)", f"{s['sparsification']:.3f}")]),
+            ("sparsification (mean of the 50 % most confident / mean of all)",
+             "- (no confidence maps)" if s["sparsification"] is None else f"{s['sparsification']:.3f}")]),
             f'<div class="figs"><img alt="error histogram" src="{errors["histogram"]}">'
             f'<img alt="sparsification curve" src="{errors["sparsification"]}"></div>']
     if cloud_eval:

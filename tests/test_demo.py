@@ -6,7 +6,7 @@ import pytest
 
 from helpers import HOLOLENS
 from supermvs_deploy.demo import depth_errors, format_depth_errors, format_summary, matching_errors, run_demo
-from supermvs_deploy.errors import OptionsError, SceneError
+from supermvs_deploy.errors import FormatError, OptionsError, SceneError
 from supermvs_deploy.formats import read_pfm, write_pfm
 from supermvs_deploy.runner import OnnxBackend
 from supermvs_deploy.scene import read_cam
@@ -55,6 +55,14 @@ def test_depth_errors_measure_shares_of_the_range(synth_scene, tmp_path):
     write_pfm(run / "confidence" / "00000003.pfm", np.ones((4, 4), np.float32))
     with pytest.raises(SceneError, match=r"confidence/00000003.pfm: size \(4, 4\) differs from .*depth/00000003.pfm's \(128, 160\)"):
         depth_errors(run, synth_scene)
+    (run / "confidence" / "00000003.pfm").unlink()  # a run with confidence maps lacking one: damaged, refused
+    with pytest.raises(FormatError, match="00000003.pfm: cannot read"):
+        depth_errors(run, synth_scene)
+    shutil.rmtree(run / "confidence")  # depth maps from elsewhere: scored, with no confident row
+    bare = depth_errors(run, synth_scene)
+    assert bare["all"] == e["all"] and bare["confident"] is bare["sparsification"] is bare["confident_share"] is None
+    text = format_depth_errors(bare)
+    assert "no confidence maps in the run" in text and "confidence >" not in text
     other = tmp_path / "other"  # another scene with the same view ids and sizes: its poses differ
     synthesize(other, SynthOptions(views=6, height=128, width=160, seed=99, gt_spacing=4.0))
     with pytest.raises(SceneError, match=r"run/cams/00000000_cam.txt: the camera's pose is not that of .*other/cams/"

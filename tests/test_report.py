@@ -82,6 +82,11 @@ def test_page_holds_every_view_figures_and_a_bounded_cloud(run_with_cloud, synth
     assert "sparsification (mean of the 50 % most confident" in page
     bigger = build_report(run, tmp_path / "b.html", options=ReportOptions(max_points=50000))
     assert bigger.bytes > info.bytes and not list(tmp_path.glob(".*"))
+    bare = tmp_path / "bare"  # depth maps without confidence: scored, no sparsification to show
+    shutil.copytree(run, bare, ignore=shutil.ignore_patterns("confidence"))
+    build_report(bare, tmp_path / "n.html", scene_dir=synth_scene)
+    page = (tmp_path / "n.html").read_text()
+    assert "error histogram" in page and "- (no confidence maps)" in page
 
 
 def test_missing_run_json_is_one_error(tmp_path):
