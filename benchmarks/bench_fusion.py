@@ -75,7 +75,8 @@ def main():
     else:
         t = time.perf_counter()
         rep = fuse(root, root / "fused.ply", FuseOptions(normals=args.normals), progress=True)
-        out.update(sources=10, normals=args.normals, wall_s=round(time.perf_counter() - t, 2), points=rep.points, seconds=rep.seconds)
+        out.update(sources=10, normals=args.normals, wall_s=round(time.perf_counter() - t, 2), points=rep.points,
+                   seconds=rep.seconds)
     out["peak_rss_mb"] = round(peak_rss_mb())
     print(json.dumps(out, indent=2))
     if args.json:

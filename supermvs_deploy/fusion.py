@@ -18,10 +18,10 @@ the reference included (``min_views=3`` is MVSNet's "at least 2 consistent sourc
 error is below i/4 px and the difference below i/1300; a pixel passes when at least i sources
 are consistent at some level i. The fused depth is the mean of the reference depth and the
 consistent sources' re-projected depths (the loosest level's, for ``dynamic``), placed on the
-reference pixel's ray; every view emits its own points, coloured from its image, with a normal
-from the view's fused depth turned to face its camera where asked (what Poisson meshing needs) and the
-reference pixel's confidence as the PLY's per-vertex ``quality`` (MeshLab's scalar field; 1 when
-the run has no confidence maps).
+reference pixel's ray; every view emits its own points, coloured from its image, where asked
+with a normal from the view's fused depth turned to face its camera (what Poisson meshing needs),
+and with the reference pixel's confidence as the PLY's per-vertex ``quality`` (MeshLab's scalar
+field; 1 when the run has no confidence maps).
 
 Each reference view needs only its own maps and its sources' depth maps (kept in a small
 cache), and points stream to disk view by view, so memory stays bounded by a few views per
@@ -527,10 +527,10 @@ _PLY_TYPES = {"<f4": "float", "|u1": "uchar"}
 CUT_CHUNK = 1 << 20  # records filtered at a time by the support plane's cut
 
 
-def _ply_header(record: np.dtype, count: int | None = None) -> bytes:
-    """The header of a cloud of ``record``s, its count ``count`` (None: zeros, patched later)."""
+def _ply_header(record: np.dtype) -> bytes:
+    """The header of a cloud of ``record``s, its count zeros (patched by :func:`_finish_ply`)."""
     props = "".join(f"property {_PLY_TYPES[record[n].str]} {n}\n" for n in record.names)
-    return (_PLY_HEAD + ("0" * 12 if count is None else f"{count:012d}") + "\n" + props + "end_header\n").encode("ascii")
+    return (_PLY_HEAD + "0" * 12 + "\n" + props + "end_header\n").encode("ascii")
 
 
 def _start_ply(f, record: np.dtype):
