@@ -491,7 +491,8 @@ def view_points(fused: np.ndarray, mask: np.ndarray, ref: ViewMaps, colors: np.n
                 conf: np.ndarray | None = None, normals: bool = False) -> np.ndarray:
     """The world points of the masked pixels of one view, as PLY records (float32 xyz; with
     ``normals``, a unit normal facing the camera, from ``fused`` at half size over ``NORMAL_WINDOW``
-    pixels there, 0 where it has none; uchar rgb; quality): ``PLY_RECORD`` or ``PLY_RECORD_NORMALS``.
+    pixels there, and where that has none (a pixel without kept neighbours) the direction back to
+    the camera; uchar rgb; quality): ``PLY_RECORD`` or ``PLY_RECORD_NORMALS``.
 
     ``fused`` and ``mask`` are ``(H, W)``, ``colors`` ``(H, W, 3)`` uint8, ``conf`` ``(H, W)`` or None (quality 1).
     """
@@ -512,6 +513,10 @@ def view_points(fused: np.ndarray, mask: np.ndarray, ref: ViewMaps, colors: np.n
         half, k_half = depth_to_half_size(fused, ref.intrinsic)
         n = depth_to_normals(half, k_half, NORMAL_WINDOW) @ r.astype(np.float32)  # rows: (R^T n)^T = n^T R
         n = np.take(n.reshape(-1, 3), (vv // 2) * half.shape[1] + uu // 2, axis=0)
+        none = np.flatnonzero(~n.any(axis=1))  # meshers count a zero normal as bad data
+        if len(none):
+            back = b - np.stack([rec[axis][none] for axis in "xyz"], axis=1)  # b: the camera's centre
+            n[none] = back / np.maximum(np.linalg.norm(back, axis=1, keepdims=True), 1e-30)
         for i, axis in enumerate(NORMAL_FIELDS):
             rec[axis] = n[:, i]
     rgb = np.take(colors.reshape(-1, 3), flat, axis=0)

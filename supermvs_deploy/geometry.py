@@ -142,7 +142,9 @@ def depth_to_normals(depth: np.ndarray, intrinsic: np.ndarray, window: int = 1) 
 def depth_to_half_size(depth: np.ndarray, intrinsic: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """A depth map ``(H, W)`` at half size, ``(ceil(H/2), ceil(W/2))``: each pixel the mean of the
     depths set among its 2x2 block (0 where none is), with the intrinsic ``(3, 3)`` of that grid
-    (pixel centres: ``u' = (u + 0.5) / 2 - 0.5``)."""
+    (pixel centres: ``u' = (u + 0.5) / 2 - 0.5``). A block with some pixels unset puts the mean of
+    the rest at its centre, up to half a pixel from where they lie: on a slope, the edges of what is
+    set tilt a little."""
     h, w = depth.shape
     d = np.pad(depth, ((0, h % 2), (0, w % 2)))
     corners = (d[0::2, 0::2], d[0::2, 1::2], d[1::2, 0::2], d[1::2, 1::2])

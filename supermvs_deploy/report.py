@@ -253,8 +253,17 @@ def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval:
         raise SceneError(run_dir / "depth", "no depth maps")
     units = _units(scene_dir)
 
-    cloud = read_ply(cloud_path) if cloud_path is not None else {"points": np.zeros((0, 3), np.float32)}
-    check_finite_points(cloud_path, cloud["points"])
+    no_cloud, left_out = {"points": np.zeros((0, 3), np.float32)}, None
+    cloud = no_cloud
+    if cloud_path is not None:
+        try:
+            cloud = read_ply(cloud_path)
+            check_finite_points(cloud_path, cloud["points"])
+        except SceneError as exc:  # a cloud found beside the run that cannot be shown is left out, as a foreign one
+            if not found:
+                raise
+            left_out, cloud, cloud_path = f"{exc}; not shown", no_cloud, None
+            warn(left_out)
     rng = np.random.default_rng(0)
     sample = cloud["points"][rng.choice(len(cloud["points"]), min(len(cloud["points"]), 20000),
                                         replace=False)].astype(np.float64)
@@ -288,13 +297,12 @@ def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval:
 
         errors = error_figures(pixel_errors(run_dir, scene_dir))
 
-    left_out = None
     if len(sample) and agree.mean() < AGREE_SHARE:
         fault = (f"{100 * (1 - agree.mean()):.0f} % of its points lie on no depth map of the run (within 2 %): "
                  "not this run's cloud (another run's, or in other units)")
         if not found:
             raise SceneError(cloud_path, fault + "; pass the run's own with --cloud")
-        left_out, cloud = f"{cloud_path}: {fault}; not shown", {"points": np.zeros((0, 3), np.float32)}
+        left_out, cloud = f"{cloud_path}: {fault}; not shown", no_cloud
         warn(left_out)
         cloud_path = None
     viewer = _viewer_data(cloud, cams, sizes, opts)

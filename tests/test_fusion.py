@@ -229,7 +229,7 @@ def test_normals_are_the_surfaces_and_face_the_camera(synth_scene, tmp_path):
     for key in ("points", "colors", "quality"):
         np.testing.assert_array_equal(a[key], n[key])
     normals, start, angles = n["normals"], 0, []
-    assert np.mean(np.abs(np.linalg.norm(normals, axis=1) - 1) < 1e-5) > 0.99  # unit, where not 0
+    assert np.all(np.abs(np.linalg.norm(normals, axis=1) - 1) < 1e-5)  # unit, none 0 (meshers call that bad data)
     for vid in sorted(rep.per_view):
         part = slice(start, start + rep.per_view[vid])
         start += rep.per_view[vid]
@@ -249,6 +249,20 @@ def test_normals_are_the_surfaces_and_face_the_camera(synth_scene, tmp_path):
     thin = read_ply(tmp_path / "v.ply")
     length = np.linalg.norm(thin["normals"], axis=1)
     assert np.mean(np.abs(length - 1) < 1e-5) > 0.99 and np.all((np.abs(length - 1) < 1e-5) | (length == 0))
+
+
+def test_a_point_without_neighbours_faces_its_camera():
+    from helpers import asym_camera
+    from supermvs_deploy.fusion import ViewMaps, view_points
+
+    cam = asym_camera(30, 40)
+    fused = np.zeros((30, 40), np.float32)
+    fused[12, 21] = 2.5  # alone: no difference to take a normal from
+    rec = view_points(fused, fused > 0, ViewMaps(fused, cam.intrinsic, cam.extrinsic),
+                      np.zeros((30, 40, 3), np.uint8), normals=True)
+    point = np.array([rec["x"][0], rec["y"][0], rec["z"][0]], np.float64)
+    back = (cam.center - point) / np.linalg.norm(cam.center - point)
+    np.testing.assert_allclose([rec["nx"][0], rec["ny"][0], rec["nz"][0]], back, atol=1e-5)
 
 
 def test_poisson_meshes_a_cloud_with_normals(synth_scene, tmp_path):

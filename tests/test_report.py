@@ -157,6 +157,11 @@ def test_clouds_that_are_not_the_runs_or_have_outliers(run_with_cloud, tmp_path)
     info = build_report(ws / "run", tmp_path / "ws.html", warn=said.append)
     assert info.points_total == 0 and len(said) == 1 and "fused.ply: 100 % of its points" in said[0]
     assert "not shown" in (tmp_path / "ws.html").read_text()
+    for name, bad in (("nan.ply", None), ("cut.ply", b"ply\nformat binary_little_endian 1.0\nelement vertex 9\n")):
+        (ws / "fused.ply").write_bytes((tmp_path / name).read_bytes() if bad is None else bad)  # found, not showable
+        said = []
+        info = build_report(ws / "run", tmp_path / "ws.html", warn=said.append)
+        assert info.points_total == 0 and len(said) == 1 and said[0].startswith(f"{ws / 'fused.ply'}: "), said
 
     def one_far(xyz):
         xyz[0] = 1e7
