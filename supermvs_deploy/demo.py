@@ -52,7 +52,8 @@ def _with_ground_truth(run_dir: Path, scene_dir: Path, depth_dir: str = "depth")
         yield p.stem, pred, gt, cam
 
 
-def _range_errors(run_dir: Path, stem: str, pred, gt, cam, depth_dir: str = "depth") -> tuple[np.ndarray, np.ndarray | None]:
+def _range_errors(run_dir: Path, stem: str, pred, gt, cam,
+                  depth_dir: str = "depth") -> tuple[np.ndarray, np.ndarray | None]:
     """One view's absolute depth error where there is ground truth, as shares of its depth range,
     and the confidence there: ``(err (N,), conf (N,))``; conf None in a run without ``confidence/``
     (as for fusion: depth maps from elsewhere; a run that has the folder has every view's)."""
@@ -229,7 +230,8 @@ def format_depth_errors(res: dict, conf_thresh: float = 0.5) -> str:
                          f"  ({d['pixels']:,} pixels)")
     lines.append(f"confident pixels: {100 * res['confident_share']:.1f} %  (errors are shares of the depth range)"
                  if res["confident_share"] is not None else
-                 "no confidence maps in the run: no confident row, no sparsification (errors are shares of the depth range)")
+                 "no confidence maps in the run: no confident row, no sparsification "
+                 "(errors are shares of the depth range)")
     missing = res.get("views_without_map") or []
     if missing:
         lines.append(f"views scored: {res['views']}; not scored, with ground truth but no map in the run: "

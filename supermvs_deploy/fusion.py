@@ -60,16 +60,16 @@ PLY_RECORD = np.dtype([("x", "<f4"), ("y", "<f4"), ("z", "<f4"), ("red", "u1"), 
                        ("quality", "<f4")])
 NORMAL_FIELDS = ("nx", "ny", "nz")
 PLY_RECORD_NORMALS = np.dtype(PLY_RECORD.descr[:3] + [(n, "<f4") for n in NORMAL_FIELDS] + PLY_RECORD.descr[3:])
-
-
-def point_record(normals: bool) -> np.dtype:
-    """The PLY record of a fused point, with or without its normal."""
-    return PLY_RECORD_NORMALS if normals else PLY_RECORD
 # Normals from the fused depth at half size, its differences summed over this many pixels square
 # (14 of the full map's): per-pixel ones are mostly the depth's noise (README, supermvs-fuse), and
 # half size costs a quarter
 NORMAL_WINDOW = 7
 DYNAMIC_LEVELS = tuple(range(2, 11))
+
+
+def point_record(normals: bool) -> np.dtype:
+    """The PLY record of a fused point, with or without its normal."""
+    return PLY_RECORD_NORMALS if normals else PLY_RECORD
 
 
 @dataclass
@@ -573,10 +573,10 @@ def _xyz(records: np.ndarray) -> np.ndarray:
 
 
 def _cut_support_plane(ply_path, record: np.dtype, plane_opts: PlaneOptions, cams: list) -> dict:
-    """The cloud of ``ply_path`` without its support plane (:mod:`~supermvs_deploy.support_plane`,
-    seen from the views' ``cams``; its points ``record``s), in place: fitted on a sample of the file, which is then
-    filtered ``CUT_CHUNK`` records at a time (memory bounded whatever the cloud's size). Returns the
-    plane's record."""
+    """The cloud of ``ply_path`` (``record``s) without its support plane
+    (:mod:`~supermvs_deploy.support_plane`, seen from the views' ``cams``), in place: fitted on a
+    sample of the file, which is then filtered ``CUT_CHUNK`` records at a time (memory bounded
+    whatever the cloud's size). Returns the plane's record."""
     centres = np.array([c.center for c in cams])
     if plane_opts.when == "auto":
         why = ring_refusal(centres, np.array([c.axis for c in cams]), plane_opts)
