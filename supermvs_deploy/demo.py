@@ -144,7 +144,7 @@ def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5, depth_dir: str = 
     e = np.concatenate([e for e, _ in per_view]) if per_view else np.zeros(0)
     if not len(e):
         raise SceneError(scene_dir / "depth_gt", "no pixel of the run's maps has ground-truth depth")
-    has_conf = per_view[0][1] is not None
+    has_conf = all(c is not None for _, c in per_view)  # as the report decides it (a run has them or not)
 
     def stats(x):
         if not len(x):

@@ -192,10 +192,10 @@ def read_cam(path, depth_line: str = "interval", depth_num: int = DEFAULT_DEPTH_
 
 
 def check_same_pose(run_cam_path, scene_cam_path) -> tuple[Camera, Camera]:
-    """A run's camera and the scene's (read from ``run_cam_path`` and ``scene_cam_path``), refused (:class:`SceneError`) where its pose is
-    not that of the scene's camera at ``scene_cam_path``: inference scales and crops the intrinsics,
-    never the pose, so another pose is another scene's view. Tolerances allow for the cam files' 10
-    significant digits."""
+    """A run's camera and the scene's (read from ``run_cam_path`` and ``scene_cam_path``), refused
+    (:class:`SceneError`) where its pose is not that of the scene's camera: inference scales and
+    crops the intrinsics, never the pose, so another pose is another scene's view. Tolerances allow
+    for the cam files' 10 significant digits."""
     cam, scene_cam = read_cam(run_cam_path), read_cam(scene_cam_path)
     t0 = scene_cam.extrinsic[:3, 3]
     if not (np.allclose(cam.extrinsic[:3, :3], scene_cam.extrinsic[:3, :3], rtol=0, atol=1e-4)
