@@ -136,7 +136,8 @@ class SuperMVS(nn.Module):
     depth_min (B,), depth_max (B,))`` with view 0 the reference returns per-stage lists
     ``depths`` and ``confidences`` (:func:`cascade_confidence`), each ``(B, H/s_k, W/s_k)``; the
     last is at full resolution. ``H`` and ``W`` must be multiples of 64. With ``volumes=True`` (training) a
-    third list holds each stage's ``(probability, hypotheses)``, both ``(B, D_k, h, w)``.
+    third list holds each stage's ``(probability, hypotheses)``, both ``(B, D_k, h, w)``; ``stages``
+    (training) runs only the first that many stages.
     """
 
     def __init__(self, cfg: ModelConfig | None = None, sampler: str = "native"):
@@ -150,12 +151,12 @@ class SuperMVS(nn.Module):
         for stage in self.stages:
             stage.sampler = sampler
 
-    def forward(self, images, proj, kinv, depth_min, depth_max, volumes: bool = False):
+    def forward(self, images, proj, kinv, depth_min, depth_max, volumes: bool = False, stages: int | None = None):
         b, n = images.shape[:2]
         feats = self.features(images.flatten(0, 1))
         depths, confs, vols = [], [], []
         depth = cost = conf = None
-        for k, stage in enumerate(self.stages):
+        for k, stage in enumerate(self.stages[:stages]):
             f = feats[k].unflatten(0, (b, n))
             if k == 0:
                 hyp = initial_hypotheses(f[:, 0], self.cfg, depth_min, depth_max)

@@ -226,3 +226,33 @@ def test_a_run_from_init_keeps_its_batchnorm_statistics_unless_told(tmp_path):
                           + flag) == 0
         after = stats(out / "model.pt")  # one step taken: frozen statistics do not follow the crops
         assert torch.allclose(after, before, rtol=1e-3, atol=1e-5) == kept
+
+
+def test_a_cell_is_backdrop_only_where_all_its_pixels_are():
+    """The flat term's cells: one object pixel in an 8x8 cell (a stage-1 cell on a silhouette) keeps it out."""
+    no_surface = torch.ones(1, 16, 24, dtype=torch.bool)
+    no_surface[0, 9, 3] = False
+    cells = train.cells_all(no_surface, 8)
+    assert cells.shape == (1, 2, 3) and not cells[0, 1, 0] and int(cells.sum()) == 5
+    assert torch.equal(train.cells_all(no_surface, 1), no_surface)
+
+
+def test_the_halo_ring_lies_outside_the_mask_within_its_width():
+    mask = np.zeros((40, 40), bool)
+    mask[10:20, 10:20] = True
+    ring = train.mask_to_ring(mask, 3)
+    assert not (ring & mask).any() and ring[9, 9] and ring[7, 15] and not ring[6, 15] and ring.sum() == 16 * 16 - 100
+
+
+def test_training_the_first_stage_leaves_the_rest_as_it_was(tmp_path):
+    from supermvs_export.checkpoint import init_model, load_model, save_checkpoint
+
+    init, out = tmp_path / "init.pt", tmp_path / "run"
+    save_checkpoint(init, init_model(seed=3, calibrate=False), meta={"kind": "random"})
+    assert train.main(["--out", str(out), "--init", str(init), "--mix", "synth=1", "--heldout", "synth",
+                       "--calibration-samples", "1", "--threads", "2", "--steps", "2", "--eval-every", "2",
+                       "--heldout-size", "128x192", "--train-stages", "1", "--lr", "1e-2"]) == 0
+    before, (model, meta) = load_model(init)[0].state_dict(), load_model(out / "model.pt")
+    after = model.state_dict()
+    changed = {k for k in before if before[k].is_floating_point() and not torch.equal(before[k], after[k])}
+    assert changed and all(k.startswith("stages.0.") for k in changed) and meta["train_stages"] == 1

@@ -28,6 +28,12 @@ Loss per stage k (weights 0.25, 0.5, 1, 2, the paper's):
   backdrop; DTU pixels well outside the object mask), so a blank background reads as "no idea"
   rather than "sure".
 
+``--train-stages 1`` trains stage 1 alone (its 3D U-Net; the features and stages 2-4 stay as they
+are) on its own losses, a step about 7x faster than the whole cascade's. The flat term counts a
+stage's cell only where all its pixels have no surface (``cells_all``), so a cell on a silhouette is
+never "no idea"; with a small ``--backdrop-margin`` the cells just beside a DTU object are, which is
+where the fused clouds' halo of object depth is made (docs/EXPERIMENTS.md, "The halo").
+
 ``--regression-window 2,0,0,0`` regresses each stage's depth over the planes near its most probable
 one (``ModelConfig.regression_window``); ``--initial-spacing log_depth`` spaces stage 1's planes
 evenly in log depth (``ModelConfig.initial_spacing``) and ``--later-spacing log_depth`` gives the
@@ -99,6 +105,7 @@ HOLO_STRIDES = (1, 2, 3, 4, 5)  # frame strides of HoloLens training sources (se
 HOLO_LOOSE_RANGE = (0.5, 7.0)
 DTU_VAL_SCAN = "dtu-scan106"  # held out of training, scored against the teacher's pseudo-labels
 BF16_MAX_PIXELS = 192 * 256   # larger bf16 crops crash torch's CPU backward (see main)
+HALO_RING = 16                # px around the held-out DTU masks (at 576x768) where the halo of object depth lies
 BACKDROP_MARGIN = 0.02        # share of the width around a DTU object mask that is neither object nor backdrop
 
 
@@ -394,6 +401,14 @@ def mask_to_backdrop(mask: np.ndarray, margin: float | None = None) -> np.ndarra
     return near == 0
 
 
+def mask_to_ring(mask: np.ndarray, width: int) -> np.ndarray:
+    """``(H, W)`` bool: the pixels outside ``mask`` ``(H, W)`` within ``width`` px of it (8-connected)."""
+    import cv2
+
+    near = cv2.dilate(mask.astype(np.uint8), np.ones((2 * width + 1, 2 * width + 1), np.uint8))
+    return (near > 0) & ~mask.astype(bool)
+
+
 def holo_split(root=TRAIN_DATA / "hololens-000-train"):
     """HoloLens training-sequence view ids: (training, validation) — the last HOLO_VAL_FRAMES are validation."""
     ids = read_scene(root).ids
@@ -459,9 +474,18 @@ def plane_cross_entropy(prob, hyp, gt, mask):
     return ce[inside].sum(), int(inside.sum())
 
 
+def cells_all(mask, scale: int):
+    """``(B, H/scale, W/scale)``: the ``scale`` x ``scale`` cells of ``mask`` ``(B, H, W)`` whose pixels
+    are all set. A stage-1 cell that straddles a silhouette holds object, so it is not backdrop."""
+    if scale == 1:
+        return mask
+    return F.max_pool2d((~mask).float().unsqueeze(1), scale).squeeze(1) == 0
+
+
 def stage_losses(depths, vols, gt, no_surface, dmin, dmax, ce_weight: float, flat_weight: float, l1_beta: float = 1.0):
-    """Per stage: (loss term, median |error| as a share of the range) over valid pixels; the smooth
-    L1 is quadratic below ``l1_beta`` units (1/ERROR_UNITS of the range)."""
+    """Per stage given (``depths`` may hold the first stages only): (loss term, median |error| as a
+    share of the range) over valid pixels; the smooth L1 is quadratic below ``l1_beta`` units
+    (1/ERROR_UNITS of the range); the flat term on cells wholly ``no_surface`` (:func:`cells_all`)."""
     out = []
     for k, ((err, mask), (prob, hyp)) in enumerate(zip(stage_residuals(depths, gt, dmin, dmax), vols)):
         scale = STAGE_SCALES[k]
@@ -474,7 +498,7 @@ def stage_losses(depths, vols, gt, no_surface, dmin, dmax, ce_weight: float, fla
                 total, count = plane_cross_entropy(prob, hyp, gt[:, ::scale, ::scale], mask)
                 if count:
                     loss = loss + ce_weight * total / count
-        bg = no_surface[:, ::scale, ::scale]
+        bg = cells_all(no_surface, scale)
         if flat_weight and bg.any():
             flat = -prob.float().clamp_min(1e-6).log().mean(1) - math.log(prob.shape[1])
             loss = loss + flat_weight * flat[bg].mean()
@@ -527,7 +551,9 @@ def heldout_sets(views: int, pseudo_root: Path, names=("synth", "relief", "holol
 
 def evaluate(model, sets) -> dict:
     """Held-out figures (fp32): synthetic per-stage medians; real median error, share within 1 % of
-    the range and the sparsification ratio of the final confidence (lower is better)."""
+    the range and the sparsification ratio of the final confidence (lower is better); with an object
+    mask (DTU) the shares of the background, and of its ring ``HALO_RING`` px wide around the
+    object (where fusion's halo comes from), whose confidence exceeds 0.5 (fusion's default)."""
     model.eval()
     rec = {}
     with torch.no_grad():
@@ -539,7 +565,7 @@ def evaluate(model, sets) -> dict:
         if sets["synth"]:
             rec["synth_median"] = [round(float(np.median(x)), 5) for x in per_stage]
         for name in [n for n in sets if n != "synth"]:  # the relief and real sets heldout_sets built
-            errs, confs, bg = [], [], []
+            errs, confs, bg, halo = [], [], [], []
             for item in sets[name]:
                 (inputs, gt), extra = item[:2], item[2:]
                 depths, cs = model(*inputs)
@@ -547,12 +573,15 @@ def evaluate(model, sets) -> dict:
                 errs.append(err[mask].abs().numpy())
                 confs.append(cs[-1][mask].numpy())
                 if extra:
-                    bg.append(cs[-1][0].numpy()[~extra[0]] > 0.5)
+                    sure = cs[-1][0].numpy() > 0.5
+                    bg.append(sure[~extra[0]])
+                    halo.append(sure[mask_to_ring(extra[0], HALO_RING)])
             e, c = np.concatenate(errs), np.concatenate(confs)
             rec[name] = {"median": round(float(np.median(e)), 5), "within_1pct": round(float((e < 0.01).mean()), 4),
                          "sparsification": round(sparsification_ratio(e, c), 4)}
             if bg:
                 rec[name]["background_confident"] = round(float(np.concatenate(bg).mean()), 4)
+                rec[name]["halo_confident"] = round(float(np.concatenate(halo).mean()), 4)
     return rec
 
 
@@ -583,6 +612,19 @@ def optimizer_step(model, opt, loss, max_norm: float = 5.0) -> bool:
         return False
     opt.step()
     return True
+
+
+def trained_parameters(model, stages: int) -> list:
+    """The parameters trained when only the first ``stages`` stages are (``--train-stages``): their
+    cost regularisation and the hypothesis nets feeding stages 2..``stages``; the others stop
+    taking gradients. All of them for every stage."""
+    if stages == len(model.stages):
+        return list(model.parameters())
+    keep = [p for m in list(model.stages[:stages]) + list(model.hypotheses[:stages - 1]) for p in m.parameters()]
+    ids = {id(p) for p in keep}
+    for p in model.parameters():
+        p.requires_grad_(id(p) in ids)
+    return keep
 
 
 def train_mode(model, frozen_bn: bool):
@@ -735,6 +777,9 @@ def main(argv=None):
     ap.add_argument("--backdrop-margin", type=parse_share, default=BACKDROP_MARGIN,
                     help="DTU pixels farther than this share of the width from the object mask are backdrop "
                          "(the flat term); nearer ones, outside the mask, are left unsupervised")
+    ap.add_argument("--train-stages", type=int, choices=range(1, len(STAGE_SCALES) + 1), default=len(STAGE_SCALES),
+                    help="train only the first N stages (their cost regularisation and, from stage 2, SampleNet) "
+                         "on their own losses; the features and later stages stay as they are")
     ap.add_argument("--l1-beta", type=float, default=1.0,
                     help="the smooth L1's quadratic zone, in 1/512 of the range (1 = 0.2 %%: where fine errors live)")
     ap.add_argument("--eval-every", type=int, default=1000)
@@ -792,7 +837,7 @@ def main(argv=None):
                          f"{option_text(value)}: leave the option out to resume, or start a new --out")
             options[name] = getattr(saved, name)
     model = with_graph_options(model, **options).float()
-    opt = torch.optim.Adam(model.parameters(), lr=args.lr)
+    opt = torch.optim.Adam(trained_parameters(model, args.train_stages), lr=args.lr)
     step = 0
     if resume == last:
         model.load_state_dict(state["model"])
@@ -826,6 +871,7 @@ def main(argv=None):
         meta = {"kind": "trained-mixed", "step": step, "seed": args.seed, "mix": args.mix, "heldout": rec,
                 "heldout_size": args.heldout_size, "size": args.size, "views": args.views, "uniform": args.uniform, "synth_style": args.synth_style,
                 "precision": args.precision, "flat_weight": args.flat_weight, "backdrop_margin": args.backdrop_margin,
+                "train_stages": args.train_stages,
                 "init": str(args.init) if args.init else None}
         save_checkpoint(args.out / "model.pt", final, meta=meta)
         shutil.copyfile(args.out / "model.pt", args.out / f"model_step{step}.pt")
@@ -849,7 +895,7 @@ def main(argv=None):
         for g in opt.param_groups:
             g["lr"] = lr
         with torch.autocast("cpu", dtype=torch.bfloat16, enabled=args.precision == "bf16"):
-            depths, _, vols = model(*inputs, volumes=True)
+            depths, _, vols = model(*inputs, volumes=True, stages=args.train_stages)
         terms = stage_losses(depths, vols, gt, no_surface, inputs[3], inputs[4], args.ce_weight, args.flat_weight,
                              args.l1_beta)
         loss = sum(wt * t[0] for wt, t in zip(STAGE_WEIGHTS, terms))
@@ -859,7 +905,7 @@ def main(argv=None):
         if step % 20 == 0:
             rec = {"step": step, "source": name, "loss": round(float(loss.detach()), 4), "lr": lr,
                    "train_median_err": [round(t[1], 5) for t in terms],
-                   "recent_stage4_median": {k: round(float(np.nanmedian(v)), 5) for k, v in recent.items()},
+                   "recent_last_stage_median": {k: round(float(np.nanmedian(v)), 5) for k, v in recent.items()},
                    "s_per_step": round((time.time() - t_last) / 20, 3), "skipped_steps": skipped}
             if skipped == 20:  # nothing is learning: say so where it is seen, not only in the log
                 print("warning: the last 20 steps were all skipped (loss or gradient not finite); "
