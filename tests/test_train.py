@@ -256,3 +256,19 @@ def test_training_the_first_stage_leaves_the_rest_as_it_was(tmp_path):
     after = model.state_dict()
     changed = {k for k in before if before[k].is_floating_point() and not torch.equal(before[k], after[k])}
     assert changed and all(k.startswith("stages.0.") for k in changed) and meta["train_stages"] == 1
+
+
+def test_a_first_stages_run_resumes_only_as_it_was_trained(tmp_path):
+    from supermvs_export.checkpoint import init_model, save_checkpoint
+
+    init, out = tmp_path / "init.pt", tmp_path / "run"
+    save_checkpoint(init, init_model(seed=3, calibrate=False), meta={"kind": "random"})
+    common = ["--out", str(out), "--init", str(init), "--mix", "synth=1", "--heldout", "synth", "--threads", "2",
+              "--calibration-samples", "1", "--heldout-size", "128x192", "--steps", "4", "--eval-every", "100"]
+    with pytest.raises(SystemExit, match="--train-stages 2: needs --init and BatchNorm kept"):
+        train.main(common + ["--train-stages", "2", "--batchnorm", "batch"])
+    assert train.main(common + ["--train-stages", "1", "--stop-at", "1"]) == 0
+    with pytest.raises(SystemExit, match="last.pt: trained with --train-stages 1, not 4"):
+        train.main(common + ["--train-stages", "4", "--stop-at", "2"])
+    assert train.main(common + ["--stop-at", "2"]) == 0  # the option left out: the run's own
+    assert torch.load(out / "last.pt", weights_only=True)["train_stages"] == 1

@@ -31,8 +31,9 @@ Loss per stage k (weights 0.25, 0.5, 1, 2, the paper's):
 ``--train-stages 1`` trains stage 1 alone (its 3D U-Net; the features and stages 2-4 stay as they
 are) on its own losses, a step about 7x faster than the whole cascade's. The flat term counts a
 stage's cell only where all its pixels have no surface (``cells_all``), so a cell on a silhouette is
-never "no idea"; with a small ``--backdrop-margin`` the cells just beside a DTU object are, which is
-where the fused clouds' halo of object depth is made (docs/EXPERIMENTS.md, "The halo").
+never "no idea"; with a small ``--backdrop-margin`` the cells just beside a DTU object are. (Tried
+on the fused clouds' halo of object depth, which lies inside the cells on the silhouette and did
+not shrink: docs/EXPERIMENTS.md, "The halo".)
 
 ``--regression-window 2,0,0,0`` regresses each stage's depth over the planes near its most probable
 one (``ModelConfig.regression_window``); ``--initial-spacing log_depth`` spaces stage 1's planes
@@ -475,7 +476,7 @@ def plane_cross_entropy(prob, hyp, gt, mask):
 
 
 def cells_all(mask, scale: int):
-    """``(B, H/scale, W/scale)``: the ``scale`` x ``scale`` cells of ``mask`` ``(B, H, W)`` whose pixels
+    """``(B, H/scale, W/scale)``: the ``scale`` x ``scale`` cells of the bool ``mask`` ``(B, H, W)`` whose pixels
     are all set. A stage-1 cell that straddles a silhouette holds object, so it is not backdrop."""
     if scale == 1:
         return mask
@@ -777,9 +778,10 @@ def main(argv=None):
     ap.add_argument("--backdrop-margin", type=parse_share, default=BACKDROP_MARGIN,
                     help="DTU pixels farther than this share of the width from the object mask are backdrop "
                          "(the flat term); nearer ones, outside the mask, are left unsupervised")
-    ap.add_argument("--train-stages", type=int, choices=range(1, len(STAGE_SCALES) + 1), default=len(STAGE_SCALES),
+    ap.add_argument("--train-stages", type=int, choices=range(1, len(STAGE_SCALES) + 1), default=None,
                     help="train only the first N stages (their cost regularisation and, from stage 2, SampleNet) "
-                         "on their own losses; the features and later stages stay as they are")
+                         "on their own losses; the features and later stages stay as they are (with --init and "
+                         "frozen BatchNorm only). Default: a resumed run's, else all")
     ap.add_argument("--l1-beta", type=float, default=1.0,
                     help="the smooth L1's quadratic zone, in 1/512 of the range (1 = 0.2 %%: where fine errors live)")
     ap.add_argument("--eval-every", type=int, default=1000)
@@ -837,6 +839,18 @@ def main(argv=None):
                          f"{option_text(value)}: leave the option out to resume, or start a new --out")
             options[name] = getattr(saved, name)
     model = with_graph_options(model, **options).float()
+    all_stages = len(STAGE_SCALES)
+    if state is not None:  # the optimizer's state holds the trained parameters only
+        saved_stages = state.get("train_stages", state.get("meta", {}).get("train_stages", all_stages))
+        if args.train_stages not in (None, saved_stages):
+            sys.exit(f"{resume}: trained with --train-stages {saved_stages}, not {args.train_stages}: "
+                     "leave the option out to resume, or start a new --out")
+        args.train_stages = saved_stages
+    args.train_stages = args.train_stages or all_stages
+    if args.train_stages < all_stages and (args.init is None or args.batchnorm == "batch" or args.calibrate_batchnorm):
+        # those set every BatchNorm's statistics, the untrained stages' too
+        sys.exit(f"--train-stages {args.train_stages}: needs --init and BatchNorm kept as it is (--batchnorm frozen, "
+                 "no --calibrate-batchnorm)")
     opt = torch.optim.Adam(trained_parameters(model, args.train_stages), lr=args.lr)
     step = 0
     if resume == last:
@@ -885,7 +899,7 @@ def main(argv=None):
         print(f"already at step {step} (--stop-at {args.stop_at})", flush=True)
         return 0
     t_start = t_last = time.time()
-    recent: dict = {}  # source -> stage-4 training errors since the last log line
+    recent: dict = {}  # source -> the last trained stage's training errors since the last log line
     skipped = 0  # steps since the last log line whose loss or gradient was not finite
     while step < args.steps:
         rng = np.random.default_rng([args.seed, step])
@@ -919,7 +933,7 @@ def main(argv=None):
                 or (args.minutes and time.time() - t_start > 60 * args.minutes))
         if step % 100 == 0 or done:
             torch.save({"model": model.state_dict(), "optim": opt.state_dict(), "step": step,
-                        "config": model.cfg.to_dict()}, str(last) + ".tmp")
+                        "config": model.cfg.to_dict(), "train_stages": args.train_stages}, str(last) + ".tmp")
             Path(str(last) + ".tmp").replace(last)
         if step % args.eval_every == 0 or done:
             publish(model, step, args.calibration_samples if done else 2)
