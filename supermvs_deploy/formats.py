@@ -431,6 +431,14 @@ _PLY_TYPES = {
     "int": "i4", "int32": "i4", "uint": "u4", "uint32": "u4",
     "float": "f4", "float32": "f4", "double": "f8", "float64": "f8",
 }
+_PLY_NAMES = {code: name for name, code in reversed(_PLY_TYPES.items())}  # each code's first (PLY 1.0) name
+
+
+def ply_header(record: np.dtype, count: str) -> bytes:
+    """The header of a binary little-endian PLY whose vertices are ``record``s (little-endian
+    fields), ``count`` of them (as written: a fixed-width count can be patched later)."""
+    props = "".join(f"property {_PLY_NAMES[record[n].str[1:]]} {n}\n" for n in record.names)
+    return f"ply\nformat binary_little_endian 1.0\nelement vertex {count}\n{props}end_header\n".encode("ascii")
 
 
 def write_ply(path, points: np.ndarray, colors: np.ndarray | None = None, normals: np.ndarray | None = None):
@@ -442,13 +450,10 @@ def write_ply(path, points: np.ndarray, colors: np.ndarray | None = None, normal
     points = np.asarray(points, dtype=np.float32).reshape(-1, 3)
     n = len(points)
     fields = [("x", "<f4"), ("y", "<f4"), ("z", "<f4")]
-    props = ["property float x", "property float y", "property float z"]
     if normals is not None:
         fields += [("nx", "<f4"), ("ny", "<f4"), ("nz", "<f4")]
-        props += ["property float nx", "property float ny", "property float nz"]
     if colors is not None:
         fields += [("red", "u1"), ("green", "u1"), ("blue", "u1")]
-        props += ["property uchar red", "property uchar green", "property uchar blue"]
     rec = np.empty(n, dtype=fields)
     rec["x"], rec["y"], rec["z"] = points.T
     if normals is not None:
@@ -460,8 +465,7 @@ def write_ply(path, points: np.ndarray, colors: np.ndarray | None = None, normal
             colors = np.clip(np.round(colors * 255.0), 0, 255).astype(np.uint8)
         colors = colors.reshape(n, 3)
         rec["red"], rec["green"], rec["blue"] = colors.T
-    header = "\n".join(["ply", "format binary_little_endian 1.0", f"element vertex {n}", *props, "end_header"]) + "\n"
-    write_bytes_atomic(path, header.encode("ascii") + rec.tobytes())
+    write_bytes_atomic(path, ply_header(rec.dtype, str(n)) + rec.tobytes())
 
 
 def read_ply(path) -> dict[str, np.ndarray]:

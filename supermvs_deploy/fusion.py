@@ -45,7 +45,7 @@ import numpy as np
 
 from .errors import OptionsError, SceneError
 from .formats import (atomic_dir, atomic_path, check_not_an_input, check_output_file, check_replaceable, read_depth_pfm,
-                      read_pfm_like, write_json_atomic)
+                      ply_header, read_pfm_like, write_json_atomic)
 from .geometry import depth_to_half_size, depth_to_normals, points_to_voxel_ids
 from .scene import find_image, read_cam, read_image_u8, read_pair, write_image
 from .support_plane import PlaneOptions, cloud_to_support_plane, fit_sample, points_above_plane, ring_refusal
@@ -373,7 +373,7 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
         masks = None if opts.mask_dir is None else outputs.enter_context(atomic_dir(opts.mask_dir, MASKS_MARKER))
         tmp = outputs.enter_context(atomic_path(out_ply))  # post-processed before it takes its name: no uncut cloud
         with open(tmp, "wb") as f:
-            _start_ply(f, point_record(opts.normals))
+            f.write(_ply_header(point_record(opts.normals)))
             # closed on a fault too, so that the error's line comes after the bar's, not inside it
             with tqdm(total=len(jobs), desc="fuse", unit="view", disable=not progress) as bar:
                 for vid, points, seconds in _fused_views(run, jobs, has_conf, workers, masks):
@@ -527,23 +527,17 @@ def view_points(fused: np.ndarray, mask: np.ndarray, ref: ViewMaps, colors: np.n
 
 # The vertex count is unknown until the end: a fixed-width (zero-padded) count is written first and
 # patched afterwards, so points stream straight into the file.
-_PLY_HEAD = "ply\nformat binary_little_endian 1.0\nelement vertex "
-_PLY_TYPES = {"<f4": "float", "|u1": "uchar"}
+_COUNT_AT = ply_header(PLY_RECORD, "#").index(b"#")  # where a header's count starts, whatever the record
 CUT_CHUNK = 1 << 20  # records filtered at a time by the support plane's cut
 
 
 def _ply_header(record: np.dtype) -> bytes:
     """The header of a cloud of ``record``s, its count zeros (patched by :func:`_finish_ply`)."""
-    props = "".join(f"property {_PLY_TYPES[record[n].str]} {n}\n" for n in record.names)
-    return (_PLY_HEAD + "0" * 12 + "\n" + props + "end_header\n").encode("ascii")
-
-
-def _start_ply(f, record: np.dtype):
-    f.write(_ply_header(record))
+    return ply_header(record, "0" * 12)
 
 
 def _finish_ply(f, count: int):
-    f.seek(len(_PLY_HEAD))
+    f.seek(_COUNT_AT)
     f.write(f"{count:012d}".encode("ascii"))
 
 
@@ -551,7 +545,7 @@ def _fused_records(ply_path, record: np.dtype) -> np.ndarray:
     """The ``record``s of a PLY :func:`fuse` wrote, mapped from the file ``(N,)``."""
     size = len(_ply_header(record))
     with open(ply_path, "rb") as f:
-        count = int(f.read(size)[len(_PLY_HEAD): len(_PLY_HEAD) + 12])
+        count = int(f.read(size)[_COUNT_AT: _COUNT_AT + 12])
     return np.memmap(ply_path, record, "r", offset=size, shape=(count,)) if count else np.zeros(0, record)
 
 
@@ -560,7 +554,7 @@ def _rewrite_records(ply_path, parts, record: np.dtype) -> int:
     that they can stream from the file being replaced); returns their count."""
     count = 0
     with atomic_path(ply_path) as tmp, open(tmp, "wb") as f:
-        _start_ply(f, record)
+        f.write(_ply_header(record))
         for part in parts:
             f.write(part.tobytes())
             count += len(part)

@@ -391,23 +391,26 @@ class RealSource:
         return to_inputs(self.views(entry, ref, views, size=network_size(*img.shape[:2], (512, 768))))
 
 
+def mask_to_near(mask: np.ndarray, radius: int, round_: bool) -> np.ndarray:
+    """``(H, W)`` bool: the pixels within ``radius`` px of an object pixel of ``mask`` ``(H, W)``, the
+    object's own included: within a disc (``round_``) or a square (8-connected steps)."""
+    import cv2
+
+    side = 2 * radius + 1
+    kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE if round_ else cv2.MORPH_RECT, (side, side))
+    return cv2.dilate(mask.astype(np.uint8), kernel) > 0
+
+
 def mask_to_backdrop(mask: np.ndarray, margin: float | None = None) -> np.ndarray:
     """Backdrop ``(H, W)`` bool: pixels farther than ``margin`` (share of the width, default
     ``BACKDROP_MARGIN``) from every object pixel of ``mask`` ``(H, W)``."""
-    import cv2
-
     margin = BACKDROP_MARGIN if margin is None else margin
-    r = max(int(round(margin * mask.shape[1])), 1)
-    near = cv2.dilate(mask.astype(np.uint8), cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * r + 1, 2 * r + 1)))
-    return near == 0
+    return ~mask_to_near(mask, max(int(round(margin * mask.shape[1])), 1), round_=True)
 
 
 def mask_to_ring(mask: np.ndarray, width: int) -> np.ndarray:
     """``(H, W)`` bool: the pixels outside ``mask`` ``(H, W)`` within ``width`` px of it (8-connected)."""
-    import cv2
-
-    near = cv2.dilate(mask.astype(np.uint8), np.ones((2 * width + 1, 2 * width + 1), np.uint8))
-    return (near > 0) & ~mask.astype(bool)
+    return mask_to_near(mask, width, round_=False) & ~mask.astype(bool)
 
 
 def holo_split(root=TRAIN_DATA / "hololens-000-train"):
