@@ -29,6 +29,20 @@ def test_forward_gives_full_resolution_finite_maps(model, size, views):
         assert (c >= 0).all() and (c <= 1 + 1e-5).all()
 
 
+
+def test_the_first_stages_alone_are_the_whole_cascades_first_stages(model):
+    """``stages=N`` (training the first stages alone) runs the same stages as the whole cascade, and no more."""
+    inputs = calibration_inputs(batch=1, views=3, height=128, width=192)
+    with torch.no_grad():
+        whole = model(*inputs, volumes=True)
+        first = model(*inputs, volumes=True, stages=2)
+
+    def tensors(depths, confs, vols):
+        return [*depths, *confs, *(t for prob_hyp in vols for t in prob_hyp)]
+
+    assert [len(x) for x in first] == [2, 2, 2]
+    assert all(torch.equal(a, b) for a, b in zip(tensors(*first), tensors(*(x[:2] for x in whole)), strict=True))
+
 def test_default_config_is_the_papers():
     cfg = ModelConfig()
     assert cfg.planes == (48, 16, 8, 8) and cfg.ranges == (1.0, 0.38, 0.16, 0.04)
