@@ -516,7 +516,8 @@ def stage_losses(depths, vols, gt, no_surface, dmin, dmax, ce_weight: float, fla
 def heldout_sets(views: int, pseudo_root: Path, names=("synth", "relief", "hololens", "dtu"), synth_size=(512, 640)):
     """Validation samples: synthetic scenes (classic and varied, ``synth_size`` HxW), scenes of the second generator
     (``relief_scenes``, never trained on), held-out HoloLens frames, the held-out DTU scan (against
-    its pseudo-labels, with its object mask); those of ``names`` whose data is here."""
+    its pseudo-labels, with its object mask and the ``HALO_RING`` px ring around it); those of ``names``
+    whose data is here."""
     def samples(scene):  # the first two references with sources, whole
         refs = [r for r in scene.pairs if scene.pairs[r]][:2]
         return [to_inputs(synth_views(scene, ref, views))[:2] for ref in refs]
@@ -549,7 +550,7 @@ def heldout_sets(views: int, pseudo_root: Path, names=("synth", "relief", "holol
             v = src.views(entry, r, views, size=(576, 768))
             mask = read_mask(dtu / "masks" / f"{r:08d}.png").astype(np.float32)
             mask, _ = prepare_view(mask, entry[0].views[r].camera, (576, 768), nearest=True)
-            sets["dtu"].append(to_inputs(v)[:2] + (mask > 0,))
+            sets["dtu"].append(to_inputs(v)[:2] + (mask > 0, mask_to_ring(mask > 0, HALO_RING)))
     return sets
 
 
@@ -579,7 +580,7 @@ def evaluate(model, sets) -> dict:
                 if extra:
                     sure = cs[-1][0].numpy() > 0.5
                     bg.append(sure[~extra[0]])
-                    halo.append(sure[mask_to_ring(extra[0], HALO_RING)])
+                    halo.append(sure[extra[1]])
             e, c = np.concatenate(errs), np.concatenate(confs)
             rec[name] = {"median": round(float(np.median(e)), 5), "within_1pct": round(float((e < 0.01).mean()), 4),
                          "sparsification": round(sparsification_ratio(e, c), 4)}
