@@ -16,6 +16,7 @@ import json
 import os
 import re
 import secrets
+import stat
 import tempfile
 from pathlib import Path
 
@@ -336,12 +337,22 @@ def read_json_object(path) -> dict:
 
 # ---------------------------------------------------------------- PFM
 
-def read_file(path: Path) -> bytes:
-    """``path``'s bytes; an unreadable file is a :class:`FormatError` naming it."""
+def read_file(path: Path, limit: int | None = None) -> bytes:
+    """``path``'s bytes, its first ``limit`` of them when given; an unreadable file, or one that is
+    not a regular file (a device or a FIFO would block or never end), is a :class:`FormatError`
+    naming it."""
     try:
-        return path.read_bytes()
+        info = os.stat(path)
+        if not stat.S_ISREG(info.st_mode):
+            raise FormatError(path, "not a regular file")
+        with open(path, "rb") as f:  # a read allocates its whole size first: never more than the file
+            return f.read() if limit is None else f.read(min(limit, info.st_size))
     except OSError as exc:
         raise FormatError(path, f"cannot read: {exc.strerror or exc}") from None
+
+
+PFM_HEADER_LIMIT = 128  # bytes: three short tokens
+PLY_HEADER_LIMIT = 1 << 16  # bytes: a header is a few lines; a file without end_header in these is no PLY
 
 
 def _pfm_header(path: Path, raw: bytes) -> tuple[int, int, int, float, int]:
@@ -364,11 +375,10 @@ def _pfm_header(path: Path, raw: bytes) -> tuple[int, int, int, float, int]:
 def read_pfm(path) -> np.ndarray:
     """Read a PFM file into float32 ``(H, W)`` (``Pf``) or ``(H, W, 3)`` (``PF``), top row first."""
     path = Path(path)
-    raw = read_file(path)
-    channels, width, height, scale, offset = _pfm_header(path, raw)
+    channels, width, height, scale, offset = _pfm_header(path, read_file(path, PFM_HEADER_LIMIT))
     dtype = "<f4" if scale < 0 else ">f4"
     count = width * height * channels
-    body = raw[offset:]
+    body = read_file(path, offset + 4 * count)[offset:]
     if len(body) < 4 * count:
         raise FormatError(path, f"truncated PFM: {len(body)} data bytes, expected {4 * count}")
     data = np.frombuffer(body, dtype=dtype, count=count).astype(np.float32)
@@ -398,9 +408,7 @@ def pfm_is_whole(path) -> bool:
     size alone (the data is not read): a write cut short by a crash leaves less."""
     path = Path(path)
     try:
-        with open(path, "rb") as f:
-            head = f.read(128)
-        channels, width, height, _, offset = _pfm_header(path, head)
+        channels, width, height, _, offset = _pfm_header(path, read_file(path, PFM_HEADER_LIMIT))
         return path.stat().st_size >= offset + 4 * width * height * channels
     except (OSError, FormatError):
         return False
@@ -476,7 +484,7 @@ def read_ply(path) -> dict[str, np.ndarray]:
     when they follow the vertices.
     """
     path = Path(path)
-    raw = read_file(path)
+    raw = read_file(path, PLY_HEADER_LIMIT)  # the header; the body is read once its size is known
     end = raw.find(b"end_header")
     if not raw.startswith(b"ply") or end < 0:
         raise FormatError(path, "not a PLY file")
@@ -515,6 +523,7 @@ def read_ply(path) -> dict[str, np.ndarray]:
     if not {"x", "y", "z"} <= set(names):
         raise FormatError(path, "PLY vertices lack x, y, z")
     if fmt == "ascii":
+        raw = read_file(path)
         lines = raw[body_start:].decode("ascii", errors="replace").split("\n")
         rows = [r.split()[: len(fields)] for r in lines if r.strip()][:count]
         if len(rows) < count:
@@ -527,6 +536,7 @@ def read_ply(path) -> dict[str, np.ndarray]:
     elif fmt in ("binary_little_endian", "binary_big_endian"):
         order = "<" if fmt == "binary_little_endian" else ">"
         dtype = np.dtype([(n, order + t) for n, t in fields])
+        raw = read_file(path, body_start + dtype.itemsize * count)
         if len(raw) - body_start < dtype.itemsize * count:
             raise FormatError(path, "truncated binary PLY body")
         rec = np.frombuffer(raw, dtype=dtype, count=count, offset=body_start)
