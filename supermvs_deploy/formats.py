@@ -282,8 +282,14 @@ def write_bytes_atomic(path, data: bytes):
         Path(tmp).write_bytes(data)
 
 
+def text_bytes(text: str) -> bytes:
+    """``text`` as UTF-8; a path that is not UTF-8 (Python holds its bytes as lone surrogates) is
+    written back as the bytes it was named with, not refused."""
+    return text.encode("utf-8", errors="surrogateescape")
+
+
 def write_text_atomic(path, text: str):
-    write_bytes_atomic(path, text.encode("utf-8"))
+    write_bytes_atomic(path, text_bytes(text))
 
 
 def _finite(obj):
@@ -352,7 +358,6 @@ def read_file(path: Path, limit: int | None = None) -> bytes:
 
 
 PFM_HEADER_LIMIT = 128  # bytes: three short tokens
-PLY_HEADER_LIMIT = 1 << 16  # bytes: a header is a few lines; a file without end_header in these is no PLY
 
 
 def _pfm_header(path: Path, raw: bytes) -> tuple[int, int, int, float, int]:
@@ -440,6 +445,8 @@ _PLY_TYPES = {
     "float": "f4", "float32": "f4", "double": "f8", "float64": "f8",
 }
 _PLY_NAMES = {code: name for name, code in reversed(_PLY_TYPES.items())}  # each code's first (PLY 1.0) name
+_PLY_BINARY = ("binary_little_endian", "binary_big_endian")
+PLY_HEADER_LIMIT = 1 << 16  # bytes: a header is a few lines; a file without end_header in these is no PLY
 
 
 def ply_header(record: np.dtype, count: str) -> bytes:
@@ -476,15 +483,10 @@ def write_ply(path, points: np.ndarray, colors: np.ndarray | None = None, normal
     write_bytes_atomic(path, ply_header(rec.dtype, str(n)) + rec.tobytes())
 
 
-def read_ply(path) -> dict[str, np.ndarray]:
-    """Read the vertices of a PLY (ascii or binary, either endianness) without Open3D.
-
-    Returns ``{"points": (N, 3) float32}`` plus ``"colors"`` ``(N, 3)`` uint8 and
-    ``"normals"`` ``(N, 3)`` float32 and ``"quality"`` ``(N,)`` float32 when present. Faces and other elements are ignored
-    when they follow the vertices.
-    """
-    path = Path(path)
-    raw = read_file(path, PLY_HEADER_LIMIT)  # the header; the body is read once its size is known
+def _ply_header(path: Path) -> tuple[str | None, int, list, int]:
+    """``(format, vertex count, [(property, numpy type)], body offset)`` of a PLY's header, read
+    alone (its body is read once its size is known)."""
+    raw = read_file(path, PLY_HEADER_LIMIT)
     end = raw.find(b"end_header")
     if not raw.startswith(b"ply") or end < 0:
         raise FormatError(path, "not a PLY file")
@@ -522,6 +524,33 @@ def read_ply(path) -> dict[str, np.ndarray]:
         raise FormatError(path, "PLY vertex properties repeat a name")
     if not {"x", "y", "z"} <= set(names):
         raise FormatError(path, "PLY vertices lack x, y, z")
+    return fmt, count, fields, body_start
+
+
+def ply_is_whole(path) -> bool:
+    """Whether ``path`` is a binary PLY with all the vertices its header announces, from its header
+    and size alone (an ASCII one is read whole): a write cut short by a crash leaves less."""
+    path = Path(path)
+    try:
+        fmt, count, fields, body_start = _ply_header(path)
+        if fmt not in _PLY_BINARY:  # ASCII (or no PLY format): what reading it says
+            read_ply(path)
+            return True
+        return path.stat().st_size >= body_start + np.dtype([(n, t) for n, t in fields]).itemsize * count
+    except (OSError, FormatError):
+        return False
+
+
+def read_ply(path) -> dict[str, np.ndarray]:
+    """Read the vertices of a PLY (ascii or binary, either endianness) without Open3D.
+
+    Returns ``{"points": (N, 3) float32}`` plus ``"colors"`` ``(N, 3)`` uint8 and
+    ``"normals"`` ``(N, 3)`` float32 and ``"quality"`` ``(N,)`` float32 when present. Faces and other elements are ignored
+    when they follow the vertices.
+    """
+    path = Path(path)
+    fmt, count, fields, body_start = _ply_header(path)
+    names = [f[0] for f in fields]
     if fmt == "ascii":
         raw = read_file(path)
         lines = raw[body_start:].decode("ascii", errors="replace").split("\n")
@@ -533,7 +562,7 @@ def read_ply(path) -> dict[str, np.ndarray]:
         except ValueError:
             raise FormatError(path, "malformed ASCII PLY body") from None
         rec = {name: table[:, i] for i, name in enumerate(names)}
-    elif fmt in ("binary_little_endian", "binary_big_endian"):
+    elif fmt in _PLY_BINARY:
         order = "<" if fmt == "binary_little_endian" else ">"
         dtype = np.dtype([(n, order + t) for n, t in fields])
         raw = read_file(path, body_start + dtype.itemsize * count)

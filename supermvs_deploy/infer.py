@@ -20,7 +20,7 @@ depth map is computed, background threads read the next map's new images and wri
 
 Conventions as in :mod:`supermvs_deploy.scene` and :mod:`supermvs_deploy.prepare`. Every
 file is written to a temporary name and renamed, and a view's depth map is written last,
-so a view counts as finished when its network depth and confidence maps are whole
+so a view counts as finished when its network depth map and every other file of it are whole
 (:func:`map_is_finished`): a resumed run skips finished views unless ``overwrite``, which
 redoes every map (and removes those of views it cannot redo). A folder made before the consensus
 (the network's maps in ``depth/``) is resumed after moving them (:func:`move_network_maps`).
@@ -63,8 +63,8 @@ from .fusion import NETWORK_DEPTH_DIR, FuseOptions, RunMaps
 from .memory import peak_rss_mb
 from .prepare import network_size, prepare_view, prepared_camera, stage_projections
 from .runner import FUSED, FeatureCache, run_cascade, run_chain
-from .scene import (DEPTH_LINE_MODES, read_image, read_mask, read_mask_sized, read_pair, read_scene, write_cam,
-                    write_image, write_pair)
+from .scene import (DEPTH_LINE_MODES, cam_is_whole, png_is_whole, read_image, read_mask, read_mask_sized, read_pair,
+                    read_scene, write_cam, write_image, write_pair)
 from .view_selection import DEFAULT_SCALE_LIMIT, rank_by_scale
 
 
@@ -172,10 +172,20 @@ def _write_view(out: Path, name: str, image, cam, depth, conf):
     write_pfm(out / NETWORK_DEPTH_DIR / f"{name}.pfm", depth)  # last: with it whole the view is finished
 
 
+def unfinished_file(out: Path, vid: int) -> Path | None:
+    """The first of view ``vid``'s files in ``out`` (:func:`_write_view`, the network depth map first)
+    that is missing or not whole, or None: after a crash the disk may hold a renamed file without
+    all its data (nothing is synced), and a run resumed from it would keep it for good."""
+    name = f"{vid:08d}"
+    checks = [(out / kind / f"{name}.pfm", pfm_is_whole) for kind in (NETWORK_DEPTH_DIR, "confidence")]
+    checks += [(out / kind / f"{name}.png", png_is_whole) for kind in ("images", "preview")]
+    checks.append((out / "cams" / f"{name}_cam.txt", cam_is_whole))
+    return next((path for path, whole in checks if not whole(path)), None)
+
+
 def map_is_finished(out: Path, vid: int) -> bool:
-    """Whether view ``vid``'s network depth map (written last) and confidence map in ``out`` are there
-    and whole: after a crash the disk may hold a renamed file without all its data (nothing is synced)."""
-    return all(pfm_is_whole(out / kind / f"{vid:08d}.pfm") for kind in (NETWORK_DEPTH_DIR, "confidence"))
+    """Whether all of view ``vid``'s files in ``out`` are there and whole (:func:`unfinished_file`)."""
+    return unfinished_file(out, vid) is None
 
 
 def view_is_finished(out: Path, vid: int) -> bool:
@@ -537,16 +547,16 @@ def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print, model_info: d
     pairs = ranked
     todo, skipped = [], []
     for vid in sorted(sizes):
-        depth = out / NETWORK_DEPTH_DIR / f"{vid:08d}.pfm"
-        if not opts.overwrite and map_is_finished(out, vid):
+        unfinished = None if opts.overwrite else unfinished_file(out, vid)
+        if not opts.overwrite and unfinished is None:
             skipped.append(vid)
         elif not pairs[vid]:
             why = "no readable source view" if scene.pairs.get(vid) else "no source view listed"
             failed[vid] = f"view {vid} has {why} in pair.txt"
             warn(f"warning: skipping view {vid}: {why} in pair.txt")
         else:
-            if not opts.overwrite and depth.exists():
-                warn(f"warning: {depth} or its confidence map is not whole; computing view {vid} again")
+            if unfinished is not None and (out / NETWORK_DEPTH_DIR / f"{vid:08d}.pfm").exists():
+                warn(f"warning: {unfinished} is missing or not whole; computing view {vid} again")
             todo.append(vid)
     if opts.masks is not None:
         with ThreadPoolExecutor(max_workers=2) as pool:

@@ -33,11 +33,11 @@ from .colmap_export import ExportOptions, check_export_names, export_colmap, sce
 from .colmap_formats import MODEL_FILES
 from .colmap_import import ImportOptions, import_colmap, locate_model
 from .errors import OptionsError, SceneError
-from .formats import check_made_here, read_json_object, write_json_atomic
+from .formats import check_made_here, ply_is_whole, read_json_object, write_json_atomic
 from .fusion import FuseOptions, fuse
 from .infer import (InferOptions, consensus_is_whole, infer_scene, made_with, read_made_with, stale_maps,
                     view_is_finished)
-from .report import build_report
+from .report import build_report, report_is_whole
 from .scene import read_scene
 from .sfm import PHOTO_EXTENSIONS, SfmOptions, advice, list_photos, run_sfm
 from .support_plane import plane_text
@@ -283,7 +283,7 @@ def _run_steps(input_path, workspace, opts, open_backend, model_name, progress, 
         (ws / "fuse.json").unlink(missing_ok=True)  # killed while fusing: no record of the cloud before
         return fuse(run_dir, summary.fused, opts.fuse, progress=progress, log=warn)
 
-    fused = step("fuse", bool(rec) and summary.fused.is_file() and _same_options(rec.get("options"), opts.fuse)
+    fused = step("fuse", bool(rec) and ply_is_whole(summary.fused) and _same_options(rec.get("options"), opts.fuse)
                  and isinstance(rec.get("points"), int), fuse_cloud)  # a record short of its count: fused anew
     if fused is not None:
         write_json_atomic(ws / "fuse.json", {"options": _plain(opts.fuse), "points": fused.points,
@@ -296,7 +296,7 @@ def _run_steps(input_path, workspace, opts, open_backend, model_name, progress, 
         step("export", bool(rec) and _same_options(rec.get("options"), opts.export),
              lambda: export_colmap(run_dir, ws / "dense", opts.export, names=scene_names(scene_dir), progress=progress))
     summary.report = ws / "report.html"
-    step("report", summary.report.is_file(),
+    step("report", report_is_whole(summary.report),
          lambda: build_report(run_dir, summary.report, scene_dir=scene_dir, cloud_path=summary.fused))
     write_json_atomic(ws / "summary.json", summary.to_dict())
     return summary

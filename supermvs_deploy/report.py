@@ -31,7 +31,7 @@ import numpy as np
 
 from .errors import OptionsError, SceneError
 from .formats import (check_finite_points, check_output_file, finished_files, json_text, read_depth_pfm,
-                      read_json_object, read_pfm_like, read_ply, write_text_atomic)
+                      read_json_object, read_pfm_like, read_ply, text_bytes, write_bytes_atomic)
 from .geometry import project_points
 from .fusion import NETWORK_DEPTH_DIR
 from .scene import find_image, read_cam, read_image_u8
@@ -223,6 +223,23 @@ def _summary_rows(run: dict) -> list:
     return rows
 
 
+_PAGE_END = b"</html>\n"  # the last bytes of _page's
+
+
+def report_is_whole(path) -> bool:
+    """Whether ``path`` is a page :func:`build_report` wrote, to its last byte: a write cut short by
+    a crash (nothing is synced) leaves less, which a resumed ``reconstruct`` must not keep."""
+    try:
+        with open(path, "rb") as f:
+            f.seek(0, 2)
+            if f.tell() < len(_PAGE_END):
+                return False
+            f.seek(-len(_PAGE_END), 2)
+            return f.read() == _PAGE_END
+    except OSError:
+        return False
+
+
 def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval: dict | None = None,
                  options: ReportOptions | None = None, progress: bool = False, warn=print) -> ReportInfo:
     """Write the report page of ``run_dir`` to ``out_path`` (atomically) and say what it holds.
@@ -307,9 +324,9 @@ def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval:
         cloud_path = None
     viewer = _viewer_data(cloud, cams, sizes, opts)
 
-    page = _page(run, run_dir, units, cards, errors, cloud_eval, viewer, cloud_path or left_out)
-    write_text_atomic(out_path, page)
-    return ReportInfo(Path(out_path), len(stems), viewer["total"], viewer["shown"], len(page.encode("utf-8")))
+    page = text_bytes(_page(run, run_dir, units, cards, errors, cloud_eval, viewer, cloud_path or left_out))
+    write_bytes_atomic(out_path, page)
+    return ReportInfo(Path(out_path), len(stems), viewer["total"], viewer["shown"], len(page))
 
 
 # A cloud fewer of whose points lie on some depth map of the run is not the run's: another scene's

@@ -219,6 +219,16 @@ def write_cam(path, cam: Camera):
     write_text_atomic(path, format_cam(cam))
 
 
+def cam_is_whole(path) -> bool:
+    """Whether ``path`` holds a cam as :func:`write_cam` writes it, to its last byte: a write cut
+    short by a crash (nothing is synced) can still parse, with a depth line short of digits."""
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+        return text == format_cam(parse_cam(text, path))
+    except (OSError, UnicodeDecodeError, SceneError):
+        return False
+
+
 # ---------------------------------------------------------------- pair.txt
 
 def read_pair(path, warn=print) -> dict[int, list[tuple[int, float]]]:
@@ -412,6 +422,24 @@ def write_image(path, image: np.ndarray):
     if not ok:
         raise SceneError(path, "could not encode image")
     write_bytes_atomic(path, buf.tobytes())
+
+
+_PNG_END = b"\0\0\0\0IEND\xaeB`\x82"  # a PNG's last chunk, empty, and its CRC
+
+
+def png_is_whole(path) -> bool:
+    """Whether ``path`` is a PNG that ends in its IEND chunk, from its first and last bytes alone
+    (the image is not decoded): a write cut short by a crash leaves less."""
+    try:
+        with open(path, "rb") as f:
+            head = f.read(8)
+            f.seek(0, 2)
+            if f.tell() < 8 + len(_PNG_END):
+                return False
+            f.seek(-len(_PNG_END), 2)
+            return head == b"\x89PNG\r\n\x1a\n" and f.read() == _PNG_END
+    except OSError:
+        return False
 
 
 # ---------------------------------------------------------------- scenes

@@ -14,7 +14,7 @@ from helpers import HOLOLENS, cli_without_torch, write_masks, write_tiny_scene
 from supermvs_deploy.formats import finished_files, read_pfm
 from supermvs_deploy.errors import OptionsError, SceneError
 from supermvs_deploy.fusion import NETWORK_DEPTH_DIR as NET
-from supermvs_deploy.infer import InferError, InferOptions, check_run_folder, infer_scene
+from supermvs_deploy.infer import InferError, InferOptions, check_run_folder, infer_scene, map_is_finished
 from supermvs_deploy.runner import OnnxBackend
 from supermvs_deploy.scene import read_cam, read_image
 
@@ -76,17 +76,19 @@ def test_run_folder_layout_and_resume(exported, synth_scene, tmp_path):
         (out / "consensus.json").write_text(damaged)
         infer_scene(synth_scene, out, backend, InferOptions(views=3, consensus=own), progress=False)
         assert json.loads((out / "consensus.json").read_text())["redone"] == 6
-    # maps a crash left short (renamed before the disk had their data): computed again, said so
-    for kind, vid in ((NET, 1), ("confidence", 3)):
-        path = out / kind / f"{vid:08d}.pfm"
-        path.write_bytes(path.read_bytes()[:-4])
+    # files a crash left short (renamed before the disk had their data; the cam still parses, one
+    # digit short): computed again, said so
+    short = {1: out / NET / "00000001.pfm", 2: out / "images" / "00000002.png", 3: out / "confidence" / "00000003.pfm",
+             4: out / "cams" / "00000004_cam.txt", 5: out / "preview" / "00000005.png"}
+    for path in short.values():
+        path.write_bytes(path.read_bytes()[:-2])
     warnings = []
     rep4 = infer_scene(synth_scene, out, backend, InferOptions(views=3, consensus=own), progress=False,
                        warn=warnings.append)
-    assert rep4.processed == [1, 3] and read_pfm(out / "confidence" / "00000003.pfm").shape == depth.shape
+    assert rep4.processed == [1, 2, 3, 4, 5] and read_pfm(out / "confidence" / "00000003.pfm").shape == depth.shape
     assert [w for w in warnings if "not whole" in w] == [
-        f"warning: {out / NET / f'{v:08d}.pfm'} or its confidence map is not whole; computing view {v} again"
-        for v in (1, 3)]
+        f"warning: {path} is missing or not whole; computing view {v} again" for v, path in short.items()]
+    assert all(map_is_finished(out, v) for v in range(6))
     rep3 = infer_scene(synth_scene, out, backend, InferOptions(views=3, overwrite=True, consensus=own), progress=False)
     assert rep3.processed == list(range(6))
     assert not [p for p in out.rglob(".*")]  # no temporaries

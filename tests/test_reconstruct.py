@@ -12,6 +12,7 @@ from supermvs_deploy.errors import OptionsError, SceneError
 from supermvs_deploy.formats import read_pfm, read_ply
 from supermvs_deploy.fusion import FuseOptions
 from supermvs_deploy.reconstruct import ReconstructOptions, detect_input, format_summary, reconstruct
+from supermvs_deploy.report import report_is_whole
 from supermvs_deploy.support_plane import PlaneOptions
 
 
@@ -265,18 +266,29 @@ def test_maps_from_a_toolkit_before_the_source_ranking_are_redone(synth_scene, t
     assert "source_scale" in read_made_with(ws / "run")["made_with"]
 
 
-def test_a_map_left_short_by_a_crash_is_computed_again(synth_scene, tmp_path):
+def test_a_file_left_short_by_a_crash_is_made_again(synth_scene, tmp_path):
     ws = tmp_path / "ws"
     reconstruct(synth_scene, ws, open_backend=_backend([]), model_name="bundled", progress=False, warn=lambda m: None)
-    path = ws / "run" / "confidence" / "00000004.pfm"
-    path.write_bytes(path.read_bytes()[:100])  # renamed, but the disk had not written its data
+    for path in (ws / "run" / "confidence" / "00000004.pfm", ws / "run" / "images" / "00000002.png"):
+        path.write_bytes(path.read_bytes()[:100])  # renamed, but the disk had not written its data
     warnings = []
     summary = reconstruct(synth_scene, ws, open_backend=_backend([]), model_name="bundled", progress=False,
                           warn=warnings.append)
     assert summary.steps["infer"]["status"] == "ran" and summary.depth_maps == 6
-    assert json.loads((ws / "run" / "run.json").read_text())["views"]["processed"] == [4]
-    assert read_pfm(path).shape == read_pfm(ws / "run" / "depth" / "00000004.pfm").shape
-    assert any("00000004.pfm or its confidence map is not whole" in w for w in warnings)
+    assert json.loads((ws / "run" / "run.json").read_text())["views"]["processed"] == [2, 4]
+    run = ws / "run"
+    assert read_pfm(run / "confidence" / "00000004.pfm").shape == read_pfm(run / "depth" / "00000004.pfm").shape
+    assert [w for w in warnings if "not whole" in w] == [
+        f"warning: {run / p} is missing or not whole; computing view {v} again"
+        for v, p in ((2, "images/00000002.png"), (4, "confidence/00000004.pfm"))]
+    # a short cloud or page is made again, though its record says it was made
+    for name, step in (("fused.ply", "fuse"), ("report.html", "report")):
+        path = ws / name
+        path.write_bytes(path.read_bytes()[:-10])
+        again = reconstruct(synth_scene, ws, open_backend=_backend([]), model_name="bundled", progress=False,
+                            warn=lambda m: None)
+        assert again.steps[step]["status"] == "ran" and again.steps["infer"]["status"] == "done before"
+        assert again.points == summary.points and report_is_whole(ws / "report.html")
 
 
 def test_a_folder_of_other_files_is_refused_as_the_workspace(tmp_path, photos):

@@ -1,6 +1,7 @@
 """The run report: its pieces as arrays, the page's content, and the page in a real headless Chromium."""
 
 import json
+import os
 import shutil
 import warnings
 from pathlib import Path
@@ -87,6 +88,16 @@ def test_page_holds_every_view_figures_and_a_bounded_cloud(run_with_cloud, synth
     build_report(bare, tmp_path / "n.html", scene_dir=synth_scene)
     page = (tmp_path / "n.html").read_text()
     assert "error histogram" in page and "- (no confidence maps)" in page
+
+
+def test_a_run_folder_named_in_bytes_that_are_not_utf8(run_with_cloud, tmp_path):
+    """Linux paths are bytes: the page names the folder by them (shown with a replacement character),
+    where encoding it stopped the report."""
+    run = tmp_path / os.fsdecode(b"r\xe9")
+    shutil.copytree(run_with_cloud[0], run)
+    info = build_report(run, run / "r.html")
+    page = (run / "r.html").read_bytes()
+    assert info.bytes == len(page) and b"r\xe9" in page and page.endswith(b"</html>\n")
 
 
 def test_missing_run_json_is_one_error(tmp_path):
