@@ -38,8 +38,8 @@ from .colmap_formats import check_image_name, write_dense_map, write_model
 from .colmap_import import EXPORT_MARKER as MARKER
 from .colmap_import import MARKER as IMPORT_MARKER
 from .errors import OptionsError, SceneError
-from .formats import (atomic_dir, read_depth_pfm, read_json_object, read_pfm_like, write_bytes_atomic,
-                      write_json_atomic, write_text_atomic)
+from .formats import (atomic_dir, has_confidence, read_confidence_pfm, read_depth_pfm, read_json_object,
+                      write_bytes_atomic, write_json_atomic, write_text_atomic)
 from .geometry import camera_to_world, depth_to_normals, project_points
 from .scene import check_same_pose, find_image, read_cam, read_image_u8, read_pair
 
@@ -196,7 +196,7 @@ def export_colmap(run_dir, out_dir, opts: ExportOptions | None = None, names: di
             raise SceneError(run / "images" / f"{vid:08d}.png", "missing image")
         views[vid] = (depth, image, read_cam(run / "cams" / f"{vid:08d}_cam.txt"), _export_name(vid, names))
     check_export_names(run, views, names)
-    has_conf = (run / "confidence").is_dir()
+    has_conf = has_confidence(run)
     report = ExportReport(out=out)
     with atomic_dir(out, MARKER) as tmp:
         maps = {}
@@ -207,7 +207,7 @@ def export_colmap(run_dir, out_dir, opts: ExportOptions | None = None, names: di
             if size != depth.shape:
                 raise SceneError(image_path, f"size {size} differs from {depth_path}'s {depth.shape}")
             if opts.min_confidence > 0 and has_conf:  # as fusion: a run with confidence has it for every view
-                conf = read_pfm_like(run / "confidence" / f"{vid:08d}.pfm", depth.shape, depth_path)
+                conf = read_confidence_pfm(run / "confidence" / f"{vid:08d}.pfm", depth.shape, depth_path)
                 depth[conf < opts.min_confidence] = 0
             normals = depth_to_normals(depth, cam.intrinsic).astype(np.float32)
             depth[~normals.any(axis=2)] = 0  # COLMAP's fusion needs a normal at every depth it fuses

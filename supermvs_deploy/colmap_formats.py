@@ -326,7 +326,7 @@ def _read_points_bin(path: Path) -> ColmapPoints:
 def _text_lines(path: Path) -> list[tuple[int, str]]:
     """(line number, line) pairs of a text model file, comments and blank lines kept (images.txt needs them)."""
     try:
-        text = path.read_text(encoding="utf-8")
+        text = path.read_text(encoding="utf-8-sig")  # a BOM, as Windows editors write, is no text
     except UnicodeDecodeError:
         raise FormatError(path, "not UTF-8 text") from None
     except OSError as exc:
@@ -426,12 +426,15 @@ def _read_points_txt(path: Path) -> ColmapPoints:
 
 def check_image_name(path, name: str, what: str):
     """Refuse (:class:`FormatError` naming ``path``) an image name that is not a relative path inside
-    the images folder: empty, absolute (``/`` or ``\\`` first) or with a ``..`` part. Readers join it to that folder and
-    writers (the importer's masks, the exporter's workspace) to theirs, so such a name would read or
-    overwrite files elsewhere. Subfolders (``cam1/0001.jpg``) are COLMAP's own and allowed."""
+    the images folder: empty, absolute (``/`` or ``\\`` first) or with a ``..`` part. Readers join it to
+    that folder and writers (the importer's masks, the exporter's workspace) to theirs, so such a name
+    would read or overwrite files elsewhere. Subfolders (``cam1/0001.jpg``) are COLMAP's own and
+    allowed; a line break is not (a text model would break)."""
     parts = name.replace("\\", "/").split("/")
     if not name or parts[0] == "" or ".." in parts or "\0" in name:
         raise FormatError(path, f"{what}: name {name!r} is not a relative path inside the images folder")
+    if "\n" in name or "\r" in name:  # images.txt holds a name a line: it would break the file
+        raise FormatError(path, f"{what}: name {name!r} holds a line break")
 
 
 def read_model(folder) -> ColmapModel:

@@ -15,7 +15,7 @@ import numpy as np
 
 from .errors import OptionsError, SceneError
 from .evaluate import EvalOptions, evaluate_clouds, format_cloud_metrics, sparsification_ratio
-from .formats import finished_files, read_depth_pfm, read_json_object, read_pfm_like, write_json_atomic
+from .formats import finished_files, has_confidence, read_confidence_pfm, read_depth_pfm, read_json_object, write_json_atomic
 from .fusion import FuseOptions, fuse
 from .geometry import depth_to_points, project_points
 from .infer import InferOptions, infer_scene
@@ -59,10 +59,10 @@ def _range_errors(run_dir: Path, stem: str, pred, gt, cam,
     (as for fusion: depth maps from elsewhere; a run that has the folder has every view's)."""
     valid = gt > 0
     err = np.abs(pred - gt)[valid] / (cam.depth_max - cam.depth_min)
-    if not (run_dir / "confidence").is_dir():
+    if not has_confidence(run_dir):
         return err, None
     path = run_dir / "confidence" / f"{stem}.pfm"
-    conf = np.nan_to_num(read_pfm_like(path, pred.shape, run_dir / depth_dir / f"{stem}.pfm"), nan=0.0)
+    conf = read_confidence_pfm(path, pred.shape, run_dir / depth_dir / f"{stem}.pfm")
     return err, conf[valid]
 
 

@@ -235,9 +235,12 @@ def folder_lock(folder, what: str):
     created = not folder.exists()
     try:
         folder.mkdir(parents=True, exist_ok=True)
-        f = open(folder / "run.lock", "a+")
     except OSError as exc:
-        raise SceneError(folder, write_fault(folder / "run.lock", exc)) from None
+        raise SceneError(folder, write_fault(folder, exc)) from None
+    try:
+        f = open(folder / "run.lock", "a+")
+    except OSError as exc:  # a folder in its place, or a folder not to write in
+        raise SceneError(folder / "run.lock", write_fault(folder / "run.lock", exc)) from None
     try:
         fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
     except BlockingIOError:
@@ -406,6 +409,23 @@ def read_pfm_like(path, shape: tuple, like) -> np.ndarray:
     if data.shape != tuple(shape):
         raise FormatError(path, f"size {data.shape} differs from {like}'s {tuple(shape)}")
     return data
+
+
+def has_confidence(run_dir) -> bool:
+    """Whether the run ``run_dir`` has confidence maps (a ``confidence/`` folder; a run without them
+    is read without its photometric filter); a file of that name is a :class:`SceneError`, not a run
+    without confidence."""
+    path = Path(run_dir) / "confidence"
+    if path.exists() and not path.is_dir():
+        raise SceneError(path, "not a folder")
+    return path.is_dir()
+
+
+def read_confidence_pfm(path, shape: tuple, like) -> np.ndarray:
+    """A confidence map that must be ``shape``, the size of the depth map in ``like``; NaN and inf read
+    as 0 (no confidence), so that no threshold keeps them and no cloud's ``quality`` is infinite."""
+    conf = read_pfm_like(path, shape, like)
+    return np.where(np.isfinite(conf), conf, 0).astype(np.float32)
 
 
 def pfm_is_whole(path) -> bool:

@@ -44,8 +44,8 @@ from pathlib import Path
 import numpy as np
 
 from .errors import OptionsError, SceneError
-from .formats import (atomic_dir, atomic_path, check_not_an_input, check_output_file, check_replaceable, read_depth_pfm,
-                      ply_header, read_pfm_like, write_json_atomic)
+from .formats import (atomic_dir, atomic_path, check_not_an_input, check_output_file, check_replaceable, has_confidence,
+                      ply_header, read_confidence_pfm, read_depth_pfm, read_pfm_like, write_json_atomic)
 from .geometry import depth_to_half_size, depth_to_normals, points_to_voxel_ids
 from .scene import find_image, read_cam, read_image_u8, read_pair, write_image
 from .support_plane import PlaneOptions, cloud_to_support_plane, fit_sample, points_above_plane, ring_refusal
@@ -357,7 +357,7 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
         if images[vid] is None:
             raise SceneError(run_dir / "images" / f"{vid:08d}.png", "missing image")
     _check_outputs(run_dir, opts, out_ply)
-    has_conf = (run_dir / "confidence").is_dir()
+    has_conf = has_confidence(run_dir)
     if not has_conf and log:
         log(f"{run_dir / 'confidence'}: not found, photometric filter off")
     report = FuseReport()
@@ -419,7 +419,7 @@ def _fused_points(run: RunMaps, vid: int, sources: list[int], image: Path, has_c
     ta = time.perf_counter()
     ref = run.maps(vid)
     conf_path = run.root / "confidence" / f"{vid:08d}.pfm"
-    conf = read_pfm_like(conf_path, ref.depth.shape, run.depth_path(vid)) if has_conf else None
+    conf = read_confidence_pfm(conf_path, ref.depth.shape, run.depth_path(vid)) if has_conf else None
     srcs = [run.maps(s) for s in sources]
     tb = time.perf_counter()
     fused = fuse_view(ref, conf, srcs, run.opts, threads)

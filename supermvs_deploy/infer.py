@@ -63,7 +63,7 @@ from .fusion import NETWORK_DEPTH_DIR, FuseOptions, RunMaps
 from .memory import peak_rss_mb
 from .prepare import network_size, prepare_view, prepared_camera, stage_projections
 from .runner import FUSED, FeatureCache, run_cascade, run_chain
-from .scene import (DEPTH_LINE_MODES, cam_is_whole, png_is_whole, read_image, read_mask, read_mask_sized, read_pair,
+from .scene import (DEPTH_LINE_MODES, cam_is_whole, check_principal_point, png_is_whole, read_image, read_mask, read_mask_sized, read_pair,
                     read_scene, write_cam, write_image, write_pair)
 from .view_selection import DEFAULT_SCALE_LIMIT, rank_by_scale
 
@@ -184,8 +184,15 @@ def unfinished_file(out: Path, vid: int) -> Path | None:
 
 
 def map_is_finished(out: Path, vid: int) -> bool:
-    """Whether all of view ``vid``'s files in ``out`` are there and whole (:func:`unfinished_file`)."""
+    """Whether all of view ``vid``'s files in ``out`` are there and whole (:func:`unfinished_file`):
+    a resumed run keeps it."""
     return unfinished_file(out, vid) is None
+
+
+def maps_are_whole(out: Path, vid: int) -> bool:
+    """Whether view ``vid``'s network depth and confidence maps in ``out`` are whole: what the
+    consensus reads of a view."""
+    return all(pfm_is_whole(out / kind / f"{vid:08d}.pfm") for kind in (NETWORK_DEPTH_DIR, "confidence"))
 
 
 def view_is_finished(out: Path, vid: int) -> bool:
@@ -309,7 +316,7 @@ def write_consensus(out: Path, pairs: dict, opts: InferOptions, progress: bool =
     import shutil
 
     t0 = time.perf_counter()
-    done = [v for v in sorted(pairs) if map_is_finished(out, v)]
+    done = [v for v in sorted(pairs) if maps_are_whole(out, v)]
     finished = set(done)
     sources = {v: [s for s in consensus_sources(v, pairs, opts) if s in finished] for v in done}
     rounds = opts.consensus.rounds if any(sources.values()) else 1  # without sources a round is a copy
@@ -345,7 +352,7 @@ def write_consensus(out: Path, pairs: dict, opts: InferOptions, progress: bool =
             read = write
         shutil.rmtree(scratch, ignore_errors=True)
     for p in finished_files(out / "depth", "*.pfm"):  # a view whose network map went (overwrite)
-        if not (p.stem.isdigit() and (int(p.stem) in finished or map_is_finished(out, int(p.stem)))):
+        if not (p.stem.isdigit() and (int(p.stem) in finished or maps_are_whole(out, int(p.stem)))):
             p.unlink()
     record({str(v): now[v] for v in done})
     return time.perf_counter() - t0
@@ -533,6 +540,8 @@ def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print, model_info: d
                 failed[vid] = str(size)
                 warn(f"warning: skipping view {vid}: {size}")
             else:
+                check_principal_point(scene.views[vid].camera, size, scene.root / "cams" / f"{vid:08d}_cam.txt",
+                                      scene.views[vid].image_path)
                 sizes[vid] = size
     targets = {}
     for vid in sizes:
@@ -558,6 +567,9 @@ def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print, model_info: d
             if unfinished is not None and (out / NETWORK_DEPTH_DIR / f"{vid:08d}.pfm").exists():
                 warn(f"warning: {unfinished} is missing or not whole; computing view {vid} again")
             todo.append(vid)
+    if failed and not todo and not skipped:  # before pair.txt: a folder this run made is removed again
+        more = f" (and {len(failed) - 1} more views)" if len(failed) > 1 else ""
+        raise InferError(f"no view can be processed: {failed[min(failed)]}{more}")
     if opts.masks is not None:
         with ThreadPoolExecutor(max_workers=2) as pool:
             list(pool.map(lambda v: read_mask_sized(opts.mask_file(v), *sizes[v]), todo))

@@ -31,7 +31,7 @@ import numpy as np
 
 from .errors import OptionsError, SceneError
 from .formats import (check_finite_points, check_output_file, finished_files, json_text, read_depth_pfm,
-                      read_json_object, read_pfm_like, read_ply, text_bytes, write_bytes_atomic)
+                      read_json_object, read_confidence_pfm, read_ply, text_bytes, write_bytes_atomic)
 from .geometry import project_points
 from .fusion import NETWORK_DEPTH_DIR
 from .scene import find_image, read_cam, read_image_u8
@@ -291,7 +291,7 @@ def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval:
         depth = read_depth_pfm(depth_path)
         cam = read_cam(run_dir / "cams" / f"{stem}_cam.txt")
         conf_path = run_dir / "confidence" / f"{stem}.pfm"
-        conf = read_pfm_like(conf_path, depth.shape, depth_path) if conf_path.is_file() else None
+        conf = read_confidence_pfm(conf_path, depth.shape, depth_path) if conf_path.is_file() else None
         image = find_image(run_dir / "images", int(stem)) if stem.isdigit() else None
         cams.append(cam)
         sizes.append(depth.shape)

@@ -183,7 +183,7 @@ def read_cam(path, depth_line: str = "interval", depth_num: int = DEFAULT_DEPTH_
     """Read ``cams/NNNNNNNN_cam.txt``; a malformed file raises :class:`SceneError` naming it."""
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8", errors="strict")
+        text = path.read_text(encoding="utf-8-sig", errors="strict")  # a BOM (Windows editors) is no text
     except FileNotFoundError:
         raise SceneError(path, "missing cam file") from None
     except (OSError, UnicodeDecodeError) as exc:
@@ -241,7 +241,7 @@ def read_pair(path, warn=print) -> dict[int, list[tuple[int, float]]]:
     """
     path = Path(path)
     try:
-        lines = path.read_text(encoding="utf-8").splitlines()
+        lines = path.read_text(encoding="utf-8-sig").splitlines()
     except FileNotFoundError:
         if not path.parent.is_dir():  # the folder itself mistyped: say that, not what it lacks
             raise SceneError(path.parent, "no such folder") from None
@@ -406,6 +406,18 @@ def _decode(path, what: str = "image", alpha: bool = False) -> tuple[np.ndarray,
     else:
         raise SceneError(path, f"unsupported channel count {img.shape[2]}")
     return img, scale
+
+
+def check_principal_point(camera: Camera, size: tuple[int, int], cam_path, image_path) -> None:
+    """Refuse (:class:`SceneError` naming ``cam_path``) a camera whose principal point lies outside
+    its image of ``size`` ``(H, W)``: its intrinsics were written for an image of another size (an image
+    resized without its intrinsics, the commonest fault of custom data), and the run would be wrong
+    without a word."""
+    cx, cy = camera.intrinsic[0, 2], camera.intrinsic[1, 2]
+    h, w = size
+    if not (0 <= cx <= w and 0 <= cy <= h):
+        raise SceneError(cam_path, f"principal point ({cx:g}, {cy:g}) lies outside {image_path} ({w}x{h}): "
+                                   "the intrinsics are for an image of another size")
 
 
 def write_image(path, image: np.ndarray):

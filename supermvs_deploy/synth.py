@@ -35,7 +35,7 @@ import numpy as np
 
 from ._open3d import require_open3d
 from .errors import OptionsError
-from .formats import atomic_dir, write_json_atomic, write_pfm, write_ply
+from .formats import atomic_dir, check_replaceable, check_writable, write_json_atomic, write_pfm, write_ply
 from .geometry import depth_to_points, project_points, sample_bilinear
 from .scene import Camera, write_cam, write_image, write_pair
 
@@ -453,6 +453,8 @@ def synthesize(out_dir, opts: SynthOptions | None = None, progress: bool = False
     opts = (opts or SynthOptions()).validate()
     if opts.gt_min_views is None:  # resolved, so scene.json records what gt.ply was made with
         opts = replace(opts, gt_min_views=min(3, opts.views))
+    check_replaceable(out_dir, "scene.json")  # before the rendering, not after it
+    check_writable(out_dir, whole=True)
     scene = render(opts, progress=progress)
     meshes, colour, cams_mm, depths_mm, rng = scene._surface
     pts, cols = surface_samples(meshes, colour, cams_mm, depths_mm, opts.gt_spacing, opts.gt_min_views, rng)

@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from helpers import asym_camera, pycolmap_model, rotation
-from supermvs_deploy.colmap_formats import (ColmapCamera, read_dense_map, read_model, rotation_to_quaternion,
+from supermvs_deploy.colmap_formats import (ColmapCamera, check_image_name, read_dense_map, read_model, rotation_to_quaternion,
                                             quaternion_to_rotation, write_dense_map, write_model)
 from supermvs_deploy.errors import FormatError, SceneError
 
@@ -105,6 +105,17 @@ def test_an_image_name_leaving_the_images_folder_is_refused(tmp_path, name):
     (tmp_path / "images.txt").write_text("# i\n1 1 0 0 0 0 0 1 1 cam1/..a.png\n\n2 1 0 0 0 0.1 0 1 1 cam1/..a.png\n\n")
     with pytest.raises(FormatError, match="image name 'cam1/..a.png' listed twice"):
         read_model(tmp_path)
+    # a name with a line break (from a binary model or an import record) would break images.txt
+    with pytest.raises(FormatError, match=r"import.json: view 3: name 'x\\nname.png' holds a line break"):
+        check_image_name(tmp_path / "import.json", "x\nname.png", "view 3")
+
+
+def test_a_text_model_saved_with_a_byte_order_mark_reads_as_without(tmp_path):
+    (tmp_path / "cameras.txt").write_bytes(b"\xef\xbb\xbf1 SIMPLE_PINHOLE 64 48 70 32 24\n")  # Windows editors
+    (tmp_path / "images.txt").write_bytes(b"\xef\xbb\xbf# i\n1 1 0 0 0 0 0 1 1 a.png\n\n")
+    (tmp_path / "points3D.txt").write_text("")
+    model = read_model(tmp_path)
+    assert list(model.cameras) == [1] and [im.name for im in model.images.values()] == ["a.png"]
 
 
 def test_zero_distortion_is_a_pinhole():

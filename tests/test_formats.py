@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 from supermvs_deploy.errors import FormatError, SceneError
-from supermvs_deploy.formats import (atomic_dir, atomic_path, finished_files, json_text, pfm_is_whole, read_depth_pfm,
-                                     read_json_object, read_pfm, read_pfm_like, read_ply, remove_stale_dirs,
-                                     write_pfm, write_ply)
+from supermvs_deploy.formats import (atomic_dir, atomic_path, finished_files, folder_lock, json_text, pfm_is_whole,
+                                     read_depth_pfm, read_json_object, read_pfm, read_pfm_like, read_ply,
+                                     remove_stale_dirs, write_pfm, write_ply)
 
 
 @pytest.mark.parametrize("shape", [(7, 5), (4, 6, 3)])
@@ -256,3 +256,10 @@ def test_an_output_file_is_checked_before_the_work(tmp_path):
         with pytest.raises(SceneError, match="cannot write"):
             check_output_file(Path("/proc/m.json"))
     assert cloud.read_text() == "ply" and sorted(p.name for p in tmp_path.iterdir()) == ["ro", "run"]
+
+
+def test_a_lock_that_cannot_be_taken_names_the_lock_file(tmp_path):
+    (tmp_path / "run" / "run.lock").mkdir(parents=True)
+    with pytest.raises(SceneError, match=r"run/run.lock: cannot write: Is a directory$"):
+        with folder_lock(tmp_path / "run", "test"):
+            pass

@@ -164,6 +164,28 @@ def test_without_confidence_quality_is_one(synth_scene, tmp_path):
     assert np.all(read_ply(tmp_path / "f.ply")["quality"] == 1.0)
 
 
+def test_confidence_that_is_not_a_number_keeps_no_point(synth_scene, tmp_path):
+    """inf (and NaN) confidence, another tool's way to mark a hole, reads as none: no point of it,
+    no infinite quality; a file where the confidence folder belongs is no run without confidence."""
+    run = _run_from_gt(synth_scene, tmp_path / "run")
+    (run / "confidence").mkdir()
+    shape = read_pfm(run / "depth" / "00000000.pfm").shape
+    for v in range(6):
+        write_pfm(run / "confidence" / f"{v:08d}.pfm", np.ones(shape, np.float32))
+    whole = fuse(run, tmp_path / "a.ply").points
+    bad = np.ones(shape, np.float32)
+    bad[:, : shape[1] // 2] = np.inf
+    bad[:8] = np.nan
+    write_pfm(run / "confidence" / "00000001.pfm", bad)
+    part = fuse(run, tmp_path / "b.ply").points
+    assert 0 < part < whole and np.isfinite(read_ply(tmp_path / "b.ply")["quality"]).all()
+    shutil.rmtree(run / "confidence")
+    (run / "confidence").write_text("")
+    with pytest.raises(SceneError, match="confidence: not a folder"):
+        fuse(run, tmp_path / "c.ply")
+    assert not (tmp_path / "c.ply").exists()
+
+
 def test_dynamic_method_and_masks(synth_scene, tmp_path):
     run = _run_from_gt(synth_scene, tmp_path / "run")
     rep = fuse(run, tmp_path / "d.ply", FuseOptions(method="dynamic", mask_dir=tmp_path / "masks"))

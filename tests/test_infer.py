@@ -346,6 +346,16 @@ def test_a_view_without_sources_is_named_for_what_it_lacks(synth_scene, tmp_path
     assert plan.failed[1] == "view 1 has no readable source view in pair.txt"
 
 
+def test_a_scene_with_no_view_to_process_stops_before_writing(exported, tmp_path):
+    scene = write_tiny_scene(tmp_path / "scene", n_views=3, height=64, width=64)
+    (scene / "pair.txt").write_text("3\n0\n0\n1\n0\n2\n0\n")  # no view lists a source
+    with pytest.raises(InferError, match=r"^no view can be processed: view 0 has no source view listed in "
+                                         r"pair.txt \(and 2 more views\)$"):
+        infer_scene(scene, tmp_path / "run", OnnxBackend(exported), InferOptions(views=3), progress=False,
+                    warn=lambda m: None)
+    assert not (tmp_path / "run").exists()  # the folder it made goes again
+
+
 def _nan_intrinsics(root):
     p = root / "cams" / "00000001_cam.txt"
     lines = p.read_text().splitlines()
@@ -356,6 +366,14 @@ def _nan_intrinsics(root):
 def _truncate_image(root):
     p = root / "images" / "00000001.png"
     p.write_bytes(p.read_bytes()[:100])
+
+
+def _shrink_image(root):
+    """View 1's image resized to 24x24 without its intrinsics (the principal point stays at 27.5, 37.1)."""
+    import cv2
+
+    p = root / "images" / "00000001.png"
+    cv2.imwrite(str(p), cv2.resize(cv2.imread(str(p)), (24, 24)))
 
 
 def _link_outside(root, name):
@@ -371,6 +389,7 @@ def _link_outside(root, name):
     (lambda r: (r / "cams" / "00000002_cam.txt").write_text("garbage\n"), "00000002_cam.txt: not a cam file"),
     (_nan_intrinsics, "00000001_cam.txt: intrinsic row 1: NaN"),
     (_truncate_image, "00000001.png: unreadable image"),
+    (_shrink_image, "00000001_cam.txt: principal point (27.52, 37.12) lies outside"),
     (lambda r: (r / "pair.txt").write_text("3\n0\n1 7 1.0\n1\n1 0 1\n2\n1 0 1\n"), "pair.txt: source id 7"),
     (lambda r: (r / "cams" / "00000000_cam.txt").write_text(
         (r / "cams" / "00000000_cam.txt").read_text().rsplit("\n", 2)[0] + "\n5 -0.1 64 1\n"), "inverted"),
@@ -669,7 +688,7 @@ def test_sources_are_ranked_by_scale_and_an_older_folder_keeps_only_maps_with_th
     resumed only where a finished map's views stay the same, or with --source-scale 0."""
     from supermvs_deploy.formats import write_pfm
     from supermvs_deploy.infer import made_with, plan_scene, write_made_with
-    from supermvs_deploy.scene import read_pair, write_cam, write_pair
+    from supermvs_deploy.scene import read_pair, write_cam, write_image, write_pair
 
     scene = write_tiny_scene(tmp_path / "scene", n_views=4, height=64, width=64)
     cam = read_cam(scene / "cams" / "00000003_cam.txt")
@@ -696,6 +715,9 @@ def test_sources_are_ranked_by_scale_and_an_older_folder_keeps_only_maps_with_th
         write_pair(out / "pair.txt", listed)  # the older toolkit's run: the listed order
         for kind in ("confidence", "depth"):
             write_pfm(out / kind / f"{finished:08d}.pfm", np.ones((64, 64), np.float32))
+        for kind in ("images", "preview"):  # the rest of a finished view's files
+            write_image(out / kind / f"{finished:08d}.png", np.zeros((64, 64, 3)))
+        write_cam(out / "cams" / f"{finished:08d}_cam.txt", cam)
         if resumes:  # view 3's map used views 0 and 1 either way
             assert plan_scene(scene, out, InferOptions(views=3), warn=lambda m: None).todo
         else:

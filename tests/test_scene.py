@@ -73,6 +73,16 @@ def test_pair_round_trip(tmp_path):
     assert format_pair(pairs).splitlines()[:3] == ["3", "0", "2 1 30.5 2 10"]
 
 
+def test_files_saved_with_a_byte_order_mark_read_as_without(tmp_path):
+    """Windows editors start UTF-8 text with a BOM: a cam and a pair list saved so read as before."""
+    cam = asym_camera()
+    write_cam(tmp_path / "c.txt", cam)
+    (tmp_path / "bom.txt").write_bytes(b"\xef\xbb\xbf" + (tmp_path / "c.txt").read_bytes())
+    np.testing.assert_array_equal(read_cam(tmp_path / "bom.txt").intrinsic, read_cam(tmp_path / "c.txt").intrinsic)
+    (tmp_path / "pair.txt").write_bytes(b"\xef\xbb\xbf2\n0\n1 1 3.0\n1\n1 0 3.0\n")
+    assert read_pair(tmp_path / "pair.txt") == {0: [(1, 3.0)], 1: [(0, 3.0)]}
+
+
 @pytest.mark.parametrize("text,fault", [
     ("2\n0\n1 5 1.0\n1\n1 0 1.0\n", "out of range"),
     ("2\n0\n1 1 1.0\n7\n1 0 1.0\n", "out of range"),

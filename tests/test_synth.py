@@ -93,6 +93,11 @@ def test_a_scene_replaces_only_an_earlier_scene_and_whole(tmp_path, monkeypatch)
     assert len(read_scene(first).ids) == 2 and sorted(p.name for p in tmp_path.iterdir()) == ["run", "s"]
     monkeypatch.undo()
     assert len(read_scene(synthesize(first, SynthOptions(views=3, height=32, width=48, seed=5))).ids) == 3
+    # an output that cannot be written is refused before the rendering
+    monkeypatch.setattr(synth, "render", lambda *a, **k: pytest.fail("rendered"))
+    (tmp_path / "file").write_text("")
+    with pytest.raises(SceneError, match="is a file, not a folder"):
+        synthesize(tmp_path / "file" / "s", opts)
 
 
 def test_scale_changes_units_only(tmp_path):
