@@ -745,9 +745,18 @@ def bench_cmd(preset, size, views, backends, device, precision, model, repeat, j
         plot(results, plot_path, title=f"{machine}; {precisions}; weights: {results[0].get('weights', '?')}")
 
 
+def _printable_streams():
+    """Paths are bytes on Linux, and one that is not UTF-8 (Python holds it as lone surrogates) would
+    stop a strict UTF-8 terminal's ``print`` after the work is done: such characters print escaped."""
+    for stream in (sys.stdout, sys.stderr):
+        if hasattr(stream, "reconfigure"):
+            stream.reconfigure(errors="backslashreplace")
+
+
 def _standalone(name):
     """An entry point running one subcommand as its own program (supermvs-fuse, ...)."""
     def run():
+        _printable_streams()
         cmd = cli.commands[name]
         cmd(prog_name=f"supermvs-{name}", help_option_names=["-h", "--help"])  # as under supermvs
     return run
@@ -761,6 +770,7 @@ bench_main = _standalone("bench")
 
 
 def main():
+    _printable_streams()
     cli(prog_name="supermvs")
 
 

@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import FormatError, SceneError
-from .formats import atomic_path, read_file, write_bytes_atomic, write_text_atomic
+from .formats import atomic_path, read_file, read_text, write_bytes_atomic, write_text_atomic
 
 # model id -> (name, number of parameters), as in COLMAP's sensor/models.h
 CAMERA_MODELS = {
@@ -326,7 +326,7 @@ def _read_points_bin(path: Path) -> ColmapPoints:
 def _text_lines(path: Path) -> list[tuple[int, str]]:
     """(line number, line) pairs of a text model file, comments and blank lines kept (images.txt needs them)."""
     try:
-        text = path.read_text(encoding="utf-8-sig")  # a BOM, as Windows editors write, is no text
+        text = read_text(path, "utf-8-sig")  # a BOM, as Windows editors write, is no text
     except UnicodeDecodeError:
         raise FormatError(path, "not UTF-8 text") from None
     except OSError as exc:
@@ -433,7 +433,7 @@ def check_image_name(path, name: str, what: str):
     parts = name.replace("\\", "/").split("/")
     if not name or parts[0] == "" or ".." in parts or "\0" in name:
         raise FormatError(path, f"{what}: name {name!r} is not a relative path inside the images folder")
-    if "\n" in name or "\r" in name:  # images.txt holds a name a line: it would break the file
+    if len(name.splitlines()) != 1:  # images.txt holds a name a line (as splitlines cuts them): it would break
         raise FormatError(path, f"{what}: name {name!r} holds a line break")
 
 

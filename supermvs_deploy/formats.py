@@ -240,6 +240,8 @@ def folder_lock(folder, what: str):
     try:
         f = open(folder / "run.lock", "a+")
     except OSError as exc:  # a folder in its place, or a folder not to write in
+        if created:
+            folder.rmdir()
         raise SceneError(folder / "run.lock", write_fault(folder / "run.lock", exc)) from None
     try:
         fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
@@ -334,7 +336,7 @@ def read_json_object(path) -> dict:
     """The JSON object in ``path``; a missing or unreadable file, or JSON that is not an object, is a
     :class:`SceneError` naming it (records are read by key, so a list or a number must stop here)."""
     try:
-        data = json.loads(Path(path).read_text(), parse_constant=_no_figure)
+        data = json.loads(read_text(path), parse_constant=_no_figure)
     except FileNotFoundError:
         raise SceneError(path, "missing file") from None
     except (OSError, ValueError) as exc:  # JSON and UTF-8 decoding errors are ValueErrors
@@ -346,16 +348,45 @@ def read_json_object(path) -> dict:
 
 # ---------------------------------------------------------------- PFM
 
-def read_file(path: Path, limit: int | None = None) -> bytes:
-    """``path``'s bytes, its first ``limit`` of them when given; an unreadable file, or one that is
-    not a regular file (a device or a FIFO would block or never end), is a :class:`FormatError`
-    naming it."""
+def _regular_size(path) -> int | None:
+    """``path``'s size; what is there but not a regular file (a FIFO would wait for ever, a device
+    such as ``/dev/zero`` never end) is a :class:`FormatError`; None where it cannot be looked at
+    (the read that follows says why)."""
     try:
         info = os.stat(path)
-        if not stat.S_ISREG(info.st_mode):
-            raise FormatError(path, "not a regular file")
+    except OSError:
+        return None
+    if not stat.S_ISREG(info.st_mode):
+        raise FormatError(path, "not a regular file")
+    return info.st_size
+
+
+def file_ends_with(path, tail: bytes) -> bool:
+    """Whether ``path`` is a file whose last bytes are ``tail`` (a format's closing mark), read alone."""
+    try:
+        with open(path, "rb") as f:
+            f.seek(0, 2)
+            if f.tell() < len(tail):
+                return False
+            f.seek(-len(tail), 2)
+            return f.read() == tail
+    except OSError:
+        return False
+
+
+def read_text(path, encoding: str = "utf-8") -> str:
+    """``Path(path).read_text(encoding)``, its exceptions included, of a regular file only."""
+    _regular_size(path)
+    return Path(path).read_text(encoding=encoding)
+
+
+def read_file(path: Path, limit: int | None = None) -> bytes:
+    """``path``'s bytes, its first ``limit`` of them when given; an unreadable file, or one that is
+    not a regular file, is a :class:`FormatError` naming it."""
+    size = _regular_size(path)
+    try:
         with open(path, "rb") as f:  # a read allocates its whole size first: never more than the file
-            return f.read() if limit is None else f.read(min(limit, info.st_size))
+            return f.read() if limit is None or size is None else f.read(min(limit, size))
     except OSError as exc:
         raise FormatError(path, f"cannot read: {exc.strerror or exc}") from None
 

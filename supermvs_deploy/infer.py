@@ -58,13 +58,13 @@ import numpy as np
 from .consensus import ConsensusOptions, depth_to_consensus
 from .errors import OptionsError, SceneError, SupermvsError
 from .formats import (check_made_here, check_not_an_input, check_writable, finished_files, folder_lock, pfm_is_whole,
-                      read_json_object, remove_stale_temporaries, write_json_atomic, write_pfm)
+                      read_json_object, read_text, remove_stale_temporaries, write_json_atomic, write_pfm)
 from .fusion import NETWORK_DEPTH_DIR, FuseOptions, RunMaps
 from .memory import peak_rss_mb
 from .prepare import network_size, prepare_view, prepared_camera, stage_projections
 from .runner import FUSED, FeatureCache, run_cascade, run_chain
-from .scene import (DEPTH_LINE_MODES, cam_is_whole, check_principal_point, png_is_whole, read_image, read_mask, read_mask_sized, read_pair,
-                    read_scene, write_cam, write_image, write_pair)
+from .scene import (DEPTH_LINE_MODES, cam_is_whole, png_is_whole, principal_point_outside, read_image, read_mask,
+                    read_mask_sized, read_pair, read_scene, write_cam, write_image, write_pair)
 from .view_selection import DEFAULT_SCALE_LIMIT, rank_by_scale
 
 
@@ -173,9 +173,9 @@ def _write_view(out: Path, name: str, image, cam, depth, conf):
 
 
 def unfinished_file(out: Path, vid: int) -> Path | None:
-    """The first of view ``vid``'s files in ``out`` (:func:`_write_view`, the network depth map first)
-    that is missing or not whole, or None: after a crash the disk may hold a renamed file without
-    all its data (nothing is synced), and a run resumed from it would keep it for good."""
+    """The first of view ``vid``'s files in ``out`` (those :func:`_write_view` writes) that is missing
+    or not whole, or None: after a crash the disk may hold a renamed file without all its data
+    (nothing is synced), and a run resumed from it would keep it for good."""
     name = f"{vid:08d}"
     checks = [(out / kind / f"{name}.pfm", pfm_is_whole) for kind in (NETWORK_DEPTH_DIR, "confidence")]
     checks += [(out / kind / f"{name}.png", png_is_whole) for kind in ("images", "preview")]
@@ -398,7 +398,7 @@ def read_made_with(out: Path) -> dict | None:
     if not path.is_file():
         return None
     try:
-        rec = json.loads(path.read_text())
+        rec = json.loads(read_text(path))
         made, model = rec["made_with"], rec["made_with"]["model"]
         if not (isinstance(made, dict) and isinstance(model, dict) and isinstance(rec["overwriting"], bool)):
             raise ValueError("made_with, its model or overwriting of the wrong type")
@@ -540,8 +540,9 @@ def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print, model_info: d
                 failed[vid] = str(size)
                 warn(f"warning: skipping view {vid}: {size}")
             else:
-                check_principal_point(scene.views[vid].camera, size, scene.root / "cams" / f"{vid:08d}_cam.txt",
-                                      scene.views[vid].image_path)
+                odd = principal_point_outside(scene.views[vid].camera, size)
+                if odd:
+                    warn(f"warning: {scene.root / 'cams' / f'{vid:08d}_cam.txt'}: {odd}")
                 sizes[vid] = size
     targets = {}
     for vid in sizes:

@@ -24,6 +24,7 @@ from pathlib import Path
 
 from .config import STAGE_SCALES, ModelConfig
 from .errors import ModelContractError
+from .formats import read_text
 
 FORMAT = "supermvs-onnx"
 # 2: the whole-chain graph; 3: reduced_precision_scopes, element-wise warping; 4: cascade confidence,
@@ -107,7 +108,7 @@ def read_manifest(folder) -> dict:
     folder = Path(folder)
     path = folder / "manifest.json"
     try:
-        data = json.loads(path.read_text())
+        data = json.loads(read_text(path))
     except FileNotFoundError:
         raise ModelContractError(f"{path}: missing manifest (is this an exported model folder?)") from None
     except (OSError, ValueError) as exc:

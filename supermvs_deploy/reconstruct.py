@@ -275,7 +275,8 @@ def _run_steps(input_path, workspace, opts, open_backend, model_name, progress, 
                            progress=progress, warn=warn)
 
     step("infer", finished, infer)
-    summary.depth_maps = sum(view_is_finished(run_dir, vid) for vid in scene.ids)
+    summary.depth_maps = len(scene.ids) if summary.steps["infer"]["status"] == "done before" else \
+        sum(view_is_finished(run_dir, vid) for vid in scene.ids)  # each view's files read once, not twice
 
     rec = _record(ws / "fuse.json")
 

@@ -30,8 +30,8 @@ from pathlib import Path
 import numpy as np
 
 from .errors import OptionsError, SceneError
-from .formats import (check_finite_points, check_output_file, finished_files, json_text, read_depth_pfm,
-                      read_json_object, read_confidence_pfm, read_ply, text_bytes, write_bytes_atomic)
+from .formats import (check_finite_points, check_output_file, file_ends_with, finished_files, has_confidence, json_text,
+                      read_confidence_pfm, read_depth_pfm, read_json_object, read_ply, text_bytes, write_bytes_atomic)
 from .geometry import project_points
 from .fusion import NETWORK_DEPTH_DIR
 from .scene import find_image, read_cam, read_image_u8
@@ -229,15 +229,7 @@ _PAGE_END = b"</html>\n"  # the last bytes of _page's
 def report_is_whole(path) -> bool:
     """Whether ``path`` is a page :func:`build_report` wrote, to its last byte: a write cut short by
     a crash (nothing is synced) leaves less, which a resumed ``reconstruct`` must not keep."""
-    try:
-        with open(path, "rb") as f:
-            f.seek(0, 2)
-            if f.tell() < len(_PAGE_END):
-                return False
-            f.seek(-len(_PAGE_END), 2)
-            return f.read() == _PAGE_END
-    except OSError:
-        return False
+    return file_ends_with(path, _PAGE_END)
 
 
 def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval: dict | None = None,
@@ -286,12 +278,13 @@ def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval:
                                         replace=False)].astype(np.float64)
     agree = np.zeros(len(sample), bool)
     cams, sizes, cards = [], [], []
+    has_conf = has_confidence(run_dir)
     for stem in tqdm(stems, desc="report", unit="view", disable=not progress):
         depth_path = run_dir / "depth" / f"{stem}.pfm"
         depth = read_depth_pfm(depth_path)
         cam = read_cam(run_dir / "cams" / f"{stem}_cam.txt")
         conf_path = run_dir / "confidence" / f"{stem}.pfm"
-        conf = read_confidence_pfm(conf_path, depth.shape, depth_path) if conf_path.is_file() else None
+        conf = read_confidence_pfm(conf_path, depth.shape, depth_path) if has_conf and conf_path.is_file() else None
         image = find_image(run_dir / "images", int(stem)) if stem.isdigit() else None
         cams.append(cam)
         sizes.append(depth.shape)

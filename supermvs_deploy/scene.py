@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import SceneError
-from .formats import write_bytes_atomic, write_text_atomic
+from .formats import file_ends_with, read_text, write_bytes_atomic, write_text_atomic
 
 DEFAULT_DEPTH_NUM = 192
 DEPTH_LINE_MODES = ("interval", "minmax")
@@ -183,7 +183,7 @@ def read_cam(path, depth_line: str = "interval", depth_num: int = DEFAULT_DEPTH_
     """Read ``cams/NNNNNNNN_cam.txt``; a malformed file raises :class:`SceneError` naming it."""
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8-sig", errors="strict")  # a BOM (Windows editors) is no text
+        text = read_text(path, "utf-8-sig")  # a BOM (Windows editors) is no text
     except FileNotFoundError:
         raise SceneError(path, "missing cam file") from None
     except (OSError, UnicodeDecodeError) as exc:
@@ -220,11 +220,14 @@ def write_cam(path, cam: Camera):
 
 
 def cam_is_whole(path) -> bool:
-    """Whether ``path`` holds a cam as :func:`write_cam` writes it, to its last byte: a write cut
-    short by a crash (nothing is synced) can still parse, with a depth line short of digits."""
+    """Whether ``path`` holds a cam whole as :func:`format_cam` writes it: it parses, and its depth
+    line has all four numbers and its line break. A write cut short by a crash (nothing is synced)
+    can still parse, with a depth line short of digits or of its depth_max; a prefix ending in a line
+    break lacks a section or the depth line."""
     try:
-        text = Path(path).read_text(encoding="utf-8")
-        return text == format_cam(parse_cam(text, path))
+        text = read_text(path)
+        parse_cam(text, path)
+        return text.endswith("\n") and len(text.splitlines()[-1].split()) == 4
     except (OSError, UnicodeDecodeError, SceneError):
         return False
 
@@ -241,7 +244,7 @@ def read_pair(path, warn=print) -> dict[int, list[tuple[int, float]]]:
     """
     path = Path(path)
     try:
-        lines = path.read_text(encoding="utf-8-sig").splitlines()
+        lines = read_text(path, "utf-8-sig").splitlines()
     except FileNotFoundError:
         if not path.parent.is_dir():  # the folder itself mistyped: say that, not what it lacks
             raise SceneError(path.parent, "no such folder") from None
@@ -408,16 +411,16 @@ def _decode(path, what: str = "image", alpha: bool = False) -> tuple[np.ndarray,
     return img, scale
 
 
-def check_principal_point(camera: Camera, size: tuple[int, int], cam_path, image_path) -> None:
-    """Refuse (:class:`SceneError` naming ``cam_path``) a camera whose principal point lies outside
-    its image of ``size`` ``(H, W)``: its intrinsics were written for an image of another size (an image
-    resized without its intrinsics, the commonest fault of custom data), and the run would be wrong
-    without a word."""
+def principal_point_outside(camera: Camera, size: tuple[int, int]) -> str | None:
+    """What is odd about a camera whose principal point lies outside its image of ``size`` ``(H, W)``,
+    or None: intrinsics written for an image of another size (a photo resized, its intrinsics not,
+    the commonest fault of custom data) put it there, but so does a crop of the image's side with
+    its intrinsics shifted, which is right; so this is a warning, not a refusal."""
     cx, cy = camera.intrinsic[0, 2], camera.intrinsic[1, 2]
     h, w = size
-    if not (0 <= cx <= w and 0 <= cy <= h):
-        raise SceneError(cam_path, f"principal point ({cx:g}, {cy:g}) lies outside {image_path} ({w}x{h}): "
-                                   "the intrinsics are for an image of another size")
+    if 0 <= cx <= w and 0 <= cy <= h:
+        return None
+    return f"principal point ({cx:g}, {cy:g}) lies outside its image ({w}x{h}): is the cam for an image of another size?"
 
 
 def write_image(path, image: np.ndarray):
@@ -436,6 +439,7 @@ def write_image(path, image: np.ndarray):
     write_bytes_atomic(path, buf.tobytes())
 
 
+_PNG_START = b"\x89PNG\r\n\x1a\n"
 _PNG_END = b"\0\0\0\0IEND\xaeB`\x82"  # a PNG's last chunk, empty, and its CRC
 
 
@@ -444,14 +448,11 @@ def png_is_whole(path) -> bool:
     (the image is not decoded): a write cut short by a crash leaves less."""
     try:
         with open(path, "rb") as f:
-            head = f.read(8)
-            f.seek(0, 2)
-            if f.tell() < 8 + len(_PNG_END):
+            if f.read(len(_PNG_START)) != _PNG_START:
                 return False
-            f.seek(-len(_PNG_END), 2)
-            return head == b"\x89PNG\r\n\x1a\n" and f.read() == _PNG_END
     except OSError:
         return False
+    return file_ends_with(path, _PNG_END)
 
 
 # ---------------------------------------------------------------- scenes

@@ -19,6 +19,15 @@ def test_synth_command(tmp_path):
     assert (tmp_path / "s" / "pair.txt").is_file() and len(list((tmp_path / "s" / "depth_gt").iterdir())) == 3
 
 
+def test_a_path_that_is_not_utf8_prints_on_a_strict_utf8_terminal(tmp_path):
+    out = tmp_path / os.fsdecode(b"s\xe9")
+    proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", "synth", "--out", str(out), "--views", "2",
+                           "--size", "32x48", "--gt-spacing", "4"], capture_output=True,
+                          env={**os.environ, "PYTHONIOENCODING": "utf-8"})  # strict, as a UTF-8 locale's
+    assert proc.returncode == 0 and b"Traceback" not in proc.stderr, proc.stderr
+    assert proc.stdout.startswith(b"wrote " + os.fsencode(tmp_path) + b"/s\\udce9 ") and (out / "pair.txt").is_file()
+
+
 def test_bad_option_is_one_line(tmp_path):
     proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", "synth", "--out", str(tmp_path / "s"),
                            "--views", "1"], capture_output=True, text=True)

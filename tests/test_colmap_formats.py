@@ -106,8 +106,9 @@ def test_an_image_name_leaving_the_images_folder_is_refused(tmp_path, name):
     with pytest.raises(FormatError, match="image name 'cam1/..a.png' listed twice"):
         read_model(tmp_path)
     # a name with a line break (from a binary model or an import record) would break images.txt
-    with pytest.raises(FormatError, match=r"import.json: view 3: name 'x\\nname.png' holds a line break"):
-        check_image_name(tmp_path / "import.json", "x\nname.png", "view 3")
+    for name in ("x\nname.png", "x\x85name.png", "x\u2028name.png"):
+        with pytest.raises(FormatError, match=r"import.json: view 3: name .* holds a line break"):
+            check_image_name(tmp_path / "import.json", name, "view 3")
 
 
 def test_a_text_model_saved_with_a_byte_order_mark_reads_as_without(tmp_path):

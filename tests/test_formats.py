@@ -85,22 +85,35 @@ def test_ply_reads_ascii_and_big_endian(tmp_path):
             read_ply(tmp_path / "c.ply")
 
 
-def test_a_reader_refuses_what_is_not_a_regular_file_and_reads_no_more_than_the_header_announces(tmp_path):
-    os.mkfifo(tmp_path / "fifo.ply")  # opening it would wait for a writer for ever
-    for reader, path in ((read_ply, tmp_path / "fifo.ply"), (read_ply, Path("/dev/zero")), (read_pfm, Path("/dev/zero"))):
-        with pytest.raises(FormatError, match=f"{path.name}: not a regular file"):
-            reader(path)
-    # a header announcing 10^11 vertices (1.2 TB) over a small body: refused for what the file holds
-    (tmp_path / "big.ply").write_bytes(b"ply\nformat binary_little_endian 1.0\nelement vertex 100000000000\n"
-                                       b"property float x\nproperty float y\nproperty float z\nend_header\n" + b"\0" * 24)
-    with pytest.raises(FormatError, match="big.ply: truncated binary PLY body"):
-        read_ply(tmp_path / "big.ply")
-    # a PLY's trailing elements are left unread; a header that never ends within its limit is no PLY
-    write_ply(tmp_path / "p.ply", np.ones((3, 3), np.float32))
-    with open(tmp_path / "p.ply", "ab") as f:
-        f.write(b"\xff" * 4096)
-    assert read_ply(tmp_path / "p.ply")["points"].shape == (3, 3)
-    (tmp_path / "long.ply").write_bytes(b"ply\n" + b"comment x\n" * 10000 + b"end_header\n")
+def test_a_reader_refuses_what_is_not_a_regular_file(tmp_path):
+    from supermvs_deploy.scene import read_cam, read_pair
+
+    os.mkfifo(tmp_path / "fifo")  # opening it would wait for a writer for ever; /dev/zero never ends
+    for reader in (read_ply, read_pfm, read_json_object, read_cam, read_pair):
+        for path in (tmp_path / "fifo", Path("/dev/zero")):
+            with pytest.raises(FormatError, match=f"{path.name}: not a regular file"):
+                reader(path)
+
+
+def test_a_reader_reads_no_more_than_the_header_announces_and_the_file_holds(tmp_path):
+    import tracemalloc
+
+    head = (b"ply\nformat binary_little_endian 1.0\nelement vertex {}\n"
+            b"property float x\nproperty float y\nproperty float z\nend_header\n")
+    with open(tmp_path / "tail.ply", "wb") as f:  # 2 points, then 256 MB (sparse: no disk) a reader must leave
+        f.write(head.replace(b"{}", b"2") + np.ones((2, 3), "<f4").tobytes())
+        f.truncate(1 << 28)
+    (tmp_path / "big.ply").write_bytes(head.replace(b"{}", b"100000000000") + b"\0" * 24)  # 1.2 TB announced
+    tracemalloc.start()
+    try:
+        assert read_ply(tmp_path / "tail.ply")["points"].shape == (2, 3)
+        with pytest.raises(FormatError, match="big.ply: truncated binary PLY body"):
+            read_ply(tmp_path / "big.ply")
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < 4 << 20, peak
+    (tmp_path / "long.ply").write_bytes(b"ply\n" + b"comment x\n" * 10000 + b"end_header\n")  # header over 64 KiB
     with pytest.raises(FormatError, match="long.ply: not a PLY file"):
         read_ply(tmp_path / "long.ply")
 

@@ -346,6 +346,22 @@ def test_a_view_without_sources_is_named_for_what_it_lacks(synth_scene, tmp_path
     assert plan.failed[1] == "view 1 has no readable source view in pair.txt"
 
 
+def test_a_principal_point_outside_its_image_is_a_warning_naming_the_cam(tmp_path):
+    from supermvs_deploy.infer import plan_scene
+    from supermvs_deploy.scene import write_cam
+
+    scene = write_tiny_scene(tmp_path / "scene", n_views=3, height=64, width=64)
+    cam = read_cam(scene / "cams" / "00000001_cam.txt")
+    k = cam.intrinsic.copy()
+    k[0, 2] = 130.0  # as for a 64-wide image cut from a 256-wide one: odd, maybe right
+    write_cam(scene / "cams" / "00000001_cam.txt", replace(cam, intrinsic=k))
+    warnings = []
+    plan = plan_scene(scene, tmp_path / "run", InferOptions(views=3), warn=warnings.append)
+    assert warnings == [f"warning: {scene / 'cams' / '00000001_cam.txt'}: principal point (130, 37.12) lies outside "
+                        "its image (64x64): is the cam for an image of another size?"]
+    assert plan.todo and not plan.failed
+
+
 def test_a_scene_with_no_view_to_process_stops_before_writing(exported, tmp_path):
     scene = write_tiny_scene(tmp_path / "scene", n_views=3, height=64, width=64)
     (scene / "pair.txt").write_text("3\n0\n0\n1\n0\n2\n0\n")  # no view lists a source
@@ -368,14 +384,6 @@ def _truncate_image(root):
     p.write_bytes(p.read_bytes()[:100])
 
 
-def _shrink_image(root):
-    """View 1's image resized to 24x24 without its intrinsics (the principal point stays at 27.5, 37.1)."""
-    import cv2
-
-    p = root / "images" / "00000001.png"
-    cv2.imwrite(str(p), cv2.resize(cv2.imread(str(p)), (24, 24)))
-
-
 def _link_outside(root, name):
     """Replace ``name`` by a symbolic link to a copy outside the scene."""
     p = root / name
@@ -389,7 +397,6 @@ def _link_outside(root, name):
     (lambda r: (r / "cams" / "00000002_cam.txt").write_text("garbage\n"), "00000002_cam.txt: not a cam file"),
     (_nan_intrinsics, "00000001_cam.txt: intrinsic row 1: NaN"),
     (_truncate_image, "00000001.png: unreadable image"),
-    (_shrink_image, "00000001_cam.txt: principal point (27.52, 37.12) lies outside"),
     (lambda r: (r / "pair.txt").write_text("3\n0\n1 7 1.0\n1\n1 0 1\n2\n1 0 1\n"), "pair.txt: source id 7"),
     (lambda r: (r / "cams" / "00000000_cam.txt").write_text(
         (r / "cams" / "00000000_cam.txt").read_text().rsplit("\n", 2)[0] + "\n5 -0.1 64 1\n"), "inverted"),

@@ -100,6 +100,16 @@ def test_a_run_folder_named_in_bytes_that_are_not_utf8(run_with_cloud, tmp_path)
     assert info.bytes == len(page) and b"r\xe9" in page and page.endswith(b"</html>\n")
 
 
+def test_a_file_named_confidence_is_no_run_without_confidence(run_with_cloud, tmp_path):
+    run = tmp_path / "run"
+    shutil.copytree(run_with_cloud[0], run)
+    shutil.rmtree(run / "confidence")
+    (run / "confidence").write_text("")
+    with pytest.raises(SceneError, match="confidence: not a folder"):
+        build_report(run, tmp_path / "r.html")
+    assert not (tmp_path / "r.html").exists()
+
+
 def test_missing_run_json_is_one_error(tmp_path):
     (tmp_path / "depth").mkdir()
     with pytest.raises(SceneError, match="run.json: missing file"):

@@ -1,3 +1,5 @@
+from dataclasses import replace
+
 import cv2
 import numpy as np
 import pytest
@@ -6,8 +8,8 @@ from helpers import HOLOLENS, asym_camera, write_tiny_scene
 from supermvs_deploy.errors import SceneError
 from supermvs_deploy.formats import read_pfm
 from supermvs_deploy.geometry import depth_to_points, project_points
-from supermvs_deploy.scene import (format_pair, parse_cam, read_cam, read_image, read_mask, read_mask_sized,
-                                   read_pair, read_scene, write_cam, write_image, write_pair)
+from supermvs_deploy.scene import (cam_is_whole, format_pair, parse_cam, read_cam, read_image, read_mask,
+                                   read_mask_sized, read_pair, read_scene, write_cam, write_image, write_pair)
 
 EXT = "extrinsic\n1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0 1\n\n"
 INT = "intrinsic\n100 0 32\n0 90 24\n0 0 1\n\n"
@@ -71,6 +73,19 @@ def test_pair_round_trip(tmp_path):
     write_pair(tmp_path / "pair.txt", pairs)
     assert read_pair(tmp_path / "pair.txt") == pairs
     assert format_pair(pairs).splitlines()[:3] == ["3", "0", "2 1 30.5 2 10"]
+
+
+def test_a_cam_is_whole_as_written_and_no_prefix_of_it_is(tmp_path):
+    """What a resumed run keeps: every cam write_cam wrote (a range of 17 digits, whose interval
+    does not survive the 10 written digits exactly), and no prefix a crash could leave."""
+    cam = replace(asym_camera(), depth_min=0.57348732081234567, depth_max=1.5308712351234567)
+    write_cam(tmp_path / "c.txt", cam)
+    assert cam_is_whole(tmp_path / "c.txt")
+    data = (tmp_path / "c.txt").read_bytes()
+    for n in range(len(data)):
+        (tmp_path / "p.txt").write_bytes(data[:n])
+        assert not cam_is_whole(tmp_path / "p.txt"), data[:n]
+    assert not cam_is_whole(tmp_path / "missing.txt")
 
 
 def test_files_saved_with_a_byte_order_mark_read_as_without(tmp_path):
