@@ -171,7 +171,7 @@ def model_info_cmd(checkpoint, size, views):
     """Print a checkpoint's configuration, parameter count and per-stage FLOPs."""
     from supermvs_deploy.formats import json_text
     from supermvs_deploy.prepare import check_network_size
-    from supermvs_export.checkpoint import load_model
+    from supermvs_export.checkpoint import CONFIG_ASSUMED, load_model
     from supermvs_export.profile import scaled_flops
 
     h, w = _size(size)
@@ -179,6 +179,8 @@ def model_info_cmd(checkpoint, size, views):
     if not 2 <= views <= MAX_INFO_VIEWS:
         raise click.UsageError(f"--views: from 2 (the reference and a source) to {MAX_INFO_VIEWS}, got {views}")
     model, meta = load_model(checkpoint)
+    if meta.get("config_assumed"):
+        click.echo(f"warning: {checkpoint} {CONFIG_ASSUMED}", err=True)
     click.echo(json_text({"config": model.cfg.to_dict(), "meta": meta}).rstrip())
     report = scaled_flops(model, h, w, views)  # a forward pass at 128x128, whatever the size asked
     click.echo(f"parameters: {report['parameters']:,}")
@@ -703,6 +705,15 @@ def bench_cmd(preset, size, views, backends, device, precision, model, repeat, j
     names = check_backends([b.strip() for b in backends.split(",") if b.strip()])  # before any export
     if model is not None and not Path(model).exists():
         raise SceneError(model, "no such checkpoint or export folder")
+    # what a child would fail on, a line each, before any work
+    from supermvs_deploy.manifest import read_manifest
+    from supermvs_deploy.runner import check_engine
+
+    for b in names:
+        if b != "torch":
+            check_engine(b if b in ("onnxruntime", "openvino") else "auto", device, precision)
+    if model is not None and Path(model).is_dir():
+        read_manifest(model)
     if "torch" in names and not has_torch:
         raise click.ClickException(f"--backends torch: needs PyTorch, which is in the 'export' extra: {EXPORT_EXTRA}")
     if model is None and not has_torch and "torch" not in names:

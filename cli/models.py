@@ -90,7 +90,7 @@ def export_cached(checkpoint: Path, sampler: str, log=print) -> Path:
     from supermvs_export.onnx_export import export_model
 
     log(f"exporting {checkpoint} to {folder}")
-    export_model(checkpoint, folder, sampler=sampler, log=lambda m: None)
+    export_model(checkpoint, folder, sampler=sampler, log=lambda m: log(m) if m.startswith("warning") else None)
     return folder
 
 

@@ -3,7 +3,8 @@
 A checkpoint is untrusted input: it is read only with ``torch.load(weights_only=True)``,
 which refuses pickled code. Bare state dicts (with or without a ``module.`` prefix) and
 the common ``{"model": state_dict}`` / ``{"state_dict": ...}`` wrappers load with the
-default configuration. Missing, unexpected or mis-shaped keys fail naming them.
+default configuration (``meta["config_assumed"]``; the exporter warns). Missing, unexpected or
+mis-shaped keys fail naming them.
 """
 
 from __future__ import annotations
@@ -53,6 +54,11 @@ def _refusal(path, exc) -> CheckpointError:
     detail = f"unsupported {found.group(0)}" if found else _torch_reason(exc) or type(exc).__name__
     return CheckpointError(f"{path}: refused: it holds Python objects beyond tensors and plain containers "
                            f"({detail}); read with torch.load(weights_only=True), none of its code was run")
+
+
+CONFIG_ASSUMED = ("holds no model configuration, only weights: the default configuration is assumed, and "
+                  "its weightless settings (ranges, depth spacing, regression windows) may not be the ones "
+                  "the weights were trained with; save the checkpoint with its config")
 
 
 def saved_config(obj: dict, path) -> ModelConfig:
@@ -105,10 +111,16 @@ def read_checkpoint(path) -> tuple[ModelConfig, dict, dict]:
     else:  # a bare state dict, a wrapped one, or a training file
         cfg = saved_config(obj, path)
         state = obj.get("state_dict", obj.get("model", obj))
-        meta = obj["meta"] if isinstance(obj.get("meta"), dict) else {}
+        meta = dict(obj["meta"]) if isinstance(obj.get("meta"), dict) else {}
+        if not isinstance(obj.get("config"), dict):  # said where the model is exported (CONFIG_ASSUMED)
+            meta["config_assumed"] = True
     if not isinstance(state, dict) or not state or not all(isinstance(v, torch.Tensor) for v in state.values()):
         raise CheckpointError(f"{path}: no state_dict of tensors found")
     state = {k[len("module."):] if k.startswith("module.") else k: v for k, v in state.items()}
+    sparse = [k for k, v in state.items() if v.layout != torch.strided]
+    if sparse:
+        raise CheckpointError(f"{path}: sparse or other non-dense tensors in {len(sparse)} tensor(s): "
+                              f"{', '.join(sparse[:3])}{' ...' if len(sparse) > 3 else ''}")
     # BatchNorm's batch counter is the one integer tensor; integer or complex weights would be cast
     # into garbage without a word
     odd = [f"{k} ({v.dtype})" for k, v in state.items()

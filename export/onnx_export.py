@@ -36,7 +36,7 @@ from supermvs_deploy.manifest import FORMAT, VERSION, contracts, sha256
 from supermvs_deploy.prepare import synthetic_rig
 from supermvs_deploy.runner import run_chain
 
-from .checkpoint import load_model
+from .checkpoint import CONFIG_ASSUMED, load_model
 from .graphs import REDUCED_PRECISION_SCOPES, graph_modules
 from .torch_backend import TorchBackend
 
@@ -146,6 +146,8 @@ def export_model(checkpoint, out_dir, opset: int = DEFAULT_OPSET, sampler: str =
         raise OptionsError(f"opset: {opset} is not supported with the {sampler} sampler "
                            f"(from {MIN_OPSET[sampler]} to {MAX_OPSET})")
     model, meta = load_model(checkpoint, sampler=sampler)
+    if meta.get("config_assumed"):
+        log(f"warning: {checkpoint} {CONFIG_ASSUMED}")
     cfg = model.cfg
     spec = contracts(cfg)
     mods = graph_modules(model)

@@ -17,6 +17,7 @@ what this machine does at best.
 from __future__ import annotations
 
 import json
+import re
 import statistics
 import subprocess
 import sys
@@ -151,7 +152,7 @@ def run_configs(configs, backends, model: str, device: str, precision: str, repe
                                   capture_output=True, text=True)
             lines = [ln for ln in proc.stdout.splitlines() if ln.startswith("{")]
             if proc.returncode != 0 or not lines:
-                err = (proc.stderr.strip().splitlines() or ["no output"])[-1]
+                err = re.sub(r"^[\w.]+(Error|Exception): ", "", (proc.stderr.strip().splitlines() or ["no output"])[-1])
                 raise SupermvsError(f"benchmark child for {b} ({mode}) at {h}x{w} N={views} failed: {err}")
             results.append({**spec, **json.loads(lines[-1])})
     return results

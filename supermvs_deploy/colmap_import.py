@@ -22,6 +22,7 @@ COLMAP's scale is arbitrary: the depth ranges follow the points, nothing assumes
 
 from __future__ import annotations
 
+import math
 import shutil
 import tempfile
 import time
@@ -60,8 +61,8 @@ class ImportOptions:
         lo, hi = self.depth_percentiles
         if not 0 <= lo < hi <= 100:
             raise OptionsError(f"depth_percentiles: need 0 <= low < high <= 100, got {lo}, {hi}")
-        if not self.depth_margin >= 0:
-            raise OptionsError(f"depth_margin: must be 0 or more, got {self.depth_margin}")
+        if not 0 <= self.depth_margin < math.inf:  # inf gave cams of an infinite depth range
+            raise OptionsError(f"depth_margin: must be 0 or more and finite, got {self.depth_margin}")
         if self.depth_num < 2:
             raise OptionsError(f"depth_num: must be at least 2, got {self.depth_num}")
         if self.max_sources < 1:

@@ -15,7 +15,8 @@ import numpy as np
 
 from .errors import OptionsError, SceneError
 from .evaluate import EvalOptions, evaluate_clouds, format_cloud_metrics, sparsification_ratio
-from .formats import finished_files, has_confidence, read_confidence_pfm, read_depth_pfm, read_json_object, write_json_atomic
+from .formats import (check_made_here, finished_files, has_confidence, read_confidence_pfm, read_depth_pfm,
+                      read_json_object, write_json_atomic)
 from .fusion import FuseOptions, fuse
 from .geometry import depth_to_points, project_points
 from .infer import InferOptions, infer_scene
@@ -184,6 +185,8 @@ def run_demo(out_dir, backend=None, model_info: dict | None = None, size=(512, 6
     """Run the demo into ``out_dir``; returns (and writes as ``summary.json``) its figures."""
     out = Path(out_dir)
     scene = out / "scene"
+    # its cloud, page and summary replace what is there: only in a demo's own folder (its scene is made first)
+    check_made_here(out, ("scene/scene.json",), "a demo")
     infer_opts = InferOptions(views=views, overwrite=True).validate()  # before minutes of rendering
     synth_opts = SynthOptions(views=scene_views, height=size[0], width=size[1], seed=DEMO_SEED_BASE + seed,
                               gt_spacing=gt_spacing).validate()

@@ -206,6 +206,8 @@ def check_engine(engine: str = "auto", device: str = "cpu", precision: str = "au
             raise DependencyError("--engine openvino: OpenVINO is not installed")
         if device != "cpu":
             raise DependencyError(f"--engine openvino runs on the CPU here, not {device}")
+        if precision not in ("fp32", "bf16"):
+            raise DependencyError(f"--engine openvino: precision {precision} is not offered (fp32, bf16)")
     if engine == "onnxruntime":
         if precision != "fp32":
             raise DependencyError(f"--precision {precision}: ONNX Runtime runs these graphs in fp32 only here "
@@ -493,11 +495,9 @@ class OpenVinoBackend:
 
     def __init__(self, folder, device: str = "cpu", precision: str = "fp32", threads: int | None = None,
                  cache_dir: Path | None = None):
-        check_engine("openvino", device, "fp32")  # installed, and on the CPU
+        precision = check_engine("openvino", device, precision)[1]  # installed, on the CPU, a precision it offers
         import openvino as ov
 
-        if precision not in ("fp32", "bf16"):
-            raise DependencyError(f"--engine openvino: precision {precision} is not offered (fp32, bf16)")
         self.folder = Path(folder)
         self.manifest = read_manifest(self.folder)
         self.config = self.manifest["config_obj"]

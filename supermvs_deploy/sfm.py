@@ -121,6 +121,36 @@ def list_photos(folder) -> list[str]:
     return sorted(p.name for p in folder.iterdir() if p.is_file() and p.suffix.lower() in PHOTO_EXTENSIONS)
 
 
+def exif_orientation(path) -> int:
+    """A JPEG's EXIF orientation (1: upright as stored; 3, 6, 8: turned 180, 90 or 270 degrees; 1
+    where there is none or the file is not a JPEG), from its first 64 KiB. COLMAP and this toolkit
+    read the pixels as stored: a phone's portrait photo is a turned view to the network."""
+    import struct
+
+    try:
+        with open(path, "rb") as f:
+            data = f.read(1 << 16)
+    except OSError:
+        return 1
+    i = 2
+    while data[:2] == b"\xff\xd8" and i + 4 <= len(data) and data[i] == 0xFF and data[i + 1] not in (0xD9, 0xDA):
+        size = struct.unpack(">H", data[i + 2:i + 4])[0]
+        tiff = data[i + 10:i + 2 + size]
+        if data[i + 1] == 0xE1 and data[i + 4:i + 10] == b"Exif\0\0" and tiff[:2] in (b"II", b"MM"):
+            order = "<" if tiff[:2] == b"II" else ">"
+            try:
+                ifd = struct.unpack(order + "I", tiff[4:8])[0]
+                for k in range(struct.unpack(order + "H", tiff[ifd:ifd + 2])[0]):
+                    tag, _, _, value = struct.unpack(order + "HHIH", tiff[ifd + 2 + 12 * k:ifd + 12 + 12 * k])
+                    if tag == 0x0112:
+                        return value if 1 <= value <= 8 else 1
+            except struct.error:  # an IFD beyond what was read, or cut short
+                return 1
+            return 1
+        i += 2 + size
+    return 1
+
+
 # ---------------------------------------------------------------- the alignment check
 
 def align_similarity(src: np.ndarray, dst: np.ndarray) -> tuple[float, np.ndarray, np.ndarray]:
@@ -189,6 +219,11 @@ def run_sfm(photos_dir, workspace, opts: SfmOptions | None = None, progress: boo
     if len(names) == 1:
         raise SceneError(photos_dir / names[0], "the only photo: structure from motion needs at least 2 "
                                                 "overlapping photos (10 or more work best)")
+    turned = [n for n in names if exif_orientation(photos_dir / n) != 1]
+    if turned:
+        warn(f"warning: {len(turned)} photo(s) carry an EXIF rotation ({', '.join(turned[:3])}"
+             f"{' ...' if len(turned) > 3 else ''}): they are used as stored, turned against the others, "
+             "which matches worse; save them upright (e.g. exiftran -ai) for more points")
     pycolmap = require_pycolmap("Structure from motion")
     report = SfmReport(workspace=ws, photos=names, matcher=opts.matcher_for(len(names)))
     with quiet(pycolmap), atomic_dir(ws, MARKER) as tmp:

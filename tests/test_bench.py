@@ -30,7 +30,9 @@ def test_bench_refuses_option_values_in_one_line_before_any_work(tmp_path):
                         (["--repeat", "0"], "Invalid value for '--repeat'"),
                         (["--markdown", str(tmp_path / "f" / "b.md")], "is a file, not a folder"),
                         (["--backends", "onx"], "Error: --backends: expected some of onnx"),  # before an export
-                        (["--model", str(tmp_path / "nope")], f"Error: {tmp_path / 'nope'}: no such checkpoint")):
+                        (["--model", str(tmp_path / "nope")], f"Error: {tmp_path / 'nope'}: no such checkpoint"),
+                        (["--model", str(tmp_path)], f"Error: {tmp_path / 'manifest.json'}: missing manifest"),
+                        (["--precision", "fp16"], "precision fp16")):  # these failed in a child
         proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", "bench", "--size", "128x192",
                                "--backends", "onnx", *args, "--json", str(tmp_path / "b.json")],
                               capture_output=True, text=True)

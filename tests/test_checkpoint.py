@@ -56,8 +56,10 @@ def test_bare_and_prefixed_state_dicts(ckpt, tmp_path):
     torch.save(state, tmp_path / "bare.pt")
     torch.save({"model": {f"module.{k}": v for k, v in state.items()}}, tmp_path / "dp.pt")
     for name in ("bare.pt", "dp.pt"):
-        model, _ = load_model(tmp_path / name)
+        model, meta = load_model(tmp_path / name)
         assert torch.equal(model.state_dict()["features.heads.0.weight"], state["features.heads.0.weight"])
+        assert meta == {"config_assumed": True}  # the exporter and model-info say the defaults were taken
+    assert "config_assumed" not in load_model(ckpt)[1]
 
 
 def test_training_files_keep_their_configuration(ckpt, tmp_path):
@@ -116,6 +118,11 @@ def test_a_negative_variance_and_integer_weights_are_named(ckpt, tmp_path):
     with pytest.raises(CheckpointError, match=r"int.pt: weights that are not floating point in 1 tensor\(s\): "
                                               r"features.heads.0.weight \(torch.int32\)$"):
         read_checkpoint(tmp_path / "int.pt")
+    torch.save(dict(state, **{"features.heads.0.weight": state["features.heads.0.weight"].to_sparse()}),
+               tmp_path / "sparse.pt")  # the checks below ran on it in a 134-line traceback
+    with pytest.raises(CheckpointError, match=r"sparse.pt: sparse or other non-dense tensors in 1 tensor\(s\): "
+                                              r"features.heads.0.weight$"):
+        read_checkpoint(tmp_path / "sparse.pt")
 
 
 def test_hostile_checkpoint_is_refused_without_running_code(tmp_path):

@@ -210,6 +210,9 @@ def test_bad_input_is_one_line_and_writes_nothing(tmp_path, synth_scene):
     assert locate_model(ws) == (ws / "sparse" / "0", tmp_path / "photos")
     with pytest.raises(OptionsError, match="depth_percentiles"):
         ImportOptions(depth_percentiles=(50, 10)).validate()
+    for margin in (-0.1, float("nan"), float("inf")):  # inf wrote cams no run could read
+        with pytest.raises(OptionsError, match="depth_margin: must be 0 or more and finite"):
+            ImportOptions(depth_margin=margin).validate()
 
 
 def test_depths_to_range():

@@ -138,6 +138,11 @@ def test_demo_without_model_fuses_ground_truth(tmp_path):
     with pytest.raises(OptionsError, match="views"):
         run_demo(tmp_path / "e", None, size=(128, 192), views=1, progress=False, log=lambda m: None)
     assert not (tmp_path / "e").exists()  # refused before any work
+    (tmp_path / "mine").mkdir()  # a user's folder: its cloud and page would be replaced
+    (tmp_path / "mine" / "fused.ply").write_text("mine")
+    with pytest.raises(SceneError, match=r"mine: holds 'fused.ply' and nothing of a demo"):
+        run_demo(tmp_path / "mine", None, size=(128, 192), progress=False, log=lambda m: None)
+    assert [p.name for p in (tmp_path / "mine").iterdir()] == ["fused.ply"]
 
 
 def test_demo_with_a_model_runs_the_onnx_path(exported, tmp_path):

@@ -449,8 +449,13 @@ def test_the_support_plane_goes_and_the_objects_on_it_stay(synth_scene, tmp_path
     assert whole.points == fuse(run, tmp_path / "kept.ply", FuseOptions(support_plane=None)).points
     rep = fuse(run, tmp_path / "cut.ply", FuseOptions(support_plane=PlaneOptions(when="always")))
     loose = fuse(run, tmp_path / "loose.ply", FuseOptions(support_plane=PlaneOptions(min_spread=30)))
-    assert loose.support_plane == rep.support_plane
     plane = rep.support_plane
+    # seeded, yet once (a clean clone's suite beside other work) the two fits differed in the last digits:
+    # Open3D's RANSAC runs its iterations on threads
+    assert loose.support_plane["found"] and loose.support_plane["thickness"] == plane["thickness"]
+    np.testing.assert_allclose(loose.support_plane["normal"], plane["normal"], atol=1e-4)
+    assert abs(loose.support_plane["offset"] - plane["offset"]) < 0.1 * plane["thickness"]
+    assert abs(loose.support_plane["removed"] - plane["removed"]) < 0.01 * plane["removed"]
     assert plane["found"] and plane["normal"][2] > 0.999 and abs(plane["offset"]) < 0.5
     cut, full = read_ply(tmp_path / "cut.ply"), read_ply(tmp_path / "whole.ply")
     assert rep.points == len(cut["points"]) == whole.points - plane["removed"]

@@ -7,7 +7,7 @@ from helpers import rotation
 from supermvs_deploy.colmap_formats import read_model
 from supermvs_deploy.errors import OptionsError, SceneError
 from supermvs_deploy.scene import read_scene, write_image
-from supermvs_deploy.sfm import SfmOptions, advice, align_similarity, camera_center_agreement, run_sfm
+from supermvs_deploy.sfm import SfmOptions, advice, align_similarity, camera_center_agreement, exif_orientation, run_sfm
 
 
 def test_similarity_alignment_recovers_a_known_transform():
@@ -119,3 +119,28 @@ def test_masks_keep_features_on_the_object(photos, sfm_workspace, tmp_path):
     assert not (tmp_path / "ws2").exists()
     with pytest.raises(OptionsError, match="masks: not a folder"):
         SfmOptions(masks=str(tmp_path / "nowhere")).validate()
+
+
+def _with_orientation(jpeg: bytes, value: int, order: str) -> bytes:
+    """``jpeg`` with an EXIF segment (its IFD0 holding one orientation entry) after its start mark."""
+    import struct
+
+    o = "<" if order == "II" else ">"
+    tiff = order.encode() + struct.pack(o + "HI", 42, 8) + struct.pack(o + "H", 1)
+    tiff += struct.pack(o + "HHIHH", 0x0112, 3, 1, value, 0) + struct.pack(o + "I", 0)
+    app1 = b"Exif\0\0" + tiff
+    return jpeg[:2] + b"\xff\xe1" + struct.pack(">H", len(app1) + 2) + app1 + jpeg[2:]
+
+
+def test_the_exif_orientation_of_a_photo_is_read(tmp_path):
+    import cv2
+
+    jpeg = cv2.imencode(".jpg", np.zeros((8, 12, 3), np.uint8))[1].tobytes()  # a JFIF segment first
+    for value, order in ((6, "II"), (8, "MM"), (3, "II"), (1, "MM")):
+        (tmp_path / "p.jpg").write_bytes(_with_orientation(jpeg, value, order))
+        assert cv2.imread(str(tmp_path / "p.jpg")) is not None and exif_orientation(tmp_path / "p.jpg") == value
+    (tmp_path / "plain.jpg").write_bytes(jpeg)
+    (tmp_path / "cut.jpg").write_bytes(_with_orientation(jpeg, 6, "II")[:30])
+    cv2.imwrite(str(tmp_path / "p.png"), np.zeros((8, 12, 3), np.uint8))
+    assert [exif_orientation(tmp_path / n) for n in ("plain.jpg", "cut.jpg", "p.png", "missing.jpg")] == [1, 1, 1, 1]
+
