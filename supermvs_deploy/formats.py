@@ -241,7 +241,8 @@ def folder_lock(folder, what: str):
         f = open(folder / "run.lock", "a+")
     except OSError as exc:  # a folder in its place, or a folder not to write in
         if created:
-            folder.rmdir()
+            with contextlib.suppress(OSError):  # the error to give is the lock's
+                folder.rmdir()
         raise SceneError(folder / "run.lock", write_fault(folder / "run.lock", exc)) from None
     try:
         fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
