@@ -9,9 +9,13 @@ does for video), geometric verification and incremental mapping. The largest mod
 COLMAP's database, ``WS/sfm.json`` (written last) records the photo folder, what registered and
 the seconds per step. The workspace is built in a temporary folder and appears whole or not at all.
 
+Photos whose EXIF orientation turns them (phone portraits) are used as a viewer shows them:
+``WS/images`` then holds every photo, those upright (:func:`jpeg_upright`, EXIF kept) and links to
+the others, and the steps after read the photos from there (COLMAP's workspace layout).
+
 With ``masks`` (COLMAP's layout, ``NAME.png`` for photo ``NAME``, object where a channel is above
 0 or, with an alpha channel, where alpha is) no features are extracted outside the objects, so
-nothing is matched on a background. Every photo needs its mask, of its size.
+nothing is matched on a background. Every photo needs its mask, of its size as a viewer shows it.
 
 Photos are the image files at the top of the folder (.jpg, .jpeg, .png, .tif, .tiff, .bmp, any case),
 in name order. Cameras: ``camera_mode`` ``auto`` gives all photos one shared camera when they have
@@ -29,6 +33,7 @@ from __future__ import annotations
 import math
 import os
 import shutil
+import struct
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -107,6 +112,7 @@ class SfmReport:
     points: int = 0
     mean_reprojection_px: float = float("nan")
     seconds: dict = field(default_factory=dict)
+    upright: list = field(default_factory=list)  # photos with an EXIF rotation, used upright from images/
 
     @property
     def model_dir(self) -> Path:
@@ -121,17 +127,9 @@ def list_photos(folder) -> list[str]:
     return sorted(p.name for p in folder.iterdir() if p.is_file() and p.suffix.lower() in PHOTO_EXTENSIONS)
 
 
-def exif_orientation(path) -> int:
-    """A JPEG's EXIF orientation (1: upright as stored; 3, 6, 8: turned 180, 90 or 270 degrees; 1
-    where there is none or the file is not a JPEG), from its first 64 KiB. COLMAP and this toolkit
-    read the pixels as stored: a phone's portrait photo is a turned view to the network."""
-    import struct
-
-    try:
-        with open(path, "rb") as f:
-            data = f.read(1 << 16)
-    except OSError:
-        return 1
+def _exif_orientation_entry(data: bytes) -> tuple[int, int, str, slice] | None:
+    """``(orientation, offset of its 2-byte value, byte order, the APP1 segment)`` in the start of a
+    JPEG ``data``, None where it has no EXIF orientation."""
     i = 2
     while data[:2] == b"\xff\xd8" and i + 4 <= len(data) and data[i] == 0xFF and data[i + 1] not in (0xD9, 0xDA):
         size = struct.unpack(">H", data[i + 2:i + 4])[0]
@@ -143,12 +141,81 @@ def exif_orientation(path) -> int:
                 for k in range(struct.unpack(order + "H", tiff[ifd:ifd + 2])[0]):
                     tag, _, _, value = struct.unpack(order + "HHIH", tiff[ifd + 2 + 12 * k:ifd + 12 + 12 * k])
                     if tag == 0x0112:
-                        return value if 1 <= value <= 8 else 1
+                        return value, i + 10 + ifd + 10 + 12 * k, order, slice(i, i + 2 + size)
             except struct.error:  # an IFD beyond what was read, or cut short
-                return 1
-            return 1
+                return None
+            return None
         i += 2 + size
-    return 1
+    return None
+
+
+def exif_orientation(path) -> int:
+    """A JPEG's EXIF orientation (1: upright as stored; 3, 6, 8: turned 180, 90 or 270 degrees; 2,
+    4, 5, 7 mirrored; 1 where there is none or the file is not a JPEG), from its first 64 KiB."""
+    try:
+        with open(path, "rb") as f:
+            data = f.read(1 << 16)
+    except OSError:
+        return 1
+    entry = _exif_orientation_entry(data)
+    return entry[0] if entry and 1 <= entry[0] <= 8 else 1
+
+
+def jpeg_upright(path) -> bytes:
+    """The JPEG at ``path`` as a viewer shows it: its pixels turned (or mirrored) as its EXIF
+    orientation says, encoded again (quality 95) with its EXIF kept and the orientation set to 1, so
+    that COLMAP still reads its focal length. COLMAP, OpenCV's unchanged decoding and this toolkit
+    otherwise read pixels as stored, where a phone's portrait photo is a turned view."""
+    import cv2
+
+    path = Path(path)
+    data = path.read_bytes()
+    img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_COLOR) if data else None  # applies EXIF
+    if img is None:
+        raise SceneError(path, "unreadable image (truncated or not an image)")
+    buf = cv2.imencode(".jpg", img, [cv2.IMWRITE_JPEG_QUALITY, 95])[1].tobytes()
+    entry = _exif_orientation_entry(data[:1 << 16])
+    if entry is None:
+        return buf
+    _, at, order, segment = entry
+    exif = bytearray(data[segment])
+    exif[at - segment.start:at - segment.start + 2] = struct.pack(order + "H", 1)
+    head = 4 + struct.unpack(">H", buf[4:6])[0] if buf[2:4] == b"\xff\xe0" else 2  # after JFIF's APP0
+    return buf[:head] + bytes(exif) + buf[head:]
+
+
+def _upright_folder(photos_dir: Path, names: list, turned: list, out: Path, progress: bool) -> Path:
+    """``out`` holding every photo of ``names``: the ``turned`` ones upright (:func:`jpeg_upright`),
+    the others linked (copied where the file system cannot link). A turned photo that does not
+    decode is left out, so the import lists it among the unreadable ones."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    from tqdm import tqdm
+
+    from .formats import write_bytes_atomic
+
+    out.mkdir(parents=True)
+    turned = set(turned)
+
+    def place(name):
+        src, dst = photos_dir / name, out / name
+        if name in turned:
+            try:
+                write_bytes_atomic(dst, jpeg_upright(src))
+            except (SceneError, OSError):
+                pass
+            return
+        try:
+            os.link(src, dst)
+        except OSError:
+            try:
+                shutil.copy2(src, dst)
+            except OSError:  # unreadable: the import names it
+                pass
+
+    with ThreadPoolExecutor(max_workers=min(4, os.cpu_count() or 1)) as pool:  # coding releases the GIL
+        list(tqdm(pool.map(place, names), total=len(names), desc="upright", unit="photo", disable=not progress))
+    return out
 
 
 # ---------------------------------------------------------------- the alignment check
@@ -219,15 +286,17 @@ def run_sfm(photos_dir, workspace, opts: SfmOptions | None = None, progress: boo
     if len(names) == 1:
         raise SceneError(photos_dir / names[0], "the only photo: structure from motion needs at least 2 "
                                                 "overlapping photos (10 or more work best)")
-    turned = [n for n in names if exif_orientation(photos_dir / n) != 1]
-    if turned:
-        warn(f"warning: {len(turned)} photo(s) carry an EXIF rotation ({', '.join(turned[:3])}"
-             f"{' ...' if len(turned) > 3 else ''}): they are used as stored, turned against the others, "
-             "which matches worse; save them upright (e.g. exiftran -ai) for more points")
     pycolmap = require_pycolmap("Structure from motion")
     report = SfmReport(workspace=ws, photos=names, matcher=opts.matcher_for(len(names)))
+    report.upright = [n for n in names if exif_orientation(photos_dir / n) != 1]
     with quiet(pycolmap), atomic_dir(ws, MARKER) as tmp:
-        _run(pycolmap, photos_dir, names, tmp, opts, report, progress, warn)
+        images = photos_dir
+        if report.upright:
+            warn(f"note: {len(report.upright)} photo(s) carry an EXIF rotation ({', '.join(report.upright[:3])}"
+                 f"{' ...' if len(report.upright) > 3 else ''}): they are used upright, as a viewer shows them "
+                 f"({ws / 'images'} holds the photos: upright copies of those, links to the others)")
+            images = _upright_folder(photos_dir, names, report.upright, tmp / "images", progress)
+        _run(pycolmap, photos_dir, images, names, tmp, opts, report, progress, warn)
     return report
 
 
@@ -301,7 +370,10 @@ def _decodable(photos_dir: Path, names: list, progress: bool) -> list:
     return [name for name, good in zip(names, flags) if good]
 
 
-def _run(pycolmap, photos_dir: Path, names: list, tmp: Path, opts: SfmOptions, report: SfmReport, progress, warn):
+def _run(pycolmap, photos_dir: Path, images: Path, names: list, tmp: Path, opts: SfmOptions, report: SfmReport,
+         progress, warn):
+    """Structure from motion of ``names`` read from ``images`` (``photos_dir``, or the upright copies
+    of :func:`_upright_folder`) into ``tmp``; messages name ``photos_dir``."""
     from tqdm import tqdm
 
     from ._pycolmap import quiet
@@ -317,13 +389,13 @@ def _run(pycolmap, photos_dir: Path, names: list, tmp: Path, opts: SfmOptions, r
 
     # COLMAP reads a truncated photo as far as it goes (the rest grey, then matched and imported
     # into the scene): every photo is decoded as the rest of the toolkit decodes it, and left out where it cannot be
-    readable = set(_decodable(photos_dir, names, progress))
+    readable = set(_decodable(images, names, progress))
     names_in = [name for name in names if name in readable]
 
     def import_photos(mode):
         db.unlink(missing_ok=True)
         pycolmap.Database.open(db).close()
-        pycolmap.import_images(db, photos_dir, camera_mode=modes[mode], image_names=names_in, options=reader)
+        pycolmap.import_images(db, images, camera_mode=modes[mode], image_names=names_in, options=reader)
         with pycolmap.Database.open(db) as d:
             return d.read_all_cameras()
 
@@ -360,7 +432,7 @@ def _run(pycolmap, photos_dir: Path, names: list, tmp: Path, opts: SfmOptions, r
     step = max(2 * cores, math.ceil(len(photos) / 20))  # a call per chunk moves the bar; each keeps all cores busy
     with tqdm(total=len(photos), desc="extract", unit="photo", disable=not progress) as bar:
         for a in range(0, len(photos), step):
-            pycolmap.extract_features(db, photos_dir, image_names=photos[a:a + step], reader_options=reader,
+            pycolmap.extract_features(db, images, image_names=photos[a:a + step], reader_options=reader,
                                       extraction_options=ext, device=device)
             bar.update(len(photos[a:a + step]))
     shutil.rmtree(tmp / "masks", ignore_errors=True)  # the features are extracted: not part of the workspace
@@ -378,7 +450,7 @@ def _run(pycolmap, photos_dir: Path, names: list, tmp: Path, opts: SfmOptions, r
         def registered():
             bar.update(1 if bar.n < m else 0)
 
-        models = pycolmap.incremental_mapping(db, photos_dir, tmp / "mapper", mapper,
+        models = pycolmap.incremental_mapping(db, images, tmp / "mapper", mapper,
                                               initial_image_pair_callback=lambda: bar.update(min(2, m - bar.n)),
                                               next_image_callback=registered)
     t3 = time.perf_counter()
@@ -401,7 +473,7 @@ def _run(pycolmap, photos_dir: Path, names: list, tmp: Path, opts: SfmOptions, r
         warn(f"warning: {len(unmatched)} of {n} photos are not in the model: "
              f"{', '.join(unmatched[:20])}{' ...' if len(unmatched) > 20 else ''}; {advice(report.matcher)}")
     record = {"photos": str(photos_dir), "options": asdict(opts), "matcher": report.matcher,
-              "camera_mode": report.camera_mode,
+              "camera_mode": report.camera_mode, "upright": report.upright,
               "models": len(models), "registered": report.registered, "unregistered": report.unregistered,
               "points": report.points, "mean_reprojection_px": report.mean_reprojection_px,
               "seconds": report.seconds}

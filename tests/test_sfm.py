@@ -7,7 +7,8 @@ from helpers import rotation
 from supermvs_deploy.colmap_formats import read_model
 from supermvs_deploy.errors import OptionsError, SceneError
 from supermvs_deploy.scene import read_scene, write_image
-from supermvs_deploy.sfm import SfmOptions, advice, align_similarity, camera_center_agreement, exif_orientation, run_sfm
+from supermvs_deploy.sfm import (SfmOptions, advice, align_similarity, camera_center_agreement, exif_orientation,
+                                 jpeg_upright, run_sfm)
 
 
 def test_similarity_alignment_recovers_a_known_transform():
@@ -144,3 +145,71 @@ def test_the_exif_orientation_of_a_photo_is_read(tmp_path):
     cv2.imwrite(str(tmp_path / "p.png"), np.zeros((8, 12, 3), np.uint8))
     assert [exif_orientation(tmp_path / n) for n in ("plain.jpg", "cut.jpg", "p.png", "missing.jpg")] == [1, 1, 1, 1]
 
+
+
+# A photo stored as S shows, under each EXIF orientation, as (the EXIF 2.3 definitions):
+SHOWN = {2: lambda s: s[:, ::-1], 3: lambda s: s[::-1, ::-1], 4: lambda s: s[::-1],
+         5: lambda s: s.transpose(1, 0, 2), 6: lambda s: np.rot90(s, -1), 7: lambda s: s[::-1, ::-1].transpose(1, 0, 2),
+         8: lambda s: np.rot90(s, 1)}
+
+
+def test_a_turned_photo_is_made_upright_with_its_exif_kept(tmp_path):
+    import cv2
+
+    yy, xx = np.mgrid[0:48, 0:64]
+    stored = np.stack([xx * 4, yy * 5, (xx // 16 + yy // 12) % 2 * 200], -1).astype(np.uint8)  # no symmetry
+    jpeg = cv2.imencode(".jpg", stored, [cv2.IMWRITE_JPEG_QUALITY, 100])[1].tobytes()
+    as_stored = cv2.imdecode(np.frombuffer(jpeg, np.uint8), cv2.IMREAD_UNCHANGED).astype(float)
+    for value, order in ((2, "II"), (3, "MM"), (4, "II"), (5, "MM"), (6, "II"), (7, "II"), (8, "MM")):
+        (tmp_path / "p.jpg").write_bytes(_with_orientation(jpeg, value, order))
+        (tmp_path / "up.jpg").write_bytes(jpeg_upright(tmp_path / "p.jpg"))
+        up = cv2.imdecode(np.fromfile(tmp_path / "up.jpg", np.uint8), cv2.IMREAD_UNCHANGED).astype(float)
+        assert up.shape == SHOWN[value](as_stored).shape and np.abs(up - SHOWN[value](as_stored)).mean() < 8, value  # a wrong turn: ~100
+        assert exif_orientation(tmp_path / "up.jpg") == 1
+        exif_kept = _with_orientation(jpeg, 1, order)[2:]
+        assert exif_kept[:exif_kept.index(b"\xff", 4)] in (tmp_path / "up.jpg").read_bytes()  # the segment, set to 1
+    (tmp_path / "cut.jpg").write_bytes(_with_orientation(jpeg, 6, "II")[:40])
+    with pytest.raises(SceneError, match="cut.jpg: unreadable image"):
+        jpeg_upright(tmp_path / "cut.jpg")
+
+
+def test_photos_with_an_exif_rotation_are_used_upright(photos, photo_scene, tmp_path):
+    """Three of the ten photos stored turned, as a phone stores portraits: all register on one
+    camera with the others, the workspace's images/ holds them upright and links the rest, and the
+    import reads the photos from there."""
+    import os
+    import shutil
+
+    import cv2
+
+    from supermvs_deploy.colmap_import import locate_model
+
+    pytest.importorskip("pycolmap")
+    folder = tmp_path / "photos"
+    folder.mkdir()
+    names = sorted(p.name for p in photos.iterdir() if p.name != "zz_noise.png")
+    turned = {names[1]: 6, names[4]: 8, names[7]: 3}
+    for name in names:
+        if name not in turned:
+            shutil.copy(photos / name, folder / name)
+            continue
+        shown = cv2.imread(str(photos / name))
+        stored = {6: np.rot90(shown, 1), 8: np.rot90(shown, -1), 3: shown[::-1, ::-1]}[turned[name]]
+        jpeg = cv2.imencode(".jpg", np.ascontiguousarray(stored), [cv2.IMWRITE_JPEG_QUALITY, 95])[1].tobytes()
+        (folder / name).write_bytes(_with_orientation(jpeg, turned[name], "II"))
+    notes = []
+    report = run_sfm(folder, tmp_path / "ws", progress=False, warn=notes.append)
+    assert sorted(report.registered) == names and report.upright == sorted(turned) and report.camera_mode == "single"
+    assert len(notes) == 1 and "3 photo(s) carry an EXIF rotation" in notes[0], notes
+    images = tmp_path / "ws" / "images"
+    for name in names:
+        if name in turned:
+            assert cv2.imread(str(images / name), cv2.IMREAD_UNCHANGED).shape == (240, 320, 3)
+        else:
+            assert os.path.samefile(images / name, folder / name)
+    assert locate_model(tmp_path / "ws") == (tmp_path / "ws" / "sparse" / "0", images)
+    truth = {v.image_path.name: v.camera.center for v in read_scene(photo_scene).views.values()}
+    model = read_model(tmp_path / "ws" / "sparse" / "0")
+    est = np.array([-im.extrinsic[:3, :3].T @ im.tvec for im in model.images.values()])
+    assert camera_center_agreement(est, np.array([truth[im.name] for im in model.images.values()]))["max_share"] < 0.01
+    assert json.loads((tmp_path / "ws" / "sfm.json").read_text())["upright"] == sorted(turned)
