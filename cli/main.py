@@ -19,6 +19,13 @@ from supermvs_deploy.errors import EXPORT_EXTRA, SupermvsError
 os.environ.setdefault("OPENCV_LOG_LEVEL", "SILENT")
 
 
+def _given(*names: str) -> list[str]:
+    """The options among ``names`` (parameter names) given on the command line, as flags."""
+    ctx = click.get_current_context()
+    return [f"--{n.replace('_', '-')}" for n in names
+            if ctx.get_parameter_source(n) is click.core.ParameterSource.COMMANDLINE]
+
+
 def _size(value: str | None, option: str = "--size") -> tuple[int, int] | None:
     """Parse ``HxW`` given to ``option``."""
     if value is None:
@@ -413,18 +420,20 @@ def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite
     from supermvs_deploy.infer import InferOptions, check_run_folder, infer_scene
     from supermvs_deploy.scene import read_scene
 
-    from .models import model_folder, open_backend
+    from .models import model_folder, model_path, open_backend
 
     opts = InferOptions(views=views, max_size=_size(max_size, "--max-size"), overwrite=overwrite, depth_line=depth_line,
                         feature_cache_mb=feature_cache_mb, masks=masks, source_scale=_source_scale(source_scale),
                         consensus=_consensus(consensus_sources, consensus_rounds, consensus_window)).validate()
-    if not cluster:
-        # a cluster option without --cluster would be ignored: the user most likely forgot --cluster
-        ctx = click.get_current_context()
-        given = [f"--{n.replace('_', '-')}" for n in ("cluster_workers", "worker_cpus", "group_size")
-                 if ctx.get_parameter_source(n) is click.core.ParameterSource.COMMANDLINE]
-        if given:
-            raise click.UsageError(f"{', '.join(given)}: only with --cluster")
+    # an option that would be ignored: the user meant something else
+    given = _given("cluster_workers", "worker_cpus", "group_size")
+    if not cluster and given:
+        raise click.UsageError(f"{', '.join(given)}: only with --cluster")
+    if backend == "torch" and _given("engine"):
+        raise click.UsageError("--engine: only with --backend onnx (--backend torch runs the checkpoint in PyTorch)")
+    if _given("sampler") and (backend == "torch" or not model_path(model).is_file()):
+        raise click.UsageError("--sampler: only where a .pt --model is exported on the fly for --backend onnx (an "
+                               "export folder keeps the sampler supermvs-export --sampler gave it)")
     read_scene(scene_dir, depth_line=depth_line, warn=lambda m: None)  # a bad scene: one line, before the model loads
     check_run_folder(scene_dir, Path(out))  # so is an output that cannot be a run folder
     if cluster:

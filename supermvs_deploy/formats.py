@@ -74,12 +74,17 @@ def check_output_file(*paths, reads=(), reader: str = "this command"):
     """Refuse (:class:`SceneError`) an output file (None: not asked for) before the work that fills
     it (figures printed, then no file, otherwise): one whose folder is blocked by a file, is not
     writable (probed with a temporary file in the nearest existing folder), or is, or lies in, one
-    of the files and folders the command ``reads`` (a figure written over a depth map or the cloud)."""
+    of the files and folders the command ``reads`` (a figure written over a depth map or the cloud),
+    or is given for two outputs (the second would be written over the first)."""
+    seen = set()
     for path in filter(None, paths):
         check_writable(path)  # first: a file on the way is the fault to name
         if _output_path(path).is_dir():
             raise SceneError(path, "is a folder, not a file")
         check_not_an_input(path, reads, reader)
+        if _output_path(path) in seen:
+            raise SceneError(path, "given for two outputs: one would be written over the other")
+        seen.add(_output_path(path))
 
 
 def check_writable(path, whole: bool = False):

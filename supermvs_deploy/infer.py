@@ -573,7 +573,11 @@ def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print, model_info: d
         raise InferError(f"no view can be processed: {failed[min(failed)]}{more}")
     if opts.masks is not None:
         with ThreadPoolExecutor(max_workers=2) as pool:
-            list(pool.map(lambda v: read_mask_sized(opts.mask_file(v), *sizes[v]), todo))
+            masks = pool.map(lambda v: read_mask_sized(opts.mask_file(v), *sizes[v]), todo)
+            empty = [str(opts.mask_file(v)) for v, mask in zip(todo, masks) if not mask.any()]
+        if empty:  # an inverted or blank export of a masking tool, most likely
+            warn(f"warning: {len(empty)} mask(s) hold no object pixel, so their views get no depth: "
+                 f"{', '.join(empty[:3])}{' ...' if len(empty) > 3 else ''}")
     write_pair(out / "pair.txt", pairs)
     return ScenePlan(scene, targets, pairs, reference_order(todo, pairs, opts.views), skipped, failed, record, mixing)
 

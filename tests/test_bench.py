@@ -32,7 +32,8 @@ def test_bench_refuses_option_values_in_one_line_before_any_work(tmp_path):
                         (["--backends", "onx"], "Error: --backends: expected some of onnx"),  # before an export
                         (["--model", str(tmp_path / "nope")], f"Error: {tmp_path / 'nope'}: no such checkpoint"),
                         (["--model", str(tmp_path)], f"Error: {tmp_path / 'manifest.json'}: missing manifest"),
-                        (["--precision", "fp16"], "precision fp16")):  # these failed in a child
+                        (["--precision", "fp16"], "precision fp16"),  # these failed in a child
+                        (["--plot", str(tmp_path / "." / "b.json")], "given for two outputs")):
         proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", "bench", "--size", "128x192",
                                "--backends", "onnx", *args, "--json", str(tmp_path / "b.json")],
                               capture_output=True, text=True)

@@ -504,6 +504,37 @@ def test_masks_zero_depth_and_confidence_outside_the_object(exported, synth_scen
         InferOptions(masks=str(tmp_path / "nowhere")).validate()
 
 
+def test_masks_without_an_object_pixel_are_named(synth_scene, tmp_path):
+    """An all-background mask (an inverted or blank export) empties its view's maps: said, naming
+    it, while the scene is planned; masks with object pixels say nothing."""
+    from supermvs_deploy.infer import plan_scene
+
+    some = np.zeros((128, 160), bool)
+    some[60, 70] = True
+    masks = write_masks(tmp_path / "masks", {f"{v:08d}": some if v not in (2, 4) else np.zeros_like(some) for v in range(6)})
+    (tmp_path / "run").mkdir()
+    notes = []
+    plan_scene(synth_scene, tmp_path / "run", InferOptions(masks=str(masks)), warn=notes.append)
+    assert [n for n in notes if "mask" in n] == ["warning: 2 mask(s) hold no object pixel, so their views get no "
+                                                 f"depth: {masks / '00000002.png'}, {masks / '00000004.png'}"]
+    write_masks(masks, {f"{v:08d}": some for v in (2, 4)})
+    notes.clear()
+    plan_scene(synth_scene, tmp_path / "run", InferOptions(masks=str(masks)), warn=notes.append)
+    assert not [n for n in notes if "mask" in n]
+
+
+def test_options_that_would_do_nothing_are_refused(exported, synth_scene, tmp_path):
+    """--engine with --backend torch, --sampler with an export folder (or the bundled model, or
+    torch): one line before any work, as the cluster options without --cluster."""
+    for args, fault in ((("--backend", "torch", "--engine", "openvino"), "--engine: only with --backend onnx"),
+                        (("--model", exported, "--sampler", "gather"), "--sampler: only where a .pt --model"),
+                        (("--sampler", "native"), "--sampler: only where a .pt --model"),
+                        (("--group-size", "2"), "--group-size: only with --cluster")):
+        proc = _cli("infer", "--scene", synth_scene, "--out", tmp_path / "run", *args)
+        assert proc.returncode == 2 and fault in proc.stderr and "Traceback" not in proc.stderr, (args, proc.stderr)
+    assert not (tmp_path / "run").exists()
+
+
 def test_each_image_is_read_once_and_the_next_maps_in_the_background(exported, synth_scene, tmp_path, monkeypatch):
     import threading
 
