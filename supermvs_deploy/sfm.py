@@ -113,6 +113,7 @@ class SfmReport:
     mean_reprojection_px: float = float("nan")
     seconds: dict = field(default_factory=dict)
     upright: list = field(default_factory=list)  # photos with an EXIF rotation, used upright from images/
+    copies: dict = field(default_factory=dict)   # photo -> the photo it is a copy of (left out)
 
     @property
     def model_dir(self) -> Path:
@@ -218,6 +219,32 @@ def _upright_folder(photos_dir: Path, names: list, turned: list, out: Path, prog
     return out
 
 
+def identical_photos(photos_dir, names: list) -> dict:
+    """``{photo: the first photo in name order it is a byte-for-byte copy of}`` among ``names`` in
+    ``photos_dir``; only photos of one file size are read."""
+    from .manifest import sha256
+
+    by_size = {}
+    for name in names:
+        try:
+            by_size.setdefault(os.path.getsize(Path(photos_dir) / name), []).append(name)
+        except OSError:  # unreadable: the import names it
+            pass
+    copies = {}
+    for group in (g for g in by_size.values() if len(g) > 1):
+        first = {}
+        for name in group:
+            try:
+                digest = sha256(Path(photos_dir) / name)
+            except OSError:
+                continue
+            if digest in first:
+                copies[name] = first[digest]
+            else:
+                first[digest] = name
+    return copies
+
+
 # ---------------------------------------------------------------- the alignment check
 
 def align_similarity(src: np.ndarray, dst: np.ndarray) -> tuple[float, np.ndarray, np.ndarray]:
@@ -289,6 +316,11 @@ def run_sfm(photos_dir, workspace, opts: SfmOptions | None = None, progress: boo
     pycolmap = require_pycolmap("Structure from motion")
     report = SfmReport(workspace=ws, photos=names, matcher=opts.matcher_for(len(names)))
     report.upright = [n for n in names if exif_orientation(photos_dir / n) != 1]
+    report.copies = identical_photos(photos_dir, names)
+    if report.copies:  # at one pose, a copy adds no view but counts twice in fusion's agreement
+        some = [f"{c} (= {o})" for c, o in sorted(report.copies.items())[:3]]
+        warn(f"warning: {len(report.copies)} photo(s) are byte-for-byte copies of others and are left out: "
+             f"{', '.join(some)}{' ...' if len(report.copies) > 3 else ''}")
     with quiet(pycolmap), atomic_dir(ws, MARKER) as tmp:
         images = photos_dir
         if report.upright:
@@ -389,7 +421,7 @@ def _run(pycolmap, photos_dir: Path, images: Path, names: list, tmp: Path, opts:
 
     # COLMAP reads a truncated photo as far as it goes (the rest grey, then matched and imported
     # into the scene): every photo is decoded as the rest of the toolkit decodes it, and left out where it cannot be
-    readable = set(_decodable(images, names, progress))
+    readable = set(_decodable(images, [name for name in names if name not in report.copies], progress))
     names_in = [name for name in names if name in readable]
 
     def import_photos(mode):
@@ -411,7 +443,7 @@ def _run(pycolmap, photos_dir: Path, images: Path, names: list, tmp: Path, opts:
                 import_photos("single")
     with pycolmap.Database.open(db) as d:
         imported = {im.name for im in d.read_all_images()}
-    unreadable = [name for name in names if name not in imported]
+    unreadable = [name for name in names if name not in imported and name not in report.copies]
     if unreadable:
         warn(f"warning: {len(unreadable)} photo(s) could not be read and are left out: {', '.join(unreadable[:10])}")
     if len(imported) < 2:
@@ -468,12 +500,12 @@ def _run(pycolmap, photos_dir: Path, images: Path, names: list, tmp: Path, opts:
     report.points = best.num_points3D()
     report.mean_reprojection_px = round(float(best.compute_mean_reprojection_error()), 4)
     report.seconds = {"extract": round(t1 - t0, 2), "match": round(t2 - t1, 2), "map": round(t3 - t2, 2)}
-    unmatched = [name for name in report.unregistered if name not in unreadable]  # those were named above
+    unmatched = [name for name in report.unregistered if name not in unreadable and name not in report.copies]
     if unmatched:
         warn(f"warning: {len(unmatched)} of {n} photos are not in the model: "
              f"{', '.join(unmatched[:20])}{' ...' if len(unmatched) > 20 else ''}; {advice(report.matcher)}")
     record = {"photos": str(photos_dir), "options": asdict(opts), "matcher": report.matcher,
-              "camera_mode": report.camera_mode, "upright": report.upright,
+              "camera_mode": report.camera_mode, "upright": report.upright, "copies": report.copies,
               "models": len(models), "registered": report.registered, "unregistered": report.unregistered,
               "points": report.points, "mean_reprojection_px": report.mean_reprojection_px,
               "seconds": report.seconds}

@@ -44,7 +44,8 @@ def test_sfm_recovers_the_rendered_cameras(sfm_workspace, photo_scene):
 
 def test_an_unreadable_photo_among_one_cameras_photos_is_our_warning_alone(photos, tmp_path, capfd):
     """Photos of one camera are imported a second time as a shared camera: COLMAP logged each
-    unreadable photo there too, before our warning, which names them all."""
+    unreadable photo there too, before our warning, which names them all. A byte-for-byte copy
+    of a photo is left out in a warning of its own."""
     pytest.importorskip("pycolmap")
     import shutil
 
@@ -52,6 +53,7 @@ def test_an_unreadable_photo_among_one_cameras_photos_is_our_warning_alone(photo
     folder.mkdir()
     for name in ("00000000.png", "00000001.png", "00000002.png"):
         shutil.copy(photos / name, folder / name)
+    shutil.copy(photos / "00000001.png", folder / "00000001_copy.png")  # a copy: left out, named once
     (folder / "bad.jpg").write_text("not a photo")
     whole = (photos / "00000003.png").read_bytes()  # COLMAP read a truncated photo, grey below the cut
     (folder / "cut.png").write_bytes(whole[: len(whole) * 4 // 5])
@@ -64,7 +66,10 @@ def test_an_unreadable_photo_among_one_cameras_photos_is_our_warning_alone(photo
         pass  # no model from three photos: the import, which this is about, ran before
     unread = [w for w in warnings if "could not be read" in w]
     assert len(unread) == 1 and "bad.jpg" in unread[0] and "cut.png" in unread[0], warnings
-    assert not any("bad.jpg" in w or "cut.png" in w for w in warnings if "not in the model" in w)
+    assert not any("bad.jpg" in w or "cut.png" in w or "copy" in w for w in warnings if "not in the model" in w)
+    copies = [w for w in warnings if "copy" in w]
+    assert copies == ["warning: 1 photo(s) are byte-for-byte copies of others and are left out: "
+                      "00000001_copy.png (= 00000001.png)"], warnings
     assert "BITMAP_ERROR" not in capfd.readouterr().err
 
 
