@@ -7,7 +7,9 @@ side, at most ``max_features`` per photo), matching (exhaustive for up to
 does for video), geometric verification and incremental mapping. The largest model is kept as
 ``WS/sparse/0``; photos outside it are listed by name with what to try. ``WS/database.db`` is
 COLMAP's database, ``WS/sfm.json`` (written last) records the photo folder, what registered and
-the seconds per step. The workspace is built in a temporary folder and appears whole or not at all.
+the seconds per step. The workspace is built in a temporary folder and appears whole or not at all;
+its database meanwhile lives in ``.WS.sfm-work`` beside it (:func:`work_folder`), which a killed run
+leaves for the next run to take up.
 
 Photos whose EXIF orientation turns them (phone portraits) are used as a viewer shows them:
 ``WS/images`` then holds every photo, those upright (:func:`jpeg_upright`, EXIF kept) and links to
@@ -30,6 +32,7 @@ similarity alignment, the check to run where a calibration is known.
 
 from __future__ import annotations
 
+import contextlib
 import math
 import os
 import shutil
@@ -41,7 +44,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import OptionsError, SceneError
-from .formats import atomic_dir, write_json_atomic
+from .formats import atomic_dir, check_replaceable, read_json_object, write_fault, write_json_atomic
 
 MARKER = "sfm.json"
 PHOTO_EXTENSIONS = (".jpg", ".jpeg", ".png", ".tif", ".tiff", ".bmp")
@@ -114,6 +117,7 @@ class SfmReport:
     seconds: dict = field(default_factory=dict)
     upright: list = field(default_factory=list)  # photos with an EXIF rotation, used upright from images/
     copies: dict = field(default_factory=dict)   # photo -> the photo it is a copy of (left out)
+    resumed: dict = field(default_factory=dict)  # what a killed run's database held: photos with features, pairs
 
     @property
     def model_dir(self) -> Path:
@@ -321,15 +325,48 @@ def run_sfm(photos_dir, workspace, opts: SfmOptions | None = None, progress: boo
         some = [f"{c} (= {o})" for c, o in sorted(report.copies.items())[:3]]
         warn(f"warning: {len(report.copies)} photo(s) are byte-for-byte copies of others and are left out: "
              f"{', '.join(some)}{' ...' if len(report.copies) > 3 else ''}")
-    with quiet(pycolmap), atomic_dir(ws, MARKER) as tmp:
+    check_replaceable(ws, MARKER)  # before the work folder goes beside it
+    with quiet(pycolmap), work_folder(ws) as work, atomic_dir(ws, MARKER) as tmp:
         images = photos_dir
         if report.upright:
             warn(f"note: {len(report.upright)} photo(s) carry an EXIF rotation ({', '.join(report.upright[:3])}"
                  f"{' ...' if len(report.upright) > 3 else ''}): they are used upright, as a viewer shows them "
                  f"({ws / 'images'} holds the photos: upright copies of those, links to the others)")
             images = _upright_folder(photos_dir, names, report.upright, tmp / "images", progress)
-        _run(pycolmap, photos_dir, images, names, tmp, opts, report, progress, warn)
+        _run(pycolmap, photos_dir, images, names, tmp, work, opts, report, progress, warn)
+        os.replace(work / "database.db", tmp / "database.db")
     return report
+
+
+@contextlib.contextmanager
+def work_folder(ws: Path):
+    """``.WS.sfm-work`` beside the workspace ``ws``, locked while a run lives: the COLMAP database
+    of features and matches, which a killed or interrupted (Ctrl-C) run leaves behind and the next
+    run into ``ws`` with the same photos and options takes up (COLMAP skips photos with features and
+    pairs with matches). Removed when the run ends otherwise, whole or failed."""
+    import fcntl
+
+    work = ws.parent / f".{ws.name}.sfm-work"
+    try:
+        work.mkdir(parents=True, exist_ok=True)
+        lock = open(work / ".lock", "a")
+    except OSError as exc:
+        raise SceneError(ws, write_fault(ws, exc)) from None
+    try:
+        try:
+            fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            raise SceneError(ws, "another supermvs sfm is writing it") from None
+        try:
+            yield work
+        except KeyboardInterrupt:
+            raise  # kept for the next run
+        except BaseException:
+            shutil.rmtree(work, ignore_errors=True)
+            raise
+        shutil.rmtree(work, ignore_errors=True)
+    finally:
+        lock.close()
 
 
 def _match(pycolmap, db: Path, photos: list, opts: SfmOptions, matcher: str, progress: bool):
@@ -402,15 +439,16 @@ def _decodable(photos_dir: Path, names: list, progress: bool) -> list:
     return [name for name, good in zip(names, flags) if good]
 
 
-def _run(pycolmap, photos_dir: Path, images: Path, names: list, tmp: Path, opts: SfmOptions, report: SfmReport,
-         progress, warn):
+def _run(pycolmap, photos_dir: Path, images: Path, names: list, tmp: Path, work: Path, opts: SfmOptions,
+         report: SfmReport, progress, warn):
     """Structure from motion of ``names`` read from ``images`` (``photos_dir``, or the upright copies
-    of :func:`_upright_folder`) into ``tmp``; messages name ``photos_dir``."""
+    of :func:`_upright_folder`) into ``tmp``, the database in ``work`` (:func:`work_folder`);
+    messages name ``photos_dir``."""
     from tqdm import tqdm
 
     from ._pycolmap import quiet
 
-    db = tmp / "database.db"
+    db = work / "database.db"
     n = len(names)
     device = pycolmap.Device.cpu
     pycolmap.set_random_seed(opts.seed)
@@ -431,16 +469,34 @@ def _run(pycolmap, photos_dir: Path, images: Path, names: list, tmp: Path, opts:
         with pycolmap.Database.open(db) as d:
             return d.read_all_cameras()
 
-    with quiet(pycolmap, level=3):  # a line for each unreadable photo, each import: ours below names them all
-        cams = import_photos("per-image" if opts.camera_mode == "auto" else opts.camera_mode)  # sizes, EXIF focal
-        report.camera_mode = opts.camera_mode
-        if opts.camera_mode == "auto":
-            # Photos of one camera (one size, one EXIF focal length or none) share it: separate focal lengths
-            # per photo leave depth and focal length trading off (measured: sparse points 6x farther off).
-            shared = len({(c.width, c.height, tuple(c.params), c.has_prior_focal_length) for c in cams}) == 1
-            report.camera_mode = "single" if shared else "per-image"
-            if shared:
-                import_photos("single")
+    # what the database holds depends on: a killed run's is taken up only where all of it is the same
+    key = {"photos": str(photos_dir), "options": {k: v for k, v in asdict(opts).items() if k != "threads"},
+           "files": [[name, st.st_size, st.st_mtime_ns] for name in names_in for st in [(photos_dir / name).stat()]]}
+    try:
+        state = read_json_object(work / "work.json")
+    except SceneError:
+        state = {}
+    if state.get("key") == key and db.is_file():
+        with pycolmap.Database.open(db) as d:
+            cams = d.read_all_cameras()
+            report.camera_mode = state.get("camera_mode", opts.camera_mode)
+            report.resumed = {"photos with features": sum(d.exists_keypoints(im.image_id) for im in d.read_all_images()),
+                              "pairs matched": d.num_verified_image_pairs()}
+        warn(f"note: taking up a killed run's features ({report.resumed['photos with features']} photos) and "
+             f"matches ({report.resumed['pairs matched']} pairs) from {work}")
+    else:
+        (work / "work.json").unlink(missing_ok=True)
+        with quiet(pycolmap, level=3):  # a line for each unreadable photo, each import: ours below names them all
+            cams = import_photos("per-image" if opts.camera_mode == "auto" else opts.camera_mode)  # sizes, EXIF focal
+            report.camera_mode = opts.camera_mode
+            if opts.camera_mode == "auto":
+                # Photos of one camera (one size, one EXIF focal length or none) share it: separate focal lengths
+                # per photo leave depth and focal length trading off (measured: sparse points 6x farther off).
+                shared = len({(c.width, c.height, tuple(c.params), c.has_prior_focal_length) for c in cams}) == 1
+                report.camera_mode = "single" if shared else "per-image"
+                if shared:
+                    import_photos("single")
+        write_json_atomic(work / "work.json", {"key": key, "camera_mode": report.camera_mode})
     with pycolmap.Database.open(db) as d:
         imported = {im.name for im in d.read_all_images()}
     unreadable = [name for name in names if name not in imported and name not in report.copies]
@@ -506,6 +562,7 @@ def _run(pycolmap, photos_dir: Path, images: Path, names: list, tmp: Path, opts:
              f"{', '.join(unmatched[:20])}{' ...' if len(unmatched) > 20 else ''}; {advice(report.matcher)}")
     record = {"photos": str(photos_dir), "options": asdict(opts), "matcher": report.matcher,
               "camera_mode": report.camera_mode, "upright": report.upright, "copies": report.copies,
+              "resumed": report.resumed,
               "models": len(models), "registered": report.registered, "unregistered": report.unregistered,
               "points": report.points, "mean_reprojection_px": report.mean_reprojection_px,
               "seconds": report.seconds}

@@ -80,3 +80,28 @@ def test_infer_and_fuse_survive_sigkill(scene12, tmp_path):
         assert not ply.exists() or len(read_ply(ply)["points"]) == len(read_ply(ref / "fused.ply")["points"])
     _run("fuse", "--input", run, "--out", ply)
     assert ply.read_bytes() == (ref / "fused.ply").read_bytes()
+
+
+def test_sfm_killed_in_matching_keeps_its_features_for_the_next_run(photos, sfm_workspace, tmp_path):
+    """SIGKILL once matching has done a chunk of pairs (seen from the pair list it hands COLMAP:
+    nothing else may open the database while COLMAP writes it): no workspace, the database
+    beside it; the rerun takes up the features and the verified pairs and registers what an
+    uninterrupted run does."""
+    pytest.importorskip("pycolmap")
+    from supermvs_deploy.sfm import run_sfm
+
+    ws, pairs = tmp_path / "ws", tmp_path / ".ws.sfm-work" / "pairs.txt"
+    proc = _start("sfm", photos, "--out", ws)
+    seen = []  # the pair lists, in turn: the second change means a whole chunk was matched (a read may catch
+    while len(seen) < 3:  # a list half written, which then changes once more)
+        assert proc.poll() is None, f"sfm ended before matching could be interrupted: {proc.stderr.read().decode()}"
+        text = pairs.read_text() if pairs.is_file() else ""
+        if text and text != (seen or [None])[-1]:
+            seen.append(text)
+        time.sleep(0.005)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    assert not ws.exists()
+    report = run_sfm(photos, ws, progress=False, warn=lambda m: None)
+    assert report.resumed["photos with features"] == 11 and report.resumed["pairs matched"] > 0
+    assert report.registered == sfm_workspace[1].registered and not pairs.parent.exists()

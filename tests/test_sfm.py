@@ -218,3 +218,43 @@ def test_photos_with_an_exif_rotation_are_used_upright(photos, photo_scene, tmp_
     est = np.array([-im.extrinsic[:3, :3].T @ im.tvec for im in model.images.values()])
     assert camera_center_agreement(est, np.array([truth[im.name] for im in model.images.values()]))["max_share"] < 0.01
     assert json.loads((tmp_path / "ws" / "sfm.json").read_text())["upright"] == sorted(turned)
+
+
+def test_an_interrupted_sfm_is_taken_up_where_it_stopped(photos, sfm_workspace, tmp_path, monkeypatch):
+    """Ctrl-C in matching keeps the database beside the workspace (no workspace yet); the next run
+    takes up its features, the same model comes out and the work folder goes. Other options start
+    afresh; a second run beside a live one is refused."""
+    import fcntl
+
+    import supermvs_deploy.sfm as sfm
+
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    real = sfm._match
+    monkeypatch.setattr(sfm, "_match", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        run_sfm(photos, tmp_path / "ws", progress=False, warn=lambda m: None)
+    work = tmp_path / ".ws.sfm-work"
+    assert (work / "database.db").is_file() and not (tmp_path / "ws").exists()
+    with open(work / ".lock", "a") as held:
+        fcntl.flock(held, fcntl.LOCK_EX)
+        with pytest.raises(SceneError, match="ws: another supermvs sfm is writing it"):
+            run_sfm(photos, tmp_path / "ws", progress=False, warn=lambda m: None)
+    assert (work / "database.db").is_file()
+    monkeypatch.setattr(sfm, "_match", real)
+    notes = []
+    report = run_sfm(photos, tmp_path / "ws", progress=False, warn=notes.append)
+    assert report.resumed == {"photos with features": 11, "pairs matched": 0}
+    assert [n for n in notes if "taking up" in n] == [f"note: taking up a killed run's features (11 photos) and "
+                                                      f"matches (0 pairs) from {work}"]
+    assert report.registered == sfm_workspace[1].registered and report.points > 0
+    assert not work.exists() and (tmp_path / "ws" / "database.db").is_file()
+    assert json.loads((tmp_path / "ws" / "sfm.json").read_text())["resumed"] == report.resumed
+
+    monkeypatch.setattr(sfm, "_match", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        run_sfm(photos, tmp_path / "ws2", progress=False, warn=lambda m: None)
+    monkeypatch.setattr(sfm, "_match", real)
+    report = run_sfm(photos, tmp_path / "ws2", SfmOptions(max_features=2048), progress=False, warn=lambda m: None)
+    assert report.resumed == {} and not (tmp_path / ".ws2.sfm-work").exists()
