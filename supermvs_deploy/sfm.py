@@ -11,15 +11,17 @@ the seconds per step. The workspace is built in a temporary folder and appears w
 its database meanwhile lives in ``.WS.sfm-work`` beside it (:func:`work_folder`), which a killed run
 leaves for the next run to take up.
 
-Photos whose EXIF orientation turns them (phone portraits) are used as a viewer shows them:
-``WS/images`` then holds every photo, those upright (:func:`jpeg_upright`, EXIF kept) and links to
-the others, and the steps after read the photos from there (COLMAP's workspace layout).
+Photos whose EXIF orientation turns them (phone portraits) are used as a viewer shows them, and
+HEIC/HEIF photos (a phone's default), which COLMAP cannot read, as JPEGs (through pillow-heif, the
+``colmap`` extra): ``WS/images`` then holds every photo, those converted (:func:`jpeg_upright`,
+:func:`heif_to_jpeg`: EXIF kept, names kept) and links to the others, and the steps after read the
+photos from there (COLMAP's workspace layout).
 
 With ``masks`` (COLMAP's layout, ``NAME.png`` for photo ``NAME``, object where a channel is above
 0 or, with an alpha channel, where alpha is) no features are extracted outside the objects, so
 nothing is matched on a background. Every photo needs its mask, of its size as a viewer shows it.
 
-Photos are the image files at the top of the folder (.jpg, .jpeg, .png, .tif, .tiff, .bmp, any case),
+Photos are the image files at the top of the folder (.jpg, .jpeg, .png, .tif, .tiff, .bmp, .heic, .heif, any case),
 in name order. Cameras: ``camera_mode`` ``auto`` gives all photos one shared camera when they have
 the same size and the same EXIF focal length (or none), as photos of one camera do, and one camera
 each otherwise; ``single`` and ``per-image`` force either.
@@ -33,6 +35,7 @@ similarity alignment, the check to run where a calibration is known.
 from __future__ import annotations
 
 import contextlib
+import importlib.util
 import math
 import os
 import shutil
@@ -43,11 +46,12 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import OptionsError, SceneError
+from .errors import DependencyError, OptionsError, SceneError
 from .formats import atomic_dir, check_replaceable, read_json_object, write_fault, write_json_atomic
 
 MARKER = "sfm.json"
-PHOTO_EXTENSIONS = (".jpg", ".jpeg", ".png", ".tif", ".tiff", ".bmp")
+PHOTO_EXTENSIONS = (".jpg", ".jpeg", ".png", ".tif", ".tiff", ".bmp", ".heic", ".heif")
+HEIF_EXTENSIONS = (".heic", ".heif")  # a phone's photos, which neither COLMAP nor OpenCV reads: pillow-heif does
 MATCHERS = ("auto", "exhaustive", "sequential")
 CAMERA_MODES = ("auto", "single", "per-image")
 
@@ -116,6 +120,7 @@ class SfmReport:
     mean_reprojection_px: float = float("nan")
     seconds: dict = field(default_factory=dict)
     upright: list = field(default_factory=list)  # photos with an EXIF rotation, used upright from images/
+    converted: list = field(default_factory=list)  # HEIC/HEIF photos, used as JPEGs from images/
     copies: dict = field(default_factory=dict)   # photo -> the photo it is a copy of (left out)
     resumed: dict = field(default_factory=dict)  # what a killed run's database held: photos with features, pairs
 
@@ -154,6 +159,10 @@ def _exif_orientation_entry(data: bytes) -> tuple[int, int, str, slice] | None:
     return None
 
 
+def is_heif(name: str) -> bool:
+    return Path(name).suffix.lower() in HEIF_EXTENSIONS
+
+
 def exif_orientation(path) -> int:
     """A JPEG's EXIF orientation (1: upright as stored; 3, 6, 8: turned 180, 90 or 270 degrees; 2,
     4, 5, 7 mirrored; 1 where there is none or the file is not a JPEG), from its first 64 KiB."""
@@ -189,10 +198,32 @@ def jpeg_upright(path) -> bytes:
     return buf[:head] + bytes(exif) + buf[head:]
 
 
-def _upright_folder(photos_dir: Path, names: list, turned: list, out: Path, progress: bool) -> Path:
-    """``out`` holding every photo of ``names``: the ``turned`` ones upright (:func:`jpeg_upright`),
-    the others linked (copied where the file system cannot link). A turned photo that does not
-    decode is left out, so the import lists it among the unreadable ones."""
+def heif_to_jpeg(path) -> bytes:
+    """A HEIC/HEIF photo as a JPEG (quality 95) as a viewer shows it (pillow-heif applies the
+    container's rotation), its EXIF kept (orientation 1) so that COLMAP reads the focal length."""
+    import io
+
+    import pillow_heif
+    from PIL import Image, ImageOps
+
+    pillow_heif.register_heif_opener()
+    try:
+        with Image.open(path) as img:
+            shown = ImageOps.exif_transpose(img).convert("RGB")
+            exif = img.getexif()
+    except Exception as exc:  # pillow-heif's and PIL's errors have no common base
+        raise SceneError(path, f"unreadable image ({exc})") from None
+    exif[0x0112] = 1
+    buf = io.BytesIO()
+    shown.save(buf, "JPEG", quality=95, exif=exif.tobytes())
+    return buf.getvalue()
+
+
+def _readable_folder(photos_dir: Path, names: list, turned: list, out: Path, progress: bool) -> Path:
+    """``out`` holding every photo of ``names`` as COLMAP and OpenCV read it: the ``turned`` ones
+    upright (:func:`jpeg_upright`), HEIC/HEIF ones as JPEGs under their own names
+    (:func:`heif_to_jpeg`), the others linked (copied where the file system cannot link). A photo
+    that does not decode is left out, so the import lists it among the unreadable ones."""
     from concurrent.futures import ThreadPoolExecutor
 
     from tqdm import tqdm
@@ -204,9 +235,9 @@ def _upright_folder(photos_dir: Path, names: list, turned: list, out: Path, prog
 
     def place(name):
         src, dst = photos_dir / name, out / name
-        if name in turned:
+        if name in turned or is_heif(name):
             try:
-                write_bytes_atomic(dst, jpeg_upright(src))
+                write_bytes_atomic(dst, heif_to_jpeg(src) if is_heif(name) else jpeg_upright(src))
             except (SceneError, OSError):
                 pass
             return
@@ -219,7 +250,7 @@ def _upright_folder(photos_dir: Path, names: list, turned: list, out: Path, prog
                 pass
 
     with ThreadPoolExecutor(max_workers=min(4, os.cpu_count() or 1)) as pool:  # coding releases the GIL
-        list(tqdm(pool.map(place, names), total=len(names), desc="upright", unit="photo", disable=not progress))
+        list(tqdm(pool.map(place, names), total=len(names), desc="convert", unit="photo", disable=not progress))
     return out
 
 
@@ -320,6 +351,11 @@ def run_sfm(photos_dir, workspace, opts: SfmOptions | None = None, progress: boo
     pycolmap = require_pycolmap("Structure from motion")
     report = SfmReport(workspace=ws, photos=names, matcher=opts.matcher_for(len(names)))
     report.upright = [n for n in names if exif_orientation(photos_dir / n) != 1]
+    report.converted = [n for n in names if is_heif(n)]
+    if report.converted and importlib.util.find_spec("pillow_heif") is None:
+        raise DependencyError(f"{photos_dir / report.converted[0]}: {len(report.converted)} HEIC/HEIF photo(s) here; "
+                              "reading them needs pillow-heif, in the 'colmap' extra: "
+                              "pip install 'supermvs-deploy[colmap]'")
     report.copies = identical_photos(photos_dir, names)
     if report.copies:  # at one pose, a copy adds no view but counts twice in fusion's agreement
         some = [f"{c} (= {o})" for c, o in sorted(report.copies.items())[:3]]
@@ -332,7 +368,11 @@ def run_sfm(photos_dir, workspace, opts: SfmOptions | None = None, progress: boo
             warn(f"note: {len(report.upright)} photo(s) carry an EXIF rotation ({', '.join(report.upright[:3])}"
                  f"{' ...' if len(report.upright) > 3 else ''}): they are used upright, as a viewer shows them "
                  f"({ws / 'images'} holds the photos: upright copies of those, links to the others)")
-            images = _upright_folder(photos_dir, names, report.upright, tmp / "images", progress)
+        if report.converted:
+            warn(f"note: {len(report.converted)} HEIC/HEIF photo(s), which COLMAP cannot read, are used as JPEGs "
+                 f"({ws / 'images'} holds the photos: JPEGs of those under their own names, links to the others)")
+        if report.upright or report.converted:
+            images = _readable_folder(photos_dir, names, report.upright, tmp / "images", progress)
         _run(pycolmap, photos_dir, images, names, tmp, work, opts, report, progress, warn)
         os.replace(work / "database.db", tmp / "database.db")
     return report
@@ -442,7 +482,7 @@ def _decodable(photos_dir: Path, names: list, progress: bool) -> list:
 def _run(pycolmap, photos_dir: Path, images: Path, names: list, tmp: Path, work: Path, opts: SfmOptions,
          report: SfmReport, progress, warn):
     """Structure from motion of ``names`` read from ``images`` (``photos_dir``, or the upright copies
-    of :func:`_upright_folder`) into ``tmp``, the database in ``work`` (:func:`work_folder`);
+    of :func:`_readable_folder`) into ``tmp``, the database in ``work`` (:func:`work_folder`);
     messages name ``photos_dir``."""
     from tqdm import tqdm
 
@@ -561,7 +601,8 @@ def _run(pycolmap, photos_dir: Path, images: Path, names: list, tmp: Path, work:
         warn(f"warning: {len(unmatched)} of {n} photos are not in the model: "
              f"{', '.join(unmatched[:20])}{' ...' if len(unmatched) > 20 else ''}; {advice(report.matcher)}")
     record = {"photos": str(photos_dir), "options": asdict(opts), "matcher": report.matcher,
-              "camera_mode": report.camera_mode, "upright": report.upright, "copies": report.copies,
+              "camera_mode": report.camera_mode, "upright": report.upright, "converted": report.converted,
+              "copies": report.copies,
               "resumed": report.resumed,
               "models": len(models), "registered": report.registered, "unregistered": report.unregistered,
               "points": report.points, "mean_reprojection_px": report.mean_reprojection_px,

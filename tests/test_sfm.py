@@ -8,7 +8,7 @@ from supermvs_deploy.colmap_formats import read_model
 from supermvs_deploy.errors import OptionsError, SceneError
 from supermvs_deploy.scene import read_scene, write_image
 from supermvs_deploy.sfm import (SfmOptions, advice, align_similarity, camera_center_agreement, exif_orientation,
-                                 jpeg_upright, run_sfm)
+                                 heif_to_jpeg, jpeg_upright, run_sfm)
 
 
 def test_similarity_alignment_recovers_a_known_transform():
@@ -178,10 +178,38 @@ def test_a_turned_photo_is_made_upright_with_its_exif_kept(tmp_path):
         jpeg_upright(tmp_path / "cut.jpg")
 
 
-def test_photos_with_an_exif_rotation_are_used_upright(photos, photo_scene, tmp_path):
-    """Three of the ten photos stored turned, as a phone stores portraits: all register on one
-    camera with the others, the workspace's images/ holds them upright and links the rest, and the
-    import reads the photos from there."""
+def _heic(path, rgb: np.ndarray, orientation: int = 1):
+    """``rgb`` (H, W, 3) saved as HEIC by pillow-heif, with an EXIF orientation and a camera make."""
+    pytest.importorskip("pillow_heif").register_heif_opener()
+    from PIL import Image
+
+    exif = Image.Exif()
+    exif[0x0112], exif[0x010F] = orientation, "ACME"
+    Image.fromarray(rgb).save(path, quality=95, exif=exif.tobytes())
+
+
+def test_a_heic_photo_is_read_as_a_viewer_shows_it_with_its_exif(tmp_path):
+    import cv2
+    from PIL import Image
+
+    yy, xx = np.mgrid[0:48, 0:64]
+    rgb = np.stack([xx * 4, yy * 5, (xx // 16 + yy // 12) % 2 * 200], -1).astype(np.uint8)
+    for orientation, shown in ((1, rgb), (6, np.rot90(rgb, -1))):
+        _heic(tmp_path / "p.HEIC", rgb, orientation)
+        (tmp_path / "p.jpg").write_bytes(heif_to_jpeg(tmp_path / "p.HEIC"))
+        got = cv2.cvtColor(cv2.imread(str(tmp_path / "p.jpg")), cv2.COLOR_BGR2RGB).astype(float)
+        assert got.shape == shown.shape and np.abs(got - shown).mean() < 8, orientation
+        with Image.open(tmp_path / "p.jpg") as img:
+            assert img.getexif()[0x010F] == "ACME" and img.getexif()[0x0112] == 1
+    (tmp_path / "bad.heic").write_bytes(b"\0\0\0\x18ftypheic" + b"\0" * 40)
+    with pytest.raises(SceneError, match="bad.heic: unreadable image"):
+        heif_to_jpeg(tmp_path / "bad.heic")
+
+
+def test_turned_and_heic_photos_are_used_as_a_viewer_shows_them(photos, photo_scene, tmp_path):
+    """Three of the ten photos stored turned, as a phone stores portraits, two as HEIC: all register
+    on one camera with the others, the workspace's images/ holds them upright, as JPEGs under their
+    own names, links to the rest, and the import reads the photos from there."""
     import os
     import shutil
 
@@ -194,7 +222,12 @@ def test_photos_with_an_exif_rotation_are_used_upright(photos, photo_scene, tmp_
     folder.mkdir()
     names = sorted(p.name for p in photos.iterdir() if p.name != "zz_noise.png")
     turned = {names[1]: 6, names[4]: 8, names[7]: 3}
+    heic = {names[2]: names[2].replace(".png", ".HEIC"), names[8]: names[8].replace(".png", ".heif")}
+    for name in heic:
+        _heic(folder / heic[name], cv2.imread(str(photos / name))[..., ::-1].copy())
     for name in names:
+        if name in heic:
+            continue
         if name not in turned:
             shutil.copy(photos / name, folder / name)
             continue
@@ -204,20 +237,24 @@ def test_photos_with_an_exif_rotation_are_used_upright(photos, photo_scene, tmp_
         (folder / name).write_bytes(_with_orientation(jpeg, turned[name], "II"))
     notes = []
     report = run_sfm(folder, tmp_path / "ws", progress=False, warn=notes.append)
+    names = sorted(heic.get(n, n) for n in names)
     assert sorted(report.registered) == names and report.upright == sorted(turned) and report.camera_mode == "single"
-    assert len(notes) == 1 and "3 photo(s) carry an EXIF rotation" in notes[0], notes
+    assert report.converted == sorted(heic.values())
+    assert len(notes) == 2 and "3 photo(s) carry an EXIF rotation" in notes[0] and "2 HEIC/HEIF" in notes[1], notes
     images = tmp_path / "ws" / "images"
     for name in names:
-        if name in turned:
+        if name in turned or name in heic.values():
             assert cv2.imread(str(images / name), cv2.IMREAD_UNCHANGED).shape == (240, 320, 3)
         else:
             assert os.path.samefile(images / name, folder / name)
     assert locate_model(tmp_path / "ws") == (tmp_path / "ws" / "sparse" / "0", images)
-    truth = {v.image_path.name: v.camera.center for v in read_scene(photo_scene).views.values()}
+    truth = {heic.get(v.image_path.name, v.image_path.name): v.camera.center
+             for v in read_scene(photo_scene).views.values()}
     model = read_model(tmp_path / "ws" / "sparse" / "0")
     est = np.array([-im.extrinsic[:3, :3].T @ im.tvec for im in model.images.values()])
     assert camera_center_agreement(est, np.array([truth[im.name] for im in model.images.values()]))["max_share"] < 0.01
-    assert json.loads((tmp_path / "ws" / "sfm.json").read_text())["upright"] == sorted(turned)
+    record = json.loads((tmp_path / "ws" / "sfm.json").read_text())
+    assert record["upright"] == sorted(turned) and record["converted"] == sorted(heic.values())
 
 
 def test_an_interrupted_sfm_is_taken_up_where_it_stopped(photos, sfm_workspace, tmp_path, monkeypatch):
@@ -258,3 +295,18 @@ def test_an_interrupted_sfm_is_taken_up_where_it_stopped(photos, sfm_workspace, 
     monkeypatch.setattr(sfm, "_match", real)
     report = run_sfm(photos, tmp_path / "ws2", SfmOptions(max_features=2048), progress=False, warn=lambda m: None)
     assert report.resumed == {} and not (tmp_path / ".ws2.sfm-work").exists()
+
+
+def test_heic_photos_without_pillow_heif_are_one_line_naming_the_extra(tmp_path, monkeypatch):
+    import importlib.util
+
+    from supermvs_deploy.errors import DependencyError
+
+    pytest.importorskip("pycolmap")
+    find = importlib.util.find_spec
+    monkeypatch.setattr(importlib.util, "find_spec", lambda name, *a: None if name == "pillow_heif" else find(name, *a))
+    for name in ("a.HEIC", "b.jpg"):
+        (tmp_path / name).write_bytes(b"x")
+    with pytest.raises(DependencyError, match=r"a.HEIC: 1 HEIC/HEIF photo\(s\) here; .*supermvs-deploy\[colmap\]"):
+        run_sfm(tmp_path, tmp_path / "ws", progress=False)
+    assert not (tmp_path / "ws").exists()
