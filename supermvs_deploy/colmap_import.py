@@ -23,6 +23,7 @@ COLMAP's scale is arbitrary: the depth ranges follow the points, nothing assumes
 from __future__ import annotations
 
 import math
+import os
 import shutil
 import tempfile
 import time
@@ -198,8 +199,13 @@ def locate_model(path, images=None) -> tuple[Path, Path]:
 
 # ---------------------------------------------------------------- the step
 
+# COLMAP's undistorter picks its image writer by a name's extension and has none for others (a
+# phone's .HEIC, which sfm converts under its own name): those images go through it as PNGs
+UNDISTORT_WRITES = (".jpg", ".jpeg", ".png", ".tif", ".tiff", ".bmp")
+
+
 def _undistort(model_dir: Path, images_dir: Path, n: int, work: Path, progress: bool) -> tuple[ColmapModel, Path]:
-    """COLMAP's undistorter into ``work``: the pinhole model and its ``n`` images."""
+    """COLMAP's undistorter into ``work``: the pinhole model and its ``n`` images, under their names."""
     from ._pycolmap import quiet, require_pycolmap, run_with_progress
 
     pycolmap = require_pycolmap("Undistorting a COLMAP model with lens distortion")
@@ -207,10 +213,29 @@ def _undistort(model_dir: Path, images_dir: Path, n: int, work: Path, progress: 
     def count():
         return sum(1 for p in (work / "images").rglob("*") if p.is_file()) if (work / "images").is_dir() else 0
 
+    rec = pycolmap.Reconstruction(str(model_dir))
+    renamed = {}  # the name the undistorter sees -> the image's own
+    for image in rec.images.values():
+        if Path(image.name).suffix.lower() not in UNDISTORT_WRITES:
+            renamed[image.name + ".png"] = image.name
+            image.name = image.name + ".png"
+    if renamed:
+        (work / "model").mkdir()
+        rec.write(str(work / "model"))
+        for image in rec.images.values():
+            link = work / "photos" / image.name
+            link.parent.mkdir(parents=True, exist_ok=True)
+            link.symlink_to((images_dir / renamed.get(image.name, image.name)).resolve())
+        model_dir, images_dir = work / "model", work / "photos"
     with quiet(pycolmap):
         run_with_progress(lambda: pycolmap.undistort_images(str(work), str(model_dir), str(images_dir)),
                           count, n, "undistort", "image", progress)
-    return read_model(work / "sparse"), work / "images"
+    model = read_model(work / "sparse")
+    for im in model.images.values():
+        if im.name in renamed:
+            os.replace(work / "images" / im.name, work / "images" / renamed[im.name])  # read by content: a PNG
+            im.name = renamed[im.name]
+    return model, work / "images"
 
 
 def import_colmap(model_dir, images_dir, out_dir, opts: ImportOptions | None = None, progress: bool = True,

@@ -69,6 +69,27 @@ def test_distorted_model_is_undistorted_first(tmp_path, synth_scene):
         assert view.camera.intrinsic[0, 0] == pytest.approx(k0[0, 0])  # COLMAP keeps the focal length
 
 
+def test_images_the_undistorter_cannot_write_go_through_it_under_their_names(tmp_path, synth_scene):
+    """COLMAP's undistorter writes by extension and has no writer for .HEIC (the name sfm keeps for
+    a phone's photo, converted): such images come out as the others do, under their own names."""
+    _, ws = _workspace(tmp_path / "a", synth_scene, model="SIMPLE_RADIAL", extra=[0.05])
+    plain = import_colmap(ws / "sparse" / "0", ws / "images", tmp_path / "plain", progress=False)
+    rec = pycolmap.Reconstruction(str(ws / "sparse" / "0"))
+    for image in list(rec.images.values())[:2]:
+        (ws / "images" / image.name).rename(ws / "images" / f"{image.name}.HEIC")  # content: still a PNG
+        image.name = f"{image.name}.HEIC"
+    rec.write(str(ws / "sparse" / "0"))
+    odd = import_colmap(ws / "sparse" / "0", ws / "images", tmp_path / "odd", progress=False)
+    assert odd.undistorted and odd.views == plain.views
+    names = {k: v["name"] for k, v in json.loads((tmp_path / "odd" / "import.json").read_text())["views"].items()}
+    assert sum(n.endswith(".HEIC") for n in names.values()) == 2
+    for f in sorted((tmp_path / "plain" / "cams").iterdir()):
+        assert (tmp_path / "odd" / "cams" / f.name).read_bytes() == f.read_bytes(), f
+    for f in sorted((tmp_path / "plain" / "images").iterdir()):
+        np.testing.assert_array_equal(read_image(tmp_path / "odd" / "images" / f.name), read_image(f))
+    assert not list(tmp_path.glob(".odd.*"))
+
+
 def test_distorted_model_checks_its_images_before_the_undistorter(tmp_path, synth_scene):
     """COLMAP's undistorter aborted the process on an image of another size and filled a truncated one
     with grey: the originals are checked first, each fault one line naming the original."""
