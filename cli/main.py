@@ -429,11 +429,11 @@ def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite
     given = _given("cluster_workers", "worker_cpus", "group_size")
     if not cluster and given:
         raise click.UsageError(f"{', '.join(given)}: only with --cluster")
-    if backend == "torch" and _given("engine"):
+    if backend == "torch" and engine != "auto":
         raise click.UsageError("--engine: only with --backend onnx (--backend torch runs the checkpoint in PyTorch)")
-    if _given("sampler") and (backend == "torch" or not model_path(model).is_file()):
-        raise click.UsageError("--sampler: only where a .pt --model is exported on the fly for --backend onnx (an "
-                               "export folder keeps the sampler supermvs-export --sampler gave it)")
+    if sampler != "native" and (backend == "torch" or not model_path(model).is_file()):
+        raise click.UsageError("--sampler gather: only where a .pt --model is exported on the fly for --backend onnx "
+                               "(an export folder keeps the sampler supermvs-export --sampler gave it)")
     read_scene(scene_dir, depth_line=depth_line, warn=lambda m: None)  # a bad scene: one line, before the model loads
     check_run_folder(scene_dir, Path(out))  # so is an output that cannot be a run folder
     if cluster:

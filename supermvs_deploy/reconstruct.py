@@ -152,9 +152,10 @@ def _sfm_summary(rec: dict | None):
     if not rec:
         return None
     reg, unreg, matcher = rec.get("registered"), rec.get("unregistered"), rec.get("matcher")
-    if not (isinstance(reg, list) and isinstance(unreg, list) and isinstance(matcher, str)):
+    copies = rec.get("copies") or {}
+    if not (isinstance(reg, list) and isinstance(unreg, list) and isinstance(matcher, str) and isinstance(copies, dict)):
         return None
-    return len(reg), unreg, matcher
+    return len(reg), [n for n in unreg if n not in copies], matcher  # copies: left out on purpose, named by sfm
 
 
 WORKSPACE_ENTRIES = {"sfm", "scene", "run", "dense", "fused.ply", "fuse.json", "report.html", "summary.json"}

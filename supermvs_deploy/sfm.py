@@ -11,15 +11,16 @@ the seconds per step. The workspace is built in a temporary folder and appears w
 its database meanwhile lives in ``.WS.sfm-work`` beside it (:func:`work_folder`), which a killed run
 leaves for the next run to take up.
 
-Photos whose EXIF orientation turns them (phone portraits) are used as a viewer shows them, and
-HEIC/HEIF photos (a phone's default), which COLMAP cannot read, as JPEGs (through pillow-heif, the
-``colmap`` extra): ``WS/images`` then holds every photo, those converted (:func:`jpeg_upright`,
-:func:`heif_to_jpeg`: EXIF kept, names kept) and links to the others, and the steps after read the
-photos from there (COLMAP's workspace layout).
+Photos are used as stored, as COLMAP reads them: a phone stores its sensor's pixels and an EXIF
+orientation for portraits, so that all its photos share one camera. HEIC/HEIF photos (a phone's
+default), which COLMAP cannot read, are used as JPEGs of the same stored pixels (through
+pillow-heif, the ``colmap`` extra; :func:`heif_to_jpeg`): ``WS/images`` then holds every photo,
+those converted under their own names and links to the others, and the steps after read the photos
+from there (COLMAP's workspace layout).
 
 With ``masks`` (COLMAP's layout, ``NAME.png`` for photo ``NAME``, object where a channel is above
 0 or, with an alpha channel, where alpha is) no features are extracted outside the objects, so
-nothing is matched on a background. Every photo needs its mask, of its size as a viewer shows it.
+nothing is matched on a background. Every photo needs its mask, of its size as stored.
 
 Photos are the image files at the top of the folder (.jpg, .jpeg, .png, .tif, .tiff, .bmp, .heic, .heif, any case),
 in name order. Cameras: ``camera_mode`` ``auto`` gives all photos one shared camera when they have
@@ -119,7 +120,7 @@ class SfmReport:
     points: int = 0
     mean_reprojection_px: float = float("nan")
     seconds: dict = field(default_factory=dict)
-    upright: list = field(default_factory=list)  # photos with an EXIF rotation, used upright from images/
+    turned: list = field(default_factory=list)   # photos with an EXIF rotation (used as stored)
     converted: list = field(default_factory=list)  # HEIC/HEIF photos, used as JPEGs from images/
     copies: dict = field(default_factory=dict)   # photo -> the photo it is a copy of (left out)
     resumed: dict = field(default_factory=dict)  # what a killed run's database held: photos with features, pairs
@@ -137,28 +138,6 @@ def list_photos(folder) -> list[str]:
     return sorted(p.name for p in folder.iterdir() if p.is_file() and p.suffix.lower() in PHOTO_EXTENSIONS)
 
 
-def _exif_orientation_entry(data: bytes) -> tuple[int, int, str, slice] | None:
-    """``(orientation, offset of its 2-byte value, byte order, the APP1 segment)`` in the start of a
-    JPEG ``data``, None where it has no EXIF orientation."""
-    i = 2
-    while data[:2] == b"\xff\xd8" and i + 4 <= len(data) and data[i] == 0xFF and data[i + 1] not in (0xD9, 0xDA):
-        size = struct.unpack(">H", data[i + 2:i + 4])[0]
-        tiff = data[i + 10:i + 2 + size]
-        if data[i + 1] == 0xE1 and data[i + 4:i + 10] == b"Exif\0\0" and tiff[:2] in (b"II", b"MM"):
-            order = "<" if tiff[:2] == b"II" else ">"
-            try:
-                ifd = struct.unpack(order + "I", tiff[4:8])[0]
-                for k in range(struct.unpack(order + "H", tiff[ifd:ifd + 2])[0]):
-                    tag, _, _, value = struct.unpack(order + "HHIH", tiff[ifd + 2 + 12 * k:ifd + 12 + 12 * k])
-                    if tag == 0x0112:
-                        return value, i + 10 + ifd + 10 + 12 * k, order, slice(i, i + 2 + size)
-            except struct.error:  # an IFD beyond what was read, or cut short
-                return None
-            return None
-        i += 2 + size
-    return None
-
-
 def is_heif(name: str) -> bool:
     return Path(name).suffix.lower() in HEIF_EXTENSIONS
 
@@ -171,59 +150,60 @@ def exif_orientation(path) -> int:
             data = f.read(1 << 16)
     except OSError:
         return 1
-    entry = _exif_orientation_entry(data)
-    return entry[0] if entry and 1 <= entry[0] <= 8 else 1
+    i = 2
+    while data[:2] == b"\xff\xd8" and i + 4 <= len(data) and data[i] == 0xFF and data[i + 1] not in (0xD9, 0xDA):
+        size = struct.unpack(">H", data[i + 2:i + 4])[0]
+        tiff = data[i + 10:i + 2 + size]
+        if data[i + 1] == 0xE1 and data[i + 4:i + 10] == b"Exif\0\0" and tiff[:2] in (b"II", b"MM"):
+            order = "<" if tiff[:2] == b"II" else ">"
+            try:
+                ifd = struct.unpack(order + "I", tiff[4:8])[0]
+                for k in range(struct.unpack(order + "H", tiff[ifd:ifd + 2])[0]):
+                    tag, _, _, value = struct.unpack(order + "HHIH", tiff[ifd + 2 + 12 * k:ifd + 12 + 12 * k])
+                    if tag == 0x0112:
+                        return value if 1 <= value <= 8 else 1
+            except struct.error:  # an IFD beyond what was read, or cut short
+                return 1
+            return 1
+        i += 2 + size
+    return 1
 
 
-def jpeg_upright(path) -> bytes:
-    """The JPEG at ``path`` as a viewer shows it: its pixels turned (or mirrored) as its EXIF
-    orientation says, encoded again (quality 95) with its EXIF kept and the orientation set to 1, so
-    that COLMAP still reads its focal length. COLMAP, OpenCV's unchanged decoding and this toolkit
-    otherwise read pixels as stored, where a phone's portrait photo is a turned view."""
-    import cv2
-
-    path = Path(path)
-    data = path.read_bytes()
-    img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_COLOR) if data else None  # applies EXIF
-    if img is None:
-        raise SceneError(path, "unreadable image (truncated or not an image)")
-    buf = cv2.imencode(".jpg", img, [cv2.IMWRITE_JPEG_QUALITY, 95])[1].tobytes()
-    entry = _exif_orientation_entry(data[:1 << 16])
-    if entry is None:
-        return buf
-    _, at, order, segment = entry
-    exif = bytearray(data[segment])
-    exif[at - segment.start:at - segment.start + 2] = struct.pack(order + "H", 1)
-    head = 4 + struct.unpack(">H", buf[4:6])[0] if buf[2:4] == b"\xff\xe0" else 2  # after JFIF's APP0
-    return buf[:head] + bytes(exif) + buf[head:]
+# PIL's transposes that undo each EXIF orientation's display transform (a turn's inverse; a mirror is its own)
+_TO_STORED = {2: "FLIP_LEFT_RIGHT", 3: "ROTATE_180", 4: "FLIP_TOP_BOTTOM", 5: "TRANSPOSE", 6: "ROTATE_90",
+              7: "TRANSVERSE", 8: "ROTATE_270"}
 
 
 def heif_to_jpeg(path) -> bytes:
-    """A HEIC/HEIF photo as a JPEG (quality 95) as a viewer shows it (pillow-heif applies the
-    container's rotation), its EXIF kept (orientation 1) so that COLMAP reads the focal length."""
+    """A HEIC/HEIF photo as a JPEG (quality 95) with the pixels as stored and its EXIF, orientation
+    included, kept: as a phone's JPEG of the same shot is, so that COLMAP sees one sensor (and one
+    camera) and reads the focal length. pillow-heif turns the pixels upright; this turns them back."""
     import io
 
     import pillow_heif
-    from PIL import Image, ImageOps
+    from PIL import Image
 
     pillow_heif.register_heif_opener()
     try:
         with Image.open(path) as img:
-            shown = ImageOps.exif_transpose(img).convert("RGB")
+            orientation = img.info.get("original_orientation") or 1
+            pixels = img.convert("RGB")
             exif = img.getexif()
     except Exception as exc:  # pillow-heif's and PIL's errors have no common base
         raise SceneError(path, f"unreadable image ({exc})") from None
-    exif[0x0112] = 1
+    if orientation in _TO_STORED:
+        pixels = pixels.transpose(getattr(Image.Transpose, _TO_STORED[orientation]))
+    exif[0x0112] = orientation
     buf = io.BytesIO()
-    shown.save(buf, "JPEG", quality=95, exif=exif.tobytes())
+    pixels.save(buf, "JPEG", quality=95, exif=exif.tobytes())
     return buf.getvalue()
 
 
-def _readable_folder(photos_dir: Path, names: list, turned: list, out: Path, progress: bool) -> Path:
-    """``out`` holding every photo of ``names`` as COLMAP and OpenCV read it: the ``turned`` ones
-    upright (:func:`jpeg_upright`), HEIC/HEIF ones as JPEGs under their own names
-    (:func:`heif_to_jpeg`), the others linked (copied where the file system cannot link). A photo
-    that does not decode is left out, so the import lists it among the unreadable ones."""
+def _readable_folder(photos_dir: Path, names: list, out: Path, progress: bool) -> Path:
+    """``out`` holding every photo of ``names`` as COLMAP reads it: HEIC/HEIF ones as JPEGs under
+    their own names (:func:`heif_to_jpeg`), the others linked (hard links, else symbolic ones: never
+    a copy of the set). A photo that does not convert is left out, so the import lists it among the
+    unreadable ones."""
     from concurrent.futures import ThreadPoolExecutor
 
     from tqdm import tqdm
@@ -231,32 +211,28 @@ def _readable_folder(photos_dir: Path, names: list, turned: list, out: Path, pro
     from .formats import write_bytes_atomic
 
     out.mkdir(parents=True)
-    turned = set(turned)
 
     def place(name):
         src, dst = photos_dir / name, out / name
-        if name in turned or is_heif(name):
-            try:
-                write_bytes_atomic(dst, heif_to_jpeg(src) if is_heif(name) else jpeg_upright(src))
-            except (SceneError, OSError):
-                pass
-            return
         try:
-            os.link(src, dst)
-        except OSError:
+            if is_heif(name):
+                write_bytes_atomic(dst, heif_to_jpeg(src))
+                return
             try:
-                shutil.copy2(src, dst)
-            except OSError:  # unreadable: the import names it
-                pass
+                os.link(src, dst)
+            except OSError:  # another file system
+                dst.symlink_to(src.resolve())
+        except (SceneError, OSError):  # unreadable: the import names it
+            pass
 
-    with ThreadPoolExecutor(max_workers=min(4, os.cpu_count() or 1)) as pool:  # coding releases the GIL
+    with ThreadPoolExecutor(max_workers=min(4, os.cpu_count() or 1)) as pool:  # decoding releases the GIL
         list(tqdm(pool.map(place, names), total=len(names), desc="convert", unit="photo", disable=not progress))
     return out
 
 
 def identical_photos(photos_dir, names: list) -> dict:
     """``{photo: the first photo in name order it is a byte-for-byte copy of}`` among ``names`` in
-    ``photos_dir``; only photos of one file size are read."""
+    ``photos_dir``; only photos of one file size and one first 64 KiB are read whole."""
     from .manifest import sha256
 
     by_size = {}
@@ -265,8 +241,19 @@ def identical_photos(photos_dir, names: list) -> dict:
             by_size.setdefault(os.path.getsize(Path(photos_dir) / name), []).append(name)
         except OSError:  # unreadable: the import names it
             pass
+
+    def heads(group):  # photos of one size (every BMP of a set) whose first 64 KiB agree
+        out = {}
+        for name in group:
+            try:
+                with open(Path(photos_dir) / name, "rb") as f:
+                    out.setdefault(f.read(1 << 16), []).append(name)
+            except OSError:
+                pass
+        return out.values()
+
     copies = {}
-    for group in (g for g in by_size.values() if len(g) > 1):
+    for group in (g for same in by_size.values() if len(same) > 1 for g in heads(same) if len(g) > 1):
         first = {}
         for name in group:
             try:
@@ -350,7 +337,12 @@ def run_sfm(photos_dir, workspace, opts: SfmOptions | None = None, progress: boo
                                                 "overlapping photos (10 or more work best)")
     pycolmap = require_pycolmap("Structure from motion")
     report = SfmReport(workspace=ws, photos=names, matcher=opts.matcher_for(len(names)))
-    report.upright = [n for n in names if exif_orientation(photos_dir / n) != 1]
+    orientation = {n: exif_orientation(photos_dir / n) for n in names}
+    report.turned = [n for n in names if orientation[n] != 1]
+    if len(set(orientation.values())) > 1:  # as a phone stores them: the sensor's pixels, one camera for all
+        warn(f"note: {len(report.turned)} photo(s) carry an EXIF rotation ({', '.join(report.turned[:3])}"
+             f"{' ...' if len(report.turned) > 3 else ''}): used as stored, as COLMAP reads them, so they share "
+             "the others' camera (the network then sees them turned against the others)")
     report.converted = [n for n in names if is_heif(n)]
     if report.converted and importlib.util.find_spec("pillow_heif") is None:
         raise DependencyError(f"{photos_dir / report.converted[0]}: {len(report.converted)} HEIC/HEIF photo(s) here; "
@@ -364,15 +356,10 @@ def run_sfm(photos_dir, workspace, opts: SfmOptions | None = None, progress: boo
     check_replaceable(ws, MARKER)  # before the work folder goes beside it
     with quiet(pycolmap), work_folder(ws) as work, atomic_dir(ws, MARKER) as tmp:
         images = photos_dir
-        if report.upright:
-            warn(f"note: {len(report.upright)} photo(s) carry an EXIF rotation ({', '.join(report.upright[:3])}"
-                 f"{' ...' if len(report.upright) > 3 else ''}): they are used upright, as a viewer shows them "
-                 f"({ws / 'images'} holds the photos: upright copies of those, links to the others)")
         if report.converted:
             warn(f"note: {len(report.converted)} HEIC/HEIF photo(s), which COLMAP cannot read, are used as JPEGs "
                  f"({ws / 'images'} holds the photos: JPEGs of those under their own names, links to the others)")
-        if report.upright or report.converted:
-            images = _readable_folder(photos_dir, names, report.upright, tmp / "images", progress)
+            images = _readable_folder(photos_dir, names, tmp / "images", progress)
         _run(pycolmap, photos_dir, images, names, tmp, work, opts, report, progress, warn)
         os.replace(work / "database.db", tmp / "database.db")
     return report
@@ -459,6 +446,31 @@ def _extraction_masks(pycolmap, db: Path, masks: Path, out: Path) -> Path:
     return out
 
 
+def work_key(photos_dir: Path, names: list, opts: SfmOptions) -> dict:
+    """What a database of features and matches depends on: a killed run's is taken up only where
+    all of it is the same (the photos' and masks' names, sizes and times, every option but threads)."""
+    def files(folder, names):
+        return [[n, st.st_size, st.st_mtime_ns] for n in names for st in [(Path(folder) / n).stat()]]
+
+    masks = None
+    if opts.masks is not None:
+        masks = files(opts.masks, sorted(p.name for p in Path(opts.masks).iterdir() if p.is_file()))
+    return {"photos": str(photos_dir), "options": {k: v for k, v in asdict(opts).items() if k != "threads"},
+            "masks_dir": opts.masks and str(Path(opts.masks).resolve()), "masks": masks, "files": files(photos_dir, names)}
+
+
+def _taken_up(pycolmap, db: Path, names: list):
+    """The cameras of a killed run's database ``db`` where it opens and holds exactly ``names``,
+    else None (damaged, as a crash with COLMAP's unsynced writes can leave it: started afresh)."""
+    try:
+        with pycolmap.Database.open(db) as d:
+            if sorted(im.name for im in d.read_all_images()) != sorted(names):
+                return None
+            return d.read_all_cameras()
+    except Exception:  # pycolmap raises RuntimeError for a file that is not a database
+        return None
+
+
 def _decodable(photos_dir: Path, names: list, progress: bool) -> list:
     """The ``names`` whose photos decode whole (:func:`~supermvs_deploy.scene.read_image_u8`)."""
     from concurrent.futures import ThreadPoolExecutor
@@ -481,8 +493,8 @@ def _decodable(photos_dir: Path, names: list, progress: bool) -> list:
 
 def _run(pycolmap, photos_dir: Path, images: Path, names: list, tmp: Path, work: Path, opts: SfmOptions,
          report: SfmReport, progress, warn):
-    """Structure from motion of ``names`` read from ``images`` (``photos_dir``, or the upright copies
-    of :func:`_readable_folder`) into ``tmp``, the database in ``work`` (:func:`work_folder`);
+    """Structure from motion of ``names`` read from ``images`` (``photos_dir``, or
+    :func:`_readable_folder`'s) into ``tmp``, the database in ``work`` (:func:`work_folder`);
     messages name ``photos_dir``."""
     from tqdm import tqdm
 
@@ -509,17 +521,21 @@ def _run(pycolmap, photos_dir: Path, images: Path, names: list, tmp: Path, work:
         with pycolmap.Database.open(db) as d:
             return d.read_all_cameras()
 
-    # what the database holds depends on: a killed run's is taken up only where all of it is the same
-    key = {"photos": str(photos_dir), "options": {k: v for k, v in asdict(opts).items() if k != "threads"},
-           "files": [[name, st.st_size, st.st_mtime_ns] for name in names_in for st in [(photos_dir / name).stat()]]}
+    key = work_key(photos_dir, names_in, opts)
     try:
         state = read_json_object(work / "work.json")
     except SceneError:
         state = {}
-    if state.get("key") == key and db.is_file():
+    cams = None
+    if state.get("key") == key:
+        cams = _taken_up(pycolmap, db, names_in)
+        if cams is None:
+            warn(f"note: {db}: a killed run's database, damaged: starting afresh")
+    elif state:
+        warn(f"note: {work} holds a killed run's features of other photos or options: starting afresh")
+    if cams is not None:
+        report.camera_mode = state.get("camera_mode", opts.camera_mode)
         with pycolmap.Database.open(db) as d:
-            cams = d.read_all_cameras()
-            report.camera_mode = state.get("camera_mode", opts.camera_mode)
             report.resumed = {"photos with features": sum(d.exists_keypoints(im.image_id) for im in d.read_all_images()),
                               "pairs matched": d.num_verified_image_pairs()}
         warn(f"note: taking up a killed run's features ({report.resumed['photos with features']} photos) and "
@@ -601,7 +617,7 @@ def _run(pycolmap, photos_dir: Path, images: Path, names: list, tmp: Path, work:
         warn(f"warning: {len(unmatched)} of {n} photos are not in the model: "
              f"{', '.join(unmatched[:20])}{' ...' if len(unmatched) > 20 else ''}; {advice(report.matcher)}")
     record = {"photos": str(photos_dir), "options": asdict(opts), "matcher": report.matcher,
-              "camera_mode": report.camera_mode, "upright": report.upright, "converted": report.converted,
+              "camera_mode": report.camera_mode, "turned": report.turned, "converted": report.converted,
               "copies": report.copies,
               "resumed": report.resumed,
               "models": len(models), "registered": report.registered, "unregistered": report.unregistered,

@@ -524,11 +524,12 @@ def test_masks_without_an_object_pixel_are_named(synth_scene, tmp_path):
 
 
 def test_options_that_would_do_nothing_are_refused(exported, synth_scene, tmp_path):
-    """--engine with --backend torch, --sampler with an export folder (or the bundled model, or
-    torch): one line before any work, as the cluster options without --cluster."""
+    """--engine other than auto with --backend torch, --sampler gather with an export folder (or the
+    bundled model, or torch): one line before any work, as the cluster options without --cluster
+    (their defaults given explicitly, as scripts do, pass)."""
     for args, fault in ((("--backend", "torch", "--engine", "openvino"), "--engine: only with --backend onnx"),
-                        (("--model", exported, "--sampler", "gather"), "--sampler: only where a .pt --model"),
-                        (("--sampler", "native"), "--sampler: only where a .pt --model"),
+                        (("--model", exported, "--sampler", "gather"), "--sampler gather: only where a .pt --model"),
+                        (("--sampler", "gather"), "--sampler gather: only where a .pt --model"),
                         (("--group-size", "2"), "--group-size: only with --cluster")):
         proc = _cli("infer", "--scene", synth_scene, "--out", tmp_path / "run", *args)
         assert proc.returncode == 2 and fault in proc.stderr and "Traceback" not in proc.stderr, (args, proc.stderr)

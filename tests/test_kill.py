@@ -93,8 +93,12 @@ def test_sfm_killed_in_matching_keeps_its_features_for_the_next_run(photos, sfm_
     ws, pairs = tmp_path / "ws", tmp_path / ".ws.sfm-work" / "pairs.txt"
     proc = _start("sfm", photos, "--out", ws)
     seen = []  # the pair lists, in turn: the second change means a whole chunk was matched (a read may catch
-    while len(seen) < 3:  # a list half written, which then changes once more)
+    deadline = time.monotonic() + 120  # a list half written, which then changes once more)
+    while len(seen) < 3:
         assert proc.poll() is None, f"sfm ended before matching could be interrupted: {proc.stderr.read().decode()}"
+        if time.monotonic() > deadline:
+            os.killpg(proc.pid, signal.SIGKILL)
+            pytest.fail(f"sfm made no progress in matching within 120 s (pair lists seen: {len(seen)})")
         text = pairs.read_text() if pairs.is_file() else ""
         if text and text != (seen or [None])[-1]:
             seen.append(text)

@@ -8,7 +8,7 @@ from supermvs_deploy.colmap_formats import read_model
 from supermvs_deploy.errors import OptionsError, SceneError
 from supermvs_deploy.scene import read_scene, write_image
 from supermvs_deploy.sfm import (SfmOptions, advice, align_similarity, camera_center_agreement, exif_orientation,
-                                 heif_to_jpeg, jpeg_upright, run_sfm)
+                                 heif_to_jpeg, run_sfm, work_key)
 
 
 def test_similarity_alignment_recovers_a_known_transform():
@@ -158,26 +158,6 @@ SHOWN = {2: lambda s: s[:, ::-1], 3: lambda s: s[::-1, ::-1], 4: lambda s: s[::-
          8: lambda s: np.rot90(s, 1)}
 
 
-def test_a_turned_photo_is_made_upright_with_its_exif_kept(tmp_path):
-    import cv2
-
-    yy, xx = np.mgrid[0:48, 0:64]
-    stored = np.stack([xx * 4, yy * 5, (xx // 16 + yy // 12) % 2 * 200], -1).astype(np.uint8)  # no symmetry
-    jpeg = cv2.imencode(".jpg", stored, [cv2.IMWRITE_JPEG_QUALITY, 100])[1].tobytes()
-    as_stored = cv2.imdecode(np.frombuffer(jpeg, np.uint8), cv2.IMREAD_UNCHANGED).astype(float)
-    for value, order in ((2, "II"), (3, "MM"), (4, "II"), (5, "MM"), (6, "II"), (7, "II"), (8, "MM")):
-        (tmp_path / "p.jpg").write_bytes(_with_orientation(jpeg, value, order))
-        (tmp_path / "up.jpg").write_bytes(jpeg_upright(tmp_path / "p.jpg"))
-        up = cv2.imdecode(np.fromfile(tmp_path / "up.jpg", np.uint8), cv2.IMREAD_UNCHANGED).astype(float)
-        assert up.shape == SHOWN[value](as_stored).shape and np.abs(up - SHOWN[value](as_stored)).mean() < 8, value  # a wrong turn: ~100
-        assert exif_orientation(tmp_path / "up.jpg") == 1
-        exif_kept = _with_orientation(jpeg, 1, order)[2:]
-        assert exif_kept[:exif_kept.index(b"\xff", 4)] in (tmp_path / "up.jpg").read_bytes()  # the segment, set to 1
-    (tmp_path / "cut.jpg").write_bytes(_with_orientation(jpeg, 6, "II")[:40])
-    with pytest.raises(SceneError, match="cut.jpg: unreadable image"):
-        jpeg_upright(tmp_path / "cut.jpg")
-
-
 def _heic(path, rgb: np.ndarray, orientation: int = 1):
     """``rgb`` (H, W, 3) saved as HEIC by pillow-heif, with an EXIF orientation and a camera make."""
     pytest.importorskip("pillow_heif").register_heif_opener()
@@ -188,28 +168,34 @@ def _heic(path, rgb: np.ndarray, orientation: int = 1):
     Image.fromarray(rgb).save(path, quality=95, exif=exif.tobytes())
 
 
-def test_a_heic_photo_is_read_as_a_viewer_shows_it_with_its_exif(tmp_path):
+def test_a_heic_photo_becomes_a_jpeg_of_its_stored_pixels_with_its_exif(tmp_path):
+    """As a phone's JPEG of the shot would be: the sensor's pixels and the orientation tag, which
+    OpenCV's default reading (an independent reader) applies to show it as a viewer does."""
     import cv2
     from PIL import Image
 
     yy, xx = np.mgrid[0:48, 0:64]
-    rgb = np.stack([xx * 4, yy * 5, (xx // 16 + yy // 12) % 2 * 200], -1).astype(np.uint8)
-    for orientation, shown in ((1, rgb), (6, np.rot90(rgb, -1))):
+    rgb = np.stack([xx * 4, yy * 5, (xx // 16 + yy // 12) % 2 * 200], -1).astype(np.uint8)  # no symmetry
+    for orientation in (1, 3, 6, 8):
         _heic(tmp_path / "p.HEIC", rgb, orientation)
         (tmp_path / "p.jpg").write_bytes(heif_to_jpeg(tmp_path / "p.HEIC"))
-        got = cv2.cvtColor(cv2.imread(str(tmp_path / "p.jpg")), cv2.COLOR_BGR2RGB).astype(float)
-        assert got.shape == shown.shape and np.abs(got - shown).mean() < 8, orientation
+        stored = cv2.imread(str(tmp_path / "p.jpg"), cv2.IMREAD_UNCHANGED)[..., ::-1].astype(float)
+        shown = cv2.imread(str(tmp_path / "p.jpg"))[..., ::-1].astype(float)
+        assert stored.shape == rgb.shape and np.abs(stored - rgb).mean() < 8, orientation  # a wrong turn: ~100
+        assert np.abs(shown - SHOWN.get(orientation, lambda x: x)(rgb)).mean() < 8, orientation
+        assert exif_orientation(tmp_path / "p.jpg") == orientation
         with Image.open(tmp_path / "p.jpg") as img:
-            assert img.getexif()[0x010F] == "ACME" and img.getexif()[0x0112] == 1
+            assert img.getexif()[0x010F] == "ACME"
     (tmp_path / "bad.heic").write_bytes(b"\0\0\0\x18ftypheic" + b"\0" * 40)
     with pytest.raises(SceneError, match="bad.heic: unreadable image"):
         heif_to_jpeg(tmp_path / "bad.heic")
 
 
-def test_turned_and_heic_photos_are_used_as_a_viewer_shows_them(photos, photo_scene, tmp_path):
-    """Three of the ten photos stored turned, as a phone stores portraits, two as HEIC: all register
-    on one camera with the others, the workspace's images/ holds them upright, as JPEGs under their
-    own names, links to the rest, and the import reads the photos from there."""
+def test_turned_and_heic_photos_share_the_others_camera(photos, photo_scene, tmp_path):
+    """Ten photos of one camera as a phone stores them: the sensor's pixels, three tagged with an
+    EXIF rotation (portraits), two of them HEIC. All register on one camera; the workspace's
+    images/ holds JPEGs of the HEIC ones under their own names and links the rest; the import
+    reads the photos from there."""
     import os
     import shutil
 
@@ -221,32 +207,31 @@ def test_turned_and_heic_photos_are_used_as_a_viewer_shows_them(photos, photo_sc
     folder = tmp_path / "photos"
     folder.mkdir()
     names = sorted(p.name for p in photos.iterdir() if p.name != "zz_noise.png")
-    turned = {names[1]: 6, names[4]: 8, names[7]: 3}
+    turned = {names[1]: 6, names[4]: 8, names[7]: 3, names[2]: 6}
     heic = {names[2]: names[2].replace(".png", ".HEIC"), names[8]: names[8].replace(".png", ".heif")}
-    for name in heic:
-        _heic(folder / heic[name], cv2.imread(str(photos / name))[..., ::-1].copy())
     for name in names:
+        rgb = cv2.imread(str(photos / name))[..., ::-1].copy()
         if name in heic:
-            continue
-        if name not in turned:
+            _heic(folder / heic[name], rgb, turned.get(name, 1))
+        elif name in turned:
+            jpeg = cv2.imencode(".jpg", rgb[..., ::-1], [cv2.IMWRITE_JPEG_QUALITY, 95])[1].tobytes()
+            (folder / name).write_bytes(_with_orientation(jpeg, turned[name], "II"))
+        else:
             shutil.copy(photos / name, folder / name)
-            continue
-        shown = cv2.imread(str(photos / name))
-        stored = {6: np.rot90(shown, 1), 8: np.rot90(shown, -1), 3: shown[::-1, ::-1]}[turned[name]]
-        jpeg = cv2.imencode(".jpg", np.ascontiguousarray(stored), [cv2.IMWRITE_JPEG_QUALITY, 95])[1].tobytes()
-        (folder / name).write_bytes(_with_orientation(jpeg, turned[name], "II"))
     notes = []
     report = run_sfm(folder, tmp_path / "ws", progress=False, warn=notes.append)
+    portrait_heic = heic[names[2]]
     names = sorted(heic.get(n, n) for n in names)
-    assert sorted(report.registered) == names and report.upright == sorted(turned) and report.camera_mode == "single"
-    assert report.converted == sorted(heic.values())
+    assert sorted(report.registered) == names and report.camera_mode == "single"
+    assert report.turned == sorted(n for n in turned if n not in heic) and report.converted == sorted(heic.values())
     assert len(notes) == 2 and "3 photo(s) carry an EXIF rotation" in notes[0] and "2 HEIC/HEIF" in notes[1], notes
     images = tmp_path / "ws" / "images"
     for name in names:
-        if name in turned or name in heic.values():
+        if name in heic.values():
             assert cv2.imread(str(images / name), cv2.IMREAD_UNCHANGED).shape == (240, 320, 3)
         else:
             assert os.path.samefile(images / name, folder / name)
+    assert exif_orientation(images / portrait_heic) == 6
     assert locate_model(tmp_path / "ws") == (tmp_path / "ws" / "sparse" / "0", images)
     truth = {heic.get(v.image_path.name, v.image_path.name): v.camera.center
              for v in read_scene(photo_scene).views.values()}
@@ -254,7 +239,7 @@ def test_turned_and_heic_photos_are_used_as_a_viewer_shows_them(photos, photo_sc
     est = np.array([-im.extrinsic[:3, :3].T @ im.tvec for im in model.images.values()])
     assert camera_center_agreement(est, np.array([truth[im.name] for im in model.images.values()]))["max_share"] < 0.01
     record = json.loads((tmp_path / "ws" / "sfm.json").read_text())
-    assert record["upright"] == sorted(turned) and record["converted"] == sorted(heic.values())
+    assert record["turned"] == report.turned and record["converted"] == sorted(heic.values())
 
 
 def test_an_interrupted_sfm_is_taken_up_where_it_stopped(photos, sfm_workspace, tmp_path, monkeypatch):
@@ -293,8 +278,35 @@ def test_an_interrupted_sfm_is_taken_up_where_it_stopped(photos, sfm_workspace, 
     with pytest.raises(KeyboardInterrupt):
         run_sfm(photos, tmp_path / "ws2", progress=False, warn=lambda m: None)
     monkeypatch.setattr(sfm, "_match", real)
-    report = run_sfm(photos, tmp_path / "ws2", SfmOptions(max_features=2048), progress=False, warn=lambda m: None)
-    assert report.resumed == {} and not (tmp_path / ".ws2.sfm-work").exists()
+    db = tmp_path / ".ws2.sfm-work" / "database.db"
+    db.write_bytes(db.read_bytes()[:4096])  # a crash with COLMAP's unsynced writes can leave this
+    notes = []
+    report = run_sfm(photos, tmp_path / "ws2", progress=False, warn=notes.append)
+    assert report.resumed == {} and not db.parent.exists() and report.registered == sfm_workspace[1].registered
+    assert f"note: {db}: a killed run's database, damaged: starting afresh" in notes
+
+
+def test_a_killed_runs_database_is_taken_up_only_for_the_same_photos_masks_and_options(photos, tmp_path):
+    import os
+    import shutil
+
+    from helpers import write_masks
+
+    folder = tmp_path / "photos"
+    shutil.copytree(photos, folder)
+    names = sorted(p.name for p in folder.iterdir())
+    masks = write_masks(tmp_path / "masks", {n: np.ones((240, 320), bool) for n in names})
+    opts = SfmOptions(masks=str(masks))
+    key = work_key(folder, names, opts)
+    assert work_key(folder, names, SfmOptions(masks=str(masks), threads=1)) == key  # threads change nothing
+    assert work_key(folder, names, SfmOptions(masks=str(masks), max_features=2048)) != key
+    assert work_key(folder, names[1:], opts) != key
+    for changed in (folder / names[0], masks / f"{names[0]}.png"):
+        st = changed.stat()
+        os.utime(changed, ns=(st.st_atime_ns, st.st_mtime_ns + 1))  # a photo or mask drawn again
+        assert work_key(folder, names, opts) != key
+        os.utime(changed, ns=(st.st_atime_ns, st.st_mtime_ns))
+        assert work_key(folder, names, opts) == key
 
 
 def test_heic_photos_without_pillow_heif_are_one_line_naming_the_extra(tmp_path, monkeypatch):
