@@ -215,10 +215,14 @@ def _undistort(model_dir: Path, images_dir: Path, n: int, work: Path, progress: 
 
     rec = pycolmap.Reconstruction(str(model_dir))
     renamed = {}  # the name the undistorter sees -> the image's own
+    taken = {image.name for image in rec.images.values()}
     for image in rec.images.values():
         if Path(image.name).suffix.lower() not in UNDISTORT_WRITES:
-            renamed[image.name + ".png"] = image.name
-            image.name = image.name + ".png"
+            seen_as = next(c for k in range(len(taken) + 1)
+                           for c in [f"{image.name}{f'.{k}' if k else ''}.png"] if c not in taken)
+            taken.add(seen_as)
+            renamed[seen_as] = image.name
+            image.name = seen_as
     if renamed:
         (work / "model").mkdir()
         rec.write(str(work / "model"))

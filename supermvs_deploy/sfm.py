@@ -195,7 +195,15 @@ def heif_to_jpeg(path) -> bytes:
         pixels = pixels.transpose(getattr(Image.Transpose, _TO_STORED[orientation]))
     exif[0x0112] = orientation
     buf = io.BytesIO()
-    pixels.save(buf, "JPEG", quality=95, exif=exif.tobytes())
+    try:
+        pixels.save(buf, "JPEG", quality=95, exif=exif.tobytes())
+    except ValueError:  # EXIF over a JPEG segment's 64 KiB (a HEIC has no such limit): without the maker note
+        exif.get_ifd(0x8769).pop(0x927C, None)
+        buf = io.BytesIO()
+        try:
+            pixels.save(buf, "JPEG", quality=95, exif=exif.tobytes())
+        except ValueError as exc:
+            raise SceneError(path, f"its EXIF does not fit a JPEG ({exc})") from None
     return buf.getvalue()
 
 
@@ -337,12 +345,6 @@ def run_sfm(photos_dir, workspace, opts: SfmOptions | None = None, progress: boo
                                                 "overlapping photos (10 or more work best)")
     pycolmap = require_pycolmap("Structure from motion")
     report = SfmReport(workspace=ws, photos=names, matcher=opts.matcher_for(len(names)))
-    orientation = {n: exif_orientation(photos_dir / n) for n in names}
-    report.turned = [n for n in names if orientation[n] != 1]
-    if len(set(orientation.values())) > 1:  # as a phone stores them: the sensor's pixels, one camera for all
-        warn(f"note: {len(report.turned)} photo(s) carry an EXIF rotation ({', '.join(report.turned[:3])}"
-             f"{' ...' if len(report.turned) > 3 else ''}): used as stored, as COLMAP reads them, so they share "
-             "the others' camera (the network then sees them turned against the others)")
     report.converted = [n for n in names if is_heif(n)]
     if report.converted and importlib.util.find_spec("pillow_heif") is None:
         raise DependencyError(f"{photos_dir / report.converted[0]}: {len(report.converted)} HEIC/HEIF photo(s) here; "
@@ -360,6 +362,12 @@ def run_sfm(photos_dir, workspace, opts: SfmOptions | None = None, progress: boo
             warn(f"note: {len(report.converted)} HEIC/HEIF photo(s), which COLMAP cannot read, are used as JPEGs "
                  f"({ws / 'images'} holds the photos: JPEGs of those under their own names, links to the others)")
             images = _readable_folder(photos_dir, names, tmp / "images", progress)
+        orientation = {n: exif_orientation(images / n) for n in names}  # a HEIC's from its JPEG
+        report.turned = [n for n in names if orientation[n] != 1]
+        if len(set(orientation.values())) > 1:  # as a phone stores them: the sensor's pixels, one camera for all
+            warn(f"note: {len(report.turned)} photo(s) carry an EXIF rotation ({', '.join(report.turned[:3])}"
+                 f"{' ...' if len(report.turned) > 3 else ''}): used as stored, as COLMAP reads them, so they share "
+                 "the others' camera (the network then sees them turned against the others)")
         _run(pycolmap, photos_dir, images, names, tmp, work, opts, report, progress, warn)
         os.replace(work / "database.db", tmp / "database.db")
     return report
@@ -460,14 +468,22 @@ def work_key(photos_dir: Path, names: list, opts: SfmOptions) -> dict:
 
 
 def _taken_up(pycolmap, db: Path, names: list):
-    """The cameras of a killed run's database ``db`` where it opens and holds exactly ``names``,
-    else None (damaged, as a crash with COLMAP's unsynced writes can leave it: started afresh)."""
+    """``(cameras, what it holds)`` of a killed run's database ``db`` where it passes SQLite's own
+    check and holds exactly ``names``, else None (damaged, as a crash with COLMAP's unsynced writes
+    can leave it: started afresh)."""
+    import sqlite3
+
     try:
-        with pycolmap.Database.open(db) as d:
-            if sorted(im.name for im in d.read_all_images()) != sorted(names):
+        with contextlib.closing(sqlite3.connect(f"file:{db}?mode=ro", uri=True)) as con:
+            if con.execute("PRAGMA quick_check").fetchone() != ("ok",):
                 return None
-            return d.read_all_cameras()
-    except Exception:  # pycolmap raises RuntimeError for a file that is not a database
+        with pycolmap.Database.open(db) as d:
+            images = d.read_all_images()
+            if sorted(im.name for im in images) != sorted(names):
+                return None
+            return d.read_all_cameras(), {"photos with features": sum(d.exists_keypoints(im.image_id) for im in images),
+                                          "pairs matched": d.num_verified_image_pairs()}
+    except Exception:  # sqlite3's DatabaseError, pycolmap's RuntimeError for a file that is not a database
         return None
 
 
@@ -526,18 +542,15 @@ def _run(pycolmap, photos_dir: Path, images: Path, names: list, tmp: Path, work:
         state = read_json_object(work / "work.json")
     except SceneError:
         state = {}
-    cams = None
+    taken = None
     if state.get("key") == key:
-        cams = _taken_up(pycolmap, db, names_in)
-        if cams is None:
+        taken = _taken_up(pycolmap, db, names_in) if state.get("camera_mode") in ("single", "per-image") else None
+        if taken is None:
             warn(f"note: {db}: a killed run's database, damaged: starting afresh")
     elif state:
         warn(f"note: {work} holds a killed run's features of other photos or options: starting afresh")
-    if cams is not None:
-        report.camera_mode = state.get("camera_mode", opts.camera_mode)
-        with pycolmap.Database.open(db) as d:
-            report.resumed = {"photos with features": sum(d.exists_keypoints(im.image_id) for im in d.read_all_images()),
-                              "pairs matched": d.num_verified_image_pairs()}
+    if taken is not None:
+        (cams, report.resumed), report.camera_mode = taken, state["camera_mode"]
         warn(f"note: taking up a killed run's features ({report.resumed['photos with features']} photos) and "
              f"matches ({report.resumed['pairs matched']} pairs) from {work}")
     else:

@@ -75,18 +75,26 @@ def test_images_the_undistorter_cannot_write_go_through_it_under_their_names(tmp
     _, ws = _workspace(tmp_path / "a", synth_scene, model="SIMPLE_RADIAL", extra=[0.05])
     plain = import_colmap(ws / "sparse" / "0", ws / "images", tmp_path / "plain", progress=False)
     rec = pycolmap.Reconstruction(str(ws / "sparse" / "0"))
-    for image in list(rec.images.values())[:2]:
-        (ws / "images" / image.name).rename(ws / "images" / f"{image.name}.HEIC")  # content: still a PNG
-        image.name = f"{image.name}.HEIC"
+    first, second, third = list(rec.images.values())[:3]
+    # content still PNG; the third's name is what a first try named the renamed first one for the undistorter
+    renamed = {}
+    for image, name in ((first, f"{first.name}.HEIC"), (second, f"{second.name}.heif"), (third, f"{first.name}.HEIC.png")):
+        (ws / "images" / image.name).rename(ws / "images" / name)
+        renamed[image.name], image.name = name, name
     rec.write(str(ws / "sparse" / "0"))
     odd = import_colmap(ws / "sparse" / "0", ws / "images", tmp_path / "odd", progress=False)
     assert odd.undistorted and odd.views == plain.views
-    names = {k: v["name"] for k, v in json.loads((tmp_path / "odd" / "import.json").read_text())["views"].items()}
-    assert sum(n.endswith(".HEIC") for n in names.values()) == 2
-    for f in sorted((tmp_path / "plain" / "cams").iterdir()):
-        assert (tmp_path / "odd" / "cams" / f.name).read_bytes() == f.read_bytes(), f
-    for f in sorted((tmp_path / "plain" / "images").iterdir()):
-        np.testing.assert_array_equal(read_image(tmp_path / "odd" / "images" / f.name), read_image(f))
+    def views(run):
+        return {v["name"]: k for k, v in json.loads((tmp_path / run / "import.json").read_text())["views"].items()}
+
+    odd_views = views("odd")
+    assert sum(n.endswith((".HEIC", ".heif")) for n in odd_views) == 2
+    for name, vid in views("plain").items():  # each view as the plain import's, under its new name
+        other = odd_views[renamed.get(name, name)]
+        assert ((tmp_path / "odd" / "cams" / f"{other}_cam.txt").read_text()
+                == (tmp_path / "plain" / "cams" / f"{vid}_cam.txt").read_text()), name
+        np.testing.assert_array_equal(read_image(tmp_path / "odd" / "images" / f"{other}.png"),
+                                      read_image(tmp_path / "plain" / "images" / f"{vid}.png"))
     assert not list(tmp_path.glob(".odd.*"))
 
 

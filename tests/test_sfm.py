@@ -186,6 +186,12 @@ def test_a_heic_photo_becomes_a_jpeg_of_its_stored_pixels_with_its_exif(tmp_path
         assert exif_orientation(tmp_path / "p.jpg") == orientation
         with Image.open(tmp_path / "p.jpg") as img:
             assert img.getexif()[0x010F] == "ACME"
+    exif = Image.Exif()
+    exif[0x0112] = 6
+    exif.get_ifd(0x8769)[0x927C] = b"A" * 70000  # a maker note beyond a JPEG segment's 64 KiB
+    Image.fromarray(rgb).save(tmp_path / "big.heic", exif=exif.tobytes())
+    (tmp_path / "big.jpg").write_bytes(heif_to_jpeg(tmp_path / "big.heic"))
+    assert exif_orientation(tmp_path / "big.jpg") == 6
     (tmp_path / "bad.heic").write_bytes(b"\0\0\0\x18ftypheic" + b"\0" * 40)
     with pytest.raises(SceneError, match="bad.heic: unreadable image"):
         heif_to_jpeg(tmp_path / "bad.heic")
@@ -223,8 +229,8 @@ def test_turned_and_heic_photos_share_the_others_camera(photos, photo_scene, tmp
     portrait_heic = heic[names[2]]
     names = sorted(heic.get(n, n) for n in names)
     assert sorted(report.registered) == names and report.camera_mode == "single"
-    assert report.turned == sorted(n for n in turned if n not in heic) and report.converted == sorted(heic.values())
-    assert len(notes) == 2 and "3 photo(s) carry an EXIF rotation" in notes[0] and "2 HEIC/HEIF" in notes[1], notes
+    assert report.turned == sorted(heic.get(n, n) for n in turned) and report.converted == sorted(heic.values())
+    assert len(notes) == 2 and "2 HEIC/HEIF" in notes[0] and "4 photo(s) carry an EXIF rotation" in notes[1], notes
     images = tmp_path / "ws" / "images"
     for name in names:
         if name in heic.values():
