@@ -652,7 +652,10 @@ def report_cmd(run_dir, out, scene_dir, cloud, eval_json, max_points):
 @click.option("--size", default="512x640", show_default=True, help="Scene size HxW (multiples of 64).")
 @click.option("--views", default=5, show_default=True, help=VIEWS_HELP)
 @click.option("--seed", default=0, type=click.IntRange(min=0), show_default=True, help="Which held-out scene.")
-def demo_cmd(out, model, size, views, seed):
+@click.option("--gt-spacing", default=0.3, show_default=True,
+              help="Spacing of the ground-truth cloud's samples, in millimetres: coarser makes a quicker demo "
+                   "(at --size 192x256, 2 takes 12 s instead of 30) and its accuracy and completeness coarser.")
+def demo_cmd(out, model, size, views, seed, gt_spacing):
     """Reconstruct a held-out synthetic scene end to end and print how well it went."""
     from supermvs_deploy.demo import format_summary, run_demo
     from supermvs_deploy.prepare import check_network_size
@@ -669,7 +672,8 @@ def demo_cmd(out, model, size, views, seed):
             click.echo(f"note: {exc}", err=True)
     if model is not None:
         engine, info = open_backend(model, log=lambda m: click.echo(m, err=True))
-    summary = run_demo(out, engine, info, size=(h, w), views=views, seed=seed, log=lambda m: click.echo(m, err=True))
+    summary = run_demo(out, engine, info, size=(h, w), views=views, seed=seed, gt_spacing=gt_spacing,
+                       log=lambda m: click.echo(m, err=True))
     click.echo(format_summary(summary))
 
 

@@ -61,7 +61,8 @@ def test_demo_and_infer_run_without_torch(runtime_env):
     # the demo runs synth, infer, fuse and eval; a real scene without torch: test_infer's
     # test_real_scene_without_torch
     bin_dir, env, tmp = runtime_env
-    proc = run(bin_dir, env, "supermvs", "demo", "--out", tmp / "demo", "--size", "192x256", cwd=tmp)
+    proc = run(bin_dir, env, "supermvs", "demo", "--out", tmp / "demo", "--size", "192x256", "--gt-spacing", "2",
+               cwd=tmp)
     assert proc.returncode == 0, proc.stderr[-2000:]
     assert "F-score" in proc.stdout and (tmp / "demo" / "fused.ply").is_file()
 
