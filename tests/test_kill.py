@@ -99,7 +99,10 @@ def test_sfm_killed_in_matching_keeps_its_features_for_the_next_run(photos, sfm_
         if time.monotonic() > deadline:
             os.killpg(proc.pid, signal.SIGKILL)
             pytest.fail(f"sfm made no progress in matching within 120 s (pair lists seen: {len(seen)})")
-        text = pairs.read_text() if pairs.is_file() else ""
+        try:
+            text = pairs.read_text()
+        except FileNotFoundError:  # not yet written, or matching's end removed it
+            text = ""
         if text and text != (seen or [None])[-1]:
             seen.append(text)
         time.sleep(0.005)
