@@ -19,13 +19,6 @@ from supermvs_deploy.errors import EXPORT_EXTRA, SupermvsError
 os.environ.setdefault("OPENCV_LOG_LEVEL", "SILENT")
 
 
-def _given(*names: str) -> list[str]:
-    """The options among ``names`` (parameter names) given on the command line, as flags."""
-    ctx = click.get_current_context()
-    return [f"--{n.replace('_', '-')}" for n in names
-            if ctx.get_parameter_source(n) is click.core.ParameterSource.COMMANDLINE]
-
-
 def _size(value: str | None, option: str = "--size") -> tuple[int, int] | None:
     """Parse ``HxW`` given to ``option``."""
     if value is None:
@@ -425,10 +418,14 @@ def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite
     opts = InferOptions(views=views, max_size=_size(max_size, "--max-size"), overwrite=overwrite, depth_line=depth_line,
                         feature_cache_mb=feature_cache_mb, masks=masks, source_scale=_source_scale(source_scale),
                         consensus=_consensus(consensus_sources, consensus_rounds, consensus_window)).validate()
-    # an option that would be ignored: the user meant something else
-    given = _given("cluster_workers", "worker_cpus", "group_size")
-    if not cluster and given:
-        raise click.UsageError(f"{', '.join(given)}: only with --cluster")
+    if not cluster:
+        # a cluster option without --cluster would be ignored: the user most likely forgot --cluster
+        ctx = click.get_current_context()
+        given = [f"--{n.replace('_', '-')}" for n in ("cluster_workers", "worker_cpus", "group_size")
+                 if ctx.get_parameter_source(n) is click.core.ParameterSource.COMMANDLINE]
+        if given:
+            raise click.UsageError(f"{', '.join(given)}: only with --cluster")
+    # nor would these: the user meant something else
     if backend == "torch" and engine != "auto":
         raise click.UsageError("--engine: only with --backend onnx (--backend torch runs the checkpoint in PyTorch)")
     if sampler != "native" and (backend == "torch" or not model_path(model).is_file()):

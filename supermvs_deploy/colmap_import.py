@@ -204,8 +204,9 @@ def locate_model(path, images=None) -> tuple[Path, Path]:
 UNDISTORT_WRITES = (".jpg", ".jpeg", ".png", ".tif", ".tiff", ".bmp")
 
 
-def _undistort(model_dir: Path, images_dir: Path, n: int, work: Path, progress: bool) -> tuple[ColmapModel, Path]:
-    """COLMAP's undistorter into ``work``: the pinhole model and its ``n`` images, under their names."""
+def _undistort(model_dir: Path, images_dir: Path, names: list, work: Path, progress: bool) -> tuple[ColmapModel, Path]:
+    """COLMAP's undistorter into ``work``: the pinhole model and its images (``names``, the model's),
+    under their names."""
     from ._pycolmap import quiet, require_pycolmap, run_with_progress
 
     pycolmap = require_pycolmap("Undistorting a COLMAP model with lens distortion")
@@ -213,17 +214,17 @@ def _undistort(model_dir: Path, images_dir: Path, n: int, work: Path, progress: 
     def count():
         return sum(1 for p in (work / "images").rglob("*") if p.is_file()) if (work / "images").is_dir() else 0
 
-    rec = pycolmap.Reconstruction(str(model_dir))
     renamed = {}  # the name the undistorter sees -> the image's own
-    taken = {image.name for image in rec.images.values()}
-    for image in rec.images.values():
-        if Path(image.name).suffix.lower() not in UNDISTORT_WRITES:
-            seen_as = next(c for k in range(len(taken) + 1)
-                           for c in [f"{image.name}{f'.{k}' if k else ''}.png"] if c not in taken)
-            taken.add(seen_as)
-            renamed[seen_as] = image.name
-            image.name = seen_as
-    if renamed:
+    if any(Path(name).suffix.lower() not in UNDISTORT_WRITES for name in names):  # the model read again only then
+        rec = pycolmap.Reconstruction(str(model_dir))
+        taken = set(names)
+        for image in rec.images.values():
+            if Path(image.name).suffix.lower() not in UNDISTORT_WRITES:
+                seen_as = next(c for k in range(len(taken) + 1)
+                               for c in [f"{image.name}{f'.{k}' if k else ''}.png"] if c not in taken)
+                taken.add(seen_as)
+                renamed[seen_as] = image.name
+                image.name = seen_as
         (work / "model").mkdir()
         rec.write(str(work / "model"))
         for image in rec.images.values():
@@ -233,7 +234,7 @@ def _undistort(model_dir: Path, images_dir: Path, n: int, work: Path, progress: 
         model_dir, images_dir = work / "model", work / "photos"
     with quiet(pycolmap):
         run_with_progress(lambda: pycolmap.undistort_images(str(work), str(model_dir), str(images_dir)),
-                          count, n, "undistort", "image", progress)
+                          count, len(names), "undistort", "image", progress)
     model = read_model(work / "sparse")
     for im in model.images.values():
         if im.name in renamed:
@@ -273,7 +274,8 @@ def import_colmap(model_dir, images_dir, out_dir, opts: ImportOptions | None = N
             # truncated one with grey: check the originals, as the pinhole path checks its images
             for im in sorted(model.images.values(), key=lambda im: im.name):
                 _read_sized(images_dir / im.name, model.cameras[im.camera_id])
-            model, images_dir = _undistort(model_dir, images_dir, len(model.images), work, progress)
+            model, images_dir = _undistort(model_dir, images_dir, [im.name for im in model.images.values()], work,
+                                           progress)
             left = sorted((c for c in model.cameras.values() if c.intrinsic() is None), key=lambda c: c.id)
             if left:  # COLMAP leaves fisheye cameras without distortion terms as they are
                 raise SceneError(model_files(model_dir)["cameras"],

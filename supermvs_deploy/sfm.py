@@ -48,11 +48,12 @@ from pathlib import Path
 import numpy as np
 
 from .errors import DependencyError, OptionsError, SceneError
-from .formats import atomic_dir, check_replaceable, read_json_object, write_fault, write_json_atomic
+from .formats import (atomic_dir, check_replaceable, read_json_object, write_bytes_atomic, write_fault,
+                      write_json_atomic)
 
 MARKER = "sfm.json"
-PHOTO_EXTENSIONS = (".jpg", ".jpeg", ".png", ".tif", ".tiff", ".bmp", ".heic", ".heif")
 HEIF_EXTENSIONS = (".heic", ".heif")  # a phone's photos, which neither COLMAP nor OpenCV reads: pillow-heif does
+PHOTO_EXTENSIONS = (".jpg", ".jpeg", ".png", ".tif", ".tiff", ".bmp") + HEIF_EXTENSIONS
 MATCHERS = ("auto", "exhaustive", "sequential")
 CAMERA_MODES = ("auto", "single", "per-image")
 
@@ -215,8 +216,6 @@ def _readable_folder(photos_dir: Path, names: list, out: Path, progress: bool) -
     from concurrent.futures import ThreadPoolExecutor
 
     from tqdm import tqdm
-
-    from .formats import write_bytes_atomic
 
     out.mkdir(parents=True)
 
