@@ -238,7 +238,7 @@ def _read_cameras_bin(path: Path) -> dict[int, ColmapCamera]:
     (n,) = b.take("<Q", "the camera count")
     cams = {}
     for i in range(n):
-        cid, mid, w, h = b.take("<iiQQ", f"camera {i + 1} of {n}")
+        cid, mid, w, h = b.take("<IiQQ", f"camera {i + 1} of {n}")
         if mid not in CAMERA_MODELS:
             raise FormatError(path, f"camera {cid}: unknown camera model id {mid}")
         name, count = CAMERA_MODELS[mid]
@@ -505,7 +505,7 @@ def _cameras_bin(cams) -> bytes:
         mid, count = MODEL_IDS[c.model]
         if len(c.params) != count:
             raise ValueError(f"camera {c.id}: {c.model} has {count} parameters, got {len(c.params)}")
-        out.append(struct.pack("<iiQQ", c.id, mid, c.width, c.height))
+        out.append(struct.pack("<IiQQ", c.id, mid, c.width, c.height))
         out.append(np.asarray(c.params, "<f8").tobytes())
     return b"".join(out)
 

@@ -27,12 +27,12 @@ import os
 import shutil
 import tempfile
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
 
-from .colmap_formats import ColmapModel, model_files, read_model
+from .colmap_formats import ColmapModel, model_files, read_model, write_model
 from .errors import OptionsError, SceneError
 from .formats import atomic_dir, check_replaceable, read_json_object, write_bytes_atomic, write_json_atomic
 from .geometry import project_points
@@ -165,27 +165,41 @@ def scores_to_pairs(scores: np.ndarray, max_sources: int) -> dict[int, list[tupl
 
 # ---------------------------------------------------------------- finding the input
 
-def locate_model(path, images=None) -> tuple[Path, Path]:
-    """``(model folder, images folder)`` for a model folder or a COLMAP workspace.
+def find_model(path: Path) -> Path | None:
+    """The model folder of a model folder or a COLMAP workspace (``path`` itself, else of the numbered
+    models in ``path/sparse/`` or ``path`` the one with the most images, else ``path/sparse``), or
+    ``None``; a model with some of its files missing stops here (:class:`SceneError`)."""
+    if model_files(path) is not None:
+        return path
 
-    The model is ``path`` itself, ``path/sparse/0`` or ``path/sparse`` (of several numbered models
-    the one with the most images). The images are ``images`` when given, else the workspace's
-    ``images/`` (beside ``sparse/``), else the photo folder an ``sfm`` workspace records.
+    def numbered(folder):
+        return sorted((p for p in folder.glob("*") if p.is_dir() and p.name.isdigit() and model_files(p) is not None),
+                      key=lambda p: int(p.name))
+
+    models = numbered(path / "sparse") or numbered(path)  # a workspace, or its sparse/ (COLMAP's mapper writes 0, 1, ...)
+    if len(models) > 1:
+        return max(models, key=lambda p: len(read_model(p).images))
+    if models:
+        return models[0]
+    return path / "sparse" if model_files(path / "sparse") is not None else None
+
+
+def locate_model(path, images=None) -> tuple[Path, Path]:
+    """``(model folder, images folder)`` for a model folder or a COLMAP workspace (:func:`find_model`).
+
+    The images are ``images`` when given, else the workspace's ``images/`` (beside ``sparse/``), else
+    the photo folder an ``sfm`` workspace records.
     """
     path = Path(path)
     if not path.is_dir():
         raise SceneError(path, "no such folder")
-    candidates = [path, path / "sparse" / "0", path / "sparse"]
-    numbered = sorted(p for p in (path / "sparse").glob("*") if p.is_dir() and p.name.isdigit())
-    model = next((p for p in candidates if model_files(p) is not None), None)
-    if model == path / "sparse" / "0" and len(numbered) > 1:
-        model = max(numbered, key=lambda p: len(read_model(p).images) if model_files(p) else -1)
+    model = find_model(path)
     if model is None:
-        raise SceneError(path, "no COLMAP model here, in sparse/0/ or sparse/ (cameras, images and points3D "
+        raise SceneError(path, "no COLMAP model here, in sparse/N/ or sparse/ (cameras, images and points3D "
                                "as .bin or .txt)")
     if images is not None:
         return model, Path(images)
-    roots = [model, *model.parents][:4]
+    roots = [model, *Path(os.path.abspath(model)).parents][:4]  # a model given as '.' (no parents) finds ../../images
     for root in roots:
         if (root / "images").is_dir():
             return model, root / "images"
@@ -200,47 +214,53 @@ def locate_model(path, images=None) -> tuple[Path, Path]:
 # ---------------------------------------------------------------- the step
 
 # COLMAP's undistorter picks its image writer by a name's extension and has none for others (a
-# phone's .HEIC, which sfm converts under its own name): those images go through it as PNGs
+# phone's .HEIC, which sfm converts under its own name) nor reads every format OpenCV does (.webp):
+# those images go through it as PNGs
 UNDISTORT_WRITES = (".jpg", ".jpeg", ".png", ".tif", ".tiff", ".bmp")
 
 
-def _undistort(model_dir: Path, images_dir: Path, names: list, work: Path, progress: bool) -> tuple[ColmapModel, Path]:
-    """COLMAP's undistorter into ``work``: the pinhole model and its images (``names``, the model's),
-    under their names."""
+def _undistort(model: ColmapModel, images_dir: Path, work: Path, progress: bool) -> tuple[ColmapModel, Path]:
+    """COLMAP's undistorter into ``work``: the pinhole model and its images, under their names.
+
+    COLMAP is handed a binary copy of the model (its text reader cuts an image name at a space) and
+    links to the images, or a PNG under a name of its own for one with another extension."""
     from ._pycolmap import quiet, require_pycolmap, run_with_progress
 
     pycolmap = require_pycolmap("Undistorting a COLMAP model with lens distortion")
+    renamed, images = {}, {}  # the name the undistorter sees -> the image's own; its images under those names
+    taken = {im.name for im in model.images.values()}
+    for iid, im in model.images.items():
+        seen_as = im.name
+        if Path(im.name).suffix.lower() not in UNDISTORT_WRITES:
+            seen_as = next(c for k in range(len(taken) + 1)
+                           for c in [f"{im.name}{f'.{k}' if k else ''}.png"] if c not in taken)
+            taken.add(seen_as)
+            renamed[seen_as] = im.name
+        copy = work / "photos" / seen_as
+        copy.parent.mkdir(parents=True, exist_ok=True)
+        if seen_as in renamed:
+            write_image(copy, read_image_u8(images_dir / im.name))
+        else:
+            copy.symlink_to((images_dir / im.name).resolve())
+        images[iid] = replace(im, name=seen_as)
+    write_model(work / "model", ColmapModel(model.cameras, images, model.points), binary=True)
 
     def count():
         return sum(1 for p in (work / "images").rglob("*") if p.is_file()) if (work / "images").is_dir() else 0
 
-    renamed = {}  # the name the undistorter sees -> the image's own
-    if any(Path(name).suffix.lower() not in UNDISTORT_WRITES for name in names):  # the model read again only then
-        rec = pycolmap.Reconstruction(str(model_dir))
-        taken = set(names)
-        for image in rec.images.values():
-            if Path(image.name).suffix.lower() not in UNDISTORT_WRITES:
-                seen_as = next(c for k in range(len(taken) + 1)
-                               for c in [f"{image.name}{f'.{k}' if k else ''}.png"] if c not in taken)
-                taken.add(seen_as)
-                renamed[seen_as] = image.name
-                image.name = seen_as
-        (work / "model").mkdir()
-        rec.write(str(work / "model"))
-        for image in rec.images.values():
-            link = work / "photos" / image.name
-            link.parent.mkdir(parents=True, exist_ok=True)
-            link.symlink_to((images_dir / renamed.get(image.name, image.name)).resolve())
-        model_dir, images_dir = work / "model", work / "photos"
     with quiet(pycolmap):
-        run_with_progress(lambda: pycolmap.undistort_images(str(work), str(model_dir), str(images_dir)),
-                          count, len(names), "undistort", "image", progress)
-    model = read_model(work / "sparse")
-    for im in model.images.values():
+        run_with_progress(lambda: pycolmap.undistort_images(str(work), str(work / "model"), str(work / "photos")),
+                          count, len(images), "undistort", "image", progress)
+    for im in sorted(images.values(), key=lambda im: im.name):  # COLMAP skips, with a log line, what it cannot read
+        if not (work / "images" / im.name).is_file():
+            raise SceneError(images_dir / renamed.get(im.name, im.name),
+                             "COLMAP's undistorter could not read it; save it as PNG or JPEG")
+    undistorted = read_model(work / "sparse")
+    for im in undistorted.images.values():
         if im.name in renamed:
             os.replace(work / "images" / im.name, work / "images" / renamed[im.name])  # read by content: a PNG
             im.name = renamed[im.name]
-    return model, work / "images"
+    return undistorted, work / "images"
 
 
 def import_colmap(model_dir, images_dir, out_dir, opts: ImportOptions | None = None, progress: bool = True,
@@ -274,8 +294,7 @@ def import_colmap(model_dir, images_dir, out_dir, opts: ImportOptions | None = N
             # truncated one with grey: check the originals, as the pinhole path checks its images
             for im in sorted(model.images.values(), key=lambda im: im.name):
                 _read_sized(images_dir / im.name, model.cameras[im.camera_id])
-            model, images_dir = _undistort(model_dir, images_dir, [im.name for im in model.images.values()], work,
-                                           progress)
+            model, images_dir = _undistort(model, images_dir, work, progress)
             left = sorted((c for c in model.cameras.values() if c.intrinsic() is None), key=lambda c: c.id)
             if left:  # COLMAP leaves fisheye cameras without distortion terms as they are
                 raise SceneError(model_files(model_dir)["cameras"],

@@ -30,8 +30,7 @@ from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
 from .colmap_export import ExportOptions, check_export_names, export_colmap, scene_names
-from .colmap_formats import MODEL_FILES
-from .colmap_import import ImportOptions, import_colmap, locate_model
+from .colmap_import import ImportOptions, find_model, import_colmap, locate_model
 from .errors import OptionsError, SceneError
 from .formats import check_made_here, ply_is_whole, read_json_object, write_json_atomic
 from .fusion import FuseOptions, fuse
@@ -100,8 +99,7 @@ def detect_input(path) -> tuple[str, Path]:
         raise SceneError(path, "no such folder")
     if (path / "cams").is_dir() and (path / "pair.txt").is_file():
         return "mvsnet", path
-    if any((d / f"{name}{ext}").is_file() for d in (path, path / "sparse", path / "sparse" / "0")
-           for name in MODEL_FILES for ext in (".bin", ".txt")):
+    if find_model(path) is not None:
         locate_model(path)  # a broken model or one without its images stops here, naming the file
         return "colmap", path
     for folder in (path, path / "images"):

@@ -62,6 +62,23 @@ def test_colmap_reads_what_we_write(tmp_path, binary):
         np.testing.assert_allclose(back.points3D[pid].xyz, p.xyz, atol=1e-12)
 
 
+def test_camera_ids_past_two_to_the_31(tmp_path):
+    """COLMAP's camera ids are unsigned 32-bit: one past 2^31 reads and writes as COLMAP's own reader has it."""
+    _, rec = _reference()
+    rec.write_binary(str(tmp_path))
+    model = read_model(tmp_path)
+    big = {cid: 2**31 + 7 + i for i, cid in enumerate(model.cameras)}
+    for cid, cam in model.cameras.items():
+        cam.id = big[cid]
+    model.cameras = {cam.id: cam for cam in model.cameras.values()}
+    for im in model.images.values():
+        im.camera_id = big[im.camera_id]
+    write_model(tmp_path / "ours", model, binary=True)
+    back = pycolmap.Reconstruction(str(tmp_path / "ours"))
+    assert sorted(back.cameras) == sorted(big.values())
+    assert {im.camera_id for im in read_model(tmp_path / "ours").images.values()} == set(big.values())
+
+
 def test_quaternions():
     for aa in [(0, 0, 0), (0.1, -0.2, 0.05), (3.1, 0, 0), (0, 3.14159, 0), (1.5, 1.5, -1.0)]:
         r = rotation(aa)

@@ -1,6 +1,7 @@
 import json
 import math
 import shutil
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -96,6 +97,34 @@ def test_images_the_undistorter_cannot_write_go_through_it_under_their_names(tmp
         np.testing.assert_array_equal(read_image(tmp_path / "odd" / "images" / f"{other}.png"),
                                       read_image(tmp_path / "plain" / "images" / f"{vid}.png"))
     assert not list(tmp_path.glob(".odd.*"))
+
+
+def test_names_with_spaces_in_a_text_model_and_webp_images_are_undistorted(tmp_path, synth_scene):
+    """COLMAP's text reader cuts a name at its first space and its undistorter reads no .webp: it is
+    handed a binary model and PNGs; an image it cannot read after all is named in one line."""
+    import cv2
+
+    _, ws = _workspace(tmp_path / "a", synth_scene, model="SIMPLE_RADIAL", extra=[0.05])
+    plain = import_colmap(ws / "sparse" / "0", ws / "images", tmp_path / "plain", progress=False)
+    rec = pycolmap.Reconstruction(str(ws / "sparse" / "0"))
+    for i, image in enumerate(rec.images.values()):
+        name = f"IMG {i}.webp" if i < 2 else f"IMG {i}.png"
+        picture = cv2.imread(str(ws / "images" / image.name))
+        (ws / "images" / image.name).unlink()
+        cv2.imwrite(str(ws / "images" / name), picture, [cv2.IMWRITE_WEBP_QUALITY, 101])  # lossless
+        image.name = name
+    rec.write_text(str(ws / "sparse" / "0"))
+    for f in (ws / "sparse" / "0").glob("*.bin"):
+        f.unlink()
+    odd = import_colmap(ws / "sparse" / "0", ws / "images", tmp_path / "odd", progress=False)
+    assert odd.undistorted and odd.views == plain.views
+    names = sorted(v["name"] for v in json.loads((tmp_path / "odd" / "import.json").read_text())["views"].values())
+    assert names == sorted(image.name for image in rec.images.values())
+    webp_as_png = ws / "images" / "IMG 2.png"  # a WebP under a PNG name: OpenCV reads it, COLMAP does not
+    webp_as_png.write_bytes((ws / "images" / "IMG 0.webp").read_bytes())
+    with pytest.raises(SceneError, match=r"IMG 2.png: COLMAP's undistorter could not read it"):
+        import_colmap(ws / "sparse" / "0", ws / "images", tmp_path / "bad", progress=False)
+    assert not (tmp_path / "bad").exists() and not list(tmp_path.glob(".bad.*"))
 
 
 def test_distorted_model_checks_its_images_before_the_undistorter(tmp_path, synth_scene):
@@ -242,6 +271,25 @@ def test_bad_input_is_one_line_and_writes_nothing(tmp_path, synth_scene):
     for margin in (-0.1, float("nan"), float("inf")):  # inf wrote cams no run could read
         with pytest.raises(OptionsError, match="depth_margin: must be 0 or more and finite"):
             ImportOptions(depth_margin=margin).validate()
+
+
+def test_the_model_is_found_however_the_workspace_is_given(tmp_path, synth_scene, monkeypatch):
+    from supermvs_deploy.reconstruct import detect_input
+
+    scene, ws = _workspace(tmp_path, synth_scene)
+    (ws / "sparse" / "0").rename(ws / "sparse" / "1")  # only the mapper's second model is left
+    two = scene.ids[:2]
+    smaller = pycolmap_model([scene.views[v].camera for v in two], [scene.views[v].image_path.name for v in two],
+                             surface_points(scene), [(128, 160)] * 2)
+    (ws / "sparse" / "12").mkdir()
+    smaller.write_binary(str(ws / "sparse" / "12"))
+    for given in (ws, ws / "sparse"):
+        assert locate_model(given) == (ws / "sparse" / "1", ws / "images")  # of several, the one with the most images
+    assert detect_input(ws) == ("colmap", ws)  # not a folder of photos for SfM
+    monkeypatch.chdir(ws / "sparse" / "1")
+    assert locate_model(".") == (Path("."), ws / "images")
+    monkeypatch.chdir(ws / "sparse")
+    assert locate_model("1") == (Path("1"), ws / "images")
 
 
 def test_depths_to_range():
