@@ -526,13 +526,15 @@ def sfm_cmd(photos, out, max_image_size, max_features, matcher, video, camera_mo
 @click.option("--masks", default=None,
               help="Object masks, so the background gets no points: NAME.png for each photo or COLMAP image NAME "
                    "(COLMAP's mask_path layout), NNNNNNNN.png per view for an MVSNet scene; object > 0.")
+@click.option("--images", default=None, type=click.Path(file_okay=False),
+              help="A COLMAP model's images, where they are not in images/ beside it.")
 @click.option("--engine", type=click.Choice(["auto", "onnxruntime", "openvino"]), default="auto", show_default=True)
 @click.option("--precision", type=click.Choice(["auto", "fp32", "bf16"]), default="auto", show_default=True)
 @click.option("--device", type=click.Choice(["cpu", "cuda"]), default="cpu", show_default=True)
 @click.option("--threads", type=int, default=None, help="CPU threads (default: all cores).")
 def reconstruct_cmd(input_path, out, model, views, max_size, source_scale, consensus_sources, consensus_rounds,
                     consensus_window, max_image_size, max_features, matcher, video, camera_mode, guided_matching, conf,
-                    min_views, support_plane, normals, colmap_dense, masks, engine, precision, device, threads):
+                    min_views, support_plane, normals, colmap_dense, masks, images, engine, precision, device, threads):
     """A folder of photos, a COLMAP workspace or an MVSNet scene to WS/fused.ply: runs what is needed
     (sfm, import, infer, fuse), each step skipped when it is already done, and prints a summary."""
     from pathlib import Path
@@ -550,7 +552,7 @@ def reconstruct_cmd(input_path, out, model, views, max_size, source_scale, conse
         infer=InferOptions(views=views, max_size=_size(max_size, "--max-size"), source_scale=_source_scale(source_scale),
                            consensus=_consensus(consensus_sources, consensus_rounds, consensus_window)),
         fuse=FuseOptions(conf=conf, min_views=min_views, support_plane=_support_plane(support_plane), normals=normals),
-        colmap_dense=colmap_dense, masks=masks).validate()
+        colmap_dense=colmap_dense, masks=masks, images=images).validate()
 
     def backend():
         runner, info = open_backend(model, device=device, engine=engine, precision=precision, threads=threads,

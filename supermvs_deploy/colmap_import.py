@@ -34,7 +34,8 @@ import numpy as np
 
 from .colmap_formats import ColmapModel, model_files, read_model, write_model
 from .errors import OptionsError, SceneError
-from .formats import atomic_dir, check_replaceable, read_json_object, write_bytes_atomic, write_json_atomic
+from .formats import (atomic_dir, check_replaceable, file_stamps, read_json_object, write_bytes_atomic,
+                      write_json_atomic)
 from .geometry import project_points
 from .scene import Camera, read_image_u8, read_mask, read_mask_sized, write_cam, write_image, write_pair
 
@@ -208,7 +209,7 @@ def locate_model(path, images=None) -> tuple[Path, Path]:
             if not isinstance(photos, str):
                 raise SceneError(root / "sfm.json", "names no photos folder (not written by supermvs sfm?)")
             return model, Path(photos)
-    raise SceneError(model, "found the model but no images/ folder beside it; pass the images folder")
+    raise SceneError(model, "found the model but no images/ folder beside it; pass the images folder (--images)")
 
 
 # ---------------------------------------------------------------- the step
@@ -263,6 +264,15 @@ def _undistort(model: ColmapModel, images_dir: Path, work: Path, progress: bool)
     return undistorted, work / "images"
 
 
+def input_stamps(model_dir: Path, images_dir: Path, names) -> dict:
+    """What an import depends on besides its options (:func:`~supermvs_deploy.formats.file_stamps`):
+    the model's files and its images ``names``, so that a model mapped or aligned again in place,
+    or an image replaced, is imported again."""
+    files = model_files(model_dir) or {}
+    return {"model": file_stamps(model_dir, sorted(p.name for p in files.values())),
+            "images": file_stamps(images_dir, sorted(names))}
+
+
 def import_colmap(model_dir, images_dir, out_dir, opts: ImportOptions | None = None, progress: bool = True,
                   warn=print) -> ImportReport:
     """Write the MVSNet-layout scene ``out_dir`` for the COLMAP model ``model_dir`` and its images."""
@@ -285,7 +295,8 @@ def import_colmap(model_dir, images_dir, out_dir, opts: ImportOptions | None = N
     report = ImportReport(out=out)
     # a dense workspace of our export carries our pixel centres (as COLMAP's MVS reads them), not SfM's
     offset = 0.0 if (model_dir.resolve().parent / EXPORT_MARKER).is_file() else 0.5  # resolved: "." has no parent
-    record = {"model": str(model_dir), "images": str(images_dir), "options": asdict(opts), "pixel_offset": offset}
+    record = {"model": str(model_dir), "images": str(images_dir), "options": asdict(opts), "pixel_offset": offset,
+              "inputs": input_stamps(model_dir, images_dir, [im.name for im in model.images.values()])}
     out.parent.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix=f".{out.name}.", suffix=".undistort", dir=out.parent))
     try:

@@ -288,6 +288,19 @@ def finished_files(folder, pattern: str) -> list[Path]:
     return sorted(p for p in Path(folder).glob(pattern) if not fnmatch.fnmatch(p.name, _TEMPORARY))
 
 
+def file_stamps(folder, names) -> list:
+    """``[name, size, mtime_ns]`` of each of ``names`` in ``folder``, ``[name]`` alone for one that
+    cannot be read: what a record compares to tell whether its inputs changed since."""
+    stamps = []
+    for name in names:
+        try:
+            st = (Path(folder) / name).stat()
+            stamps.append([name, st.st_size, st.st_mtime_ns])
+        except OSError:
+            stamps.append([name])
+    return stamps
+
+
 def write_bytes_atomic(path, data: bytes):
     with atomic_path(path) as tmp:
         Path(tmp).write_bytes(data)

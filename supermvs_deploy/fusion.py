@@ -326,6 +326,15 @@ class RunMaps:
         return maps
 
 
+def check_min_views(pairs: dict, opts: FuseOptions, pair_path) -> None:
+    """Refuse (:class:`OptionsError`) ``opts.min_views`` more than any view of ``pairs`` (view ->
+    sources, or (source, score) pairs) has with its first ``opts.num_sources`` sources."""
+    most = max((min(len(srcs), opts.num_sources) for srcs in pairs.values()), default=0)
+    if 1 + most < opts.min_views:
+        raise OptionsError(f"min_views: {opts.min_views} views cannot agree: no view of {pair_path} "
+                           f"has more than {most} sources")
+
+
 def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = False, log=None) -> FuseReport:
     """Fuse the depth maps of ``run_dir`` into ``out_ply`` (binary PLY: float32 xyz, with
     ``opts.normals`` float32 nx ny nz, uchar rgb, float32 quality)."""
@@ -365,9 +374,7 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
     post = opts.voxel is not None or opts.outlier_std is not None or opts.support_plane is not None
     workers = min(opts.workers or len(os.sched_getaffinity(0)), len(pairs)) or 1
     jobs = [(vid, [s for s, _ in pairs[vid][: opts.num_sources]], images[vid]) for vid in sorted(pairs)]
-    if max(1 + len(srcs) for _, srcs, _ in jobs) < opts.min_views:
-        raise OptionsError(f"min_views: {opts.min_views} views cannot agree: no view of {run_dir / 'pair.txt'} "
-                           f"has more than {max(len(srcs) for _, srcs, _ in jobs)} sources")
+    check_min_views({vid: srcs for vid, srcs, _ in jobs}, opts, run_dir / "pair.txt")
     # The masks folder takes its name after the cloud does, and neither is left by a fault or a kill.
     with contextlib.ExitStack() as outputs:
         masks = None if opts.mask_dir is None else outputs.enter_context(atomic_dir(opts.mask_dir, MASKS_MARKER))

@@ -30,10 +30,10 @@ from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
 from .colmap_export import ExportOptions, check_export_names, export_colmap, scene_names
-from .colmap_import import ImportOptions, find_model, import_colmap, locate_model
+from .colmap_import import ImportOptions, find_model, import_colmap, input_stamps, locate_model
 from .errors import OptionsError, SceneError
 from .formats import check_made_here, ply_is_whole, read_json_object, write_json_atomic
-from .fusion import FuseOptions, fuse
+from .fusion import FuseOptions, check_min_views, fuse
 from .infer import (InferOptions, consensus_is_whole, infer_scene, made_with, read_made_with, stale_maps,
                     view_is_finished)
 from .report import build_report, report_is_whole
@@ -60,10 +60,13 @@ class ReconstructOptions:
     # Object masks: COLMAP's layout (NAME.png) for photos and COLMAP input, which the import turns
     # into the scene's masks/; an MVSNet scene's own layout (NNNNNNNN.png) otherwise.
     masks: str | None = None
+    images: str | None = None  # a COLMAP model's images, where they are not in images/ beside it
 
     def validate(self) -> "ReconstructOptions":
         for step in (self.sfm, self.colmap_import, self.infer, self.fuse, self.export):
             step.validate()
+        if self.images is not None and not Path(self.images).is_dir():
+            raise OptionsError(f"images: not a folder: {self.images}")
         if self.masks is not None and not Path(self.masks).is_dir():
             raise OptionsError(f"masks: not a folder: {self.masks}")
         if self.sfm.masks is not None or self.colmap_import.masks is not None or self.infer.masks is not None:
@@ -92,16 +95,23 @@ class ReconstructSummary:
         return {k: (str(v) if isinstance(v, Path) else v) for k, v in asdict(self).items()}
 
 
-def detect_input(path) -> tuple[str, Path]:
-    """``("mvsnet", scene)``, ``("colmap", workspace)`` or ``("photos", folder)`` for ``path``."""
+def detect_input(path, images=None) -> tuple[str, Path]:
+    """``("mvsnet", scene)``, ``("colmap", workspace)`` or ``("photos", folder)`` for ``path``
+    (``images``: a COLMAP model's images folder, refused for other input)."""
     path = Path(path)
     if not path.is_dir():
         raise SceneError(path, "no such folder")
     if (path / "cams").is_dir() and (path / "pair.txt").is_file():
-        return "mvsnet", path
-    if find_model(path) is not None:
-        locate_model(path)  # a broken model or one without its images stops here, naming the file
-        return "colmap", path
+        kind = "mvsnet"
+    elif find_model(path) is not None:
+        kind = "colmap"
+        locate_model(path, images)  # a broken model or one without its images stops here, naming the file
+    else:
+        kind = "photos"
+    if images is not None and kind != "colmap":
+        raise OptionsError(f"images: only for a COLMAP model, which {path} is not")
+    if kind != "photos":
+        return kind, path
     for folder in (path, path / "images"):
         if folder.is_dir() and list_photos(folder):
             return "photos", folder
@@ -175,6 +185,18 @@ def _same_photos(rec: dict, photos: Path) -> bool:
     return sorted(seen) == list_photos(photos)
 
 
+def _same_inputs(rec: dict, model_dir: Path, images_dir: Path) -> bool:
+    """Whether ``import.json``'s model files and images are as they are now (a record from before it
+    kept them counts as the same: its scene is not redone for that alone)."""
+    if "inputs" not in rec:
+        return True
+    images = rec["inputs"].get("images") if isinstance(rec["inputs"], dict) else None
+    if not isinstance(images, list):
+        return False
+    names = [s[0] for s in images if isinstance(s, list) and s and isinstance(s[0], str)]
+    return rec["inputs"] == input_stamps(model_dir, images_dir, names)
+
+
 def reconstruct(input_path, workspace, opts: ReconstructOptions | None = None, open_backend=None,
                 model_name: str = "", progress: bool = True, warn=print) -> ReconstructSummary:
     """Run the steps ``input_path`` needs into ``workspace``; see the module docstring.
@@ -195,7 +217,7 @@ def reconstruct(input_path, workspace, opts: ReconstructOptions | None = None, o
 
 def _run_steps(input_path, workspace, opts, open_backend, model_name, progress, warn) -> ReconstructSummary:
     opts = (opts or ReconstructOptions()).validate()
-    kind, source = detect_input(input_path)
+    kind, source = detect_input(input_path, opts.images)
     ws = Path(workspace)
     summary = ReconstructSummary(workspace=ws, input=Path(input_path), kind=kind, fused=ws / "fused.ply")
     ran = False  # once a step runs, every later step runs too
@@ -231,14 +253,14 @@ def _run_steps(input_path, workspace, opts, open_backend, model_name, progress, 
         summary.registered, summary.unregistered, summary.matcher = _sfm_summary(_record(sfm_dir / "sfm.json"))
         source = sfm_dir
     if kind in ("photos", "colmap"):
-        model_dir, images_dir = locate_model(source)
+        model_dir, images_dir = locate_model(source, opts.images)
         scene_dir = ws / "scene"
         if opts.masks is not None:
             opts = replace(opts, colmap_import=replace(opts.colmap_import, masks=opts.masks),
                            infer=replace(opts.infer, masks=str(scene_dir / "masks")))
         rec = _record(scene_dir / "import.json")
-        step("import", bool(rec) and rec.get("model") == str(model_dir)
-             and _same_options(rec.get("options"), opts.colmap_import),
+        step("import", bool(rec) and rec.get("model") == str(model_dir) and rec.get("images") == str(images_dir)
+             and _same_options(rec.get("options"), opts.colmap_import) and _same_inputs(rec, model_dir, images_dir),
              lambda: import_colmap(model_dir, images_dir, scene_dir, opts.colmap_import, progress=progress, warn=warn))
         if opts.colmap_dense:  # a COLMAP workspace's names: before inference
             names = scene_names(scene_dir)
@@ -251,6 +273,7 @@ def _run_steps(input_path, workspace, opts, open_backend, model_name, progress, 
     run_dir = ws / "run"
     scene = read_scene(scene_dir, depth_line=opts.infer.depth_line, warn=lambda m: None)  # infer says it
     summary.views = len(scene.ids)
+    check_min_views({v: scene.pairs.get(v, []) for v in scene.ids}, opts.fuse, scene_dir / "pair.txt")  # before inference
     rec = _record(run_dir / "run.json")
     recorded = rec["options"] if rec and isinstance(rec.get("options"), dict) else {}
     model = rec.get("model") if rec else None

@@ -48,7 +48,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import DependencyError, OptionsError, SceneError
-from .formats import (atomic_dir, check_replaceable, read_json_object, write_bytes_atomic, write_fault,
+from .formats import (atomic_dir, check_replaceable, file_stamps, read_json_object, write_bytes_atomic, write_fault,
                       write_json_atomic)
 
 MARKER = "sfm.json"
@@ -456,14 +456,12 @@ def _extraction_masks(pycolmap, db: Path, masks: Path, out: Path) -> Path:
 def work_key(photos_dir: Path, names: list, opts: SfmOptions) -> dict:
     """What a database of features and matches depends on: a killed run's is taken up only where
     all of it is the same (the photos' and masks' names, sizes and times, every option but threads)."""
-    def files(folder, names):
-        return [[n, st.st_size, st.st_mtime_ns] for n in names for st in [(Path(folder) / n).stat()]]
-
     masks = None
     if opts.masks is not None:
-        masks = files(opts.masks, sorted(p.name for p in Path(opts.masks).iterdir() if p.is_file()))
+        masks = file_stamps(opts.masks, sorted(p.name for p in Path(opts.masks).iterdir() if p.is_file()))
     return {"photos": str(photos_dir), "options": {k: v for k, v in asdict(opts).items() if k != "threads"},
-            "masks_dir": opts.masks and str(Path(opts.masks).resolve()), "masks": masks, "files": files(photos_dir, names)}
+            "masks_dir": opts.masks and str(Path(opts.masks).resolve()), "masks": masks,
+            "files": file_stamps(photos_dir, names)}
 
 
 def _taken_up(pycolmap, db: Path, names: list):

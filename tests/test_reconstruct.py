@@ -166,6 +166,10 @@ def test_masks_reach_sfm_the_import_and_inference(reconstructed, photos, tmp_pat
 
 def test_an_mvsnet_scene_is_read_where_it_is(synth_scene, tmp_path):
     calls = []
+    with pytest.raises(OptionsError, match=r"min_views: 7 views cannot agree: no view of .*pair.txt has more than 5"):
+        reconstruct(synth_scene, tmp_path / "early", ReconstructOptions(fuse=FuseOptions(min_views=7)),
+                    open_backend=_backend(calls), model_name="bundled", progress=False, warn=lambda m: None)
+    assert calls == [] and not (tmp_path / "early").exists()  # before inference, not after it
     summary = reconstruct(synth_scene, tmp_path / "ws", open_backend=_backend(calls), model_name="bundled",
                           progress=False, warn=lambda m: None)
     assert summary.kind == "mvsnet" and list(summary.steps) == ["infer", "fuse", "report"] and summary.points > 0
@@ -201,6 +205,21 @@ def test_what_is_not_an_input_is_one_line(tmp_path):
     with pytest.raises(SceneError, match="images.bin: missing model file"):  # a broken model is not photos
         detect_input(tmp_path / "empty")
 
+
+
+def test_a_model_whose_images_lie_elsewhere_takes_them_as_images(tmp_path, sfm_workspace, photos, synth_scene):
+    import shutil
+
+    ws, _, _ = sfm_workspace
+    shutil.copytree(ws / "sparse" / "0", tmp_path / "colmap" / "sparse" / "0")  # no images/, no sfm.json
+    with pytest.raises(SceneError, match=r"no images/ folder beside it; pass the images folder \(--images\)"):
+        detect_input(tmp_path / "colmap")
+    assert detect_input(tmp_path / "colmap", photos) == ("colmap", tmp_path / "colmap")
+    for other in (synth_scene, photos):
+        with pytest.raises(OptionsError, match="images: only for a COLMAP model"):
+            detect_input(other, photos)
+    with pytest.raises(OptionsError, match="images: not a folder"):
+        ReconstructOptions(images=str(tmp_path / "none")).validate()
 
 def test_photos_that_cannot_be_read_leave_no_workspace(tmp_path, capfd):
     pytest.importorskip("pycolmap")
@@ -329,6 +348,38 @@ def test_photos_added_or_removed_run_sfm_again(tmp_path, sfm_workspace, photos):
     (folder / "new.jpg").symlink_to(sorted(photos.iterdir())[0])  # one added
     assert not _same_photos(rec, folder)
 
+
+
+def test_a_model_changed_in_place_or_a_replaced_image_imports_again(tmp_path, sfm_workspace, photos):
+    """import.json keeps the model's files and images as they were: a model mapped or aligned again
+    into the same folder, or an image replaced, is not "done before"."""
+    import shutil
+
+    from supermvs_deploy.colmap_formats import write_model
+    from supermvs_deploy.colmap_import import import_colmap
+    from supermvs_deploy.reconstruct import _same_inputs
+
+    ws, _, _ = sfm_workspace
+    model, images = tmp_path / "model", tmp_path / "photos"
+    shutil.copytree(ws / "sparse" / "0", model)
+    shutil.copytree(photos, images)
+    import_colmap(model, images, tmp_path / "scene", progress=False, warn=lambda m: None)
+    rec = json.loads((tmp_path / "scene" / "import.json").read_text())
+    assert _same_inputs(rec, model, images)
+    assert _same_inputs({k: v for k, v in rec.items() if k != "inputs"}, model, images)  # a record from before
+    aligned = read_model(model)
+    for im in aligned.images.values():
+        im.tvec = im.tvec * 2
+    write_model(model, aligned)
+    assert not _same_inputs(rec, model, images)
+    import_colmap(model, images, tmp_path / "scene", progress=False, warn=lambda m: None)
+    rec = json.loads((tmp_path / "scene" / "import.json").read_text())
+    assert _same_inputs(rec, model, images)
+    first = sorted(images.iterdir())[0]
+    first.write_bytes(sorted(images.iterdir())[1].read_bytes())
+    assert not _same_inputs(rec, model, images)
+    for bad in ({"images": 3}, [1], {"model": [], "images": [[1, 2]]}):
+        assert not _same_inputs({**rec, "inputs": bad}, model, images)
 
 def test_photo_names_a_dense_export_would_merge_stop_it_before_sfm(tmp_path):
     (tmp_path / "photos").mkdir()
