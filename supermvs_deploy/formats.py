@@ -614,7 +614,8 @@ def ply_is_whole(path) -> bool:
 def read_ply(path) -> dict[str, np.ndarray]:
     """Read the vertices of a PLY (ascii or binary, either endianness) without Open3D.
 
-    Returns ``{"points": (N, 3) float32}`` plus ``"colors"`` ``(N, 3)`` uint8 and
+    Returns ``{"points": (N, 3)}`` (float64 where the file holds doubles or text, such as a
+    georeferenced cloud's, float32 otherwise) plus ``"colors"`` ``(N, 3)`` uint8 and
     ``"normals"`` ``(N, 3)`` float32 and ``"quality"`` ``(N,)`` float32 when present. Faces and other elements are ignored
     when they follow the vertices.
     """
@@ -641,7 +642,8 @@ def read_ply(path) -> dict[str, np.ndarray]:
         rec = np.frombuffer(raw, dtype=dtype, count=count, offset=body_start)
     else:
         raise FormatError(path, f"unknown PLY format {fmt!r}")
-    out = {"points": np.stack([rec["x"], rec["y"], rec["z"]], axis=1).astype(np.float32)}
+    wide = fmt == "ascii" or any(np.dtype(t).itemsize > 4 for n, t in fields if n in ("x", "y", "z"))
+    out = {"points": np.stack([rec["x"], rec["y"], rec["z"]], axis=1).astype(np.float64 if wide else np.float32)}
     if {"red", "green", "blue"} <= set(names):
         colors = np.stack([rec["red"], rec["green"], rec["blue"]], axis=1)
         if colors.dtype.kind == "f" and not ((colors >= 0) & (colors <= 255)).all():  # ASCII rows are read as floats

@@ -67,9 +67,25 @@ NORMAL_WINDOW = 7
 DYNAMIC_LEVELS = tuple(range(2, 11))
 
 
-def point_record(normals: bool) -> np.dtype:
-    """The PLY record of a fused point, with or without its normal."""
-    return PLY_RECORD_NORMALS if normals else PLY_RECORD
+COORDINATES = ("auto", "float32", "float64")
+
+
+def point_record(opts: "FuseOptions") -> np.dtype:
+    """The PLY record of a fused point: with ``opts.normals`` its normal, with ``opts.coordinates``
+    float64 its x, y, z as doubles."""
+    record = PLY_RECORD_NORMALS if opts.normals else PLY_RECORD
+    if opts.coordinates == "float64":
+        record = np.dtype([(n, "<f8" if n in "xyz" else t) for n, t in record.descr])
+    return record
+
+
+def cams_to_coordinates(cams: list) -> str:
+    """``"float64"`` where the views' cameras lie so far from the origin, against their depth, that
+    float32 would round their points by more than 1e-5 of the depth (a georeferenced model in UTM
+    or ECEF metres: steps of 0.25-0.5 m), else ``"float32"``."""
+    reach = max(np.abs(c.center).max() + c.depth_max for c in cams)
+    depth = float(np.median([c.depth_max for c in cams]))
+    return "float64" if reach * 2.0**-24 > 1e-5 * depth else "float32"
 
 
 @dataclass
@@ -95,6 +111,8 @@ class FuseOptions:
     workers: int | None = None         # processes checking views in parallel (None: one per core)
     # the plane an object stands on, dropped (support_plane: by default where the cameras ring an object); None: kept
     support_plane: PlaneOptions | None = field(default_factory=PlaneOptions)
+    # the cloud's x, y, z: float32, float64, or auto (float64 where float32 would round them: cams_to_coordinates)
+    coordinates: str = "auto"
 
     def validate(self) -> "FuseOptions":
         if not 0 <= self.conf < 1:  # confidence is at most 1, and the mask keeps what lies above conf
@@ -107,6 +125,8 @@ class FuseOptions:
             raise OptionsError(f"depth_thresh: must be positive and finite, got {self.depth_thresh}")
         if self.method not in METHODS:
             raise OptionsError(f"method: expected one of {METHODS}, got {self.method!r}")
+        if self.coordinates not in COORDINATES:
+            raise OptionsError(f"coordinates: expected one of {COORDINATES}, got {self.coordinates!r}")
         if self.voxel is not None and not 0 < self.voxel < math.inf:
             raise OptionsError(f"voxel: must be positive and finite, got {self.voxel}")
         if self.outlier_std is not None and not 0 < self.outlier_std < math.inf:  # inf would keep every point, slowly
@@ -336,8 +356,8 @@ def check_min_views(pairs: dict, opts: FuseOptions, pair_path) -> None:
 
 
 def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = False, log=None) -> FuseReport:
-    """Fuse the depth maps of ``run_dir`` into ``out_ply`` (binary PLY: float32 xyz, with
-    ``opts.normals`` float32 nx ny nz, uchar rgb, float32 quality)."""
+    """Fuse the depth maps of ``run_dir`` into ``out_ply`` (binary PLY: float32 xyz, float64 where
+    ``opts.coordinates`` says so, with ``opts.normals`` float32 nx ny nz, uchar rgb, float32 quality)."""
     opts = (opts or FuseOptions()).validate()
     run_dir = Path(run_dir)
     if opts.depth_dir is None:
@@ -356,12 +376,14 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
         if len(refined) < len(pairs) and log:
             log(f"{run_dir / 'depth'}: {len(pairs) - len(refined)} of {len(pairs)} views have no consensus map "
                 "made from the present network maps; those are fused unrefined (supermvs-infer makes them)")
+    cams = [read_cam(run_dir / "cams" / f"{v:08d}_cam.txt", opts.depth_line) for v in sorted(pairs)]  # a bad one stops here
+    if opts.coordinates == "auto":
+        opts = replace(opts, coordinates=cams_to_coordinates(cams))
     run = RunMaps(run_dir, opts, cache_size=opts.num_sources + 2, refined=refined)
     images = {}
     for vid in pairs:  # fail before any work on a missing file
-        for p in (run.depth_path(vid), run_dir / "cams" / f"{vid:08d}_cam.txt"):
-            if not p.is_file():
-                raise SceneError(p, "missing file")
+        if not run.depth_path(vid).is_file():
+            raise SceneError(run.depth_path(vid), "missing file")
         images[vid] = find_image(run_dir / "images", vid)
         if images[vid] is None:
             raise SceneError(run_dir / "images" / f"{vid:08d}.png", "missing image")
@@ -380,7 +402,7 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
         masks = None if opts.mask_dir is None else outputs.enter_context(atomic_dir(opts.mask_dir, MASKS_MARKER))
         tmp = outputs.enter_context(atomic_path(out_ply))  # post-processed before it takes its name: no uncut cloud
         with open(tmp, "wb") as f:
-            f.write(_ply_header(point_record(opts.normals)))
+            f.write(_ply_header(point_record(opts)))
             # closed on a fault too, so that the error's line comes after the bar's, not inside it
             with tqdm(total=len(jobs), desc="fuse", unit="view", disable=not progress) as bar:
                 for vid, points, seconds in _fused_views(run, jobs, has_conf, workers, masks):
@@ -394,7 +416,6 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
         report.seconds = {"read_and_write": round(t_io, 3), "consistency": round(t_check, 3)}
         if post:
             t1 = time.perf_counter()
-            cams = [read_cam(run_dir / "cams" / f"{v:08d}_cam.txt", opts.depth_line) for v in sorted(pairs)]
             report.points, report.support_plane = _postprocess(tmp, opts, cams, report.points)
             report.seconds["open3d_postprocess"] = round(time.perf_counter() - t1, 3)
         if masks is not None:
@@ -437,7 +458,7 @@ def _fused_points(run: RunMaps, vid: int, sources: list[int], image: Path, has_c
     colors = read_image_u8(image)
     if colors.shape[:2] != ref.depth.shape:
         raise SceneError(image, f"size {colors.shape[:2]} differs from {run.depth_path(vid)}'s {ref.depth.shape}")
-    points = view_points(fused, mask, ref, colors, conf, normals=run.opts.normals)
+    points = view_points(fused, mask, ref, colors, conf, run.opts)
     return points, ((tb - ta) + (time.perf_counter() - tc), tc - tb)
 
 
@@ -495,28 +516,31 @@ def _fused_views(run: RunMaps, jobs: list, has_conf: bool, workers: int, mask_di
 
 
 def view_points(fused: np.ndarray, mask: np.ndarray, ref: ViewMaps, colors: np.ndarray,
-                conf: np.ndarray | None = None, normals: bool = False) -> np.ndarray:
-    """The world points of the masked pixels of one view, as PLY records (float32 xyz; with
-    ``normals``, a unit normal facing the camera, from ``fused`` at half size over ``NORMAL_WINDOW``
+                conf: np.ndarray | None = None, opts: FuseOptions | None = None) -> np.ndarray:
+    """The world points of the masked pixels of one view, as :func:`point_record`s of ``opts``
+    (float32 xyz, float64 with ``opts.coordinates`` float64; with ``opts.normals``, a unit normal facing the camera, from ``fused`` at half size over ``NORMAL_WINDOW``
     pixels there, and where that has none (a pixel without kept neighbours) the direction back to
-    the camera; uchar rgb; quality): ``PLY_RECORD`` or ``PLY_RECORD_NORMALS``.
+    the camera; uchar rgb; quality).
 
     ``fused`` and ``mask`` are ``(H, W)``, ``colors`` ``(H, W, 3)`` uint8, ``conf`` ``(H, W)`` or None (quality 1).
     """
+    opts = opts or FuseOptions()
+    ftype = np.float64 if opts.coordinates == "float64" else np.float32  # the camera's centre far from the origin
     vv, uu = np.nonzero(mask)
     flat = vv * mask.shape[1] + uu  # np.take on flat indices: a third of the time of [vv, uu]
     d = np.take(fused, flat)
     kinv = np.linalg.inv(ref.intrinsic)
     # camera -> world: x_w = R^T (x_c - t); fold K^-1 and R^T into one affine map of (u d, v d, d).
     r, t = ref.extrinsic[:3, :3], ref.extrinsic[:3, 3]
-    a = (r.T @ kinv).astype(np.float32)
-    b = (-r.T @ t).astype(np.float32)
-    ud = uu.astype(np.float32) * d
-    vd = vv.astype(np.float32) * d
-    rec = np.empty(len(d), point_record(normals))
+    a = (r.T @ kinv).astype(ftype)
+    b = (-r.T @ t).astype(ftype)
+    d = d.astype(ftype, copy=False)
+    ud = uu.astype(ftype) * d
+    vd = vv.astype(ftype) * d
+    rec = np.empty(len(d), point_record(opts))
     for i, axis in enumerate("xyz"):
         rec[axis] = a[i, 0] * ud + a[i, 1] * vd + a[i, 2] * d + b[i]
-    if normals:
+    if opts.normals:
         half, k_half = depth_to_half_size(fused, ref.intrinsic)
         n = depth_to_normals(half, k_half, NORMAL_WINDOW) @ r.astype(np.float32)  # rows: (R^T n)^T = n^T R
         n = np.take(n.reshape(-1, 3), (vv // 2) * half.shape[1] + uu // 2, axis=0)
@@ -623,7 +647,7 @@ def _postprocess(ply_path, opts: FuseOptions, cams: list, points: int) -> tuple[
     means (:func:`records_to_voxel_means`) and Open3D's statistical outlier removal (whole cloud in
     memory), every field kept. ``points``: the cloud's count. Returns the points left and the plane's
     record."""
-    record = point_record(opts.normals)
+    record = point_record(opts)
     plane_record = None
     if opts.support_plane is not None:
         plane_record = _cut_support_plane(ply_path, record, opts.support_plane, cams)

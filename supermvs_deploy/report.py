@@ -94,7 +94,7 @@ def colorbar_rgb(colormap: str, width: int = 256, height: int = 12) -> np.ndarra
 
 
 def camera_frusta(cams: list, sizes: list[tuple[int, int]], length: float) -> np.ndarray:
-    """Line segments drawing each camera as a pyramid ``length`` deep: ``(V * 16, 3)`` world points.
+    """Line segments drawing each camera as a pyramid ``length`` deep: ``(V * 16, 3)`` world points (float64).
 
     ``cams`` are :class:`~supermvs_deploy.scene.Camera`, ``sizes`` their images' ``(H, W)``.
     """
@@ -106,7 +106,7 @@ def camera_frusta(cams: list, sizes: list[tuple[int, int]], length: float) -> np
         c = cam.center
         for i in range(4):
             segs += [c, corners[i], corners[i], corners[(i + 1) % 4]]
-    return np.asarray(segs, dtype=np.float32).reshape(-1, 3)
+    return np.asarray(segs, dtype=np.float64).reshape(-1, 3)
 
 
 def subsample_cloud(cloud: dict, max_points: int, seed: int = 0) -> dict:
@@ -368,14 +368,15 @@ def _viewer_data(cloud: dict, cams, sizes, opts: ReportOptions) -> dict:
 
         spacing = float(np.median(cKDTree(centres).query(centres, k=2)[0][:, 1]))  # a tree: thousands of cameras
         length = min(length, spacing) if spacing > 0 else length
-    frusta = camera_frusta(cams, sizes, length)
+    # the viewer's coordinates start at lo: WebGL's float32 would round a georeferenced cloud's (1e6 and more)
+    frusta = (camera_frusta(cams, sizes, length) - lo).astype(np.float32)
     target = np.median(pts, axis=0) if len(pts) else centres.mean(axis=0)
     first = cams[0]
     up = -first.extrinsic[:3, :3].T @ np.array([0.0, 1.0, 0.0])  # image rows grow downwards
     return {"total": total, "shown": len(pts), "far": far, "lo": lo.tolist(), "span": span.tolist(), "points": _b64(q),
             "colors": _b64(colors.astype(np.uint8)), "confidence": _b64(conf) if conf is not None else None,
-            "frusta": _b64(frusta), "target": target.tolist(), "eye": first.center.tolist(), "up": up.tolist(),
-            "extent": extent}
+            "frusta": _b64(frusta), "target": (target - lo).tolist(), "eye": (first.center - lo).tolist(),
+            "up": up.tolist(), "extent": extent}
 
 
 def _page(run, run_dir, units, cards, errors, cloud_eval, viewer, cloud_path) -> str:

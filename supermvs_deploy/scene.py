@@ -207,8 +207,8 @@ def check_same_pose(run_cam_path, scene_cam_path) -> tuple[Camera, Camera]:
 
 def format_cam(cam: Camera) -> str:
     """The MVSNet text of a cam, with all four numbers on the depth line."""
-    rows = ["extrinsic"]
-    rows += [" ".join(f"{v:.10g}" for v in r) for r in cam.extrinsic]
+    rows = ["extrinsic"]  # as exact as the pose (shortest round trip): a georeferenced one has translations of 1e6
+    rows += [" ".join(repr(float(v)) for v in r) for r in cam.extrinsic]
     rows += ["", "intrinsic"]
     rows += [" ".join(f"{v:.10g}" for v in r) for r in cam.intrinsic]
     rows += ["", f"{cam.depth_min:.10g} {cam.depth_interval:.10g} {cam.depth_num:d} {cam.depth_max:.10g}"]

@@ -37,6 +37,30 @@ def test_gt_depth_fuses_back_to_the_surface(synth_scene, tmp_path):
     assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]  # no temporaries left
 
 
+
+def test_a_georeferenced_run_keeps_its_coordinates_in_doubles(synth_scene, tmp_path):
+    """The same run far from the origin (UTM-sized translations): the cloud is the same, moved, and
+    written as doubles, where float32 would have rounded it to steps of 256 (the scene's mm)."""
+    from supermvs_deploy.scene import write_cam
+
+    fuse(_run_from_gt(synth_scene, tmp_path / "here"), tmp_path / "here.ply")
+    far = _run_from_gt(synth_scene, tmp_path / "far")
+    offset = np.array([5e8, 4e9, 1e5])
+    for path in (far / "cams").glob("*_cam.txt"):
+        cam = read_cam(path)
+        e = cam.extrinsic.copy()
+        e[:3, 3] -= e[:3, :3] @ offset  # the world moved by offset: x_c = R (x - offset) + t
+        write_cam(path, replace(cam, extrinsic=e))
+    fuse(far, tmp_path / "far.ply")
+    here, moved = read_ply(tmp_path / "here.ply")["points"], read_ply(tmp_path / "far.ply")["points"]
+    assert here.dtype == np.float32 and moved.dtype == np.float64
+    assert b"property double x" in (tmp_path / "far.ply").read_bytes()[:400]
+    assert len(moved) == len(here) > 10000
+    err = np.abs(moved - offset - here).max(axis=1)  # a few points' sources differ at a threshold's edge
+    assert np.percentile(err, 99.9) < 1e-3 and err.max() < 0.05
+    with pytest.raises(OptionsError, match="coordinates: expected one of"):
+        FuseOptions(coordinates="float16").validate()
+
 def test_corrupted_views_are_filtered_out(synth_scene, tmp_path):
     rng = np.random.default_rng(0)
     run = _run_from_gt(synth_scene, tmp_path / "run", corrupt={
@@ -281,7 +305,7 @@ def test_a_point_without_neighbours_faces_its_camera():
     fused = np.zeros((30, 40), np.float32)
     fused[12, 21] = 2.5  # alone: no difference to take a normal from
     rec = view_points(fused, fused > 0, ViewMaps(fused, cam.intrinsic, cam.extrinsic),
-                      np.zeros((30, 40, 3), np.uint8), normals=True)
+                      np.zeros((30, 40, 3), np.uint8), opts=FuseOptions(normals=True))
     point = np.array([rec["x"][0], rec["y"][0], rec["z"][0]], np.float64)
     back = (cam.center - point) / np.linalg.norm(cam.center - point)
     np.testing.assert_allclose([rec["nx"][0], rec["ny"][0], rec["nz"][0]], back, atol=1e-5)

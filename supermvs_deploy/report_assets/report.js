@@ -12,10 +12,11 @@
   const scene = new T.Scene();
   scene.background = new T.Color(0x111111);
 
-  // Points: 16-bit coordinates over the bounding box back to scene units.
+  // Points: 16-bit coordinates over the bounding box back to scene units, from the box's corner
+  // data.lo (as the frusta and the pose are: float32 would round a georeferenced cloud's coordinates).
   const q = new Uint16Array(bytes(data.points).buffer);
   const pos = new Float32Array(q.length);
-  for (let i = 0; i < q.length; i++) pos[i] = data.lo[i % 3] + (q[i] / 65535) * data.span[i % 3];
+  for (let i = 0; i < q.length; i++) pos[i] = (q[i] / 65535) * data.span[i % 3];
   const geom = new T.BufferGeometry();
   geom.setAttribute("position", new T.BufferAttribute(pos, 3));
   const rgb = bytes(data.colors);
