@@ -234,6 +234,9 @@ def cam_is_whole(path) -> bool:
 
 # ---------------------------------------------------------------- pair.txt
 
+MAX_VIEW_ID = 99_999_999  # files are named by eight digits
+
+
 def read_pair(path, warn=print) -> dict[int, list[tuple[int, float]]]:
     """Read ``pair.txt``: view count, then per view its id and ``M id score id score ...``.
 
@@ -279,8 +282,8 @@ def read_pair(path, warn=print) -> dict[int, list[tuple[int, float]]]:
     dropped_self = dropped_zero = 0
     for _ in range(n):
         ref = take(int, "a reference view id")
-        if not 0 <= ref < n:
-            raise SceneError(path, f"view id {ref} out of range 0..{n - 1}")
+        if not 0 <= ref <= MAX_VIEW_ID:  # ids need not run 0..n-1: a run's pair.txt leaves out the views it skipped
+            raise SceneError(path, f"view id {ref} out of range 0..{MAX_VIEW_ID}")
         if ref in pairs:
             raise SceneError(path, f"view id {ref} listed twice")
         m = take(int, f"the source count of view {ref}")
@@ -292,8 +295,8 @@ def read_pair(path, warn=print) -> dict[int, list[tuple[int, float]]]:
             for _ in range(m):
                 src = take(int, f"a source id of view {ref}")
                 score = take(float, f"a score of view {ref}")
-                if not 0 <= src < n:
-                    raise SceneError(path, f"source id {src} of view {ref} out of range 0..{n - 1}")
+                if not 0 <= src <= MAX_VIEW_ID:
+                    raise SceneError(path, f"source id {src} of view {ref} out of range 0..{MAX_VIEW_ID}")
                 if src == ref:
                     dropped_self += 1
                     continue
@@ -312,6 +315,10 @@ def read_pair(path, warn=print) -> dict[int, list[tuple[int, float]]]:
         pairs[ref] = srcs
     if pos != len(tokens):
         raise SceneError(path, f"unexpected text after {n} views: {tokens[pos]!r}")
+    for ref, srcs in pairs.items():
+        unlisted = next((src for src, _ in srcs if src not in pairs), None)
+        if unlisted is not None:
+            raise SceneError(path, f"source id {unlisted} of view {ref} is not one of the {n} views listed")
     if dropped_self or dropped_zero:
         warn(f"warning: {path}: dropped {dropped_self} self-reference(s) and {dropped_zero} zero-score source(s) "
              "(no overlap)")

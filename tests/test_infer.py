@@ -327,6 +327,11 @@ def test_unreadable_view_is_skipped_and_the_run_fails(exported, synth_scene, tmp
     assert len(warnings) == 1 and "00000003.png" in warnings[0]
     assert len(list((tmp_path / "run" / "depth").iterdir())) == 5
     assert "3" in json.loads((tmp_path / "run" / "run.json").read_text())["views"]["failed"]
+    from supermvs_deploy.fusion import FuseOptions, fuse
+
+    # what the run finished fuses as usual (random weights: every pixel kept): its pair.txt lists views 0-2 and 4-5
+    report = fuse(tmp_path / "run", tmp_path / "f.ply", FuseOptions(conf=0, min_views=1, workers=1))
+    assert sorted(report.per_view) == [0, 1, 2, 4, 5] and report.points > 0
 
 
 def test_a_view_without_sources_is_named_for_what_it_lacks(synth_scene, tmp_path):

@@ -96,11 +96,15 @@ def test_files_saved_with_a_byte_order_mark_read_as_without(tmp_path):
     np.testing.assert_array_equal(read_cam(tmp_path / "bom.txt").intrinsic, read_cam(tmp_path / "c.txt").intrinsic)
     (tmp_path / "pair.txt").write_bytes(b"\xef\xbb\xbf2\n0\n1 1 3.0\n1\n1 0 3.0\n")
     assert read_pair(tmp_path / "pair.txt") == {0: [(1, 3.0)], 1: [(0, 3.0)]}
+    (tmp_path / "pair.txt").write_text("2\n0\n1 2 3.0\n2\n1 0 3.0\n")  # a run's, without the view it skipped
+    assert read_pair(tmp_path / "pair.txt") == {0: [(2, 3.0)], 2: [(0, 3.0)]}
 
 
 @pytest.mark.parametrize("text,fault", [
-    ("2\n0\n1 5 1.0\n1\n1 0 1.0\n", "out of range"),
-    ("2\n0\n1 1 1.0\n7\n1 0 1.0\n", "out of range"),
+    ("2\n0\n1 5 1.0\n1\n1 0 1.0\n", "source id 5 of view 0 is not one of the 2 views listed"),
+    ("2\n0\n1 1 1.0\n7\n1 0 1.0\n", "source id 1 of view 0 is not one of the 2 views listed"),
+    ("2\n0\n1 1 1.0\n100000000\n1 0 1.0\n", "view id 100000000 out of range 0..99999999"),
+    ("1\n0\n1 -1 1.0\n", "source id -1 of view 0 out of range"),
     ("2\n0\n1 1 1.0\n", "ends early"),
     ("2\n0\n1 1 abc\n1\n1 0 1\n", "expected a score"),
     ("2\n0\n1 1 1.0\n0\n1 1 1\n", "listed twice"),
