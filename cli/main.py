@@ -252,6 +252,9 @@ def fuse_cmd(run_dir, out, conf, min_views, pixel_thresh, depth_thresh, method, 
     report = fuse(run_dir, out, opts, progress=True, log=lambda m: click.echo(m, err=True))
     times = ", ".join(f"{k} {v:.2f} s" for k, v in report.seconds.items())
     click.echo(f"wrote {out}: {report.points:,} points from {len(report.per_view)} views ({times})")
+    if not report.points:  # nothing to evaluate or look at: say which filters took it all
+        click.echo(f"warning: no pixel had confidence above --conf {conf} and {min_views} views that agree "
+                   "(a model with random weights gives none)", err=True)
     if report.support_plane is not None:
         click.echo(f"support plane: {plane_text(report.support_plane)}")
 
@@ -293,7 +296,8 @@ def eval_cmd(pred, gt, tau, max_dist, down_sample, json_path, dtu_root, scan):
 @click.argument("run_dir", type=click.Path(file_okay=False))
 @click.argument("scene_dir", type=click.Path(file_okay=False))
 @click.option("--conf", default=0.5, show_default=True, help="Confidence threshold for the 'confident' row.")
-@click.option("--json", "json_path", type=click.Path(dir_okay=False), default=None)
+@click.option("--json", "json_path", type=click.Path(dir_okay=False), default=None,
+              help="Also write the figures as JSON here (views_without_map among them).")
 @click.option("--depth-dir", default="depth", show_default=True,
               help="The run's maps to score: depth (after the consensus) or network_depth (the network's own).")
 def eval_depth_cmd(run_dir, scene_dir, conf, json_path, depth_dir):
@@ -678,7 +682,7 @@ def demo_cmd(out, model, size, views, seed, gt_spacing):
 
 @cli.command("bench")
 @click.option("--preset", type=click.Choice(["dtu", "tnt", "train", "views", "scaling"]), default=None)
-@click.option("--size", default=None, help="Input size HxW (default 512x640 without a preset).")
+@click.option("--size", default=None, help="Input size HxW, multiples of 64 (default 512x640 without a preset).")
 @click.option("--views", type=int, default=None, help="Views, the reference included (default 5).")
 @click.option("--backends", default=None,
               help="Comma list of onnx (auto engine), onnxruntime, openvino, torch "
