@@ -133,12 +133,23 @@ def atomic_path(path):
         raise
 
 
+def _cwd_and_parents() -> tuple:
+    try:
+        cwd = Path.cwd()
+    except OSError:  # the current folder was removed
+        return ()
+    return (cwd, *cwd.parents)
+
+
 def check_replaceable(path, marker: str):
     """Refuse (:class:`SceneError`) an output folder that exists, is not empty and lacks ``marker``
     (the file an earlier run of the same step wrote last): a user's unrelated folder is never replaced."""
     path = Path(path)
     if path.exists() and not (path.is_dir() and (not any(path.iterdir()) or (path / marker).is_file())):
         raise SceneError(path, f"exists and was not written by this step (no {marker}); choose another output")
+    if path.is_dir() and path.resolve() in _cwd_and_parents():  # replaced whole, it would leave the shell nowhere
+        raise SceneError(path, "is the current folder (or holds it), which this step replaces whole; "
+                               "give it by name from the folder above")
 
 
 @contextlib.contextmanager

@@ -242,6 +242,21 @@ def test_a_killed_folder_writer_leaves_nothing_the_next_writer_keeps(tmp_path):
     assert remove_stale_dirs(out) == 0
 
 
+
+def test_the_current_folder_is_not_replaced_whole(tmp_path, monkeypatch):
+    """An output given as '.' (or a folder above it): replacing it would leave the user's shell in a removed folder."""
+    from supermvs_deploy.formats import check_replaceable
+
+    (tmp_path / "ws" / "sub").mkdir(parents=True)
+    (tmp_path / "ws" / "done.txt").write_text("an earlier run's")
+    monkeypatch.chdir(tmp_path / "ws" / "sub")
+    for given in (".", "..", str(tmp_path / "ws")):
+        with pytest.raises(SceneError, match="is the current folder .or holds it."):
+            with atomic_dir(given, "done.txt"):
+                pass
+    assert (tmp_path / "ws" / "sub").is_dir() and not list(tmp_path.glob(".*"))
+    check_replaceable(tmp_path / "elsewhere", "done.txt")  # any other folder as before
+
 def test_an_output_file_is_checked_before_the_work(tmp_path):
     """A figure file over an input (the cloud it scores, a depth map), in an input folder, on a folder
     that cannot be written, or that is a folder: refused before the work, nothing written."""
