@@ -253,8 +253,9 @@ def fuse_cmd(run_dir, out, conf, min_views, pixel_thresh, depth_thresh, method, 
     times = ", ".join(f"{k} {v:.2f} s" for k, v in report.seconds.items())
     click.echo(f"wrote {out}: {report.points:,} points from {len(report.per_view)} views ({times})")
     if not report.points:  # nothing to evaluate or look at: say which filters took it all
-        click.echo(f"warning: no pixel had confidence above --conf {conf} and {min_views} views that agree "
-                   "(a model with random weights gives none)", err=True)
+        click.echo(f"warning: no point passed fusion's filters (--conf {conf}, --min-views {min_views} within "
+                   f"--pixel-thresh {pixel_thresh} and --depth-thresh {depth_thresh}, the masks, cuts and outlier "
+                   "removal asked for); a model with random weights gives none", err=True)
     if report.support_plane is not None:
         click.echo(f"support plane: {plane_text(report.support_plane)}")
 

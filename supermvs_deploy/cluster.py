@@ -22,7 +22,6 @@ exported first, on the driver). Nothing else is shipped: each node needs ``super
 from __future__ import annotations
 
 import os
-import tempfile
 import time
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -110,23 +109,11 @@ def connect(address: str):
         raise DependencyError("--cluster needs ray, which is in the 'ray' extra: pip install "
                               "'supermvs-deploy[ray]'") from None
     if not ray.is_initialized():
-        # Ray's C++ client logs each failed try to the process's stderr (nine lines for three tries):
-        # kept aside, and passed on only when it connects
-        with tempfile.TemporaryFile() as log:
-            saved = os.dup(2)
-            os.dup2(log.fileno(), 2)
-            try:
-                ray.init(address=address, logging_level="ERROR", log_to_driver=False)
-                failed = None
-            except (ConnectionError, RuntimeError, ValueError) as exc:
-                failed = str(exc).strip().splitlines() or [type(exc).__name__]
-            finally:
-                os.dup2(saved, 2)
-                os.close(saved)
-            if failed:
-                raise DependencyError(f"--cluster {address}: cannot connect to a Ray cluster ({failed[0]})") from None
-            log.seek(0)
-            os.write(2, log.read())
+        try:
+            ray.init(address=address, logging_level="ERROR", log_to_driver=False)
+        except (ConnectionError, RuntimeError, ValueError) as exc:
+            lines = str(exc).strip().splitlines() or [type(exc).__name__]
+            raise DependencyError(f"--cluster {address}: cannot connect to a Ray cluster ({lines[0]})") from None
     return ray
 
 

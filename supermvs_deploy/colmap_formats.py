@@ -251,6 +251,7 @@ def _read_cameras_bin(path: Path) -> dict[int, ColmapCamera]:
 def _camera(path, cid, name, w, h, params, cams) -> ColmapCamera:
     if cid in cams:
         raise FormatError(path, f"camera id {cid} listed twice")
+    _check_id(path, "camera", cid)
     if not (0 < w < 2**31 and 0 < h < 2**31):
         raise FormatError(path, f"camera {cid}: bad image size {w}x{h}")
     _finite(path, params, f"camera {cid}")
@@ -285,9 +286,17 @@ def _read_images_bin(path: Path) -> dict[int, ColmapImage]:
     return images
 
 
+def _check_id(path, what: str, value: int):
+    """COLMAP's camera and image ids are unsigned 32-bit (a text model can hold any number)."""
+    if not 0 <= value < 2**32:
+        raise FormatError(path, f"{what} id {value} outside COLMAP's 0..{2**32 - 1}")
+
+
 def _image(path, iid, q, t, cid, name, xys, pids, images) -> ColmapImage:
     if iid in images:
         raise FormatError(path, f"image id {iid} listed twice")
+    _check_id(path, "image", iid)
+    _check_id(path, "camera", cid)
     q, t = np.asarray(q, np.float64), np.asarray(t, np.float64)
     _finite(path, np.concatenate([q, t]), f"image {iid} ({name}) pose")
     _finite(path, xys, f"image {iid} ({name}) keypoints")
@@ -437,6 +446,18 @@ def check_image_name(path, name: str, what: str):
         raise FormatError(path, f"{what}: name {name!r} holds a line break")
 
 
+def image_count(folder) -> int:
+    """How many images the model in ``folder`` registers: a binary ``images.bin``'s first 8 bytes
+    (a mapper's numbered models are compared so, without reading their points), else the model read."""
+    paths = model_files(folder)
+    if paths is not None and paths["images"].suffix == ".bin":
+        head = read_file(paths["images"], 8)
+        if len(head) < 8:
+            raise FormatError(paths["images"], "truncated: ends inside the image count")
+        return struct.unpack("<Q", head)[0]
+    return len(read_model(folder).images)
+
+
 def read_model(folder) -> ColmapModel:
     """Read a sparse model folder (binary or text) and check that its three files agree."""
     folder = Path(folder)
@@ -522,14 +543,26 @@ def _images_bin(images) -> bytes:
     return b"".join(out)
 
 
-def _points_bin(p: ColmapPoints) -> bytes:
+def _points_bin(p: ColmapPoints, chunk: int = 1 << 16) -> bytes:
+    """Each point's record then its track, ``chunk`` points at a time (one at a time took 20 s a
+    million; the scatter's indices are 43 a point, so all at once would hold 350 MB a million)."""
+    start = np.asarray(p.track_start, np.int64)
     out = [struct.pack("<Q", len(p))]
-    for i in range(len(p)):
-        a, b = p.track_start[i], p.track_start[i + 1]
-        head = np.empty(1, _POINT3D)
-        head["id"], head["xyz"], head["rgb"], head["error"], head["n"] = p.ids[i], p.xyz[i], p.rgb[i], p.error[i], b - a
-        track = np.stack([p.track_image[a:b], p.track_point2d[a:b]], 1).astype("<u4")
-        out.append(head.tobytes() + track.tobytes())
+    for a in range(0, len(p), chunk):
+        b = min(a + chunk, len(p))
+        lens = np.diff(start[a: b + 1])
+        head = np.empty(b - a, _POINT3D)
+        head["id"], head["xyz"], head["rgb"], head["error"], head["n"] = (p.ids[a:b], p.xyz[a:b], p.rgb[a:b],
+                                                                         p.error[a:b], lens)
+        track = np.stack([p.track_image[start[a]: start[b]], p.track_point2d[start[a]: start[b]]], 1).astype("<u4")
+        buf = np.empty(head.nbytes + track.nbytes, np.uint8)
+        # point i's record follows i records and their tracks; track entry j follows its owner's record
+        at = np.arange(b - a) * _POINT3D.itemsize + 8 * (start[a:b] - start[a])
+        buf[(at[:, None] + np.arange(_POINT3D.itemsize)).ravel()] = head.view(np.uint8)
+        owner = np.repeat(np.arange(b - a), lens)
+        track_at = (owner + 1) * _POINT3D.itemsize + 8 * np.arange(len(track))
+        buf[(track_at[:, None] + np.arange(8)).ravel()] = track.view(np.uint8).ravel()
+        out.append(buf.tobytes())
     return b"".join(out)
 
 

@@ -32,7 +32,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .colmap_formats import ColmapModel, model_files, read_model, write_model
+from .colmap_formats import ColmapModel, image_count, model_files, read_model, write_model
 from .errors import OptionsError, SceneError
 from .formats import (atomic_dir, check_replaceable, file_stamps, read_json_object, write_bytes_atomic,
                       write_json_atomic)
@@ -179,7 +179,7 @@ def find_model(path: Path) -> Path | None:
 
     models = numbered(path / "sparse") or numbered(path)  # a workspace, or its sparse/ (COLMAP's mapper writes 0, 1, ...)
     if len(models) > 1:
-        return max(models, key=lambda p: len(read_model(p).images))
+        return max(models, key=image_count)
     if models:
         return models[0]
     return path / "sparse" if model_files(path / "sparse") is not None else None
@@ -200,7 +200,8 @@ def locate_model(path, images=None) -> tuple[Path, Path]:
                                "as .bin or .txt)")
     if images is not None:
         return model, Path(images)
-    roots = [model, *Path(os.path.abspath(model)).parents][:4]  # a model given as '.' (no parents) finds ../../images
+    # as spelled (a record compares it), then above the current folder: a model given as '.' finds ../../images
+    roots = [model, *model.parents, *Path(os.path.abspath(model)).parents[len(model.parents):]][:4]
     for root in roots:
         if (root / "images").is_dir():
             return model, root / "images"
@@ -264,13 +265,16 @@ def _undistort(model: ColmapModel, images_dir: Path, work: Path, progress: bool)
     return undistorted, work / "images"
 
 
-def input_stamps(model_dir: Path, images_dir: Path, names) -> dict:
+def input_stamps(model_dir: Path, images_dir: Path, names, masks=None) -> dict:
     """What an import depends on besides its options (:func:`~supermvs_deploy.formats.file_stamps`):
-    the model's files and its images ``names``, so that a model mapped or aligned again in place,
-    or an image replaced, is imported again."""
+    the model's files, its images ``names`` and their masks in ``masks``, so that a model mapped or
+    aligned again in place, or an image or mask replaced, is imported again."""
     files = model_files(model_dir) or {}
-    return {"model": file_stamps(model_dir, sorted(p.name for p in files.values())),
-            "images": file_stamps(images_dir, sorted(names))}
+    stamps = {"model": file_stamps(model_dir, sorted(p.name for p in files.values())),
+              "images": file_stamps(images_dir, sorted(names))}
+    if masks is not None:
+        stamps["masks"] = file_stamps(masks, [f"{name}.png" for name in sorted(names)])
+    return stamps
 
 
 def import_colmap(model_dir, images_dir, out_dir, opts: ImportOptions | None = None, progress: bool = True,
@@ -296,7 +300,7 @@ def import_colmap(model_dir, images_dir, out_dir, opts: ImportOptions | None = N
     # a dense workspace of our export carries our pixel centres (as COLMAP's MVS reads them), not SfM's
     offset = 0.0 if (model_dir.resolve().parent / EXPORT_MARKER).is_file() else 0.5  # resolved: "." has no parent
     record = {"model": str(model_dir), "images": str(images_dir), "options": asdict(opts), "pixel_offset": offset,
-              "inputs": input_stamps(model_dir, images_dir, [im.name for im in model.images.values()])}
+              "inputs": input_stamps(model_dir, images_dir, [im.name for im in model.images.values()], opts.masks)}
     out.parent.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix=f".{out.name}.", suffix=".undistort", dir=out.parent))
     try:

@@ -75,7 +75,7 @@ def point_record(opts: "FuseOptions") -> np.dtype:
     float64 its x, y, z as doubles."""
     record = PLY_RECORD_NORMALS if opts.normals else PLY_RECORD
     if opts.coordinates == "float64":
-        record = np.dtype([(n, "<f8" if n in "xyz" else t) for n, t in record.descr])
+        record = np.dtype([(n, "<f8" if n in ("x", "y", "z") else t) for n, t in record.descr])
     return record
 
 

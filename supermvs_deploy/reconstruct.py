@@ -185,16 +185,21 @@ def _same_photos(rec: dict, photos: Path) -> bool:
     return sorted(seen) == list_photos(photos)
 
 
-def _same_inputs(rec: dict, model_dir: Path, images_dir: Path) -> bool:
-    """Whether ``import.json``'s model files and images are as they are now (a record from before it
-    kept them counts as the same: its scene is not redone for that alone)."""
+def _same_folder(recorded, folder: Path) -> bool:
+    """Whether a record's folder is ``folder``, however either is spelled."""
+    return isinstance(recorded, str) and Path(recorded).resolve() == folder.resolve()
+
+
+def _same_inputs(rec: dict, model_dir: Path, images_dir: Path, masks=None) -> bool:
+    """Whether ``import.json``'s model files, images and ``masks`` are as they are now (a record from
+    before it kept them counts as the same: its scene is not redone for that alone)."""
     if "inputs" not in rec:
         return True
     images = rec["inputs"].get("images") if isinstance(rec["inputs"], dict) else None
     if not isinstance(images, list):
         return False
     names = [s[0] for s in images if isinstance(s, list) and s and isinstance(s[0], str)]
-    return rec["inputs"] == input_stamps(model_dir, images_dir, names)
+    return rec["inputs"] == input_stamps(model_dir, images_dir, names, masks)
 
 
 def reconstruct(input_path, workspace, opts: ReconstructOptions | None = None, open_backend=None,
@@ -259,8 +264,9 @@ def _run_steps(input_path, workspace, opts, open_backend, model_name, progress, 
             opts = replace(opts, colmap_import=replace(opts.colmap_import, masks=opts.masks),
                            infer=replace(opts.infer, masks=str(scene_dir / "masks")))
         rec = _record(scene_dir / "import.json")
-        step("import", bool(rec) and rec.get("model") == str(model_dir) and rec.get("images") == str(images_dir)
-             and _same_options(rec.get("options"), opts.colmap_import) and _same_inputs(rec, model_dir, images_dir),
+        step("import", bool(rec) and rec.get("model") == str(model_dir) and _same_folder(rec.get("images"), images_dir)
+             and _same_options(rec.get("options"), opts.colmap_import)
+             and _same_inputs(rec, model_dir, images_dir, opts.colmap_import.masks),
              lambda: import_colmap(model_dir, images_dir, scene_dir, opts.colmap_import, progress=progress, warn=warn))
         if opts.colmap_dense:  # a COLMAP workspace's names: before inference
             names = scene_names(scene_dir)

@@ -207,11 +207,11 @@ def test_fuse_drops_the_support_plane_of_an_object_capture_or_when_asked(tmp_pat
     res = CliRunner().invoke(cli, ["fuse", "--input", str(run), "--out", str(tmp_path / "a.ply")])
     assert res.exit_code == 0, res.output  # the generator's ring is too narrow: no object capture
     assert "support plane: none (the cameras span " in res.output and "the cloud is whole" in res.output
-    assert "warning: no pixel" not in res.output
+    assert "warning: no point" not in res.output
     res = CliRunner().invoke(cli, ["fuse", "--input", str(run), "--out", str(tmp_path / "none.ply"),
                                    "--pixel-thresh", "1e-9", "--depth-thresh", "1e-9", "--support-plane", "keep"])
     assert res.exit_code == 0 and ": 0 points" in res.output, res.output
-    assert "warning: no pixel had confidence above --conf 0.5 and 3 views that agree" in res.output
+    assert "warning: no point passed fusion's filters (--conf 0.5, --min-views 3 within --pixel-thresh 1e-09" in res.output
     res = CliRunner().invoke(cli, ["fuse", "--input", str(run), "--out", str(tmp_path / "a.ply"),
                                    "--support-plane", "drop", "--plane-distance", "0.01"])
     assert res.exit_code == 0, res.output

@@ -62,6 +62,15 @@ def test_colmap_reads_what_we_write(tmp_path, binary):
         np.testing.assert_allclose(back.points3D[pid].xyz, p.xyz, atol=1e-12)
 
 
+
+def test_points_are_written_the_same_in_chunks(tmp_path):
+    from supermvs_deploy.colmap_formats import _points_bin
+
+    _, rec = _reference()
+    rec.write_binary(str(tmp_path))
+    points = read_model(tmp_path).points
+    assert _points_bin(points, chunk=7) == _points_bin(points) == (tmp_path / "points3D.bin").read_bytes()
+
 def test_camera_ids_past_two_to_the_31(tmp_path):
     """COLMAP's camera ids are unsigned 32-bit: one past 2^31 reads and writes as COLMAP's own reader has it."""
     _, rec = _reference()
@@ -168,6 +177,10 @@ def test_inconsistent_models(tmp_path):
     (tmp_path / "images.txt").write_text(images.replace(first, " ".join(tok[:8] + ["99"] + tok[9:])))
     with pytest.raises(SceneError, match="refers to camera 99"):
         read_model(tmp_path)
+    for at, value, fault in ((8, 2**32, "camera id 4294967296 outside"), (0, -3, "image id -3 outside")):
+        (tmp_path / "images.txt").write_text(images.replace(first, " ".join(tok[:at] + [str(value)] + tok[at + 1:])))
+        with pytest.raises(FormatError, match=fault):  # the binary writer (undistortion) packs them as uint32
+            read_model(tmp_path)
     (tmp_path / "images.txt").write_text(images)
     line = next(ln for ln in points.splitlines() if ln and not ln.startswith("#"))
     (tmp_path / "points3D.txt").write_text(points.replace(line, line + " 7 0"))

@@ -286,6 +286,8 @@ def test_the_model_is_found_however_the_workspace_is_given(tmp_path, synth_scene
     for given in (ws, ws / "sparse"):
         assert locate_model(given) == (ws / "sparse" / "1", ws / "images")  # of several, the one with the most images
     assert detect_input(ws) == ("colmap", ws)  # not a folder of photos for SfM
+    monkeypatch.chdir(ws.parent)  # as spelled: import.json keeps it, and a record of another spelling is redone
+    assert locate_model("ws") == (Path("ws/sparse/1"), Path("ws/images"))
     monkeypatch.chdir(ws / "sparse" / "1")
     assert locate_model(".") == (Path("."), ws / "images")
     monkeypatch.chdir(ws / "sparse")

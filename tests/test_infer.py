@@ -349,6 +349,8 @@ def test_a_view_without_sources_is_named_for_what_it_lacks(synth_scene, tmp_path
     plan = plan_scene(scene, tmp_path / "run", InferOptions(views=3), warn=warnings.append)
     assert plan.failed[0] == "view 0 has no source view listed in pair.txt"
     assert plan.failed[1] == "view 1 has no readable source view in pair.txt"
+    written = read_pair(tmp_path / "run" / "pair.txt")  # what fusion reads: no view without maps, as a reference or a source
+    assert sorted(written) == [2, 4, 5] and all(s in written for srcs in written.values() for s, _ in srcs)
 
 
 def test_a_principal_point_outside_its_image_is_a_warning_naming_the_cam(tmp_path):

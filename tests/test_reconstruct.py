@@ -380,6 +380,17 @@ def test_a_model_changed_in_place_or_a_replaced_image_imports_again(tmp_path, sf
     assert not _same_inputs(rec, model, images)
     for bad in ({"images": 3}, [1], {"model": [], "images": [[1, 2]]}):
         assert not _same_inputs({**rec, "inputs": bad}, model, images)
+    from supermvs_deploy.colmap_import import ImportOptions
+    from supermvs_deploy.scene import read_image
+
+    shutil.copy(photos / first.name, first)
+    masks = write_masks(tmp_path / "masks", {p.name: np.ones(read_image(p).shape[:2], bool) for p in images.iterdir()})
+    import_colmap(model, images, tmp_path / "scene", ImportOptions(masks=str(masks)), progress=False, warn=lambda m: None)
+    rec = json.loads((tmp_path / "scene" / "import.json").read_text())
+    assert _same_inputs(rec, model, images, str(masks))
+    shape = read_image(first).shape[:2]
+    write_masks(masks, {first.name: np.arange(shape[0] * shape[1]).reshape(shape) % 2 == 0})  # a mask redrawn
+    assert not _same_inputs(rec, model, images, str(masks))
 
 def test_photo_names_a_dense_export_would_merge_stop_it_before_sfm(tmp_path):
     (tmp_path / "photos").mkdir()
