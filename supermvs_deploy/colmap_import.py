@@ -129,7 +129,8 @@ def tracks_to_view_scores(centers: np.ndarray, xyz: np.ndarray, track_point: np.
             w = np.exp(-((theta - THETA0) ** 2) / (2 * sigma**2))
             pair = views[:, :, None] * v + views[:, None, :]
             off = ~np.eye(length, dtype=bool)[None].repeat(len(first), 0)
-            scores += np.bincount(pair[off], weights=w[off], minlength=v * v)
+            keys, slot = np.unique(pair[off], return_inverse=True)  # not a (V, V) bincount per chunk
+            scores[keys] += np.bincount(slot, weights=w[off])
     return scores.reshape(v, v)
 
 
@@ -158,9 +159,10 @@ def mask_to_undistorted(mask: np.ndarray, distorted, pinhole, rows: int = 256) -
 def scores_to_pairs(scores: np.ndarray, max_sources: int) -> dict[int, list[tuple[int, float]]]:
     """Per view, its best ``max_sources`` sources with a positive score, best first."""
     pairs = {}
-    for ref in range(len(scores)):
-        order = [int(j) for j in np.argsort(-scores[ref], kind="stable") if j != ref and scores[ref, j] > 0]
-        pairs[ref] = [(j, float(scores[ref, j])) for j in order[:max_sources]]
+    for ref, row in enumerate(scores):
+        order = np.argsort(-row, kind="stable")
+        order = order[(order != ref) & (row[order] > 0)][:max_sources]
+        pairs[ref] = [(int(j), float(row[j])) for j in order]
     return pairs
 
 
@@ -342,11 +344,15 @@ def _write_scene(model: ColmapModel, images_dir: Path, out: Path, opts: ImportOp
     pts = model.points
     track_point = pts.track_point
     images = sorted(model.images.values(), key=lambda im: im.name)
+    # each image's observations as one slice of the observations sorted by image (a scan of all of
+    # them per image grew with the square of the image count)
+    by_image = np.argsort(pts.track_image, kind="stable")
+    sorted_images = pts.track_image[by_image]
     kept, rows = [], []
     for im in images:
         cam = model.cameras[im.camera_id]
         k, e = cam.intrinsic(record["pixel_offset"]), im.extrinsic
-        sel = pts.track_image == im.id
+        sel = by_image[np.searchsorted(sorted_images, im.id): np.searchsorted(sorted_images, im.id, side="right")]
         xyz = pts.xyz[track_point[sel]]
         uv, z = project_points(xyz, k, e)
         front = z > 0
@@ -377,7 +383,7 @@ def _write_scene(model: ColmapModel, images_dir: Path, out: Path, opts: ImportOp
     scores = tracks_to_view_scores(centers, pts.xyz, track_point[obs], views)
     linked = np.flatnonzero(scores.max(axis=1) > 0)
     if len(linked) < len(kept):  # a view without sources cannot get a depth map
-        lonely = [kept[v][0].name for v in range(len(kept)) if v not in set(linked)]
+        lonely = [kept[v][0].name for v in sorted(set(range(len(kept))) - set(linked.tolist()))]
         for name in lonely:
             report.skipped[name] = "shares no 3D point with another view"
         warn(f"warning: left out {len(lonely)} view(s) that share no 3D point with another: " + ", ".join(lonely[:10]))

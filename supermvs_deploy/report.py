@@ -407,8 +407,9 @@ def _page(run, run_dir, units, cards, errors, cloud_eval, viewer, cloud_path) ->
               '<label><input id="frusta" type="checkbox" checked> cameras</label> '
               '<button id="reset">reset view</button></div>',
               '<div id="viewer"></div>']
-    bar_d = _jpeg(colorbar_rgb("depth"), 256, 95)
-    bar_c = _jpeg(colorbar_rgb("confidence"), 256, 95)
+    # the colour bars once, in the style sheet: in each card they were a fifth of a 400-view page
+    bars = (f".bar.depth {{ background-image: url({_jpeg(colorbar_rgb('depth'), 256, 95)}); }}\n"
+            f".bar.confidence {{ background-image: url({_jpeg(colorbar_rgb('confidence'), 256, 95)}); }}\n")
     parts.append(f"<h2>Views ({len(cards)})</h2><div class='gallery'>")
     medians = errors["per_view_median"] if errors else {}
     for c in cards:
@@ -421,11 +422,11 @@ def _page(run, run_dir, units, cards, errors, cloud_eval, viewer, cloud_path) ->
             f'<figure><figcaption>view {esc(c["stem"])}: depth {lo:.4g} to {hi:.4g} {esc(units)}, '
             f'{100 * c["coverage"]:.0f} % with depth{note}</figcaption><div class="row">{img}'
             f'<img class="view" alt="depth {c["stem"]}" src="{c["depth"]}">{conf}</div>'
-            f'<div class="bars"><span>depth {lo:.4g}</span><img class="bar" alt="depth colour bar" src="{bar_d}">'
-            f'<span>{hi:.4g} {esc(units)}</span> <span>confidence 0</span><img class="bar" alt="confidence colour bar" '
-            f'src="{bar_c}"><span>1</span></div></figure>')
+            f'<div class="bars"><span>depth {lo:.4g}</span><span class="bar depth" role="img" aria-label="depth colour '
+            f'bar"></span><span>{hi:.4g} {esc(units)}</span> <span>confidence 0</span><span class="bar confidence" '
+            f'role="img" aria-label="confidence colour bar"></span><span>1</span></div></figure>')
     parts.append("</div>")
-    css = (ASSETS / "report.css").read_text()
+    css = (ASSETS / "report.css").read_text() + bars
     lib = (ASSETS / "viewer.js").read_text()
     app = (ASSETS / "report.js").read_text()
     data = json_text(viewer, indent=None).replace("</", "<\\/")

@@ -37,7 +37,7 @@ SAMPLE = 200_000          # points the plane is fitted on
 ITERATIONS = 1000         # RANSAC draws
 FIT_SEED = 0              # the same cloud always gives the same plane
 WHEN = ("auto", "always")
-RING_SAMPLE = 1000        # cameras the ring's spread is measured on (pairs grow with the square)
+RING_SAMPLE = 1000        # cameras the ring's spread and the depth scale are measured on (pairs grow with the square)
 FRONT_SHARE = 0.9         # the ring's aim must be in front of this share of the cameras
 
 
@@ -71,6 +71,11 @@ class PlaneOptions:
         return self
 
 
+def evenly_sampled(rows: np.ndarray) -> np.ndarray:
+    """At most ``RING_SAMPLE`` of ``rows`` ``(V, ...)``, evenly spread over them (all where fewer)."""
+    return rows[np.linspace(0, len(rows) - 1, min(len(rows), RING_SAMPLE)).round().astype(int)]
+
+
 def cameras_to_ring(centres: np.ndarray, axes: np.ndarray):
     """How cameras at ``centres`` ``(V, 3)`` with unit optical ``axes`` ``(V, 3)`` stand around what they
     aim at: ``(aim (3,), spread, off)``, the point nearest to every axis (least squares), the largest
@@ -94,7 +99,7 @@ def cameras_to_ring(centres: np.ndarray, axes: np.ndarray):
         return None
     off = np.degrees(np.arccos(np.clip(ahead / dist, -1, 1)))
     seen = -to_aim / dist[:, None]  # the cameras' directions from the aim
-    seen = seen[np.linspace(0, len(seen) - 1, min(len(seen), RING_SAMPLE)).round().astype(int)]
+    seen = evenly_sampled(seen)
     spread = np.degrees(np.arccos(np.clip(seen @ seen.T, -1, 1))).max()
     return aim, float(spread), float(np.median(off))
 
@@ -141,7 +146,8 @@ def cloud_to_support_plane(points: np.ndarray, centres: np.ndarray, opts: PlaneO
         return None
     rng = np.random.default_rng(FIT_SEED)
     near = sample[rng.choice(len(sample), min(len(sample), 2000), replace=False)]
-    thickness = opts.distance * float(np.median(np.linalg.norm(near[:, None] - centres[None], axis=2)))
+    # against at most RING_SAMPLE cameras: all of thousands would hold (2000, V, 3) differences
+    thickness = opts.distance * float(np.median(np.linalg.norm(near[:, None] - evenly_sampled(centres)[None], axis=2)))
     o3d.utility.random.seed(FIT_SEED)
     cloud = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(sample))
     plane, inliers = cloud.segment_plane(distance_threshold=thickness, ransac_n=3, num_iterations=ITERATIONS)
