@@ -724,8 +724,19 @@ def write_run_json(out: Path, plan: ScenePlan, processed: list, per_piece: dict,
                round(sum(timings.values()) - timings.get("features", 0.0)
                      + views_per_map * cache_stats["seconds_per_view"], 4) if cache_stats else None),
            "wall_seconds": round(wall, 3), "peak_rss_mb": round(peak_rss_mb(), 1), **(extra or {})}
+    if not processed:  # a resumed run with no map to make keeps the figures of the run that made them
+        try:
+            before = read_json_object(out / "run.json")
+        except SceneError:
+            before = {}
+        run.update({k: before[k] for k in MAP_FIGURES if before.get(k) is not None})
     write_json_atomic(out / "run.json", run, default=list)
     return timings
+
+
+# run.json's figures of the maps themselves (the rest is of the run that wrote it)
+MAP_FIGURES = ("size", "median_seconds_per_view", "median_total_seconds_per_view", "feature_cache",
+               "estimated_seconds_per_view_without_reuse")
 
 
 def finish_maps(out: Path, plan: ScenePlan, opts: InferOptions, progress: bool = False, make=None) -> float:

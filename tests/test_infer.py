@@ -49,6 +49,8 @@ def test_run_folder_layout_and_resume(exported, synth_scene, tmp_path):
     stamps = {v: os.stat(out / "depth" / f"{v:08d}.pfm").st_mtime_ns for v in range(6)}
     rep2 = infer_scene(synth_scene, out, backend, InferOptions(views=3, consensus=own), progress=False)
     assert rep2.processed == [] and rep2.skipped_existing == list(range(6))
+    again = json.loads((out / "run.json").read_text())  # the maps' figures are still the run's that made them
+    assert again["views"]["processed"] == [] and again["median_seconds_per_view"] == run["median_seconds_per_view"]
     assert os.stat(out / "depth" / "00000000.pfm").st_mtime_ns == stamps[0]
     (out / NET / "00000004.pfm").unlink()  # an interrupted view
     assert infer_scene(synth_scene, out, backend, InferOptions(views=3, consensus=own), progress=False).processed == [4]
