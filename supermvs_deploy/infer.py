@@ -706,6 +706,11 @@ def map_and_write(mapper: DepthMapper, refs, out: Path, per_piece: dict, on_done
     return done
 
 
+# run.json's figures of the maps themselves (the rest is of the run that wrote it)
+MAP_FIGURES = ("size", "median_seconds_per_view", "median_total_seconds_per_view", "feature_cache",
+               "estimated_seconds_per_view_without_reuse")
+
+
 def write_run_json(out: Path, plan: ScenePlan, processed: list, per_piece: dict, cache_stats: dict | None,
                    opts: InferOptions, model_info: dict | None, provider: str, wall: float, extra: dict | None = None):
     """``run.json``: model, provider, options, views done, median seconds per view of each engine call, the
@@ -732,11 +737,6 @@ def write_run_json(out: Path, plan: ScenePlan, processed: list, per_piece: dict,
         run.update({k: before[k] for k in MAP_FIGURES if before.get(k) is not None})
     write_json_atomic(out / "run.json", run, default=list)
     return timings
-
-
-# run.json's figures of the maps themselves (the rest is of the run that wrote it)
-MAP_FIGURES = ("size", "median_seconds_per_view", "median_total_seconds_per_view", "feature_cache",
-               "estimated_seconds_per_view_without_reuse")
 
 
 def finish_maps(out: Path, plan: ScenePlan, opts: InferOptions, progress: bool = False, make=None) -> float:
