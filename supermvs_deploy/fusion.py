@@ -322,8 +322,10 @@ class RunMaps:
     ``opts.depth_dir`` with the cameras in ``cams``, those of the views ``refined`` refined by their
     consensus maps (``opts.consensus_refine``)."""
 
-    def __init__(self, root: Path, opts: FuseOptions, cache_size: int, refined: frozenset = frozenset()):
+    def __init__(self, root: Path, opts: FuseOptions, cache_size: int, refined: frozenset = frozenset(),
+                 cams: dict | None = None):
         self.root, self.opts, self.refined = root, opts, refined
+        self.cams = cams or {}  # view -> Camera where the caller read them already (else read with each map)
         self.cache: OrderedDict[int, ViewMaps] = OrderedDict()
         self.cache_size = cache_size
 
@@ -338,7 +340,7 @@ class RunMaps:
         if vid in self.refined:
             cons = read_pfm_like(self.root / "depth" / f"{vid:08d}.pfm", depth.shape, self.depth_path(vid))
             depth = np.where(np.abs(cons - depth) <= self.opts.consensus_refine * depth, cons, depth)
-        cam = read_cam(self.root / "cams" / f"{vid:08d}_cam.txt", depth_line=self.opts.depth_line)
+        cam = self.cams.get(vid) or read_cam(self.root / "cams" / f"{vid:08d}_cam.txt", depth_line=self.opts.depth_line)
         maps = ViewMaps(depth=depth, intrinsic=cam.intrinsic, extrinsic=cam.extrinsic)
         self.cache[vid] = maps
         while len(self.cache) > self.cache_size:
@@ -376,10 +378,11 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
         if len(refined) < len(pairs) and log:
             log(f"{run_dir / 'depth'}: {len(pairs) - len(refined)} of {len(pairs)} views have no consensus map "
                 "made from the present network maps; those are fused unrefined (supermvs-infer makes them)")
-    cams = [read_cam(run_dir / "cams" / f"{v:08d}_cam.txt", opts.depth_line) for v in sorted(pairs)]  # a bad one stops here
+    # read once (a bad one stops here), for the coordinates' type, the maps and the support plane
+    cams = {v: read_cam(run_dir / "cams" / f"{v:08d}_cam.txt", opts.depth_line) for v in sorted(pairs)}
     if opts.coordinates == "auto":
-        opts = replace(opts, coordinates=cams_to_coordinates(cams))
-    run = RunMaps(run_dir, opts, cache_size=opts.num_sources + 2, refined=refined)
+        opts = replace(opts, coordinates=cams_to_coordinates(list(cams.values())))
+    run = RunMaps(run_dir, opts, cache_size=opts.num_sources + 2, refined=refined, cams=cams)
     images = {}
     for vid in pairs:  # fail before any work on a missing file
         if not run.depth_path(vid).is_file():
@@ -416,7 +419,7 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
         report.seconds = {"read_and_write": round(t_io, 3), "consistency": round(t_check, 3)}
         if post:
             t1 = time.perf_counter()
-            report.points, report.support_plane = _postprocess(tmp, opts, cams, report.points)
+            report.points, report.support_plane = _postprocess(tmp, opts, list(cams.values()), report.points)
             report.seconds["open3d_postprocess"] = round(time.perf_counter() - t1, 3)
         if masks is not None:
             write_json_atomic(masks / MASKS_MARKER, {"run": str(run_dir.resolve()),
@@ -467,12 +470,12 @@ WORKER_GROUP = 3        # consecutive views a worker takes at a time
 WORKER_SPARE_MAPS = 6   # a worker's maps cache: its view's sources and this many more
 
 
-def _worker_init(root: Path, opts: FuseOptions, refined: frozenset):
+def _worker_init(root: Path, opts: FuseOptions, refined: frozenset, cams: dict):
     import cv2
 
     global _WORKER_RUN
     cv2.setNumThreads(1)  # the processes are the parallelism
-    _WORKER_RUN = RunMaps(root, opts, cache_size=opts.num_sources + WORKER_SPARE_MAPS, refined=refined)
+    _WORKER_RUN = RunMaps(root, opts, cache_size=opts.num_sources + WORKER_SPARE_MAPS, refined=refined, cams=cams)
 
 
 def _worker_views(group, has_conf, mask_dir):
@@ -504,7 +507,7 @@ def _fused_views(run: RunMaps, jobs: list, has_conf: bool, workers: int, mask_di
     # (OpenVINO, OpenCV: reconstruct runs inference first) a fork would copy mid-state.
     ctx = multiprocessing.get_context("forkserver")
     with ProcessPoolExecutor(workers, mp_context=ctx, initializer=_worker_init,
-                             initargs=(run.root, run.opts, run.refined)) as pool:
+                             initargs=(run.root, run.opts, run.refined, run.cams)) as pool:
         size = _group_size(len(jobs), workers)
         pending = deque()
         for i in range(0, len(jobs), size):
