@@ -19,27 +19,47 @@ from .formats import (check_made_here, finished_files, has_confidence, read_conf
                       read_json_object, write_json_atomic)
 from .fusion import FuseOptions, fuse
 from .geometry import depth_to_points, project_points
-from .infer import InferOptions, infer_scene
+from .infer import MADE_WITH, InferOptions, infer_scene, read_made_with
 from .prepare import prepare_view
-from .scene import check_same_pose, find_image, read_cam, read_image_u8, read_pair
+from .scene import check_same_pose, find_image, read_cam, read_image_u8, read_mask, read_pair
 from .synth import SynthOptions, synthesize
 
 DEMO_SEED_BASE = 950_000_000  # training uses seeds below 900,000,000, its held-out set 900,000,000 and up
 
 
-def _with_ground_truth(run_dir: Path, scene_dir: Path, depth_dir: str = "depth"):
+def run_masks(run_dir: Path) -> Path | None:
+    """The object masks a run was made with (``infer --masks``, recorded in its ``maps.json``), None
+    for a run without; a recorded folder that is gone is a :class:`SceneError` naming it."""
+    record = read_made_with(run_dir)
+    masks = record and record["made_with"].get("masks")
+    if not masks:
+        return None
+    if not Path(masks).is_dir():
+        raise SceneError(masks, f"the object masks {run_dir / MADE_WITH} says the run was made with are gone: "
+                                "its maps are scored inside them")
+    return Path(masks)
+
+
+def _with_ground_truth(run_dir: Path, scene_dir: Path, depth_dir: str = "depth", without: list | None = None):
     """Per finished view: its stem, predicted depth (``run_dir/depth_dir``), ground truth at the
     prediction's size and the run's camera. Ground truth of another size (a scene processed to
-    multiples of 64) is resized and cropped as the images were, without mixing depths."""
+    multiples of 64) is resized and cropped as the images were, without mixing depths. In a run
+    made with object masks, ground truth outside a view's mask (resampled as inference resampled
+    it) is left out: the run has no depth there by design. A map whose view has no ground-truth
+    file is passed over (its stem appended to ``without``)."""
     if not run_dir.is_dir():
         raise SceneError(run_dir, "no such folder")
     maps = finished_files(run_dir / depth_dir, "*.pfm")
     if not maps:
         raise SceneError(run_dir / depth_dir, "no depth maps to score (not a run folder?)")
+    masks = run_masks(run_dir)
     for p in maps:
-        pred = read_depth_pfm(p)
         gt_path = scene_dir / "depth_gt" / p.name
-        gt = read_depth_pfm(gt_path)
+        if not gt_path.exists():
+            if without is not None:
+                without.append(p.stem)
+            continue
+        pred, gt = read_depth_pfm(p), read_depth_pfm(gt_path)
         cam, scene_cam = check_same_pose(run_dir / "cams" / f"{p.stem}_cam.txt",
                                          scene_dir / "cams" / f"{p.stem}_cam.txt")
         if gt.shape != pred.shape:
@@ -50,6 +70,9 @@ def _with_ground_truth(run_dir: Path, scene_dir: Path, depth_dir: str = "depth")
                     raise SceneError(gt_path, f"size {gt.shape} is not in the proportions of its image "
                                               f"{image} ({ih}, {iw}): not stretched to fit")
             gt, _ = prepare_view(gt, scene_cam, pred.shape, nearest=True)
+        if masks is not None:
+            mask, _ = prepare_view(read_mask(masks / f"{p.stem}.png").view(np.uint8), scene_cam, pred.shape, nearest=True)
+            gt = np.where(mask > 0, gt, np.float32(0))
         yield p.stem, pred, gt, cam
 
 
@@ -135,8 +158,8 @@ def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5, depth_dir: str = 
         raise OptionsError(f"conf: a confidence threshold in [0, 1], got {conf_thresh}")
     run_dir, scene_dir = Path(run_dir), Path(scene_dir)
     pairs = _best_sources(run_dir, scene_dir)
-    per_view, matched, scored = [], [], set()
-    for view in _with_ground_truth(run_dir, scene_dir, depth_dir):  # each view read once for both kinds of figure
+    per_view, matched, scored, no_truth = [], [], set(), []
+    for view in _with_ground_truth(run_dir, scene_dir, depth_dir, no_truth):  # each view read once for both kinds of figure
         scored.add(view[0])
         per_view.append(_range_errors(run_dir, *view, depth_dir=depth_dir))
         if pairs is not None:
@@ -157,7 +180,9 @@ def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5, depth_dir: str = 
     ec = e[c > conf_thresh] if has_conf else None
     # views with ground truth the run has no finished map of (a run cut short) count in no figure: say so
     unscored = sorted({p.stem for p in finished_files(scene_dir / "depth_gt", "*.pfm")} - scored)
-    return {"views": len(per_view), "views_without_map": unscored,
+    masks = run_masks(run_dir)
+    return {"views": len(per_view), "views_without_map": unscored, "maps_without_ground_truth": no_truth,
+            "masks": masks and str(masks),
             "all": stats(e), "confident": stats(ec) if has_conf else None,
             "confident_share": float(len(ec) / len(e)) if has_conf else None,
             "sparsification": sparsification_ratio(e, c) if has_conf else None,
@@ -235,11 +260,19 @@ def format_depth_errors(res: dict, conf_thresh: float = 0.5) -> str:
                  if res["confident_share"] is not None else
                  "no confidence maps in the run: no confident row, no sparsification "
                  "(errors are shares of the depth range)")
+    no_truth = res.get("maps_without_ground_truth") or []
+    if no_truth:
+        lines.append(f"not scored, maps without ground truth in the scene: {len(no_truth)} "
+                     f"({', '.join(no_truth[:5])}{' ...' if len(no_truth) > 5 else ''})")
+    if res.get("masks"):
+        lines.append(f"scored inside the object masks the run was made with ({res['masks']})")
     missing = res.get("views_without_map") or []
     if missing:
         lines.append(f"views scored: {res['views']}; not scored, with ground truth but no map in the run: "
                      f"{len(missing)} ({', '.join(missing[:5])}{' ...' if len(missing) > 5 else ''})")
-    if res.get("sparsification") is not None:
+    if res.get("sparsification") is not None and not np.isfinite(res["sparsification"]):
+        lines.append("sparsification: none (no pixel has any error to rank)")
+    elif res.get("sparsification") is not None:
         lines.append(f"sparsification: the 50 % most confident pixels' mean error is {res['sparsification']:.2f}x "
                      "the mean over all (lower: confidence ranks error)")
     if res.get("matching"):

@@ -128,27 +128,42 @@ def evaluate_clouds(pred_path, gt_path, opts: EvalOptions | None = None, progres
     return cloud_metrics(pred, gt, tau, opts.max_dist or 20 * tau, progress=progress)
 
 
-def dtu_masks(dtu_root, scan: int):
-    """Read DTU's observability mask and table plane for ``scan``: ``(mask, bb, res, plane)``."""
+def _mat_fields(path: Path, fields: tuple[str, ...]) -> list[np.ndarray]:
+    """``fields`` of the MATLAB file ``path`` as float64 arrays (:class:`SceneError` naming it)."""
     from scipy.io import loadmat
+    from scipy.io.matlab import MatReadError
 
+    try:
+        mat = loadmat(path)
+    except FileNotFoundError:
+        raise SceneError(path, "missing DTU mask file") from None
+    except (MatReadError, ValueError, TypeError, OSError, NotImplementedError) as exc:
+        raise SceneError(path, f"unreadable DTU mask file: {exc}") from None
+    missing = [f for f in fields if f not in mat]
+    if missing:
+        raise SceneError(path, f"DTU mask file lacks {', '.join(missing)}")
+    try:
+        return [np.asarray(mat[f], dtype=np.float64) for f in fields]
+    except (TypeError, ValueError):
+        raise SceneError(path, f"DTU mask file's {', '.join(fields)} are not numeric arrays") from None
+
+
+def dtu_masks(dtu_root, scan: int):
+    """Read DTU's observability mask and table plane for ``scan``: ``(mask (X, Y, Z) bool, bb (2, 3),
+    res, plane (4,))``, each file's shapes checked."""
     root = Path(dtu_root)
     obs_path = root / "ObsMask" / f"ObsMask{scan}_10.mat"
     plane_path = root / "ObsMask" / f"Plane{scan}.mat"
-    try:
-        obs = loadmat(obs_path)
-        plane = loadmat(plane_path)["P"].ravel().astype(np.float64)
-    except FileNotFoundError as exc:
-        raise SceneError(exc.filename or obs_path, "missing DTU mask file") from None
-    except (ValueError, KeyError, OSError, NotImplementedError) as exc:
-        raise SceneError(obs_path, f"unreadable DTU mask file: {exc}") from None
-    try:
-        mask = obs["ObsMask"].astype(bool)
-        bb = obs["BB"].astype(np.float64)
-        res = float(np.asarray(obs["Res"]).ravel()[0])
-    except KeyError as exc:
-        raise SceneError(obs_path, f"DTU mask file lacks {exc}") from None
-    return mask, bb, res, plane
+    mask, bb, res = _mat_fields(obs_path, ("ObsMask", "BB", "Res"))
+    (plane,) = _mat_fields(plane_path, ("P",))
+    res = res.ravel()
+    if mask.ndim != 3 or bb.shape != (2, 3) or res.size != 1 or not (np.isfinite(bb).all() and res[0] > 0):
+        raise SceneError(obs_path, f"not a DTU mask: ObsMask {mask.shape} (3-D), BB {bb.shape} (2x3), "
+                                   f"Res {res.tolist()[:3]} (one positive number)")
+    plane = plane.ravel()
+    if plane.size != 4 or not np.isfinite(plane).all():
+        raise SceneError(plane_path, f"not a DTU plane: P has {plane.size} numbers (4 finite ones)")
+    return mask.astype(bool), bb, float(res[0]), plane
 
 
 def evaluate_dtu(pred_path, dtu_root, scan: int, down_sample: float = 0.2, max_dist: float = 20.0,
@@ -158,7 +173,7 @@ def evaluate_dtu(pred_path, dtu_root, scan: int, down_sample: float = 0.2, max_d
     pred = voxel_thin(_points(pred_path), down_sample)
     gt = _points(root / "Points" / "stl" / f"stl{scan:03d}_total.ply")
     mask, bb, res, plane = dtu_masks(root, scan)
-    idx = np.round((pred - bb[0]) / res).astype(np.int64)
+    idx = np.floor((pred - bb[0]) / res + 0.5).astype(np.int64)  # MATLAB's round: halves away from zero
     inside = np.all((idx >= 0) & (idx < np.array(mask.shape)), axis=1)
     pred_mask = np.zeros(len(pred), bool)
     pred_mask[inside] = mask[idx[inside, 0], idx[inside, 1], idx[inside, 2]]
@@ -169,15 +184,29 @@ def evaluate_dtu(pred_path, dtu_root, scan: int, down_sample: float = 0.2, max_d
 
 
 def sparsification(err: np.ndarray, conf: np.ndarray, shares=(0.5,)) -> list[float]:
-    """Mean error of the ``share`` most confident pixels, for each share; ``err``, ``conf`` are ``(N,)``."""
+    """Mean error of the ``share`` most confident pixels, for each share; ``err``, ``conf`` are ``(N,)``.
+
+    Pixels tied in confidence at a share's cut count at their group's mean error (what any order among
+    them gives on average): a masked run's zeros, or a confidence that ranks nothing, gives no order."""
+    if not len(err):
+        return [float("nan")] * len(shares)
     order = np.argsort(-conf, kind="stable")
-    ranked = err[order]
-    return [float(ranked[: max(int(round(len(err) * s)), 1)].mean()) if len(err) else float("nan") for s in shares]
+    ranked_conf = -conf[order]  # ascending
+    cum = np.concatenate([[0.0], np.cumsum(err[order], dtype=np.float64)])
+    out = []
+    for s in shares:
+        n = max(int(round(len(err) * s)), 1)
+        lo, hi = (int(np.searchsorted(ranked_conf, ranked_conf[n - 1], side)) for side in ("left", "right"))
+        tied_mean = (cum[hi] - cum[lo]) / (hi - lo)
+        out.append(float((cum[lo] + (n - lo) * tied_mean) / n))
+    return out
 
 
 def sparsification_ratio(err: np.ndarray, conf: np.ndarray) -> float:
-    """Mean error of the 50 % most confident pixels over the mean error of all of them (lower is better)."""
-    return sparsification(err, conf, (0.5,))[0] / max(float(err.mean()), 1e-12)
+    """Mean error of the 50 % most confident pixels over the mean error of all of them (lower is
+    better); NaN where there is no error to rank (all of it 0)."""
+    mean = float(err.mean()) if len(err) else 0.0
+    return sparsification(err, conf, (0.5,))[0] / mean if mean > 0 else float("nan")
 
 
 def format_cloud_metrics(res: dict) -> str:

@@ -32,6 +32,13 @@ def test_depth_errors_measure_shares_of_the_range(synth_scene, tmp_path):
     assert short["views"] == 5 and short["views_without_map"] == ["00000002"]
     assert "views scored: 5; not scored, with ground truth but no map in the run: 1 (00000002)" in format_depth_errors(short)
     shutil.move(tmp_path / "kept.pfm", run / "depth" / "00000002.pfm")
+    scene = tmp_path / "partial"  # a scene whose ground truth lacks a view: that map is passed over and named
+    shutil.copytree(synth_scene, scene)
+    (scene / "depth_gt" / "00000004.pfm").unlink()
+    partial = depth_errors(run, scene)
+    assert partial["views"] == 5 and partial["maps_without_ground_truth"] == ["00000004"]
+    assert "not scored, maps without ground truth in the scene: 1 (00000004)" in format_depth_errors(partial)
+    assert e["maps_without_ground_truth"] == [] and partial["all"]["median"] == pytest.approx(0.002, rel=1e-3)
     for i in range(6):  # another folder of the run's maps (network_depth/ beside the consensus's depth/)
         gt = read_pfm(synth_scene / "depth_gt" / f"{i:08d}.pfm")
         cam = read_cam(synth_scene / "cams" / f"{i:08d}_cam.txt")

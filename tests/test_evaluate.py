@@ -7,7 +7,7 @@ import pytest
 from scipy.io import savemat
 
 from supermvs_deploy.errors import SceneError
-from supermvs_deploy.evaluate import (EvalOptions, cloud_metrics, evaluate_clouds, evaluate_dtu, sparsification,
+from supermvs_deploy.evaluate import (EvalOptions, cloud_metrics, dtu_masks, evaluate_clouds, evaluate_dtu, sparsification,
                                       sparsification_ratio, voxel_thin)
 from supermvs_deploy.formats import write_ply
 
@@ -156,6 +156,48 @@ def test_dtu_protocol_on_a_tiny_fixture(tmp_path):
         evaluate_dtu(tmp_path / "pred.ply", tmp_path, 99)
 
 
+def test_dtu_mask_cells_are_found_as_matlab_rounds(tmp_path):
+    """DTU's MATLAB code indexes the mask with round((p - BB(1, :)) / Res + 1), halves away from zero."""
+    (tmp_path / "Points" / "stl").mkdir(parents=True)
+    (tmp_path / "ObsMask").mkdir()
+    write_ply(tmp_path / "Points" / "stl" / "stl001_total.ply", np.array([[1.0, 1.0, 1.0]]))
+    mask = np.zeros((4, 4, 4), bool)
+    mask[1] = True                                          # only x's second cell observed
+    savemat(tmp_path / "ObsMask" / "ObsMask1_10.mat", {"ObsMask": mask, "BB": np.zeros((2, 3)), "Res": np.array([[2.0]])})
+    savemat(tmp_path / "ObsMask" / "Plane1.mat", {"P": np.array([0.0, 0.0, 1.0, 0.0])})
+    counted = []
+    for x in (1.0, 3.0, 2.0):                               # x / Res 0.5 -> 1, 1.5 -> 2 (to even: 0, 2), 1 -> 1
+        write_ply(tmp_path / "one.ply", np.array([[x, 1.0, 1.0]]))
+        counted.append(evaluate_dtu(tmp_path / "one.ply", tmp_path, 1)["pred_points"])
+    assert counted == [1, 0, 1]
+
+
+@pytest.mark.parametrize("fields, file, fault", [
+    ("junk", "ObsMask", "unreadable DTU mask file"),
+    ({"ObsMask": np.ones((3, 3)), "BB": np.zeros((2, 3)), "Res": np.ones((1, 1))}, "ObsMask", r"ObsMask \(3, 3\) \(3-D\)"),
+    ({"ObsMask": np.ones((3, 3, 3)), "BB": np.zeros((3, 3)), "Res": np.ones((1, 1))}, "ObsMask", "BB"),
+    ({"ObsMask": np.ones((3, 3, 3)), "BB": np.zeros((2, 3)), "Res": np.zeros((1, 1))}, "ObsMask", "Res"),
+    ({"ObsMask": np.ones((3, 3, 3)), "BB": np.zeros((2, 3))}, "ObsMask", "lacks Res"),
+    ({"P": np.ones(3)}, "Plane", "P has 3 numbers"),
+    ({"Q": np.ones(4)}, "Plane", "lacks P"),
+])
+def test_dtu_mask_files_that_are_not_name_the_file(tmp_path, fields, file, fault):
+    (tmp_path / "ObsMask").mkdir()
+    good = {"ObsMask": {"ObsMask": np.ones((3, 3, 3)), "BB": np.zeros((2, 3)), "Res": np.ones((1, 1))},
+            "Plane": {"P": np.ones(4)}}
+    for name, content in good.items():
+        path = tmp_path / "ObsMask" / (f"ObsMask1_10.mat" if name == "ObsMask" else "Plane1.mat")
+        if name != file:
+            savemat(path, content)
+        elif isinstance(fields, str):
+            path.write_text(fields)
+        else:
+            savemat(path, fields)
+    bad = "ObsMask1_10.mat" if file == "ObsMask" else "Plane1.mat"
+    with pytest.raises(SceneError, match=f"{bad}: .*{fault}"):
+        dtu_masks(tmp_path, 1)
+
+
 def test_sparsification_ranks_error():
     rng = np.random.default_rng(0)
     err = rng.exponential(size=10000)
@@ -163,3 +205,13 @@ def test_sparsification_ranks_error():
     assert 0.9 < sparsification_ratio(err, rng.random(10000)) < 1.1  # one that does not
     curve = sparsification(err, -err, (1.0, 0.75, 0.5, 0.25))
     assert curve == sorted(curve, reverse=True) and abs(curve[0] - err.mean()) < 1e-9
+
+
+def test_sparsification_counts_ties_at_their_mean():
+    # a confidence that ranks nothing gives 1 whatever the pixels' order (a stable sort took the first)
+    for err in (np.array([1.0, 1, 0, 0]), np.array([0.0, 0, 1, 1])):
+        assert sparsification_ratio(err, np.ones(4)) == 1.0
+    # a masked run's zeros straddling the cut: the ones above it, then the tied group at its mean
+    err, conf = np.array([0.1, 0.2, 1.0, 3.0, 5.0, 7.0]), np.array([0.9, 0.8, 0, 0, 0, 0])
+    assert abs(sparsification(err, conf, (0.5,))[0] - (0.1 + 0.2 + 4.0) / 3) < 1e-12
+    assert np.isnan(sparsification_ratio(np.zeros(5), np.ones(5)))  # nothing to rank

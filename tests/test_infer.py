@@ -500,6 +500,21 @@ def test_masks_zero_depth_and_confidence_outside_the_object(exported, synth_scen
                 np.testing.assert_array_equal(masked[keep], plain[keep])
             assert (masked[~keep] == 0).all() and (plain[~keep] > 0).any() and (masked[keep] > 0).all()
     assert json.loads((tmp_path / "masked" / "run.json").read_text())["options"]["masks"] == str(masks)
+    # eval-depth scores a masked run inside its masks (outside, it has no depth by design)
+    from supermvs_deploy.demo import depth_errors
+
+    inside = 0
+    for vid in range(6):
+        keep = np.zeros((128, 128), bool)
+        keep[10 + vid:, : 100 - vid - 16] = True
+        inside += (keep & (read_pfm(synth_scene / "depth_gt" / f"{vid:08d}.pfm")[:, 16:144] > 0)).sum()
+    scored, plain = depth_errors(tmp_path / "masked", synth_scene), depth_errors(tmp_path / "plain", synth_scene)
+    assert scored["masks"] == str(masks.resolve()) and plain["masks"] is None
+    assert scored["all"]["pixels"] == inside < plain["all"]["pixels"]
+    masks.rename(tmp_path / "moved")
+    with pytest.raises(SceneError, match="masks: the object masks .*maps.json says the run was made with are gone"):
+        depth_errors(tmp_path / "masked", synth_scene)
+    (tmp_path / "moved").rename(masks)
     (masks / "00000004.png").unlink()
     proc = _cli("infer", "--scene", synth_scene, "--out", tmp_path / "missing", "--model", exported, "--masks", masks)
     assert proc.returncode != 0 and "Traceback" not in proc.stderr
