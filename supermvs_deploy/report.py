@@ -176,6 +176,18 @@ def error_figures(per_view: dict) -> dict:
     return {"stats": stats, "histogram": hist, "sparsification": curve, "per_view_median": medians}
 
 
+def _recorded_scene(run_dir: Path) -> Path | None:
+    """The scene the run's ``maps.json`` says it was made from, None where it has no readable one."""
+    from .infer import read_made_with
+
+    try:
+        record = read_made_with(run_dir)
+    except SceneError:
+        return None
+    scene = record and record["made_with"].get("scene")
+    return Path(scene) if isinstance(scene, str) else None
+
+
 def _units(scene_dir: Path | None) -> str:
     meta = scene_dir / "scene.json" if scene_dir else None
     if meta is not None and meta.is_file():
@@ -192,7 +204,13 @@ def _table(rows) -> str:
 
 
 def _fixed(value) -> str:
+    """A figure with three decimals; "-" for none (JSON null, NaN); any other value as it is."""
+    if value is None or (isinstance(value, float) and not np.isfinite(value)):
+        return "-"
     return f"{value:.3f}" if isinstance(value, (int, float)) and not isinstance(value, bool) else str(value)
+
+
+FAILED_SHOWN = 20  # failed views the summary names, each with its fault
 
 
 def _summary_rows(run: dict) -> list:
@@ -213,13 +231,18 @@ def _summary_rows(run: dict) -> list:
         rows.append((f"  seconds per map: {piece}", _fixed(sec)))
     for key, label in (("wall_seconds", "wall seconds"), ("peak_rss_mb", "peak memory, MB")):
         if key in run:
-            rows.append((label, run[key]))
+            rows.append((label, _fixed(run[key])))
     fc = obj(run.get("feature_cache"))
     if fc:
         rows.append(("feature cache", ", ".join(f"{k} {v}" for k, v in fc.items())))
     views = obj(run.get("views"))
     rows.append(("views processed / skipped / failed", f"{count(views.get('processed', []))} / "
                  f"{count(views.get('skipped_existing', []))} / {count(views.get('failed', {}))}"))
+    failed = obj(views.get("failed"))  # which, and why: the gallery has only the views with maps
+    for vid, why in list(failed.items())[:FAILED_SHOWN]:
+        rows.append((f"  failed: view {vid}", why))
+    if len(failed) > FAILED_SHOWN:
+        rows.append(("  failed: more", f"{len(failed) - FAILED_SHOWN} more views (run.json names them)"))
     return rows
 
 
@@ -260,7 +283,11 @@ def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval:
     stems = [p.stem for p in finished_files(run_dir / "depth", "*.pfm")]
     if not stems:
         raise SceneError(run_dir / "depth", "no depth maps")
-    units = _units(scene_dir)
+    if scene_dir is not None and not scene_dir.is_dir():  # a mistyped scene read as one without ground truth
+        raise SceneError(scene_dir, "no such folder (the run's scene)")
+    if scene_dir is not None and not (scene_dir / "depth_gt").is_dir():
+        warn(f"{scene_dir}: no depth_gt/ folder, so no figures against ground truth")
+    units = _units(scene_dir if scene_dir is not None else _recorded_scene(run_dir))
 
     no_cloud, left_out = {"points": np.zeros((0, 3), np.float32)}, None
     cloud = no_cloud
@@ -388,13 +415,17 @@ def _page(run, run_dir, units, cards, errors, cloud_eval, viewer, cloud_path) ->
             ("pixels with ground truth", f"{s['pixels']:,}"), ("median error, % of range", f"{100 * s['median']:.3f}"),
             ("mean error, % of range", f"{100 * s['mean']:.3f}"), ("within 1 % of range", f"{100 * s['within_1pct']:.1f} %"),
             ("sparsification (mean of the 50 % most confident / mean of all)",
-             "- (no confidence maps)" if s["sparsification"] is None else f"{s['sparsification']:.3f}")]),
+             "- (no confidence maps)" if s["sparsification"] is None
+             else "- (no error to rank)" if not np.isfinite(s["sparsification"]) else f"{s['sparsification']:.3f}")]),
             f'<div class="figs"><img alt="error histogram" src="{errors["histogram"]}">'
             f'<img alt="sparsification curve" src="{errors["sparsification"]}"></div>']
     if cloud_eval:
-        rows = [(k, f"{v:.4g}" if isinstance(v, float) else "-" if v is None else v)  # None: no figure (JSON null)
+        lengths = {"accuracy", "completeness", "overall", "tau", "max_dist"}  # the rest: shares and counts
+        rows = [(f"{k} ({units})" if k in lengths else k,
+                 f"{v:.4g}" if isinstance(v, float) else "-" if v is None  # None: no figure (JSON null)
+                 else f"{v:,}" if isinstance(v, int) and not isinstance(v, bool) else v)
                 for k, v in cloud_eval.items()]
-        parts += [f"<h2>Cloud against ground truth ({esc(units)})</h2>", _table(rows)]
+        parts += ["<h2>Cloud against ground truth</h2>", _table(rows)]
     n_shown, n_total = viewer["shown"], viewer["total"]
     parts += [f"<h2>Fused cloud</h2><p>{esc(str(cloud_path)) if cloud_path else 'no fused cloud found'}: "
               f"{n_total:,} points, {n_shown:,} shown"
@@ -430,7 +461,7 @@ def _page(run, run_dir, units, cards, errors, cloud_eval, viewer, cloud_path) ->
     lib = (ASSETS / "viewer.js").read_text()
     app = (ASSETS / "report.js").read_text()
     data = json_text(viewer, indent=None).replace("</", "<\\/")
-    return ("<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'><title>SuperMVS report</title>"
-            f"<style>{css}</style></head><body>{''.join(parts)}"
+    return ("<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'>"
+            f"<title>SuperMVS report: {esc(str(run_dir))}</title><style>{css}</style></head><body>{''.join(parts)}"
             f"<script id='cloud-data' type='application/json'>{data}</script>"
             f"<script>{lib}</script><script>{app}</script></body></html>\n")

@@ -53,6 +53,12 @@ TEXTURE_MAX_SIDE = 512  # photographic textures are downscaled to this (memory, 
 
 
 NAMED_SCALES = {1.0: "mm", 0.1: "cm", 0.001: "m"}  # scene.json's units for --scale (scene units per mm)
+
+
+def scale_to_units(scale: float) -> str:
+    """scene.json's ``units`` for ``scale`` scene units per mm: a named unit, else the unit's length
+    ("0.001 mm" at 1000 units per mm)."""
+    return NAMED_SCALES.get(scale, f"{1 / scale:g} mm")
 MAX_VIEWS = 500
 MAX_SIDE = 4096
 MAX_OBJECTS = 100
@@ -459,5 +465,5 @@ def synthesize(out_dir, opts: SynthOptions | None = None, progress: bool = False
     meshes, colour, cams_mm, depths_mm, rng = scene._surface
     pts, cols = surface_samples(meshes, colour, cams_mm, depths_mm, opts.gt_spacing, opts.gt_min_views, rng)
     meta = {"generator": "supermvs_deploy.synth", "options": {**asdict(opts), "textures": [str(t) for t in opts.textures]},
-            "units": NAMED_SCALES.get(opts.scale, f"mm x {opts.scale:g}"), "gt_points": int(len(pts))}
+            "units": scale_to_units(opts.scale), "gt_points": int(len(pts))}
     return write_scene(out_dir, scene, pts * opts.scale, cols, meta)

@@ -11,9 +11,9 @@ import pytest
 
 from helpers import asym_camera
 from supermvs_deploy.errors import OptionsError, SceneError
-from supermvs_deploy.formats import read_pfm, write_pfm
+from supermvs_deploy.formats import read_json_object, read_pfm, write_pfm
 from supermvs_deploy.fusion import PLY_RECORD, fuse
-from supermvs_deploy.report import (ReportOptions, build_report, camera_frusta, confidence_to_rgb, depth_to_rgb,
+from supermvs_deploy.report import (FAILED_SHOWN, ReportOptions, build_report, camera_frusta, confidence_to_rgb, depth_to_rgb,
                                     subsample_cloud)
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
@@ -145,6 +145,49 @@ def test_a_run_record_of_other_types_and_a_bad_map(run_with_cloud, tmp_path):
     assert not (tmp_path / "r2.html").exists()
 
 
+def test_failed_views_and_figures_without_a_value(run_with_cloud, tmp_path):
+    """The summary names each failed view and its fault (the gallery has only views with maps); a
+    figure of null or NaN shows as "-"."""
+    run = tmp_path / "run"
+    shutil.copytree(run_with_cloud[0], run)
+    failed = {str(v): f"images/{v:08d}.png: unreadable image" for v in range(6, 6 + FAILED_SHOWN + 2)}
+    (run / "run.json").write_text(json.dumps({"wall_seconds": None, "peak_rss_mb": float("nan"),
+                                              "median_total_seconds_per_view": 1.25,
+                                              "views": {"processed": list(range(6)), "failed": failed}}))
+    build_report(run, tmp_path / "r.html")
+    page = (tmp_path / "r.html").read_text()
+    assert "<th>wall seconds</th><td>-</td>" in page and "<th>peak memory, MB</th><td>-</td>" in page
+    assert "<td>6 / 0 / 22</td>" in page and "<td>1.250</td>" in page
+    assert "<th>  failed: view 6</th><td>images/00000006.png: unreadable image</td>" in page
+    assert f"failed: view {6 + FAILED_SHOWN - 1}<" in page and f"failed: view {6 + FAILED_SHOWN}<" not in page
+    assert "2 more views (run.json names them)" in page
+
+
+def test_the_scene_given_or_recorded(run_with_cloud, synth_scene, tmp_path):
+    """A mistyped --scene is refused (it read as a scene without ground truth, and every length as
+    "scene units"); one without depth_gt/ is said to give no figures; without --scene the units are
+    those of the scene the run's maps.json records."""
+    run, _ = run_with_cloud
+    with pytest.raises(SceneError, match="nowhere: no such folder"):
+        build_report(run, tmp_path / "r.html", scene_dir=tmp_path / "nowhere")
+    assert not (tmp_path / "r.html").exists()
+    bare_scene = tmp_path / "scene"
+    shutil.copytree(synth_scene, bare_scene, ignore=shutil.ignore_patterns("depth_gt"))
+    notes = []
+    build_report(run, tmp_path / "r.html", scene_dir=bare_scene, warn=notes.append)
+    assert notes == [f"{bare_scene}: no depth_gt/ folder, so no figures against ground truth"]
+    units = read_json_object(synth_scene / "scene.json")["units"]
+    recorded = tmp_path / "recorded"
+    shutil.copytree(run, recorded)
+    build_report(recorded, tmp_path / "plain.html")
+    (recorded / "maps.json").write_text(json.dumps({"made_with": {"scene": str(synth_scene), "model": {}},
+                                                    "overwriting": False}))
+    build_report(recorded, tmp_path / "units.html")
+    assert "scene units</span>" in (tmp_path / "plain.html").read_text()
+    page = (tmp_path / "units.html").read_text()
+    assert "scene units</span>" not in page and f" {units}</span>" in page
+
+
 def _with_points(src, dst, change):
     """``src``'s PLY written to ``dst`` with its points passed through ``change`` (a function of the
     ``(N, 3)`` array that returns the new one)."""
@@ -251,6 +294,18 @@ def test_page_in_headless_chromium(browser, run_with_cloud, synth_scene, tmp_pat
     page.uncheck("#frusta")
     assert not np.array_equal(canvas_pixels(page), drawn)
     assert errors == []
+
+
+def test_without_webgl_the_viewer_says_so(browser, run_with_cloud, tmp_path):
+    build_report(run_with_cloud[0], tmp_path / "r.html")
+    ctx = browser.new_context()
+    ctx.add_init_script("HTMLCanvasElement.prototype.getContext = () => null;")  # as a browser with WebGL off
+    page = ctx.new_page()
+    page.goto((tmp_path / "r.html").resolve().as_uri())
+    page.wait_for_selector("#viewer.no-webgl", timeout=60_000)
+    assert page.inner_text("#viewer").startswith("The 3D viewer needs WebGL")
+    assert page.evaluate("[...document.images].every(i => i.complete && i.naturalWidth > 0)")  # the rest shows
+    ctx.close()
 
 
 def test_an_empty_cloud_still_opens(browser, run_with_cloud, tmp_path):

@@ -7,7 +7,7 @@ from supermvs_deploy.errors import OptionsError, SceneError
 from supermvs_deploy.formats import read_json_object, read_pfm, read_ply
 from supermvs_deploy.geometry import depth_to_points, project_points, sample_bilinear
 from supermvs_deploy.scene import read_image, read_scene
-from supermvs_deploy.synth import SynthOptions, synthesize
+from supermvs_deploy.synth import SynthOptions, scale_to_units, synthesize
 
 NUM = r"-?\d+(\.\d+)?(e[-+]?\d+)?"
 
@@ -111,6 +111,8 @@ def test_scale_changes_units_only(tmp_path):
     assert len(read_ply(mm / "gt.ply")["points"]) > 0  # two views: the surface both see (3 by default emptied it)
     # the report labels depths with these ("mm x 0.001" before)
     assert [read_json_object(s / "scene.json")["units"] for s in (m, mm)] == ["m", "mm"]
+    # a unit that has no name is its length ("mm x 1000" read as a thousand millimetres, not a thousandth)
+    assert [scale_to_units(s) for s in (1000.0, 0.5, 0.001)] == ["0.001 mm", "2 mm", "m"]
 
 
 @pytest.mark.parametrize("field,kw", [("views", {"views": 1}), ("scale", {"scale": 0.0}), ("size", {"height": 4}),

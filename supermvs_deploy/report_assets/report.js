@@ -5,7 +5,15 @@
   const data = JSON.parse(document.getElementById("cloud-data").textContent);
   const bytes = (b64) => Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
   const box = document.getElementById("viewer");
-  const renderer = new T.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
+  let renderer;
+  try {
+    renderer = new T.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
+  } catch (err) {  // WebGL off or unavailable: say so in the box rather than leave it blank
+    box.textContent = "The 3D viewer needs WebGL, which this browser has not enabled (" + err.message +
+      "). The cloud is the run's fused PLY: open it in MeshLab, CloudCompare or Open3D.";
+    box.classList.add("no-webgl");
+    return;
+  }
   renderer.setPixelRatio(1);
   renderer.setSize(box.clientWidth, box.clientHeight);
   box.appendChild(renderer.domElement);
