@@ -1,5 +1,6 @@
 """tools/train.py: real-data loaders, crops that follow the reference, the loss terms, a few training steps."""
 
+import argparse
 import json
 import shutil
 
@@ -200,7 +201,7 @@ def test_few_training_steps_then_resume_from_the_snapshot(tmp_path):
     for margin in ("0", "nan", "1.5"):
         with pytest.raises(SystemExit):  # argparse: invalid parse_share value
             train.main(common + ["--backdrop-margin", margin])
-    assert train.main(common + ["--steps", "6", "--stop-at", "3", "--eval-every", "100"]) == 0
+    assert train.main(common + ["--steps", "6", "--stop-at", "3", "--eval-every", "100", "--heldout", "none"]) == 0
     log = [json.loads(line) for line in (out / "log.jsonl").read_text().splitlines()]
     assert log[-1]["step"] == 3 and torch.load(out / "last.pt", weights_only=True)["step"] == 3
     resumed = load_model(out / "model.pt")[0].cfg  # resumed with its own options
@@ -220,7 +221,7 @@ def test_a_run_from_init_keeps_its_batchnorm_statistics_unless_told(tmp_path):
     before = stats(init)
     for flag, kept in (([], True), (["--calibrate-batchnorm"], False)):
         out = tmp_path / ("kept" if kept else "calibrated")
-        assert train.main(["--out", str(out), "--init", str(init), "--mix", "synth=1", "--heldout", "synth",
+        assert train.main(["--out", str(out), "--init", str(init), "--mix", "synth=1", "--heldout", "none",
                            "--calibration-samples", "1", "--threads", "2", "--steps", "1", "--eval-every", "1",
                            "--heldout-size", "128x192"]
                           + flag) == 0
@@ -249,7 +250,7 @@ def test_training_the_first_stage_leaves_the_rest_as_it_was(tmp_path):
 
     init, out = tmp_path / "init.pt", tmp_path / "run"
     save_checkpoint(init, init_model(seed=3, calibrate=False), meta={"kind": "random"})
-    assert train.main(["--out", str(out), "--init", str(init), "--mix", "synth=1", "--heldout", "synth",
+    assert train.main(["--out", str(out), "--init", str(init), "--mix", "synth=1", "--heldout", "none",
                        "--calibration-samples", "1", "--threads", "2", "--steps", "2", "--eval-every", "2",
                        "--heldout-size", "128x192", "--train-stages", "1", "--lr", "1e-2"]) == 0
     before, (model, meta) = load_model(init)[0].state_dict(), load_model(out / "model.pt")
@@ -263,7 +264,7 @@ def test_a_first_stages_run_resumes_only_as_it_was_trained(tmp_path):
 
     init, out = tmp_path / "init.pt", tmp_path / "run"
     save_checkpoint(init, init_model(seed=3, calibrate=False), meta={"kind": "random"})
-    common = ["--out", str(out), "--init", str(init), "--mix", "synth=1", "--heldout", "synth", "--threads", "2",
+    common = ["--out", str(out), "--init", str(init), "--mix", "synth=1", "--heldout", "none", "--threads", "2",
               "--calibration-samples", "1", "--heldout-size", "128x192", "--steps", "4", "--eval-every", "100"]
     with pytest.raises(SystemExit, match="--train-stages 2: needs --init and BatchNorm kept"):
         train.main(common + ["--train-stages", "2", "--batchnorm", "batch"])
@@ -272,3 +273,9 @@ def test_a_first_stages_run_resumes_only_as_it_was_trained(tmp_path):
         train.main(common + ["--train-stages", "4", "--stop-at", "2"])
     assert train.main(common + ["--stop-at", "2"]) == 0  # the option left out: the run's own
     assert torch.load(out / "last.pt", weights_only=True)["train_stages"] == 1
+
+
+def test_heldout_sets_are_named_or_none():
+    assert train.parse_heldout("synth,dtu") == ("synth", "dtu") and train.parse_heldout("none") == ("none",)
+    with pytest.raises(argparse.ArgumentTypeError, match="unknown sets holo, syn"):
+        train.parse_heldout("syn,holo")

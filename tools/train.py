@@ -513,7 +513,19 @@ def stage_losses(depths, vols, gt, no_surface, dmin, dmax, ce_weight: float, fla
 # ---------------------------------------------------------------- evaluation
 
 
-def heldout_sets(views: int, pseudo_root: Path, names=("synth", "relief", "hololens", "dtu"), synth_size=(512, 640)):
+HELDOUT_SETS = ("synth", "relief", "hololens", "dtu")
+
+
+def parse_heldout(text: str) -> tuple[str, ...]:
+    """``--heldout``: comma-separated names of :data:`HELDOUT_SETS`, or ``none``."""
+    names = tuple(text.split(","))
+    unknown = sorted(set(names) - {*HELDOUT_SETS, "none"})
+    if unknown:
+        raise argparse.ArgumentTypeError(f"unknown sets {', '.join(unknown)} (of {', '.join(HELDOUT_SETS)}, or none)")
+    return names
+
+
+def heldout_sets(views: int, pseudo_root: Path, names=HELDOUT_SETS, synth_size=(512, 640)):
     """Validation samples: synthetic scenes (classic and varied, ``synth_size`` HxW), scenes of the second generator
     (``relief_scenes``, never trained on), held-out HoloLens frames, the held-out DTU scan (against
     its pseudo-labels, with its object mask and the ``HALO_RING`` px ring around it); those of ``names``
@@ -789,7 +801,8 @@ def main(argv=None):
     ap.add_argument("--l1-beta", type=float, default=1.0,
                     help="the smooth L1's quadratic zone, in 1/512 of the range (1 = 0.2 %%: where fine errors live)")
     ap.add_argument("--eval-every", type=int, default=1000)
-    ap.add_argument("--heldout", default="synth,relief,hololens,dtu", help="validation sets to score at each evaluation")
+    ap.add_argument("--heldout", default="synth,relief,hololens,dtu", type=parse_heldout,
+                    help="validation sets to score at each evaluation, or none (a quick run: no figures logged)")
     ap.add_argument("--heldout-size", default="512x640",
                     help="the held-out synthetic scenes' size HxW (their figures compare only at one size)")
     ap.add_argument("--precision", choices=["auto", "bf16", "fp32"], default="auto",
@@ -876,7 +889,7 @@ def main(argv=None):
         # statistics of the data it will see, once, before any step; --init's own were trained with
         calibrate_batchnorm(model, mix_batches(sources, args.calibration_samples, args.views))
     train_mode(model, frozen)
-    sets = heldout_sets(args.views, args.pseudo, args.heldout.split(","), parse_hw(args.heldout_size))
+    sets = heldout_sets(args.views, args.pseudo, args.heldout, parse_hw(args.heldout_size))
     log = open(args.out / "log.jsonl", "a")
 
     def publish(model, step, samples):
