@@ -423,7 +423,7 @@ def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite
     opts = InferOptions(views=views, max_size=_size(max_size, "--max-size"), overwrite=overwrite, depth_line=depth_line,
                         feature_cache_mb=feature_cache_mb, masks=masks, source_scale=_source_scale(source_scale),
                         consensus=_consensus(consensus_sources, consensus_rounds, consensus_window)).validate()
-    if not cluster:
+    if cluster is None:
         # a cluster option without --cluster would be ignored: the user most likely forgot --cluster
         ctx = click.get_current_context()
         given = [f"--{n.replace('_', '-')}" for n in ("cluster_workers", "worker_cpus", "group_size")
@@ -438,14 +438,22 @@ def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite
                                "(an export folder keeps the sampler supermvs-export --sampler gave it)")
     read_scene(scene_dir, depth_line=depth_line, warn=lambda m: None)  # a bad scene: one line, before the model loads
     check_run_folder(scene_dir, Path(out))  # so is an output that cannot be a run folder
-    if cluster:
+    if cluster is not None:
         from supermvs_deploy.cluster import ClusterOptions, infer_on_ray
 
+        if not cluster.strip():  # an unset shell variable: not a local run without a word
+            raise click.UsageError("--cluster: an empty address (ray://HOST:PORT, HOST:PORT or auto)")
         if backend != "onnx" or device != "cpu":
             raise click.UsageError("--cluster runs the exported graphs on the workers' CPUs (--backend onnx --device cpu)")
+        if threads is not None:
+            raise click.UsageError("--threads: not with --cluster (each worker runs --worker-cpus threads)")
         copts = ClusterOptions(address=cluster, worker_cpus=worker_cpus, workers=cluster_workers,
                                group_size=group_size).validate()
         folder, info = model_folder(model, sampler, log=lambda m: click.echo(m, err=True))
+        if model_path(model).is_file():  # exported into this machine's cache, which other nodes do not see
+            click.echo(f"note: the workers read the model exported on this machine, {folder}: on a cluster of several "
+                       "machines export it into a folder every node sees (supermvs-export CHECKPOINT --out DIR) and "
+                       "pass --model DIR", err=True)
         report = infer_on_ray(scene_dir, out, folder, opts, copts, engine=engine, precision=precision, model_info=info,
                               warn=lambda m: click.echo(m, err=True))
         click.echo(f"wrote {out}: {len(report.processed)} views ({len(report.skipped_existing)} already done) on "

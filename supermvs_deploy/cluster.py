@@ -3,7 +3,7 @@
 The driver plans the run as a local run does (:func:`~supermvs_deploy.infer.plan_scene`: sizes,
 pairs, the references left to do, in an order where neighbours share views) and cuts that order
 into groups of ``group_size`` consecutive references, so that a group's depth maps share their
-views' features. Ray actors (one per ``worker_cpus`` CPUs of the cluster) each hold a compiled
+views' features. Ray actors (one per ``worker_cpus`` CPUs of each node) each hold a compiled
 engine and a feature cache, and take groups as they become free (an ``ActorPool``). Each actor
 writes its depth maps into the output folder, a path every node sees, with the same atomic writes
 and the same rule as a local run (a view is finished when its depth map exists; a group retried
@@ -30,6 +30,7 @@ from .errors import DependencyError, OptionsError, SupermvsError
 
 CONSENSUS_RETRIES = 3  # a consensus task whose worker dies is run again this often, then the run stops
 MAP_RETRIES = 3        # and a group of depth maps
+WORKER_START_S = 60    # workers not started by then (their CPUs held by other jobs) are not waited for
 
 
 @dataclass
@@ -64,7 +65,13 @@ class DepthWorker:
     def __init__(self, model_folder: str, engine: str, precision: str, threads: int):
         from .runner import open_engine
 
-        self.backend = open_engine(model_folder, engine=engine, precision=precision, threads=threads)
+        # An error raised here reaches the driver as Ray's ActorDiedError, our line lost in its
+        # text: kept, and raised by the first task, whose error Ray hands over as it is.
+        self.backend, self.fault = None, None
+        try:
+            self.backend = open_engine(model_folder, engine=engine, precision=precision, threads=threads)
+        except SupermvsError as exc:
+            self.fault = exc
         self.mappers: dict = {}
 
     def pid(self) -> int:
@@ -74,6 +81,8 @@ class DepthWorker:
         from .infer import DepthMapper, ScenePlan, map_and_write, map_is_finished
         from .scene import read_scene
 
+        if self.fault is not None:
+            raise self.fault
         key = (scene_dir, out_dir)
         if key not in self.mappers:  # one per scene, so its caches carry over from group to group
             scene = read_scene(scene_dir, depth_line=opts.depth_line, warn=lambda m: None)
@@ -112,9 +121,32 @@ def connect(address: str):
         try:
             ray.init(address=address, logging_level="ERROR", log_to_driver=False)
         except (ConnectionError, RuntimeError, ValueError) as exc:
-            lines = str(exc).strip().splitlines() or [type(exc).__name__]
-            raise DependencyError(f"--cluster {address}: cannot connect to a Ray cluster ({lines[0]})") from None
+            reason = " ".join(ln.strip() for ln in str(exc).splitlines() if ln.strip()) or type(exc).__name__
+            raise DependencyError(f"--cluster {address}: cannot connect to a Ray cluster ({reason})") from None
     return ray
+
+
+def worker_slots(ray, worker_cpus: int) -> tuple[int, int]:
+    """How many workers of ``worker_cpus`` CPUs the cluster's live nodes hold, each on one node (an
+    actor's CPUs are one node's), and the most CPUs one node has."""
+    cpus = [int(n.get("Resources", {}).get("CPU", 0)) for n in ray.nodes() if n.get("Alive")]
+    return sum(c // worker_cpus for c in cpus), max(cpus, default=0)
+
+
+def started_workers(ray, actors: list, warn) -> list:
+    """Those of ``actors`` that have started (engine loaded) within ``WORKER_START_S``, or the first
+    to start after it; the others are stopped. A worker that cannot be placed (its CPUs held by
+    another job) would otherwise hold the groups handed to it until they are freed."""
+    probes = {a.pid.remote(): a for a in actors}
+    ready, _ = ray.wait(list(probes), num_returns=len(probes), timeout=WORKER_START_S)
+    if not ready:
+        warn(f"no Ray worker has started in {WORKER_START_S} s (the cluster's CPUs are taken?): waiting")
+        ready, _ = ray.wait(list(probes), num_returns=1)
+    started = [probes[r] for r in ready]
+    for a in actors:
+        if a not in started:
+            ray.kill(a)
+    return started
 
 
 class RayConsensus:
@@ -176,13 +208,21 @@ def infer_on_ray(scene_dir, out_dir, model_folder, opts, copts: ClusterOptions, 
     read_scene(scene_dir, depth_line=opts.depth_line, warn=lambda m: None)  # a bad cam or pair: nothing written
     check_run_folder(scene_dir, out)
     ray = connect(copts.address)  # before the run folder is made: a cluster not reached writes nothing
+    slots, most = worker_slots(ray, copts.worker_cpus)
+    if not slots:  # its workers could never be placed: the run would wait for ever
+        raise OptionsError(f"--worker-cpus {copts.worker_cpus}: no node of the cluster has that many CPUs "
+                           f"(the most on one node: {most})")
+    if copts.workers is not None and copts.workers > slots:
+        warn(f"--cluster-workers {copts.workers}: the cluster's nodes have room for {slots} workers of "
+             f"{copts.worker_cpus} CPUs; running {slots}")
     with folder_lock(out, "supermvs-infer"):  # the driver holds it for all its workers
         remove_stale_temporaries(out)
-        return _run_on_ray(ray, scene_dir, out, model_folder, opts, copts, engine, precision, model_info, progress,
-                           warn)
+        return _run_on_ray(ray, scene_dir, out, model_folder, opts, copts, min(copts.workers or slots, slots), engine,
+                           precision, model_info, progress, warn)
 
 
-def _run_on_ray(ray, scene_dir, out: Path, model_folder, opts, copts, engine, precision, model_info, progress, warn):
+def _run_on_ray(ray, scene_dir, out: Path, model_folder, opts, copts, count: int, engine, precision, model_info,
+                progress, warn):
     from tqdm import tqdm
 
     from .infer import InferError, InferReport, finish_maps, plan_scene, write_run_json
@@ -191,8 +231,6 @@ def _run_on_ray(ray, scene_dir, out: Path, model_folder, opts, copts, engine, pr
     plan = plan_scene(scene_dir, out, opts, warn, model_info)
     from ray.util import ActorPool
 
-    cpus = int(ray.cluster_resources().get("CPU", 0))
-    count = copts.workers or max(1, cpus // copts.worker_cpus)
     groups = groups_of(plan.todo, copts.group_size)
     count = max(1, min(count, len(groups)))
     engine = choose_engine(engine, "cpu")
@@ -203,7 +241,6 @@ def _run_on_ray(ray, scene_dir, out: Path, model_folder, opts, copts, engine, pr
                         max_task_retries=MAP_RETRIES)(DepthWorker)
     actors = [worker.remote(str(Path(model_folder).resolve()), engine, precision, copts.worker_cpus)
               for _ in range(count)]
-    pool = ActorPool(actors)
     plan.record_maps(out)  # connected: the maps are about to change
     # Workers start in the head's folder, not the driver's: every path they get is absolute.
     masks = opts.masks and str(Path(opts.masks).resolve())
@@ -212,6 +249,8 @@ def _run_on_ray(ray, scene_dir, out: Path, model_folder, opts, copts, engine, pr
     processed, last_cache = [], {}
     t0 = time.perf_counter()
     try:
+        actors = started_workers(ray, actors, warn)
+        pool, count = ActorPool(actors), len(actors)
         with tqdm(total=len(plan.todo), desc=f"infer on {count} Ray worker{'s' if count > 1 else ''}", unit="view",
                   disable=not progress) as bar:
             for res in pool.map_unordered(lambda a, refs: a.run.remote(*args, refs), groups):
@@ -222,6 +261,8 @@ def _run_on_ray(ray, scene_dir, out: Path, model_folder, opts, copts, engine, pr
                     last_cache[res["pid"]] = res["cache"]  # a worker's figures so far: its last report has them all
                 bar.update(len(res["refs"]))
     except ray.exceptions.RayError as exc:
+        # the other groups' results are the stopped run's: Ray would print each as "unhandled" after our line
+        os.environ["RAY_IGNORE_UNHANDLED_ERRORS"] = "1"
         raise task_error(ray, exc, "a group of depth maps") from None
     finally:
         for a in actors:
@@ -229,7 +270,8 @@ def _run_on_ray(ray, scene_dir, out: Path, model_folder, opts, copts, engine, pr
     consensus = RayConsensus(ray, out, copts, progress)
     consensus_s = finish_maps(out, plan, opts, progress, consensus)
     timings = write_run_json(out, plan, sorted(processed), per_piece, cache_totals(list(last_cache.values())), opts,
-                             model_info, f"{count} Ray workers, {engine} CPU ({precision})", time.perf_counter() - t0,
+                             model_info, f"{count} Ray worker{'s' if count > 1 else ''}, {engine} CPU ({precision})",
+                             time.perf_counter() - t0,
                              extra={"cluster": {"address": copts.address, "workers": count, "groups": len(groups),
                                                 "group_size": copts.group_size, "worker_cpus": copts.worker_cpus,
                                                 "consensus_tasks": consensus.tasks},

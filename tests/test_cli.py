@@ -191,6 +191,11 @@ def test_cluster_options_without_cluster_are_refused(tmp_path, synth_scene):
         res = CliRunner().invoke(cli, ["infer", "--scene", str(synth_scene), "--out", str(tmp_path / "run"),
                                        option, "2"])
         assert res.exit_code == 2 and f"{option}: only with --cluster" in res.output
+    # an empty address (an unset shell variable) ran locally without a word; --threads was ignored
+    for extra, fault in (([], "--cluster: an empty address"), (["--threads", "1"], "--threads: not with --cluster")):
+        res = CliRunner().invoke(cli, ["infer", "--scene", str(synth_scene), "--out", str(tmp_path / "run"),
+                                       "--cluster", "" if not extra else "auto", *extra])
+        assert res.exit_code == 2 and fault in res.output
     assert not (tmp_path / "run").exists()
 
 

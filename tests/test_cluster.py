@@ -145,10 +145,37 @@ def test_cluster_workers_apply_the_masks(cluster, exported, scene, tmp_path, mon
     opts = InferOptions(views=4, masks="masks")
     infer_scene(scene, tmp_path / "single", OpenVinoBackend(exported, precision="fp32", threads=1), opts,
                 progress=False)
-    copts = ClusterOptions(address=cluster, worker_cpus=1, workers=2, group_size=3)
-    infer_on_ray(scene, tmp_path / "run", exported, opts, copts, precision="fp32", progress=False)
+    copts = ClusterOptions(address=cluster, worker_cpus=1, workers=5, group_size=3)  # more than the nodes hold
+    notes = []
+    infer_on_ray(scene, tmp_path / "run", exported, opts, copts, precision="fp32", progress=False, warn=notes.append)
+    assert "--cluster-workers 5: the cluster's nodes have room for 2 workers of 1 CPUs; running 2" in notes
     _same_maps(tmp_path / "single", tmp_path / "run", 8)
     assert (read_pfm(tmp_path / "run" / "depth" / "00000000.pfm")[:, 100:] == 0).all()  # 128x192 is not cropped
+
+
+def test_workers_no_node_can_hold_are_refused_before_any_work(cluster, exported, scene, tmp_path):
+    """Two nodes of one CPU each: a worker of 2 CPUs can never be placed (an actor's CPUs are one
+    node's), and the run waited for ever where it counted the cluster's 2 CPUs."""
+    from supermvs_deploy.cluster import infer_on_ray
+
+    with pytest.raises(OptionsError, match=r"--worker-cpus 2: no node of the cluster has that many CPUs "
+                                           r"\(the most on one node: 1\)"):
+        infer_on_ray(scene, tmp_path / "run", exported, OPTS, ClusterOptions(address=cluster, worker_cpus=2),
+                     progress=False)
+    assert not (tmp_path / "run").exists()
+
+
+def test_a_model_the_workers_cannot_open_is_one_line(cluster, scene, tmp_path):
+    """The engine opens in the worker's constructor, whose error Ray reports as the actor's death
+    (its traceback, our line cut off inside it): the first task raises it instead."""
+    from supermvs_deploy.cluster import infer_on_ray
+    from supermvs_deploy.errors import SupermvsError
+
+    (tmp_path / "model").mkdir()
+    with pytest.raises(SupermvsError) as err:
+        infer_on_ray(scene, tmp_path / "run", tmp_path / "model", OPTS,
+                     ClusterOptions(address=cluster, worker_cpus=1, workers=1), progress=False, warn=lambda m: None)
+    assert str(err.value).startswith(str(tmp_path / "model" / "manifest.json")) and "\n" not in str(err.value)
 
 
 def test_a_worker_killed_mid_run_leaves_a_complete_correct_output(cluster, exported, scene, single, tmp_path):
