@@ -89,7 +89,9 @@ def test_ground_truth_holes_and_sizes(synth_scene, tmp_path):
     gt = read_pfm(gt_path)
     write_pfm(gt_path, np.where(np.eye(*gt.shape) > 0, np.inf, gt))  # +inf: no ground truth, as NaN
     e = depth_errors(run, scene)
-    assert e["all"]["median"] == 0.0 and np.isfinite([e["all"]["mean"], e["sparsification"]]).all()
+    assert e["all"]["median"] == e["all"]["mean"] == 0.0  # not inf
+    assert np.isnan(e["sparsification"])  # every error 0: nothing for the confidence to rank (JSON null)
+    assert "sparsification: none (no pixel has any error to rank)" in format_depth_errors(e)
     shutil.copytree(synth_scene / "images", scene / "images")
     write_pfm(gt_path, gt[::2, ::2].copy())  # a sensor's lower resolution: resampled as before
     assert depth_errors(run, scene)["all"]["within_1pct"] > 0.95
