@@ -71,7 +71,8 @@ def _with_ground_truth(run_dir: Path, scene_dir: Path, depth_dir: str = "depth",
                                               f"{image} ({ih}, {iw}): not stretched to fit")
             gt, _ = prepare_view(gt, scene_cam, pred.shape, nearest=True)
         if masks is not None:
-            mask, _ = prepare_view(read_mask(masks / f"{p.stem}.png").view(np.uint8), scene_cam, pred.shape, nearest=True)
+            mask, _ = prepare_view(read_mask(masks / f"{p.stem}.png").view(np.uint8), scene_cam, pred.shape,
+                                   nearest=True)
             gt = np.where(mask > 0, gt, np.float32(0))
         yield p.stem, pred, gt, cam
 
@@ -159,7 +160,8 @@ def depth_errors(run_dir, scene_dir, conf_thresh: float = 0.5, depth_dir: str = 
     run_dir, scene_dir = Path(run_dir), Path(scene_dir)
     pairs = _best_sources(run_dir, scene_dir)
     per_view, matched, scored, no_truth = [], [], set(), []
-    for view in _with_ground_truth(run_dir, scene_dir, depth_dir, no_truth):  # each view read once for both kinds of figure
+    # each view read once for both kinds of figure
+    for view in _with_ground_truth(run_dir, scene_dir, depth_dir, no_truth):
         scored.add(view[0])
         per_view.append(_range_errors(run_dir, *view, depth_dir=depth_dir))
         if pairs is not None:

@@ -34,6 +34,7 @@ from .formats import (check_finite_points, check_output_file, file_ends_with, fi
                       read_confidence_pfm, read_depth_pfm, read_json_object, read_ply, text_bytes, write_bytes_atomic)
 from .geometry import project_points
 from .fusion import NETWORK_DEPTH_DIR
+from .infer import read_made_with
 from .scene import find_image, read_cam, read_image_u8
 
 ASSETS = Path(__file__).parent / "report_assets"
@@ -178,8 +179,6 @@ def error_figures(per_view: dict) -> dict:
 
 def _recorded_scene(run_dir: Path) -> Path | None:
     """The scene the run's ``maps.json`` says it was made from, None where it has no readable one."""
-    from .infer import read_made_with
-
     try:
         record = read_made_with(run_dir)
     except SceneError:

@@ -53,16 +53,16 @@ TEXTURE_MAX_SIDE = 512  # photographic textures are downscaled to this (memory, 
 
 
 NAMED_SCALES = {1.0: "mm", 0.1: "cm", 0.001: "m"}  # scene.json's units for --scale (scene units per mm)
+MAX_VIEWS = 500
+MAX_SIDE = 4096
+MAX_OBJECTS = 100
+MIN_GT_SPACING = 0.05  # gt.ply's samples grow with 1 / spacing^2: 36x the default's at this bound
 
 
 def scale_to_units(scale: float) -> str:
     """scene.json's ``units`` for ``scale`` scene units per mm: a named unit, else the unit's length
     ("0.001 mm" at 1000 units per mm)."""
     return NAMED_SCALES.get(scale, f"{1 / scale:g} mm")
-MAX_VIEWS = 500
-MAX_SIDE = 4096
-MAX_OBJECTS = 100
-MIN_GT_SPACING = 0.05  # gt.ply's samples grow with 1 / spacing^2: 36x the default's at this bound
 
 
 @dataclass

@@ -7,8 +7,8 @@ import pytest
 from scipy.io import savemat
 
 from supermvs_deploy.errors import SceneError
-from supermvs_deploy.evaluate import (EvalOptions, cloud_metrics, dtu_masks, evaluate_clouds, evaluate_dtu, sparsification,
-                                      sparsification_ratio, voxel_thin)
+from supermvs_deploy.evaluate import (EvalOptions, cloud_metrics, dtu_masks, evaluate_clouds, evaluate_dtu,
+                                      sparsification, sparsification_ratio, voxel_thin)
 from supermvs_deploy.formats import write_ply
 
 
@@ -163,7 +163,8 @@ def test_dtu_mask_cells_are_found_as_matlab_rounds(tmp_path):
     write_ply(tmp_path / "Points" / "stl" / "stl001_total.ply", np.array([[1.0, 1.0, 1.0]]))
     mask = np.zeros((4, 4, 4), bool)
     mask[1] = True                                          # only x's second cell observed
-    savemat(tmp_path / "ObsMask" / "ObsMask1_10.mat", {"ObsMask": mask, "BB": np.zeros((2, 3)), "Res": np.array([[2.0]])})
+    savemat(tmp_path / "ObsMask" / "ObsMask1_10.mat",
+            {"ObsMask": mask, "BB": np.zeros((2, 3)), "Res": np.array([[2.0]])})
     savemat(tmp_path / "ObsMask" / "Plane1.mat", {"P": np.array([0.0, 0.0, 1.0, 0.0])})
     counted = []
     for x in (1.0, 3.0, 2.0):                               # x / Res 0.5 -> 1, 1.5 -> 2 (to even: 0, 2), 1 -> 1
@@ -174,7 +175,8 @@ def test_dtu_mask_cells_are_found_as_matlab_rounds(tmp_path):
 
 @pytest.mark.parametrize("fields, file, fault", [
     ("junk", "ObsMask", "unreadable DTU mask file"),
-    ({"ObsMask": np.ones((3, 3)), "BB": np.zeros((2, 3)), "Res": np.ones((1, 1))}, "ObsMask", r"ObsMask \(3, 3\) \(3-D\)"),
+    ({"ObsMask": np.ones((3, 3)), "BB": np.zeros((2, 3)), "Res": np.ones((1, 1))}, "ObsMask",
+     r"ObsMask \(3, 3\) \(3-D\)"),
     ({"ObsMask": np.ones((3, 3, 3)), "BB": np.zeros((3, 3)), "Res": np.ones((1, 1))}, "ObsMask", "BB"),
     ({"ObsMask": np.ones((3, 3, 3)), "BB": np.zeros((2, 3)), "Res": np.zeros((1, 1))}, "ObsMask", "Res"),
     ({"ObsMask": np.ones((3, 3, 3)), "BB": np.zeros((2, 3))}, "ObsMask", "lacks Res"),

@@ -13,8 +13,8 @@ from helpers import asym_camera
 from supermvs_deploy.errors import OptionsError, SceneError
 from supermvs_deploy.formats import read_json_object, read_pfm, write_pfm
 from supermvs_deploy.fusion import PLY_RECORD, fuse
-from supermvs_deploy.report import (FAILED_SHOWN, ReportOptions, build_report, camera_frusta, confidence_to_rgb, depth_to_rgb,
-                                    subsample_cloud)
+from supermvs_deploy.report import (FAILED_SHOWN, ReportOptions, build_report, camera_frusta, confidence_to_rgb,
+                                    depth_to_rgb, subsample_cloud)
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 
