@@ -642,7 +642,9 @@ def export_colmap_cmd(run_dir, out, scene_dir, min_confidence, input_type, text)
 @click.option("--eval", "eval_json", default=None, type=click.Path(dir_okay=False),
               help="supermvs-eval --json output to show.")
 @click.option("--max-points", default=300_000, show_default=True, help="Points the viewer gets (random subset).")
-def report_cmd(run_dir, out, scene_dir, cloud, eval_json, max_points):
+@click.option("--max-views", default=200, show_default=True,
+              help="Views in the gallery (evenly spread; about 60 kB of page each); the viewer shows every camera.")
+def report_cmd(run_dir, out, scene_dir, cloud, eval_json, max_points, max_views):
     """One self-contained HTML page of a run: summary, gallery, error figures, a 3D viewer of the cloud."""
     from pathlib import Path
 
@@ -653,7 +655,7 @@ def report_cmd(run_dir, out, scene_dir, cloud, eval_json, max_points):
     check_not_an_input(out, (eval_json,), "the report")  # the run's own inputs and the probe: build_report
     cloud_eval = read_json_object(eval_json) if eval_json else None
     info = build_report(run_dir, out, scene_dir=scene_dir, cloud_path=cloud, cloud_eval=cloud_eval,
-                        options=ReportOptions(max_points=max_points), progress=True)
+                        options=ReportOptions(max_points=max_points, max_views=max_views), progress=True)
     click.echo(f"wrote {info.path}: {info.views} views, {info.points_shown:,} of {info.points_total:,} points, "
                f"{info.bytes / 1e6:.1f} MB")
 

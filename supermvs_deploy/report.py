@@ -48,6 +48,7 @@ class ReportOptions:
     frustum: float = 0.06  # frustum depth as a share of the cloud's (or cameras') extent, at most
                            # the median distance between neighbouring cameras
     jpeg_quality: int = 85
+    max_views: int = 200  # gallery cards (about 60 kB each), evenly spread over the views; frusta: every view
 
     def validate(self) -> "ReportOptions":
         if self.max_points < 1:
@@ -58,6 +59,8 @@ class ReportOptions:
             raise OptionsError(f"frustum must be in (0, 1], got {self.frustum}")
         if not 10 <= self.jpeg_quality <= 100:
             raise OptionsError(f"jpeg_quality must be in [10, 100], got {self.jpeg_quality}")
+        if self.max_views < 1:
+            raise OptionsError(f"max_views: must be >= 1, got {self.max_views}")
         return self
 
 
@@ -305,13 +308,12 @@ def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval:
     agree = np.zeros(len(sample), bool)
     cams, sizes, cards = [], [], []
     has_conf = has_confidence(run_dir)
-    for stem in tqdm(stems, desc="report", unit="view", disable=not progress):
+    # thousands of views would make a page of hundreds of MB: a gallery of some, evenly spread
+    carded = set(np.linspace(0, len(stems) - 1, min(len(stems), opts.max_views)).round().astype(int).tolist())
+    for i, stem in enumerate(tqdm(stems, desc="report", unit="view", disable=not progress)):
         depth_path = run_dir / "depth" / f"{stem}.pfm"
         depth = read_depth_pfm(depth_path)
         cam = read_cam(run_dir / "cams" / f"{stem}_cam.txt")
-        conf_path = run_dir / "confidence" / f"{stem}.pfm"
-        conf = read_confidence_pfm(conf_path, depth.shape, depth_path) if has_conf and conf_path.is_file() else None
-        image = find_image(run_dir / "images", int(stem)) if stem.isdigit() else None
         cams.append(cam)
         sizes.append(depth.shape)
         if len(sample) and agree.mean() < AGREE_SHARE:  # once enough agree, no more maps to look at
@@ -319,6 +321,11 @@ def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval:
             network = run_dir / NETWORK_DEPTH_DIR / f"{stem}.pfm"  # fusion's default input: the network's maps
             if network.is_file():
                 agree |= _on_the_map(sample, read_depth_pfm(network), cam)
+        if i not in carded:
+            continue
+        conf_path = run_dir / "confidence" / f"{stem}.pfm"
+        conf = read_confidence_pfm(conf_path, depth.shape, depth_path) if has_conf and conf_path.is_file() else None
+        image = find_image(run_dir / "images", int(stem)) if stem.isdigit() else None
         cards.append({"stem": stem, "range": (cam.depth_min, cam.depth_max),
                       "image": _jpeg(read_image_u8(image), opts.thumb_width, opts.jpeg_quality) if image else None,
                       "depth": _jpeg(depth_to_rgb(depth, cam.depth_min, cam.depth_max), opts.thumb_width,
@@ -343,7 +350,8 @@ def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval:
         cloud_path = None
     viewer = _viewer_data(cloud, cams, sizes, opts)
 
-    page = text_bytes(_page(run, run_dir, units, cards, errors, cloud_eval, viewer, cloud_path or left_out))
+    page = text_bytes(_page(run, run_dir, units, cards, len(stems), errors, cloud_eval, viewer,
+                            cloud_path or left_out))
     write_bytes_atomic(out_path, page)
     return ReportInfo(Path(out_path), len(stems), viewer["total"], viewer["shown"], len(page))
 
@@ -405,7 +413,7 @@ def _viewer_data(cloud: dict, cams, sizes, opts: ReportOptions) -> dict:
             "up": up.tolist(), "extent": extent}
 
 
-def _page(run, run_dir, units, cards, errors, cloud_eval, viewer, cloud_path) -> str:
+def _page(run, run_dir, units, cards, views, errors, cloud_eval, viewer, cloud_path) -> str:
     esc = html.escape
     parts = [f"<h1>SuperMVS run: {esc(str(run_dir))}</h1>", "<h2>Summary</h2>", _table(_summary_rows(run))]
     if errors is not None:
@@ -440,7 +448,8 @@ def _page(run, run_dir, units, cards, errors, cloud_eval, viewer, cloud_path) ->
     # the colour bars once, in the style sheet: in each card they were a fifth of a 400-view page
     bars = (f".bar.depth {{ background-image: url({_jpeg(colorbar_rgb('depth'), 256, 95)}); }}\n"
             f".bar.confidence {{ background-image: url({_jpeg(colorbar_rgb('confidence'), 256, 95)}); }}\n")
-    parts.append(f"<h2>Views ({len(cards)})</h2><div class='gallery'>")
+    parts.append(f"<h2>Views ({len(cards)})</h2><div class='gallery'>" if len(cards) == views else
+                 f"<h2>Views ({len(cards)} of {views}, evenly spread: --max-views)</h2><div class='gallery'>")
     medians = errors["per_view_median"] if errors else {}
     for c in cards:
         lo, hi = c["range"]

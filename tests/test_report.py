@@ -81,6 +81,13 @@ def test_page_holds_every_view_figures_and_a_bounded_cloud(run_with_cloud, synth
     assert "http://" not in page.replace("http://www.w3.org", "") and "https://" not in page  # nothing fetched
     # a confidence that falls with the error ranks it: the page's sparsification figure says so
     assert "sparsification (mean of the 50 % most confident" in page
+    few = build_report(run, tmp_path / "few.html", options=ReportOptions(max_points=5000, max_views=3))
+    page_few = (tmp_path / "few.html").read_text()  # a gallery of 3, evenly spread; every camera in the viewer
+    assert few.views == 6 and page_few.count("<figure>") == 3 and "Views (3 of 6, evenly spread" in page_few
+    assert [f"view 0000000{v}:" in page_few for v in range(6)] == [True, False, True, False, False, True]
+    assert json.loads(page_few.split("<script id='cloud-data' type='application/json'>")[1].split("</script>")[0]
+                      )["frusta"] == json.loads(page.split("<script id='cloud-data' type='application/json'>")[1]
+                                                .split("</script>")[0])["frusta"]
     bigger = build_report(run, tmp_path / "b.html", options=ReportOptions(max_points=50000))
     assert bigger.bytes > info.bytes and not list(tmp_path.glob(".*"))
     bare = tmp_path / "bare"  # depth maps without confidence: scored, no sparsification to show
