@@ -652,6 +652,9 @@ def report_cmd(run_dir, out, scene_dir, cloud, eval_json, max_points, max_views)
     from supermvs_deploy.report import ReportOptions, build_report
 
     out = out or str(Path(run_dir) / "report.html")
+    if scene_dir is not None and Path(scene_dir).is_dir() and not (Path(scene_dir) / "depth_gt").is_dir():
+        click.echo(f"note: {scene_dir} has no depth_gt/ folder, so the page has no figures against ground truth",
+                   err=True)
     check_not_an_input(out, (eval_json,), "the report")  # the run's own inputs and the probe: build_report
     cloud_eval = read_json_object(eval_json) if eval_json else None
     info = build_report(run_dir, out, scene_dir=scene_dir, cloud_path=cloud, cloud_eval=cloud_eval,

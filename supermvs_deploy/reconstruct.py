@@ -38,7 +38,7 @@ from .infer import (InferOptions, consensus_is_whole, infer_scene, made_with, re
                     view_is_finished)
 from .report import build_report, report_is_whole
 from .scene import read_scene
-from .sfm import PHOTO_EXTENSIONS, SfmOptions, advice, list_photos, run_sfm
+from .sfm import PHOTO_EXTENSIONS, SfmOptions, advice, list_photos, photo_stamps, run_sfm
 from .support_plane import plane_text
 
 # Photos of any size reach the network at most at 864x1152: 3x faster than DTU's 1152x1600 here
@@ -179,10 +179,14 @@ def check_workspace(workspace) -> None:
     check_made_here(ws, WORKSPACE_ENTRIES, "a reconstruct workspace")
 
 
-def _same_photos(rec: dict, photos: Path) -> bool:
-    """Whether ``sfm.json``'s record names the photos the folder holds now (none added or removed)."""
-    seen = [*rec.get("registered", []), *rec.get("unregistered", [])]
-    return sorted(seen) == list_photos(photos)
+def _same_photos(rec: dict, photos: Path, masks=None) -> bool:
+    """Whether ``sfm.json``'s record holds the photos (and masks) the folder holds now: none added,
+    removed or replaced under its own name (a record from before it kept their sizes and times
+    compares names only)."""
+    names = list_photos(photos)
+    if "inputs" in rec:
+        return rec["inputs"] == photo_stamps(photos, names, masks)
+    return sorted([*rec.get("registered", []), *rec.get("unregistered", [])]) == names
 
 
 def _same_folder(recorded, folder: Path) -> bool:
@@ -252,7 +256,7 @@ def _run_steps(input_path, workspace, opts, open_backend, model_name, progress, 
         rec = _record(sfm_dir / "sfm.json")
         step("sfm", bool(rec) and rec.get("photos") == str(source.resolve())
              and _same_options(rec.get("options"), opts.sfm) and _sfm_summary(rec) is not None
-             and _same_photos(rec, source),
+             and _same_photos(rec, source, opts.sfm.masks),
              lambda: run_sfm(source, sfm_dir, opts.sfm, progress=progress, warn=warn))
         summary.photos = len(list_photos(source))
         summary.registered, summary.unregistered, summary.matcher = _sfm_summary(_record(sfm_dir / "sfm.json"))
@@ -264,8 +268,8 @@ def _run_steps(input_path, workspace, opts, open_backend, model_name, progress, 
             opts = replace(opts, colmap_import=replace(opts.colmap_import, masks=opts.masks),
                            infer=replace(opts.infer, masks=str(scene_dir / "masks")))
         rec = _record(scene_dir / "import.json")
-        step("import", bool(rec) and rec.get("model") == str(model_dir) and _same_folder(rec.get("images"), images_dir)
-             and _same_options(rec.get("options"), opts.colmap_import)
+        step("import", bool(rec) and _same_folder(rec.get("model"), model_dir)
+             and _same_folder(rec.get("images"), images_dir) and _same_options(rec.get("options"), opts.colmap_import)
              and _same_inputs(rec, model_dir, images_dir, opts.colmap_import.masks),
              lambda: import_colmap(model_dir, images_dir, scene_dir, opts.colmap_import, progress=progress, warn=warn))
         if opts.colmap_dense:  # a COLMAP workspace's names: before inference

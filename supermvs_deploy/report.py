@@ -33,6 +33,7 @@ from .errors import OptionsError, SceneError
 from .formats import (check_finite_points, check_output_file, file_ends_with, finished_files, has_confidence, json_text,
                       read_confidence_pfm, read_depth_pfm, read_json_object, read_ply, text_bytes, write_bytes_atomic)
 from .geometry import project_points
+from .colmap_export import scene_names
 from .fusion import NETWORK_DEPTH_DIR
 from .infer import read_made_with
 from .scene import find_image, read_cam, read_image_u8
@@ -190,6 +191,17 @@ def _recorded_scene(run_dir: Path) -> Path | None:
     return Path(scene) if isinstance(scene, str) else None
 
 
+def _photo_names(scene_dir: Path | None) -> dict[int, str]:
+    """View id -> the photo's name in an imported scene (``reconstruct``'s views are numbered anew);
+    {} for other scenes, or where the record cannot be read (the names only label the gallery)."""
+    if scene_dir is None or not scene_dir.is_dir():
+        return {}
+    try:
+        return scene_names(scene_dir)
+    except SceneError:
+        return {}
+
+
 def _units(scene_dir: Path | None) -> str:
     meta = scene_dir / "scene.json" if scene_dir else None
     if meta is not None and meta.is_file():
@@ -287,9 +299,8 @@ def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval:
         raise SceneError(run_dir / "depth", "no depth maps")
     if scene_dir is not None and not scene_dir.is_dir():  # a mistyped scene read as one without ground truth
         raise SceneError(scene_dir, "no such folder (the run's scene)")
-    if scene_dir is not None and not (scene_dir / "depth_gt").is_dir():
-        warn(f"{scene_dir}: no depth_gt/ folder, so no figures against ground truth")
-    units = _units(scene_dir if scene_dir is not None else _recorded_scene(run_dir))
+    scene = scene_dir if scene_dir is not None else _recorded_scene(run_dir)
+    units, names = _units(scene), _photo_names(scene)
 
     no_cloud, left_out = {"points": np.zeros((0, 3), np.float32)}, None
     cloud = no_cloud
@@ -326,7 +337,8 @@ def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval:
         conf_path = run_dir / "confidence" / f"{stem}.pfm"
         conf = read_confidence_pfm(conf_path, depth.shape, depth_path) if has_conf and conf_path.is_file() else None
         image = find_image(run_dir / "images", int(stem)) if stem.isdigit() else None
-        cards.append({"stem": stem, "range": (cam.depth_min, cam.depth_max),
+        cards.append({"stem": stem, "name": names.get(int(stem)) if stem.isdigit() else None,
+                      "range": (cam.depth_min, cam.depth_max),
                       "image": _jpeg(read_image_u8(image), opts.thumb_width, opts.jpeg_quality) if image else None,
                       "depth": _jpeg(depth_to_rgb(depth, cam.depth_min, cam.depth_max), opts.thumb_width,
                                      opts.jpeg_quality),
@@ -457,8 +469,9 @@ def _page(run, run_dir, units, cards, views, errors, cloud_eval, viewer, cloud_p
         img = f'<img class="view" alt="image {c["stem"]}" src="{c["image"]}">' if c["image"] else "<span>no image</span>"
         conf = (f'<img class="view" alt="confidence {c["stem"]}" src="{c["conf"]}">' if c["conf"]
                 else "<span>no confidence</span>")
+        label = f'{esc(c["stem"])} ({esc(c["name"])})' if c["name"] else esc(c["stem"])
         parts.append(
-            f'<figure><figcaption>view {esc(c["stem"])}: depth {lo:.4g} to {hi:.4g} {esc(units)}, '
+            f'<figure><figcaption>view {label}: depth {lo:.4g} to {hi:.4g} {esc(units)}, '
             f'{100 * c["coverage"]:.0f} % with depth{note}</figcaption><div class="row">{img}'
             f'<img class="view" alt="depth {c["stem"]}" src="{c["depth"]}">{conf}</div>'
             f'<div class="bars"><span>depth {lo:.4g}</span><span class="bar depth" role="img" aria-label="depth colour '

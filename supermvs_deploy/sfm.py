@@ -453,15 +453,20 @@ def _extraction_masks(pycolmap, db: Path, masks: Path, out: Path) -> Path:
     return out
 
 
+def photo_stamps(photos_dir, names: list, masks_dir) -> dict:
+    """The photos' and masks' names, sizes and times (:func:`~supermvs_deploy.formats.file_stamps`):
+    a photo replaced under its own name changes them."""
+    masks = None
+    if masks_dir is not None:
+        masks = file_stamps(masks_dir, sorted(p.name for p in Path(masks_dir).iterdir() if p.is_file()))
+    return {"files": file_stamps(photos_dir, names), "masks": masks}
+
+
 def work_key(photos_dir: Path, names: list, opts: SfmOptions) -> dict:
     """What a database of features and matches depends on: a killed run's is taken up only where
     all of it is the same (the photos' and masks' names, sizes and times, every option but threads)."""
-    masks = None
-    if opts.masks is not None:
-        masks = file_stamps(opts.masks, sorted(p.name for p in Path(opts.masks).iterdir() if p.is_file()))
     return {"photos": str(photos_dir), "options": {k: v for k, v in asdict(opts).items() if k != "threads"},
-            "masks_dir": opts.masks and str(Path(opts.masks).resolve()), "masks": masks,
-            "files": file_stamps(photos_dir, names)}
+            "masks_dir": opts.masks and str(Path(opts.masks).resolve()), **photo_stamps(photos_dir, names, opts.masks)}
 
 
 def _taken_up(pycolmap, db: Path, names: list):
@@ -632,5 +637,5 @@ def _run(pycolmap, photos_dir: Path, images: Path, names: list, tmp: Path, work:
               "resumed": report.resumed,
               "models": len(models), "registered": report.registered, "unregistered": report.unregistered,
               "points": report.points, "mean_reprojection_px": report.mean_reprojection_px,
-              "seconds": report.seconds}
+              "seconds": report.seconds, "inputs": photo_stamps(photos_dir, names, opts.masks)}
     write_json_atomic(tmp / MARKER, record)  # last: marks the workspace complete

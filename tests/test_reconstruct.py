@@ -1,5 +1,8 @@
 import json
+import os
+import shutil
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -33,12 +36,30 @@ def reconstructed(photos, tmp_path_factory):
     return ws, summary, calls, warnings
 
 
+def test_a_photo_replaced_under_its_name_is_another_sfm(reconstructed, photos, tmp_path):
+    """sfm.json keeps the photos' sizes and times: a photo replaced under its own name kept the old
+    model's pose for its new pixels, where only added or removed names counted."""
+    from supermvs_deploy.reconstruct import _same_photos
+
+    rec = json.loads((reconstructed[0] / "sfm" / "sfm.json").read_text())
+    copy = tmp_path / "photos"
+    shutil.copytree(photos, copy)  # sizes and times kept
+    assert _same_photos(rec, copy)
+    first, second = sorted(p for p in copy.iterdir() if p.suffix == ".png")[:2]
+    shutil.copyfile(second, first)
+    assert not _same_photos(rec, copy)
+    del rec["inputs"]  # a record from before: names alone
+    assert _same_photos(rec, copy)
+
+
 def test_photos_to_a_cloud(reconstructed):
     ws, summary, calls, warnings = reconstructed
     assert summary.kind == "photos" and calls == [1]
     assert [summary.steps[s]["status"] for s in ("sfm", "import", "infer", "fuse", "report")] == ["ran"] * 5
     page = (ws / "report.html").read_text()
     assert page.count('<figure>') == 10  # one card per registered view
+    names = json.loads((ws / "scene" / "import.json").read_text())["views"]  # views numbered anew: named by photo
+    assert all(f'view {int(k):08d} ({v["name"]})' in page for k, v in names.items())
     assert (summary.photos, summary.registered, summary.unregistered) == (11, 10, ["zz_noise.png"])
     assert any("zz_noise.png" in w for w in warnings)
     assert summary.views == summary.depth_maps == 10
@@ -54,13 +75,18 @@ def test_photos_to_a_cloud(reconstructed):
     assert "sfm" in table and "not registered: zz_noise.png" in table and "registered 10 (91%)" in table
 
 
-def test_a_second_run_does_nothing_and_a_changed_step_reruns_alone(reconstructed, photos):
+def test_a_second_run_does_nothing_and_a_changed_step_reruns_alone(reconstructed, photos, monkeypatch):
     pycolmap = pytest.importorskip("pycolmap")
     ws, first, _, _ = reconstructed
     calls = []
     again = reconstruct(photos, ws, open_backend=_backend(calls), model_name="bundled", progress=False,
                         warn=lambda m: None)
     assert calls == [] and {s["status"] for s in again.steps.values()} == {"done before"}
+    with monkeypatch.context() as m:  # the same workspace named from elsewhere: the import and all after it ran
+        m.chdir(ws.parent)
+        spelled = reconstruct(Path(os.path.relpath(photos, ws.parent)), Path(ws.name), open_backend=_backend(calls),
+                              model_name="bundled", progress=False, warn=lambda m: None)
+    assert calls == [] and {s["status"] for s in spelled.steps.values()} == {"done before"}
     assert again.steps["infer"]["seconds"] == first.steps["infer"]["seconds"] and again.points == first.points
     depth = sorted((ws / "run" / "depth").iterdir())
     stamps = [p.stat().st_mtime_ns for p in depth]

@@ -180,9 +180,12 @@ def test_the_scene_given_or_recorded(run_with_cloud, synth_scene, tmp_path):
     assert not (tmp_path / "r.html").exists()
     bare_scene = tmp_path / "scene"
     shutil.copytree(synth_scene, bare_scene, ignore=shutil.ignore_patterns("depth_gt"))
-    notes = []
-    build_report(run, tmp_path / "r.html", scene_dir=bare_scene, warn=notes.append)
-    assert notes == [f"{bare_scene}: no depth_gt/ folder, so no figures against ground truth"]
+    from click.testing import CliRunner
+
+    from supermvs_cli.main import cli
+
+    res = CliRunner().invoke(cli, ["report", str(run), "--scene", str(bare_scene), "--out", str(tmp_path / "r.html")])
+    assert res.exit_code == 0 and f"note: {bare_scene} has no depth_gt/ folder" in res.output
     units = read_json_object(synth_scene / "scene.json")["units"]
     recorded = tmp_path / "recorded"
     shutil.copytree(run, recorded)
