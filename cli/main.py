@@ -81,6 +81,11 @@ def _as_typed(ctx, exc) -> str:
     return text
 
 
+# What a command interrupted by Ctrl-C keeps for the same command to take up (click then prints "Aborted!")
+RESUMES = {"infer": "its finished depth maps are kept", "sfm": "its features and matches are kept",
+           "reconstruct": "its finished steps and depth maps are kept"}
+
+
 class OneLineErrors(OneLineUsage, click.Command):
     """A click command whose usage and library errors print as one line (exit 2 and 1); so does a missing
     extra."""
@@ -88,6 +93,11 @@ class OneLineErrors(OneLineUsage, click.Command):
     def invoke(self, ctx):
         try:
             return super().invoke(ctx)
+        except KeyboardInterrupt:
+            if ctx.command.name in RESUMES:
+                click.echo(f"\ninterrupted: {RESUMES[ctx.command.name]}; the same command again takes up where "
+                           "it stopped", err=True)
+            raise
         except SupermvsError as exc:
             raise click.ClickException(_as_typed(ctx, exc)) from None
         except ModuleNotFoundError as exc:

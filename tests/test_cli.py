@@ -308,3 +308,15 @@ def test_backend_torch_runs_only_the_checkpoint_the_folders_graphs_came_from(exp
     bare.mkdir()
     shutil.copyfile(copy / "model.pt", bare / "model.pt")
     assert open_backend(str(bare), backend="torch")[1]["backend"] == "torch"
+
+
+def test_ctrl_c_says_the_same_command_resumes(tmp_path, synth_scene, monkeypatch):
+    import supermvs_deploy.infer
+
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(supermvs_deploy.infer, "infer_scene", interrupted)
+    res = CliRunner().invoke(cli, ["infer", "--scene", str(synth_scene), "--out", str(tmp_path / "run")])
+    assert res.exit_code == 1 and "interrupted: its finished depth maps are kept; the same command again" in res.output
+    assert "Aborted!" in res.output
