@@ -114,13 +114,15 @@ def atomic_path(path):
     A full disk, a file-size limit or a folder that cannot be written ends in one
     :class:`SceneError` naming ``path``.
     """
+    import fcntl
+
     path = Path(path)
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=f".tmp{path.suffix}", dir=path.parent)
     except OSError as exc:
         raise SceneError(path, write_fault(path, exc)) from None
-    os.close(fd)
+    fcntl.flock(fd, fcntl.LOCK_EX)  # held while it is written: remove_stale_siblings leaves it alone
     try:
         yield Path(tmp)
         os.chmod(tmp, 0o666 & ~_UMASK)  # mkstemp makes 0600; outputs should read like any file
@@ -131,6 +133,36 @@ def atomic_path(path):
         if isinstance(exc, OSError):
             raise SceneError(path, write_fault(path, exc)) from None
         raise
+    finally:
+        os.close(fd)
+
+
+def remove_stale_siblings(path) -> int:
+    """Delete the temporaries that killed writers of ``path`` left beside it (:func:`atomic_path`'s,
+    and those of a rewrite of one: ``.NAME.*.tmp.EXT``, ``..NAME.*.tmp.*.tmp.EXT``), as large as the
+    output; those a live writer holds locked are left alone. For outputs written without a folder
+    lock (a cloud: two fusions into one PLY may run at once)."""
+    import fcntl
+
+    path = Path(path)
+    ours = re.compile(r"\.+" + re.escape(path.stem) + r"\..*\.tmp" + re.escape(path.suffix))
+    count = 0
+    for p in path.parent.glob(".*"):
+        if not ours.fullmatch(p.name) or not p.is_file():
+            continue
+        try:
+            fd = os.open(p, os.O_RDONLY)
+        except OSError:
+            continue
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            p.unlink(missing_ok=True)
+            count += 1
+        except BlockingIOError:  # being written
+            pass
+        finally:
+            os.close(fd)
+    return count
 
 
 def _cwd_and_parents() -> tuple:

@@ -45,7 +45,8 @@ import numpy as np
 
 from .errors import OptionsError, SceneError
 from .formats import (atomic_dir, atomic_path, check_not_an_input, check_output_file, check_replaceable, has_confidence,
-                      ply_header, read_confidence_pfm, read_depth_pfm, read_pfm_like, write_json_atomic)
+                      ply_header, read_confidence_pfm, read_depth_pfm, read_pfm_like, remove_stale_siblings,
+                      write_json_atomic)
 from .geometry import depth_to_half_size, depth_to_normals, points_to_voxel_ids
 from .scene import find_image, read_cam, read_image_u8, read_pair, write_image
 from .support_plane import PlaneOptions, cloud_to_support_plane, fit_sample, points_above_plane, ring_refusal
@@ -400,7 +401,9 @@ def fuse(run_dir, out_ply, opts: FuseOptions | None = None, progress: bool = Fal
     workers = min(opts.workers or len(os.sched_getaffinity(0)), len(pairs)) or 1
     jobs = [(vid, [s for s, _ in pairs[vid][: opts.num_sources]], images[vid]) for vid in sorted(pairs)]
     check_min_views({vid: srcs for vid, srcs, _ in jobs}, opts, run_dir / "pair.txt")
-    # The masks folder takes its name after the cloud does, and neither is left by a fault or a kill.
+    # The masks folder takes its name after the cloud does, and neither is left by a fault or a kill
+    # (a killed fusion's temporary cloud, as large as the cloud, goes now).
+    remove_stale_siblings(out_ply)
     with contextlib.ExitStack() as outputs:
         masks = None if opts.mask_dir is None else outputs.enter_context(atomic_dir(opts.mask_dir, MASKS_MARKER))
         tmp = outputs.enter_context(atomic_path(out_ply))  # post-processed before it takes its name: no uncut cloud
@@ -556,7 +559,9 @@ def view_points(fused: np.ndarray, mask: np.ndarray, ref: ViewMaps, colors: np.n
     rgb = np.take(colors.reshape(-1, 3), flat, axis=0)
     rec["red"], rec["green"], rec["blue"] = rgb[:, 0], rgb[:, 1], rgb[:, 2]
     rec["quality"] = np.take(conf, flat) if conf is not None else 1.0
-    return rec
+    finite = np.isfinite(rec["x"]) & np.isfinite(rec["y"]) & np.isfinite(rec["z"])
+    # a damaged map's huge depth overflows (no consistency check runs at --min-views 1): no such point
+    return rec if finite.all() else rec[finite]
 
 
 # The vertex count is unknown until the end: a fixed-width (zero-padded) count is written first and

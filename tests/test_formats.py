@@ -291,3 +291,20 @@ def test_a_lock_that_cannot_be_taken_names_the_lock_file(tmp_path):
     with pytest.raises(SceneError, match=r"run/run.lock: cannot write: Is a directory$"):
         with folder_lock(tmp_path / "run", "test"):
             pass
+
+
+def test_stale_temporaries_beside_an_output_go_and_a_live_writers_stay(tmp_path):
+    """A killed fusion's temporary cloud (and its post-processing rewrite's) is as large as the
+    cloud and no lock guards the folder: removed by the next writer, unless a writer holds it."""
+    from supermvs_deploy.formats import atomic_path, remove_stale_siblings
+
+    out = tmp_path / "cloud.ply"
+    stale = [tmp_path / ".cloud.ab12.tmp.ply", tmp_path / "..cloud.ab12.tmp.cd34.tmp.ply"]
+    others = [tmp_path / ".bigcloud.ab12.tmp.ply", tmp_path / "cloud.ply.bak", tmp_path / ".cloud.ab12.tmp.json"]
+    for p in stale + others:
+        p.write_bytes(b"x")
+    with atomic_path(out) as live:
+        live.write_bytes(b"being written")
+        assert remove_stale_siblings(out) == 2
+        assert live.exists() and all(p.exists() for p in others) and not any(p.exists() for p in stale)
+    assert out.read_bytes() == b"being written"

@@ -521,3 +521,18 @@ def test_a_fusion_killed_in_its_post_processing_leaves_the_cloud_before(synth_sc
         fuse(run, tmp_path / "f.ply", FuseOptions(support_plane=PlaneOptions(when="always", distance=0.01)))
     assert (tmp_path / "f.ply").read_bytes() == before  # not the uncut cloud under the final name
     assert sorted(p.name for p in tmp_path.iterdir()) == ["f.ply", "run"]  # no temporaries left
+
+
+def test_a_huge_depth_gives_no_infinite_point_without_a_consistency_check(synth_scene, tmp_path):
+    """A damaged map's finite but huge depth overflows float32 coordinates; at --min-views 1 no
+    check between views rejects it, and the cloud held inf (supermvs-eval then refused it)."""
+    scene = tmp_path / "scene"
+    shutil.copytree(synth_scene, scene, ignore=shutil.ignore_patterns("gt.ply"))
+    gt = read_pfm(scene / "depth_gt" / "00000001.pfm")
+    gt[5, 7] = 3e38
+    write_pfm(scene / "depth_gt" / "00000001.pfm", gt)
+    opts = FuseOptions(depth_dir="depth_gt", min_views=1, support_plane=None)
+    report = fuse(scene, tmp_path / "c.ply", opts)
+    points = read_ply(tmp_path / "c.ply")["points"]
+    assert len(points) and np.isfinite(points).all()
+    assert report.points == len(points)

@@ -80,6 +80,7 @@ def test_infer_and_fuse_survive_sigkill(scene12, tmp_path):
         assert not ply.exists() or len(read_ply(ply)["points"]) == len(read_ply(ref / "fused.ply")["points"])
     _run("fuse", "--input", run, "--out", ply)
     assert ply.read_bytes() == (ref / "fused.ply").read_bytes()
+    assert not list(run.glob(".*fused.*")), "the rerun clears the killed fusions' temporary clouds"
 
 
 def test_sfm_killed_in_matching_keeps_its_features_for_the_next_run(photos, sfm_workspace, tmp_path):
