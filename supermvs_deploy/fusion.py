@@ -471,13 +471,33 @@ def _fused_points(run: RunMaps, vid: int, sources: list[int], image: Path, has_c
 _WORKER_RUN: RunMaps | None = None  # each worker process's own maps cache
 WORKER_GROUP = 3        # consecutive views a worker takes at a time
 WORKER_SPARE_MAPS = 6   # a worker's maps cache: its view's sources and this many more
+DRIVER_POLL_S = 1.0     # how often a worker looks whether the fusion that started it lives
 
 
-def _worker_init(root: Path, opts: FuseOptions, refined: frozenset, cams: dict):
+def _exit_without(driver: int):
+    """End this worker once ``driver`` is gone: a fusion killed outright (the OOM killer, kill -9)
+    left its workers, each with its maps cache, waiting for work for ever."""
+    import threading
+
+    def watch():
+        while True:
+            time.sleep(DRIVER_POLL_S)
+            try:
+                os.kill(driver, 0)
+            except ProcessLookupError:
+                os._exit(1)
+            except PermissionError:  # alive, another user's (a reused pid): nothing to say
+                pass
+
+    threading.Thread(target=watch, daemon=True).start()
+
+
+def _worker_init(root: Path, opts: FuseOptions, refined: frozenset, cams: dict, driver: int):
     import cv2
 
     global _WORKER_RUN
     cv2.setNumThreads(1)  # the processes are the parallelism
+    _exit_without(driver)
     _WORKER_RUN = RunMaps(root, opts, cache_size=opts.num_sources + WORKER_SPARE_MAPS, refined=refined, cams=cams)
 
 
@@ -510,7 +530,7 @@ def _fused_views(run: RunMaps, jobs: list, has_conf: bool, workers: int, mask_di
     # (OpenVINO, OpenCV: reconstruct runs inference first) a fork would copy mid-state.
     ctx = multiprocessing.get_context("forkserver")
     with ProcessPoolExecutor(workers, mp_context=ctx, initializer=_worker_init,
-                             initargs=(run.root, run.opts, run.refined, run.cams)) as pool:
+                             initargs=(run.root, run.opts, run.refined, run.cams, os.getpid())) as pool:
         size = _group_size(len(jobs), workers)
         pending = deque()
         for i in range(0, len(jobs), size):
