@@ -579,7 +579,8 @@ def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print, model_info: d
             warn(f"warning: {len(empty)} mask(s) hold no object pixel, so their views get no depth: "
                  f"{', '.join(empty[:3])}{' ...' if len(empty) > 3 else ''}")
     # the views fusion and the consensus can use: none that failed, as a reference or a source
-    write_pair(out / "pair.txt", {v: [(s, sc) for s, sc in p if s not in failed] for v, p in pairs.items() if v not in failed})
+    write_pair(out / "pair.txt",
+               {v: [(s, sc) for s, sc in p if s not in failed] for v, p in pairs.items() if v not in failed})
     return ScenePlan(scene, targets, pairs, reference_order(todo, pairs, opts.views), skipped, failed, record, mixing)
 
 

@@ -37,6 +37,7 @@ from .colmap_export import scene_names
 from .fusion import NETWORK_DEPTH_DIR
 from .infer import read_made_with
 from .scene import find_image, read_cam, read_image_u8
+from .support_plane import evenly_sampled
 
 ASSETS = Path(__file__).parent / "report_assets"
 SHARES = tuple(np.round(np.linspace(1.0, 0.05, 20), 4))
@@ -320,7 +321,7 @@ def build_report(run_dir, out_path, scene_dir=None, cloud_path=None, cloud_eval:
     cams, sizes, cards = [], [], []
     has_conf = has_confidence(run_dir)
     # thousands of views would make a page of hundreds of MB: a gallery of some, evenly spread
-    carded = set(np.linspace(0, len(stems) - 1, min(len(stems), opts.max_views)).round().astype(int).tolist())
+    carded = set(evenly_sampled(np.arange(len(stems)), opts.max_views).tolist())
     for i, stem in enumerate(tqdm(stems, desc="report", unit="view", disable=not progress)):
         depth_path = run_dir / "depth" / f"{stem}.pfm"
         depth = read_depth_pfm(depth_path)

@@ -540,6 +540,7 @@ def _run(pycolmap, photos_dir: Path, images: Path, names: list, tmp: Path, work:
             return d.read_all_cameras()
 
     key = work_key(photos_dir, names_in, opts)
+    inputs = photo_stamps(photos_dir, names, opts.masks)  # before the work: a photo changed meanwhile runs again
     try:
         state = read_json_object(work / "work.json")
     except SceneError:
@@ -637,5 +638,5 @@ def _run(pycolmap, photos_dir: Path, images: Path, names: list, tmp: Path, work:
               "resumed": report.resumed,
               "models": len(models), "registered": report.registered, "unregistered": report.unregistered,
               "points": report.points, "mean_reprojection_px": report.mean_reprojection_px,
-              "seconds": report.seconds, "inputs": photo_stamps(photos_dir, names, opts.masks)}
+              "seconds": report.seconds, "inputs": inputs}
     write_json_atomic(tmp / MARKER, record)  # last: marks the workspace complete

@@ -71,9 +71,9 @@ class PlaneOptions:
         return self
 
 
-def evenly_sampled(rows: np.ndarray) -> np.ndarray:
-    """At most ``RING_SAMPLE`` of ``rows`` ``(V, ...)``, evenly spread over them (all where fewer)."""
-    return rows[np.linspace(0, len(rows) - 1, min(len(rows), RING_SAMPLE)).round().astype(int)]
+def evenly_sampled(rows: np.ndarray, most: int = RING_SAMPLE) -> np.ndarray:
+    """At most ``most`` of ``rows`` ``(V, ...)``, evenly spread over them (all where fewer)."""
+    return rows[np.linspace(0, len(rows) - 1, min(len(rows), most)).round().astype(int)]
 
 
 def cameras_to_ring(centres: np.ndarray, axes: np.ndarray):

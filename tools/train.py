@@ -801,7 +801,7 @@ def main(argv=None):
     ap.add_argument("--l1-beta", type=float, default=1.0,
                     help="the smooth L1's quadratic zone, in 1/512 of the range (1 = 0.2 %%: where fine errors live)")
     ap.add_argument("--eval-every", type=int, default=1000)
-    ap.add_argument("--heldout", default="synth,relief,hololens,dtu", type=parse_heldout,
+    ap.add_argument("--heldout", default=",".join(HELDOUT_SETS), type=parse_heldout,
                     help="validation sets to score at each evaluation, or none (a quick run: no figures logged)")
     ap.add_argument("--heldout-size", default="512x640",
                     help="the held-out synthetic scenes' size HxW (their figures compare only at one size)")
