@@ -203,6 +203,13 @@ SUPPORT_PLANE_HELP = ("The plane an object stands on (a table), and what lies be
                       "cameras ring one object (auto), always looked for (drop) or kept (keep).")
 
 
+def _given(*names: str) -> list[str]:
+    """The options among ``names`` (parameter names) that the command line gave, as flags."""
+    ctx = click.get_current_context()
+    return [f"--{n.replace('_', '-')}" for n in names
+            if ctx.get_parameter_source(n) is click.core.ParameterSource.COMMANDLINE]
+
+
 def _support_plane(mode: str, distance: float | None = None):
     """``--support-plane`` and ``--plane-distance`` as FuseOptions.support_plane."""
     from supermvs_deploy.support_plane import PlaneOptions
@@ -253,6 +260,11 @@ def fuse_cmd(run_dir, out, conf, min_views, pixel_thresh, depth_thresh, method, 
     from supermvs_deploy.fusion import CONSENSUS_REFINE, FuseOptions, fuse
     from supermvs_deploy.support_plane import plane_text
 
+    if method == "dynamic":  # its levels set their own views and limits: these would be ignored
+        given = _given("min_views", "pixel_thresh", "depth_thresh")
+        if given:
+            raise click.UsageError(f"{', '.join(given)}: only with --method filter (dynamic's levels i = 2..10 "
+                                   "ask i sources within i/4 px and i/1300 of the depth)")
     plane = _support_plane(support_plane, plane_distance)
     opts = FuseOptions(conf=conf, min_views=min_views, pixel_thresh=pixel_thresh, depth_thresh=depth_thresh,
                        method=method, voxel=voxel, outlier_std=outlier_std, num_sources=num_sources,
@@ -435,9 +447,7 @@ def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite
                         consensus=_consensus(consensus_sources, consensus_rounds, consensus_window)).validate()
     if cluster is None:
         # a cluster option without --cluster would be ignored: the user most likely forgot --cluster
-        ctx = click.get_current_context()
-        given = [f"--{n.replace('_', '-')}" for n in ("cluster_workers", "worker_cpus", "group_size")
-                 if ctx.get_parameter_source(n) is click.core.ParameterSource.COMMANDLINE]
+        given = _given("cluster_workers", "worker_cpus", "group_size")
         if given:
             raise click.UsageError(f"{', '.join(given)}: only with --cluster")
     # nor would these: the user meant something else

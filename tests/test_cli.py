@@ -208,6 +208,10 @@ def test_fuse_drops_the_support_plane_of_an_object_capture_or_when_asked(tmp_pat
     res = CliRunner().invoke(cli, ["fuse", "--input", str(run), "--out", str(tmp_path / "a.ply"),
                                    "--support-plane", "keep", "--plane-distance", "0.01"])
     assert res.exit_code == 2 and "--plane-distance: not with --support-plane keep" in res.output
+    # dynamic's levels set their own views and limits: these were ignored without a word
+    res = CliRunner().invoke(cli, ["fuse", "--input", str(run), "--out", str(tmp_path / "a.ply"),
+                                   "--method", "dynamic", "--min-views", "4", "--depth-thresh", "0.01"])
+    assert res.exit_code == 2 and "--min-views, --depth-thresh: only with --method filter" in res.output
     assert not (tmp_path / "a.ply").exists()
     res = CliRunner().invoke(cli, ["fuse", "--input", str(run), "--out", str(tmp_path / "a.ply")])
     assert res.exit_code == 0, res.output  # the generator's ring is too narrow: no object capture
