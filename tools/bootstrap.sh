@@ -23,10 +23,12 @@ fi
 if ! command -v chromium >/dev/null && is_root && command -v apt-get >/dev/null; then
   apt_install chromium || echo "note: could not install chromium; the report's browser test will skip" >&2
 fi
-[ -x "$VENV/bin/python" ] || "$PY" -m venv "$VENV"
+# A .venv whose interpreter is gone (Python upgraded or removed) is made anew, not half-reused.
+"$VENV/bin/python" -c '' 2>/dev/null || "$PY" -m venv --clear "$VENV"
 # The constraints file pins torch to the CPU build that lies on this project's machines (an
 # unpinned torch pulls a multi-GB CUDA build); the package itself asks only for torch>=2.2.
+# pip's own status decides (pipefail), not grep's: a failed install never leaves an older .venv marked done.
 "$VENV/bin/python" -m pip install -q --disable-pip-version-check -c tools/constraints.txt -e '.[export,test,colmap,ray]' 2>&1 \
-  | grep -v '^WARNING: Location' || true
+  | { grep -v '^WARNING: Location' || true; }
 "$VENV/bin/python" -c 'import supermvs_deploy, supermvs_cli, supermvs_export, torch, onnxruntime, open3d' \
   || { echo "error: .venv is incomplete; see the pip messages above" >&2; exit 1; }
