@@ -129,6 +129,8 @@ def doctor_cmd(as_json):
 
     rep = report()
     click.echo(json_text(rep).rstrip() if as_json else format_report(rep))
+    if rep["problems"]:  # a broken install fails a script's check, not only a reader's eye
+        raise SystemExit(1)
 
 
 @cli.command("synth")
@@ -770,10 +772,15 @@ def bench_cmd(preset, size, views, backends, device, precision, model, repeat, j
         from .models import bundled_model
 
         model = bundled_model()  # a random-init checkpoint needs PyTorch to make; the bundled graphs do not
+        click.echo(f"note: without PyTorch no random-init checkpoint can be made: measuring the bundled model, "
+                   f"{model} (its configuration, not ModelConfig()'s)", err=True)
     if model is None:
         from supermvs_export.checkpoint import init_model, save_checkpoint
 
+        from .models import check_cache_writable
+
         model = cache_root().parent / "random-init-seed0.pt"
+        check_cache_writable(model)
         if not model.is_file():
             save_checkpoint(model, init_model(seed=0), meta={"kind": "random-init", "seed": 0})
     model = Path(model)

@@ -32,6 +32,17 @@ def cache_root() -> Path:
     return cache_home() / "exports"
 
 
+def check_cache_writable(path: Path) -> None:
+    """Refuse, naming the way out, a cache ``path`` where nothing can be written (a read-only home)."""
+    from supermvs_deploy.errors import SceneError
+    from supermvs_deploy.formats import check_writable
+
+    try:
+        check_writable(path)
+    except SceneError as exc:
+        raise SceneError(exc.path, f"{exc.fault} (the toolkit's cache: set SUPERMVS_CACHE to a writable folder)") from None
+
+
 def exporter_digest() -> str:
     """A digest of the exporter's source, so a cached export is redone when the graphs it would
     write change (without importing PyTorch)."""
@@ -89,6 +100,7 @@ def export_cached(checkpoint: Path, sampler: str, log=print) -> Path:
                               "supermvs-export and pass the folder)")
     from supermvs_export.onnx_export import export_model
 
+    check_cache_writable(folder)
     log(f"exporting {checkpoint} to {folder}")
     export_model(checkpoint, folder, sampler=sampler, log=lambda m: log(m) if m.startswith("warning") else None)
     return folder

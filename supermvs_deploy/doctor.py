@@ -1,7 +1,8 @@
 """Doctor: what this installation has and what ``supermvs-infer`` would run here, for bug reports.
 
-Reads versions from package metadata and asks the engines what they offer; never imports
-PyTorch (whether it is installed is read from the metadata too), never runs a model.
+Reads versions from package metadata, loads the engines and Open3D (an install can be there and
+broken: a shared library missing, an emptied package) and asks the engines what they offer; never
+imports PyTorch (whether it is installed is read from the metadata too), never runs a model.
 """
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ import sys
 from importlib.metadata import PackageNotFoundError, version
 
 from .errors import EXPORT_EXTRA
+from .runner import ORT_REINSTALL
 
 CPU_FLAGS = ("avx2", "avx512f", "avx512_bf16", "amx_tile", "amx_bf16")
 
@@ -35,19 +37,35 @@ def cpu_flags(cpuinfo: str = "/proc/cpuinfo") -> dict[str, bool]:
     return {flag: flag in flags for flag in CPU_FLAGS}
 
 
+def _loaded(engine: str):
+    """``(module, None)``, or ``(None, fault)`` for an engine installed but broken."""
+    from .errors import DependencyError
+    from .runner import load_engine_module
+
+    try:
+        return load_engine_module(engine), None
+    except DependencyError as exc:
+        return None, str(exc)
+
+
 def onnxruntime_info() -> dict:
     if importlib.util.find_spec("onnxruntime") is None:
         return {"installed": False}
-    import onnxruntime as ort
-
-    return {"installed": True, "version": ort.__version__, "providers": ort.get_available_providers()}
+    # both wheels install one package, the one installed last owning it: say so where both are listed
+    wheels = {name: package_version(name) for name in ("onnxruntime", "onnxruntime-gpu") if package_version(name)}
+    ort, fault = _loaded("onnxruntime")
+    if fault:
+        return {"installed": True, "wheels": wheels, "error": fault}
+    return {"installed": True, "wheels": wheels, "version": ort.__version__,
+            "providers": ort.get_available_providers()}
 
 
 def openvino_info() -> dict:
     if importlib.util.find_spec("openvino") is None:
         return {"installed": False}
-    import openvino as ov
-
+    ov, fault = _loaded("openvino")
+    if fault:
+        return {"installed": True, "error": fault}
     core = ov.Core()
     devices = {}
     for dev in core.available_devices:
@@ -67,11 +85,25 @@ def cuda_info(ort: dict) -> dict:
 
 def report() -> dict:
     """Everything ``supermvs doctor`` prints, as a dict."""
-    from .runner import choose_engine, resolve_precision
+    from ._open3d import require_open3d
+    from .errors import DependencyError
+    from .runner import check_engine
 
     ort, ov = onnxruntime_info(), openvino_info()
-    engine = choose_engine("auto", "cpu") if ort["installed"] or ov["installed"] else None
-    precision = resolve_precision("auto", engine, "cpu") if engine else None
+    problems = [info["error"] for info in (ort, ov) if "error" in info]
+    if len(ort.get("wheels", ())) > 1:
+        problems.append(f"both onnxruntime and onnxruntime-gpu are installed, which share one package (the "
+                        f"one installed last wins); keep one: {ORT_REINSTALL}")
+    try:
+        engine, precision = check_engine("auto", "cpu")
+    except DependencyError as exc:
+        engine = precision = None
+        if not problems:
+            problems.append(str(exc))
+    try:
+        require_open3d()  # its wheel links system libraries that pip does not install
+    except DependencyError as exc:
+        problems.append(f"{exc} (synth, fusion, evaluation and the report need it)")
     if engine == "openvino":
         why = ("OpenVINO is installed (the fastest CPU engine for these graphs); "
                + ("its CPU plugin runs bf16 natively (AVX512-BF16 or AMX), so the feature net and 3D U-Nets run "
@@ -79,7 +111,7 @@ def report() -> dict:
     elif engine == "onnxruntime":
         why = "OpenVINO is not installed, so ONNX Runtime, in fp32"
     else:
-        why = "no engine installed: pip install onnxruntime (or openvino)"
+        why = "no engine that loads: see the problems"
     torch_version = package_version("torch")
     return {
         "supermvs-deploy": package_version("supermvs-deploy"),
@@ -95,6 +127,7 @@ def report() -> dict:
                                                    "need it: pip install 'supermvs-deploy[colmap]')",
         "ray": package_version("ray") or "not installed (--cluster needs it: pip install 'supermvs-deploy[ray]')",
         "infer_default": {"engine": engine, "precision": precision, "why": why},
+        "problems": problems,  # what keeps commands from running here: supermvs doctor exits 1 with any
     }
 
 
@@ -104,10 +137,13 @@ def format_report(rep: dict) -> str:
              f"cores: {rep['cores']}",
              "cpu: " + ", ".join(f"{k} {'yes' if v else 'no'}" for k, v in rep["cpu_flags"].items())]
     ort, ov = rep["onnxruntime"], rep["openvino"]
-    lines.append(f"onnxruntime: {ort['version']} (providers: {', '.join(ort['providers'])})"
-                 if ort["installed"] else "onnxruntime: not installed")
-    lines.append("openvino: " + (f"{ov['version']} (devices: " + "; ".join(
-        f"{d} [{', '.join(c)}]" for d, c in ov["devices"].items()) + ")" if ov["installed"] else "not installed"))
+    wheels = ", ".join(f"{name} {v}" for name, v in ort.get("wheels", {}).items())
+    lines.append("onnxruntime: " + ("not installed" if not ort["installed"] else "cannot be loaded" if "error" in ort
+                                    else f"{ort['version']} (providers: {', '.join(ort['providers'])})")
+                 + (f"; wheels: {wheels}" if wheels else ""))
+    lines.append("openvino: " + ("not installed" if not ov["installed"] else "cannot be loaded" if "error" in ov
+                                 else f"{ov['version']} (devices: "
+                                 + "; ".join(f"{d} [{', '.join(c)}]" for d, c in ov["devices"].items()) + ")"))
     cuda = rep["cuda"]
     lines.append(f"cuda: onnxruntime provider {'yes' if cuda['onnxruntime_cuda_provider'] else 'no'}, "
                  f"nvidia-smi {cuda['nvidia_smi'] or 'not found'}, "
@@ -117,4 +153,5 @@ def format_report(rep: dict) -> str:
         lines.append(f"{name}: {rep[name] or 'not installed'}")
     d = rep["infer_default"]
     lines.append(f"supermvs-infer would run: engine {d['engine']}, precision {d['precision']} ({d['why']})")
+    lines += [f"problem: {p}" for p in rep["problems"]]
     return "\n".join(lines)

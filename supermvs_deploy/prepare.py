@@ -23,7 +23,7 @@ MULTIPLE = 64
 def check_network_size(height: int, width: int):
     """The network needs H and W to be positive multiples of 64 (six 2x downsamplings to its coarsest volume)."""
     if height <= 0 or width <= 0 or height % MULTIPLE or width % MULTIPLE:
-        raise OptionsError(f"size: {height}x{width} is not a multiple of {MULTIPLE} in both dimensions")
+        raise OptionsError(f"size: {height}x{width}: both sides must be positive multiples of {MULTIPLE}")
 
 
 def stage_intrinsics(intrinsic: np.ndarray, scale: int) -> np.ndarray:

@@ -173,6 +173,30 @@ def resolve_precision(precision: str, engine: str, device: str = "cpu") -> str:
     return "bf16" if engine == "openvino" and device == "cpu" and cpu_runs_bf16() else "fp32"
 
 
+# Each engine's module and a name its working install has: onnxruntime-gpu and onnxruntime install the same
+# package, and uninstalling one of them leaves the other's folder empty (an importable namespace, no sessions).
+ENGINE_MODULES = {"onnxruntime": ("onnxruntime", "InferenceSession"), "openvino": ("openvino", "Core")}
+GPU_ORT = "pip uninstall -y onnxruntime && pip install --force-reinstall --no-deps onnxruntime-gpu"
+ORT_REINSTALL = (f"pip install --force-reinstall --no-deps onnxruntime (for CUDA: {GPU_ORT}; both wheels install "
+                 "the same package, the one installed last owning it)")
+
+
+def load_engine_module(engine: str):
+    """The engine's Python module, imported, or :class:`DependencyError` saying why not: not
+    installed, a broken install (a shared library missing), or an incomplete one."""
+    name, needed = ENGINE_MODULES[engine]
+    fix = ORT_REINSTALL if engine == "onnxruntime" else f"pip install --force-reinstall {name} (or --engine onnxruntime)"
+    if importlib.util.find_spec(name) is None:
+        raise DependencyError(f"{name} is not installed: pip install {name}")
+    try:
+        module = importlib.import_module(name)
+    except Exception as exc:  # noqa: BLE001 - whatever a broken install raises, it is one line to the user
+        raise DependencyError(f"{name} is installed but cannot be loaded ({type(exc).__name__}: {exc}): {fix}") from None
+    if not hasattr(module, needed):
+        raise DependencyError(f"{name} is installed but incomplete (no {name}.{needed}): {fix}")
+    return module
+
+
 def choose_engine(engine: str = "auto", device: str = "cpu") -> str:
     """The engine ``auto`` stands for: OpenVINO on the CPU when it is installed, else ONNX Runtime."""
     if engine not in ENGINES:
@@ -200,24 +224,21 @@ def check_engine(engine: str = "auto", device: str = "cpu", precision: str = "au
     if precision not in PRECISIONS:
         raise DependencyError(f"precision: expected one of {PRECISIONS}, got {precision!r}")
     engine = choose_engine(engine, device)
+    module = load_engine_module(engine)  # before its precision is asked of it
     precision = resolve_precision(precision, engine, device)
     if engine == "openvino":
-        if importlib.util.find_spec("openvino") is None:
-            raise DependencyError("--engine openvino: OpenVINO is not installed")
         if device != "cpu":
-            raise DependencyError(f"--engine openvino runs on the CPU here, not {device}")
+            raise DependencyError(f"OpenVINO runs on the CPU here, not {device} (--device cpu)")
         if precision not in ("fp32", "bf16"):
-            raise DependencyError(f"--engine openvino: precision {precision} is not offered (fp32, bf16)")
+            raise DependencyError(f"OpenVINO: precision {precision} is not offered (fp32, bf16)")
     if engine == "onnxruntime":
         if precision != "fp32":
             raise DependencyError(f"--precision {precision}: ONNX Runtime runs these graphs in fp32 only here "
                                   "(use --engine openvino for bf16 on the CPU)")
-        if device == "cuda":
-            import onnxruntime as ort
-
-            if "CUDAExecutionProvider" not in ort.get_available_providers():
-                raise DependencyError("--device cuda: this onnxruntime has no CUDAExecutionProvider "
-                                      "(install onnxruntime-gpu and a CUDA runtime); not falling back to CPU")
+        if device == "cuda" and "CUDAExecutionProvider" not in module.get_available_providers():
+            raise DependencyError("--device cuda: this onnxruntime has no CUDAExecutionProvider; not falling back "
+                                  "to CPU. It needs a CUDA runtime and the onnxruntime-gpu wheel owning the package "
+                                  f"the CPU wheel shares with it: {GPU_ORT}")
     return engine, precision
 
 
@@ -333,8 +354,10 @@ ENGINE_CACHE_BYTES = 1 << 30
 
 
 def cache_home() -> Path:
-    """The toolkit's cache folder: ``$SUPERMVS_CACHE``, else ``~/.cache/supermvs``."""
-    return Path(os.environ.get("SUPERMVS_CACHE") or Path.home() / ".cache" / "supermvs")
+    """The toolkit's cache folder: ``$SUPERMVS_CACHE``, else ``supermvs`` in ``$XDG_CACHE_HOME`` or ``~/.cache``."""
+    if os.environ.get("SUPERMVS_CACHE"):
+        return Path(os.environ["SUPERMVS_CACHE"])
+    return Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "supermvs"
 
 
 def engine_cache_dir() -> Path | None:

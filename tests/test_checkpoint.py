@@ -179,7 +179,7 @@ def test_model_info_checks_its_options_before_printing(tmp_path):
     proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", "model-info", str(model), "--size", "0x0"],
                           capture_output=True, text=True)
     assert proc.returncode == 1 and proc.stdout == ""  # the configuration was printed before the error
-    assert proc.stderr.strip() == "Error: --size: 0x0 is not a multiple of 64 in both dimensions"
+    assert proc.stderr.strip() == "Error: --size: 0x0: both sides must be positive multiples of 64"
     proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", "model-info", str(model), "--views", "100000"],
                           capture_output=True, text=True)  # was an out-of-memory kill
     assert proc.returncode == 2 and proc.stdout == "" and "--views: from 2" in proc.stderr

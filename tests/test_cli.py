@@ -104,7 +104,7 @@ def test_reconstruct_refuses_its_model_settings_before_sfm(tmp_path, photos):
     minutes of SfM and import, leaving no workspace."""
     for args, fault in ((["--model", str(tmp_path / "nope")], "nope: model not found"),
                         (["--engine", "onnxruntime", "--precision", "bf16"], "ONNX Runtime runs these graphs in fp32"),
-                        (["--engine", "openvino", "--device", "cuda"], "--engine openvino runs on the CPU here"),
+                        (["--engine", "openvino", "--device", "cuda"], "OpenVINO runs on the CPU here, not cuda"),
                         (["--precision", "fp8"], "Invalid value for '--precision'")):
         res = CliRunner().invoke(cli, ["reconstruct", str(photos), "--out", str(tmp_path / "ws"), *args])
         if fault.startswith("Invalid"):

@@ -28,6 +28,7 @@ def test_report_states_the_default_engine_and_precision():
     assert f"supermvs-deploy {rep['supermvs-deploy']}" in text
     assert f"supermvs-infer would run: engine {d['engine']}, precision {d['precision']}" in text
     assert rep["onnxruntime"]["installed"] and "CPUExecutionProvider" in rep["onnxruntime"]["providers"]
+    assert rep["problems"] == [] and "problem:" not in text  # a whole install
     from importlib.metadata import PackageNotFoundError, version
 
     for extra, package in (("colmap", "pycolmap"), ("ray", "ray")):  # the extras' versions, or how to get them
@@ -51,3 +52,51 @@ def test_doctor_command_does_not_import_torch():
 def test_version_option():
     res = CliRunner().invoke(cli, ["--version"])
     assert res.exit_code == 0 and "version" in res.output
+
+
+def test_a_broken_engine_is_one_line_and_fails_doctor(tmp_path, monkeypatch):
+    """An engine installed but broken (a shared library missing, the empty package that uninstalling
+    onnxruntime leaves beside onnxruntime-gpu) was a traceback in doctor and infer."""
+    import pytest
+
+    from supermvs_deploy.errors import DependencyError
+    from supermvs_deploy.runner import ENGINE_MODULES, load_engine_module
+
+    shadow = tmp_path / "shadow"
+    (shadow / "openvino").mkdir(parents=True)
+    (shadow / "openvino" / "__init__.py").write_text('raise ImportError("libopenvino.so: cannot open shared object file")')
+    env = {**__import__("os").environ, "PYTHONPATH": str(shadow)}
+    for args in (["doctor"], ["infer", "--scene", str(tmp_path / "nope"), "--out", str(tmp_path / "run")]):
+        proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", *args], capture_output=True, text=True, env=env)
+        out = proc.stdout + proc.stderr
+        assert proc.returncode == 1 and "Traceback" not in out, out
+        if args == ["doctor"]:
+            assert "problem: openvino is installed but cannot be loaded (ImportError: libopenvino.so" in out
+            assert "supermvs-infer would run: engine None" in out
+    monkeypatch.setitem(ENGINE_MODULES, "onnxruntime", ("json", "InferenceSession"))  # importable, no sessions
+    with pytest.raises(DependencyError, match="json is installed but incomplete .no json.InferenceSession.: "
+                                              "pip install --force-reinstall --no-deps onnxruntime"):
+        load_engine_module("onnxruntime")
+    monkeypatch.setitem(ENGINE_MODULES, "onnxruntime", ("no_such_engine_module", "InferenceSession"))
+    with pytest.raises(DependencyError, match="no_such_engine_module is not installed"):
+        load_engine_module("onnxruntime")
+
+
+def test_doctor_names_two_onnxruntime_wheels_and_a_broken_open3d(monkeypatch):
+    import supermvs_deploy.doctor as doctor
+    from supermvs_deploy import _open3d
+    from supermvs_deploy.errors import DependencyError
+
+    real = doctor.package_version
+    monkeypatch.setattr(doctor, "package_version", lambda name: "1.32.0" if name == "onnxruntime-gpu" else real(name))
+
+    def broken():
+        raise DependencyError("Open3D could not be loaded: libusb-1.0.so.0: cannot open shared object file")
+
+    monkeypatch.setattr(_open3d, "require_open3d", broken)
+    rep = doctor.report()
+    assert set(rep["onnxruntime"]["wheels"]) == {"onnxruntime", "onnxruntime-gpu"}
+    assert any(p.startswith("both onnxruntime and onnxruntime-gpu are installed") for p in rep["problems"])
+    assert any(p.startswith("Open3D could not be loaded") for p in rep["problems"])
+    text = doctor.format_report(rep)
+    assert "wheels: onnxruntime " in text and "problem: Open3D could not be loaded" in text
