@@ -183,7 +183,7 @@ def model_info_cmd(checkpoint, size, views):
     """Print a checkpoint's configuration, parameter count and per-stage FLOPs."""
     from supermvs_deploy.formats import json_text
     from supermvs_deploy.prepare import check_network_size
-    from supermvs_export.checkpoint import CONFIG_ASSUMED, load_model
+    from supermvs_export.checkpoint import CONFIG_ASSUMED, forward_faults, load_model
     from supermvs_export.profile import scaled_flops
 
     h, w = _size(size)
@@ -193,8 +193,9 @@ def model_info_cmd(checkpoint, size, views):
     model, meta = load_model(checkpoint)
     if meta.get("config_assumed"):
         click.echo(f"warning: {checkpoint} {CONFIG_ASSUMED}", err=True)
+    with forward_faults(checkpoint):  # before anything is printed
+        report = scaled_flops(model, h, w, views)  # a forward pass at 128x128, whatever the size asked
     click.echo(json_text({"config": model.cfg.to_dict(), "meta": meta}).rstrip())
-    report = scaled_flops(model, h, w, views)  # a forward pass at 128x128, whatever the size asked
     click.echo(f"parameters: {report['parameters']:,}")
     for name, row in report["pieces"].items():
         click.echo(f"  {name:<12} {row['parameters']:>10,} params  {row['gflops']:8.2f} GFLOPs")
@@ -789,11 +790,13 @@ def bench_cmd(preset, size, views, backends, device, precision, model, repeat, j
     throughput = matmul_gflops() if device == "cpu" else {}
     flops = {}
     try:
-        from supermvs_export.checkpoint import load_model
+        from supermvs_export.checkpoint import forward_faults, load_model
         from supermvs_export.profile import conv_gflops
 
-        net = load_model(model if model.is_file() else model / "model.pt")[0]
-        flops = {f"{h}x{w}x{v}": conv_gflops(net, h, w, v) for h, w, v in configs}
+        weights = model if model.is_file() else model / "model.pt"
+        net = load_model(weights)[0]
+        with forward_faults(weights):
+            flops = {f"{h}x{w}x{v}": conv_gflops(net, h, w, v) for h, w, v in configs}
     except ImportError:
         click.echo("PyTorch is not installed: no FLOP counts", err=True)
     except SupermvsError as exc:

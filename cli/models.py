@@ -131,7 +131,7 @@ def open_backend(model, backend: str = "onnx", device: str = "cpu", sampler: str
         try:
             import torch
 
-            from supermvs_export.checkpoint import load_model
+            from supermvs_export.checkpoint import CONFIG_ASSUMED, load_model
             from supermvs_export.torch_backend import TorchBackend
         except ImportError as exc:
             raise DependencyError(f"--backend torch needs PyTorch ({exc}), which is in the 'export' extra: "
@@ -152,8 +152,13 @@ def open_backend(model, backend: str = "onnx", device: str = "cpu", sampler: str
             torch.set_num_threads(threads)
         from supermvs_deploy.runner import resolve_precision
 
+        precision = resolve_precision(precision, "torch", device)
+        if precision == "fp16" and device == "cpu":  # PyTorch runs it there, 8x slower than fp32 (an audit's 15.5 s a view)
+            raise DependencyError("--precision fp16: for --device cuda; on the CPU --backend torch runs fp32 or bf16")
         net, meta = load_model(ckpt)
-        runner = TorchBackend(net, device=device, precision=resolve_precision(precision, "torch", device))
+        if meta.get("config_assumed"):
+            log(f"warning: {ckpt} {CONFIG_ASSUMED}")
+        runner = TorchBackend(net, device=device, precision=precision, source=ckpt)
         return runner, {"name": str(path), "backend": "torch", "precision": runner.precision,
                                                    "checkpoint_sha256": digest or sha256(ckpt), "checkpoint_meta": meta,
                                                    "config": net.cfg.to_dict()}

@@ -9,6 +9,7 @@ mis-shaped keys fail naming them.
 
 from __future__ import annotations
 
+import contextlib
 import io
 import pickle
 import re
@@ -44,6 +45,18 @@ def _torch_reason(exc) -> str:
     what it goes on to say ("... This is an internal miniz error. If you are seeing ...")."""
     first = (str(exc).strip().splitlines() or [""])[0]
     return re.sub(r"^\[enforce fail at [^\]]*\]\s*\.?\s*", "", first).split(". ")[0].rstrip(".")[:160]
+
+
+@contextlib.contextmanager
+def forward_faults(path):
+    """A forward pass of ``path``'s weights that fails inside PyTorch as one :class:`CheckpointError`:
+    finite weights so large that activations overflow to NaN, and an index made from them then lies
+    out of range (a 1e38 weight); the configuration's own faults are refused before (``validate``)."""
+    try:
+        yield
+    except RuntimeError as exc:
+        raise CheckpointError(f"{path}: the network's forward pass failed ({_torch_reason(exc)}): damaged "
+                              "weights?") from None
 
 
 def _refusal(path, exc) -> CheckpointError:

@@ -36,7 +36,7 @@ from supermvs_deploy.manifest import FORMAT, VERSION, contracts, sha256
 from supermvs_deploy.prepare import synthetic_rig
 from supermvs_deploy.runner import run_chain
 
-from .checkpoint import CONFIG_ASSUMED, load_model
+from .checkpoint import CONFIG_ASSUMED, forward_faults, load_model
 from .graphs import REDUCED_PRECISION_SCOPES, graph_modules
 from .torch_backend import TorchBackend
 
@@ -132,6 +132,9 @@ def _parity(name, got: dict, want: dict, depth_span: float) -> dict:
     return errs
 
 
+OWNER = ("format", FORMAT)  # in manifest.json: an export folder, which a new export may replace
+
+
 def export_model(checkpoint, out_dir, opset: int = DEFAULT_OPSET, sampler: str = "native", log=print) -> dict:
     """Export ``checkpoint`` to ``out_dir``; returns the manifest. Raises on any failed check."""
     import onnx
@@ -139,7 +142,7 @@ def export_model(checkpoint, out_dir, opset: int = DEFAULT_OPSET, sampler: str =
 
     out_dir = Path(out_dir)
     check_writable(out_dir, whole=True)  # before the work: a file where a folder of the path should be, or no write access
-    check_replaceable(out_dir, "manifest.json")  # and a user's unrelated folder, refused, not replaced
+    check_replaceable(out_dir, "manifest.json", OWNER)  # and a user's unrelated folder, refused, not replaced
     if sampler not in MIN_OPSET:
         raise OptionsError(f"sampler: expected one of {', '.join(MIN_OPSET)}, got {sampler!r}")
     if not MIN_OPSET[sampler] <= opset <= MAX_OPSET:
@@ -153,9 +156,10 @@ def export_model(checkpoint, out_dir, opset: int = DEFAULT_OPSET, sampler: str =
     mods = graph_modules(model)
     backend = TorchBackend(model)
     trace = _Recorder(backend)
-    _record_chain(trace, synthetic_rig(TRACE_SHAPE[2], TRACE_SHAPE[0], TRACE_SHAPE[1]))
+    with forward_faults(checkpoint):
+        _record_chain(trace, synthetic_rig(TRACE_SHAPE[2], TRACE_SHAPE[0], TRACE_SHAPE[1]))
 
-    with atomic_dir(out_dir, "manifest.json") as tmp:
+    with atomic_dir(out_dir, "manifest.json", OWNER) as tmp:
         graphs = {}
         for name, mod in mods.items():
             ins = [n for n, _ in spec[name]["inputs"]]
@@ -191,7 +195,8 @@ def export_model(checkpoint, out_dir, opset: int = DEFAULT_OPSET, sampler: str =
         for h, w, views in CHECK_SHAPES:
             ref = _Recorder(backend)
             inputs = synthetic_rig(views, h, w, seed=1)
-            _record_chain(ref, inputs)
+            with forward_faults(checkpoint):
+                _record_chain(ref, inputs)
             span = float(inputs[3][1] - inputs[3][0])
             for name, sess in sessions.items():
                 feed = {k: np.ascontiguousarray(v, dtype=np.float32) for k, v in ref.inputs[name].items()}

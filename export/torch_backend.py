@@ -13,7 +13,8 @@ from .graphs import graph_modules
 class TorchBackend:
     """Runs :mod:`supermvs_export.graphs` modules; values stay torch tensors between pieces."""
 
-    def __init__(self, model, device: str = "cpu", precision: str = "fp32"):
+    def __init__(self, model, device: str = "cpu", precision: str = "fp32", source=None):
+        self.source = source  # the checkpoint, named when a forward pass fails
         if precision not in ("fp32", "bf16", "fp16"):
             raise ValueError(f"precision: expected fp32, bf16 or fp16, got {precision!r}")
         self.config = model.cfg

@@ -102,6 +102,10 @@ class ModelConfig:
                 _check_whole(name, r, 0, MAX_PLANES, f"stage {k + 1} has ")
         for name in ("feature_base", "reg_base", "patch_size", "sample_channels", "confidence_planes"):
             _check_whole(name, getattr(self, name), 1, MAX_WIDTH)
+        # SampleNet embeds patches at 1/4 size and up, and sizes are multiples of 64: 16 | H/4 for any of them
+        if 16 % self.patch_size:
+            raise OptionsError(f"patch_size: {self.patch_size} does not divide 16 (1, 2, 4, 8 or 16: SampleNet's "
+                               "patches must tile every stage, the 1/4-size one included)")
         if self.confidence_planes > min(self.planes):
             raise OptionsError(f"confidence_planes: {self.confidence_planes} exceeds the smallest plane count")
         return self

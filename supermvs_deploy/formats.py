@@ -173,19 +173,32 @@ def _cwd_and_parents() -> tuple:
     return (cwd, *cwd.parents)
 
 
-def check_replaceable(path, marker: str):
+def _marked(path: Path, marker: str, owner: tuple[str, str] | None) -> bool:
+    """Whether ``path`` holds ``marker``, and where ``owner`` = (key, value) is given, a JSON object
+    with that key and value in it (a name as common as manifest.json does not make a folder ours)."""
+    if not (path / marker).is_file():
+        return False
+    try:
+        return owner is None or read_json_object(path / marker).get(owner[0]) == owner[1]
+    except SceneError:
+        return False
+
+
+def check_replaceable(path, marker: str, owner: tuple[str, str] | None = None):
     """Refuse (:class:`SceneError`) an output folder that exists, is not empty and lacks ``marker``
-    (the file an earlier run of the same step wrote last): a user's unrelated folder is never replaced."""
+    (the file an earlier run of the same step wrote last; with ``owner``, see :func:`_marked`): a
+    user's unrelated folder is never replaced."""
     path = Path(path)
-    if path.exists() and not (path.is_dir() and (not any(path.iterdir()) or (path / marker).is_file())):
-        raise SceneError(path, f"exists and was not written by this step (no {marker}); choose another output")
+    if path.exists() and not (path.is_dir() and (not any(path.iterdir()) or _marked(path, marker, owner))):
+        raise SceneError(path, f"exists and was not written by this step (no {marker}"
+                               f"{f' of {owner[0]} {owner[1]!r}' if owner else ''}); choose another output")
     if path.is_dir() and path.resolve() in _cwd_and_parents():  # replaced whole, it would leave the shell nowhere
         raise SceneError(path, "is the current folder (or holds it), which this step replaces whole; "
                                "give it by name from the folder above")
 
 
 @contextlib.contextmanager
-def atomic_dir(path, marker: str):
+def atomic_dir(path, marker: str, owner: tuple[str, str] | None = None):
     """Yield a temporary folder next to ``path``; on success it takes ``path``'s place.
 
     ``path`` must pass :func:`check_replaceable`. On any exception the temporary folder is removed
@@ -198,7 +211,7 @@ def atomic_dir(path, marker: str):
     import shutil
 
     path = Path(path)
-    check_replaceable(path, marker)
+    check_replaceable(path, marker, owner)
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
@@ -403,6 +416,8 @@ def read_json_object(path) -> dict:
         raise SceneError(path, "missing file") from None
     except (OSError, ValueError) as exc:  # JSON and UTF-8 decoding errors are ValueErrors
         raise SceneError(path, f"unreadable: {exc}") from None
+    except RecursionError:  # a few kB of nested brackets
+        raise SceneError(path, "unreadable: nested too deeply") from None
     if not isinstance(data, dict):
         raise SceneError(path, f"not a JSON object (a {type(data).__name__})")
     return data

@@ -56,13 +56,13 @@ from pathlib import Path
 import numpy as np
 
 from .consensus import ConsensusOptions, depth_to_consensus
-from .errors import OptionsError, SceneError, SupermvsError
+from .errors import ModelContractError, OptionsError, SceneError, SupermvsError
 from .formats import (check_made_here, check_not_an_input, check_writable, finished_files, folder_lock, pfm_is_whole,
                       read_json_object, read_text, remove_stale_temporaries, write_json_atomic, write_pfm)
 from .fusion import NETWORK_DEPTH_DIR, FuseOptions, RunMaps
 from .memory import peak_rss_mb
 from .prepare import network_size, prepare_view, prepared_camera, stage_projections
-from .runner import FUSED, FeatureCache, run_cascade, run_chain
+from .runner import FUSED, FeatureCache, engine_reason, run_cascade, run_chain
 from .scene import (DEPTH_LINE_MODES, cam_is_whole, png_is_whole, principal_point_outside, read_image, read_mask,
                     read_mask_sized, read_pair, read_scene, write_cam, write_image, write_pair)
 from .view_selection import DEFAULT_SCALE_LIMIT, rank_by_scale
@@ -656,14 +656,21 @@ class DepthMapper:
         proj, kinv = stage_projections(ref_cam, [cam for _, cam in views[1:]])
         depth_range = [ref_cam.depth_min, ref_cam.depth_max]
         timings: dict = {}
-        if self.features is not None:
-            timings["features"] = 0.0  # all hits: no feature net this map
-            feats = [self.features.get((i, size), images[j: j + 1], timings) for j, i in enumerate(ids)]
-            stacked = [self._buffer(("features", k), (len(feats), *f.shape[1:])) for k, f in enumerate(feats[0])]
-            depth, conf = run_cascade(self.backend, feats, images[:1], proj, kinv, depth_range, timings,
-                                      buffers=stacked)
-        else:
-            depth, conf = run_chain(self.backend, images, proj, kinv, depth_range, timings)
+        try:
+            if self.features is not None:
+                timings["features"] = 0.0  # all hits: no feature net this map
+                feats = [self.features.get((i, size), images[j: j + 1], timings) for j, i in enumerate(ids)]
+                stacked = [self._buffer(("features", k), (len(feats), *f.shape[1:])) for k, f in enumerate(feats[0])]
+                depth, conf = run_cascade(self.backend, feats, images[:1], proj, kinv, depth_range, timings,
+                                          buffers=stacked)
+            else:
+                depth, conf = run_chain(self.backend, images, proj, kinv, depth_range, timings)
+        except (SupermvsError, MemoryError):
+            raise
+        except Exception as exc:  # an engine's own failure (ONNX Runtime's are no RuntimeError), e.g. damaged weights
+            model = getattr(self.backend, "folder", None) or getattr(self.backend, "source", "the model")
+            raise ModelContractError(f"{model}: {self.backend.provider} failed on view {vid} "
+                                     f"({type(exc).__name__}: {engine_reason(exc)})") from None
         return ref_img, ref_cam, depth, conf, timings
 
     def masked(self, vid: int, depth: np.ndarray, conf: np.ndarray):

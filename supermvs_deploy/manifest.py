@@ -113,6 +113,8 @@ def read_manifest(folder) -> dict:
         raise ModelContractError(f"{path}: missing manifest (is this an exported model folder?)") from None
     except (OSError, ValueError) as exc:
         raise ModelContractError(f"{path}: unreadable manifest: {exc}") from None
+    except RecursionError:  # a few kB of nested brackets
+        raise ModelContractError(f"{path}: unreadable manifest: nested too deeply") from None
     if not isinstance(data, dict) or data.get("format") != FORMAT:
         raise ModelContractError(f"{path}: not a supermvs ONNX manifest")
     if data.get("version") != VERSION:

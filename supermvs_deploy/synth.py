@@ -52,6 +52,7 @@ STYLES = ("classic", "varied")
 TEXTURE_MAX_SIDE = 512  # photographic textures are downscaled to this (memory, and texel sizes stay sane)
 
 
+OWNER = ("generator", "supermvs_deploy.synth")  # in scene.json: a folder this module wrote (and may replace)
 NAMED_SCALES = {1.0: "mm", 0.1: "cm", 0.001: "m"}  # scene.json's units for --scale (scene units per mm)
 MAX_VIEWS = 500
 MAX_SIDE = 4096
@@ -441,9 +442,9 @@ def write_scene(out_dir, scene: RenderedScene, gt_points, gt_colors, meta: dict)
     """Write a rendered scene in the layout of the module docstring: ``gt.ply`` from ``gt_points``
     ``(M, 3)`` (scene units) and ``gt_colors`` ``(M, 3)``, ``scene.json`` from ``meta``. Whole or
     not at all: into a temporary folder that then takes the place of ``out_dir``, which must be
-    empty, missing or an earlier scene (with its ``scene.json``)."""
+    empty, missing or an earlier scene of the same generator (its ``scene.json`` names it)."""
     out = Path(out_dir)
-    with atomic_dir(out, "scene.json") as tmp:
+    with atomic_dir(out, "scene.json", ("generator", meta["generator"])) as tmp:  # replaces its generator's scenes only
         for i, (img, cam, depth) in enumerate(zip(scene.images, scene.cameras, scene.depths)):
             write_image(tmp / "images" / f"{i:08d}.png", img)
             write_cam(tmp / "cams" / f"{i:08d}_cam.txt", cam)
@@ -459,11 +460,11 @@ def synthesize(out_dir, opts: SynthOptions | None = None, progress: bool = False
     opts = (opts or SynthOptions()).validate()
     if opts.gt_min_views is None:  # resolved, so scene.json records what gt.ply was made with
         opts = replace(opts, gt_min_views=min(3, opts.views))
-    check_replaceable(out_dir, "scene.json")  # before the rendering, not after it
+    check_replaceable(out_dir, "scene.json", OWNER)  # before the rendering, not after it
     check_writable(out_dir, whole=True)
     scene = render(opts, progress=progress)
     meshes, colour, cams_mm, depths_mm, rng = scene._surface
     pts, cols = surface_samples(meshes, colour, cams_mm, depths_mm, opts.gt_spacing, opts.gt_min_views, rng)
-    meta = {"generator": "supermvs_deploy.synth", "options": {**asdict(opts), "textures": [str(t) for t in opts.textures]},
+    meta = {OWNER[0]: OWNER[1], "options": {**asdict(opts), "textures": [str(t) for t in opts.textures]},
             "units": scale_to_units(opts.scale), "gt_points": int(len(pts))}
     return write_scene(out_dir, scene, pts * opts.scale, cols, meta)

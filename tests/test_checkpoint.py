@@ -183,3 +183,22 @@ def test_model_info_checks_its_options_before_printing(tmp_path):
     proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", "model-info", str(model), "--views", "100000"],
                           capture_output=True, text=True)  # was an out-of-memory kill
     assert proc.returncode == 2 and proc.stdout == "" and "--views: from 2" in proc.stderr
+
+
+def test_huge_finite_weights_fail_in_one_line(ckpt, tmp_path):
+    """Finite, so the load's check passes, and the forward pass overflows: an index made from NaN
+    was PyTorch's traceback in model-info, the export and --backend torch."""
+    from supermvs_export.onnx_export import export_model
+
+    _, state, _ = read_checkpoint(ckpt)
+    state = dict(state)
+    state["features.heads.0.weight"] = torch.full_like(state["features.heads.0.weight"], 1e38)
+    torch.save(state, tmp_path / "huge.pt")
+    proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", "model-info", str(tmp_path / "huge.pt")],
+                          capture_output=True, text=True)
+    assert proc.returncode == 1 and proc.stdout == "" and "Traceback" not in proc.stderr, proc.stderr
+    assert proc.stderr.strip().count("\n") == 1  # the bare state dict's warning, then the error
+    assert "huge.pt: the network's forward pass failed (" in proc.stderr and "damaged weights?" in proc.stderr
+    with pytest.raises(CheckpointError, match="huge.pt: the network's forward pass failed"):
+        export_model(tmp_path / "huge.pt", tmp_path / "out", log=lambda m: None)
+    assert not (tmp_path / "out").exists()

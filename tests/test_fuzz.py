@@ -171,6 +171,14 @@ def test_manifest_reader(tmp_path):
     read_manifest_seed = json.dumps(seed, indent=1).encode()
     (tmp_path / "manifest.json").write_bytes(read_manifest_seed)
     read_manifest(tmp_path)  # the seed itself is valid
+    from supermvs_deploy.formats import read_json_object
+
+    (tmp_path / "deep.json").write_text('{"a":' * 3000 + "1" + "}" * 3000)  # 6 kB was a RecursionError
+    (tmp_path / "manifest.json").write_text('{"a":' * 3000 + "1" + "}" * 3000)
+    with pytest.raises(SupermvsError, match="deep.json: unreadable: nested too deeply"):
+        read_json_object(tmp_path / "deep.json")
+    with pytest.raises(SupermvsError, match="manifest.json: unreadable manifest: nested too deeply"):
+        read_manifest(tmp_path)
 
     @FUZZ
     @given(payload=mutated(read_manifest_seed))

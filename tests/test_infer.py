@@ -12,7 +12,7 @@ import pytest
 
 from helpers import HOLOLENS, cli_without_torch, write_masks, write_tiny_scene
 from supermvs_deploy.formats import finished_files, read_pfm
-from supermvs_deploy.errors import OptionsError, SceneError
+from supermvs_deploy.errors import ModelContractError, OptionsError, SceneError
 from supermvs_deploy.fusion import NETWORK_DEPTH_DIR as NET
 from supermvs_deploy.infer import InferError, InferOptions, check_run_folder, infer_scene, map_is_finished
 from supermvs_deploy.runner import OnnxBackend
@@ -271,7 +271,9 @@ def test_a_resume_with_other_settings_stops_before_any_work(exported, synth_scen
                 raise RuntimeError("killed")
             return self.backend.run(name, inputs)
 
-    with pytest.raises(RuntimeError, match="killed"):
+    # the engine's own exception (ONNX Runtime's are no RuntimeError) is one line naming the model and view
+    with pytest.raises(ModelContractError, match=r"model-onnx: CPUExecutionProvider failed on view \d+ "
+                                                 r"\(RuntimeError: killed\)$"):
         infer_scene(synth_scene, out, Dies(backend, 20), InferOptions(views=4, overwrite=True), model_info=model,
                     progress=False)
     for views in (3, 4):  # maps of both kinds in the folder now: neither setting may resume it
@@ -283,7 +285,7 @@ def test_a_resume_with_other_settings_stops_before_any_work(exported, synth_scen
                        progress=False).skipped_existing == list(range(6))
     # killed, any --overwrite run flags the folder: what made the caller redo the maps may be nothing
     # maps.json records (a scene imported again into the same folder, say)
-    with pytest.raises(RuntimeError, match="killed"):
+    with pytest.raises(ModelContractError, match="killed"):
         infer_scene(synth_scene, out, Dies(backend, 20), InferOptions(views=4, overwrite=True), model_info=model,
                     progress=False)
     with pytest.raises(OptionsError, match="interrupted"):

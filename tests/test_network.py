@@ -80,6 +80,9 @@ def test_uniform_ablation_has_no_samplenet():
                                       # would only allocate without end, a negative channel count
                                       ({"feature_base": 8.5}, "feature_base"), ({"reg_base": True}, "reg_base"),
                                       ({"patch_size": 10**6}, "patch_size"), ({"planes": (48.0, 16, 8, 8)}, "planes"),
+                                      # patches that cannot tile a stage: a traceback deep in the network
+                                      ({"patch_size": 7}, "patch_size: 7 does not divide 16"),
+                                      ({"patch_size": 32}, "patch_size: 32 does not divide 16"),
                                       ({"planes": (48 * 2**20, 16, 8, 8)}, "planes"),
                                       ({"feature_channels": (64, 32, 16, -8)}, "feature_channels"),
                                       ({"feature_channels": ("64", 32, 16, 8)}, "feature_channels"),

@@ -58,6 +58,11 @@ def test_an_unrelated_folder_or_an_opset_out_of_range_is_refused_before_any_work
     with pytest.raises(SceneError, match="exists and was not written by this step"):
         export_model(random_checkpoint, folder, log=lambda m: None)
     assert sorted(p.name for p in folder.iterdir()) == ["images", "notes.txt"]
+    # a manifest.json of something else (a web app's, a browser extension's) does not make it an export folder
+    (folder / "manifest.json").write_text('{"name": "my-extension"}')
+    with pytest.raises(SceneError, match="no manifest.json of format 'supermvs-onnx'"):
+        export_model(random_checkpoint, folder, log=lambda m: None)
+    assert (folder / "notes.txt").read_text() == "keep"
     for opset, sampler in ((15, "native"), (12, "gather"), (onnx_export.MAX_OPSET + 1, "native")):
         with pytest.raises(OptionsError, match=f"opset: {opset} is not supported with the {sampler} sampler"):
             export_model(random_checkpoint, tmp_path / "new", opset=opset, sampler=sampler, log=lambda m: None)

@@ -86,6 +86,10 @@ def test_a_scene_replaces_only_an_earlier_scene_and_whole(tmp_path, monkeypatch)
     with pytest.raises(SceneError, match="exists and was not written by this step"):
         synthesize(tmp_path / "run", opts)
     assert [p.name for p in (tmp_path / "run").iterdir()] == ["depth"]
+    (tmp_path / "run" / "scene.json").write_text('{"objects": []}')  # another program's scene file
+    with pytest.raises(SceneError, match="no scene.json of generator 'supermvs_deploy.synth'"):
+        synthesize(tmp_path / "run", opts)
+    (tmp_path / "run" / "scene.json").unlink()
     first = synthesize(tmp_path / "s", opts)
     monkeypatch.setattr(synth, "write_ply", lambda *a, **k: (_ for _ in ()).throw(OSError("disk full")))
     with pytest.raises(OSError):  # killed half-way: the earlier scene stays as it was, no temporaries
