@@ -3,6 +3,7 @@
 import argparse
 import json
 import shutil
+from pathlib import Path
 
 import cv2
 import numpy as np
@@ -10,6 +11,7 @@ import pytest
 import torch
 
 import train
+from supermvs_deploy.errors import SceneError
 from supermvs_deploy.formats import read_pfm, write_pfm
 from supermvs_deploy.geometry import project_points
 from supermvs_deploy.scene import read_mask
@@ -46,7 +48,7 @@ def test_png_depth_reads_in_metres_and_pfm_nan_is_unknown(real_like_scene, tmp_p
     bad[0, :5] = np.nan
     write_pfm(tmp_path / "d.pfm", bad)
     assert (train.read_depth_map(tmp_path / "d.pfm")[0, :5] == 0).all()
-    with pytest.raises(ValueError, match="16-bit"):
+    with pytest.raises(SceneError, match="00000001.png: unreadable .missing, truncated. or not a one-channel 16-bit"):
         train.read_depth_map(root / "masks" / "00000001.png")  # 8-bit: not a depth map
 
 
@@ -273,9 +275,76 @@ def test_a_first_stages_run_resumes_only_as_it_was_trained(tmp_path):
         train.main(common + ["--train-stages", "4", "--stop-at", "2"])
     assert train.main(common + ["--stop-at", "2"]) == 0  # the option left out: the run's own
     assert torch.load(out / "last.pt", weights_only=True)["train_stages"] == 1
+    # the data and optimisation are the run's too: another --lr, --size or --mix was taken without a word
+    for option, value, was in (("--lr", "0.5", "0.001"), ("--size", "64x64", "128x192"),
+                               ("--mix", "hololens=1", "{'synth': 1.0}")):
+        with pytest.raises(SystemExit, match=f"last.pt: trained with {option} {was}, not "):
+            train.main(common + [option, value, "--stop-at", "3"])
 
 
 def test_heldout_sets_are_named_or_none():
     assert train.parse_heldout("synth,dtu") == ("synth", "dtu") and train.parse_heldout("none") == ("none",)
     with pytest.raises(argparse.ArgumentTypeError, match="unknown sets holo, syn"):
         train.parse_heldout("syn,holo")
+
+
+def test_a_run_killed_while_publishing_publishes_that_step_again(tmp_path, monkeypatch):
+    """The checkpoint of a step that is also an evaluation was saved before the evaluation: killed in
+    it, the resumed run went on from that step, and its model_stepN.pt and log line were never made."""
+    from supermvs_export.checkpoint import init_model, save_checkpoint
+
+    init, out = tmp_path / "init.pt", tmp_path / "run"
+    save_checkpoint(init, init_model(seed=3, calibrate=False), meta={"kind": "random"})
+    common = ["--out", str(out), "--init", str(init), "--mix", "hololens=1", "--heldout", "none", "--threads", "2",
+              "--calibration-samples", "1", "--size", "64x64", "--views", "3", "--steps", "200",
+              "--eval-every", "100", "--train-stages", "1", "--stop-at", "101"]
+    real = train.evaluate
+
+    def killed(model, sets):
+        raise KeyboardInterrupt  # as a kill stops it, in the middle of the evaluation
+
+    monkeypatch.setattr(train, "evaluate", killed)
+    with pytest.raises(KeyboardInterrupt):
+        train.main(common)
+    monkeypatch.setattr(train, "evaluate", real)
+    assert train.main(common) == 0
+    assert (out / "model_step100.pt").is_file() and (out / "model_step101.pt").is_file()
+    assert torch.load(out / "last.pt", weights_only=True)["step"] == 101
+
+
+def test_the_synthetic_pool_draws_the_same_scenes_after_a_resume(monkeypatch):
+    """A fresh process's pool held only the scenes it had rendered: for ~240 steps a resumed run drew
+    from a few scenes where an unbroken one draws from the last POOL."""
+    from types import SimpleNamespace
+
+    monkeypatch.setattr(train, "synth_views", lambda scene, ref, views: scene)
+    monkeypatch.setattr(train, "training_sample", lambda scene, crop, rng, jpeg: scene.index)
+
+    class Named(train.SynthSource):
+        def scene(self, index, crop):
+            return SimpleNamespace(index=index, pairs={0: [(1, 1.0)]})
+
+    def drawn(source, steps):
+        return [source.sample(step, np.random.default_rng([1, step]), (64, 64), 3) for step in steps]
+
+    unbroken = drawn(Named(1, "varied", ()), range(400))[300:]
+    resumed = drawn(Named(1, "varied", ()), range(300, 400))
+    assert resumed == unbroken and len(set(unbroken)) > 12  # drawn across the pool, not from one scene
+
+
+def test_textures_never_come_from_held_out_frames_or_scans():
+    files = train.texture_files()
+    _, held_out = train.holo_split()
+    assert files and not any(train.DTU_VAL_SCAN in f for f in files)
+    assert not any("hololens-000-train" in f and int(Path(f).stem) in held_out for f in files)
+
+
+def test_sizes_and_mixes_are_checked_by_argparse():
+    for text in ("96x100", "abc", "0x64"):
+        with pytest.raises(ValueError):
+            train.parse_hw(text)
+    for text in ("synth=-1,hololens=2", "synth=0", "synth=nan"):
+        with pytest.raises(argparse.ArgumentTypeError):
+            train.parse_mix(text)
+    with pytest.raises(SystemExit):  # a usage line, not a traceback in the forward pass
+        train.main(["--out", "x", "--size", "96x160"])

@@ -21,6 +21,7 @@ from pathlib import Path
 import torch
 
 from supermvs_deploy.config import WEIGHTLESS
+from supermvs_deploy.errors import SupermvsError
 from supermvs_export.checkpoint import load_model, save_checkpoint, with_graph_options
 from supermvs_export.onnx_export import export_model
 
@@ -36,6 +37,13 @@ def main(argv=None):
     ap.add_argument("--out", type=Path, default=DEST)
     add_graph_options(ap, "the checkpoint's")
     args = ap.parse_args(argv)
+    try:
+        return bundle(args)
+    except SupermvsError as exc:  # a missing checkpoint, a failed parity check: one line, the folder untouched
+        sys.exit(str(exc))
+
+
+def bundle(args) -> int:
     trained, meta = load_model(args.checkpoint)
     model = with_graph_options(trained, **{name: getattr(args, name) for name in WEIGHTLESS})
     if model is not trained:  # the held-out figures training logged were measured without these

@@ -65,7 +65,6 @@ from __future__ import annotations
 import argparse
 import copy
 import math
-import shutil
 import sys
 import time
 from dataclasses import dataclass
@@ -76,9 +75,9 @@ import torch
 import torch.nn.functional as F
 
 from supermvs_deploy.config import SPACINGS, STAGE_SCALES, WEIGHTLESS, ModelConfig
-from supermvs_deploy.errors import OptionsError
+from supermvs_deploy.errors import OptionsError, SceneError, SupermvsError
 from supermvs_deploy.evaluate import sparsification_ratio
-from supermvs_deploy.formats import json_text, read_depth_pfm
+from supermvs_deploy.formats import json_text, read_depth_pfm, write_bytes_atomic
 from supermvs_deploy.prepare import network_size, prepare_view, stage_projections
 from supermvs_deploy.scene import Camera, read_image_u8, read_mask, read_scene
 from supermvs_deploy.synth import SynthOptions, render
@@ -94,6 +93,10 @@ TRAIN_SEED_STRIDE = 1_000_000  # scene seeds for training: seed * stride + index
 HELDOUT_SEED_BASE = 900_000_000  # held-out scenes; the demo uses DEMO_SEED_BASE and above
 RELIEF_HELDOUT_SEEDS = (1, 2)    # the second generator's held-out scenes (README's figures use 3, 11, 42)
 POOL = 24
+# What a resumed run (last.pt) must be given again: the data, the losses and the optimiser's settings
+# (--steps, --stop-at, --minutes, --eval-every and the held-out sets may change between sessions).
+RUN_OPTIONS = ("size", "views", "mix", "seed", "lr", "ce_weight", "flat_weight", "l1_beta", "backdrop_margin",
+               "synth_style", "batchnorm", "uniform")
 NEW_SCENE_EVERY = 10  # steps (of all sources) per new synthetic scene: rendering costs about 2 steps
 CALIBRATION_OFFSET = 500_000  # training-stream scene indices past any run's reach, for BatchNorm statistics
 RENDER_SIZES = ((128, 192), (256, 320), (384, 512), (512, 640))  # training crops come from all of these
@@ -135,7 +138,7 @@ def read_depth_map(path, png_scale: float = 0.001) -> np.ndarray:
         return read_depth_pfm(path)
     raw = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
     if raw is None or raw.dtype != np.uint16 or raw.ndim != 2:
-        raise ValueError(f"{path}: expected a one-channel 16-bit PNG depth map")
+        raise SceneError(path, "unreadable (missing, truncated) or not a one-channel 16-bit PNG depth map")
     return np.where(raw > 0, raw.astype(np.float32) * png_scale, 0).astype(np.float32)
 
 
@@ -284,13 +287,15 @@ class SynthSource:
                                     holds=crop))
 
     def sample(self, step, rng, crop, views):
+        # one of the last POOL scenes, rendered on first use: a resumed run draws what an unbroken one does
         index = step // NEW_SCENE_EVERY
-        if index not in self.pool:
-            self.pool[index] = self.scene(index, crop)
-            for old in [i for i in self.pool if i <= index - POOL]:
-                del self.pool[old]
-        keys = sorted(self.pool)
-        scene = self.pool[keys[int(rng.integers(len(keys)))]]
+        first = max(0, index - POOL + 1)
+        pick = first + int(rng.integers(index + 1 - first))
+        if pick not in self.pool:
+            self.pool[pick] = self.scene(pick, crop)
+        for old in [i for i in self.pool if i < first]:
+            del self.pool[old]
+        scene = self.pool[pick]
         refs = [r for r in scene.pairs if scene.pairs[r]]
         return training_sample(synth_views(scene, refs[int(rng.integers(len(refs)))], views), crop, rng, jpeg=True)
 
@@ -443,10 +448,14 @@ def build_sources(mix: dict, seed: int, style: str, pseudo_root: Path, backdrop_
 
 
 def texture_files() -> tuple:
-    """Photographic textures for synthetic scenes: every 8th real training image (never evaluation data)."""
-    files = sorted((TRAIN_DATA / "hololens-000-train" / "images").glob("*.jpg"))[::8]
+    """Photographic textures for synthetic scenes: every 8th real training image, never the held-out
+    HoloLens frames or DTU scan (their pixels would be trained on through the textures) nor evaluation data."""
+    holo = TRAIN_DATA / "hololens-000-train"
+    train_ids, _ = holo_split(holo)
+    files = [f for f in sorted((holo / "images").glob("*.jpg")) if int(f.stem) in train_ids][::8]
     for scan in sorted(TRAIN_DATA.glob("dtu-scan*")):
-        files += sorted((scan / "images").glob("*.jpg"))[::8]
+        if scan.name != DTU_VAL_SCAN:
+            files += sorted((scan / "images").glob("*.jpg"))[::8]
     return tuple(str(f) for f in files)
 
 
@@ -683,9 +692,21 @@ def recalibrate(model, sources: dict, per_source: int, views: int):
 
 
 def parse_hw(text: str) -> tuple[int, int]:
-    """``"HxW"`` as ``(H, W)``."""
-    h, w = (int(x) for x in text.split("x"))
+    """``"HxW"`` as ``(H, W)``, both positive multiples of 64 (the network's), for argparse (which turns
+    the ValueError into a usage line)."""
+    try:
+        h, w = (int(x) for x in text.split("x"))
+    except ValueError:
+        raise ValueError(f"{text}: expected HxW, e.g. 128x192") from None
+    if h <= 0 or w <= 0 or h % 64 or w % 64:
+        raise ValueError(f"{text}: both sides must be positive multiples of 64")
     return h, w
+
+
+def hw_text(text: str) -> str:
+    """An argparse type: ``text`` as given (run records keep it so) once :func:`parse_hw` takes it."""
+    parse_hw(text)
+    return text
 
 
 def parse_share(text: str) -> float:
@@ -703,6 +724,10 @@ def parse_mix(text: str) -> dict:
         if name not in ("synth", "hololens", "dtu"):
             raise argparse.ArgumentTypeError(f"--mix: unknown source {name!r} (synth, hololens, dtu)")
         mix[name] = float(w or 1)
+        if not 0 <= mix[name] < math.inf:  # NaN too
+            raise argparse.ArgumentTypeError(f"--mix: {name}'s weight must be finite and not negative, got {w}")
+    if not sum(mix.values()) > 0:
+        raise argparse.ArgumentTypeError("--mix: the weights add up to 0")
     return mix
 
 
@@ -773,6 +798,13 @@ def save_snapshot(path: Path, model, step: int, meta: dict):
 
 
 def main(argv=None):
+    try:
+        return train(argv)
+    except SupermvsError as exc:  # a damaged training file or checkpoint: one line naming it
+        sys.exit(str(exc))
+
+
+def train(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", required=True, type=Path)
     ap.add_argument("--init", type=Path, default=None, help="start from this checkpoint's weights")
@@ -786,7 +818,7 @@ def main(argv=None):
     ap.add_argument("--stop-at", type=int, default=None,
                     help="stop (resumably) at this step; the schedule still runs to --steps")
     ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--size", default="128x192", help="training size HxW (multiples of 64)")
+    ap.add_argument("--size", default="128x192", type=hw_text, help="training size HxW (multiples of 64)")
     ap.add_argument("--views", type=int, default=5)
     ap.add_argument("--lr", type=float, default=1e-3)
     ap.add_argument("--ce-weight", type=float, default=0.5)
@@ -803,7 +835,7 @@ def main(argv=None):
     ap.add_argument("--eval-every", type=int, default=1000)
     ap.add_argument("--heldout", default=",".join(HELDOUT_SETS), type=parse_heldout,
                     help="validation sets to score at each evaluation, or none (a quick run: no figures logged)")
-    ap.add_argument("--heldout-size", default="512x640",
+    ap.add_argument("--heldout-size", default="512x640", type=hw_text,
                     help="the held-out synthetic scenes' size HxW (their figures compare only at one size)")
     ap.add_argument("--precision", choices=["auto", "bf16", "fp32"], default="auto",
                     help="auto: bf16 autocast where the CPU has AMX (trains_bf16) and the crop is within "
@@ -871,6 +903,10 @@ def main(argv=None):
     opt = torch.optim.Adam(trained_parameters(model, args.train_stages), lr=args.lr)
     step = 0
     if resume == last:
+        for name, value in state.get("run", {}).items():  # a resumed run is one run: its data and optimisation hold
+            if value != getattr(args, name):
+                sys.exit(f"{last}: trained with {option_flag(name)} {value}, not {getattr(args, name)}: give the "
+                         "same options to resume, or start a new --out")
         model.load_state_dict(state["model"])
         opt.load_state_dict(state["optim"])
         step = int(state["step"])
@@ -905,7 +941,7 @@ def main(argv=None):
                 "train_stages": args.train_stages,
                 "init": str(args.init) if args.init else None}
         save_checkpoint(args.out / "model.pt", final, meta=meta)
-        shutil.copyfile(args.out / "model.pt", args.out / f"model_step{step}.pt")
+        write_bytes_atomic(args.out / f"model_step{step}.pt", (args.out / "model.pt").read_bytes())
         if args.snapshot is not None:
             save_snapshot(args.snapshot, model, step, meta)
 
@@ -948,13 +984,15 @@ def main(argv=None):
             log.flush()
         done = (step >= args.steps or (args.stop_at is not None and step >= args.stop_at)
                 or (args.minutes and time.time() - t_start > 60 * args.minutes))
-        if step % 100 == 0 or done:
-            torch.save({"model": model.state_dict(), "optim": opt.state_dict(), "step": step,
-                        "config": model.cfg.to_dict(), "train_stages": args.train_stages}, str(last) + ".tmp")
-            Path(str(last) + ".tmp").replace(last)
+        # published before the checkpoint: killed while publishing, the resumed run redoes the steps and publishes
         if step % args.eval_every == 0 or done:
             publish(model, step, args.calibration_samples if done else 2)
             train_mode(model, frozen)
+        if step % 100 == 0 or done:
+            torch.save({"model": model.state_dict(), "optim": opt.state_dict(), "step": step,
+                        "config": model.cfg.to_dict(), "train_stages": args.train_stages,
+                        "run": {name: getattr(args, name) for name in RUN_OPTIONS}}, str(last) + ".tmp")
+            Path(str(last) + ".tmp").replace(last)
         if done:
             break
     return 0
