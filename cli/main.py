@@ -769,6 +769,8 @@ def bench_cmd(preset, size, views, backends, device, precision, model, repeat, j
         read_manifest(model)
     if "torch" in names and not has_torch:
         raise click.ClickException(f"--backends torch: needs PyTorch, which is in the 'export' extra: {EXPORT_EXTRA}")
+    if "torch" in names and precision == "fp16" and device == "cpu":  # as --backend torch refuses it (cli/models.py)
+        raise click.ClickException("--backends torch --precision fp16: for --device cuda; on the CPU fp32 or bf16")
     if model is None and not has_torch and "torch" not in names:
         from .models import bundled_model
 
@@ -781,8 +783,8 @@ def bench_cmd(preset, size, views, backends, device, precision, model, repeat, j
         from .models import check_cache_writable
 
         model = cache_root().parent / "random-init-seed0.pt"
-        check_cache_writable(model)
         if not model.is_file():
+            check_cache_writable(model)
             save_checkpoint(model, init_model(seed=0), meta={"kind": "random-init", "seed": 0})
     model = Path(model)
     if model.is_file() and any(b != "torch" for b in names):

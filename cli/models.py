@@ -101,6 +101,10 @@ def export_cached(checkpoint: Path, sampler: str, log=print) -> Path:
     from supermvs_export.onnx_export import export_model
 
     check_cache_writable(folder)
+    if folder.exists():  # a damaged entry (a truncated manifest): the cache's own, so replaced, not refused
+        import shutil
+
+        shutil.rmtree(folder, ignore_errors=True)
     log(f"exporting {checkpoint} to {folder}")
     export_model(checkpoint, folder, sampler=sampler, log=lambda m: log(m) if m.startswith("warning") else None)
     return folder

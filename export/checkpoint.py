@@ -55,8 +55,9 @@ def forward_faults(path):
     try:
         yield
     except RuntimeError as exc:
-        raise CheckpointError(f"{path}: the network's forward pass failed ({_torch_reason(exc)}): damaged "
-                              "weights?") from None
+        reason = _torch_reason(exc)
+        hint = "" if "memory" in reason.lower() else ": damaged weights?"
+        raise CheckpointError(f"{path}: the network's forward pass failed ({reason}){hint}") from None
 
 
 def _refusal(path, exc) -> CheckpointError:

@@ -66,7 +66,10 @@ def openvino_info() -> dict:
     ov, fault = _loaded("openvino")
     if fault:
         return {"installed": True, "error": fault}
-    core = ov.Core()
+    try:
+        core = ov.Core()
+    except Exception as exc:  # noqa: BLE001 - a broken plugin: a problem to report, not a traceback
+        return {"installed": True, "error": f"openvino is installed but its Core cannot start: {exc}"}
     devices = {}
     for dev in core.available_devices:
         try:
@@ -110,6 +113,9 @@ def report() -> dict:
                   "in bf16" if precision == "bf16" else "its CPU plugin has no native bf16 here, so fp32"))
     elif engine == "onnxruntime":
         why = "OpenVINO is not installed, so ONNX Runtime, in fp32"
+    elif "error" in ov and ort.get("installed") and "error" not in ort:
+        why = ("auto picks OpenVINO, which is installed but does not load (see the problems): "
+               "--engine onnxruntime runs")
     else:
         why = "no engine that loads: see the problems"
     torch_version = package_version("torch")

@@ -668,8 +668,8 @@ class DepthMapper:
         except (SupermvsError, MemoryError):
             raise
         except Exception as exc:  # an engine's own failure (ONNX Runtime's are no RuntimeError), e.g. damaged weights
-            model = getattr(self.backend, "folder", None) or getattr(self.backend, "source", "the model")
-            raise ModelContractError(f"{model}: {self.backend.provider} failed on view {vid} "
+            model = getattr(self.backend, "folder", None) or getattr(self.backend, "source", None) or "the model"
+            raise ModelContractError(f"{model}: {getattr(self.backend, 'provider', 'the engine')} failed on view {vid} "
                                      f"({type(exc).__name__}: {engine_reason(exc)})") from None
         return ref_img, ref_cam, depth, conf, timings
 

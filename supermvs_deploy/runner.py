@@ -482,9 +482,10 @@ def _openvino_core():
     """An OpenVINO ``Core`` where OpenVINO is installed (the base install has it), else ``None``."""
     try:
         import openvino as ov
-    except ImportError:
+
+        return ov.Core()
+    except Exception:  # noqa: BLE001 - not installed, or broken: check_engine names the fault where it is used
         return None
-    return ov.Core()
 
 
 def check_finite_constants(model, path) -> None:

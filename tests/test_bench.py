@@ -14,7 +14,7 @@ def test_presets_and_sizes():
     assert parse_configs("views", None, None) == [(1152, 1600, n) for n in (5, 6, 7)]
     assert parse_configs(None, (256, 320), 3) == [(256, 320, 3)]
     assert [c[:2] for c in PRESETS["scaling"]][0] == (256, 320)
-    with pytest.raises(OptionsError, match="multiple of 64"):
+    with pytest.raises(OptionsError, match="both sides must be positive multiples of 64"):
         parse_configs(None, (250, 320), 3)
     assert parse_configs(None, None, None) == [(512, 640, 5)]
     for views in (0, 1, -1):  # 0 ran N=5, 1 failed in the engine, -1 was a traceback

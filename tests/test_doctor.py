@@ -54,7 +54,7 @@ def test_version_option():
     assert res.exit_code == 0 and "version" in res.output
 
 
-def test_a_broken_engine_is_one_line_and_fails_doctor(tmp_path, monkeypatch):
+def test_a_broken_engine_is_one_line_and_fails_doctor(tmp_path, monkeypatch, synth_scene):
     """An engine installed but broken (a shared library missing, the empty package that uninstalling
     onnxruntime leaves beside onnxruntime-gpu) was a traceback in doctor and infer."""
     import pytest
@@ -66,13 +66,14 @@ def test_a_broken_engine_is_one_line_and_fails_doctor(tmp_path, monkeypatch):
     (shadow / "openvino").mkdir(parents=True)
     (shadow / "openvino" / "__init__.py").write_text('raise ImportError("libopenvino.so: cannot open shared object file")')
     env = {**__import__("os").environ, "PYTHONPATH": str(shadow)}
-    for args in (["doctor"], ["infer", "--scene", str(tmp_path / "nope"), "--out", str(tmp_path / "run")]):
+    for args in (["doctor"], ["infer", "--scene", str(synth_scene), "--out", str(tmp_path / "run")]):
         proc = subprocess.run([sys.executable, "-m", "supermvs_cli.main", *args], capture_output=True, text=True, env=env)
         out = proc.stdout + proc.stderr
         assert proc.returncode == 1 and "Traceback" not in out, out
+        assert "openvino is installed but cannot be loaded (ImportError: libopenvino.so" in out
         if args == ["doctor"]:
-            assert "problem: openvino is installed but cannot be loaded (ImportError: libopenvino.so" in out
-            assert "supermvs-infer would run: engine None" in out
+            assert "supermvs-infer would run: engine None, precision None (auto picks OpenVINO" in out
+    assert not (tmp_path / "run").exists()
     monkeypatch.setitem(ENGINE_MODULES, "onnxruntime", ("json", "InferenceSession"))  # importable, no sessions
     with pytest.raises(DependencyError, match="json is installed but incomplete .no json.InferenceSession.: "
                                               "pip install --force-reinstall --no-deps onnxruntime"):

@@ -277,7 +277,7 @@ def test_a_first_stages_run_resumes_only_as_it_was_trained(tmp_path):
     assert torch.load(out / "last.pt", weights_only=True)["train_stages"] == 1
     # the data and optimisation are the run's too: another --lr, --size or --mix was taken without a word
     for option, value, was in (("--lr", "0.5", "0.001"), ("--size", "64x64", "128x192"),
-                               ("--mix", "hololens=1", "{'synth': 1.0}")):
+                               ("--mix", "hololens=1", "synth=1")):
         with pytest.raises(SystemExit, match=f"last.pt: trained with {option} {was}, not "):
             train.main(common + [option, value, "--stop-at", "3"])
 
@@ -340,8 +340,9 @@ def test_textures_never_come_from_held_out_frames_or_scans():
 
 
 def test_sizes_and_mixes_are_checked_by_argparse():
-    for text in ("96x100", "abc", "0x64"):
-        with pytest.raises(ValueError):
+    for text, fault in (("96x100", "both sides must be positive multiples of 64"), ("abc", "expected HxW"),
+                        ("0x64", "positive multiples")):
+        with pytest.raises(argparse.ArgumentTypeError, match=fault):
             train.parse_hw(text)
     for text in ("synth=-1,hololens=2", "synth=0", "synth=nan"):
         with pytest.raises(argparse.ArgumentTypeError):

@@ -451,7 +451,7 @@ def texture_files() -> tuple:
     """Photographic textures for synthetic scenes: every 8th real training image, never the held-out
     HoloLens frames or DTU scan (their pixels would be trained on through the textures) nor evaluation data."""
     holo = TRAIN_DATA / "hololens-000-train"
-    train_ids, _ = holo_split(holo)
+    train_ids = holo_split(holo)[0] if holo.is_dir() else set()  # synthetic runs need no real data
     files = [f for f in sorted((holo / "images").glob("*.jpg")) if int(f.stem) in train_ids][::8]
     for scan in sorted(TRAIN_DATA.glob("dtu-scan*")):
         if scan.name != DTU_VAL_SCAN:
@@ -692,14 +692,14 @@ def recalibrate(model, sources: dict, per_source: int, views: int):
 
 
 def parse_hw(text: str) -> tuple[int, int]:
-    """``"HxW"`` as ``(H, W)``, both positive multiples of 64 (the network's), for argparse (which turns
-    the ValueError into a usage line)."""
+    """``"HxW"`` as ``(H, W)``, both positive multiples of 64 (the network's); an argparse type's
+    fault (:class:`argparse.ArgumentTypeError`, whose message argparse shows) otherwise."""
     try:
         h, w = (int(x) for x in text.split("x"))
     except ValueError:
-        raise ValueError(f"{text}: expected HxW, e.g. 128x192") from None
+        raise argparse.ArgumentTypeError(f"{text}: expected HxW, e.g. 128x192") from None
     if h <= 0 or w <= 0 or h % 64 or w % 64:
-        raise ValueError(f"{text}: both sides must be positive multiples of 64")
+        raise argparse.ArgumentTypeError(f"{text}: both sides must be positive multiples of 64")
     return h, w
 
 
@@ -713,7 +713,7 @@ def parse_share(text: str) -> float:
     """A share in (0, 1), for argparse (which turns the ValueError into a usage line)."""
     value = float(text)
     if not 0 < value < 1:  # NaN too
-        raise ValueError(f"{text}: a share in (0, 1)")
+        raise argparse.ArgumentTypeError(f"{text}: a share in (0, 1)")
     return value
 
 
@@ -729,6 +729,15 @@ def parse_mix(text: str) -> dict:
     if not sum(mix.values()) > 0:
         raise argparse.ArgumentTypeError("--mix: the weights add up to 0")
     return mix
+
+
+def run_option_text(name: str, value) -> str:
+    """A RUN_OPTIONS value as it is typed: ``--mix synth=0.4,dtu=0.6``, ``--uniform`` or its absence."""
+    if name == "mix":
+        value = ",".join(f"{k}={v:g}" for k, v in value.items())
+    elif isinstance(value, bool):
+        return option_flag(name) if value else f"no {option_flag(name)}"
+    return f"{option_flag(name)} {value}"
 
 
 def option_flag(field: str) -> str:
@@ -905,8 +914,9 @@ def train(argv=None):
     if resume == last:
         for name, value in state.get("run", {}).items():  # a resumed run is one run: its data and optimisation hold
             if value != getattr(args, name):
-                sys.exit(f"{last}: trained with {option_flag(name)} {value}, not {getattr(args, name)}: give the "
-                         "same options to resume, or start a new --out")
+                sys.exit(f"{last}: trained with {run_option_text(name, value)}, not "
+                         f"{run_option_text(name, getattr(args, name))}: give the same options to resume, or start "
+                         "a new --out")
         model.load_state_dict(state["model"])
         opt.load_state_dict(state["optim"])
         step = int(state["step"])
