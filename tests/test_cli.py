@@ -77,6 +77,10 @@ def test_checkpoints_export_once_into_a_cache_keyed_by_the_exporter(random_check
     second = models.export_cached(random_checkpoint, "native", log=logs.append)
     assert second != first and (second / "manifest.json").is_file()
     assert len([m for m in logs if m.startswith("exporting")]) == 2
+    (second / "manifest.json").write_text('{"format": "supermvs-')  # a damaged entry: exported anew, not refused
+    assert models.export_cached(random_checkpoint, "native", log=logs.append) == second
+    assert any("cached export unusable" in m for m in logs) and (second / "manifest.json").is_file()
+    assert len([m for m in logs if m.startswith("exporting")]) == 3
 
 
 def _one_line_error(res, fault):
