@@ -652,6 +652,10 @@ def export_colmap_cmd(run_dir, out, scene_dir, min_confidence, input_type, text)
     report = export_colmap(run_dir, out, opts, names=scene_names(scene_dir, run_dir) if scene_dir else None)
     click.echo(f"wrote {out}: {report.views} depth and normal maps ({report.pixels:,} depths), "
                f"{report.points:,} sparse points ({report.seconds:.1f} s)")
+    if report.skewed:
+        where, px = max(report.skewed, key=lambda row: row[1])
+        click.echo(f"warning: {len(report.skewed)} view(s) have skew in their intrinsics, which COLMAP's PINHOLE "
+                   f"cameras lack: dropped, moving pixels by up to {px:.2f} px (the most in {where})", err=True)
 
 
 @cli.command("report")

@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 from pathlib import Path, PurePosixPath
 
 import numpy as np
@@ -75,6 +75,8 @@ class ExportReport:
     pixels: int = 0       # depth pixels written, over all views
     points: int = 0       # sparse points in sparse/
     seconds: float = 0.0
+    # views whose intrinsics have skew, which COLMAP's PINHOLE lacks: (cam file, pixels it moves at most)
+    skewed: list = field(default_factory=list)
 
 
 def scene_names(scene_dir, run_dir=None) -> dict[int, str]:
@@ -108,12 +110,16 @@ def _export_name(vid: int, names: dict[int, str]) -> str:
     return str(PurePosixPath(name).with_suffix(".png")) if name else f"{vid:08d}.png"
 
 
-def check_export_names(where, vids, names: dict[int, str]) -> None:
+def check_export_names(where, vids, names: dict[int, str], text: bool = False) -> None:
     """Refuse (:class:`SceneError` naming ``where``) two of the views ``vids`` whose export names
-    (:func:`_export_name`) would be one: COLMAP names that differ only in the suffix."""
+    (:func:`_export_name`) would be one: COLMAP names that differ only in the suffix; with ``text`` (a
+    .txt model), a name with white space, where COLMAP's text reader cuts it."""
     seen = {}
     for vid in sorted(vids):
         name = _export_name(vid, names)
+        if text and any(c.isspace() for c in name):
+            raise SceneError(where, f"view {vid}'s name {name!r} holds white space, at which COLMAP's text model "
+                                    "reader cuts it: export without --text (a binary model)")
         if name in seen:
             first = seen[name]
             raise SceneError(where, f"views {first} and {vid} would both be {name} in COLMAP (their names "
@@ -195,7 +201,7 @@ def export_colmap(run_dir, out_dir, opts: ExportOptions | None = None, names: di
         if image is None:
             raise SceneError(run / "images" / f"{vid:08d}.png", "missing image")
         views[vid] = (depth, image, read_cam(run / "cams" / f"{vid:08d}_cam.txt"), _export_name(vid, names))
-    check_export_names(run, views, names)
+    check_export_names(run, views, names, text=not opts.binary)
     has_conf = has_confidence(run)
     report = ExportReport(out=out)
     with atomic_dir(out, MARKER) as tmp:
@@ -220,7 +226,11 @@ def export_colmap(run_dir, out_dir, opts: ExportOptions | None = None, names: di
         cameras, images = {}, {}
         for vid, (_, _, cam, name) in views.items():
             h, w = maps[vid][3]
-            cameras[vid + 1] = pinhole_camera(vid + 1, cam.intrinsic, w, h, offset=MVS_OFFSET)
+            k = cam.intrinsic
+            if abs(k[0, 1]) > 1e-9 * abs(k[0, 0]):  # dropped, x moves by skew * (v - cy) / fy
+                report.skewed.append((str(run / "cams" / f"{vid:08d}_cam.txt"),
+                                      abs(k[0, 1]) * max(abs(k[1, 2]), abs(h - 1 - k[1, 2])) / abs(k[1, 1])))
+            cameras[vid + 1] = pinhole_camera(vid + 1, k, w, h, offset=MVS_OFFSET)
             images[vid + 1] = ColmapImage(vid + 1, rotation_to_quaternion(cam.extrinsic[:3, :3]),
                                           cam.extrinsic[:3, 3].copy(), vid + 1, name, *keypoints[vid])
         write_model(tmp / "sparse", ColmapModel(cameras, images, points), binary=opts.binary)

@@ -306,13 +306,15 @@ def import_colmap(model_dir, images_dir, out_dir, opts: ImportOptions | None = N
     out.parent.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix=f".{out.name}.", suffix=".undistort", dir=out.parent))
     try:
-        if any(c.intrinsic() is None for c in model.cameras.values()):
+        used = {im.camera_id for im in model.images.values()}  # a model may keep unregistered images' cameras
+        if any(model.cameras[c].intrinsic() is None for c in used):
             # COLMAP's undistorter crashes on an image of another size than its camera and fills a
             # truncated one with grey: check the originals, as the pinhole path checks its images
             for im in sorted(model.images.values(), key=lambda im: im.name):
                 _read_sized(images_dir / im.name, model.cameras[im.camera_id])
             model, images_dir = _undistort(model, images_dir, work, progress)
-            left = sorted((c for c in model.cameras.values() if c.intrinsic() is None), key=lambda c: c.id)
+            used = {im.camera_id for im in model.images.values()}
+            left = sorted((model.cameras[c] for c in used if model.cameras[c].intrinsic() is None), key=lambda c: c.id)
             if left:  # COLMAP leaves fisheye cameras without distortion terms as they are
                 raise SceneError(model_files(model_dir)["cameras"],
                                  f"camera {left[0].id} ({left[0].model}) is not a pinhole camera even undistorted; "

@@ -130,6 +130,28 @@ def test_export_keeps_colmap_names(gt_run, synth_scene, tmp_path):
     assert (tmp_path / "ws" / "sparse" / "images.txt").is_file()
     lines = (tmp_path / "ws" / "stereo" / "fusion.cfg").read_text().split()
     assert lines == [f"photos/IMG_{vid:03d}.png" for vid in sorted(names)]
+    # COLMAP's text reader cuts a name at white space: pycolmap read 'sub' for 'sub dir/img 01.png'
+    spaced = {**names, 1: "sub dir/img 01.jpg"}
+    with pytest.raises(SceneError, match="view 1's name 'sub dir/img 01.png' holds white space"):
+        export_colmap(gt_run, tmp_path / "ws2", ExportOptions(binary=False), names=spaced, progress=False)
+    assert not (tmp_path / "ws2").exists()
+    export_colmap(gt_run, tmp_path / "ws2", ExportOptions(min_confidence=0), names=spaced, progress=False)
+    assert "sub dir/img 01.png" in {im.name for im in pycolmap.Reconstruction(str(tmp_path / "ws2" / "sparse")).images.values()}
+
+
+def test_skew_that_colmap_cannot_hold_is_reported(gt_run, tmp_path):
+    from supermvs_deploy.scene import read_cam, write_cam
+
+    run = tmp_path / "run"
+    shutil.copytree(gt_run, run)
+    cam = read_cam(run / "cams" / "00000002_cam.txt")
+    cam.intrinsic[0, 1] = 15.0
+    write_cam(run / "cams" / "00000002_cam.txt", cam)
+    report = export_colmap(run, tmp_path / "ws", ExportOptions(min_confidence=0), progress=False)
+    (where, px), = report.skewed
+    h = read_pfm(run / "depth" / "00000002.pfm").shape[0]
+    assert where.endswith("00000002_cam.txt")
+    assert px == pytest.approx(15.0 * max(cam.intrinsic[1, 2], h - 1 - cam.intrinsic[1, 2]) / cam.intrinsic[1, 1])
 
 
 def test_an_exported_workspace_imports_back_with_its_own_cameras(exported, gt_run, tmp_path):

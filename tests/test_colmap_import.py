@@ -155,6 +155,12 @@ def test_a_camera_the_undistorter_leaves_as_it_is_is_one_line(tmp_path, synth_sc
     with pytest.raises(SceneError, match=r"cameras.txt: camera 1 \(OPENCV_FISHEYE\) is not a pinhole camera"):
         import_colmap(ws / "sparse" / "0", ws / "images", tmp_path / "out", progress=False)
     assert not (tmp_path / "out").exists() and not list(tmp_path.glob(".out.*"))
+    # a camera no image uses (COLMAP keeps unregistered images' cameras) decides nothing
+    _, ws = _workspace(tmp_path / "unused", synth_scene, binary=False)
+    cams = ws / "sparse" / "0" / "cameras.txt"
+    cams.write_text(cams.read_text() + "77 OPENCV_FISHEYE 160 128 100 100 80 64 0 0 0 0\n")
+    report = import_colmap(ws / "sparse" / "0", ws / "images", tmp_path / "unused" / "out", progress=False)
+    assert not report.undistorted
 
 
 def _disc_masks(ws, names, centres, radius):
