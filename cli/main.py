@@ -487,8 +487,8 @@ def infer_cmd(scene_dir, out, model, views, max_size, device, backend, overwrite
     click.echo(f"model {info['name']} on {runner.provider}", err=True)
     report = infer_scene(scene_dir, out, runner, opts, model_info=info, warn=lambda m: click.echo(m, err=True))
     total = sum(report.timings.values())
-    click.echo(f"wrote {out}: {len(report.processed)} views ({len(report.skipped_existing)} already done), "
-               f"{total:.2f} s per view on {runner.provider}")
+    click.echo(f"wrote {out}: {len(report.processed)} views ({len(report.skipped_existing)} already done)"
+               + (f", {total:.2f} s per view on {runner.provider}" if report.processed else ""))
 
 
 def _sfm_options(max_image_size, max_features, matcher, video, camera_mode, guided_matching, threads, masks=None):

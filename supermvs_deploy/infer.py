@@ -131,18 +131,19 @@ def map_views(vid: int, pairs: dict, views: int) -> list[int]:
     return [vid, *[s for s, _ in pairs.get(vid, [])][: views - 1]]
 
 
-def reference_order(ids: list[int], pairs: dict, views: int) -> list[int]:
+def reference_order(ids: list[int], pairs: dict, views: int, sizes: dict | None = None) -> list[int]:
     """``ids`` in an order where consecutive depth maps share views, so cached features get reused.
 
-    Maps with the most views come first, then those with fewer (an engine compiled for one
-    number of views recompiles when it changes: once per number, not per map). Within each, the
-    next reference is, among the views the last few maps used, the one whose own map shares
-    most with them (smallest id on ties), else the smallest id left.
+    Maps with the most views come first, then those with fewer, and maps of one size together
+    (``sizes``: reference -> processed size): an engine compiled for one number of views and size
+    recompiles when either changes, so once per pair, not per map. Within each group, the next
+    reference is, among the views the last few maps used, the one whose own map shares most with
+    them (smallest id on ties), else the smallest id left.
     """
-    counts: dict[int, list[int]] = {}
+    groups: dict[tuple, list[int]] = {}
     for r in ids:
-        counts.setdefault(len(map_views(r, pairs, views)), []).append(r)
-    return [r for n in sorted(counts, reverse=True) for r in _neighbour_order(counts[n], pairs, views)]
+        groups.setdefault((len(map_views(r, pairs, views)), tuple((sizes or {}).get(r, ()))), []).append(r)
+    return [r for key in sorted(groups, key=lambda k: (-k[0], k[1])) for r in _neighbour_order(groups[key], pairs, views)]
 
 
 def _neighbour_order(ids: list[int], pairs: dict, views: int) -> list[int]:
@@ -581,7 +582,8 @@ def plan_scene(scene_dir, out_dir, opts: InferOptions, warn=print, model_info: d
     # the views fusion and the consensus can use: none that failed, as a reference or a source
     write_pair(out / "pair.txt",
                {v: [(s, sc) for s, sc in p if s not in failed] for v, p in pairs.items() if v not in failed})
-    return ScenePlan(scene, targets, pairs, reference_order(todo, pairs, opts.views), skipped, failed, record, mixing)
+    return ScenePlan(scene, targets, pairs, reference_order(todo, pairs, opts.views, targets), skipped, failed, record,
+                     mixing)
 
 
 class DepthMapper:
@@ -714,9 +716,9 @@ def map_and_write(mapper: DepthMapper, refs, out: Path, per_piece: dict, on_done
     return done
 
 
-# run.json's figures of the maps themselves (the rest is of the run that wrote it)
+# run.json's figures of the maps themselves and of the engine that made them (the rest is of the run that wrote it)
 MAP_FIGURES = ("size", "median_seconds_per_view", "median_total_seconds_per_view", "feature_cache",
-               "estimated_seconds_per_view_without_reuse")
+               "estimated_seconds_per_view_without_reuse", "provider", "engine_compile", "peak_rss_mb")
 
 
 def write_run_json(out: Path, plan: ScenePlan, processed: list, per_piece: dict, cache_stats: dict | None,

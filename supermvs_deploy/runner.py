@@ -39,11 +39,14 @@ PRECISIONS = ("auto", "fp32", "bf16", "fp16")
 
 
 def _timed(backend, timings):
+    """``backend.run`` adding its seconds to ``timings``, less any compile inside the call (a
+    backend's ``compile_seconds``: run.json records those apart, as engine_compile)."""
     def run(name, inputs):
-        t = time.perf_counter()
+        t, compiling = time.perf_counter(), getattr(backend, "compile_seconds", 0.0)
         out = backend.run(name, inputs)
         if timings is not None:
-            timings[name] = timings.get(name, 0.0) + time.perf_counter() - t
+            compiled = getattr(backend, "compile_seconds", 0.0) - compiling
+            timings[name] = timings.get(name, 0.0) + time.perf_counter() - t - compiled
         return out
     return run
 
@@ -532,6 +535,7 @@ class OpenVinoBackend:
         if threads:
             props["INFERENCE_NUM_THREADS"] = threads
         self.cache_dir, self.compiled = cache_dir, {}
+        self.compile_seconds = 0.0  # all compiles (and cache loads) so far, which _timed leaves out of the maps' times
         specs = contracts(self.config)
         self.models, self.requests, self.outputs = {}, {}, {}
         for name, entry in self.manifest["graphs"].items():
@@ -584,8 +588,9 @@ class OpenVinoBackend:
         except Exception as exc:
             raise ModelContractError(f"{path}: OpenVINO cannot compile it for inputs {shapes}: "
                                      f"{engine_reason(exc)}") from None
-        # Summed over the run's compiles (one per number of views a map has, see infer.reference_order).
+        # Summed over the run's compiles (one per number of views and size, see infer.reference_order).
         held = self.compiled.get(name, {"seconds": 0.0, "from_cache": True, "compiles": 0})
+        self.compile_seconds += time.perf_counter() - start
         self.compiled[name] = {"seconds": round(held["seconds"] + time.perf_counter() - start, 3),
                                "from_cache": held["from_cache"] and from_cache, "compiles": held["compiles"] + 1}
         self.requests[name] = (shapes, compiled.create_infer_request())

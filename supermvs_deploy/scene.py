@@ -383,7 +383,7 @@ def read_mask_sized(path, height: int, width: int) -> np.ndarray:
     (:class:`SceneError` naming the file)."""
     mask = read_mask(path)
     if mask.shape != (height, width):
-        raise SceneError(path, f"mask is {mask.shape[1]}x{mask.shape[0]}, its image {width}x{height}")
+        raise SceneError(path, f"mask is {mask.shape[1]} wide by {mask.shape[0]} high, its image {width} by {height}")
     return mask
 
 

@@ -186,7 +186,7 @@ def test_masks_follow_their_images_by_name(tmp_path, synth_scene):
         import_colmap(ws / "sparse" / "0", ws / "images", tmp_path / "out2", ImportOptions(masks=str(masks)),
                       progress=False)
     write_masks(masks, {names[3]: np.zeros((64, 160), bool)})
-    with pytest.raises(SceneError, match=f"{gone.name}: mask is 160x64, its image 160x128"):
+    with pytest.raises(SceneError, match=f"{gone.name}: mask is 160 wide by 64 high, its image 160 by 128"):
         import_colmap(ws / "sparse" / "0", ws / "images", tmp_path / "out2", ImportOptions(masks=str(masks)),
                       progress=False)
     assert not (tmp_path / "out2").exists() and not list(tmp_path.glob(".out2.*"))

@@ -51,6 +51,16 @@ def test_run_folder_layout_and_resume(exported, synth_scene, tmp_path):
     assert rep2.processed == [] and rep2.skipped_existing == list(range(6))
     again = json.loads((out / "run.json").read_text())  # the maps' figures are still the run's that made them
     assert again["views"]["processed"] == [] and again["median_seconds_per_view"] == run["median_seconds_per_view"]
+
+    class Other:  # another engine resumes the finished run: the seconds kept were not its own
+        provider = "another engine"
+
+        def __getattr__(self, name):
+            return getattr(backend, name)
+
+    infer_scene(synth_scene, out, Other(), InferOptions(views=3, consensus=own), progress=False)
+    again = json.loads((out / "run.json").read_text())
+    assert again["provider"] == run["provider"] and again["peak_rss_mb"] == run["peak_rss_mb"]
     assert os.stat(out / "depth" / "00000000.pfm").st_mtime_ns == stamps[0]
     (out / NET / "00000004.pfm").unlink()  # an interrupted view
     assert infer_scene(synth_scene, out, backend, InferOptions(views=3, consensus=own), progress=False).processed == [4]
@@ -522,7 +532,7 @@ def test_masks_zero_depth_and_confidence_outside_the_object(exported, synth_scen
     assert proc.returncode != 0 and "Traceback" not in proc.stderr
     assert proc.stderr.strip().splitlines()[-1].endswith("00000004.png: missing mask")
     write_masks(masks, {"00000004": np.zeros((64, 80), bool)})
-    with pytest.raises(SceneError, match="00000004.png: mask is 80x64, its image 160x128"):
+    with pytest.raises(SceneError, match="00000004.png: mask is 80 wide by 64 high, its image 160 by 128"):
         infer_scene(synth_scene, tmp_path / "small", backend, InferOptions(views=3, masks=str(masks)), progress=False)
     for run in ("missing", "small"):  # stopped while planning: not even the folder
         assert not (tmp_path / run).exists()
@@ -662,6 +672,11 @@ def test_reference_order_visits_each_view_once_keeping_neighbours_together():
     assert sorted(order) == sorted(ids) and order[0] == 0
     used = [{r, *[s for s, _ in pairs[r]][:2]} for r in order]
     assert all(len(a & b) >= 1 for a, b in zip(used, used[1:]))
+    # views of two sizes: each size's maps together (an engine recompiled at every switch: 6 compiles for 2 shapes)
+    sizes = {i: (128, 160) if i % 2 else (192, 256) for i in range(12)}
+    order = reference_order(ids, pairs, views=3, sizes=sizes)
+    assert sorted(order) == sorted(ids)
+    assert sum(sizes[a] != sizes[b] for a, b in zip(order, order[1:])) == 1
 
 
 def test_a_second_run_into_the_same_folder_is_refused(exported, synth_scene, tmp_path):

@@ -169,3 +169,24 @@ def test_runtime_runs_with_torch_unimportable(exported, synth_scene, tmp_path):
                              "--views", "3")
     assert proc.returncode == 0, proc.stderr[-2000:]
     assert len(list((tmp_path / "run" / "depth").glob("*.pfm"))) == 6
+
+
+def test_a_pieces_seconds_leave_its_compile_out():
+    """OpenVINO compiles (or loads from its cache) inside the first run of a shape: that time went into
+    the map's seconds, so a resumed run of one map recorded 1.8 s for a 0.16 s map."""
+    import time
+
+    from supermvs_deploy.runner import _timed
+
+    class Compiling:
+        compile_seconds = 0.0
+
+        def run(self, name, inputs):
+            time.sleep(0.2)  # a compile
+            self.compile_seconds += 0.2
+            time.sleep(0.01)  # the inference
+            return {}
+
+    timings = {}
+    _timed(Compiling(), timings)("chain", {})
+    assert 0.005 < timings["chain"] < 0.1

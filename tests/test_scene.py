@@ -181,7 +181,7 @@ def test_masks_gray_and_colour_object_above_zero(tmp_path):
     with pytest.raises(SceneError, match="t.png: unreadable mask"):
         read_mask(tmp_path / "t.png")
     np.testing.assert_array_equal(read_mask_sized(tmp_path / "g.png", 6, 7), gray > 0)
-    with pytest.raises(SceneError, match="g.png: mask is 7x6, its image 6x7"):  # width x height, as image tools say
+    with pytest.raises(SceneError, match="g.png: mask is 7 wide by 6 high, its image 6 by 7"):  # width first, as image tools say
         read_mask_sized(tmp_path / "g.png", 7, 6)
 
 

@@ -120,7 +120,7 @@ def test_masks_keep_features_on_the_object(photos, sfm_workspace, tmp_path):
     with pytest.raises(SceneError, match=f"{names[3]}.png"):
         run_sfm(photos, tmp_path / "ws2", SfmOptions(masks=str(masks)), progress=False, warn=lambda m: None)
     write_masks(masks, {names[3]: keep[:200]})
-    with pytest.raises(SceneError, match="mask is 320x200, its image 320x240"):
+    with pytest.raises(SceneError, match="mask is 320 wide by 200 high, its image 320 by 240"):
         run_sfm(photos, tmp_path / "ws2", SfmOptions(masks=str(masks)), progress=False, warn=lambda m: None)
     assert not (tmp_path / "ws2").exists()
     with pytest.raises(OptionsError, match="masks: not a folder"):
