@@ -38,7 +38,7 @@ def test_network_size_is_the_largest_one_scale_and_a_small_crop_give():
 def test_network_size_too_small():
     with pytest.raises(OptionsError, match="size"):
         network_size(40, 500)
-    with pytest.raises(OptionsError, match="multiple of 64"):
+    with pytest.raises(OptionsError, match="both sides must be positive multiples of 64"):
         check_network_size(100, 128)
 
 
