@@ -14,8 +14,9 @@ import shutil
 import sys
 from importlib.metadata import PackageNotFoundError, version
 
-from .errors import EXPORT_EXTRA
-from .runner import ORT_REINSTALL
+from ._open3d import require_open3d
+from .errors import EXPORT_EXTRA, DependencyError
+from .runner import ORT_REINSTALL, check_engine, load_engine_module
 
 CPU_FLAGS = ("avx2", "avx512f", "avx512_bf16", "amx_tile", "amx_bf16")
 
@@ -39,9 +40,6 @@ def cpu_flags(cpuinfo: str = "/proc/cpuinfo") -> dict[str, bool]:
 
 def _loaded(engine: str):
     """``(module, None)``, or ``(None, fault)`` for an engine installed but broken."""
-    from .errors import DependencyError
-    from .runner import load_engine_module
-
     try:
         return load_engine_module(engine), None
     except DependencyError as exc:
@@ -88,10 +86,6 @@ def cuda_info(ort: dict) -> dict:
 
 def report() -> dict:
     """Everything ``supermvs doctor`` prints, as a dict."""
-    from ._open3d import require_open3d
-    from .errors import DependencyError
-    from .runner import check_engine
-
     ort, ov = onnxruntime_info(), openvino_info()
     problems = [info["error"] for info in (ort, ov) if "error" in info]
     if len(ort.get("wheels", ())) > 1:

@@ -85,7 +85,6 @@ def test_a_broken_engine_is_one_line_and_fails_doctor(tmp_path, monkeypatch, syn
 
 def test_doctor_names_two_onnxruntime_wheels_and_a_broken_open3d(monkeypatch):
     import supermvs_deploy.doctor as doctor
-    from supermvs_deploy import _open3d
     from supermvs_deploy.errors import DependencyError
 
     real = doctor.package_version
@@ -94,7 +93,7 @@ def test_doctor_names_two_onnxruntime_wheels_and_a_broken_open3d(monkeypatch):
     def broken():
         raise DependencyError("Open3D could not be loaded: libusb-1.0.so.0: cannot open shared object file")
 
-    monkeypatch.setattr(_open3d, "require_open3d", broken)
+    monkeypatch.setattr(doctor, "require_open3d", broken)
     rep = doctor.report()
     assert set(rep["onnxruntime"]["wheels"]) == {"onnxruntime", "onnxruntime-gpu"}
     assert any(p.startswith("both onnxruntime and onnxruntime-gpu are installed") for p in rep["problems"])
