@@ -773,8 +773,10 @@ def bench_cmd(preset, size, views, backends, device, precision, model, repeat, j
         read_manifest(model)
     if "torch" in names and not has_torch:
         raise click.ClickException(f"--backends torch: needs PyTorch, which is in the 'export' extra: {EXPORT_EXTRA}")
-    if "torch" in names and precision == "fp16" and device == "cpu":  # as --backend torch refuses it (cli/models.py)
-        raise click.ClickException("--backends torch --precision fp16: for --device cuda; on the CPU fp32 or bf16")
+    if "torch" in names:
+        from .models import check_torch_precision
+
+        check_torch_precision(precision, device)
     if model is None and not has_torch and "torch" not in names:
         from .models import bundled_model
 

@@ -110,6 +110,12 @@ def export_cached(checkpoint: Path, sampler: str, log=print) -> Path:
     return folder
 
 
+def check_torch_precision(precision: str, device: str) -> None:
+    """Refuse fp16 for PyTorch on the CPU, where it runs 8x slower than fp32 (an audit's 15.5 s a view)."""
+    if precision == "fp16" and device == "cpu":
+        raise DependencyError("--precision fp16: for --device cuda; on the CPU PyTorch runs fp32 or bf16")
+
+
 def check_threads(threads: int | None) -> None:
     """``--threads``: a count of at least 1, or None for all cores."""
     if threads is not None and threads < 1:
@@ -157,8 +163,7 @@ def open_backend(model, backend: str = "onnx", device: str = "cpu", sampler: str
         from supermvs_deploy.runner import resolve_precision
 
         precision = resolve_precision(precision, "torch", device)
-        if precision == "fp16" and device == "cpu":  # PyTorch runs it there, 8x slower than fp32 (an audit's 15.5 s a view)
-            raise DependencyError("--precision fp16: for --device cuda; on the CPU --backend torch runs fp32 or bf16")
+        check_torch_precision(precision, device)
         net, meta = load_model(ckpt)
         if meta.get("config_assumed"):
             log(f"warning: {ckpt} {CONFIG_ASSUMED}")

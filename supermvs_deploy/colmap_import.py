@@ -279,6 +279,13 @@ def input_stamps(model_dir: Path, images_dir: Path, names, masks=None) -> dict:
     return stamps
 
 
+def _distorted_cameras(model) -> list:
+    """The cameras of ``model``'s images that are no pinhole camera, by id (a model may keep unregistered
+    images' cameras, which decide nothing)."""
+    used = {im.camera_id for im in model.images.values()}
+    return sorted((model.cameras[c] for c in used if model.cameras[c].intrinsic() is None), key=lambda c: c.id)
+
+
 def import_colmap(model_dir, images_dir, out_dir, opts: ImportOptions | None = None, progress: bool = True,
                   warn=print) -> ImportReport:
     """Write the MVSNet-layout scene ``out_dir`` for the COLMAP model ``model_dir`` and its images."""
@@ -306,15 +313,13 @@ def import_colmap(model_dir, images_dir, out_dir, opts: ImportOptions | None = N
     out.parent.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix=f".{out.name}.", suffix=".undistort", dir=out.parent))
     try:
-        used = {im.camera_id for im in model.images.values()}  # a model may keep unregistered images' cameras
-        if any(model.cameras[c].intrinsic() is None for c in used):
+        if _distorted_cameras(model):
             # COLMAP's undistorter crashes on an image of another size than its camera and fills a
             # truncated one with grey: check the originals, as the pinhole path checks its images
             for im in sorted(model.images.values(), key=lambda im: im.name):
                 _read_sized(images_dir / im.name, model.cameras[im.camera_id])
             model, images_dir = _undistort(model, images_dir, work, progress)
-            used = {im.camera_id for im in model.images.values()}
-            left = sorted((model.cameras[c] for c in used if model.cameras[c].intrinsic() is None), key=lambda c: c.id)
+            left = _distorted_cameras(model)
             if left:  # COLMAP leaves fisheye cameras without distortion terms as they are
                 raise SceneError(model_files(model_dir)["cameras"],
                                  f"camera {left[0].id} ({left[0].model}) is not a pinhole camera even undistorted; "

@@ -142,27 +142,27 @@ def remove_stale_siblings(path) -> int:
     and those of a rewrite of one: ``.NAME.*.tmp.EXT``, ``..NAME.*.tmp.*.tmp.EXT``), as large as the
     output; those a live writer holds locked are left alone. For outputs written without a folder
     lock (a cloud: two fusions into one PLY may run at once)."""
-    import fcntl
-
     path = Path(path)
     ours = re.compile(r"\.+" + re.escape(path.stem) + r"\..*\.tmp" + re.escape(path.suffix))
     count = 0
     for p in path.parent.glob(".*"):
-        if not ours.fullmatch(p.name) or not p.is_file():
-            continue
-        try:
-            fd = os.open(p, os.O_RDONLY)
-        except OSError:
-            continue
-        try:
-            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        if ours.fullmatch(p.name) and p.is_file() and _unlocked(p):
             p.unlink(missing_ok=True)
             count += 1
-        except BlockingIOError:  # being written
-            pass
-        finally:
-            os.close(fd)
     return count
+
+
+def _unlocked(path: Path) -> bool:
+    """Whether no process holds a ``flock`` on ``path`` (its writer is gone); False where it is held
+    or ``path`` cannot be opened (gone already: renamed into place just now)."""
+    import fcntl
+
+    try:
+        with open(path, "rb") as f:
+            fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)  # released again when closed
+        return True
+    except OSError:  # BlockingIOError among them: held
+        return False
 
 
 def _cwd_and_parents() -> tuple:
@@ -251,7 +251,6 @@ def remove_stale_dirs(path, min_age_s: float = 60.0) -> int:
     whose writer lock nobody holds (or, without one, older than ``min_age_s``: killed between making it
     and locking it), and a ``.old`` one (the previous output, killed while swapped out) once ``path``
     exists again. Returns how many were removed."""
-    import fcntl
     import shutil
     import time
 
@@ -264,12 +263,7 @@ def remove_stale_dirs(path, min_age_s: float = 60.0) -> int:
         if p.suffix == ".old":
             stale = path.exists()
         elif (p / _WRITER_LOCK).is_file():
-            try:
-                with open(p / _WRITER_LOCK) as f:
-                    fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)  # released again when closed
-                stale = True
-            except (BlockingIOError, FileNotFoundError):  # being written, or renamed into place just now
-                stale = False
+            stale = _unlocked(p / _WRITER_LOCK)  # not while being written, nor renamed into place just now
         else:
             try:
                 stale = time.time() - p.stat().st_mtime > min_age_s

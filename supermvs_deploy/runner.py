@@ -589,9 +589,10 @@ class OpenVinoBackend:
             raise ModelContractError(f"{path}: OpenVINO cannot compile it for inputs {shapes}: "
                                      f"{engine_reason(exc)}") from None
         # Summed over the run's compiles (one per number of views and size, see infer.reference_order).
+        spent = time.perf_counter() - start
         held = self.compiled.get(name, {"seconds": 0.0, "from_cache": True, "compiles": 0})
-        self.compile_seconds += time.perf_counter() - start
-        self.compiled[name] = {"seconds": round(held["seconds"] + time.perf_counter() - start, 3),
+        self.compile_seconds += spent
+        self.compiled[name] = {"seconds": round(held["seconds"] + spent, 3),
                                "from_cache": held["from_cache"] and from_cache, "compiles": held["compiles"] + 1}
         self.requests[name] = (shapes, compiled.create_infer_request())
         return self.requests[name][1]
